@@ -1,0 +1,77 @@
+# SPDX-License-Identifier: AGPL-3.0-or-later
+cmake_minimum_required(VERSION 3.25)
+project(MGM VERSION 0.1.0 DESCRIPTION "Motion/Geometry Mapping for VTK and ParaView" LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif ()
+
+include(GNUInstallDirs)
+set(BUILD_SHARED_LIBS ON) # one libMGMFilters.so for Python and the plugin
+include(CTest) # before CGAL: its config turns BUILD_TESTING off
+
+# ParaView 5.11 and its VTK 9.2 (Debian 12); RemotingCore avoids asking for Qt.
+find_package(ParaView 5.11 REQUIRED COMPONENTS RemotingCore)
+find_package(Python3 3.11 REQUIRED COMPONENTS Interpreter)
+find_package(CGAL REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_path(TETGEN_INCLUDE_DIR tetgen.h REQUIRED)
+find_library(TETGEN_LIBRARY NAMES tet REQUIRED)
+
+# The core's dependencies, private to the module.
+add_library(MGMCoreDependencies INTERFACE)
+add_library(MGM::CoreDependencies ALIAS MGMCoreDependencies)
+target_include_directories(MGMCoreDependencies INTERFACE ${TETGEN_INCLUDE_DIR})
+target_compile_definitions(MGMCoreDependencies INTERFACE TETLIBRARY)
+target_link_libraries(MGMCoreDependencies INTERFACE
+  CGAL::CGAL Eigen3::Eigen OpenMP::OpenMP_CXX ${TETGEN_LIBRARY})
+install(TARGETS MGMCoreDependencies EXPORT MGMCoreDependencies)
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR})
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR})
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR})
+set(MGM_PYTHON_SITE "${CMAKE_INSTALL_LIBDIR}/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/site-packages")
+
+# The VTK module MGM::Filters, built at the top level so `import mgm` and the plugin
+# share one libMGMFilters.so.
+vtk_module_scan(
+  MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module"
+  REQUEST_MODULES MGM::Filters
+  PROVIDES_MODULES mgm_modules
+  ENABLE_TESTS OFF)
+vtk_module_build(
+  MODULES ${mgm_modules}
+  INSTALL_EXPORT MGM
+  HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/mgm")
+
+# The Python package `mgm`.
+vtk_module_wrap_python(
+  MODULES ${mgm_modules}
+  TARGET MGM::Python
+  PYTHON_PACKAGE mgm
+  MODULE_DESTINATION "${MGM_PYTHON_SITE}"
+  INSTALL_EXPORT MGMPython
+  BUILD_STATIC OFF
+  INSTALL_HEADERS OFF)
+configure_file(Filters/Python/__init__.py "${CMAKE_BINARY_DIR}/${MGM_PYTHON_SITE}/mgm/__init__.py" COPYONLY)
+install(FILES Filters/Python/__init__.py DESTINATION "${MGM_PYTHON_SITE}/mgm")
+
+# The ParaView plugin MGMPlugin over the same module.
+paraview_plugin_scan(
+  PLUGIN_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"
+  PROVIDES_PLUGINS mgm_plugins
+  ENABLE_BY_DEFAULT ON)
+paraview_plugin_build(
+  PLUGINS ${mgm_plugins}
+  RUNTIME_DESTINATION "${CMAKE_INSTALL_BINDIR}"
+  LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  LIBRARY_SUBDIRECTORY "paraview-plugins")
+
+add_subdirectory(Data)
+if (BUILD_TESTING)
+  add_subdirectory(Testing)
+endif ()

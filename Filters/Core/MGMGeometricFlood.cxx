@@ -1,0 +1,65 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "MGMGeometricFlood.h"
+
+#include "MGMError.h"
+
+#include <cmath>
+#include <vector>
+
+namespace mgm
+{
+void GeometricFlood(const double* nodes, std::size_t numberOfNodes, const double* particles,
+  std::size_t numberOfParticles, const FloodParameters& parameters, std::int64_t* ids,
+  double* weights)
+{
+  const int K = parameters.MaximumNumberOfParticles;
+  if (K < 1)
+  {
+    throw Error("MaximumNumberOfParticles is " + std::to_string(K) +
+      ": each node must keep at least one particle; set it to 1 or more.");
+  }
+  const bool hasCutoff = parameters.Cutoff >= 0.0;
+  const double cutoff2 = parameters.Cutoff * parameters.Cutoff;
+  const std::int64_t n = static_cast<std::int64_t>(numberOfNodes);
+
+#pragma omp parallel for schedule(static)
+  for (std::int64_t node = 0; node < n; ++node)
+  {
+    const double* x = nodes + 3 * node;
+    std::int64_t* nodeIds = ids + node * K;
+    double* nodeWeights = weights + node * K; // squared distances until the end
+    int kept = 0;
+    for (std::size_t j = 0; j < numberOfParticles; ++j)
+    {
+      const double* p = particles + 3 * j;
+      const double dx = p[0] - x[0], dy = p[1] - x[1], dz = p[2] - x[2];
+      const double d2 = dx * dx + dy * dy + dz * dz;
+      if ((hasCutoff && d2 > cutoff2) || (kept == K && d2 >= nodeWeights[K - 1]))
+      {
+        continue; // strict comparisons keep the lower index among equal weights
+      }
+      int slot = kept < K ? kept++ : K - 1;
+      while (slot > 0 && nodeWeights[slot - 1] > d2)
+      {
+        nodeWeights[slot] = nodeWeights[slot - 1];
+        nodeIds[slot] = nodeIds[slot - 1];
+        --slot;
+      }
+      nodeWeights[slot] = d2;
+      nodeIds[slot] = static_cast<std::int64_t>(j);
+    }
+    for (int k = 0; k < K; ++k)
+    {
+      if (k < kept)
+      {
+        nodeWeights[k] = std::sqrt(nodeWeights[k]);
+      }
+      else
+      {
+        nodeIds[k] = -1;
+        nodeWeights[k] = -1.0;
+      }
+    }
+  }
+}
+} // namespace mgm

@@ -1,0 +1,36 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+/**
+ * @file MGMGeometricFlood.h
+ * @brief Geometric weighting of (node, particle) pairs, paper section 4.1.1.
+ *
+ * The weight of the pair (C_i, P_j) is the Euclidean distance between the node's position
+ * and the particle's rest position. Only the K best particles of each node are kept
+ * (early termination, section 4.1.2), in ascending weight; ties are broken by the lower
+ * particle index so the result never depends on the number of threads.
+ */
+#ifndef MGMGeometricFlood_h
+#define MGMGeometricFlood_h
+
+#include <cstdint>
+#include <cstddef>
+
+namespace mgm
+{
+struct FloodParameters
+{
+  int MaximumNumberOfParticles = 8; ///< K, the number of best particles kept per node (>= 1)
+  double Cutoff = -1.0;             ///< weights above it are dropped; < 0 means no cut-off
+};
+
+/**
+ * For each of the `numberOfNodes` nodes (xyz interleaved in `nodes`), write the indices
+ * of its K nearest particles (xyz interleaved in `particles`) to `ids[node*K + k]` and the
+ * distances to `weights[node*K + k]`, ascending. Entries past the last kept particle are
+ * padded with id -1 and weight -1. Throws mgm::Error on K < 1.
+ */
+void GeometricFlood(const double* nodes, std::size_t numberOfNodes, const double* particles,
+  std::size_t numberOfParticles, const FloodParameters& parameters, std::int64_t* ids,
+  double* weights);
+} // namespace mgm
+
+#endif

@@ -1,0 +1,213 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "vtkMGMMotionMap.h"
+
+#include "MGMMotionMapping.h"
+#include "vtkMGMPipelineHelpers.h"
+
+#include "vtkDoubleArray.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPointSet.h"
+#include "vtkPoints.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <vector>
+
+vtkStandardNewMacro(vtkMGMMotionMap);
+
+vtkMGMMotionMap::vtkMGMMotionMap()
+{
+  this->SetNumberOfInputPorts(2);
+}
+
+int vtkMGMMotionMap::FillInputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), port == 0 ? "vtkUnstructuredGrid" : "vtkPointSet");
+  return 1;
+}
+
+int vtkMGMMotionMap::RequestInformation(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkInformation* particlesInfo = inputVector[1]->GetInformationObject(0);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  for (auto* key : { vtkStreamingDemandDrivenPipeline::TIME_STEPS(), vtkStreamingDemandDrivenPipeline::TIME_RANGE() })
+  {
+    if (particlesInfo->Has(key))
+    {
+      outInfo->CopyEntry(particlesInfo, key);
+    }
+    else
+    {
+      outInfo->Remove(key);
+    }
+  }
+  return 1;
+}
+
+int vtkMGMMotionMap::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  inputVector[0]->GetInformationObject(0)->Remove(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
+  vtkInformation* particlesInfo = inputVector[1]->GetInformationObject(0);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  double t = 0.0;
+  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
+  {
+    t = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
+  }
+  else
+  {
+    mgm::vtk::FirstTimeStep(particlesInfo, t);
+  }
+  if (mgm::vtk::SnapToTimeStep(particlesInfo, t, this->RequestedStep))
+  {
+    particlesInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP(), this->RequestedStep);
+  }
+  return 1;
+}
+
+int vtkMGMMotionMap::RequestData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkInformation* particlesInfo = inputVector[1]->GetInformationObject(0);
+  double step = 0.0;
+  if (mgm::vtk::SnapToTimeStep(particlesInfo, this->RequestedStep, step))
+  {
+    switch (mgm::vtk::CheckReceivedTime(request, particlesInfo, step, this->Passes))
+    {
+      case mgm::vtk::TimeCheck::AskAgain:
+        return 1;
+      case mgm::vtk::TimeCheck::Failed:
+        vtkErrorMacro("MGM Motion Map: the particles did not arrive at the requested time step " << step << ".");
+        return 0;
+      case mgm::vtk::TimeCheck::Ready:
+        break;
+    }
+  }
+  vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0], 0);
+  vtkPointSet* particleSet = vtkPointSet::GetData(inputVector[1], 0);
+  vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
+
+  vtkPointData* pd = input->GetPointData();
+  auto* association = vtkIdTypeArray::SafeDownCast(pd->GetArray(mgm::vtk::ParticleIdsName));
+  if (!association)
+  {
+    association = vtkIdTypeArray::SafeDownCast(pd->GetArray(mgm::vtk::FloodIdsName));
+  }
+  mgm::vtk::Particles rest;
+  if (!association || !mgm::vtk::ReadRestParticles(input->GetFieldData(), rest))
+  {
+    vtkErrorMacro("MGM Motion Map: the input has no " << mgm::vtk::ParticleIdsName
+                                                      << " (or " << mgm::vtk::FloodIdsName
+                                                      << ") array and rest particles: connect the output of MGM Filter "
+                                                         "(or MGM Flood) to port 0.");
+    return 0;
+  }
+  mgm::vtk::Particles current;
+  std::string problem = mgm::vtk::ExtractParticles(particleSet, "particles", current);
+  if (!problem.empty())
+  {
+    vtkErrorMacro("MGM Motion Map at time step " << step << ": " << problem);
+    return 0;
+  }
+
+  // Current positions in rest order: by ParticleId when the frame has it, else by index.
+  std::vector<double> aligned(rest.Points);
+  std::vector<char> present(rest.Size(), 0);
+  if (current.HasIdArray)
+  {
+    const auto restIndex = rest.IndexOfId();
+    for (std::size_t i = 0; i < current.Size(); ++i)
+    {
+      std::int64_t index = current.Ids[i];
+      if (rest.HasIdArray)
+      {
+        auto found = restIndex.find(index);
+        index = found == restIndex.end() ? -1 : found->second;
+      }
+      if (index >= 0 && static_cast<std::size_t>(index) < rest.Size())
+      {
+        std::copy_n(&current.Points[3 * i], 3, &aligned[3 * index]);
+        present[index] = 1;
+      }
+    }
+  }
+  else if (current.Size() == rest.Size())
+  {
+    aligned = current.Points;
+    present.assign(rest.Size(), 1);
+  }
+  else
+  {
+    vtkErrorMacro("MGM Motion Map at time step "
+      << step << ": the particles have no ParticleId array and their number changed from " << rest.Size()
+      << " at rest to " << current.Size()
+      << "; add a ParticleId point array to the motion so particles can be matched across frames.");
+    return 0;
+  }
+
+  const vtkIdType numberOfNodes = input->GetNumberOfPoints();
+  const int width = association->GetNumberOfComponents();
+  std::vector<std::int64_t> ids(
+    reinterpret_cast<std::int64_t*>(association->GetPointer(0)),
+    reinterpret_cast<std::int64_t*>(association->GetPointer(0)) + numberOfNodes * width);
+  const auto restIndex = rest.IndexOfId();
+  for (std::int64_t& id : ids)
+  {
+    if (id < 0)
+    {
+      continue;
+    }
+    const std::int64_t particleId = id;
+    id = rest.HasIdArray ? restIndex.at(particleId) : particleId;
+    if (!present[id])
+    {
+      vtkErrorMacro("MGM Motion Map at time step "
+        << step << ": particle " << particleId
+        << " drives mesh vertices but is missing from this frame; the motion must give every particle at every time step.");
+      return 0;
+    }
+  }
+
+  std::vector<double> restNodes;
+  problem = mgm::vtk::ExtractPoints(input, restNodes);
+  if (!problem.empty())
+  {
+    vtkErrorMacro("MGM Motion Map: " << problem);
+    return 0;
+  }
+  vtkNew<vtkPoints> moved;
+  moved->SetDataTypeToDouble();
+  moved->SetNumberOfPoints(numberOfNodes);
+  vtkNew<vtkDoubleArray> displacement;
+  displacement->SetName(mgm::vtk::DisplacementName);
+  displacement->SetNumberOfComponents(3);
+  displacement->SetNumberOfTuples(numberOfNodes);
+  const auto method = this->Method == TRANSLATION ? mgm::MotionMethod::Translation : mgm::MotionMethod::Mean;
+  mgm::MapDisplacements(method, restNodes.data(), static_cast<std::size_t>(numberOfNodes), ids.data(), width,
+    rest.Points.data(), aligned.data(),
+    vtkDoubleArray::SafeDownCast(moved->GetData())->GetPointer(0), displacement->GetPointer(0));
+
+  output->ShallowCopy(input);
+  output->SetPoints(moved);
+  output->GetPointData()->AddArray(displacement);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
+  {
+    output->GetInformation()->Set(
+      vtkDataObject::DATA_TIME_STEP(), outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()));
+  }
+  return 1;
+}
+
+void vtkMGMMotionMap::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Method: " << (this->Method == TRANSLATION ? "Translation" : "Mean") << "\n";
+  os << indent << "Reference: Initial\n";
+}

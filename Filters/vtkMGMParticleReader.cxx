@@ -1,0 +1,146 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "vtkMGMParticleReader.h"
+
+#include "MGMError.h"
+#include "MGMMotionCSV.h"
+#include "vtkMGMPipelineHelpers.h"
+
+#include "vtkCellArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+
+#include <algorithm>
+#include <fstream>
+#include <string>
+#include <vector>
+
+vtkStandardNewMacro(vtkMGMParticleReader);
+
+struct vtkMGMParticleReader::Frames
+{
+  std::string FileName;
+  vtkMTimeType ReadTime = 0;
+  std::vector<mgm::MotionFrame> Frames;
+  std::vector<double> Times;
+};
+
+vtkMGMParticleReader::vtkMGMParticleReader()
+  : Motion(new Frames)
+{
+  this->SetNumberOfInputPorts(0);
+}
+
+vtkMGMParticleReader::~vtkMGMParticleReader()
+{
+  this->SetFileName(nullptr);
+}
+
+int vtkMGMParticleReader::CanReadFile(const char* fileName)
+{
+  std::ifstream file(fileName ? fileName : "");
+  std::string line;
+  while (std::getline(file, line))
+  {
+    if (!line.empty() && line[0] != '#')
+    {
+      return std::count(line.begin(), line.end(), ',') >= 4 ? 1 : 0;
+    }
+  }
+  return 0;
+}
+
+int vtkMGMParticleReader::RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  if (!this->FileName || !*this->FileName)
+  {
+    vtkErrorMacro("MGM Particle Reader: no FileName; set it to a CSV file of time, id, x, y, z rows.");
+    return 0;
+  }
+  if (this->Motion->FileName != this->FileName || this->Motion->ReadTime < this->GetMTime())
+  {
+    std::ifstream file(this->FileName);
+    if (!file)
+    {
+      vtkErrorMacro("MGM Particle Reader: cannot open '" << this->FileName << "'; check the path.");
+      return 0;
+    }
+    this->Motion->Frames.clear();
+    this->Motion->Times.clear();
+    this->Motion->FileName.clear();
+    try
+    {
+      this->Motion->Frames = mgm::ReadMotionCSV(file, this->FileName);
+    }
+    catch (const mgm::Error& e)
+    {
+      vtkErrorMacro("MGM Particle Reader: " << e.what());
+      return 0;
+    }
+    for (const auto& frame : this->Motion->Frames)
+    {
+      this->Motion->Times.push_back(frame.Time);
+    }
+    this->Motion->FileName = this->FileName;
+    this->Motion->ReadTime = this->GetMTime();
+  }
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  const std::vector<double>& times = this->Motion->Times;
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), times.data(), static_cast<int>(times.size()));
+  const double range[2] = { times.front(), times.back() };
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);
+  return 1;
+}
+
+int vtkMGMParticleReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  if (this->Motion->Frames.empty())
+  {
+    return 0;
+  }
+  double step = this->Motion->Times.front();
+  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
+  {
+    mgm::vtk::SnapToTimeStep(outInfo, outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()), step);
+  }
+  const auto& times = this->Motion->Times;
+  const std::size_t index = std::lower_bound(times.begin(), times.end(), step) - times.begin();
+  const mgm::MotionFrame& frame = this->Motion->Frames[index];
+  const vtkIdType n = static_cast<vtkIdType>(frame.Ids.size());
+
+  vtkNew<vtkDoubleArray> coordinates;
+  coordinates->SetNumberOfComponents(3);
+  coordinates->SetNumberOfTuples(n);
+  std::copy(frame.Points.begin(), frame.Points.end(), coordinates->GetPointer(0));
+  vtkNew<vtkPoints> points;
+  points->SetData(coordinates);
+  vtkNew<vtkIdTypeArray> ids;
+  ids->SetName(mgm::vtk::ParticleIdArrayName);
+  ids->SetNumberOfTuples(n);
+  std::copy(frame.Ids.begin(), frame.Ids.end(), ids->GetPointer(0));
+  vtkNew<vtkCellArray> vertices;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    vertices->InsertNextCell(1, &i);
+  }
+  output->SetPoints(points);
+  output->SetVerts(vertices);
+  output->GetPointData()->AddArray(ids);
+  output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), frame.Time);
+  return 1;
+}
+
+void vtkMGMParticleReader::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
+  os << indent << "Frames: " << this->Motion->Frames.size() << "\n";
+}

@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+/**
+ * @class   vtkMGMParticleReader
+ * @brief   Reads a point-based motion from CSV as a temporal particle source.
+ *
+ * The file holds one row per particle and frame: time (or frame), particle id, x, y, z,
+ * with an optional header naming the columns (see MGMMotionCSV.h). The output is a
+ * vtkPolyData of the particles (one vertex cell each) with the point array `ParticleId`,
+ * for the time step asked for; TIME_STEPS lists the file's distinct times.
+ *
+ * A malformed row is reported with its line number and nothing is output.
+ * For `.pvd` series of `.vtp`, use ParaView's vtkPVDReader: its output is already a
+ * temporal particle source.
+ */
+#ifndef vtkMGMParticleReader_h
+#define vtkMGMParticleReader_h
+
+#include "MGMFiltersModule.h" // for export macro
+#include "vtkPolyDataAlgorithm.h"
+
+#include <memory> // for std::unique_ptr
+
+class MGMFILTERS_EXPORT vtkMGMParticleReader : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkMGMParticleReader* New();
+  vtkTypeMacro(vtkMGMParticleReader, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// The CSV file to read.
+  vtkSetStringMacro(FileName);
+  vtkGetStringMacro(FileName);
+  ///@}
+
+  /// 1 when the file looks like a motion CSV (ParaView's reader factory asks).
+  int CanReadFile(const char* fileName);
+
+protected:
+  vtkMGMParticleReader();
+  ~vtkMGMParticleReader() override;
+
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  char* FileName = nullptr;
+
+private:
+  struct Frames;
+  std::unique_ptr<Frames> Motion;
+  vtkMGMParticleReader(const vtkMGMParticleReader&) = delete;
+  void operator=(const vtkMGMParticleReader&) = delete;
+};
+
+#endif

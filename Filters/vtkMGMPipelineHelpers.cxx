@@ -1,0 +1,219 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "vtkMGMPipelineHelpers.h"
+
+#include "vtkCellData.h"
+#include "vtkCellTypes.h"
+#include "vtkDataArray.h"
+#include "vtkDataObject.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkPointData.h"
+#include "vtkPointSet.h"
+#include "vtkPoints.h"
+#include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_set>
+
+namespace mgm
+{
+namespace vtk
+{
+std::unordered_map<std::int64_t, std::int64_t> Particles::IndexOfId() const
+{
+  std::unordered_map<std::int64_t, std::int64_t> index;
+  if (this->HasIdArray)
+  {
+    index.reserve(this->Ids.size());
+    for (std::size_t i = 0; i < this->Ids.size(); ++i)
+    {
+      index.emplace(this->Ids[i], static_cast<std::int64_t>(i));
+    }
+  }
+  return index;
+}
+
+std::string ExtractParticles(vtkPointSet* input, const char* role, Particles& particles)
+{
+  const std::string what = std::string("the ") + role;
+  if (!input || input->GetNumberOfPoints() == 0)
+  {
+    return what + " have no points: connect a particle source (a motion) with at least one particle to port 1.";
+  }
+  const vtkIdType n = input->GetNumberOfPoints();
+  particles.Points.resize(3 * n);
+  particles.Ids.resize(n);
+  vtkDataArray* idArray = input->GetPointData()->GetArray(ParticleIdArrayName);
+  particles.HasIdArray = idArray && idArray->GetNumberOfComponents() == 1;
+  vtkPoints* points = input->GetPoints();
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    points->GetPoint(i, &particles.Points[3 * i]);
+    particles.Ids[i] = particles.HasIdArray ? static_cast<std::int64_t>(idArray->GetComponent(i, 0)) : i;
+  }
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const double* p = &particles.Points[3 * i];
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+    {
+      return what + ": particle " + std::to_string(particles.Ids[i]) + " (point " + std::to_string(i) +
+        ") has a non-finite position (" + std::to_string(p[0]) + ", " + std::to_string(p[1]) + ", " +
+        std::to_string(p[2]) + "); remove it or fix the motion.";
+    }
+  }
+  if (particles.HasIdArray)
+  {
+    std::unordered_set<std::int64_t> seen;
+    for (std::int64_t id : particles.Ids)
+    {
+      if (!seen.insert(id).second)
+      {
+        return what + ": ParticleId " + std::to_string(id) +
+          " is given to two particles; ids must be unique in a frame.";
+      }
+    }
+  }
+  return std::string();
+}
+
+void WriteRestParticles(const Particles& particles, vtkFieldData* fieldData)
+{
+  vtkNew<vtkDoubleArray> points;
+  points->SetName(RestParticlesName);
+  points->SetNumberOfComponents(3);
+  points->SetNumberOfTuples(static_cast<vtkIdType>(particles.Size()));
+  std::copy(particles.Points.begin(), particles.Points.end(), points->GetPointer(0));
+  vtkNew<vtkIdTypeArray> ids;
+  ids->SetName(RestParticleIdsName);
+  ids->SetNumberOfTuples(static_cast<vtkIdType>(particles.Size()));
+  std::copy(particles.Ids.begin(), particles.Ids.end(), ids->GetPointer(0));
+  fieldData->AddArray(points);
+  fieldData->AddArray(ids);
+}
+
+bool ReadRestParticles(vtkFieldData* fieldData, Particles& particles)
+{
+  auto* points = vtkDoubleArray::SafeDownCast(fieldData->GetArray(RestParticlesName));
+  auto* ids = vtkIdTypeArray::SafeDownCast(fieldData->GetArray(RestParticleIdsName));
+  if (!points || !ids || points->GetNumberOfComponents() != 3 ||
+    points->GetNumberOfTuples() != ids->GetNumberOfTuples())
+  {
+    return false;
+  }
+  const vtkIdType n = ids->GetNumberOfTuples();
+  particles.Points.assign(points->GetPointer(0), points->GetPointer(0) + 3 * n);
+  particles.Ids.assign(ids->GetPointer(0), ids->GetPointer(0) + n);
+  particles.HasIdArray = false;
+  for (vtkIdType i = 0; i < n && !particles.HasIdArray; ++i)
+  {
+    particles.HasIdArray = particles.Ids[i] != i;
+  }
+  return true;
+}
+
+std::string ExtractPoints(vtkPointSet* mesh, std::vector<double>& points)
+{
+  const vtkIdType n = mesh->GetNumberOfPoints();
+  points.resize(3 * n);
+  vtkPoints* meshPoints = mesh->GetPoints();
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double* p = &points[3 * i];
+    meshPoints->GetPoint(i, p);
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+    {
+      return "the mesh point " + std::to_string(i) + " has a non-finite coordinate; fix the mesh.";
+    }
+  }
+  return std::string();
+}
+
+std::string CheckVolumetricMesh(vtkDataSet* mesh)
+{
+  if (!mesh || mesh->GetNumberOfCells() == 0)
+  {
+    return "the mesh has no cells: connect a volumetric mesh (tetrahedra, hexahedra, wedges, "
+           "pyramids or polyhedra) to port 0; a surface can be filled with vtkMGMTetrahedralize.";
+  }
+  vtkNew<vtkCellTypes> types;
+  mesh->GetCellTypes(types);
+  for (vtkIdType i = 0; i < types->GetNumberOfTypes(); ++i)
+  {
+    if (vtkCellTypes::GetDimension(types->GetCellType(i)) == 3)
+    {
+      return std::string();
+    }
+  }
+  return "the mesh has " + std::to_string(mesh->GetNumberOfCells()) +
+    " cells and none is volumetric: the MGM maps volumetric meshes; fill a closed surface "
+    "with vtkMGMTetrahedralize first.";
+}
+
+bool FirstTimeStep(vtkInformation* inputInfo, double& time)
+{
+  auto* key = vtkStreamingDemandDrivenPipeline::TIME_STEPS();
+  if (!inputInfo->Has(key) || inputInfo->Length(key) == 0)
+  {
+    return false;
+  }
+  time = inputInfo->Get(key)[0];
+  return true;
+}
+
+bool SnapToTimeStep(vtkInformation* inputInfo, double t, double& step)
+{
+  auto* key = vtkStreamingDemandDrivenPipeline::TIME_STEPS();
+  if (!inputInfo->Has(key) || inputInfo->Length(key) == 0)
+  {
+    return false;
+  }
+  const double* steps = inputInfo->Get(key);
+  const int n = inputInfo->Length(key);
+  const double* last = std::upper_bound(steps, steps + n, t);
+  step = last == steps ? steps[0] : *(last - 1);
+  return true;
+}
+
+bool ReceivedTimeStep(vtkInformation* inputInfo, double& time)
+{
+  vtkDataObject* data = inputInfo->Get(vtkDataObject::DATA_OBJECT());
+  if (!data || !data->GetInformation()->Has(vtkDataObject::DATA_TIME_STEP()))
+  {
+    return false;
+  }
+  time = data->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP());
+  return true;
+}
+} // namespace vtk
+} // namespace mgm
+
+namespace mgm
+{
+namespace vtk
+{
+TimeCheck CheckReceivedTime(vtkInformation* request, vtkInformation* inputInfo, double wanted, int& passes)
+{
+  double received;
+  if (!ReceivedTimeStep(inputInfo, received) || received == wanted)
+  {
+    request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
+    passes = 0;
+    return TimeCheck::Ready;
+  }
+  if (passes < 2)
+  {
+    ++passes;
+    request->Set(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING(), 1);
+    return TimeCheck::AskAgain;
+  }
+  request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
+  passes = 0;
+  return TimeCheck::Failed;
+}
+} // namespace vtk
+} // namespace mgm

@@ -1,0 +1,102 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+/**
+ * @file vtkMGMPipelineHelpers.h
+ * @brief Private helpers shared by the vtkMGM* stages (not wrapped, not installed).
+ *
+ * Raw-array extraction of particles and meshes, the rest-particle table that Flood
+ * writes to its output's field data for the later stages, and the time-step rules of
+ * DESIGN.md: Flood and Filter read the first time step, MotionMap the requested one.
+ */
+#ifndef vtkMGMPipelineHelpers_h
+#define vtkMGMPipelineHelpers_h
+
+#include <cstdint>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+class vtkDataSet;
+class vtkFieldData;
+class vtkInformation;
+class vtkPointSet;
+class vtkUnstructuredGrid;
+
+namespace mgm
+{
+namespace vtk
+{
+/// Names of the arrays the stages exchange (DESIGN.md: part of the API).
+constexpr const char* FloodIdsName = "MGM_FloodIds";
+constexpr const char* FloodWeightsName = "MGM_FloodWeights";
+constexpr const char* ParticleIdsName = "MGM_ParticleIds";
+constexpr const char* WeightsName = "MGM_Weights";
+constexpr const char* ClusterName = "MGM_Cluster";
+constexpr const char* DisplacementName = "MGM_Displacement";
+constexpr const char* RestParticlesName = "MGM_RestParticles";
+constexpr const char* RestParticleIdsName = "MGM_RestParticleIds";
+constexpr const char* ParticleIdArrayName = "ParticleId";
+
+/// Particle positions and ids as raw arrays; ids are the `ParticleId` array or the index.
+struct Particles
+{
+  std::vector<double> Points; ///< xyz interleaved
+  std::vector<std::int64_t> Ids;
+  bool HasIdArray = false;
+
+  std::size_t Size() const { return Ids.size(); }
+  /// index of each id; empty map when ids are indices
+  std::unordered_map<std::int64_t, std::int64_t> IndexOfId() const;
+};
+
+/**
+ * Read positions and ids. Returns an empty string on success, otherwise the message:
+ * no particles, a non-finite coordinate (naming the particle), a repeated id.
+ */
+std::string ExtractParticles(vtkPointSet* input, const char* role, Particles& particles);
+
+/// Store the rest particles in field data, and read them back (false when absent).
+void WriteRestParticles(const Particles& particles, vtkFieldData* fieldData);
+bool ReadRestParticles(vtkFieldData* fieldData, Particles& particles);
+
+/// Mesh points as doubles; empty string or the message naming a non-finite point.
+std::string ExtractPoints(vtkPointSet* mesh, std::vector<double>& points);
+
+/// Empty string when the mesh has at least one volumetric cell, else what is wrong.
+std::string CheckVolumetricMesh(vtkDataSet* mesh);
+
+/// First of the input's TIME_STEPS; false when the input is not temporal.
+bool FirstTimeStep(vtkInformation* inputInfo, double& time);
+
+/// The time step of the input's TIME_STEPS that time t shows: the last step <= t,
+/// the first step when t is before it. False when the input is not temporal.
+bool SnapToTimeStep(vtkInformation* inputInfo, double t, double& step);
+
+/// The DATA_TIME_STEP of the data an input port received; false when it carries none.
+bool ReceivedTimeStep(vtkInformation* inputInfo, double& time);
+} // namespace vtk
+} // namespace mgm
+
+#endif
+
+namespace mgm
+{
+namespace vtk
+{
+enum class TimeCheck
+{
+  Ready,    ///< the particles are at the wanted time (or not temporal): compute
+  AskAgain, ///< CONTINUE_EXECUTING was set: return 1 and wait for the next pass
+  Failed,   ///< still the wrong time after a second pass: report an error
+};
+
+/**
+ * The shared-source rule of DESIGN.md: one particle source feeds Flood (first time step)
+ * and MotionMap (time t) through one output port holding a single UPDATE_TIME_STEP, so a
+ * stage may receive the particles of another stage's time. This compares the received
+ * DATA_TIME_STEP with `wanted` and, when they differ, asks the executive for one more
+ * pass (by then the other stage is up to date and no longer interferes).
+ * `passes` counts the passes of the current request; it is reset when Ready or Failed.
+ */
+TimeCheck CheckReceivedTime(vtkInformation* request, vtkInformation* inputInfo, double wanted, int& passes);
+} // namespace vtk
+} // namespace mgm

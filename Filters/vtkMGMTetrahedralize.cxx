@@ -1,0 +1,110 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "vtkMGMTetrahedralize.h"
+
+#include "MGMError.h"
+#include "MGMTetrahedralization.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkCellType.h"
+#include "vtkDoubleArray.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkTriangleFilter.h"
+#include "vtkUnstructuredGrid.h"
+
+vtkStandardNewMacro(vtkMGMTetrahedralize);
+
+int vtkMGMTetrahedralize::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  return 1;
+}
+
+int vtkMGMTetrahedralize::RequestData(vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
+  if (!input || input->GetNumberOfPolys() == 0)
+  {
+    vtkErrorMacro("MGM Tetrahedralize: the input has no polygons; give a closed triangle surface.");
+    return 0;
+  }
+  vtkNew<vtkTriangleFilter> triangulate;
+  triangulate->SetInputData(input);
+  triangulate->PassLinesOff();
+  triangulate->PassVertsOff();
+  triangulate->Update();
+  vtkPolyData* surface = triangulate->GetOutput();
+
+  std::vector<double> points(3 * surface->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < surface->GetNumberOfPoints(); ++i)
+  {
+    surface->GetPoint(i, &points[3 * i]);
+  }
+  std::vector<std::int64_t> triangles;
+  triangles.reserve(3 * surface->GetNumberOfPolys());
+  auto iter = vtk::TakeSmartPointer(surface->GetPolys()->NewIterator());
+  for (iter->GoToFirstCell(); !iter->IsDoneWithTraversal(); iter->GoToNextCell())
+  {
+    vtkIdType npts;
+    const vtkIdType* pts;
+    iter->GetCurrentCell(npts, pts);
+    triangles.insert(triangles.end(), pts, pts + npts);
+  }
+
+  mgm::TetrahedralMesh mesh;
+  try
+  {
+    this->NumberOfRepairedIntersections = 0;
+    if (this->RepairSelfIntersections)
+    {
+      this->NumberOfRepairedIntersections =
+        static_cast<vtkIdType>(mgm::RepairSelfIntersections(points, triangles));
+    }
+    mgm::TetrahedralizationParameters parameters;
+    parameters.RadiusEdgeRatio = this->RadiusEdgeRatio;
+    parameters.MaximumVolume = this->MaximumVolume > 0.0 ? this->MaximumVolume : -1.0;
+    mesh = mgm::Tetrahedralize(points, triangles, parameters);
+  }
+  catch (const mgm::Error& e)
+  {
+    vtkErrorMacro("MGM Tetrahedralize: " << e.what());
+    return 0;
+  }
+
+  const vtkIdType numberOfPoints = static_cast<vtkIdType>(mesh.Points.size() / 3);
+  const vtkIdType numberOfTetrahedra = static_cast<vtkIdType>(mesh.Tetrahedra.size() / 4);
+  vtkNew<vtkDoubleArray> coordinates;
+  coordinates->SetNumberOfComponents(3);
+  coordinates->SetNumberOfTuples(numberOfPoints);
+  std::copy(mesh.Points.begin(), mesh.Points.end(), coordinates->GetPointer(0));
+  vtkNew<vtkPoints> outPoints;
+  outPoints->SetData(coordinates);
+  vtkNew<vtkIdTypeArray> offsets;
+  offsets->SetNumberOfTuples(numberOfTetrahedra + 1);
+  for (vtkIdType t = 0; t <= numberOfTetrahedra; ++t)
+  {
+    offsets->SetValue(t, 4 * t);
+  }
+  vtkNew<vtkIdTypeArray> connectivity;
+  connectivity->SetNumberOfTuples(4 * numberOfTetrahedra);
+  std::copy(mesh.Tetrahedra.begin(), mesh.Tetrahedra.end(), connectivity->GetPointer(0));
+  vtkNew<vtkCellArray> cells;
+  cells->SetData(offsets, connectivity);
+  output->SetPoints(outPoints);
+  output->SetCells(VTK_TETRA, cells);
+  return 1;
+}
+
+void vtkMGMTetrahedralize::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "RadiusEdgeRatio: " << this->RadiusEdgeRatio << "\n";
+  os << indent << "MaximumVolume: " << this->MaximumVolume << "\n";
+  os << indent << "RepairSelfIntersections: " << this->RepairSelfIntersections << "\n";
+}

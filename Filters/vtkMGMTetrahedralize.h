@@ -1,0 +1,67 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+/**
+ * @class   vtkMGMTetrahedralize
+ * @brief   Fills a closed triangle surface with tetrahedra (TetGen 1.5).
+ *
+ * The MGM maps volumetric meshes (paper 3.2). This filter turns a closed surface
+ * (vtkPolyData; polygons are triangulated first) into a vtkUnstructuredGrid of
+ * tetrahedra whose boundary is the surface. Self-intersecting surfaces are first
+ * repaired with CGAL when RepairSelfIntersections is on.
+ *
+ * @warning TetGen is AGPL-3.0; see the project's README for the licence of the whole.
+ */
+#ifndef vtkMGMTetrahedralize_h
+#define vtkMGMTetrahedralize_h
+
+#include "MGMFiltersModule.h" // for export macro
+#include "vtkUnstructuredGridAlgorithm.h"
+
+class MGMFILTERS_EXPORT vtkMGMTetrahedralize : public vtkUnstructuredGridAlgorithm
+{
+public:
+  static vtkMGMTetrahedralize* New();
+  vtkTypeMacro(vtkMGMTetrahedralize, vtkUnstructuredGridAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// Quality bound: the largest radius-edge ratio of a tetrahedron (TetGen -q).
+  /// Default 1.4; 0 turns quality refinement off (fewest tetrahedra). Valid: 0 or >= 1.
+  vtkSetClampMacro(RadiusEdgeRatio, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(RadiusEdgeRatio, double);
+  ///@}
+
+  ///@{
+  /// Largest tetrahedron volume (TetGen -a), in the surface's units cubed.
+  /// Default 0: no bound.
+  vtkSetClampMacro(MaximumVolume, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(MaximumVolume, double);
+  ///@}
+
+  ///@{
+  /// Repair self-intersecting triangles with CGAL before meshing. Default on.
+  vtkSetMacro(RepairSelfIntersections, bool);
+  vtkGetMacro(RepairSelfIntersections, bool);
+  vtkBooleanMacro(RepairSelfIntersections, bool);
+  ///@}
+
+  /// Number of intersecting triangle pairs the last execution repaired.
+  vtkGetMacro(NumberOfRepairedIntersections, vtkIdType);
+
+protected:
+  vtkMGMTetrahedralize() = default;
+  ~vtkMGMTetrahedralize() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double RadiusEdgeRatio = 1.4;
+  double MaximumVolume = 0.0;
+  bool RepairSelfIntersections = true;
+  vtkIdType NumberOfRepairedIntersections = 0;
+
+private:
+  vtkMGMTetrahedralize(const vtkMGMTetrahedralize&) = delete;
+  void operator=(const vtkMGMTetrahedralize&) = delete;
+};
+
+#endif

@@ -1,0 +1,5 @@
+paraview_add_plugin(MGMPlugin
+  VERSION "${PROJECT_VERSION}"
+  MODULES MGM::Filters
+  SERVER_MANAGER_XML MGM.xml
+  XML_DOCUMENTATION OFF)
