@@ -29,7 +29,7 @@ target_include_directories(MGMCoreDependencies INTERFACE ${TETGEN_INCLUDE_DIR})
 target_compile_definitions(MGMCoreDependencies INTERFACE TETLIBRARY)
 target_link_libraries(MGMCoreDependencies INTERFACE
   CGAL::CGAL Eigen3::Eigen OpenMP::OpenMP_CXX ${TETGEN_LIBRARY})
-install(TARGETS MGMCoreDependencies EXPORT MGMCoreDependencies)
+
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR})
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR})

@@ -1,23 +1,27 @@
 # The algorithms (Core/, plain C++17 + OpenMP, no VTK) and their thin VTK wrappers.
-set(classes
-  vtkMGMFilter
-  vtkMGMFlood
-  vtkMGMMotionMap
-  vtkMGMParticleReader
-  vtkMGMTetrahedralize)
 
-set(core_sources
+# Core: a static library of its own so the unit tests link the very same code.
+add_library(MGMCore STATIC
   Core/MGMGeometricFlood.cxx
   Core/MGMMotionCSV.cxx
   Core/MGMMotionMapping.cxx
   Core/MGMSelection.cxx
   Core/MGMSurfaceRepair.cxx
   Core/MGMTetrahedralization.cxx)
+add_library(MGM::Core ALIAS MGMCore)
+set_target_properties(MGMCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(MGMCore PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Core>")
+target_link_libraries(MGMCore PRIVATE MGM::CoreDependencies PUBLIC OpenMP::OpenMP_CXX)
+install(TARGETS MGMCore MGMCoreDependencies EXPORT MGM ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}")
 
 vtk_module_add_module(MGM::Filters
-  CLASSES ${classes}
-  SOURCES ${core_sources} vtkMGMPipelineHelpers.cxx
+  CLASSES
+    vtkMGMFilter
+    vtkMGMFlood
+    vtkMGMMotionMap
+    vtkMGMParticleReader
+    vtkMGMTetrahedralize
+  SOURCES vtkMGMPipelineHelpers.cxx
   PRIVATE_HEADERS vtkMGMPipelineHelpers.h)
-
 vtk_module_include(MGM::Filters PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Core")
-vtk_module_link(MGM::Filters PRIVATE MGM::CoreDependencies)
+vtk_module_link(MGM::Filters PRIVATE MGM::Core)

@@ -14,6 +14,7 @@
 #include "vtkPoints.h"
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 
 #include <algorithm>
@@ -133,18 +134,17 @@ std::string ExtractPoints(vtkPointSet* mesh, std::vector<double>& points)
   return std::string();
 }
 
-std::string CheckVolumetricMesh(vtkDataSet* mesh)
+std::string CheckVolumetricMesh(vtkUnstructuredGrid* mesh)
 {
   if (!mesh || mesh->GetNumberOfCells() == 0)
   {
     return "the mesh has no cells: connect a volumetric mesh (tetrahedra, hexahedra, wedges, "
            "pyramids or polyhedra) to port 0; a surface can be filled with vtkMGMTetrahedralize.";
   }
-  vtkNew<vtkCellTypes> types;
-  mesh->GetCellTypes(types);
-  for (vtkIdType i = 0; i < types->GetNumberOfTypes(); ++i)
+  vtkUnsignedCharArray* types = mesh->GetDistinctCellTypesArray();
+  for (vtkIdType i = 0; i < types->GetNumberOfValues(); ++i)
   {
-    if (vtkCellTypes::GetDimension(types->GetCellType(i)) == 3)
+    if (vtkCellTypes::GetDimension(types->GetValue(i)) == 3)
     {
       return std::string();
     }

@@ -62,7 +62,7 @@ bool ReadRestParticles(vtkFieldData* fieldData, Particles& particles);
 std::string ExtractPoints(vtkPointSet* mesh, std::vector<double>& points);
 
 /// Empty string when the mesh has at least one volumetric cell, else what is wrong.
-std::string CheckVolumetricMesh(vtkDataSet* mesh);
+std::string CheckVolumetricMesh(vtkUnstructuredGrid* mesh);
 
 /// First of the input's TIME_STEPS; false when the input is not temporal.
 bool FirstTimeStep(vtkInformation* inputInfo, double& time);

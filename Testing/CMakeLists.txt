@@ -1,1 +1,55 @@
-# tests
+# Every test of the project: CTest runs them all (labels: core, vtk, python, plugin, image, example).
+find_package(GTest REQUIRED)
+
+set(MGM_BUILD_PYTHONPATH "${CMAKE_BINARY_DIR}/${MGM_PYTHON_SITE}")
+set(MGM_RENDER_PYTHON "$ENV{HOME}/.cache/mgm/render-venv/bin/python" CACHE FILEPATH
+  "Python of the render venv (the vtk wheel rendering through OSMesa); scripts/setup.sh makes it")
+if (NOT EXISTS "${MGM_RENDER_PYTHON}")
+  message(WARNING "MGM_RENDER_PYTHON=${MGM_RENDER_PYTHON} does not exist: the image tests will fail. "
+    "Run scripts/setup.sh (it creates the render venv) or set MGM_RENDER_PYTHON.")
+endif ()
+set(MGM_TEST_ENVIRONMENT
+  "PYTHONPATH=${MGM_BUILD_PYTHONPATH}:${CMAKE_SOURCE_DIR}/Testing/Python:${CMAKE_SOURCE_DIR}/Data"
+  "MGM_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
+  "MGM_BUILD_DIR=${CMAKE_BINARY_DIR}"
+  "MGM_RENDER_PYTHON=${MGM_RENDER_PYTHON}"
+  "MGM_PLUGIN=$<TARGET_FILE:MGMPlugin>")
+
+# Core (no VTK): GoogleTest.
+add_executable(MGMCoreTests
+  Cxx/TestGeometricFlood.cxx
+  Cxx/TestMotionCSV.cxx
+  Cxx/TestMotionMapping.cxx
+  Cxx/TestSelection.cxx
+  Cxx/TestTetrahedralization.cxx)
+target_link_libraries(MGMCoreTests PRIVATE MGM::Core GTest::gtest_main OpenMP::OpenMP_CXX)
+include(GoogleTest)
+gtest_discover_tests(MGMCoreTests TEST_PREFIX "core." PROPERTIES LABELS core)
+
+# The VTK layer in C++: the chain as a C++ user writes it.
+add_executable(TestMGMPipeline Cxx/TestMGMPipeline.cxx)
+target_link_libraries(TestMGMPipeline PRIVATE MGM::Filters VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+add_test(NAME vtk.TestMGMPipeline COMMAND TestMGMPipeline "${CMAKE_SOURCE_DIR}/Data/beam.vtu" "${CMAKE_CURRENT_BINARY_DIR}")
+set_tests_properties(vtk.TestMGMPipeline PROPERTIES LABELS vtk)
+
+# Python through `import mgm` (pytest), one CTest per file so they run in parallel.
+file(GLOB mgm_python_tests RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}/Python" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_*.py")
+foreach (test_file IN LISTS mgm_python_tests)
+  get_filename_component(test_name "${test_file}" NAME_WE)
+  add_test(NAME python.${test_name}
+    COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider "${CMAKE_CURRENT_SOURCE_DIR}/Python/${test_file}"
+    WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+  set_tests_properties(python.${test_name} PROPERTIES LABELS python ENVIRONMENT "${MGM_TEST_ENVIRONMENT}")
+endforeach ()
+set_property(TEST python.test_images APPEND PROPERTY LABELS image)
+
+# pvpython, with the plugin loaded from the build tree.
+find_program(MGM_PVPYTHON pvpython REQUIRED)
+add_test(NAME plugin.test_plugin COMMAND "${MGM_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/test_plugin.py")
+set_tests_properties(plugin.test_plugin PROPERTIES LABELS plugin ENVIRONMENT "${MGM_TEST_ENVIRONMENT}")
+
+# The examples run as a user runs them (the demo, shortened).
+add_test(NAME example.elephant_demo
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/Examples/Python/elephant_demo.py"
+    --frames 3 --out "${CMAKE_CURRENT_BINARY_DIR}/demo-out")
+set_tests_properties(example.elephant_demo PROPERTIES LABELS example ENVIRONMENT "${MGM_TEST_ENVIRONMENT}")

@@ -6,11 +6,12 @@
 #include "MGMError.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Polygon_mesh_processing/corefinement.h>
+#include <CGAL/Polygon_mesh_processing/border.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/repair_self_intersections.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
 #include <CGAL/Surface_mesh.h>
 
 #include <array>
@@ -18,13 +19,15 @@
 
 namespace mgm
 {
-std::size_t RepairSelfIntersections(std::vector<double>& points, std::vector<std::int64_t>& triangles)
+namespace
 {
-  using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-  using Point = Kernel::Point_3;
-  using Mesh = CGAL::Surface_mesh<Point>;
-  namespace PMP = CGAL::Polygon_mesh_processing;
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = Kernel::Point_3;
+using Mesh = CGAL::Surface_mesh<Point>;
+namespace PMP = CGAL::Polygon_mesh_processing;
 
+Mesh ToSurfaceMesh(const std::vector<double>& points, const std::vector<std::int64_t>& triangles)
+{
   std::vector<Point> soupPoints;
   soupPoints.reserve(points.size() / 3);
   for (std::size_t i = 0; i + 2 < points.size(); i += 3)
@@ -41,21 +44,46 @@ std::size_t RepairSelfIntersections(std::vector<double>& points, std::vector<std
   PMP::orient_polygon_soup(soupPoints, soupFaces);
   Mesh mesh;
   PMP::polygon_soup_to_polygon_mesh(soupPoints, soupFaces, mesh);
+  return mesh;
+}
+} // namespace
 
+SurfaceDefects InspectSurface(const std::vector<double>& points, const std::vector<std::int64_t>& triangles)
+{
+  const Mesh mesh = ToSurfaceMesh(points, triangles);
+  SurfaceDefects defects;
+  std::vector<std::pair<Mesh::Face_index, Mesh::Face_index>> pairs;
+  PMP::self_intersections(mesh, std::back_inserter(pairs));
+  defects.IntersectingPairs = pairs.size();
+  std::vector<Mesh::Halfedge_index> holes;
+  PMP::extract_boundary_cycles(mesh, std::back_inserter(holes));
+  defects.Holes = holes.size();
+  return defects;
+}
+
+std::size_t RepairSelfIntersections(std::vector<double>& points, std::vector<std::int64_t>& triangles)
+{
+  Mesh mesh = ToSurfaceMesh(points, triangles);
   std::vector<std::pair<Mesh::Face_index, Mesh::Face_index>> pairs;
   PMP::self_intersections(mesh, std::back_inserter(pairs));
   if (pairs.empty())
   {
     return 0;
   }
-  if (!PMP::experimental::autorefine_and_remove_self_intersections(mesh))
+  // Close the holes first: the local removal re-fills what it cuts out, which needs a
+  // closed neighbourhood. (Autorefinement keeps only the outer hull of such surfaces.)
+  std::vector<Mesh::Halfedge_index> holes;
+  PMP::extract_boundary_cycles(mesh, std::back_inserter(holes));
+  for (Mesh::Halfedge_index hole : holes)
   {
-    PMP::experimental::remove_self_intersections(mesh);
+    PMP::triangulate_hole(mesh, hole, CGAL::Emptyset_iterator());
   }
-  if (PMP::does_self_intersect(mesh))
+  const std::size_t facesBefore = mesh.number_of_faces();
+  PMP::experimental::remove_self_intersections(mesh);
+  if (PMP::does_self_intersect(mesh) || !CGAL::is_closed(mesh) || mesh.number_of_faces() < facesBefore / 2)
   {
     throw Error("the surface has " + std::to_string(pairs.size()) +
-      " pairs of intersecting triangles and CGAL could not repair all of them; "
+      " pairs of intersecting triangles and CGAL could not repair them into a closed surface; "
       "fix the surface in a mesh editor.");
   }
   points.clear();

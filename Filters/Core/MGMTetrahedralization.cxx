@@ -52,6 +52,17 @@ TetrahedralMesh Tetrahedralize(const std::vector<double>& points,
         std::to_string(numberOfPoints) + ".");
     }
   }
+  const SurfaceDefects defects = InspectSurface(points, triangles);
+  if (defects.IntersectingPairs > 0)
+  {
+    throw Error("the surface intersects itself (" + std::to_string(defects.IntersectingPairs) +
+      " pairs of triangles); enable the self-intersection repair or fix the surface.");
+  }
+  if (defects.Holes > 0)
+  {
+    throw Error("the surface is not closed (" + std::to_string(defects.Holes) +
+      " holes): only a closed surface bounds a volume; close it first.");
+  }
   tetgenio in, out;
   in.firstnumber = 0;
   in.numberofpoints = static_cast<int>(numberOfPoints);

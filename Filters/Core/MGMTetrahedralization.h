@@ -29,15 +29,26 @@ struct TetrahedralMesh
 
 /**
  * Tetrahedralize the closed surface given by `points` (xyz interleaved) and `triangles`
- * (3 ids each). Throws mgm::Error with TetGen's diagnosis when the surface cannot be
- * meshed (self-intersections, open boundary, degenerate input).
+ * (3 ids each). The surface is inspected first (InspectSurface): TetGen 1.5 may crash on
+ * the error path of a self-intersecting or open surface, so such input never reaches it.
+ * Throws mgm::Error naming the defect, or with TetGen's diagnosis.
  */
 TetrahedralMesh Tetrahedralize(const std::vector<double>& points,
   const std::vector<std::int64_t>& triangles, const TetrahedralizationParameters& parameters);
 
+/// What keeps a triangle surface from bounding a volume.
+struct SurfaceDefects
+{
+  std::size_t IntersectingPairs = 0; ///< pairs of triangles that intersect
+  std::size_t Holes = 0;             ///< boundary cycles (0 for a closed surface)
+};
+
+/// Inspect a triangle surface with CGAL (robust predicates).
+SurfaceDefects InspectSurface(const std::vector<double>& points, const std::vector<std::int64_t>& triangles);
+
 /**
  * Repair self-intersections of a triangle surface in place with CGAL
- * (autorefinement, then removal and hole filling where autorefinement cannot).
+ * (holes closed, then intersecting triangles removed and their holes re-filled).
  * Returns the number of intersecting face pairs found before the repair (0: untouched).
  * Throws mgm::Error when intersections remain.
  */

@@ -1,0 +1,153 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Filtering and clusters (paper 4.1.2) against references written here.
+#include "MGMError.h"
+#include "MGMSelection.h"
+#include "MGMTestUtilities.h"
+
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+namespace
+{
+struct Candidates
+{
+  std::vector<std::int64_t> Ids;
+  std::vector<double> Weights;
+};
+
+/// Random flood output: each node lists up to `width` distinct particles, -1 padded.
+Candidates RandomFlood(std::size_t nodes, int width, std::size_t particles, std::mt19937& rng)
+{
+  Candidates c;
+  std::uniform_real_distribution<double> weight(0.0, 5.0);
+  std::uniform_int_distribution<int> present(0, width);
+  for (std::size_t i = 0; i < nodes; ++i)
+  {
+    std::vector<std::int64_t> all(particles);
+    for (std::size_t j = 0; j < particles; ++j)
+    {
+      all[j] = static_cast<std::int64_t>(j);
+    }
+    std::shuffle(all.begin(), all.end(), rng);
+    const int k = present(rng);
+    for (int s = 0; s < width; ++s)
+    {
+      c.Ids.push_back(s < k ? all[s] : -1);
+      c.Weights.push_back(s < k ? weight(rng) : -1.0);
+    }
+  }
+  return c;
+}
+} // namespace
+
+TEST(Selection, BestWithCoefficientsMatchesSorting)
+{
+  std::mt19937 rng(mgm::test::Seed(31337));
+  const int width = 6;
+  const std::size_t nodes = 3000, particles = 20;
+  const Candidates flood = RandomFlood(nodes, width, particles, rng);
+  std::vector<double> coefficients(particles);
+  std::uniform_real_distribution<double> c(0.2, 3.0);
+  for (double& x : coefficients)
+  {
+    x = c(rng);
+  }
+  for (int count : { 1, 3, 6 })
+  {
+    std::vector<std::int64_t> ids(nodes * count);
+    std::vector<double> weights(nodes * count);
+    mgm::SelectBest(flood.Ids.data(), flood.Weights.data(), nodes, width, coefficients.data(), particles, count,
+      ids.data(), weights.data());
+    for (std::size_t i = 0; i < nodes; ++i)
+    {
+      std::vector<std::pair<double, std::int64_t>> expected;
+      for (int s = 0; s < width; ++s)
+      {
+        const std::int64_t j = flood.Ids[i * width + s];
+        if (j >= 0)
+        {
+          expected.emplace_back(flood.Weights[i * width + s] * coefficients[j], j);
+        }
+      }
+      std::sort(expected.begin(), expected.end());
+      for (int s = 0; s < count; ++s)
+      {
+        const bool present = static_cast<std::size_t>(s) < expected.size();
+        ASSERT_EQ(ids[i * count + s], present ? expected[s].second : -1) << "node " << i << " count " << count;
+        ASSERT_EQ(weights[i * count + s], present ? expected[s].first : -1.0);
+      }
+    }
+  }
+}
+
+TEST(Selection, SameResultOnOneAndTwoThreads)
+{
+  std::mt19937 rng(mgm::test::Seed(99));
+  const Candidates flood = RandomFlood(20000, 8, 50, rng);
+  std::vector<std::int64_t> ids1(20000 * 3), ids2(20000 * 3);
+  std::vector<double> w1(20000 * 3), w2(20000 * 3);
+  omp_set_num_threads(1);
+  mgm::SelectBest(flood.Ids.data(), flood.Weights.data(), 20000, 8, nullptr, 50, 3, ids1.data(), w1.data());
+  omp_set_num_threads(2);
+  mgm::SelectBest(flood.Ids.data(), flood.Weights.data(), 20000, 8, nullptr, 50, 3, ids2.data(), w2.data());
+  EXPECT_EQ(ids1, ids2);
+  EXPECT_EQ(w1, w2);
+}
+
+TEST(Selection, RejectsBadCoefficientsAndCount)
+{
+  const std::vector<std::int64_t> floodIds{ 0, 1 };
+  const std::vector<double> floodWeights{ 1.0, 2.0 };
+  std::vector<std::int64_t> ids(2);
+  std::vector<double> weights(2);
+  for (double bad : { 0.0, -1.0, std::nan("") })
+  {
+    const std::vector<double> coefficients{ 1.0, bad };
+    try
+    {
+      mgm::SelectBest(floodIds.data(), floodWeights.data(), 1, 2, coefficients.data(), 2, 1, ids.data(), weights.data());
+      FAIL() << "coefficient " << bad << " was accepted";
+    }
+    catch (const mgm::Error& e)
+    {
+      EXPECT_NE(std::string(e.what()).find("particle 1"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_THROW(
+    mgm::SelectBest(floodIds.data(), floodWeights.data(), 1, 2, nullptr, 2, 0, ids.data(), weights.data()), mgm::Error);
+}
+
+TEST(Selection, ClustersAreNodesWithTheSameParticleSet)
+{
+  std::mt19937 rng(mgm::test::Seed(2012));
+  const int width = 3;
+  const std::size_t nodes = 2000;
+  const Candidates flood = RandomFlood(nodes, width, 5, rng); // few particles: many equal sets
+  std::vector<std::int64_t> clusters(nodes);
+  const std::int64_t count = mgm::LabelClusters(flood.Ids.data(), nodes, width, clusters.data());
+  // Reference: the set of each node, labelled by first appearance.
+  std::vector<std::set<std::int64_t>> seen;
+  for (std::size_t i = 0; i < nodes; ++i)
+  {
+    std::set<std::int64_t> s;
+    for (int k = 0; k < width; ++k)
+    {
+      if (flood.Ids[i * width + k] >= 0)
+      {
+        s.insert(flood.Ids[i * width + k]);
+      }
+    }
+    auto found = std::find(seen.begin(), seen.end(), s);
+    const std::int64_t label = found - seen.begin();
+    if (found == seen.end())
+    {
+      seen.push_back(s);
+    }
+    ASSERT_EQ(clusters[i], label) << "node " << i;
+  }
+  EXPECT_EQ(count, static_cast<std::int64_t>(seen.size()));
+}

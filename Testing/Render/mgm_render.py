@@ -1,0 +1,297 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: AGPL-3.0-or-later
+"""Headless renderer and image comparison for MGM results (OSMesa, no X, no GPU).
+
+Render a .vtu/.vtp file, or frames of a .pvd series, to PNG; compare a PNG with a
+baseline. It runs in the render venv (the `vtk` wheel, which renders through Mesa's
+OSMesa), never in the process that ran the pipeline: it reads the files that pipeline
+wrote. Use it from your own tests:
+
+    mgm-render render out/elephant.pvd --frame 30 --array MGM_Displacement -o frame.png
+    mgm-render render out/elephant.pvd --all-frames --outdir out/png --array MGM_Displacement
+    mgm-render compare frame.png Baseline/frame.png --threshold 0.002 --diff diff.png
+
+Images are deterministic: fixed size, multisampling off, a camera fixed from the bounds
+of the first frame (so motion shows as motion), a fixed colour map and range.
+Exit status: 0 success (or images match), 1 images differ, 2 bad usage or input.
+"""
+import argparse
+import os
+import sys
+import xml.etree.ElementTree as ElementTree
+
+os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkOSOpenGLRenderWindow")
+
+import numpy  # noqa: E402
+from vtkmodules.util import numpy_support  # noqa: E402
+from vtkmodules.vtkFiltersGeometry import vtkDataSetSurfaceFilter  # noqa: E402
+from vtkmodules.vtkFiltersSources import vtkSphereSource  # noqa: E402
+from vtkmodules.vtkFiltersCore import vtkGlyph3D  # noqa: E402
+from vtkmodules.vtkIOImage import vtkPNGReader, vtkPNGWriter  # noqa: E402
+from vtkmodules.vtkIOXML import vtkXMLGenericDataObjectReader  # noqa: E402
+from vtkmodules.vtkRenderingCore import (  # noqa: E402
+    vtkActor, vtkColorTransferFunction, vtkDataSetMapper, vtkPolyDataMapper, vtkRenderer,
+    vtkRenderWindow, vtkWindowToImageFilter)
+import vtkmodules.vtkRenderingOpenGL2  # noqa: E402,F401  (registers the OpenGL classes)
+
+BACKGROUND = (0.32, 0.34, 0.43)
+UP_AXES = {  # view-up vector, and the side the front view looks from
+    "x": ((1.0, 0.0, 0.0), (0.0, 0.0, 1.0)),
+    "y": ((0.0, 1.0, 0.0), (0.0, 0.0, 1.0)),
+    "z": ((0.0, 0.0, 1.0), (0.0, -1.0, 0.0)),
+}
+VIEWS = {"iso": (30.0, 20.0), "front": (0.0, 0.0), "side": (90.0, 0.0), "top": (0.0, 89.0)}
+
+
+class UsageError(Exception):
+    pass
+
+
+def frame_files(path):
+    """The data files of a .pvd series in time order, or [path] for a single file."""
+    if not os.path.isfile(path):
+        raise UsageError("no such file: " + path)
+    if not path.endswith(".pvd"):
+        return [path]
+    root = ElementTree.parse(path).getroot()
+    entries = [(float(d.get("timestep", "0")), d.get("file")) for d in root.iter("DataSet")]
+    if not entries:
+        raise UsageError(path + " lists no DataSet")
+    entries.sort(key=lambda e: e[0])
+    return [os.path.join(os.path.dirname(path), f) for _, f in entries]
+
+
+def read(path):
+    reader = vtkXMLGenericDataObjectReader()
+    reader.SetFileName(path)
+    reader.Update()
+    data = reader.GetOutput()
+    if data is None or data.GetNumberOfPoints() == 0:
+        raise UsageError("no points could be read from " + path)
+    return data
+
+
+def colour_map():
+    """A fixed diverging blue-to-red map (Moreland's cool to warm)."""
+    lut = vtkColorTransferFunction()
+    lut.SetColorSpaceToDiverging()
+    lut.AddRGBPoint(0.0, 0.230, 0.299, 0.754)
+    lut.AddRGBPoint(1.0, 0.706, 0.016, 0.150)
+    return lut
+
+
+def array_range(datasets, name):
+    low, high = float("inf"), float("-inf")
+    for data in datasets:
+        array = data.GetPointData().GetArray(name) or data.GetCellData().GetArray(name)
+        if array is None:
+            raise UsageError("no point or cell array named %s" % name)
+        r = array.GetRange(-1 if array.GetNumberOfComponents() > 1 else 0)
+        low, high = min(low, r[0]), max(high, r[1])
+    return (low, high if high > low else low + 1.0)
+
+
+class Scene:
+    """One render window reused for every frame, with a camera fixed from `bounds`."""
+
+    def __init__(self, args, bounds):
+        self.args = args
+        self.renderer = vtkRenderer()
+        self.renderer.SetBackground(*BACKGROUND)
+        self.window = vtkRenderWindow()
+        self.window.SetOffScreenRendering(1)
+        self.window.SetMultiSamples(0)
+        self.window.SetSize(*args.size)
+        self.window.AddRenderer(self.renderer)
+        self.bounds = bounds
+        self.lut = colour_map()
+
+    def place_camera(self):
+        b = self.bounds
+        centre = [(b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2]
+        radius = 0.5 * max(1e-12, ((b[1] - b[0]) ** 2 + (b[3] - b[2]) ** 2 + (b[5] - b[4]) ** 2) ** 0.5)
+        camera = self.renderer.GetActiveCamera()
+        camera.SetFocalPoint(*centre)
+        up, front = UP_AXES[self.args.up]
+        camera.SetPosition(*[c + f for c, f in zip(centre, front)])
+        camera.SetViewUp(*up)
+        azimuth, elevation = VIEWS[self.args.view]
+        camera.Azimuth(azimuth + self.args.azimuth)
+        camera.Elevation(elevation + self.args.elevation)
+        camera.OrthogonalizeViewUp()
+        camera.SetViewAngle(30.0)
+        distance = self.args.zoom * radius / 0.2588  # sin(15 deg): the sphere fills the view
+        camera.SetPosition(*[c - distance * d for c, d in zip(centre, camera.GetDirectionOfProjection())])
+        camera.SetClippingRange(distance - 4 * radius, distance + 4 * radius)
+        if camera.GetClippingRange()[0] <= 0:
+            camera.SetClippingRange(distance * 1e-3, distance + 4 * radius)
+
+    def draw(self, data, particles, scalar_range, out_png):
+        self.renderer.RemoveAllViewProps()
+        surface = vtkDataSetSurfaceFilter()
+        surface.SetInputData(data)
+        mapper = vtkPolyDataMapper()
+        mapper.SetInputConnection(surface.GetOutputPort())
+        actor = vtkActor()
+        actor.SetMapper(mapper)
+        if self.args.array:
+            mapper.ScalarVisibilityOn()
+            mapper.SetLookupTable(self.lut)
+            mapper.SetColorModeToMapScalars()
+            point_array = data.GetPointData().GetArray(self.args.array) is not None
+            if point_array:
+                mapper.SetScalarModeToUsePointFieldData()
+            else:
+                mapper.SetScalarModeToUseCellFieldData()
+            mapper.SelectColorArray(self.args.array)
+            array = (data.GetPointData() if point_array else data.GetCellData()).GetArray(self.args.array)
+            if array.GetNumberOfComponents() > 1:
+                self.lut.SetVectorModeToMagnitude()
+            lo, hi = scalar_range
+            self.lut.RemoveAllPoints()
+            self.lut.AddRGBPoint(lo, 0.230, 0.299, 0.754)
+            self.lut.AddRGBPoint(hi, 0.706, 0.016, 0.150)
+            mapper.SetScalarRange(lo, hi)
+        else:
+            mapper.ScalarVisibilityOff()
+            actor.GetProperty().SetColor(0.85, 0.85, 0.80)
+        if self.args.edges:
+            actor.GetProperty().EdgeVisibilityOn()
+            actor.GetProperty().SetEdgeColor(0.1, 0.1, 0.1)
+        self.renderer.AddActor(actor)
+        if particles is not None:
+            sphere = vtkSphereSource()
+            b = self.bounds
+            sphere.SetRadius(0.012 * max(b[1] - b[0], b[3] - b[2], b[5] - b[4]))
+            glyphs = vtkGlyph3D()
+            glyphs.SetInputData(particles)
+            glyphs.SetSourceConnection(sphere.GetOutputPort())
+            glyphs.ScalingOff()
+            glyph_mapper = vtkPolyDataMapper()
+            glyph_mapper.SetInputConnection(glyphs.GetOutputPort())
+            glyph_mapper.ScalarVisibilityOff()
+            glyph_actor = vtkActor()
+            glyph_actor.SetMapper(glyph_mapper)
+            glyph_actor.GetProperty().SetColor(0.9, 0.1, 0.1)
+            self.renderer.AddActor(glyph_actor)
+            actor.GetProperty().SetOpacity(self.args.opacity)
+        self.place_camera()
+        self.window.Render()
+        grab = vtkWindowToImageFilter()
+        grab.SetInput(self.window)
+        grab.SetInputBufferTypeToRGB()
+        grab.ReadFrontBufferOff()
+        grab.Update()
+        writer = vtkPNGWriter()
+        writer.SetFileName(out_png)
+        writer.SetInputConnection(grab.GetOutputPort())
+        writer.Write()
+
+
+def render(args):
+    files = frame_files(args.input)
+    particle_files = frame_files(args.particles) if args.particles else None
+    if args.all_frames:
+        indices = list(range(len(files)))
+    else:
+        if not -len(files) <= args.frame < len(files):
+            raise UsageError("frame %d is out of range: %s has %d frames" % (args.frame, args.input, len(files)))
+        indices = [args.frame % len(files)]
+    first = read(files[0])
+    frames = {i: read(files[i]) for i in indices}
+    scalar_range = tuple(args.range) if args.range else (
+        array_range(frames.values(), args.array) if args.array else None)
+    scene = Scene(args, first.GetBounds())
+    written = []
+    for i in indices:
+        particles = read(particle_files[min(i, len(particle_files) - 1)]) if particle_files else None
+        if args.all_frames:
+            os.makedirs(args.outdir, exist_ok=True)
+            out_png = os.path.join(args.outdir, "%s_%04d.png" % (args.prefix, i))
+        else:
+            out_png = args.output
+        scene.draw(frames[i], particles, scalar_range, out_png)
+        written.append(out_png)
+    print("rendered %d frame(s): %s%s" % (len(written), written[0], " ... " + written[-1] if len(written) > 1 else ""))
+    return 0
+
+
+def load_png(path):
+    if not os.path.isfile(path):
+        raise UsageError("no such image: " + path)
+    reader = vtkPNGReader()
+    reader.SetFileName(path)
+    reader.Update()
+    image = reader.GetOutput()
+    nx, ny, _ = image.GetDimensions()
+    scalars = image.GetPointData().GetScalars()
+    pixels = numpy_support.vtk_to_numpy(scalars).reshape(ny, nx, -1)[:, :, :3].astype(numpy.int16)
+    return pixels
+
+
+def save_png(pixels, path):
+    from vtkmodules.vtkCommonDataModel import vtkImageData
+    ny, nx, _ = pixels.shape
+    image = vtkImageData()
+    image.SetDimensions(nx, ny, 1)
+    array = numpy_support.numpy_to_vtk(pixels.reshape(-1, 3).astype(numpy.uint8), deep=True)
+    image.GetPointData().SetScalars(array)
+    writer = vtkPNGWriter()
+    writer.SetFileName(path)
+    writer.SetInputData(image)
+    writer.Write()
+
+
+def compare(args):
+    image, baseline = load_png(args.image), load_png(args.baseline)
+    if image.shape != baseline.shape:
+        print("compare: %s is %dx%d but the baseline %s is %dx%d: FAIL" % (
+            args.image, image.shape[1], image.shape[0], args.baseline, baseline.shape[1], baseline.shape[0]))
+        return 1
+    difference = numpy.abs(image - baseline).max(axis=2)
+    fraction = float((difference > args.pixel_tolerance).mean())
+    passed = fraction <= args.threshold
+    if args.diff:
+        save_png(numpy.clip(numpy.abs(image - baseline) * 4, 0, 255), args.diff)
+    print("compare: %.5f of the pixels differ by more than %d (threshold %.5f): %s" % (
+        fraction, args.pixel_tolerance, args.threshold, "pass" if passed else "FAIL"))
+    return 0 if passed else 1
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    commands = parser.add_subparsers(dest="command", required=True)
+    r = commands.add_parser("render", help="render a .vtu/.vtp file or .pvd frames to PNG")
+    r.add_argument("input")
+    r.add_argument("-o", "--output", default="frame.png")
+    r.add_argument("--frame", type=int, default=0, help="frame index of a .pvd series (negative from the end)")
+    r.add_argument("--all-frames", action="store_true", help="render every frame into --outdir")
+    r.add_argument("--outdir", default="frames")
+    r.add_argument("--prefix", default="frame")
+    r.add_argument("--array", help="point (else cell) array to colour by; vectors by magnitude")
+    r.add_argument("--range", type=float, nargs=2, metavar=("LOW", "HIGH"), help="fixed colour range")
+    r.add_argument("--particles", help=".vtp/.pvd particles drawn as red spheres, frame by frame")
+    r.add_argument("--opacity", type=float, default=0.6, help="mesh opacity when particles are drawn")
+    r.add_argument("--size", type=int, nargs=2, default=(480, 360), metavar=("W", "H"))
+    r.add_argument("--view", choices=sorted(VIEWS), default="iso")
+    r.add_argument("--up", choices=sorted(UP_AXES), default="z", help="the data's up axis")
+    r.add_argument("--azimuth", type=float, default=0.0)
+    r.add_argument("--elevation", type=float, default=0.0)
+    r.add_argument("--zoom", type=float, default=1.0, help="> 1 moves the camera away")
+    r.add_argument("--edges", action="store_true", help="draw the surface's cell edges")
+    c = commands.add_parser("compare", help="compare an image with a baseline")
+    c.add_argument("image")
+    c.add_argument("baseline")
+    c.add_argument("--threshold", type=float, default=0.002, help="largest fraction of differing pixels")
+    c.add_argument("--pixel-tolerance", type=int, default=24, help="largest per-channel difference (0-255) of a matching pixel")
+    c.add_argument("--diff", help="write the amplified difference image here")
+    args = parser.parse_args(argv)
+    try:
+        return render(args) if args.command == "render" else compare(args)
+    except UsageError as error:
+        print("mgm-render: " + str(error), file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())
