@@ -57,8 +57,10 @@ vtk_module_wrap_python(
   INSTALL_EXPORT MGMPython
   BUILD_STATIC OFF
   INSTALL_HEADERS OFF)
-configure_file(Filters/Python/__init__.py "${CMAKE_BINARY_DIR}/${MGM_PYTHON_SITE}/mgm/__init__.py" COPYONLY)
-install(FILES Filters/Python/__init__.py DESTINATION "${MGM_PYTHON_SITE}/mgm")
+foreach (python_file IN ITEMS __init__.py series.py)
+  configure_file("Filters/Python/${python_file}" "${CMAKE_BINARY_DIR}/${MGM_PYTHON_SITE}/mgm/${python_file}" COPYONLY)
+endforeach ()
+install(FILES Filters/Python/__init__.py Filters/Python/series.py DESTINATION "${MGM_PYTHON_SITE}/mgm")
 
 # The ParaView plugin MGMPlugin over the same module.
 paraview_plugin_scan(

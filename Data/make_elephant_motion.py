@@ -7,7 +7,7 @@ and twist smoothly over 60 frames, then come back to rest.
 Particles: the points of a regular grid that lie inside CGAL's elephant.off (Debian's
 libcgal-demo), the grid spacing chosen to give a few dozen. Motion, with s in [0, 1]
 along the longest axis (y) and r(f) = sin^2(pi f / 59): a twist about that axis of
-angle 60 deg * s * r, then a bend in the y-z plane of angle 45 deg * s * r about the
+angle 35 deg * s * r, then a bend in the y-z plane of angle 25 deg * s * r about the
 axis's low end.
 """
 import math
@@ -21,8 +21,8 @@ from mgm_data import read_cgal_surface
 
 FRAMES = 60
 FRAME_TIME = 0.04  # seconds: 25 frames per second
-TWIST = math.radians(60.0)
-BEND = math.radians(45.0)
+TWIST = math.radians(35.0)
+BEND = math.radians(25.0)
 
 
 def particles_inside(surface, target=40):

@@ -12,3 +12,4 @@ import vtkmodules.vtkCommonDataModel  # noqa: F401
 import vtkmodules.vtkCommonExecutionModel  # noqa: F401
 
 from .MGMFilters import *  # noqa: F401,F403
+from .series import time_steps, write_pvd, write_time_series  # noqa: F401,E402

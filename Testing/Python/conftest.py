@@ -1,0 +1,132 @@
+# SPDX-License-Identifier: AGPL-3.0-or-later
+"""Shared fixtures of the Python tests: data paths, seeded motions, the MGM chain.
+
+CTest sets PYTHONPATH (the build's `mgm` package) and MGM_SOURCE_DIR / MGM_BUILD_DIR /
+MGM_RENDER_PYTHON; run one file by hand with the same environment, e.g.
+    ctest --test-dir build -R python.test_pipeline -V
+"""
+import os
+
+import numpy
+import pytest
+from vtkmodules.util import numpy_support
+from vtkmodules.util.misc import calldata_type
+from vtkmodules.util.vtkConstants import VTK_STRING
+from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
+
+import mgm
+
+SOURCE_DIR = os.environ.get("MGM_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
+BUILD_DIR = os.environ.get("MGM_BUILD_DIR", os.path.join(SOURCE_DIR, "build"))
+
+
+def data_file(name):
+    """A committed file of Data/, or a mesh the build made in <build>/Data."""
+    for directory in (os.path.join(SOURCE_DIR, "Data"), os.path.join(BUILD_DIR, "Data")):
+        path = os.path.join(directory, name)
+        if os.path.exists(path):
+            return path
+    raise FileNotFoundError(name + " is neither in Data/ nor in the build's Data/")
+
+
+def read_mesh(name):
+    reader = vtkXMLUnstructuredGridReader()
+    reader.SetFileName(data_file(name))
+    reader.Update()
+    return reader
+
+
+def points_of(dataset):
+    return numpy_support.vtk_to_numpy(dataset.GetPoints().GetData()).astype(float)
+
+
+def point_array(dataset, name):
+    array = dataset.GetPointData().GetArray(name)
+    assert array is not None, "no point array " + name
+    return numpy_support.vtk_to_numpy(array)
+
+
+def rng(seed):
+    """A seeded generator; the seed is printed so a failure can be replayed."""
+    print("seed", seed)
+    return numpy.random.default_rng(seed)
+
+
+def write_motion_csv(path, times, ids, positions):
+    """positions[f][i] is particle ids[i] at times[f]."""
+    with open(path, "w") as out:
+        out.write("time,id,x,y,z\n")
+        for time, frame in zip(times, positions):
+            for pid, p in zip(ids, frame):
+                out.write("%r,%d,%r,%r,%r\n" % (float(time), pid, float(p[0]), float(p[1]), float(p[2])))
+    return str(path)
+
+
+def particle_reader(path):
+    reader = mgm.vtkMGMParticleReader()
+    reader.SetFileName(str(path))
+    return reader
+
+
+class Chain:
+    """mesh -> Flood -> Filter -> MotionMap, all fed by one particle source."""
+
+    def __init__(self, mesh, particles, k=4, count=None, method="Mean"):
+        self.mesh, self.particles = mesh, particles  # the ports do not keep their algorithms alive
+        mesh_port, particles_port = mesh.GetOutputPort(), particles.GetOutputPort()
+        self.flood = mgm.vtkMGMFlood()
+        self.flood.SetInputConnection(mesh_port)
+        self.flood.SetSourceConnection(particles_port)
+        self.flood.SetMaximumNumberOfParticles(k)
+        self.filter = mgm.vtkMGMFilter()
+        self.filter.SetInputConnection(self.flood.GetOutputPort())
+        self.filter.SetSourceConnection(particles_port)
+        if count is None:
+            self.filter.SetModeToNearest()
+        else:
+            self.filter.SetModeToCount()
+            self.filter.SetCount(count)
+        self.motion = mgm.vtkMGMMotionMap()
+        self.motion.SetInputConnection(self.filter.GetOutputPort())
+        self.motion.SetSourceConnection(particles_port)
+        getattr(self.motion, "SetMethodTo" + method)()
+
+    def at(self, time):
+        assert self.motion.UpdateTimeStep(time), "update at %g failed" % time
+        return self.motion.GetOutput()
+
+
+class Errors:
+    """Collects the vtkErrorMacro messages of the algorithms it watches."""
+
+    def __init__(self, *algorithms):
+        self.messages = []
+
+        @calldata_type(VTK_STRING)
+        def on_error(_obj, _event, message):
+            self.messages.append(message)
+
+        self._callback = on_error
+        for algorithm in algorithms:
+            algorithm.AddObserver("ErrorEvent", on_error)
+            algorithm.GetExecutive().AddObserver("ErrorEvent", on_error)
+
+    def text(self):
+        return "\n".join(self.messages)
+
+
+@pytest.fixture
+def beam():
+    return read_mesh("beam.vtu")
+
+
+def inside_beam(generator, n):
+    """n random points inside Data/beam.vtu's box [0,10] x [-1,1] x [-1,1]."""
+    return generator.uniform([0.0, -1.0, -1.0], [10.0, 1.0, 1.0], size=(n, 3))
+
+
+def nearest(points, particles, k):
+    """Indices of the k nearest particles of each point (ties: lower index) and distances."""
+    d = numpy.linalg.norm(points[:, None, :] - particles[None, :, :], axis=2)
+    order = numpy.argsort(d, axis=1, kind="stable")[:, :k]
+    return order, numpy.take_along_axis(d, order, axis=1)
