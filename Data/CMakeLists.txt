@@ -8,8 +8,8 @@ set(mgm_data_env "PYTHONPATH=${CMAKE_BINARY_DIR}/${MGM_PYTHON_SITE}:${CMAKE_CURR
 
 # name;surface;radius-edge ratio (0: no quality refinement)
 set(mgm_meshes
-  "elephant\;elephant.off\;1.4"         # 13k points, 52k tetrahedra: the demo
-  "dragon\;ChineseDragon-10kv.off\;0")  # the paper's dragon, repaired by CGAL: 16k points, 56k tetrahedra
+  "elephant\;elephant.off\;1.4"         # 3.4k points, 11k tetrahedra: the demo
+  "dragon\;ChineseDragon-10kv.off\;0")  # the paper's dragon, repaired by CGAL: 10k points, 36k tetrahedra
 set(mgm_mesh_files)
 foreach (entry IN LISTS mgm_meshes)
   list(GET entry 0 name)

@@ -69,6 +69,7 @@ int vtkMGMTetrahedralize::RequestData(vtkInformation*, vtkInformationVector** in
     mgm::TetrahedralizationParameters parameters;
     parameters.RadiusEdgeRatio = this->RadiusEdgeRatio;
     parameters.MaximumVolume = this->MaximumVolume > 0.0 ? this->MaximumVolume : -1.0;
+    parameters.PreserveSurface = this->PreserveSurface;
     mesh = mgm::Tetrahedralize(points, triangles, parameters);
   }
   catch (const mgm::Error& e)
@@ -106,5 +107,6 @@ void vtkMGMTetrahedralize::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "RadiusEdgeRatio: " << this->RadiusEdgeRatio << "\n";
   os << indent << "MaximumVolume: " << this->MaximumVolume << "\n";
+  os << indent << "PreserveSurface: " << this->PreserveSurface << "\n";
   os << indent << "RepairSelfIntersections: " << this->RepairSelfIntersections << "\n";
 }

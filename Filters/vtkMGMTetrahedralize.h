@@ -38,6 +38,15 @@ public:
   ///@}
 
   ///@{
+  /// Keep the boundary exactly the input triangles (TetGen -Y): no point is added on the
+  /// surface, so the volume is exactly the enclosed one. Off lets TetGen refine the
+  /// boundary too (better-shaped tetrahedra near it). Default on.
+  vtkSetMacro(PreserveSurface, bool);
+  vtkGetMacro(PreserveSurface, bool);
+  vtkBooleanMacro(PreserveSurface, bool);
+  ///@}
+
+  ///@{
   /// Repair self-intersecting triangles with CGAL before meshing. Default on.
   vtkSetMacro(RepairSelfIntersections, bool);
   vtkGetMacro(RepairSelfIntersections, bool);
@@ -56,6 +65,7 @@ protected:
 
   double RadiusEdgeRatio = 1.4;
   double MaximumVolume = 0.0;
+  bool PreserveSurface = true;
   bool RepairSelfIntersections = true;
   vtkIdType NumberOfRepairedIntersections = 0;
 

@@ -134,6 +134,11 @@
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Largest tetrahedron volume (TetGen -a), surface units cubed. Default 0: no bound.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="PreserveSurface" command="SetPreserveSurface"
+        number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Keep the boundary exactly the input triangles (TetGen -Y). Default on.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="RepairSelfIntersections" command="SetRepairSelfIntersections"
         number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>

@@ -87,6 +87,10 @@ TetrahedralMesh Tetrahedralize(const std::vector<double>& points,
   std::ostringstream switches;
   switches.precision(17);
   switches << "pzQ";
+  if (parameters.PreserveSurface)
+  {
+    switches << "Y";
+  }
   if (parameters.RadiusEdgeRatio > 0.0)
   {
     switches << "q" << parameters.RadiusEdgeRatio;

@@ -19,6 +19,7 @@ struct TetrahedralizationParameters
 {
   double RadiusEdgeRatio = 1.4; ///< TetGen's -q bound on circumradius / shortest edge; <= 0: no quality refinement
   double MaximumVolume = -1.0;  ///< TetGen's -a bound on each tetrahedron's volume; <= 0: none
+  bool PreserveSurface = true;  ///< TetGen's -Y: the boundary is exactly the input triangles
 };
 
 struct TetrahedralMesh

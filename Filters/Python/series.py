@@ -36,7 +36,7 @@ def write_time_series(algorithm, path, times=None, port=0):
     """Update `algorithm` at each time (default: all its TIME_STEPS) and write the series.
 
     Returns the list of files written, the .pvd last. Raises RuntimeError when an update
-    fails (the pipeline's own error message is printed by VTK above it).
+    fails or gives no points (the pipeline's own error message is printed by VTK above).
     """
     times = time_steps(algorithm, port) if times is None else list(times)
     if not times:

@@ -1,0 +1,55 @@
+# SPDX-License-Identifier: AGPL-3.0-or-later
+"""Image baselines of MGM pipelines, rendered headlessly (OSMesa), and a proof that the
+comparison fails on a visibly different image."""
+import os
+
+import numpy
+from conftest import Chain, particle_reader, read_mesh, data_file, write_motion_csv
+from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter
+from mgm_images import BASELINES, assert_matches_baseline, compare, render
+
+ELEPHANT_VIEW = ["--array", "MGM_Displacement", "--range", "0", "0.3", "--up", "y", "--zoom", "0.7",
+                 "--size", "400", "300"]
+
+
+def write(grid, path):
+    writer = vtkXMLUnstructuredGridWriter()
+    writer.SetFileName(str(path))
+    writer.SetInputData(grid)
+    assert writer.Write()
+    return str(path)
+
+
+def elephant_frame(tmp_path, frame):
+    chain = Chain(read_mesh("elephant.vtu"), particle_reader(data_file("elephant-motion.csv")), k=4)
+    times = [0.04 * f for f in range(60)]
+    return write(chain.at(times[frame]), tmp_path / ("elephant_%02d.vtu" % frame))
+
+
+def test_elephant_direct_mapping(tmp_path):
+    """The demo at frame 30: the direct mapping moves blocks of vertices with their particle."""
+    png = render(elephant_frame(tmp_path, 30), tmp_path / "elephant_direct_mapping.png", *ELEPHANT_VIEW)
+    assert_matches_baseline(png, "elephant_direct_mapping", tmp_path)
+
+
+def test_beam_bent_by_five_particles(tmp_path):
+    """Five particles along the hexahedral beam rise on a parabola; colour = MGM_Cluster."""
+    rest = numpy.array([[1.0 + 2.0 * i, 0.0, 0.0] for i in range(5)])
+    bent = rest + numpy.array([[0.0, 0.0, 0.12 * (x - 5.0) ** 2 - 3.0] for x in rest[:, 0]])
+    csv = write_motion_csv(tmp_path / "bend.csv", [0, 1], range(5), [rest, bent])
+    chain = Chain(read_mesh("beam.vtu"), particle_reader(csv), k=2)
+    png = render(write(chain.at(1), tmp_path / "beam.vtu"), tmp_path / "beam_direct_mapping.png",
+                 "--array", "MGM_Cluster", "--range", "0", "4", "--edges", "--view", "front",
+                 "--elevation", "10", "--size", "400", "300", "--zoom", "1.3")
+    assert_matches_baseline(png, "beam_direct_mapping", tmp_path)
+
+
+def test_a_visibly_different_image_fails(tmp_path):
+    """The rest shape (frame 0) against the baseline of frame 30 must not pass."""
+    png = render(elephant_frame(tmp_path, 0), tmp_path / "rest.png", *ELEPHANT_VIEW)
+    status, output = compare(png, os.path.join(BASELINES, "elephant_direct_mapping.png"), diff=tmp_path / "d.png")
+    assert status == 1 and "FAIL" in output, output
+    assert os.path.getsize(tmp_path / "d.png") > 0
+    small = render(elephant_frame(tmp_path, 30), tmp_path / "small.png", *(ELEPHANT_VIEW[:-2] + ["200", "150"]))
+    status, output = compare(small, os.path.join(BASELINES, "elephant_direct_mapping.png"))
+    assert status == 1 and "is 200x150" in output, output

@@ -1,0 +1,9 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: AGPL-3.0-or-later
+# The demo: installs what is missing, builds, then maps the elephant onto its motion and
+# writes out/elephant.pvd (+ .vtu frames), out/particles.pvd and PNG frames in out/png.
+set -euo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
+mgm_build
+cd "$MGM_ROOT"
+/usr/bin/python3 Examples/Python/elephant_demo.py --out "${1:-out}"

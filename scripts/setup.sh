@@ -1,0 +1,62 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: AGPL-3.0-or-later
+# Installs what MGM needs on Debian 12 (as root, or through sudo), then configures and
+# builds it through the CMake presets. Idempotent: what is there is skipped.
+#   scripts/setup.sh            install + configure + build (preset "default")
+# Sourced by scripts/demo.sh and scripts/test.sh.
+set -euo pipefail
+MGM_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+MGM_RENDER_VENV="${HOME}/.cache/mgm/render-venv"
+
+# Debian packages: ParaView 5.11 (its VTK 9.2) for the module, the plugin and pvpython;
+# CGAL, TetGen, Eigen, OpenMP (libgomp comes with g++); test tools; Mesa's OSMesa for
+# the headless renderer; CGAL's data (libcgal-demo) for the meshes the build makes.
+MGM_APT_PACKAGES=(
+  cmake ninja-build g++ pkg-config
+  paraview paraview-dev python3-paraview libopenmpi-dev
+  libcgal-dev libcgal-demo libtet1.5-dev libeigen3-dev
+  libgtest-dev googletest python3-pytest python3-numpy python3-venv
+  libosmesa6
+)
+
+mgm_as_root() {
+  if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi
+}
+
+mgm_install_packages() {
+  local missing=()
+  for package in "${MGM_APT_PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" || missing+=("$package")
+  done
+  if [ ${#missing[@]} -gt 0 ]; then
+    echo "mgm: installing ${missing[*]}"
+    mgm_as_root apt-get update -q
+    mgm_as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends "${missing[@]}"
+  fi
+}
+
+# The renderer's venv: the vtk wheel renders through OSMesa (ParaView 5.11's VTK needs X).
+mgm_install_render_venv() {
+  local requirements="$MGM_ROOT/Testing/Render/requirements.txt"
+  if [ -x "$MGM_RENDER_VENV/bin/python" ] && [ -f "$MGM_RENDER_VENV/.requirements" ] &&
+     cmp -s "$requirements" "$MGM_RENDER_VENV/.requirements"; then
+    return
+  fi
+  echo "mgm: creating the render venv in $MGM_RENDER_VENV"
+  rm -rf "$MGM_RENDER_VENV"
+  /usr/bin/python3 -m venv "$MGM_RENDER_VENV"
+  "$MGM_RENDER_VENV/bin/pip" install -q --disable-pip-version-check -r "$requirements"
+  cp "$requirements" "$MGM_RENDER_VENV/.requirements"
+}
+
+mgm_build() {
+  cd "$MGM_ROOT"
+  cmake --preset default
+  cmake --build --preset default
+}
+
+mgm_install_packages
+mgm_install_render_venv
+if [ "${BASH_SOURCE[0]}" = "$0" ]; then
+  mgm_build
+fi
