@@ -1,4 +1,4 @@
-# SPDX-License-Identifier: AGPL-3.0-or-later
+# SPDX-License-Identifier: GPL-3.0-or-later
 cmake_minimum_required(VERSION 3.25)
 project(MGM VERSION 0.1.0 DESCRIPTION "Motion/Geometry Mapping for VTK and ParaView" LANGUAGES C CXX)
 

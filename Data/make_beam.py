@@ -1,4 +1,4 @@
-# SPDX-License-Identifier: AGPL-3.0-or-later
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Write the hexahedral beam Data/beam.vtu (the paper's Figure 9 kind of mesh).
 
     python3 Data/make_beam.py Data/beam.vtu

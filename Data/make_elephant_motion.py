@@ -1,4 +1,4 @@
-# SPDX-License-Identifier: AGPL-3.0-or-later
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Write the demo motion Data/elephant-motion.csv: particles inside the elephant that bend
 and twist smoothly over 60 frames, then come back to rest.
 

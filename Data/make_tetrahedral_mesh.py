@@ -1,4 +1,4 @@
-# SPDX-License-Identifier: AGPL-3.0-or-later
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Tetrahedralize one of CGAL's surface meshes with vtkMGMTetrahedralize.
 
 The build runs it (Data/CMakeLists.txt) for the elephant and the paper's dragon:

@@ -1,4 +1,4 @@
-// SPDX-License-Identifier: AGPL-3.0-or-later
+// SPDX-License-Identifier: GPL-3.0-or-later
 /**
  * @class   vtkMGMFlood
  * @brief   Weighting step of the geometrical mapping (paper 4.1.1).

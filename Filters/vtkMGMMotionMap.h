@@ -1,4 +1,4 @@
-// SPDX-License-Identifier: AGPL-3.0-or-later
+// SPDX-License-Identifier: GPL-3.0-or-later
 /**
  * @class   vtkMGMMotionMap
  * @brief   Motion mapping: moves the mesh vertices by their particles (paper 4.2).

@@ -1,4 +1,4 @@
-// SPDX-License-Identifier: AGPL-3.0-or-later
+// SPDX-License-Identifier: GPL-3.0-or-later
 /**
  * @file vtkMGMPipelineHelpers.h
  * @brief Private helpers shared by the vtkMGM* stages (not wrapped, not installed).

@@ -1,4 +1,4 @@
-// SPDX-License-Identifier: AGPL-3.0-or-later
+// SPDX-License-Identifier: GPL-3.0-or-later
 /**
  * @class   vtkMGMTetrahedralize
  * @brief   Fills a closed triangle surface with tetrahedra (TetGen 1.5).
@@ -8,7 +8,7 @@
  * tetrahedra whose boundary is the surface. Self-intersecting surfaces are first
  * repaired with CGAL when RepairSelfIntersections is on.
  *
- * @warning TetGen is AGPL-3.0; see the project's README for the licence of the whole.
+ * @warning TetGen is AGPL-3.0; the README says how it combines with MGM's GPL-3.0-or-later.
  */
 #ifndef vtkMGMTetrahedralize_h
 #define vtkMGMTetrahedralize_h

@@ -1,5 +1,5 @@
 <ServerManagerConfiguration>
-  <!-- SPDX-License-Identifier: AGPL-3.0-or-later. Labels are pvpython names: keep them. -->
+  <!-- SPDX-License-Identifier: GPL-3.0-or-later. Labels are pvpython names: keep them. -->
   <ProxyGroup name="filters">
 
     <SourceProxy name="MGMFlood" class="vtkMGMFlood" label="MGM Flood">

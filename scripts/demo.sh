@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# SPDX-License-Identifier: AGPL-3.0-or-later
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The demo: installs what is missing, builds, then maps the elephant onto its motion and
 # writes out/elephant.pvd (+ .vtu frames), out/particles.pvd and PNG frames in out/png.
 set -euo pipefail

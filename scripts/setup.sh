@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# SPDX-License-Identifier: AGPL-3.0-or-later
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Installs what MGM needs on Debian 12 (as root, or through sudo), then configures and
 # builds it through the CMake presets. Idempotent: what is there is skipped.
 #   scripts/setup.sh            install + configure + build (preset "default")

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# SPDX-License-Identifier: AGPL-3.0-or-later
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The whole test suite: installs what is missing, configures, builds, runs every test
 # (the CMake workflow preset "default"). CI runs exactly this.
 set -euo pipefail

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-# SPDX-License-Identifier: AGPL-3.0-or-later
+# SPDX-License-Identifier: GPL-3.0-or-later
 """The MGM demo: a tetrahedral elephant follows 47 particles that bend and twist it.
 
     scripts/demo.sh                      # installs, builds, then runs this

@@ -1,4 +1,4 @@
-// SPDX-License-Identifier: AGPL-3.0-or-later
+// SPDX-License-Identifier: GPL-3.0-or-later
 /**
  * @file MGMGeometricFlood.h
  * @brief Geometric weighting of (node, particle) pairs, paper section 4.1.1.

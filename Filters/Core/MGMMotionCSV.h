@@ -1,4 +1,4 @@
-// SPDX-License-Identifier: AGPL-3.0-or-later
+// SPDX-License-Identifier: GPL-3.0-or-later
 /**
  * @file MGMMotionCSV.h
  * @brief Reads a point-based motion (paper 3.1: positions frame by frame) from CSV text.

@@ -1,4 +1,4 @@
-// SPDX-License-Identifier: AGPL-3.0-or-later
+// SPDX-License-Identifier: GPL-3.0-or-later
 /**
  * @file MGMMotionMapping.h
  * @brief Displacement fields that move the mesh vertices, paper section 4.2.2.

@@ -1,4 +1,4 @@
-// SPDX-License-Identifier: AGPL-3.0-or-later
+// SPDX-License-Identifier: GPL-3.0-or-later
 /**
  * @file MGMSelection.h
  * @brief Filtering of the weighted (node, particle) pairs, paper section 4.1.2.

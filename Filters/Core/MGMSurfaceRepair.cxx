@@ -1,4 +1,4 @@
-// SPDX-License-Identifier: AGPL-3.0-or-later
+// SPDX-License-Identifier: GPL-3.0-or-later
 // CGAL repair of self-intersecting surfaces (declared in MGMTetrahedralization.h); kept in
 // its own translation unit because CGAL's corefinement headers are slow to compile.
 #include "MGMTetrahedralization.h"

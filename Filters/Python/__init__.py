@@ -1,4 +1,4 @@
-# SPDX-License-Identifier: AGPL-3.0-or-later
+# SPDX-License-Identifier: GPL-3.0-or-later
 """MGM: map volumetric meshes to point-based motions (Jund et al., Eurographics 2012).
 
     import mgm

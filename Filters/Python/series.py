@@ -1,4 +1,4 @@
-# SPDX-License-Identifier: AGPL-3.0-or-later
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Write the frames of a temporal pipeline as a ParaView .pvd series.
 
     import mgm

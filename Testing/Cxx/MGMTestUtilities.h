@@ -1,4 +1,4 @@
-// SPDX-License-Identifier: AGPL-3.0-or-later
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Seeded random inputs for the core tests; every test prints the seed it used.
 #ifndef MGMTestUtilities_h
 #define MGMTestUtilities_h

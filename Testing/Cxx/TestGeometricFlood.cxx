@@ -1,4 +1,4 @@
-// SPDX-License-Identifier: AGPL-3.0-or-later
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Geometric weighting (paper 4.1.1) against a brute-force reference written here.
 #include "MGMError.h"
 #include "MGMGeometricFlood.h"

@@ -1,4 +1,4 @@
-// SPDX-License-Identifier: AGPL-3.0-or-later
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The Flood -> Filter -> MotionMap chain from C++: a rigid translation of the particles
 // moves every vertex of the beam by exactly that translation, at every time step.
 // Usage: TestMGMPipeline <beam.vtu> <scratch directory>

@@ -1,4 +1,4 @@
-// SPDX-License-Identifier: AGPL-3.0-or-later
+// SPDX-License-Identifier: GPL-3.0-or-later
 // CSV motions: headers, ordering, and errors that name the line.
 #include "MGMError.h"
 #include "MGMMotionCSV.h"

@@ -1,4 +1,4 @@
-// SPDX-License-Identifier: AGPL-3.0-or-later
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Mean and translation displacement fields (paper 4.2.2, eq. 3) against the formula.
 #include "MGMMotionMapping.h"
 #include "MGMTestUtilities.h"

@@ -1,4 +1,4 @@
-// SPDX-License-Identifier: AGPL-3.0-or-later
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Filtering and clusters (paper 4.1.2) against references written here.
 #include "MGMError.h"
 #include "MGMSelection.h"

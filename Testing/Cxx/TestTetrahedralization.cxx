@@ -1,4 +1,4 @@
-// SPDX-License-Identifier: AGPL-3.0-or-later
+// SPDX-License-Identifier: GPL-3.0-or-later
 // TetGen tetrahedralization: the tetrahedra fill exactly the volume the surface encloses.
 #include "MGMError.h"
 #include "MGMTetrahedralization.h"

@@ -1,0 +1,70 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""pvpython: load MGMPlugin from the build tree and run the chain through its proxies.
+
+    MGM_PLUGIN=build/lib/paraview-plugins/MGMPlugin/MGMPlugin.so MGM_SOURCE_DIR=. pvpython Testing/Plugin/test_plugin.py
+"""
+import math
+import os
+import sys
+import tempfile
+
+from paraview.simple import GetAnimationScene, LoadPlugin, Sphere, UpdatePipeline, XMLUnstructuredGridReader
+from paraview import servermanager
+
+SOURCE = os.environ.get("MGM_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
+
+
+def check(condition, message):
+    if not condition:
+        print("FAIL: " + message)
+        sys.exit(1)
+
+
+def main():
+    plugin = os.environ["MGM_PLUGIN"]
+    LoadPlugin(plugin, remote=False, ns=globals())
+    import mgm  # the Python package and the plugin share libMGMFilters.so: both in one session
+    check(hasattr(mgm, "vtkMGMFlood"), "import mgm after LoadPlugin")
+
+    # a rigid translation of 6 particles along the beam, 3 frames
+    shifts = [(0.0, 0.0, 0.0), (0.5, 0.0, 0.0), (0.5, 1.0, -0.25)]
+    motion = os.path.join(tempfile.mkdtemp(), "motion.csv")
+    with open(motion, "w") as out:
+        out.write("time,id,x,y,z\n")
+        for t, s in enumerate(shifts):
+            for i in range(6):
+                out.write("%d,%d,%r,%r,%r\n" % (t, 40 + i, 1.0 + 1.6 * i + s[0], s[1], s[2]))
+
+    mesh = XMLUnstructuredGridReader(FileName=[os.path.join(SOURCE, "Data", "beam.vtu")])
+    particles = MGMParticleReader(FileName=motion)  # noqa: F821 (defined by LoadPlugin)
+    flood = MGMFlood(Input=mesh, Particles=particles, MaximumNumberOfParticles=3)  # noqa: F821
+    selection = MGMFilter(Input=flood, Particles=particles, Mode="Nearest")  # noqa: F821
+    motion_map = MGMMotionMap(Input=selection, Particles=particles, Method="Mean")  # noqa: F821
+    check(list(motion_map.TimestepValues) == [0.0, 1.0, 2.0], "time steps %s" % list(motion_map.TimestepValues))
+
+    rest = servermanager.Fetch(mesh)
+    for t in (2.0, 1.0, 2.0):
+        UpdatePipeline(time=t, proxy=motion_map)
+        out = servermanager.Fetch(motion_map)
+        ids = out.GetPointData().GetArray("MGM_ParticleIds")
+        check(ids is not None and ids.GetRange() == (40.0, 45.0), "MGM_ParticleIds holds the ids 40-45")
+        check(out.GetPointData().GetArray("MGM_Cluster") is not None, "MGM_Cluster")
+        worst = 0.0
+        for i in range(rest.GetNumberOfPoints()):
+            a, b = rest.GetPoint(i), out.GetPoint(i)
+            worst = max(worst, max(abs(b[c] - a[c] - shifts[int(t)][c]) for c in range(3)))
+        check(worst < 1e-12, "time %g: the beam is not translated rigidly (error %g)" % (t, worst))
+
+    # the animation scene sees the particles' times
+    scene = GetAnimationScene()
+    scene.UpdateAnimationUsingDataTimeSteps()
+    check(math.isclose(scene.EndTime, 2.0), "animation end time %g" % scene.EndTime)
+
+    tetrahedralize = MGMTetrahedralize(Input=Sphere())  # noqa: F821
+    UpdatePipeline(proxy=tetrahedralize)
+    check(tetrahedralize.GetDataInformation().GetNumberOfCells() > 0, "MGM Tetrahedralize made no tetrahedra")
+    print("test_plugin: MGM Flood -> Filter -> Motion Map in pvpython: ok")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,4 +1,4 @@
-# SPDX-License-Identifier: AGPL-3.0-or-later
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Shared fixtures of the Python tests: data paths, seeded motions, the MGM chain.
 
 CTest sets PYTHONPATH (the build's `mgm` package) and MGM_SOURCE_DIR / MGM_BUILD_DIR /

@@ -1,4 +1,4 @@
-# SPDX-License-Identifier: AGPL-3.0-or-later
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Image baselines for the tests: render through the OSMesa renderer, compare with
 Testing/Baseline/<name>.png. Set MGM_UPDATE_BASELINES=1 to write the baselines instead
 (then look at every one before committing it)."""

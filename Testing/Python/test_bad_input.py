@@ -1,4 +1,4 @@
-# SPDX-License-Identifier: AGPL-3.0-or-later
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Bad input: a clear message (what, where, what to do), no crash, and the pipeline
 recovers once the input is fixed."""
 import numpy

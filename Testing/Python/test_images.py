@@ -1,4 +1,4 @@
-# SPDX-License-Identifier: AGPL-3.0-or-later
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Image baselines of MGM pipelines, rendered headlessly (OSMesa), and a proof that the
 comparison fails on a visibly different image."""
 import os

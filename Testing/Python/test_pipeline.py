@@ -1,4 +1,4 @@
-# SPDX-License-Identifier: AGPL-3.0-or-later
+# SPDX-License-Identifier: GPL-3.0-or-later
 """The Flood -> Filter -> MotionMap chain through `import mgm`, against numpy references."""
 import numpy
 from conftest import (Chain, inside_beam, nearest, particle_reader, point_array, points_of, rng,

@@ -1,4 +1,4 @@
-# SPDX-License-Identifier: AGPL-3.0-or-later
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Motion input: the CSV reader and ParaView's .pvd reader as temporal particle sources."""
 import numpy
 from conftest import Chain, inside_beam, nearest, particle_reader, point_array, points_of, rng, write_motion_csv

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-# SPDX-License-Identifier: AGPL-3.0-or-later
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Headless renderer and image comparison for MGM results (OSMesa, no X, no GPU).
 
 Render a .vtu/.vtp file, or frames of a .pvd series, to PNG; compare a PNG with a
