@@ -33,7 +33,8 @@ vtkMGMFilter::~vtkMGMFilter()
 
 int vtkMGMFilter::FillInputPortInformation(int port, vtkInformation* info)
 {
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), port == 0 ? "vtkUnstructuredGrid" : "vtkPointSet");
+  info->Set(
+    vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), port == 0 ? "vtkUnstructuredGrid" : "vtkPointSet");
   if (port == 1)
   {
     info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
@@ -41,7 +42,9 @@ int vtkMGMFilter::FillInputPortInformation(int port, vtkInformation* info)
   return 1;
 }
 
-int vtkMGMFilter::RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+int vtkMGMFilter::RequestInformation(vtkInformation*,
+  vtkInformationVector**,
+  vtkInformationVector* outputVector)
 {
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
@@ -49,9 +52,12 @@ int vtkMGMFilter::RequestInformation(vtkInformation*, vtkInformationVector**, vt
   return 1;
 }
 
-int vtkMGMFilter::RequestUpdateExtent(vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+int vtkMGMFilter::RequestUpdateExtent(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector*)
 {
-  inputVector[0]->GetInformationObject(0)->Remove(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
+  inputVector[0]->GetInformationObject(0)->Remove(
+    vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
   vtkInformation* particlesInfo = inputVector[1]->GetInformationObject(0);
   double first;
   if (particlesInfo && mgm::vtk::FirstTimeStep(particlesInfo, first))
@@ -61,8 +67,9 @@ int vtkMGMFilter::RequestUpdateExtent(vtkInformation*, vtkInformationVector** in
   return 1;
 }
 
-int vtkMGMFilter::RequestData(
-  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkMGMFilter::RequestData(vtkInformation* request,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
 {
   vtkInformation* particlesInfo = inputVector[1]->GetInformationObject(0);
   double first = 0.0;
@@ -73,7 +80,8 @@ int vtkMGMFilter::RequestData(
       case mgm::vtk::TimeCheck::AskAgain:
         return 1;
       case mgm::vtk::TimeCheck::Failed:
-        vtkErrorMacro("the particles on port 1 did not arrive at their first time step " << first << ".");
+        vtkErrorMacro(
+          "the particles on port 1 did not arrive at their first time step " << first << ".");
         return 0;
       case mgm::vtk::TimeCheck::Ready:
         break;
@@ -81,22 +89,26 @@ int vtkMGMFilter::RequestData(
   }
   vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0], 0);
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
-  auto* floodIds = vtkIdTypeArray::SafeDownCast(input->GetPointData()->GetArray(mgm::vtk::FloodIdsName));
-  auto* floodWeights = vtkDoubleArray::SafeDownCast(input->GetPointData()->GetArray(mgm::vtk::FloodWeightsName));
+  auto* floodIds =
+    vtkIdTypeArray::SafeDownCast(input->GetPointData()->GetArray(mgm::vtk::FloodIdsName));
+  auto* floodWeights =
+    vtkDoubleArray::SafeDownCast(input->GetPointData()->GetArray(mgm::vtk::FloodWeightsName));
   mgm::vtk::Particles rest;
   if (!floodIds || !floodWeights || !mgm::vtk::ReadRestParticles(input->GetFieldData(), rest))
   {
-    vtkErrorMacro("MGM Filter: the input has no " << mgm::vtk::FloodIdsName << " / " << mgm::vtk::FloodWeightsName
-                                                  << " arrays and rest particles: connect the output of MGM Flood to port 0.");
+    vtkErrorMacro("MGM Filter: the input has no "
+                  << mgm::vtk::FloodIdsName << " / " << mgm::vtk::FloodWeightsName
+                  << " arrays and rest particles: connect the output of MGM Flood to port 0.");
     return 0;
   }
   const int width = floodIds->GetNumberOfComponents();
   const int count = this->Mode == NEAREST ? 1 : this->Count;
   if (count > width)
   {
-    vtkErrorMacro("MGM Filter: Count is " << count << " but the flood kept only " << width
-                                          << " particles per node; raise the flood's MaximumNumberOfParticles to at least "
-                                          << count << ".");
+    vtkErrorMacro("MGM Filter: Count is "
+                  << count << " but the flood kept only " << width
+                  << " particles per node; raise the flood's MaximumNumberOfParticles to at least "
+                  << count << ".");
     return 0;
   }
 
@@ -104,8 +116,8 @@ int vtkMGMFilter::RequestData(
   std::vector<double> coefficients(rest.Size(), 1.0);
   vtkPointSet* particleSet = particlesInfo ? vtkPointSet::GetData(particlesInfo) : nullptr;
   vtkDataArray* influence = particleSet && this->InfluenceArrayName
-    ? particleSet->GetPointData()->GetArray(this->InfluenceArrayName)
-    : nullptr;
+                              ? particleSet->GetPointData()->GetArray(this->InfluenceArrayName)
+                              : nullptr;
   const auto restIndex = rest.IndexOfId();
   if (influence)
   {
@@ -133,8 +145,7 @@ int vtkMGMFilter::RequestData(
 
   // ParticleId values -> rest indices for the core, and back.
   const vtkIdType numberOfNodes = input->GetNumberOfPoints();
-  std::vector<std::int64_t> candidates(
-    reinterpret_cast<std::int64_t*>(floodIds->GetPointer(0)),
+  std::vector<std::int64_t> candidates(reinterpret_cast<std::int64_t*>(floodIds->GetPointer(0)),
     reinterpret_cast<std::int64_t*>(floodIds->GetPointer(0)) + numberOfNodes * width);
   if (rest.HasIdArray)
   {
@@ -157,15 +168,24 @@ int vtkMGMFilter::RequestData(
   auto* idPointer = reinterpret_cast<std::int64_t*>(ids->GetPointer(0));
   try
   {
-    mgm::SelectBest(candidates.data(), floodWeights->GetPointer(0), static_cast<std::size_t>(numberOfNodes), width,
-      coefficients.data(), coefficients.size(), count, idPointer, weights->GetPointer(0));
+    mgm::SelectBest(candidates.data(),
+      floodWeights->GetPointer(0),
+      static_cast<std::size_t>(numberOfNodes),
+      width,
+      coefficients.data(),
+      coefficients.size(),
+      count,
+      idPointer,
+      weights->GetPointer(0));
   }
   catch (const mgm::Error& e)
   {
     vtkErrorMacro("MGM Filter: " << e.what());
     return 0;
   }
-  mgm::LabelClusters(idPointer, static_cast<std::size_t>(numberOfNodes), count,
+  mgm::LabelClusters(idPointer,
+    static_cast<std::size_t>(numberOfNodes),
+    count,
     reinterpret_cast<std::int64_t*>(clusters->GetPointer(0)));
   if (rest.HasIdArray)
   {
@@ -187,5 +207,7 @@ void vtkMGMFilter::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Mode: " << (this->Mode == NEAREST ? "Nearest" : "Count") << "\n";
   os << indent << "Count: " << this->Count << "\n";
-  os << indent << "InfluenceArrayName: " << (this->InfluenceArrayName ? this->InfluenceArrayName : "(none)") << "\n";
+  os << indent
+     << "InfluenceArrayName: " << (this->InfluenceArrayName ? this->InfluenceArrayName : "(none)")
+     << "\n";
 }

@@ -25,11 +25,14 @@ vtkMGMFlood::vtkMGMFlood()
 
 int vtkMGMFlood::FillInputPortInformation(int port, vtkInformation* info)
 {
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), port == 0 ? "vtkUnstructuredGrid" : "vtkPointSet");
+  info->Set(
+    vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), port == 0 ? "vtkUnstructuredGrid" : "vtkPointSet");
   return 1;
 }
 
-int vtkMGMFlood::RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+int vtkMGMFlood::RequestInformation(vtkInformation*,
+  vtkInformationVector**,
+  vtkInformationVector* outputVector)
 {
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
@@ -37,9 +40,12 @@ int vtkMGMFlood::RequestInformation(vtkInformation*, vtkInformationVector**, vtk
   return 1;
 }
 
-int vtkMGMFlood::RequestUpdateExtent(vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+int vtkMGMFlood::RequestUpdateExtent(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector*)
 {
-  inputVector[0]->GetInformationObject(0)->Remove(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
+  inputVector[0]->GetInformationObject(0)->Remove(
+    vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
   vtkInformation* particlesInfo = inputVector[1]->GetInformationObject(0);
   double first;
   if (mgm::vtk::FirstTimeStep(particlesInfo, first))
@@ -49,8 +55,9 @@ int vtkMGMFlood::RequestUpdateExtent(vtkInformation*, vtkInformationVector** inp
   return 1;
 }
 
-int vtkMGMFlood::RequestData(
-  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkMGMFlood::RequestData(vtkInformation* request,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
 {
   vtkInformation* particlesInfo = inputVector[1]->GetInformationObject(0);
   double first = 0.0;
@@ -106,8 +113,13 @@ int vtkMGMFlood::RequestData(
     mgm::FloodParameters parameters;
     parameters.MaximumNumberOfParticles = K;
     parameters.Cutoff = this->Cutoff;
-    mgm::GeometricFlood(nodes.data(), static_cast<std::size_t>(numberOfNodes), particles.Points.data(),
-      particles.Size(), parameters, idPointer, weights->GetPointer(0));
+    mgm::GeometricFlood(nodes.data(),
+      static_cast<std::size_t>(numberOfNodes),
+      particles.Points.data(),
+      particles.Size(),
+      parameters,
+      idPointer,
+      weights->GetPointer(0));
   }
   catch (const mgm::Error& e)
   {

@@ -26,16 +26,19 @@ vtkMGMMotionMap::vtkMGMMotionMap()
 
 int vtkMGMMotionMap::FillInputPortInformation(int port, vtkInformation* info)
 {
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), port == 0 ? "vtkUnstructuredGrid" : "vtkPointSet");
+  info->Set(
+    vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), port == 0 ? "vtkUnstructuredGrid" : "vtkPointSet");
   return 1;
 }
 
-int vtkMGMMotionMap::RequestInformation(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkMGMMotionMap::RequestInformation(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
 {
   vtkInformation* particlesInfo = inputVector[1]->GetInformationObject(0);
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  for (auto* key : { vtkStreamingDemandDrivenPipeline::TIME_STEPS(), vtkStreamingDemandDrivenPipeline::TIME_RANGE() })
+  for (auto* key : { vtkStreamingDemandDrivenPipeline::TIME_STEPS(),
+         vtkStreamingDemandDrivenPipeline::TIME_RANGE() })
   {
     if (particlesInfo->Has(key))
     {
@@ -49,10 +52,12 @@ int vtkMGMMotionMap::RequestInformation(
   return 1;
 }
 
-int vtkMGMMotionMap::RequestUpdateExtent(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkMGMMotionMap::RequestUpdateExtent(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
 {
-  inputVector[0]->GetInformationObject(0)->Remove(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
+  inputVector[0]->GetInformationObject(0)->Remove(
+    vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
   vtkInformation* particlesInfo = inputVector[1]->GetInformationObject(0);
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   double t = 0.0;
@@ -71,8 +76,9 @@ int vtkMGMMotionMap::RequestUpdateExtent(
   return 1;
 }
 
-int vtkMGMMotionMap::RequestData(
-  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkMGMMotionMap::RequestData(vtkInformation* request,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
 {
   vtkInformation* particlesInfo = inputVector[1]->GetInformationObject(0);
   double step = 0.0;
@@ -83,7 +89,8 @@ int vtkMGMMotionMap::RequestData(
       case mgm::vtk::TimeCheck::AskAgain:
         return 1;
       case mgm::vtk::TimeCheck::Failed:
-        vtkErrorMacro("MGM Motion Map: the particles did not arrive at the requested time step " << step << ".");
+        vtkErrorMacro("MGM Motion Map: the particles did not arrive at the requested time step "
+                      << step << ".");
         return 0;
       case mgm::vtk::TimeCheck::Ready:
         break;
@@ -102,10 +109,10 @@ int vtkMGMMotionMap::RequestData(
   mgm::vtk::Particles rest;
   if (!association || !mgm::vtk::ReadRestParticles(input->GetFieldData(), rest))
   {
-    vtkErrorMacro("MGM Motion Map: the input has no " << mgm::vtk::ParticleIdsName
-                                                      << " (or " << mgm::vtk::FloodIdsName
-                                                      << ") array and rest particles: connect the output of MGM Filter "
-                                                         "(or MGM Flood) to port 0.");
+    vtkErrorMacro("MGM Motion Map: the input has no "
+                  << mgm::vtk::ParticleIdsName << " (or " << mgm::vtk::FloodIdsName
+                  << ") array and rest particles: connect the output of MGM Filter "
+                     "(or MGM Flood) to port 0.");
     return 0;
   }
   mgm::vtk::Particles current;
@@ -144,17 +151,17 @@ int vtkMGMMotionMap::RequestData(
   }
   else
   {
-    vtkErrorMacro("MGM Motion Map at time step "
-      << step << ": the particles have no ParticleId array and their number changed from " << rest.Size()
-      << " at rest to " << current.Size()
+    vtkErrorMacro(
+      "MGM Motion Map at time step "
+      << step << ": the particles have no ParticleId array and their number changed from "
+      << rest.Size() << " at rest to " << current.Size()
       << "; add a ParticleId point array to the motion so particles can be matched across frames.");
     return 0;
   }
 
   const vtkIdType numberOfNodes = input->GetNumberOfPoints();
   const int width = association->GetNumberOfComponents();
-  std::vector<std::int64_t> ids(
-    reinterpret_cast<std::int64_t*>(association->GetPointer(0)),
+  std::vector<std::int64_t> ids(reinterpret_cast<std::int64_t*>(association->GetPointer(0)),
     reinterpret_cast<std::int64_t*>(association->GetPointer(0)) + numberOfNodes * width);
   const auto restIndex = rest.IndexOfId();
   for (std::int64_t& id : ids)
@@ -168,8 +175,9 @@ int vtkMGMMotionMap::RequestData(
     if (!present[id])
     {
       vtkErrorMacro("MGM Motion Map at time step "
-        << step << ": particle " << particleId
-        << " drives mesh vertices but is missing from this frame; the motion must give every particle at every time step.");
+                    << step << ": particle " << particleId
+                    << " drives mesh vertices but is missing from this frame; the motion must give "
+                       "every particle at every time step.");
       return 0;
     }
   }
@@ -188,10 +196,17 @@ int vtkMGMMotionMap::RequestData(
   displacement->SetName(mgm::vtk::DisplacementName);
   displacement->SetNumberOfComponents(3);
   displacement->SetNumberOfTuples(numberOfNodes);
-  const auto method = this->Method == TRANSLATION ? mgm::MotionMethod::Translation : mgm::MotionMethod::Mean;
-  mgm::MapDisplacements(method, restNodes.data(), static_cast<std::size_t>(numberOfNodes), ids.data(), width,
-    rest.Points.data(), aligned.data(),
-    vtkDoubleArray::SafeDownCast(moved->GetData())->GetPointer(0), displacement->GetPointer(0));
+  const auto method =
+    this->Method == TRANSLATION ? mgm::MotionMethod::Translation : mgm::MotionMethod::Mean;
+  mgm::MapDisplacements(method,
+    restNodes.data(),
+    static_cast<std::size_t>(numberOfNodes),
+    ids.data(),
+    width,
+    rest.Points.data(),
+    aligned.data(),
+    vtkDoubleArray::SafeDownCast(moved->GetData())->GetPointer(0),
+    displacement->GetPointer(0));
 
   output->ShallowCopy(input);
   output->SetPoints(moved);
@@ -199,8 +214,8 @@ int vtkMGMMotionMap::RequestData(
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
   {
-    output->GetInformation()->Set(
-      vtkDataObject::DATA_TIME_STEP(), outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()));
+    output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(),
+      outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()));
   }
   return 1;
 }

@@ -56,11 +56,14 @@ int vtkMGMParticleReader::CanReadFile(const char* fileName)
   return 0;
 }
 
-int vtkMGMParticleReader::RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+int vtkMGMParticleReader::RequestInformation(vtkInformation*,
+  vtkInformationVector**,
+  vtkInformationVector* outputVector)
 {
   if (!this->FileName || !*this->FileName)
   {
-    vtkErrorMacro("MGM Particle Reader: no FileName; set it to a CSV file of time, id, x, y, z rows.");
+    vtkErrorMacro(
+      "MGM Particle Reader: no FileName; set it to a CSV file of time, id, x, y, z rows.");
     return 0;
   }
   if (this->Motion->FileName != this->FileName || this->Motion->ReadTime < this->GetMTime())
@@ -92,13 +95,16 @@ int vtkMGMParticleReader::RequestInformation(vtkInformation*, vtkInformationVect
   }
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   const std::vector<double>& times = this->Motion->Times;
-  outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), times.data(), static_cast<int>(times.size()));
+  outInfo->Set(
+    vtkStreamingDemandDrivenPipeline::TIME_STEPS(), times.data(), static_cast<int>(times.size()));
   const double range[2] = { times.front(), times.back() };
   outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);
   return 1;
 }
 
-int vtkMGMParticleReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+int vtkMGMParticleReader::RequestData(vtkInformation*,
+  vtkInformationVector**,
+  vtkInformationVector* outputVector)
 {
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
@@ -109,7 +115,8 @@ int vtkMGMParticleReader::RequestData(vtkInformation*, vtkInformationVector**, v
   double step = this->Motion->Times.front();
   if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
   {
-    mgm::vtk::SnapToTimeStep(outInfo, outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()), step);
+    mgm::vtk::SnapToTimeStep(
+      outInfo, outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()), step);
   }
   const auto& times = this->Motion->Times;
   const std::size_t index = std::lower_bound(times.begin(), times.end(), step) - times.begin();

@@ -44,7 +44,8 @@ std::string ExtractParticles(vtkPointSet* input, const char* role, Particles& pa
   const std::string what = std::string("the ") + role;
   if (!input || input->GetNumberOfPoints() == 0)
   {
-    return what + " have no points: connect a particle source (a motion) with at least one particle to port 1.";
+    return what + " have no points: connect a particle source (a motion) with at least one "
+                  "particle to port 1.";
   }
   const vtkIdType n = input->GetNumberOfPoints();
   particles.Points.resize(3 * n);
@@ -55,16 +56,17 @@ std::string ExtractParticles(vtkPointSet* input, const char* role, Particles& pa
   for (vtkIdType i = 0; i < n; ++i)
   {
     points->GetPoint(i, &particles.Points[3 * i]);
-    particles.Ids[i] = particles.HasIdArray ? static_cast<std::int64_t>(idArray->GetComponent(i, 0)) : i;
+    particles.Ids[i] =
+      particles.HasIdArray ? static_cast<std::int64_t>(idArray->GetComponent(i, 0)) : i;
   }
   for (vtkIdType i = 0; i < n; ++i)
   {
     const double* p = &particles.Points[3 * i];
     if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
     {
-      return what + ": particle " + std::to_string(particles.Ids[i]) + " (point " + std::to_string(i) +
-        ") has a non-finite position (" + std::to_string(p[0]) + ", " + std::to_string(p[1]) + ", " +
-        std::to_string(p[2]) + "); remove it or fix the motion.";
+      return what + ": particle " + std::to_string(particles.Ids[i]) + " (point " +
+             std::to_string(i) + ") has a non-finite position (" + std::to_string(p[0]) + ", " +
+             std::to_string(p[1]) + ", " + std::to_string(p[2]) + "); remove it or fix the motion.";
     }
   }
   if (particles.HasIdArray)
@@ -75,7 +77,7 @@ std::string ExtractParticles(vtkPointSet* input, const char* role, Particles& pa
       if (!seen.insert(id).second)
       {
         return what + ": ParticleId " + std::to_string(id) +
-          " is given to two particles; ids must be unique in a frame.";
+               " is given to two particles; ids must be unique in a frame.";
       }
     }
   }
@@ -102,7 +104,7 @@ bool ReadRestParticles(vtkFieldData* fieldData, Particles& particles)
   auto* points = vtkDoubleArray::SafeDownCast(fieldData->GetArray(RestParticlesName));
   auto* ids = vtkIdTypeArray::SafeDownCast(fieldData->GetArray(RestParticleIdsName));
   if (!points || !ids || points->GetNumberOfComponents() != 3 ||
-    points->GetNumberOfTuples() != ids->GetNumberOfTuples())
+      points->GetNumberOfTuples() != ids->GetNumberOfTuples())
   {
     return false;
   }
@@ -150,8 +152,8 @@ std::string CheckVolumetricMesh(vtkUnstructuredGrid* mesh)
     }
   }
   return "the mesh has " + std::to_string(mesh->GetNumberOfCells()) +
-    " cells and none is volumetric: the MGM maps volumetric meshes; fill a closed surface "
-    "with vtkMGMTetrahedralize first.";
+         " cells and none is volumetric: the MGM maps volumetric meshes; fill a closed surface "
+         "with vtkMGMTetrahedralize first.";
 }
 
 bool FirstTimeStep(vtkInformation* inputInfo, double& time)
@@ -196,7 +198,10 @@ namespace mgm
 {
 namespace vtk
 {
-TimeCheck CheckReceivedTime(vtkInformation* request, vtkInformation* inputInfo, double wanted, int& passes)
+TimeCheck CheckReceivedTime(vtkInformation* request,
+  vtkInformation* inputInfo,
+  double wanted,
+  int& passes)
 {
   double received;
   if (!ReceivedTimeStep(inputInfo, received) || received == wanted)

@@ -97,6 +97,9 @@ enum class TimeCheck
  * pass (by then the other stage is up to date and no longer interferes).
  * `passes` counts the passes of the current request; it is reset when Ready or Failed.
  */
-TimeCheck CheckReceivedTime(vtkInformation* request, vtkInformation* inputInfo, double wanted, int& passes);
+TimeCheck CheckReceivedTime(vtkInformation* request,
+  vtkInformation* inputInfo,
+  double wanted,
+  int& passes);
 } // namespace vtk
 } // namespace mgm

@@ -25,7 +25,9 @@ int vtkMGMTetrahedralize::FillInputPortInformation(int, vtkInformation* info)
   return 1;
 }
 
-int vtkMGMTetrahedralize::RequestData(vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkMGMTetrahedralize::RequestData(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);

@@ -8,15 +8,19 @@
 
 namespace mgm
 {
-void GeometricFlood(const double* nodes, std::size_t numberOfNodes, const double* particles,
-  std::size_t numberOfParticles, const FloodParameters& parameters, std::int64_t* ids,
+void GeometricFlood(const double* nodes,
+  std::size_t numberOfNodes,
+  const double* particles,
+  std::size_t numberOfParticles,
+  const FloodParameters& parameters,
+  std::int64_t* ids,
   double* weights)
 {
   const int K = parameters.MaximumNumberOfParticles;
   if (K < 1)
   {
     throw Error("MaximumNumberOfParticles is " + std::to_string(K) +
-      ": each node must keep at least one particle; set it to 1 or more.");
+                ": each node must keep at least one particle; set it to 1 or more.");
   }
   const bool hasCutoff = parameters.Cutoff >= 0.0;
   const double cutoff2 = parameters.Cutoff * parameters.Cutoff;

@@ -11,8 +11,8 @@
 #ifndef MGMGeometricFlood_h
 #define MGMGeometricFlood_h
 
-#include <cstdint>
 #include <cstddef>
+#include <cstdint>
 
 namespace mgm
 {
@@ -28,8 +28,12 @@ struct FloodParameters
  * distances to `weights[node*K + k]`, ascending. Entries past the last kept particle are
  * padded with id -1 and weight -1. Throws mgm::Error on K < 1.
  */
-void GeometricFlood(const double* nodes, std::size_t numberOfNodes, const double* particles,
-  std::size_t numberOfParticles, const FloodParameters& parameters, std::int64_t* ids,
+void GeometricFlood(const double* nodes,
+  std::size_t numberOfNodes,
+  const double* particles,
+  std::size_t numberOfParticles,
+  const FloodParameters& parameters,
+  std::int64_t* ids,
   double* weights);
 } // namespace mgm
 

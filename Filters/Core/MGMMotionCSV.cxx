@@ -59,7 +59,9 @@ bool ParseNumber(const std::string& field, double& value)
 
 std::string Lower(std::string s)
 {
-  std::transform(s.begin(), s.end(), s.begin(),
+  std::transform(s.begin(),
+    s.end(),
+    s.begin(),
     [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return s;
 }
@@ -124,7 +126,7 @@ std::vector<MotionFrame> ReadMotionCSV(std::istream& input, const std::string& s
           if (columns[role] < 0)
           {
             throw Error(where + "the header has no " + roleNames[role] +
-              " column; name the columns time (or frame), id, x, y, z.");
+                        " column; name the columns time (or frame), id, x, y, z.");
           }
         }
         continue;
@@ -136,14 +138,14 @@ std::vector<MotionFrame> ReadMotionCSV(std::istream& input, const std::string& s
       const std::size_t c = static_cast<std::size_t>(columns[role]);
       if (c >= fields.size())
       {
-        throw Error(where + "the row has " + std::to_string(fields.size()) +
-          " fields and no " + roleNames[role] + " (column " + std::to_string(c + 1) +
-          "): each row needs time, id, x, y, z. The row: '" + trimmed + "'");
+        throw Error(where + "the row has " + std::to_string(fields.size()) + " fields and no " +
+                    roleNames[role] + " (column " + std::to_string(c + 1) +
+                    "): each row needs time, id, x, y, z. The row: '" + trimmed + "'");
       }
       if (!ParseNumber(fields[c], values[role]))
       {
         throw Error(where + "the " + roleNames[role] + " field '" + fields[c] +
-          "' is not a number. The row: '" + trimmed + "'");
+                    "' is not a number. The row: '" + trimmed + "'");
       }
     }
     const double idValue = values[1];
@@ -158,8 +160,9 @@ std::vector<MotionFrame> ReadMotionCSV(std::istream& input, const std::string& s
     if (!inserted.second)
     {
       throw Error(where + "particle " + std::to_string(id) + " appears twice at time " +
-        fields[columns[0]] + " (first on line " + std::to_string(inserted.first->second.second) +
-        "); give each particle one row per frame.");
+                  fields[columns[0]] + " (first on line " +
+                  std::to_string(inserted.first->second.second) +
+                  "); give each particle one row per frame.");
     }
   }
   if (rows.empty())
@@ -175,7 +178,8 @@ std::vector<MotionFrame> ReadMotionCSV(std::istream& input, const std::string& s
     for (const auto& idAndRow : timeAndRows.second)
     {
       frame.Ids.push_back(idAndRow.first);
-      frame.Points.insert(frame.Points.end(), idAndRow.second.first.begin(), idAndRow.second.first.end());
+      frame.Points.insert(
+        frame.Points.end(), idAndRow.second.first.begin(), idAndRow.second.first.end());
     }
     frames.push_back(std::move(frame));
   }

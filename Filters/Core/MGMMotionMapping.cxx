@@ -3,9 +3,15 @@
 
 namespace mgm
 {
-void MapDisplacements(MotionMethod method, const double* restNodes, std::size_t numberOfNodes,
-  const std::int64_t* ids, int width, const double* restParticles, const double* currentParticles,
-  double* movedNodes, double* displacements)
+void MapDisplacements(MotionMethod method,
+  const double* restNodes,
+  std::size_t numberOfNodes,
+  const std::int64_t* ids,
+  int width,
+  const double* restParticles,
+  const double* currentParticles,
+  double* movedNodes,
+  double* displacements)
 {
   const int used = method == MotionMethod::Translation ? 1 : width;
   const std::int64_t n = static_cast<std::int64_t>(numberOfNodes);

@@ -26,9 +26,15 @@ enum class MotionMethod
  * A node with no particle keeps its rest position. Writes `movedNodes` (may not alias
  * `restNodes`) and, when not null, the displacement of each node.
  */
-void MapDisplacements(MotionMethod method, const double* restNodes, std::size_t numberOfNodes,
-  const std::int64_t* ids, int width, const double* restParticles, const double* currentParticles,
-  double* movedNodes, double* displacements);
+void MapDisplacements(MotionMethod method,
+  const double* restNodes,
+  std::size_t numberOfNodes,
+  const std::int64_t* ids,
+  int width,
+  const double* restParticles,
+  const double* currentParticles,
+  double* movedNodes,
+  double* displacements);
 } // namespace mgm
 
 #endif

@@ -11,14 +11,20 @@
 
 namespace mgm
 {
-void SelectBest(const std::int64_t* floodIds, const double* floodWeights, std::size_t numberOfNodes,
-  int floodWidth, const double* coefficients, std::size_t numberOfParticles, int count,
-  std::int64_t* ids, double* weights)
+void SelectBest(const std::int64_t* floodIds,
+  const double* floodWeights,
+  std::size_t numberOfNodes,
+  int floodWidth,
+  const double* coefficients,
+  std::size_t numberOfParticles,
+  int count,
+  std::int64_t* ids,
+  double* weights)
 {
   if (count < 1)
   {
     throw Error("Count is " + std::to_string(count) +
-      ": each node must keep at least one particle; set it to 1 or more.");
+                ": each node must keep at least one particle; set it to 1 or more.");
   }
   if (coefficients)
   {
@@ -27,8 +33,8 @@ void SelectBest(const std::int64_t* floodIds, const double* floodWeights, std::s
       if (!(coefficients[j] > 0.0) || !std::isfinite(coefficients[j]))
       {
         throw Error("particle " + std::to_string(j) + " has influence coefficient " +
-          std::to_string(coefficients[j]) +
-          ": coefficients multiply the weights and must be finite and > 0.");
+                    std::to_string(coefficients[j]) +
+                    ": coefficients multiply the weights and must be finite and > 0.");
       }
     }
   }
@@ -59,8 +65,10 @@ void SelectBest(const std::int64_t* floodIds, const double* floodWeights, std::s
   }
 }
 
-std::int64_t LabelClusters(
-  const std::int64_t* ids, std::size_t numberOfNodes, int width, std::int64_t* clusters)
+std::int64_t LabelClusters(const std::int64_t* ids,
+  std::size_t numberOfNodes,
+  int width,
+  std::int64_t* clusters)
 {
   std::map<std::vector<std::int64_t>, std::int64_t> labels;
   std::vector<std::int64_t> key;

@@ -24,17 +24,25 @@ namespace mgm
  * ascending by scaled weight (ties: lower particle index), padded with -1.
  * "Nearest" is count = 1. Throws mgm::Error on count < 1 or a coefficient <= 0 / NaN.
  */
-void SelectBest(const std::int64_t* floodIds, const double* floodWeights, std::size_t numberOfNodes,
-  int floodWidth, const double* coefficients, std::size_t numberOfParticles, int count,
-  std::int64_t* ids, double* weights);
+void SelectBest(const std::int64_t* floodIds,
+  const double* floodWeights,
+  std::size_t numberOfNodes,
+  int floodWidth,
+  const double* coefficients,
+  std::size_t numberOfParticles,
+  int count,
+  std::int64_t* ids,
+  double* weights);
 
 /**
  * Cluster id of each node: nodes whose kept particle sets are equal (as sets) share an id.
  * Ids are numbered in order of first appearance, so they are deterministic.
  * Returns the number of clusters.
  */
-std::int64_t LabelClusters(
-  const std::int64_t* ids, std::size_t numberOfNodes, int width, std::int64_t* clusters);
+std::int64_t LabelClusters(const std::int64_t* ids,
+  std::size_t numberOfNodes,
+  int width,
+  std::int64_t* clusters);
 } // namespace mgm
 
 #endif

@@ -39,7 +39,8 @@ Mesh ToSurfaceMesh(const std::vector<double>& points, const std::vector<std::int
   for (std::size_t t = 0; t + 2 < triangles.size(); t += 3)
   {
     soupFaces.push_back({ static_cast<std::size_t>(triangles[t]),
-      static_cast<std::size_t>(triangles[t + 1]), static_cast<std::size_t>(triangles[t + 2]) });
+      static_cast<std::size_t>(triangles[t + 1]),
+      static_cast<std::size_t>(triangles[t + 2]) });
   }
   PMP::orient_polygon_soup(soupPoints, soupFaces);
   Mesh mesh;
@@ -48,7 +49,8 @@ Mesh ToSurfaceMesh(const std::vector<double>& points, const std::vector<std::int
 }
 } // namespace
 
-SurfaceDefects InspectSurface(const std::vector<double>& points, const std::vector<std::int64_t>& triangles)
+SurfaceDefects InspectSurface(const std::vector<double>& points,
+  const std::vector<std::int64_t>& triangles)
 {
   const Mesh mesh = ToSurfaceMesh(points, triangles);
   SurfaceDefects defects;
@@ -61,7 +63,8 @@ SurfaceDefects InspectSurface(const std::vector<double>& points, const std::vect
   return defects;
 }
 
-std::size_t RepairSelfIntersections(std::vector<double>& points, std::vector<std::int64_t>& triangles)
+std::size_t RepairSelfIntersections(std::vector<double>& points,
+  std::vector<std::int64_t>& triangles)
 {
   Mesh mesh = ToSurfaceMesh(points, triangles);
   std::vector<std::pair<Mesh::Face_index, Mesh::Face_index>> pairs;
@@ -80,14 +83,17 @@ std::size_t RepairSelfIntersections(std::vector<double>& points, std::vector<std
   }
   const std::size_t facesBefore = mesh.number_of_faces();
   PMP::experimental::remove_self_intersections(mesh);
-  if (PMP::does_self_intersect(mesh) || !CGAL::is_closed(mesh) || mesh.number_of_faces() < facesBefore / 2)
+  if (PMP::does_self_intersect(mesh) || !CGAL::is_closed(mesh) ||
+      mesh.number_of_faces() < facesBefore / 2)
   {
-    throw Error("the surface has " + std::to_string(pairs.size()) +
+    throw Error(
+      "the surface has " + std::to_string(pairs.size()) +
       " pairs of intersecting triangles and CGAL could not repair them into a closed surface; "
       "fix the surface in a mesh editor.");
   }
   points.clear();
-  std::vector<std::int64_t> index(mesh.number_of_vertices() + mesh.number_of_removed_vertices(), -1);
+  std::vector<std::int64_t> index(
+    mesh.number_of_vertices() + mesh.number_of_removed_vertices(), -1);
   std::int64_t next = 0;
   for (Mesh::Vertex_index v : mesh.vertices())
   {

@@ -21,7 +21,8 @@ std::string TetGenDiagnosis(int code)
     case 2:
       return "internal error in TetGen";
     case 3:
-      return "the surface intersects itself; enable the self-intersection repair or fix the surface";
+      return "the surface intersects itself; enable the self-intersection repair or fix the "
+             "surface";
     case 4:
       return "the surface has a feature smaller than TetGen's tolerance";
     case 5:
@@ -35,33 +36,35 @@ std::string TetGenDiagnosis(int code)
 } // namespace
 
 TetrahedralMesh Tetrahedralize(const std::vector<double>& points,
-  const std::vector<std::int64_t>& triangles, const TetrahedralizationParameters& parameters)
+  const std::vector<std::int64_t>& triangles,
+  const TetrahedralizationParameters& parameters)
 {
   const std::size_t numberOfPoints = points.size() / 3;
   const std::size_t numberOfTriangles = triangles.size() / 3;
   if (numberOfPoints < 4 || numberOfTriangles < 4)
   {
     throw Error("the surface has " + std::to_string(numberOfPoints) + " points and " +
-      std::to_string(numberOfTriangles) + " triangles: a closed surface needs at least 4 of each.");
+                std::to_string(numberOfTriangles) +
+                " triangles: a closed surface needs at least 4 of each.");
   }
   for (std::int64_t id : triangles)
   {
     if (id < 0 || static_cast<std::size_t>(id) >= numberOfPoints)
     {
       throw Error("a triangle refers to point " + std::to_string(id) + " of " +
-        std::to_string(numberOfPoints) + ".");
+                  std::to_string(numberOfPoints) + ".");
     }
   }
   const SurfaceDefects defects = InspectSurface(points, triangles);
   if (defects.IntersectingPairs > 0)
   {
     throw Error("the surface intersects itself (" + std::to_string(defects.IntersectingPairs) +
-      " pairs of triangles); enable the self-intersection repair or fix the surface.");
+                " pairs of triangles); enable the self-intersection repair or fix the surface.");
   }
   if (defects.Holes > 0)
   {
     throw Error("the surface is not closed (" + std::to_string(defects.Holes) +
-      " holes): only a closed surface bounds a volume; close it first.");
+                " holes): only a closed surface bounds a volume; close it first.");
   }
   tetgenio in, out;
   in.firstnumber = 0;

@@ -17,15 +17,16 @@ namespace mgm
 {
 struct TetrahedralizationParameters
 {
-  double RadiusEdgeRatio = 1.4; ///< TetGen's -q bound on circumradius / shortest edge; <= 0: no quality refinement
-  double MaximumVolume = -1.0;  ///< TetGen's -a bound on each tetrahedron's volume; <= 0: none
-  bool PreserveSurface = true;  ///< TetGen's -Y: the boundary is exactly the input triangles
+  double RadiusEdgeRatio =
+    1.4; ///< TetGen's -q bound on circumradius / shortest edge; <= 0: no quality refinement
+  double MaximumVolume = -1.0; ///< TetGen's -a bound on each tetrahedron's volume; <= 0: none
+  bool PreserveSurface = true; ///< TetGen's -Y: the boundary is exactly the input triangles
 };
 
 struct TetrahedralMesh
 {
-  std::vector<double> Points;              ///< xyz interleaved
-  std::vector<std::int64_t> Tetrahedra;    ///< 4 point ids per tetrahedron
+  std::vector<double> Points;           ///< xyz interleaved
+  std::vector<std::int64_t> Tetrahedra; ///< 4 point ids per tetrahedron
 };
 
 /**
@@ -35,7 +36,8 @@ struct TetrahedralMesh
  * Throws mgm::Error naming the defect, or with TetGen's diagnosis.
  */
 TetrahedralMesh Tetrahedralize(const std::vector<double>& points,
-  const std::vector<std::int64_t>& triangles, const TetrahedralizationParameters& parameters);
+  const std::vector<std::int64_t>& triangles,
+  const TetrahedralizationParameters& parameters);
 
 /// What keeps a triangle surface from bounding a volume.
 struct SurfaceDefects
@@ -45,7 +47,8 @@ struct SurfaceDefects
 };
 
 /// Inspect a triangle surface with CGAL (robust predicates).
-SurfaceDefects InspectSurface(const std::vector<double>& points, const std::vector<std::int64_t>& triangles);
+SurfaceDefects InspectSurface(const std::vector<double>& points,
+  const std::vector<std::int64_t>& triangles);
 
 /**
  * Repair self-intersections of a triangle surface in place with CGAL
@@ -53,7 +56,8 @@ SurfaceDefects InspectSurface(const std::vector<double>& points, const std::vect
  * Returns the number of intersecting face pairs found before the repair (0: untouched).
  * Throws mgm::Error when intersections remain.
  */
-std::size_t RepairSelfIntersections(std::vector<double>& points, std::vector<std::int64_t>& triangles);
+std::size_t RepairSelfIntersections(std::vector<double>& points,
+  std::vector<std::int64_t>& triangles);
 } // namespace mgm
 
 #endif

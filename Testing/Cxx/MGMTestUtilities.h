@@ -18,7 +18,10 @@ inline std::uint32_t Seed(std::uint32_t seed)
   return seed;
 }
 
-inline std::vector<double> RandomPoints(std::size_t n, std::mt19937& rng, double low = -1.0, double high = 1.0)
+inline std::vector<double> RandomPoints(std::size_t n,
+  std::mt19937& rng,
+  double low = -1.0,
+  double high = 1.0)
 {
   std::uniform_real_distribution<double> u(low, high);
   std::vector<double> points(3 * n);

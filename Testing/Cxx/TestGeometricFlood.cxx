@@ -16,8 +16,12 @@ namespace
 using mgm::test::RandomPoints;
 
 /// All particles of each node sorted by (distance, index), the first K kept.
-void BruteForce(const std::vector<double>& nodes, const std::vector<double>& particles, int K, double cutoff,
-  std::vector<std::int64_t>& ids, std::vector<double>& weights)
+void BruteForce(const std::vector<double>& nodes,
+  const std::vector<double>& particles,
+  int K,
+  double cutoff,
+  std::vector<std::int64_t>& ids,
+  std::vector<double>& weights)
 {
   const std::size_t n = nodes.size() / 3, p = particles.size() / 3;
   ids.assign(n * K, -1);
@@ -28,7 +32,8 @@ void BruteForce(const std::vector<double>& nodes, const std::vector<double>& par
     for (std::size_t j = 0; j < p; ++j)
     {
       const double d = std::sqrt(std::pow(nodes[3 * i] - particles[3 * j], 2) +
-        std::pow(nodes[3 * i + 1] - particles[3 * j + 1], 2) + std::pow(nodes[3 * i + 2] - particles[3 * j + 2], 2));
+                                 std::pow(nodes[3 * i + 1] - particles[3 * j + 1], 2) +
+                                 std::pow(nodes[3 * i + 2] - particles[3 * j + 2], 2));
       if (cutoff < 0 || d <= cutoff)
       {
         all.emplace_back(d, static_cast<std::int64_t>(j));
@@ -43,16 +48,25 @@ void BruteForce(const std::vector<double>& nodes, const std::vector<double>& par
   }
 }
 
-void Flood(const std::vector<double>& nodes, const std::vector<double>& particles, int K, double cutoff,
-  std::vector<std::int64_t>& ids, std::vector<double>& weights)
+void Flood(const std::vector<double>& nodes,
+  const std::vector<double>& particles,
+  int K,
+  double cutoff,
+  std::vector<std::int64_t>& ids,
+  std::vector<double>& weights)
 {
   ids.assign(nodes.size() / 3 * K, 0);
   weights.assign(nodes.size() / 3 * K, 0.0);
   mgm::FloodParameters parameters;
   parameters.MaximumNumberOfParticles = K;
   parameters.Cutoff = cutoff;
-  mgm::GeometricFlood(nodes.data(), nodes.size() / 3, particles.data(), particles.size() / 3, parameters,
-    ids.data(), weights.data());
+  mgm::GeometricFlood(nodes.data(),
+    nodes.size() / 3,
+    particles.data(),
+    particles.size() / 3,
+    parameters,
+    ids.data(),
+    weights.data());
 }
 } // namespace
 
@@ -129,6 +143,7 @@ TEST(GeometricFlood, RejectsZeroK)
   }
   catch (const mgm::Error& e)
   {
-    EXPECT_NE(std::string(e.what()).find("MaximumNumberOfParticles is 0"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("MaximumNumberOfParticles is 0"), std::string::npos)
+      << e.what();
   }
 }

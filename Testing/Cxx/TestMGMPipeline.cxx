@@ -46,8 +46,8 @@ int main(int argc, char* argv[])
     {
       for (int i = 0; i < 10; ++i) // ten particles along the beam's axis, ids from 100
       {
-        out << t << "," << 100 + i << "," << 0.5 + i + Translation[t][0] << "," << Translation[t][1] << ","
-            << Translation[t][2] << "\n";
+        out << t << "," << 100 + i << "," << 0.5 + i + Translation[t][0] << "," << Translation[t][1]
+            << "," << Translation[t][2] << "\n";
       }
     }
   }
@@ -88,7 +88,8 @@ int main(int argc, char* argv[])
     vtkUnstructuredGrid* moved = motion->GetOutput();
     vtkUnstructuredGrid* rest = mesh->GetOutput();
     vtkDataArray* ids = moved->GetPointData()->GetArray("MGM_ParticleIds");
-    if (!ids || ids->GetNumberOfComponents() != 1 || ids->GetRange()[0] < 100 || ids->GetRange()[1] > 109)
+    if (!ids || ids->GetNumberOfComponents() != 1 || ids->GetRange()[0] < 100 ||
+        ids->GetRange()[1] > 109)
     {
       return Fail("MGM_ParticleIds is missing or does not hold the ParticleId values 100-109");
     }
@@ -101,7 +102,8 @@ int main(int argc, char* argv[])
       {
         if (std::abs(b[c] - a[c] - Translation[t][c]) > 1e-12)
         {
-          return Fail("time " + std::to_string(t) + ": point " + std::to_string(i) + " is not translated rigidly");
+          return Fail("time " + std::to_string(t) + ": point " + std::to_string(i) +
+                      " is not translated rigidly");
         }
       }
     }

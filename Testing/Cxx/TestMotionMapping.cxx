@@ -35,8 +35,15 @@ Scene RandomScene(std::mt19937& rng, std::size_t nodes = 5000, std::size_t parti
 std::vector<double> Map(const Scene& s, mgm::MotionMethod method)
 {
   std::vector<double> moved(s.Nodes.size());
-  mgm::MapDisplacements(method, s.Nodes.data(), s.Nodes.size() / 3, s.Ids.data(), s.Width, s.Rest.data(),
-    s.Current.data(), moved.data(), nullptr);
+  mgm::MapDisplacements(method,
+    s.Nodes.data(),
+    s.Nodes.size() / 3,
+    s.Ids.data(),
+    s.Width,
+    s.Rest.data(),
+    s.Current.data(),
+    moved.data(),
+    nullptr);
   return moved;
 }
 } // namespace
@@ -64,7 +71,8 @@ TEST(MotionMapping, MeanIsTheMeanDisplacement)
     }
     for (int c = 0; c < 3; ++c)
     {
-      ASSERT_NEAR(moved[3 * i + c], s.Nodes[3 * i + c] + (n ? sum[c] / n : 0.0), 1e-14) << "node " << i;
+      ASSERT_NEAR(moved[3 * i + c], s.Nodes[3 * i + c] + (n ? sum[c] / n : 0.0), 1e-14)
+        << "node " << i;
     }
   }
 }
@@ -110,7 +118,8 @@ TEST(MotionMapping, RigidTranslationMovesTheMeshRigidly)
       }
       for (int c = 0; c < 3; ++c)
       {
-        ASSERT_NEAR(moved[3 * i + c] - s.Nodes[3 * i + c], driven ? t[c] : 0.0, 1e-12) << "node " << i;
+        ASSERT_NEAR(moved[3 * i + c] - s.Nodes[3 * i + c], driven ? t[c] : 0.0, 1e-12)
+          << "node " << i;
       }
     }
   }

@@ -60,8 +60,15 @@ TEST(Selection, BestWithCoefficientsMatchesSorting)
   {
     std::vector<std::int64_t> ids(nodes * count);
     std::vector<double> weights(nodes * count);
-    mgm::SelectBest(flood.Ids.data(), flood.Weights.data(), nodes, width, coefficients.data(), particles, count,
-      ids.data(), weights.data());
+    mgm::SelectBest(flood.Ids.data(),
+      flood.Weights.data(),
+      nodes,
+      width,
+      coefficients.data(),
+      particles,
+      count,
+      ids.data(),
+      weights.data());
     for (std::size_t i = 0; i < nodes; ++i)
     {
       std::vector<std::pair<double, std::int64_t>> expected;
@@ -77,7 +84,8 @@ TEST(Selection, BestWithCoefficientsMatchesSorting)
       for (int s = 0; s < count; ++s)
       {
         const bool present = static_cast<std::size_t>(s) < expected.size();
-        ASSERT_EQ(ids[i * count + s], present ? expected[s].second : -1) << "node " << i << " count " << count;
+        ASSERT_EQ(ids[i * count + s], present ? expected[s].second : -1)
+          << "node " << i << " count " << count;
         ASSERT_EQ(weights[i * count + s], present ? expected[s].first : -1.0);
       }
     }
@@ -91,9 +99,11 @@ TEST(Selection, SameResultOnOneAndTwoThreads)
   std::vector<std::int64_t> ids1(20000 * 3), ids2(20000 * 3);
   std::vector<double> w1(20000 * 3), w2(20000 * 3);
   omp_set_num_threads(1);
-  mgm::SelectBest(flood.Ids.data(), flood.Weights.data(), 20000, 8, nullptr, 50, 3, ids1.data(), w1.data());
+  mgm::SelectBest(
+    flood.Ids.data(), flood.Weights.data(), 20000, 8, nullptr, 50, 3, ids1.data(), w1.data());
   omp_set_num_threads(2);
-  mgm::SelectBest(flood.Ids.data(), flood.Weights.data(), 20000, 8, nullptr, 50, 3, ids2.data(), w2.data());
+  mgm::SelectBest(
+    flood.Ids.data(), flood.Weights.data(), 20000, 8, nullptr, 50, 3, ids2.data(), w2.data());
   EXPECT_EQ(ids1, ids2);
   EXPECT_EQ(w1, w2);
 }
@@ -109,7 +119,15 @@ TEST(Selection, RejectsBadCoefficientsAndCount)
     const std::vector<double> coefficients{ 1.0, bad };
     try
     {
-      mgm::SelectBest(floodIds.data(), floodWeights.data(), 1, 2, coefficients.data(), 2, 1, ids.data(), weights.data());
+      mgm::SelectBest(floodIds.data(),
+        floodWeights.data(),
+        1,
+        2,
+        coefficients.data(),
+        2,
+        1,
+        ids.data(),
+        weights.data());
       FAIL() << "coefficient " << bad << " was accepted";
     }
     catch (const mgm::Error& e)
@@ -118,7 +136,9 @@ TEST(Selection, RejectsBadCoefficientsAndCount)
     }
   }
   EXPECT_THROW(
-    mgm::SelectBest(floodIds.data(), floodWeights.data(), 1, 2, nullptr, 2, 0, ids.data(), weights.data()), mgm::Error);
+    mgm::SelectBest(
+      floodIds.data(), floodWeights.data(), 1, 2, nullptr, 2, 0, ids.data(), weights.data()),
+    mgm::Error);
 }
 
 TEST(Selection, ClustersAreNodesWithTheSameParticleSet)
