@@ -2,12 +2,15 @@
 
 # Core: a static library of its own so the unit tests link the very same code.
 add_library(MGMCore STATIC
+  Core/MGMCellGraph.cxx
   Core/MGMGeometricFlood.cxx
   Core/MGMMotionCSV.cxx
   Core/MGMMotionMapping.cxx
+  Core/MGMNonPlanar.cxx
   Core/MGMSelection.cxx
   Core/MGMSurfaceRepair.cxx
-  Core/MGMTetrahedralization.cxx)
+  Core/MGMTetrahedralization.cxx
+  Core/MGMTopologicalFlood.cxx)
 add_library(MGM::Core ALIAS MGMCore)
 set_target_properties(MGMCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(MGMCore PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Core>")
@@ -21,7 +24,7 @@ vtk_module_add_module(MGM::Filters
     vtkMGMMotionMap
     vtkMGMParticleReader
     vtkMGMTetrahedralize
-  SOURCES vtkMGMPipelineHelpers.cxx
-  PRIVATE_HEADERS vtkMGMPipelineHelpers.h)
+  SOURCES vtkMGMMeshTopology.cxx vtkMGMPipelineHelpers.cxx
+  PRIVATE_HEADERS vtkMGMMeshTopology.h vtkMGMPipelineHelpers.h)
 vtk_module_include(MGM::Filters PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Core")
 vtk_module_link(MGM::Filters PRIVATE MGM::Core)

@@ -5,20 +5,94 @@
 #include "MGMSelection.h"
 #include "vtkMGMPipelineHelpers.h"
 
+#include "vtkCellData.h"
+#include "vtkCellTypes.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
+#include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPointSet.h"
+#include "vtkStaticCellLocator.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkUnstructuredGrid.h"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <vector>
 
 vtkStandardNewMacro(vtkMGMFilter);
+
+namespace
+{
+/// Position of a node: the vertex, or the mean of the cell's points.
+void NodePosition(vtkUnstructuredGrid* mesh, bool vertexNodes, vtkIdType node, double x[3])
+{
+  if (vertexNodes)
+  {
+    mesh->GetPoint(node, x);
+    return;
+  }
+  vtkIdType npts;
+  const vtkIdType* pts;
+  mesh->GetCellPoints(node, npts, pts);
+  x[0] = x[1] = x[2] = 0.0;
+  for (vtkIdType i = 0; i < npts; ++i)
+  {
+    double p[3];
+    mesh->GetPoint(pts[i], p);
+    for (int k = 0; k < 3; ++k)
+    {
+      x[k] += p[k] / static_cast<double>(npts);
+    }
+  }
+}
+
+/// INSIDE_VOLUME: for every node, the rest particles inside a volume around it (compressed rows).
+void ParticlesInsideVolumes(vtkUnstructuredGrid* mesh, bool vertexNodes, const mgm::vtk::Particles& rest,
+  std::vector<std::int64_t>& offsets, std::vector<std::int64_t>& allowed)
+{
+  vtkNew<vtkStaticCellLocator> locator;
+  locator->SetDataSet(mesh);
+  locator->BuildLocator();
+  const vtkIdType nodes = vertexNodes ? mesh->GetNumberOfPoints() : mesh->GetNumberOfCells();
+  std::vector<std::vector<std::int64_t>> lists(nodes);
+  for (std::size_t p = 0; p < rest.Size(); ++p)
+  {
+    double x[3] = { rest.Points[3 * p], rest.Points[3 * p + 1], rest.Points[3 * p + 2] };
+    const vtkIdType cell = locator->FindCell(x);
+    if (cell < 0 || vtkCellTypes::GetDimension(mesh->GetCellType(cell)) != 3)
+    {
+      continue;
+    }
+    if (!vertexNodes)
+    {
+      lists[cell].push_back(static_cast<std::int64_t>(p));
+      continue;
+    }
+    vtkIdType npts;
+    const vtkIdType* pts;
+    mesh->GetCellPoints(cell, npts, pts);
+    for (vtkIdType i = 0; i < npts; ++i)
+    {
+      lists[pts[i]].push_back(static_cast<std::int64_t>(p));
+    }
+  }
+  offsets.assign(1, 0);
+  allowed.clear();
+  for (auto& list : lists)
+  {
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+    allowed.insert(allowed.end(), list.begin(), list.end());
+    offsets.push_back(static_cast<std::int64_t>(allowed.size()));
+  }
+}
+} // namespace
 
 vtkMGMFilter::vtkMGMFilter()
 {
@@ -29,6 +103,20 @@ vtkMGMFilter::vtkMGMFilter()
 vtkMGMFilter::~vtkMGMFilter()
 {
   this->SetInfluenceArrayName(nullptr);
+}
+
+void vtkMGMFilter::SetCount(int count)
+{
+  if (count < 1)
+  {
+    vtkWarningMacro("Count " << count << " is below 1: using 1 (each node keeps at least one particle).");
+    count = 1;
+  }
+  if (count != this->Count)
+  {
+    this->Count = count;
+    this->Modified();
+  }
 }
 
 int vtkMGMFilter::FillInputPortInformation(int port, vtkInformation* info)
@@ -42,9 +130,8 @@ int vtkMGMFilter::FillInputPortInformation(int port, vtkInformation* info)
   return 1;
 }
 
-int vtkMGMFilter::RequestInformation(vtkInformation*,
-  vtkInformationVector**,
-  vtkInformationVector* outputVector)
+int vtkMGMFilter::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
@@ -52,9 +139,8 @@ int vtkMGMFilter::RequestInformation(vtkInformation*,
   return 1;
 }
 
-int vtkMGMFilter::RequestUpdateExtent(vtkInformation*,
-  vtkInformationVector** inputVector,
-  vtkInformationVector*)
+int vtkMGMFilter::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
 {
   inputVector[0]->GetInformationObject(0)->Remove(
     vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
@@ -67,9 +153,8 @@ int vtkMGMFilter::RequestUpdateExtent(vtkInformation*,
   return 1;
 }
 
-int vtkMGMFilter::RequestData(vtkInformation* request,
-  vtkInformationVector** inputVector,
-  vtkInformationVector* outputVector)
+int vtkMGMFilter::RequestData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkInformation* particlesInfo = inputVector[1]->GetInformationObject(0);
   double first = 0.0;
@@ -89,26 +174,28 @@ int vtkMGMFilter::RequestData(vtkInformation* request,
   }
   vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0], 0);
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
-  auto* floodIds =
-    vtkIdTypeArray::SafeDownCast(input->GetPointData()->GetArray(mgm::vtk::FloodIdsName));
-  auto* floodWeights =
-    vtkDoubleArray::SafeDownCast(input->GetPointData()->GetArray(mgm::vtk::FloodWeightsName));
+  const bool vertexNodes = input->GetPointData()->GetArray(mgm::vtk::FloodIdsName) != nullptr;
+  vtkDataSetAttributes* attributes = vertexNodes
+    ? static_cast<vtkDataSetAttributes*>(input->GetPointData())
+    : static_cast<vtkDataSetAttributes*>(input->GetCellData());
+  auto* floodIds = vtkIdTypeArray::SafeDownCast(attributes->GetArray(mgm::vtk::FloodIdsName));
+  auto* floodWeights = vtkDoubleArray::SafeDownCast(attributes->GetArray(mgm::vtk::FloodWeightsName));
   mgm::vtk::Particles rest;
   if (!floodIds || !floodWeights || !mgm::vtk::ReadRestParticles(input->GetFieldData(), rest))
   {
     vtkErrorMacro("MGM Filter: the input has no "
-                  << mgm::vtk::FloodIdsName << " / " << mgm::vtk::FloodWeightsName
-                  << " arrays and rest particles: connect the output of MGM Flood to port 0.");
+      << mgm::vtk::FloodIdsName << " / " << mgm::vtk::FloodWeightsName
+      << " arrays and rest particles: connect the output of MGM Flood to port 0.");
     return 0;
   }
   const int width = floodIds->GetNumberOfComponents();
-  const int count = this->Mode == NEAREST ? 1 : this->Count;
-  if (count > width)
+  const bool counted = this->Mode == COUNT || this->Mode == AT_LEAST;
+  if (counted && this->Count > width)
   {
     vtkErrorMacro("MGM Filter: Count is "
-                  << count << " but the flood kept only " << width
-                  << " particles per node; raise the flood's MaximumNumberOfParticles to at least "
-                  << count << ".");
+      << this->Count << " but the flood kept only " << width
+      << " particles per node; raise the flood's MaximumNumberOfParticles to at least "
+      << this->Count << ".");
     return 0;
   }
 
@@ -116,8 +203,8 @@ int vtkMGMFilter::RequestData(vtkInformation* request,
   std::vector<double> coefficients(rest.Size(), 1.0);
   vtkPointSet* particleSet = particlesInfo ? vtkPointSet::GetData(particlesInfo) : nullptr;
   vtkDataArray* influence = particleSet && this->InfluenceArrayName
-                              ? particleSet->GetPointData()->GetArray(this->InfluenceArrayName)
-                              : nullptr;
+    ? particleSet->GetPointData()->GetArray(this->InfluenceArrayName)
+    : nullptr;
   const auto restIndex = rest.IndexOfId();
   if (influence)
   {
@@ -144,7 +231,7 @@ int vtkMGMFilter::RequestData(vtkInformation* request,
   }
 
   // ParticleId values -> rest indices for the core, and back.
-  const vtkIdType numberOfNodes = input->GetNumberOfPoints();
+  const vtkIdType numberOfNodes = floodIds->GetNumberOfTuples();
   std::vector<std::int64_t> candidates(reinterpret_cast<std::int64_t*>(floodIds->GetPointer(0)),
     reinterpret_cast<std::int64_t*>(floodIds->GetPointer(0)) + numberOfNodes * width);
   if (rest.HasIdArray)
@@ -154,6 +241,31 @@ int vtkMGMFilter::RequestData(vtkInformation* request,
       id = id < 0 ? -1 : restIndex.at(id);
     }
   }
+  mgm::SelectionInput selection;
+  selection.FloodIds = candidates.data();
+  selection.FloodWeights = floodWeights->GetPointer(0);
+  selection.NumberOfNodes = static_cast<std::size_t>(numberOfNodes);
+  selection.FloodWidth = width;
+  selection.Coefficients = coefficients.data();
+  selection.NumberOfParticles = coefficients.size();
+  mgm::SelectionParameters parameters;
+  static const mgm::SelectionMode modes[] = { mgm::SelectionMode::Count, mgm::SelectionMode::Count,
+    mgm::SelectionMode::Interval, mgm::SelectionMode::AtLeast, mgm::SelectionMode::NonPlanar,
+    mgm::SelectionMode::InsideVolume };
+  parameters.Mode = modes[this->Mode];
+  parameters.Count = this->Mode == NEAREST ? 1 : this->Count;
+  parameters.Low = this->Interval[0];
+  parameters.High = this->Interval[1];
+  parameters.Relative = this->RelativeInterval;
+  parameters.RestParticles = rest.Points.data();
+  std::vector<std::int64_t> allowedOffsets, allowed;
+  if (this->Mode == INSIDE_VOLUME)
+  {
+    ParticlesInsideVolumes(input, vertexNodes, rest, allowedOffsets, allowed);
+    parameters.AllowedOffsets = allowedOffsets.data();
+    parameters.Allowed = allowed.data();
+  }
+  const int count = mgm::SelectionWidth(selection, parameters);
   vtkNew<vtkIdTypeArray> ids;
   ids->SetName(mgm::vtk::ParticleIdsName);
   ids->SetNumberOfComponents(count);
@@ -166,26 +278,59 @@ int vtkMGMFilter::RequestData(vtkInformation* request,
   clusters->SetName(mgm::vtk::ClusterName);
   clusters->SetNumberOfTuples(numberOfNodes);
   auto* idPointer = reinterpret_cast<std::int64_t*>(ids->GetPointer(0));
+  double* weightPointer = weights->GetPointer(0);
   try
   {
-    mgm::SelectBest(candidates.data(),
-      floodWeights->GetPointer(0),
-      static_cast<std::size_t>(numberOfNodes),
-      width,
-      coefficients.data(),
-      coefficients.size(),
-      count,
-      idPointer,
-      weights->GetPointer(0));
+    mgm::Select(selection, parameters, idPointer, weightPointer);
   }
   catch (const mgm::Error& e)
   {
     vtkErrorMacro("MGM Filter: " << e.what());
     return 0;
   }
-  mgm::LabelClusters(idPointer,
-    static_cast<std::size_t>(numberOfNodes),
-    count,
+
+  // Nodes left without a particle.
+  std::vector<vtkIdType> empty;
+  for (vtkIdType node = 0; node < numberOfNodes; ++node)
+  {
+    const bool isNode = vertexNodes || vtkCellTypes::GetDimension(input->GetCellType(node)) == 3;
+    if (isNode && idPointer[node * count] < 0)
+    {
+      empty.push_back(node);
+    }
+  }
+  if (!empty.empty() && this->Unreached == ERROR)
+  {
+    vtkErrorMacro("MGM Filter: " << empty.size() << " node(s) have no particle (the first: "
+                                 << (vertexNodes ? "point " : "cell ") << empty[0]
+                                 << "); flood further (cut-off, MaximumNumberOfParticles), choose "
+                                    "another filter mode, or set Unreached to Static or NearestParticle.");
+    return 0;
+  }
+  if (this->Unreached == NEAREST_PARTICLE)
+  {
+    for (vtkIdType node : empty)
+    {
+      double x[3];
+      NodePosition(input, vertexNodes, node, x);
+      double best = std::numeric_limits<double>::infinity();
+      for (std::size_t p = 0; p < rest.Size(); ++p)
+      {
+        const double* y = &rest.Points[3 * p];
+        const double d = std::sqrt((x[0] - y[0]) * (x[0] - y[0]) + (x[1] - y[1]) * (x[1] - y[1]) +
+                           (x[2] - y[2]) * (x[2] - y[2])) *
+          coefficients[p];
+        if (d < best)
+        {
+          best = d;
+          idPointer[node * count] = static_cast<std::int64_t>(p);
+          weightPointer[node * count] = d;
+        }
+      }
+    }
+  }
+
+  mgm::LabelClusters(idPointer, static_cast<std::size_t>(numberOfNodes), count,
     reinterpret_cast<std::int64_t*>(clusters->GetPointer(0)));
   if (rest.HasIdArray)
   {
@@ -196,18 +341,25 @@ int vtkMGMFilter::RequestData(vtkInformation* request,
   }
 
   output->ShallowCopy(input);
-  output->GetPointData()->AddArray(ids);
-  output->GetPointData()->AddArray(weights);
-  output->GetPointData()->AddArray(clusters);
+  vtkDataSetAttributes* outAttributes = vertexNodes
+    ? static_cast<vtkDataSetAttributes*>(output->GetPointData())
+    : static_cast<vtkDataSetAttributes*>(output->GetCellData());
+  outAttributes->AddArray(ids);
+  outAttributes->AddArray(weights);
+  outAttributes->AddArray(clusters);
   return 1;
 }
 
 void vtkMGMFilter::PrintSelf(ostream& os, vtkIndent indent)
 {
+  static const char* modes[] = { "Nearest", "Count", "Interval", "AtLeast", "NonPlanar", "InsideVolume" };
+  static const char* unreached[] = { "Static", "NearestParticle", "Error" };
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Mode: " << (this->Mode == NEAREST ? "Nearest" : "Count") << "\n";
+  os << indent << "Mode: " << modes[this->Mode] << "\n";
   os << indent << "Count: " << this->Count << "\n";
-  os << indent
-     << "InfluenceArrayName: " << (this->InfluenceArrayName ? this->InfluenceArrayName : "(none)")
-     << "\n";
+  os << indent << "Interval: " << this->Interval[0] << " " << this->Interval[1] << "\n";
+  os << indent << "RelativeInterval: " << this->RelativeInterval << "\n";
+  os << indent << "Unreached: " << unreached[this->Unreached] << "\n";
+  os << indent << "InfluenceArrayName: "
+     << (this->InfluenceArrayName ? this->InfluenceArrayName : "(none)") << "\n";
 }

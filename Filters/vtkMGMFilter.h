@@ -3,18 +3,30 @@
  * @class   vtkMGMFilter
  * @brief   Filtering step of the geometrical mapping (paper 4.1.2).
  *
- * Multiplies the flood's weights by each particle's coefficient (point array
- * `Influence` on the particles, default 1; Figure 3) and keeps, for every node, a subset
- * of the particles: the nearest one (the "one particle per vertex" of Table 1) or the
- * Count best.
+ * Multiplies the flood's weights by each particle's coefficient (point array `Influence`
+ * on the particles, default 1; Figure 3), then keeps for every node a subset of its
+ * candidates, by one of the rules of Table 1:
+ *  - NEAREST: the particle of least weight ("one particle per vertex");
+ *  - COUNT: the Count best ("distance based");
+ *  - INTERVAL: the weights within [Low, High] — relative to the node's best weight
+ *    (weight - best, RelativeInterval on, default) or absolute;
+ *  - AT_LEAST: the interval's particles, completed with the next best up to Count
+ *    (Figure 7 keeps at least 10 and at least 24);
+ *  - NON_PLANAR: the 4 best that are not coplanar at rest, coplanar candidates skipped
+ *    (CGAL's exact orientation predicate; SOFA's barycentric mapping);
+ *  - INSIDE_VOLUME: the candidates lying inside the volumes around the node (the
+ *    volumes sharing the vertex, or the volume itself; Müller et al. 2005).
+ * A node left with no particle (unreached by the flood, or emptied by the rule) is
+ * handled as Unreached says: STATIC (it keeps no particle and does not move, default),
+ * NEAREST_PARTICLE (it takes the geometrically nearest particle at rest) or ERROR.
  *
  * Port 0: the output of vtkMGMFlood. Port 1 (optional): the particles, read at their
  * first time step for the coefficients.
  *
- * Output: the input plus point arrays `MGM_ParticleIds` (Count components, ParticleId
- * values ascending by scaled weight, -1 padded), `MGM_Weights` (scaled weights, -1
- * padded) and `MGM_Cluster` (nodes with the same particle set share an id, numbered in
- * order of first appearance).
+ * Output: the input plus `MGM_ParticleIds` (ParticleId values ascending by scaled
+ * weight, -1 padded), `MGM_Weights` (scaled weights, -1 padded) and `MGM_Cluster` (nodes
+ * with the same particle set share an id, numbered in order of first appearance), on the
+ * flood's attributes (point data for vertex nodes, cell data for volume nodes).
  *
  * @sa vtkMGMFlood vtkMGMMotionMap
  */
@@ -33,22 +45,60 @@ public:
 
   enum ModeType
   {
-    NEAREST = 0, ///< the particle of minimal weight
-    COUNT = 1,   ///< exactly Count particles (fewer where the flood reached fewer)
+    NEAREST = 0,
+    COUNT = 1,
+    INTERVAL = 2,
+    AT_LEAST = 3,
+    NON_PLANAR = 4,
+    INSIDE_VOLUME = 5,
+  };
+  enum UnreachedType
+  {
+    STATIC = 0,
+    NEAREST_PARTICLE = 1,
+    ERROR = 2,
   };
 
   ///@{
   /// Which particles each node keeps. Default NEAREST.
-  vtkSetClampMacro(Mode, int, NEAREST, COUNT);
+  vtkSetClampMacro(Mode, int, NEAREST, INSIDE_VOLUME);
   vtkGetMacro(Mode, int);
   void SetModeToNearest() { this->SetMode(NEAREST); }
   void SetModeToCount() { this->SetMode(COUNT); }
+  void SetModeToInterval() { this->SetMode(INTERVAL); }
+  void SetModeToAtLeast() { this->SetMode(AT_LEAST); }
+  void SetModeToNonPlanar() { this->SetMode(NON_PLANAR); }
+  void SetModeToInsideVolume() { this->SetMode(INSIDE_VOLUME); }
   ///@}
 
   ///@{
-  /// K for the COUNT mode; at most the flood's MaximumNumberOfParticles. Default 4.
-  vtkSetClampMacro(Count, int, 1, VTK_INT_MAX);
+  /// K for COUNT and AT_LEAST; at most the flood's MaximumNumberOfParticles. Default 4;
+  /// values below 1 are raised to 1 with a warning.
+  void SetCount(int count);
   vtkGetMacro(Count, int);
+  ///@}
+
+  ///@{
+  /// The weight interval of INTERVAL and AT_LEAST. Default [0, 0]: with RelativeInterval
+  /// on, the particles tied with the best.
+  vtkSetVector2Macro(Interval, double);
+  vtkGetVector2Macro(Interval, double);
+  ///@}
+
+  ///@{
+  /// On (default): the interval bounds weight - best weight of the node. Off: the weight.
+  vtkSetMacro(RelativeInterval, bool);
+  vtkGetMacro(RelativeInterval, bool);
+  vtkBooleanMacro(RelativeInterval, bool);
+  ///@}
+
+  ///@{
+  /// What a node with no particle left does. Default STATIC.
+  vtkSetClampMacro(Unreached, int, STATIC, ERROR);
+  vtkGetMacro(Unreached, int);
+  void SetUnreachedToStatic() { this->SetUnreached(STATIC); }
+  void SetUnreachedToNearestParticle() { this->SetUnreached(NEAREST_PARTICLE); }
+  void SetUnreachedToError() { this->SetUnreached(ERROR); }
   ///@}
 
   ///@{
@@ -72,6 +122,9 @@ protected:
 
   int Mode = NEAREST;
   int Count = 4;
+  double Interval[2] = { 0.0, 0.0 };
+  bool RelativeInterval = true;
+  int Unreached = STATIC;
   char* InfluenceArrayName = nullptr;
 
 private:

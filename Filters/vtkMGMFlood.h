@@ -3,18 +3,36 @@
  * @class   vtkMGMFlood
  * @brief   Weighting step of the geometrical mapping (paper 4.1.1).
  *
- * Gives every (node, particle) pair a weight and keeps the K best particles of each node.
- * Nodes are the mesh vertices. The geometric metric weighs a pair by the Euclidean
- * distance between the vertex and the particle at rest (the particles' first time step).
+ * Gives every (node, particle) pair a weight and keeps the K best particles of each node
+ * (early termination, 4.1.2). Nodes are the mesh vertices (NodeDimension 0, output on
+ * point data) or its volumes (NodeDimension 3, output on cell data).
  *
- * Port 0: the volumetric mesh (vtkUnstructuredGrid). Port 1: the particles (any
- * vtkPointSet, temporal or not; optional point array `ParticleId`).
+ * Metrics:
+ *  - GEOMETRIC: the Euclidean distance between the node (vertex, or volume centroid) and
+ *    the particle at rest (the particles' first time step).
+ *  - TOPOLOGICAL: a Dijkstra flood over the cell graph (nodes of dimension i, arcs the
+ *    adjacencies through cells of dimension j, ArcDimension) from each particle's roots;
+ *    every arc weighs 1, roots 0 (Figure 2).
+ *  - HYBRID: the same flood with geometric arc weights: the arc's length (distance
+ *    between its two nodes) by default, or the mean of a named node array
+ *    (ArcWeightArrayName, e.g. cell volumes); NodeWeightArrayName adds a node's value to
+ *    every path entering it; roots weigh their distance to the particle.
+ * Roots (topological and hybrid): the nearest node (NEAREST_VERTEX), the NumberOfRoots
+ * nearest nodes (NEAREST_VERTICES), or the nodes of the volume containing the particle
+ * (ENCLOSING_CELL; a particle outside the mesh falls back to its nearest node, with a
+ * warning that names it). Minimal weights win when several paths reach a node.
  *
- * Output: the mesh with point arrays `MGM_FloodIds` (K components: ParticleId values,
- * ascending by weight, -1 padded) and `MGM_FloodWeights` (K components, -1 padded), and
- * field arrays `MGM_RestParticles` / `MGM_RestParticleIds` (the rest shape the later
- * stages measure displacements from). The output carries no TIME_STEPS: moving in time
- * never re-executes the flood.
+ * Port 0: the volumetric mesh (vtkUnstructuredGrid: tetrahedra, hexahedra, wedges,
+ * pyramids, voxels, polyhedra; other cells are left out of the graph). Port 1: the
+ * particles (any vtkPointSet, temporal or not; optional point array `ParticleId`).
+ *
+ * Output: the mesh with `MGM_FloodIds` (K components: ParticleId values, ascending by
+ * weight, -1 padded) and `MGM_FloodWeights` (-1 padded); with WeightParticleId >= 0,
+ * `MGM_ParticleWeight`: that particle's whole weight field, -1 where it does not reach
+ * (Figure 3's view). Field data `MGM_RestParticles` / `MGM_RestParticleIds` carry the rest
+ * shape downstream. The output carries no TIME_STEPS: moving in time never re-executes
+ * the flood. Nodes that no particle reaches (a component without particles, a cut-off)
+ * are reported with a warning; vtkMGMFilter decides how they move.
  *
  * @sa vtkMGMFilter vtkMGMMotionMap
  */
@@ -33,36 +51,101 @@ public:
 
   enum MetricType
   {
-    GEOMETRIC = 0, ///< Euclidean distance vertex -> particle at rest
+    GEOMETRIC = 0,
+    TOPOLOGICAL = 1,
+    HYBRID = 2,
+  };
+  enum RootModeType
+  {
+    NEAREST_VERTEX = 0,
+    NEAREST_VERTICES = 1,
+    ENCLOSING_CELL = 2,
   };
 
   ///@{
   /// The weight of a (node, particle) pair. Default GEOMETRIC.
-  vtkSetClampMacro(Metric, int, GEOMETRIC, GEOMETRIC);
+  vtkSetClampMacro(Metric, int, GEOMETRIC, HYBRID);
   vtkGetMacro(Metric, int);
   void SetMetricToGeometric() { this->SetMetric(GEOMETRIC); }
+  void SetMetricToTopological() { this->SetMetric(TOPOLOGICAL); }
+  void SetMetricToHybrid() { this->SetMetric(HYBRID); }
   ///@}
 
   ///@{
-  /// K, the number of best particles kept for each node (early termination, 4.1.2).
-  /// Default 8, at least 1.
-  vtkSetClampMacro(MaximumNumberOfParticles, int, 1, VTK_INT_MAX);
+  /// Dimension of the graph's nodes: 0 (vertices, default) or 3 (volumes).
+  vtkSetMacro(NodeDimension, int);
+  vtkGetMacro(NodeDimension, int);
+  ///@}
+
+  ///@{
+  /// Dimension of the cells that make two nodes adjacent: for vertex nodes 1 (edges,
+  /// default), 2 (faces) or 3 (volumes); for volume nodes 0 (vertices), 1 (edges) or
+  /// 2 (faces). Another pair is refused with a message.
+  vtkSetMacro(ArcDimension, int);
+  vtkGetMacro(ArcDimension, int);
+  ///@}
+
+  ///@{
+  /// HYBRID: name of a node array (point data for vertex nodes, cell data for volume
+  /// nodes) whose mean over an arc's two nodes is the arc's weight. Default none: the
+  /// arc's length.
+  vtkSetStringMacro(ArcWeightArrayName);
+  vtkGetStringMacro(ArcWeightArrayName);
+  ///@}
+
+  ///@{
+  /// HYBRID: name of a node array added to every path that enters the node. Default none.
+  vtkSetStringMacro(NodeWeightArrayName);
+  vtkGetStringMacro(NodeWeightArrayName);
+  ///@}
+
+  ///@{
+  /// Roots of each particle's flood (topological and hybrid). Default NEAREST_VERTEX.
+  vtkSetClampMacro(RootMode, int, NEAREST_VERTEX, ENCLOSING_CELL);
+  vtkGetMacro(RootMode, int);
+  void SetRootModeToNearestVertex() { this->SetRootMode(NEAREST_VERTEX); }
+  void SetRootModeToNearestVertices() { this->SetRootMode(NEAREST_VERTICES); }
+  void SetRootModeToEnclosingCell() { this->SetRootMode(ENCLOSING_CELL); }
+  ///@}
+
+  ///@{
+  /// k, the number of roots in NEAREST_VERTICES mode. Default 4; values below 1 are
+  /// raised to 1 with a warning.
+  void SetNumberOfRoots(int k);
+  vtkGetMacro(NumberOfRoots, int);
+  ///@}
+
+  ///@{
+  /// K, the number of best particles kept for each node. Default 8; values below 1 are
+  /// raised to 1 with a warning.
+  void SetMaximumNumberOfParticles(int k);
   vtkGetMacro(MaximumNumberOfParticles, int);
   ///@}
 
   ///@{
-  /// Pairs whose weight exceeds the cut-off are not kept (early termination).
-  /// Default -1: no cut-off. Units: those of the weight (mesh length units).
+  /// Pairs whose weight exceeds the cut-off are not kept, and the flood stops there.
+  /// Default -1: no cut-off. Units: those of the weight.
   vtkSetMacro(Cutoff, double);
   vtkGetMacro(Cutoff, double);
   ///@}
+
+  ///@{
+  /// ParticleId whose whole weight field is written as `MGM_ParticleWeight` (Figure 3).
+  /// Default -1: none.
+  vtkSetMacro(WeightParticleId, vtkIdType);
+  vtkGetMacro(WeightParticleId, vtkIdType);
+  ///@}
+
+  /// Seconds the last execution spent building the graph (adjacencies), and flooding.
+  vtkGetMacro(GraphTime, double);
+  vtkGetMacro(FloodTime, double);
 
   /// Connect the particles (port 1). Same as SetInputConnection(1, output).
   void SetSourceConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
 
 protected:
   vtkMGMFlood();
-  ~vtkMGMFlood() override = default;
+  ~vtkMGMFlood() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
@@ -70,8 +153,17 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int Metric = GEOMETRIC;
+  int NodeDimension = 0;
+  int ArcDimension = 1;
+  char* ArcWeightArrayName = nullptr;
+  char* NodeWeightArrayName = nullptr;
+  int RootMode = NEAREST_VERTEX;
+  int NumberOfRoots = 4;
   int MaximumNumberOfParticles = 8;
   double Cutoff = -1.0;
+  vtkIdType WeightParticleId = -1;
+  double GraphTime = 0.0;
+  double FloodTime = 0.0;
 
 private:
   int Passes = 0;

@@ -28,6 +28,7 @@ namespace vtk
 /// Names of the arrays the stages exchange (DESIGN.md: part of the API).
 constexpr const char* FloodIdsName = "MGM_FloodIds";
 constexpr const char* FloodWeightsName = "MGM_FloodWeights";
+constexpr const char* ParticleWeightName = "MGM_ParticleWeight";
 constexpr const char* ParticleIdsName = "MGM_ParticleIds";
 constexpr const char* WeightsName = "MGM_Weights";
 constexpr const char* ClusterName = "MGM_Cluster";

@@ -11,64 +11,150 @@
 
 namespace mgm
 {
-void SelectBest(const std::int64_t* floodIds,
-  const double* floodWeights,
-  std::size_t numberOfNodes,
-  int floodWidth,
-  const double* coefficients,
-  std::size_t numberOfParticles,
-  int count,
-  std::int64_t* ids,
-  double* weights)
+namespace
 {
-  if (count < 1)
+void CheckParameters(const SelectionInput& input, const SelectionParameters& parameters)
+{
+  const SelectionMode mode = parameters.Mode;
+  if ((mode == SelectionMode::Count || mode == SelectionMode::AtLeast) && parameters.Count < 1)
   {
-    throw Error("Count is " + std::to_string(count) +
-                ": each node must keep at least one particle; set it to 1 or more.");
+    throw Error("Count is " + std::to_string(parameters.Count) +
+      ": each node must keep at least one particle; set it to 1 or more.");
   }
-  if (coefficients)
+  if ((mode == SelectionMode::Interval || mode == SelectionMode::AtLeast) &&
+    !(parameters.Low <= parameters.High))
   {
-    for (std::size_t j = 0; j < numberOfParticles; ++j)
+    throw Error("the interval [" + std::to_string(parameters.Low) + ", " +
+      std::to_string(parameters.High) + "] is empty; give Low <= High.");
+  }
+  if (mode == SelectionMode::NonPlanar && !parameters.RestParticles)
+  {
+    throw Error("internal: NonPlanar needs the particles' rest positions");
+  }
+  if (mode == SelectionMode::InsideVolume && (!parameters.AllowedOffsets || !parameters.Allowed))
+  {
+    throw Error("internal: InsideVolume needs the particles inside each node's volumes");
+  }
+  if (input.Coefficients)
+  {
+    for (std::size_t j = 0; j < input.NumberOfParticles; ++j)
     {
-      if (!(coefficients[j] > 0.0) || !std::isfinite(coefficients[j]))
+      if (!(input.Coefficients[j] > 0.0) || !std::isfinite(input.Coefficients[j]))
       {
         throw Error("particle " + std::to_string(j) + " has influence coefficient " +
-                    std::to_string(coefficients[j]) +
-                    ": coefficients multiply the weights and must be finite and > 0.");
+          std::to_string(input.Coefficients[j]) +
+          ": coefficients multiply the weights and must be finite and > 0.");
       }
     }
   }
-  const std::int64_t n = static_cast<std::int64_t>(numberOfNodes);
-#pragma omp parallel for schedule(static)
-  for (std::int64_t node = 0; node < n; ++node)
+}
+} // namespace
+
+int SelectionWidth(const SelectionInput& input, const SelectionParameters& parameters)
+{
+  switch (parameters.Mode)
   {
-    std::vector<std::pair<double, std::int64_t>> candidates;
-    candidates.reserve(floodWidth);
-    for (int k = 0; k < floodWidth; ++k)
+    case SelectionMode::Count:
+      return parameters.Count;
+    case SelectionMode::NonPlanar:
+      return 4;
+    default:
+      return std::max(input.FloodWidth, parameters.Mode == SelectionMode::AtLeast ? parameters.Count : 0);
+  }
+}
+
+void Select(const SelectionInput& input, const SelectionParameters& parameters, std::int64_t* ids,
+  double* weights)
+{
+  CheckParameters(input, parameters);
+  const int width = SelectionWidth(input, parameters);
+  const std::int64_t n = static_cast<std::int64_t>(input.NumberOfNodes);
+#pragma omp parallel
+  {
+    std::vector<std::pair<double, std::int64_t>> candidates, kept;
+    std::vector<std::int64_t> order;
+#pragma omp for schedule(static)
+    for (std::int64_t node = 0; node < n; ++node)
     {
-      const std::int64_t j = floodIds[node * floodWidth + k];
-      if (j < 0)
+      candidates.clear();
+      for (int k = 0; k < input.FloodWidth; ++k)
       {
-        continue;
+        const std::int64_t j = input.FloodIds[node * input.FloodWidth + k];
+        if (j >= 0)
+        {
+          const double c = input.Coefficients ? input.Coefficients[j] : 1.0;
+          candidates.emplace_back(input.FloodWeights[node * input.FloodWidth + k] * c, j);
+        }
       }
-      const double c = coefficients ? coefficients[j] : 1.0;
-      candidates.emplace_back(floodWeights[node * floodWidth + k] * c, j);
-    }
-    const std::size_t kept = std::min<std::size_t>(candidates.size(), count);
-    std::partial_sort(candidates.begin(), candidates.begin() + kept, candidates.end());
-    for (int k = 0; k < count; ++k)
-    {
-      const bool present = static_cast<std::size_t>(k) < kept;
-      ids[node * count + k] = present ? candidates[k].second : -1;
-      weights[node * count + k] = present ? candidates[k].first : -1.0;
+      std::sort(candidates.begin(), candidates.end());
+      kept.clear();
+      switch (parameters.Mode)
+      {
+        case SelectionMode::Count:
+          kept.assign(candidates.begin(),
+            candidates.begin() + std::min<std::size_t>(candidates.size(), parameters.Count));
+          break;
+        case SelectionMode::Interval:
+        case SelectionMode::AtLeast:
+        {
+          const double offset = parameters.Relative && !candidates.empty() ? candidates[0].first : 0.0;
+          for (std::size_t k = 0; k < candidates.size(); ++k)
+          {
+            const double w = candidates[k].first - offset;
+            const bool inside = w >= parameters.Low && w <= parameters.High;
+            const bool needed =
+              parameters.Mode == SelectionMode::AtLeast && k < static_cast<std::size_t>(parameters.Count);
+            if (inside || needed)
+            {
+              kept.push_back(candidates[k]);
+            }
+          }
+          break;
+        }
+        case SelectionMode::NonPlanar:
+        {
+          order.clear();
+          for (const auto& c : candidates)
+          {
+            order.push_back(c.second);
+          }
+          std::int64_t picked[4];
+          const int found = PickNonPlanar(parameters.RestParticles, order, picked);
+          for (const auto& c : candidates)
+          {
+            if (std::find(picked, picked + found, c.second) != picked + found)
+            {
+              kept.push_back(c);
+            }
+          }
+          break;
+        }
+        case SelectionMode::InsideVolume:
+        {
+          const std::int64_t* begin = parameters.Allowed + parameters.AllowedOffsets[node];
+          const std::int64_t* end = parameters.Allowed + parameters.AllowedOffsets[node + 1];
+          for (const auto& c : candidates)
+          {
+            if (std::binary_search(begin, end, c.second))
+            {
+              kept.push_back(c);
+            }
+          }
+          break;
+        }
+      }
+      for (int k = 0; k < width; ++k)
+      {
+        const bool present = static_cast<std::size_t>(k) < kept.size();
+        ids[node * width + k] = present ? kept[k].second : -1;
+        weights[node * width + k] = present ? kept[k].first : -1.0;
+      }
     }
   }
 }
 
-std::int64_t LabelClusters(const std::int64_t* ids,
-  std::size_t numberOfNodes,
-  int width,
-  std::int64_t* clusters)
+std::int64_t LabelClusters(
+  const std::int64_t* ids, std::size_t numberOfNodes, int width, std::int64_t* clusters)
 {
   std::map<std::vector<std::int64_t>, std::int64_t> labels;
   std::vector<std::int64_t> key;

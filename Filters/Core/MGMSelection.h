@@ -4,45 +4,79 @@
  * @brief Filtering of the weighted (node, particle) pairs, paper section 4.1.2.
  *
  * The weights of the flood are first multiplied by each particle's coefficient (the
- * paper's per-particle influence, Figure 3), then a subset of the particles is kept for
- * every node. Clusters are the sets of nodes that keep the same set of particles
- * (section 5), which Shape-Matching and RBF compute once.
+ * paper's per-particle influence, Figure 3), then a subset of each node's candidates is
+ * kept, by one of the rules of Table 1. Clusters are the sets of nodes that keep the same
+ * set of particles (section 5), which Shape-Matching and RBF compute once.
  */
 #ifndef MGMSelection_h
 #define MGMSelection_h
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace mgm
 {
+enum class SelectionMode
+{
+  Count,        ///< the Count best (Count = 1: the nearest, "one particle per vertex")
+  Interval,     ///< the weights within [Low, High] (relative: weight - best weight)
+  AtLeast,      ///< the interval's particles, completed with the next best up to Count
+  NonPlanar,    ///< the 4 best that are not coplanar at rest (SOFA's barycentric mapping)
+  InsideVolume, ///< the particles inside the volumes around the node (Müller et al. 2005)
+};
+
+struct SelectionInput
+{
+  const std::int64_t* FloodIds = nullptr;  ///< FloodWidth particle indices per node, -1 padded
+  const double* FloodWeights = nullptr;    ///< aligned with FloodIds
+  std::size_t NumberOfNodes = 0;
+  int FloodWidth = 0;
+  const double* Coefficients = nullptr;    ///< per particle index, > 0; null: all 1
+  std::size_t NumberOfParticles = 0;
+};
+
+struct SelectionParameters
+{
+  SelectionMode Mode = SelectionMode::Count;
+  int Count = 1;
+  double Low = 0.0;
+  double High = std::numeric_limits<double>::infinity();
+  bool Relative = true;                      ///< Interval/AtLeast: bounds on weight - best weight
+  const double* RestParticles = nullptr;     ///< NonPlanar: xyz at rest per particle index
+  const std::int64_t* AllowedOffsets = nullptr; ///< InsideVolume: per node, the allowed
+  const std::int64_t* Allowed = nullptr;        ///< particle indices (ascending), compressed rows
+};
+
+/// Components per node of the selection's output: Count, 4 (NonPlanar) or FloodWidth.
+int SelectionWidth(const SelectionInput& input, const SelectionParameters& parameters);
+
 /**
- * Keep, for each node, the `count` particles of smallest weight × coefficient among the
- * `floodWidth` candidates of the flood (ids -1 are absent candidates). `coefficients` is
- * indexed by particle index and may be null (all 1). Output `count` entries per node,
- * ascending by scaled weight (ties: lower particle index), padded with -1.
- * "Nearest" is count = 1. Throws mgm::Error on count < 1 or a coefficient <= 0 / NaN.
+ * Keep, for each node, the particles the rule selects among its candidates, ascending by
+ * scaled weight (ties: lower particle index), -1 padded to SelectionWidth. Throws
+ * mgm::Error on Count < 1, a coefficient <= 0 or not finite, Low > High, or a rule's
+ * missing input.
  */
-void SelectBest(const std::int64_t* floodIds,
-  const double* floodWeights,
-  std::size_t numberOfNodes,
-  int floodWidth,
-  const double* coefficients,
-  std::size_t numberOfParticles,
-  int count,
-  std::int64_t* ids,
+void Select(const SelectionInput& input, const SelectionParameters& parameters, std::int64_t* ids,
   double* weights);
+
+/**
+ * NonPlanar rule on one node: from `candidates` (particle indices, best first) pick the
+ * first, then the next distinct point, then the next not collinear, then the next not
+ * coplanar with the three (CGAL's exact orientation predicate). Returns how many were
+ * picked (4 unless the candidates are degenerate) into picked[0..3].
+ */
+int PickNonPlanar(const double* restParticles, const std::vector<std::int64_t>& candidates,
+  std::int64_t picked[4]);
 
 /**
  * Cluster id of each node: nodes whose kept particle sets are equal (as sets) share an id.
  * Ids are numbered in order of first appearance, so they are deterministic.
  * Returns the number of clusters.
  */
-std::int64_t LabelClusters(const std::int64_t* ids,
-  std::size_t numberOfNodes,
-  int width,
-  std::int64_t* clusters);
+std::int64_t LabelClusters(
+  const std::int64_t* ids, std::size_t numberOfNodes, int width, std::int64_t* clusters);
 } // namespace mgm
 
 #endif

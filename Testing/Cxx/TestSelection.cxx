@@ -13,6 +13,22 @@
 
 namespace
 {
+/// The COUNT rule through the core's Select.
+void SelectBest(const std::int64_t* floodIds, const double* floodWeights, std::size_t nodes, int width,
+  const double* coefficients, std::size_t particles, int count, std::int64_t* ids, double* weights)
+{
+  mgm::SelectionInput input;
+  input.FloodIds = floodIds;
+  input.FloodWeights = floodWeights;
+  input.NumberOfNodes = nodes;
+  input.FloodWidth = width;
+  input.Coefficients = coefficients;
+  input.NumberOfParticles = particles;
+  mgm::SelectionParameters parameters;
+  parameters.Count = count;
+  mgm::Select(input, parameters, ids, weights);
+}
+
 struct Candidates
 {
   std::vector<std::int64_t> Ids;
@@ -60,7 +76,7 @@ TEST(Selection, BestWithCoefficientsMatchesSorting)
   {
     std::vector<std::int64_t> ids(nodes * count);
     std::vector<double> weights(nodes * count);
-    mgm::SelectBest(flood.Ids.data(),
+    SelectBest(flood.Ids.data(),
       flood.Weights.data(),
       nodes,
       width,
@@ -99,10 +115,10 @@ TEST(Selection, SameResultOnOneAndTwoThreads)
   std::vector<std::int64_t> ids1(20000 * 3), ids2(20000 * 3);
   std::vector<double> w1(20000 * 3), w2(20000 * 3);
   omp_set_num_threads(1);
-  mgm::SelectBest(
+  SelectBest(
     flood.Ids.data(), flood.Weights.data(), 20000, 8, nullptr, 50, 3, ids1.data(), w1.data());
   omp_set_num_threads(2);
-  mgm::SelectBest(
+  SelectBest(
     flood.Ids.data(), flood.Weights.data(), 20000, 8, nullptr, 50, 3, ids2.data(), w2.data());
   EXPECT_EQ(ids1, ids2);
   EXPECT_EQ(w1, w2);
@@ -119,7 +135,7 @@ TEST(Selection, RejectsBadCoefficientsAndCount)
     const std::vector<double> coefficients{ 1.0, bad };
     try
     {
-      mgm::SelectBest(floodIds.data(),
+      SelectBest(floodIds.data(),
         floodWeights.data(),
         1,
         2,
@@ -136,7 +152,7 @@ TEST(Selection, RejectsBadCoefficientsAndCount)
     }
   }
   EXPECT_THROW(
-    mgm::SelectBest(
+    SelectBest(
       floodIds.data(), floodWeights.data(), 1, 2, nullptr, 2, 0, ids.data(), weights.data()),
     mgm::Error);
 }

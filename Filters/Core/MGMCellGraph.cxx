@@ -1,0 +1,240 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "MGMCellGraph.h"
+
+#include "MGMError.h"
+
+#include <algorithm>
+#include <array>
+#include <string>
+#include <utility>
+
+namespace mgm
+{
+namespace
+{
+using Pair = std::pair<std::int64_t, std::int64_t>;
+
+/// Compressed rows from undirected pairs (each listed once or more, either way round).
+Graph FromPairs(std::size_t numberOfNodes, const std::vector<Pair>& pairs)
+{
+  Graph graph;
+  graph.Offsets.assign(numberOfNodes + 1, 0);
+  for (const Pair& p : pairs)
+  {
+    ++graph.Offsets[p.first + 1];
+    ++graph.Offsets[p.second + 1];
+  }
+  for (std::size_t n = 0; n < numberOfNodes; ++n)
+  {
+    graph.Offsets[n + 1] += graph.Offsets[n];
+  }
+  std::vector<std::int64_t> fill(graph.Offsets.begin(), graph.Offsets.end() - 1);
+  std::vector<std::int64_t> targets(graph.Offsets.back());
+  for (const Pair& p : pairs)
+  {
+    targets[fill[p.first]++] = p.second;
+    targets[fill[p.second]++] = p.first;
+  }
+  // Sort and deduplicate each row, compacting in place.
+  std::int64_t write = 0;
+  for (std::size_t n = 0; n < numberOfNodes; ++n)
+  {
+    auto begin = targets.begin() + graph.Offsets[n], end = targets.begin() + graph.Offsets[n + 1];
+    std::sort(begin, end);
+    end = std::unique(begin, end);
+    graph.Offsets[n] = write;
+    for (auto it = begin; it != end; ++it)
+    {
+      targets[write++] = *it;
+    }
+  }
+  graph.Offsets[numberOfNodes] = write;
+  targets.resize(write);
+  graph.Targets = std::move(targets);
+  return graph;
+}
+
+void AllPairs(const std::vector<std::int64_t>& items, std::vector<Pair>& pairs)
+{
+  for (std::size_t a = 0; a < items.size(); ++a)
+  {
+    for (std::size_t b = a + 1; b < items.size(); ++b)
+    {
+      if (items[a] != items[b])
+      {
+        pairs.emplace_back(items[a], items[b]);
+      }
+    }
+  }
+}
+
+/// Each cell's items (edges, faces as sorted keys), then cells sharing an item become pairs.
+template <typename Key, typename KeysOfCell>
+std::vector<Pair> CellsSharing(const VolumeCells& cells, KeysOfCell keysOf)
+{
+  std::vector<std::pair<Key, std::int64_t>> records;
+  std::vector<Key> keys;
+  for (std::size_t c = 0; c < cells.NumberOfCells(); ++c)
+  {
+    keys.clear();
+    keysOf(c, keys);
+    std::sort(keys.begin(), keys.end());
+    keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+    for (const Key& k : keys)
+    {
+      records.emplace_back(k, static_cast<std::int64_t>(c));
+    }
+  }
+  std::sort(records.begin(), records.end());
+  std::vector<Pair> pairs;
+  std::vector<std::int64_t> group;
+  for (std::size_t r = 0; r < records.size();)
+  {
+    std::size_t end = r;
+    group.clear();
+    while (end < records.size() && records[end].first == records[r].first)
+    {
+      group.push_back(records[end++].second);
+    }
+    AllPairs(group, pairs);
+    r = end;
+  }
+  return pairs;
+}
+
+/// Visit the edges (sides of the faces) of cell c as ordered pairs (low, high).
+template <typename Visit>
+void ForEachEdge(const VolumeCells& cells, std::size_t c, Visit visit)
+{
+  for (std::int64_t f = cells.CellFaceOffsets[c]; f < cells.CellFaceOffsets[c + 1]; ++f)
+  {
+    const std::int64_t begin = cells.FaceOffsets[f], end = cells.FaceOffsets[f + 1];
+    for (std::int64_t i = begin; i < end; ++i)
+    {
+      const std::int64_t a = cells.FacePoints[i];
+      const std::int64_t b = cells.FacePoints[i + 1 < end ? i + 1 : begin];
+      if (a != b)
+      {
+        visit(std::min(a, b), std::max(a, b));
+      }
+    }
+  }
+}
+
+/// A face's key: its three smallest point ids (enough to tell faces of a conforming mesh apart).
+std::array<std::int64_t, 3> FaceKey(const VolumeCells& cells, std::int64_t f)
+{
+  std::vector<std::int64_t> ids(
+    cells.FacePoints.begin() + cells.FaceOffsets[f], cells.FacePoints.begin() + cells.FaceOffsets[f + 1]);
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  std::array<std::int64_t, 3> key{ -1, -1, -1 };
+  for (std::size_t i = 0; i < std::min<std::size_t>(3, ids.size()); ++i)
+  {
+    key[i] = ids[i];
+  }
+  return key;
+}
+} // namespace
+
+std::vector<std::int64_t> VolumeCells::CellPoints(std::size_t c) const
+{
+  std::vector<std::int64_t> ids(FacePoints.begin() + FaceOffsets[CellFaceOffsets[c]],
+    FacePoints.begin() + FaceOffsets[CellFaceOffsets[c + 1]]);
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  return ids;
+}
+
+Graph BuildCellGraph(const VolumeCells& cells, int nodeDimension, int arcDimension)
+{
+  std::vector<Pair> pairs;
+  if (nodeDimension == 0 && arcDimension == 1)
+  {
+    for (std::size_t c = 0; c < cells.NumberOfCells(); ++c)
+    {
+      ForEachEdge(cells, c, [&](std::int64_t a, std::int64_t b) { pairs.emplace_back(a, b); });
+    }
+    return FromPairs(cells.NumberOfPoints, pairs);
+  }
+  if (nodeDimension == 0 && (arcDimension == 2 || arcDimension == 3))
+  {
+    std::vector<std::int64_t> ids;
+    for (std::size_t c = 0; c < cells.NumberOfCells(); ++c)
+    {
+      if (arcDimension == 3)
+      {
+        AllPairs(cells.CellPoints(c), pairs);
+        continue;
+      }
+      for (std::int64_t f = cells.CellFaceOffsets[c]; f < cells.CellFaceOffsets[c + 1]; ++f)
+      {
+        ids.assign(cells.FacePoints.begin() + cells.FaceOffsets[f],
+          cells.FacePoints.begin() + cells.FaceOffsets[f + 1]);
+        AllPairs(ids, pairs);
+      }
+    }
+    return FromPairs(cells.NumberOfPoints, pairs);
+  }
+  if (nodeDimension == 3 && arcDimension == 0)
+  {
+    pairs = CellsSharing<std::int64_t>(cells, [&](std::size_t c, std::vector<std::int64_t>& keys) {
+      keys = cells.CellPoints(c);
+    });
+    return FromPairs(cells.NumberOfCells(), pairs);
+  }
+  if (nodeDimension == 3 && arcDimension == 1)
+  {
+    pairs = CellsSharing<Pair>(cells, [&](std::size_t c, std::vector<Pair>& keys) {
+      ForEachEdge(cells, c, [&](std::int64_t a, std::int64_t b) { keys.emplace_back(a, b); });
+    });
+    return FromPairs(cells.NumberOfCells(), pairs);
+  }
+  if (nodeDimension == 3 && arcDimension == 2)
+  {
+    pairs = CellsSharing<std::array<std::int64_t, 3>>(
+      cells, [&](std::size_t c, std::vector<std::array<std::int64_t, 3>>& keys) {
+        for (std::int64_t f = cells.CellFaceOffsets[c]; f < cells.CellFaceOffsets[c + 1]; ++f)
+        {
+          keys.push_back(FaceKey(cells, f));
+        }
+      });
+    return FromPairs(cells.NumberOfCells(), pairs);
+  }
+  throw Error("nodes of dimension " + std::to_string(nodeDimension) + " with arcs of dimension " +
+    std::to_string(arcDimension) +
+    " is not a graph of the paper: vertex nodes (0) take arcs 1 (edges), 2 (faces) or 3 "
+    "(volumes); volume nodes (3) take arcs 0 (vertices), 1 (edges) or 2 (faces).");
+}
+
+std::vector<std::int64_t> ConnectedComponents(const Graph& graph, std::int64_t& numberOfComponents)
+{
+  const std::size_t n = graph.NumberOfNodes();
+  std::vector<std::int64_t> label(n, -1), stack;
+  numberOfComponents = 0;
+  for (std::size_t start = 0; start < n; ++start)
+  {
+    if (label[start] >= 0)
+    {
+      continue;
+    }
+    label[start] = numberOfComponents;
+    stack.assign(1, static_cast<std::int64_t>(start));
+    while (!stack.empty())
+    {
+      const std::int64_t v = stack.back();
+      stack.pop_back();
+      for (std::int64_t a = graph.Offsets[v]; a < graph.Offsets[v + 1]; ++a)
+      {
+        if (label[graph.Targets[a]] < 0)
+        {
+          label[graph.Targets[a]] = numberOfComponents;
+          stack.push_back(graph.Targets[a]);
+        }
+      }
+    }
+    ++numberOfComponents;
+  }
+  return label;
+}
+} // namespace mgm

@@ -1,0 +1,58 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * @file MGMCellGraph.h
+ * @brief The topological graph of paper 4.1.1: nodes are cells of dimension i, arcs the
+ * adjacencies through cells of dimension j != i.
+ *
+ * Nodes are the mesh vertices (i = 0) or its volumes (i = 3). Two vertices are adjacent
+ * when they share an edge (j = 1, the classical graph of a mesh), a face (j = 2) or a
+ * volume (j = 3); two volumes when they share a vertex (j = 0), an edge (j = 1) or a
+ * face (j = 2). The mesh is given as volumes -> faces -> points, which describes every
+ * volumetric cell type alike, polyhedra included (edges are the sides of the faces).
+ */
+#ifndef MGMCellGraph_h
+#define MGMCellGraph_h
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace mgm
+{
+/// Volumetric cells by their faces: cell c has faces CellFaceOffsets[c] .. [c+1]-1, face f
+/// has the points FacePoints[FaceOffsets[f] .. FaceOffsets[f+1]-1], in order around it.
+struct VolumeCells
+{
+  std::size_t NumberOfPoints = 0;
+  std::vector<std::int64_t> CellFaceOffsets{ 0 };
+  std::vector<std::int64_t> FaceOffsets{ 0 };
+  std::vector<std::int64_t> FacePoints;
+
+  std::size_t NumberOfCells() const { return CellFaceOffsets.size() - 1; }
+  /// The distinct points of cell c, ascending.
+  std::vector<std::int64_t> CellPoints(std::size_t c) const;
+};
+
+/// An undirected graph in compressed rows: the neighbours of node n are
+/// Targets[Offsets[n] .. Offsets[n+1]-1], ascending, without repetition or n itself.
+struct Graph
+{
+  std::vector<std::int64_t> Offsets{ 0 };
+  std::vector<std::int64_t> Targets;
+
+  std::size_t NumberOfNodes() const { return Offsets.size() - 1; }
+  std::size_t NumberOfArcs() const { return Targets.size(); } ///< directed: twice the edges
+};
+
+/**
+ * Build the graph whose nodes have dimension `nodeDimension` (0 or 3) and whose arcs go
+ * through cells of dimension `arcDimension` (1-3 for vertices, 0-2 for volumes).
+ * Throws mgm::Error for another pair.
+ */
+Graph BuildCellGraph(const VolumeCells& cells, int nodeDimension, int arcDimension);
+
+/// Connected components of a graph: a label per node (numbered from 0 by lowest node).
+std::vector<std::int64_t> ConnectedComponents(const Graph& graph, std::int64_t& numberOfComponents);
+} // namespace mgm
+
+#endif

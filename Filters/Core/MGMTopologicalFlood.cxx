@@ -1,0 +1,188 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "MGMTopologicalFlood.h"
+
+#include "MGMError.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <string>
+#include <tuple>
+
+namespace mgm
+{
+namespace
+{
+struct Label
+{
+  double Weight;
+  std::int64_t Particle;
+  std::int64_t Node;
+  bool operator>(const Label& o) const
+  {
+    return std::tie(Weight, Particle, Node) > std::tie(o.Weight, o.Particle, o.Node);
+  }
+};
+using MinQueue = std::priority_queue<Label, std::vector<Label>, std::greater<Label>>;
+
+double ArcCost(const FloodCosts& costs, std::int64_t arc, std::int64_t target)
+{
+  return (costs.Arcs.empty() ? 1.0 : costs.Arcs[arc]) + (costs.Nodes.empty() ? 0.0 : costs.Nodes[target]);
+}
+
+void CheckCosts(const Graph& graph, const FloodCosts& costs)
+{
+  if (!costs.Arcs.empty() && costs.Arcs.size() != graph.NumberOfArcs())
+  {
+    throw Error("internal: arc weights do not match the graph");
+  }
+  for (double w : costs.Arcs)
+  {
+    if (!(w >= 0.0) || !std::isfinite(w))
+    {
+      throw Error("an arc weight is " + std::to_string(w) +
+        ": Dijkstra's flood needs finite weights >= 0; check the arc weight array.");
+    }
+  }
+  for (double w : costs.Nodes)
+  {
+    if (!(w >= 0.0) || !std::isfinite(w))
+    {
+      throw Error("a node weight is " + std::to_string(w) +
+        ": Dijkstra's flood needs finite weights >= 0; check the node weight array.");
+    }
+  }
+}
+} // namespace
+
+void TopologicalFlood(const Graph& graph, const FloodCosts& costs,
+  const std::vector<std::vector<FloodRoot>>& roots, const FloodParameters& parameters,
+  std::int64_t* ids, double* weights)
+{
+  const int K = parameters.MaximumNumberOfParticles;
+  if (K < 1)
+  {
+    throw Error("MaximumNumberOfParticles is " + std::to_string(K) +
+      ": each node must keep at least one particle; set it to 1 or more.");
+  }
+  CheckCosts(graph, costs);
+  const bool hasCutoff = parameters.Cutoff >= 0.0;
+  const std::size_t n = graph.NumberOfNodes();
+  std::vector<int> count(n, 0);
+  std::fill(ids, ids + n * K, -1);
+  std::fill(weights, weights + n * K, -1.0);
+  auto holds = [&](std::int64_t node, std::int64_t particle) {
+    const std::int64_t* list = ids + node * K;
+    return std::find(list, list + count[node], particle) != list + count[node];
+  };
+
+  MinQueue queue;
+  for (std::size_t p = 0; p < roots.size(); ++p)
+  {
+    for (const FloodRoot& root : roots[p])
+    {
+      if (!hasCutoff || root.Weight <= parameters.Cutoff)
+      {
+        queue.push({ root.Weight, static_cast<std::int64_t>(p), root.Node });
+      }
+    }
+  }
+  while (!queue.empty())
+  {
+    const Label label = queue.top();
+    queue.pop();
+    const std::int64_t v = label.Node;
+    if (count[v] == K || holds(v, label.Particle))
+    {
+      continue; // full, or this particle already settled here with a smaller weight
+    }
+    ids[v * K + count[v]] = label.Particle;
+    weights[v * K + count[v]] = label.Weight;
+    ++count[v];
+    for (std::int64_t a = graph.Offsets[v]; a < graph.Offsets[v + 1]; ++a)
+    {
+      const std::int64_t w = graph.Targets[a];
+      if (count[w] == K)
+      {
+        continue;
+      }
+      const double weight = label.Weight + ArcCost(costs, a, w);
+      if ((hasCutoff && weight > parameters.Cutoff) || holds(w, label.Particle))
+      {
+        continue;
+      }
+      queue.push({ weight, label.Particle, w });
+    }
+  }
+}
+
+std::vector<double> SingleParticleFlood(
+  const Graph& graph, const FloodCosts& costs, const std::vector<FloodRoot>& roots)
+{
+  CheckCosts(graph, costs);
+  std::vector<double> distance(graph.NumberOfNodes(), std::numeric_limits<double>::infinity());
+  MinQueue queue;
+  for (const FloodRoot& root : roots)
+  {
+    if (root.Weight < distance[root.Node])
+    {
+      distance[root.Node] = root.Weight;
+      queue.push({ root.Weight, 0, root.Node });
+    }
+  }
+  while (!queue.empty())
+  {
+    const Label label = queue.top();
+    queue.pop();
+    if (label.Weight > distance[label.Node])
+    {
+      continue;
+    }
+    for (std::int64_t a = graph.Offsets[label.Node]; a < graph.Offsets[label.Node + 1]; ++a)
+    {
+      const std::int64_t w = graph.Targets[a];
+      const double weight = label.Weight + ArcCost(costs, a, w);
+      if (weight < distance[w])
+      {
+        distance[w] = weight;
+        queue.push({ weight, 0, w });
+      }
+    }
+  }
+  return distance;
+}
+
+std::vector<double> ArcLengths(const Graph& graph, const double* nodePositions)
+{
+  std::vector<double> lengths(graph.NumberOfArcs());
+  const std::int64_t n = static_cast<std::int64_t>(graph.NumberOfNodes());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t v = 0; v < n; ++v)
+  {
+    const double* x = nodePositions + 3 * v;
+    for (std::int64_t a = graph.Offsets[v]; a < graph.Offsets[v + 1]; ++a)
+    {
+      const double* y = nodePositions + 3 * graph.Targets[a];
+      lengths[a] = std::sqrt((x[0] - y[0]) * (x[0] - y[0]) + (x[1] - y[1]) * (x[1] - y[1]) +
+        (x[2] - y[2]) * (x[2] - y[2]));
+    }
+  }
+  return lengths;
+}
+
+std::vector<double> ArcMeans(const Graph& graph, const double* nodeValues)
+{
+  std::vector<double> means(graph.NumberOfArcs());
+  const std::int64_t n = static_cast<std::int64_t>(graph.NumberOfNodes());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t v = 0; v < n; ++v)
+  {
+    for (std::int64_t a = graph.Offsets[v]; a < graph.Offsets[v + 1]; ++a)
+    {
+      means[a] = 0.5 * (nodeValues[v] + nodeValues[graph.Targets[a]]);
+    }
+  }
+  return means;
+}
+} // namespace mgm

@@ -1,0 +1,37 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * @file vtkMGMMeshTopology.h
+ * @brief Private: a vtkUnstructuredGrid's volumetric cells as the core's VolumeCells.
+ *
+ * Every volumetric cell is described by its faces (point ids in order around each face):
+ * standard types through a face table read once per cell type from VTK's own cell
+ * classes, polyhedra through their face stream. Built once per execution, before any
+ * loop of the core.
+ */
+#ifndef vtkMGMMeshTopology_h
+#define vtkMGMMeshTopology_h
+
+#include "MGMCellGraph.h"
+
+#include <cstdint>
+#include <vector>
+
+class vtkUnstructuredGrid;
+
+namespace mgm
+{
+namespace vtk
+{
+struct MeshTopology
+{
+  VolumeCells Cells;
+  std::vector<std::int64_t> CellIds; ///< mesh cell id of each volumetric cell
+  std::vector<double> Centroids;     ///< xyz per volumetric cell: mean of its points
+};
+
+/// The volumetric cells of `mesh` (cells of another dimension are left out).
+MeshTopology ExtractMeshTopology(vtkUnstructuredGrid* mesh, const std::vector<double>& points);
+} // namespace vtk
+} // namespace mgm
+
+#endif
