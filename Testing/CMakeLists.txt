@@ -17,11 +17,13 @@ set(MGM_TEST_ENVIRONMENT
 
 # Core (no VTK): GoogleTest.
 add_executable(MGMCoreTests
+  Cxx/TestCellGraph.cxx
   Cxx/TestGeometricFlood.cxx
   Cxx/TestMotionCSV.cxx
   Cxx/TestMotionMapping.cxx
   Cxx/TestSelection.cxx
-  Cxx/TestTetrahedralization.cxx)
+  Cxx/TestTetrahedralization.cxx
+  Cxx/TestTopologicalFlood.cxx)
 target_link_libraries(MGMCoreTests PRIVATE MGM::Core GTest::gtest_main OpenMP::OpenMP_CXX)
 include(GoogleTest)
 gtest_discover_tests(MGMCoreTests TEST_PREFIX "core." PROPERTIES LABELS core)

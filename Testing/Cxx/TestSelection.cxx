@@ -187,3 +187,84 @@ TEST(Selection, ClustersAreNodesWithTheSameParticleSet)
   }
   EXPECT_EQ(count, static_cast<std::int64_t>(seen.size()));
 }
+
+namespace
+{
+mgm::SelectionInput OneNode(const std::vector<std::int64_t>& ids, const std::vector<double>& weights)
+{
+  mgm::SelectionInput input;
+  input.FloodIds = ids.data();
+  input.FloodWeights = weights.data();
+  input.NumberOfNodes = 1;
+  input.FloodWidth = static_cast<int>(ids.size());
+  input.NumberOfParticles = 10;
+  return input;
+}
+
+std::vector<std::int64_t> Kept(const mgm::SelectionInput& input, const mgm::SelectionParameters& parameters)
+{
+  const int width = mgm::SelectionWidth(input, parameters);
+  std::vector<std::int64_t> ids(width);
+  std::vector<double> weights(width);
+  mgm::Select(input, parameters, ids.data(), weights.data());
+  ids.erase(std::remove(ids.begin(), ids.end(), -1), ids.end());
+  return ids;
+}
+} // namespace
+
+TEST(Selection, IntervalRelativeAbsoluteAndAtLeast)
+{
+  const std::vector<std::int64_t> ids{ 4, 2, 7, 1, -1 };
+  const std::vector<double> weights{ 1.0, 1.5, 2.2, 3.0, -1.0 };
+  const auto input = OneNode(ids, weights);
+  mgm::SelectionParameters p;
+  p.Mode = mgm::SelectionMode::Interval;
+  p.Low = 0.0;
+  p.High = 0.6; // within 0.6 of the best (1.0)
+  EXPECT_EQ(Kept(input, p), (std::vector<std::int64_t>{ 4, 2 }));
+  p.Relative = false;
+  p.Low = 1.2;
+  p.High = 2.5; // absolute weights in [1.2, 2.5]
+  EXPECT_EQ(Kept(input, p), (std::vector<std::int64_t>{ 2, 7 }));
+  p.Mode = mgm::SelectionMode::AtLeast;
+  p.Relative = true;
+  p.Low = 0.0;
+  p.High = 0.0;
+  p.Count = 3; // only the best is in the interval: completed to 3
+  EXPECT_EQ(Kept(input, p), (std::vector<std::int64_t>{ 4, 2, 7 }));
+  p.High = 10.0; // all four in the interval: at least 3 keeps all four
+  EXPECT_EQ(Kept(input, p), (std::vector<std::int64_t>{ 4, 2, 7, 1 }));
+  p.Low = 2.0;
+  p.High = 1.0;
+  EXPECT_THROW(Kept(input, p), mgm::Error);
+}
+
+TEST(Selection, NonPlanarSkipsCoplanarCandidates)
+{
+  // particles 0-3 lie in the plane z = 0, 4 is above it; 5 repeats 0; 6 is on the line 0-1
+  const std::vector<double> rest{ 0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0, 0.3, 0.2, 1, 0, 0, 0, 2, 0, 0 };
+  const std::vector<std::int64_t> ids{ 0, 5, 6, 1, 2, 3, 4 };
+  const std::vector<double> weights{ 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7 };
+  auto input = OneNode(ids, weights);
+  input.NumberOfParticles = 7;
+  mgm::SelectionParameters p;
+  p.Mode = mgm::SelectionMode::NonPlanar;
+  p.RestParticles = rest.data();
+  // 5 coincides with 0, 6 and 1 are collinear with 0 -> 0, 6, 2 ... 3 is coplanar -> 4
+  EXPECT_EQ(Kept(input, p), (std::vector<std::int64_t>{ 0, 6, 2, 4 }));
+  std::int64_t picked[4];
+  EXPECT_EQ(mgm::PickNonPlanar(rest.data(), { 0, 1, 2, 3 }, picked), 3) << "4 coplanar points give 3";
+}
+
+TEST(Selection, InsideVolumeKeepsTheAllowedParticles)
+{
+  const std::vector<std::int64_t> ids{ 3, 8, 1, 5 };
+  const std::vector<double> weights{ 0.1, 0.2, 0.3, 0.4 };
+  auto input = OneNode(ids, weights);
+  const std::vector<std::int64_t> offsets{ 0, 2 }, allowed{ 1, 5 };
+  mgm::SelectionParameters p;
+  p.Mode = mgm::SelectionMode::InsideVolume;
+  p.AllowedOffsets = offsets.data();
+  p.Allowed = allowed.data();
+  EXPECT_EQ(Kept(input, p), (std::vector<std::int64_t>{ 1, 5 }));
+}
