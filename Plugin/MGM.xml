@@ -23,18 +23,92 @@
         <Documentation>The particles (a temporal point set); read at their first time step.</Documentation>
       </InputProperty>
       <IntVectorProperty name="Metric" command="SetMetric" number_of_elements="1" default_values="0">
-        <EnumerationDomain name="enum"><Entry value="0" text="Geometric"/></EnumerationDomain>
-        <Documentation>How a pair is weighed. Geometric: Euclidean distance (mesh length units). Default Geometric.</Documentation>
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Geometric"/>
+          <Entry value="1" text="Topological"/>
+          <Entry value="2" text="Hybrid"/>
+        </EnumerationDomain>
+        <Documentation>How a pair is weighed. Geometric: Euclidean distance to the particle at rest (mesh
+          length units). Topological: Dijkstra flood over the cell graph, every arc 1. Hybrid: the same flood
+          with geometric arc weights (arc length, or a named array). Default Geometric.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="NodeDimension" command="SetNodeDimension" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Vertices"/>
+          <Entry value="3" text="Volumes"/>
+        </EnumerationDomain>
+        <Documentation>The graph's nodes: vertices (output on point data) or volumes (cell data). Default Vertices.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ArcDimension" command="SetArcDimension" number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Vertices"/>
+          <Entry value="1" text="Edges"/>
+          <Entry value="2" text="Faces"/>
+          <Entry value="3" text="Volumes"/>
+        </EnumerationDomain>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Metric" value="0" inverse="1"/>
+        </Hints>
+        <Documentation>The cells that make two nodes adjacent: for vertex nodes Edges (default), Faces or
+          Volumes; for volume nodes Vertices, Edges or Faces.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="RootMode" command="SetRootMode" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Nearest Vertex"/>
+          <Entry value="1" text="Nearest Vertices"/>
+          <Entry value="2" text="Enclosing Cell"/>
+        </EnumerationDomain>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Metric" value="0" inverse="1"/>
+        </Hints>
+        <Documentation>Where each particle's flood starts: its nearest node, its NumberOfRoots nearest nodes, or
+          the nodes of the volume containing it (outside the mesh: the nearest node, with a warning).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NumberOfRoots" command="SetNumberOfRoots" number_of_elements="1" default_values="4">
+        <IntRangeDomain name="range" min="1" max="64"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="RootMode" value="1"/>
+        </Hints>
+        <Documentation>k, the roots per particle in Nearest Vertices mode. Default 4.</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="ArcWeightArrayName" command="SetArcWeightArrayName" number_of_elements="1"
+        default_values="" panel_visibility="advanced">
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Metric" value="2"/>
+        </Hints>
+        <Documentation>Hybrid: a node array (point data for vertex nodes, cell data for volume nodes) whose mean
+          over an arc's two nodes weighs the arc, e.g. cell volumes. Empty (default): the arc's length.</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="NodeWeightArrayName" command="SetNodeWeightArrayName" number_of_elements="1"
+        default_values="" panel_visibility="advanced">
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Metric" value="2"/>
+        </Hints>
+        <Documentation>Hybrid: a node array added to every path entering the node. Empty (default): none.</Documentation>
+      </StringVectorProperty>
       <IntVectorProperty name="MaximumNumberOfParticles" command="SetMaximumNumberOfParticles"
         number_of_elements="1" default_values="8">
         <IntRangeDomain name="range" min="1" max="64"/>
-        <Documentation>K: the number of best particles kept per vertex (early termination). Default 8.</Documentation>
+        <Documentation>K: the number of best particles kept per node (early termination). Default 8.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="Cutoff" command="SetCutoff" number_of_elements="1" default_values="-1"
         panel_visibility="advanced">
-        <Documentation>Pairs weighing more are dropped (mesh length units). Default -1: no cut-off.</Documentation>
+        <Documentation>Pairs weighing more are dropped and the flood stops there (weight units). Default -1: no
+          cut-off.</Documentation>
       </DoubleVectorProperty>
+      <IdTypeVectorProperty name="WeightParticleId" command="SetWeightParticleId" number_of_elements="1"
+        default_values="-1">
+        <Documentation>A ParticleId whose whole weight field is written as MGM_ParticleWeight, to look at how its
+          influence spreads (the paper's Figure 3). Default -1: none.</Documentation>
+      </IdTypeVectorProperty>
+      <PropertyGroup label="Graph">
+        <Property name="NodeDimension"/>
+        <Property name="ArcDimension"/>
+        <Property name="RootMode"/>
+        <Property name="NumberOfRoots"/>
+        <Property name="ArcWeightArrayName"/>
+        <Property name="NodeWeightArrayName"/>
+      </PropertyGroup>
       <Hints><ShowInMenu category="MGM"/></Hints>
     </SourceProxy>
 
@@ -61,15 +135,59 @@
         <EnumerationDomain name="enum">
           <Entry value="0" text="Nearest"/>
           <Entry value="1" text="Count"/>
+          <Entry value="2" text="Interval"/>
+          <Entry value="3" text="At Least"/>
+          <Entry value="4" text="Non Planar"/>
+          <Entry value="5" text="Inside Volume"/>
         </EnumerationDomain>
-        <Documentation>Nearest: the particle of least weight (one particle per vertex). Count: the Count best. Default Nearest.</Documentation>
+        <Documentation>Nearest: the particle of least weight. Count: the Count best. Interval: the weights in
+          Interval (relative to the node's best, or absolute). At Least: the interval's particles, completed up
+          to Count. Non Planar: the 4 best not coplanar at rest. Inside Volume: the particles inside the volumes
+          around the node. Default Nearest.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="Count" command="SetCount" number_of_elements="1" default_values="4">
         <IntRangeDomain name="range" min="1" max="64"/>
         <Hints>
-          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Mode" value="1"/>
+          <PropertyWidgetDecorator type="CompositeDecorator">
+            <Expression type="or">
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Mode" value="1"/>
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Mode" value="3"/>
+            </Expression>
+          </PropertyWidgetDecorator>
         </Hints>
-        <Documentation>Particles kept per vertex in Count mode; at most the flood's K. Default 4.</Documentation>
+        <Documentation>Particles kept per node (Count), or at least (At Least); at most the flood's K. Default 4.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Interval" command="SetInterval" number_of_elements="2" default_values="0 0">
+        <Hints>
+          <PropertyWidgetDecorator type="CompositeDecorator">
+            <Expression type="or">
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Mode" value="2"/>
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Mode" value="3"/>
+            </Expression>
+          </PropertyWidgetDecorator>
+        </Hints>
+        <Documentation>The weight interval [low, high] (weight units). Default 0 0: the particles tied with the best.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="RelativeInterval" command="SetRelativeInterval" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Hints>
+          <PropertyWidgetDecorator type="CompositeDecorator">
+            <Expression type="or">
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Mode" value="2"/>
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Mode" value="3"/>
+            </Expression>
+          </PropertyWidgetDecorator>
+        </Hints>
+        <Documentation>On: the interval bounds weight minus the node's best weight. Off: the weight. Default on.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Unreached" command="SetUnreached" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Static"/>
+          <Entry value="1" text="Nearest Particle"/>
+          <Entry value="2" text="Error"/>
+        </EnumerationDomain>
+        <Documentation>A node left with no particle: stays static (default), takes the geometrically nearest
+          particle, or is an error.</Documentation>
       </IntVectorProperty>
       <StringVectorProperty name="InfluenceArrayName" command="SetInfluenceArrayName" number_of_elements="1"
         default_values="Influence" panel_visibility="advanced">

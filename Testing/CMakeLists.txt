@@ -55,3 +55,9 @@ add_test(NAME example.elephant_demo
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/Examples/Python/elephant_demo.py"
     --frames 3 --out "${CMAKE_CURRENT_BINARY_DIR}/demo-out")
 set_tests_properties(example.elephant_demo PROPERTIES LABELS example ENVIRONMENT "${MGM_TEST_ENVIRONMENT}")
+
+# Benchmarks: executables that print figures and ratios (not tests). See README.
+add_executable(MGMBenchmarkFlood Benchmark/MGMBenchmarkFlood.cxx)
+target_link_libraries(MGMBenchmarkFlood PRIVATE MGM::Core OpenMP::OpenMP_CXX)
+target_compile_definitions(MGMBenchmarkFlood PRIVATE
+  MGM_SCIPY_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/Benchmark/scipy_flood.py")

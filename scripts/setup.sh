@@ -15,7 +15,7 @@ MGM_APT_PACKAGES=(
   cmake ninja-build g++ pkg-config
   paraview paraview-dev python3-paraview libopenmpi-dev
   libcgal-dev libcgal-demo libtet1.5-dev libeigen3-dev
-  libgtest-dev googletest python3-pytest python3-numpy python3-venv
+  libgtest-dev googletest python3-pytest python3-numpy python3-scipy python3-venv
   libosmesa6
 )
 

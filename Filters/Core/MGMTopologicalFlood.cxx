@@ -67,53 +67,79 @@ void TopologicalFlood(const Graph& graph, const FloodCosts& costs,
       ": each node must keep at least one particle; set it to 1 or more.");
   }
   CheckCosts(graph, costs);
-  const bool hasCutoff = parameters.Cutoff >= 0.0;
+  const double cutoff =
+    parameters.Cutoff >= 0.0 ? parameters.Cutoff : std::numeric_limits<double>::infinity();
   const std::size_t n = graph.NumberOfNodes();
   std::vector<int> count(n, 0);
   std::fill(ids, ids + n * K, -1);
   std::fill(weights, weights + n * K, -1.0);
-  auto holds = [&](std::int64_t node, std::int64_t particle) {
-    const std::int64_t* list = ids + node * K;
-    return std::find(list, list + count[node], particle) != list + count[node];
-  };
 
-  MinQueue queue;
+  // One Dijkstra per particle, in index order, over shared K-best lists. Particle p stops
+  // at a node whose list is full with weights <= its own: by the triangle inequality those
+  // K particles are at least as good as p everywhere beyond, and rank first on ties (their
+  // indices are lower), so the lists are exactly the K best of all particles.
+  const double infinity = std::numeric_limits<double>::infinity();
+  std::vector<double> distance(n, infinity);
+  std::vector<std::int64_t> touched;
+  using Item = std::pair<double, std::int64_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
   for (std::size_t p = 0; p < roots.size(); ++p)
   {
     for (const FloodRoot& root : roots[p])
     {
-      if (!hasCutoff || root.Weight <= parameters.Cutoff)
+      if (root.Weight <= cutoff && root.Weight < distance[root.Node])
       {
-        queue.push({ root.Weight, static_cast<std::int64_t>(p), root.Node });
+        if (distance[root.Node] == infinity)
+        {
+          touched.push_back(root.Node);
+        }
+        distance[root.Node] = root.Weight;
+        queue.push({ root.Weight, root.Node });
       }
     }
-  }
-  while (!queue.empty())
-  {
-    const Label label = queue.top();
-    queue.pop();
-    const std::int64_t v = label.Node;
-    if (count[v] == K || holds(v, label.Particle))
+    while (!queue.empty())
     {
-      continue; // full, or this particle already settled here with a smaller weight
+      const auto [d, v] = queue.top();
+      queue.pop();
+      if (d > distance[v])
+      {
+        continue; // a stale entry
+      }
+      std::int64_t* nodeIds = ids + v * K;
+      double* nodeWeights = weights + v * K;
+      if (count[v] == K && nodeWeights[K - 1] <= d)
+      {
+        continue; // pruned: K particles are at least as good here and beyond
+      }
+      int slot = count[v] < K ? count[v]++ : K - 1; // insert after equal weights (lower indices)
+      while (slot > 0 && nodeWeights[slot - 1] > d)
+      {
+        nodeWeights[slot] = nodeWeights[slot - 1];
+        nodeIds[slot] = nodeIds[slot - 1];
+        --slot;
+      }
+      nodeWeights[slot] = d;
+      nodeIds[slot] = static_cast<std::int64_t>(p);
+      for (std::int64_t a = graph.Offsets[v]; a < graph.Offsets[v + 1]; ++a)
+      {
+        const std::int64_t w = graph.Targets[a];
+        const double weight = d + ArcCost(costs, a, w);
+        if (weight < distance[w] && weight <= cutoff)
+        {
+          if (distance[w] == infinity)
+          {
+            touched.push_back(w);
+          }
+          distance[w] = weight;
+          queue.push({ weight, w });
+        }
+      }
     }
-    ids[v * K + count[v]] = label.Particle;
-    weights[v * K + count[v]] = label.Weight;
-    ++count[v];
-    for (std::int64_t a = graph.Offsets[v]; a < graph.Offsets[v + 1]; ++a)
+    for (std::int64_t v : touched)
     {
-      const std::int64_t w = graph.Targets[a];
-      if (count[w] == K)
-      {
-        continue;
-      }
-      const double weight = label.Weight + ArcCost(costs, a, w);
-      if ((hasCutoff && weight > parameters.Cutoff) || holds(w, label.Particle))
-      {
-        continue;
-      }
-      queue.push({ weight, label.Particle, w });
+      distance[v] = infinity;
     }
+    touched.clear();
   }
 }
 

@@ -6,10 +6,10 @@
  * Every particle floods the graph from its roots; the weight of a (node, particle) pair
  * is the minimal path weight (the root's own weight plus the arcs' and the entered nodes'
  * weights). Only the K best particles of each node are kept (early termination, 4.1.2):
- * one label-setting pass with a single priority queue ordered by (weight, particle,
- * node) settles the pairs in ascending order, so a node stops accepting, and stops
- * propagating, once it holds K particles. The result is exactly the K smallest weights
- * of each node (ties: lower particle index) and does not depend on threads.
+ * the particles flood one after the other over shared K-best lists, and a flood stops at
+ * a node already holding K particles at least as good (the triangle inequality shows it
+ * would enter no list beyond). The result is exactly the K smallest weights of each node
+ * (ties: lower particle index) and does not depend on threads.
  */
 #ifndef MGMTopologicalFlood_h
 #define MGMTopologicalFlood_h

@@ -55,6 +55,21 @@ def main():
             worst = max(worst, max(abs(b[c] - a[c] - shifts[int(t)][c]) for c in range(3)))
         check(worst < 1e-12, "time %g: the beam is not translated rigidly (error %g)" % (t, worst))
 
+    # the geometrical mapping's other modes through the proxies' enumerations
+    flood.Metric = "Topological"
+    flood.RootMode = "Nearest Vertices"
+    flood.NumberOfRoots = 2
+    flood.WeightParticleId = 42
+    selection.Mode = "At Least"
+    selection.Count = 2
+    selection.Interval = [0.0, 1.0]
+    UpdatePipeline(time=0.0, proxy=selection)
+    mapped = servermanager.Fetch(selection)
+    weight = mapped.GetPointData().GetArray("MGM_ParticleWeight")
+    check(weight is not None and weight.GetRange()[0] == 0.0, "MGM_ParticleWeight of particle 42")
+    check(mapped.GetPointData().GetArray("MGM_ParticleIds").GetNumberOfComponents() == 3,
+          "At Least keeps up to the flood's K components")
+
     # the animation scene sees the particles' times
     scene = GetAnimationScene()
     scene.UpdateAnimationUsingDataTimeSteps()
