@@ -83,9 +83,66 @@ void TopologicalFlood(const Graph& graph, const FloodCosts& costs,
   std::vector<std::int64_t> touched;
   using Item = std::pair<double, std::int64_t>;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  // Unit arcs and equal root weights (the topological metric): breadth-first order is
+  // Dijkstra's order, so a plain queue replaces the heap.
+  const bool unit = costs.Arcs.empty() && costs.Nodes.empty();
+  std::vector<std::int64_t> layer;
+  auto settle = [&](std::size_t p, double d, std::int64_t v) {
+    std::int64_t* nodeIds = ids + v * K;
+    double* nodeWeights = weights + v * K;
+    if (count[v] == K && nodeWeights[K - 1] <= d)
+    {
+      return false; // pruned: K particles are at least as good here and beyond
+    }
+    int slot = count[v] < K ? count[v]++ : K - 1; // insert after equal weights (lower indices)
+    while (slot > 0 && nodeWeights[slot - 1] > d)
+    {
+      nodeWeights[slot] = nodeWeights[slot - 1];
+      nodeIds[slot] = nodeIds[slot - 1];
+      --slot;
+    }
+    nodeWeights[slot] = d;
+    nodeIds[slot] = static_cast<std::int64_t>(p);
+    return true;
+  };
   for (std::size_t p = 0; p < roots.size(); ++p)
   {
-    for (const FloodRoot& root : roots[p])
+    const bool breadthFirst = unit &&
+      std::all_of(roots[p].begin(), roots[p].end(),
+        [&](const FloodRoot& r) { return r.Weight == roots[p].front().Weight; });
+    if (breadthFirst && !roots[p].empty() && roots[p].front().Weight <= cutoff)
+    {
+      layer.clear();
+      for (const FloodRoot& root : roots[p])
+      {
+        if (distance[root.Node] == infinity)
+        {
+          distance[root.Node] = root.Weight;
+          touched.push_back(root.Node);
+          layer.push_back(root.Node);
+        }
+      }
+      for (std::size_t head = 0; head < layer.size(); ++head)
+      {
+        const std::int64_t v = layer[head];
+        const double d = distance[v];
+        if (!settle(p, d, v) || d + 1.0 > cutoff)
+        {
+          continue;
+        }
+        for (std::int64_t a = graph.Offsets[v]; a < graph.Offsets[v + 1]; ++a)
+        {
+          const std::int64_t w = graph.Targets[a];
+          if (distance[w] == infinity)
+          {
+            distance[w] = d + 1.0;
+            touched.push_back(w);
+            layer.push_back(w);
+          }
+        }
+      }
+    }
+    for (const FloodRoot& root : breadthFirst ? std::vector<FloodRoot>() : roots[p])
     {
       if (root.Weight <= cutoff && root.Weight < distance[root.Node])
       {
@@ -105,21 +162,10 @@ void TopologicalFlood(const Graph& graph, const FloodCosts& costs,
       {
         continue; // a stale entry
       }
-      std::int64_t* nodeIds = ids + v * K;
-      double* nodeWeights = weights + v * K;
-      if (count[v] == K && nodeWeights[K - 1] <= d)
+      if (!settle(p, d, v))
       {
-        continue; // pruned: K particles are at least as good here and beyond
+        continue;
       }
-      int slot = count[v] < K ? count[v]++ : K - 1; // insert after equal weights (lower indices)
-      while (slot > 0 && nodeWeights[slot - 1] > d)
-      {
-        nodeWeights[slot] = nodeWeights[slot - 1];
-        nodeIds[slot] = nodeIds[slot - 1];
-        --slot;
-      }
-      nodeWeights[slot] = d;
-      nodeIds[slot] = static_cast<std::int64_t>(p);
       for (std::int64_t a = graph.Offsets[v]; a < graph.Offsets[v + 1]; ++a)
       {
         const std::int64_t w = graph.Targets[a];

@@ -53,3 +53,23 @@ def test_a_visibly_different_image_fails(tmp_path):
     small = render(elephant_frame(tmp_path, 30), tmp_path / "small.png", *(ELEPHANT_VIEW[:-2] + ["200", "150"]))
     status, output = compare(small, os.path.join(BASELINES, "elephant_direct_mapping.png"))
     assert status == 1 and "is 200x150" in output, output
+
+
+def test_weight_field_of_one_particle(tmp_path):
+    """Figure 3: the smoothly varying topological weight of one particle before filtering."""
+    import mgm
+    mesh = read_mesh("elephant.vtu")  # a port does not keep its algorithm alive
+    flood = mgm.vtkMGMFlood()
+    flood.SetInputConnection(mesh.GetOutputPort())
+    particles = particle_reader(data_file("elephant-motion.csv"))
+    flood.SetSourceConnection(particles.GetOutputPort())
+    flood.SetMetricToHybrid()
+    flood.SetMaximumNumberOfParticles(2)
+    flood.SetWeightParticleId(0)  # in a front foot: its influence climbs to the trunk
+    flood.Update()
+    weight = flood.GetOutput().GetPointData().GetArray("MGM_ParticleWeight")
+    assert weight.GetRange()[0] >= 0.0  # the elephant is connected: every vertex is reached
+    png = render(write(flood.GetOutput(), tmp_path / "weight.vtu"), tmp_path / "particle_weight_field.png",
+                 "--array", "MGM_ParticleWeight", "--range", "0", "1.05", "--up", "y", "--zoom", "0.7",
+                 "--size", "400", "300")
+    assert_matches_baseline(png, "particle_weight_field", tmp_path)
