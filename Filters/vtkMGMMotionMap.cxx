@@ -4,6 +4,7 @@
 #include "MGMMotionMapping.h"
 #include "vtkMGMPipelineHelpers.h"
 
+#include "vtkCellData.h"
 #include "vtkDoubleArray.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
@@ -107,6 +108,12 @@ int vtkMGMMotionMap::RequestData(vtkInformation* request,
     association = vtkIdTypeArray::SafeDownCast(pd->GetArray(mgm::vtk::FloodIdsName));
   }
   mgm::vtk::Particles rest;
+  if (!association && input->GetCellData()->GetArray(mgm::vtk::FloodIdsName))
+  {
+    vtkErrorMacro("MGM Motion Map: the mapping is on volumes (the flood's NodeDimension is 3); the "
+                  "motion map moves vertices: flood with NodeDimension 0 (vertices).");
+    return 0;
+  }
   if (!association || !mgm::vtk::ReadRestParticles(input->GetFieldData(), rest))
   {
     vtkErrorMacro("MGM Motion Map: the input has no "

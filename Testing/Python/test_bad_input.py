@@ -140,3 +140,11 @@ def test_motion_map_without_a_mapping(beam, tmp_path):
     errors = Errors(motion)
     assert not motion.Update()
     assert "connect the output of MGM Filter" in errors.text(), errors.text()
+
+
+def test_motion_map_refuses_a_mapping_on_volumes(beam, tmp_path):
+    chain = Chain(beam, particle_reader(good_motion(tmp_path)))
+    chain.flood.SetNodeDimension(3)
+    chain.flood.SetArcDimension(2)
+    message = failed_update(chain)
+    assert "the mapping is on volumes" in message and "NodeDimension 0" in message, message
