@@ -4,6 +4,7 @@
 add_library(MGMCore STATIC
   Core/MGMCellGraph.cxx
   Core/MGMGeometricFlood.cxx
+  Core/MGMMassInteraction.cxx
   Core/MGMMotionCSV.cxx
   Core/MGMMotionMapping.cxx
   Core/MGMNonPlanar.cxx

@@ -1,0 +1,487 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "MGMMassInteraction.h"
+
+#include "MGMError.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace mgm
+{
+namespace
+{
+/// For every mass, its links and the sign of the link's force on it (+1 as A, -1 as B).
+struct Incidence
+{
+  std::vector<std::int64_t> Offsets, Links;
+  std::vector<double> Signs;
+
+  explicit Incidence(const MassNetwork& network)
+  {
+    const std::size_t n = network.Size();
+    Offsets.assign(n + 1, 0);
+    for (const MassLink& l : network.Links)
+    {
+      ++Offsets[l.A + 1];
+      ++Offsets[l.B + 1];
+    }
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      Offsets[i + 1] += Offsets[i];
+    }
+    Links.resize(Offsets[n]);
+    Signs.resize(Offsets[n]);
+    std::vector<std::int64_t> fill(Offsets.begin(), Offsets.end() - 1);
+    for (std::size_t k = 0; k < network.Links.size(); ++k)
+    {
+      const MassLink& l = network.Links[k];
+      Links[fill[l.A]] = static_cast<std::int64_t>(k);
+      Signs[fill[l.A]++] = 1.0;
+      Links[fill[l.B]] = static_cast<std::int64_t>(k);
+      Signs[fill[l.B]++] = -1.0;
+    }
+  }
+};
+
+/// Rodrigues' rotation of v about the unit axis by angle.
+void Rotate(const double axis[3], double angle, const double v[3], double out[3])
+{
+  const double c = std::cos(angle), s = std::sin(angle);
+  const double dot = axis[0] * v[0] + axis[1] * v[1] + axis[2] * v[2];
+  const double cross[3] = { axis[1] * v[2] - axis[2] * v[1], axis[2] * v[0] - axis[0] * v[2],
+    axis[0] * v[1] - axis[1] * v[0] };
+  for (int k = 0; k < 3; ++k)
+  {
+    out[k] = v[k] * c + cross[k] * s + axis[k] * dot * (1.0 - c);
+  }
+}
+
+void Drive(const MassDrive& drive, const double* x0, double t, double* x, double* v)
+{
+  double axis[3] = { drive.Axis[0], drive.Axis[1], drive.Axis[2] };
+  const double norm = std::sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
+  for (double& a : axis)
+  {
+    a = norm > 0 ? a / norm : 0.0;
+  }
+  const double r0[3] = { x0[0] - drive.Center[0], x0[1] - drive.Center[1], x0[2] - drive.Center[2] };
+  double r[3];
+  Rotate(axis, drive.AngularVelocity * t, r0, r);
+  const double w = drive.AngularVelocity;
+  for (int k = 0; k < 3; ++k)
+  {
+    x[k] = drive.Center[k] + r[k] + drive.Velocity[k] * t;
+  }
+  v[0] = drive.Velocity[0] + w * (axis[1] * r[2] - axis[2] * r[1]);
+  v[1] = drive.Velocity[1] + w * (axis[2] * r[0] - axis[0] * r[2]);
+  v[2] = drive.Velocity[2] + w * (axis[0] * r[1] - axis[1] * r[0]);
+}
+
+double Length(const std::vector<double>& x, std::int64_t a, std::int64_t b)
+{
+  const double d[3] = { x[3 * b] - x[3 * a], x[3 * b + 1] - x[3 * a + 1], x[3 * b + 2] - x[3 * a + 2] };
+  return std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+}
+
+class Integrator
+{
+public:
+  Integrator(const MassNetwork& network, const SimulationParameters& parameters)
+    : Network(network)
+    , Parameters(parameters)
+    , Links(network)
+    , Rest(network.Links.size())
+    , Intact(network.Links.size(), 1)
+    , LinkForces(3 * network.Links.size())
+    , Accelerations(3 * network.Size())
+  {
+    X = network.Positions;
+    V = network.Velocities.empty() ? std::vector<double>(X.size(), 0.0) : network.Velocities;
+    for (std::size_t k = 0; k < network.Links.size(); ++k)
+    {
+      const MassLink& l = network.Links[k];
+      Rest[k] = l.RestLength >= 0 ? l.RestLength : Length(X, l.A, l.B);
+    }
+    ApplyDrives(0.0);
+    ComputeAccelerations(V);
+  }
+
+  /// One velocity Verlet step; links that break are appended to `broken`.
+  void Step(double t, std::vector<std::int64_t>& broken)
+  {
+    const double dt = Parameters.TimeStep;
+    const std::int64_t n = static_cast<std::int64_t>(Network.Size());
+#pragma omp parallel for schedule(static)
+    for (std::int64_t i = 0; i < n; ++i)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        V[3 * i + k] += 0.5 * dt * Accelerations[3 * i + k];
+        X[3 * i + k] += dt * V[3 * i + k];
+      }
+    }
+    ApplyDrives(t + dt);
+    UpdateLinks(broken);
+    ComputeAccelerations(V);
+#pragma omp parallel for schedule(static)
+    for (std::int64_t i = 0; i < n; ++i)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        V[3 * i + k] += 0.5 * dt * Accelerations[3 * i + k];
+      }
+    }
+    ApplyDrives(t + dt);
+  }
+
+  std::vector<double> X, V;
+  std::vector<char> Intact;
+
+private:
+  bool Driven(std::size_t i) const
+  {
+    return !Network.DriveOfMass.empty() && Network.DriveOfMass[i] >= 0;
+  }
+
+  void ApplyDrives(double t)
+  {
+    if (Network.DriveOfMass.empty())
+    {
+      return;
+    }
+    for (std::size_t i = 0; i < Network.Size(); ++i)
+    {
+      if (Driven(i))
+      {
+        Drive(Network.Drives[Network.DriveOfMass[i]], &Network.Positions[3 * i], t, &X[3 * i], &V[3 * i]);
+      }
+    }
+  }
+
+  /// Breaking (the link is removed for good) and plastic yield (the rest length follows).
+  void UpdateLinks(std::vector<std::int64_t>& broken)
+  {
+    for (std::size_t k = 0; k < Network.Links.size(); ++k)
+    {
+      const MassLink& l = Network.Links[k];
+      if (!Intact[k] || Rest[k] <= 0.0)
+      {
+        continue;
+      }
+      const double length = Length(X, l.A, l.B);
+      const double elongation = length / Rest[k] - 1.0;
+      if (l.BreakingElongation > 0.0 && std::abs(elongation) > l.BreakingElongation)
+      {
+        Intact[k] = 0;
+        broken.push_back(static_cast<std::int64_t>(k));
+      }
+      else if (l.PlasticYield > 0.0 && std::abs(elongation) > l.PlasticYield)
+      {
+        Rest[k] = length / (1.0 + std::copysign(l.PlasticYield, elongation));
+      }
+    }
+  }
+
+  void ComputeAccelerations(const std::vector<double>& velocities)
+  {
+    const std::int64_t links = static_cast<std::int64_t>(Network.Links.size());
+#pragma omp parallel for schedule(static)
+    for (std::int64_t k = 0; k < links; ++k)
+    {
+      const MassLink& l = Network.Links[k];
+      double* f = &LinkForces[3 * k];
+      f[0] = f[1] = f[2] = 0.0;
+      if (!Intact[k])
+      {
+        continue;
+      }
+      const double d[3] = { X[3 * l.B] - X[3 * l.A], X[3 * l.B + 1] - X[3 * l.A + 1], X[3 * l.B + 2] - X[3 * l.A + 2] };
+      const double length = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+      if (length == 0.0)
+      {
+        continue;
+      }
+      double closing = 0.0;
+      for (int c = 0; c < 3; ++c)
+      {
+        closing += (velocities[3 * l.B + c] - velocities[3 * l.A + c]) * d[c] / length;
+      }
+      const double magnitude = l.Stiffness * (length - Rest[k]) + l.Damping * closing;
+      for (int c = 0; c < 3; ++c)
+      {
+        f[c] = magnitude * d[c] / length; // on A, towards B when stretched
+      }
+    }
+    const std::int64_t n = static_cast<std::int64_t>(Network.Size());
+#pragma omp parallel for schedule(static)
+    for (std::int64_t i = 0; i < n; ++i)
+    {
+      double* a = &Accelerations[3 * i];
+      if (Driven(i))
+      {
+        a[0] = a[1] = a[2] = 0.0;
+        continue;
+      }
+      double f[3] = { 0, 0, 0 };
+      for (std::int64_t e = Links.Offsets[i]; e < Links.Offsets[i + 1]; ++e)
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          f[c] += Links.Signs[e] * LinkForces[3 * Links.Links[e] + c];
+        }
+      }
+      const double m = Network.Masses[i];
+      if (Network.Floor && X[3 * i + 2] < Network.FloorHeight)
+      {
+        f[2] += Network.FloorStiffness * (Network.FloorHeight - X[3 * i + 2]) -
+          Network.FloorDamping * velocities[3 * i + 2];
+      }
+      for (int c = 0; c < 3; ++c)
+      {
+        a[c] = f[c] / m + Network.Gravity[c];
+      }
+    }
+  }
+
+  const MassNetwork& Network;
+  const SimulationParameters& Parameters;
+  Incidence Links;
+  std::vector<double> Rest;
+  std::vector<double> LinkForces, Accelerations;
+};
+} // namespace
+
+double StabilityBound(const MassNetwork& network)
+{
+  std::vector<double> stiffness(network.Size(), 0.0), damping(network.Size(), 0.0);
+  for (const MassLink& l : network.Links)
+  {
+    for (std::int64_t i : { l.A, l.B })
+    {
+      stiffness[i] += l.Stiffness;
+      damping[i] += l.Damping;
+    }
+  }
+  double omega2 = 0.0, gamma = 0.0;
+  for (std::size_t i = 0; i < network.Size(); ++i)
+  {
+    if (!network.DriveOfMass.empty() && network.DriveOfMass[i] >= 0)
+    {
+      continue;
+    }
+    const double floorK = network.Floor ? network.FloorStiffness : 0.0;
+    const double floorC = network.Floor ? network.FloorDamping : 0.0;
+    omega2 = std::max(omega2, (2.0 * stiffness[i] + floorK) / network.Masses[i]);
+    gamma = std::max(gamma, (2.0 * damping[i] + floorC) / network.Masses[i]);
+  }
+  const double infinity = std::numeric_limits<double>::infinity();
+  return std::min(omega2 > 0 ? 2.0 / std::sqrt(omega2) : infinity, gamma > 0 ? 2.0 / gamma : infinity);
+}
+
+void CheckNetwork(const MassNetwork& network, const SimulationParameters& parameters)
+{
+  const std::size_t n = network.Size();
+  if (n == 0)
+  {
+    throw Error("the network has no masses: give at least one (a lattice, samples, or 'mass' lines).");
+  }
+  if (network.Positions.size() != 3 * n || (!network.Velocities.empty() && network.Velocities.size() != 3 * n) ||
+    (!network.DriveOfMass.empty() && network.DriveOfMass.size() != n))
+  {
+    throw Error("internal: the network's arrays do not match its number of masses");
+  }
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    if (!(network.Masses[i] > 0.0) || !std::isfinite(network.Masses[i]))
+    {
+      throw Error("mass " + std::to_string(i) + " is " + std::to_string(network.Masses[i]) +
+        " kg: masses must be finite and > 0.");
+    }
+    if (!network.DriveOfMass.empty() && network.DriveOfMass[i] >= static_cast<int>(network.Drives.size()))
+    {
+      throw Error("internal: mass " + std::to_string(i) + " refers to a missing drive");
+    }
+  }
+  for (std::size_t k = 0; k < network.Links.size(); ++k)
+  {
+    const MassLink& l = network.Links[k];
+    const std::string name = "link " + std::to_string(k) + " (" + std::to_string(l.A) + "-" + std::to_string(l.B) + ")";
+    if (l.A < 0 || l.B < 0 || static_cast<std::size_t>(l.A) >= n || static_cast<std::size_t>(l.B) >= n || l.A == l.B)
+    {
+      throw Error(name + " does not join two different masses of the " + std::to_string(n) + ".");
+    }
+    if (!(l.Stiffness >= 0.0) || !std::isfinite(l.Stiffness) || !(l.Damping >= 0.0) || !std::isfinite(l.Damping))
+    {
+      throw Error(name + " has stiffness " + std::to_string(l.Stiffness) + " and damping " +
+        std::to_string(l.Damping) + ": both must be finite and >= 0.");
+    }
+  }
+  if (!(parameters.TimeStep > 0.0) || parameters.StepsPerOutput < 1 || parameters.NumberOfOutputs < 1)
+  {
+    throw Error("the time step must be > 0 and the steps per output and number of outputs >= 1.");
+  }
+  const double bound = StabilityBound(network);
+  if (parameters.TimeStep >= bound)
+  {
+    std::ostringstream message;
+    message << "the time step " << parameters.TimeStep << " s is beyond the integrator's stability bound "
+            << bound << " s for this network (2 / the highest frequency of its stiffest, lightest masses): use a "
+            << "time step below " << bound << " s, or softer links, or heavier masses.";
+    throw Error(message.str());
+  }
+}
+
+Motion Simulate(const MassNetwork& network, const SimulationParameters& parameters)
+{
+  CheckNetwork(network, parameters);
+  Integrator integrator(network, parameters);
+  Motion motion;
+  std::vector<std::int64_t> pending;
+  double t = 0.0;
+  for (int frame = 0; frame < parameters.NumberOfOutputs; ++frame)
+  {
+    if (frame > 0)
+    {
+      for (int s = 0; s < parameters.StepsPerOutput; ++s)
+      {
+        integrator.Step(t, pending);
+        t = (static_cast<double>(frame - 1) * parameters.StepsPerOutput + s + 1) * parameters.TimeStep;
+      }
+    }
+    const double time = static_cast<double>(frame) * parameters.StepsPerOutput * parameters.TimeStep;
+    for (std::int64_t k : pending)
+    {
+      motion.Broken.push_back({ network.Links[k].A, network.Links[k].B, time });
+    }
+    pending.clear();
+    motion.Times.push_back(time);
+    motion.Positions.push_back(integrator.X);
+    motion.Velocities.push_back(integrator.V);
+    motion.Intact.push_back(integrator.Intact);
+  }
+  return motion;
+}
+
+double Energy(const MassNetwork& network, const std::vector<double>& positions,
+  const std::vector<double>& velocities, const std::vector<char>& intact)
+{
+  double energy = 0.0;
+  for (std::size_t i = 0; i < network.Size(); ++i)
+  {
+    const double m = network.Masses[i];
+    for (int c = 0; c < 3; ++c)
+    {
+      energy += 0.5 * m * velocities[3 * i + c] * velocities[3 * i + c] - m * network.Gravity[c] * positions[3 * i + c];
+    }
+    if (network.Floor && positions[3 * i + 2] < network.FloorHeight)
+    {
+      const double depth = network.FloorHeight - positions[3 * i + 2];
+      energy += 0.5 * network.FloorStiffness * depth * depth;
+    }
+  }
+  for (std::size_t k = 0; k < network.Links.size(); ++k)
+  {
+    const MassLink& l = network.Links[k];
+    if (intact.empty() || intact[k])
+    {
+      const double rest = l.RestLength >= 0 ? l.RestLength : Length(network.Positions, l.A, l.B);
+      const double stretch = Length(positions, l.A, l.B) - rest;
+      energy += 0.5 * l.Stiffness * stretch * stretch;
+    }
+  }
+  return energy;
+}
+
+MassNetwork ReadMassNetwork(std::istream& input, const std::string& sourceName)
+{
+  MassNetwork network;
+  std::string line;
+  std::size_t lineNumber = 0;
+  bool anyDrive = false;
+  std::vector<int> fixed;
+  while (std::getline(input, line))
+  {
+    ++lineNumber;
+    const std::size_t hash = line.find('#');
+    std::istringstream fields(line.substr(0, hash));
+    std::string keyword;
+    if (!(fields >> keyword))
+    {
+      continue;
+    }
+    const std::string where = sourceName + ":" + std::to_string(lineNumber) + ": ";
+    std::vector<double> values;
+    std::string word, extra;
+    while (fields >> word)
+    {
+      char* end = nullptr;
+      const double v = std::strtod(word.c_str(), &end);
+      if (end == word.c_str() + word.size())
+      {
+        values.push_back(v);
+      }
+      else
+      {
+        extra = word;
+        break;
+      }
+    }
+    auto need = [&](std::size_t low, std::size_t high, const char* form) {
+      if (values.size() < low || values.size() > high || (!extra.empty() && !(keyword == "mass" && extra == "fixed")))
+      {
+        throw Error(where + "expected '" + form + "', got '" + line + "'");
+      }
+    };
+    if (keyword == "mass")
+    {
+      need(4, 4, "mass X Y Z M [fixed]");
+      network.Positions.insert(network.Positions.end(), values.begin(), values.begin() + 3);
+      network.Masses.push_back(values[3]);
+      fixed.push_back(extra == "fixed" ? 0 : -1);
+      anyDrive = anyDrive || extra == "fixed";
+    }
+    else if (keyword == "link")
+    {
+      need(4, 7, "link A B STIFFNESS DAMPING [REST_LENGTH [BREAKING_ELONGATION [PLASTIC_YIELD]]]");
+      MassLink l;
+      l.A = static_cast<std::int64_t>(values[0]);
+      l.B = static_cast<std::int64_t>(values[1]);
+      if (static_cast<double>(l.A) != values[0] || static_cast<double>(l.B) != values[1])
+      {
+        throw Error(where + "link ends must be mass numbers (integers), got '" + line + "'");
+      }
+      l.Stiffness = values[2];
+      l.Damping = values[3];
+      l.RestLength = values.size() > 4 ? values[4] : -1.0;
+      l.BreakingElongation = values.size() > 5 ? values[5] : 0.0;
+      l.PlasticYield = values.size() > 6 ? values[6] : 0.0;
+      network.Links.push_back(l);
+    }
+    else if (keyword == "gravity")
+    {
+      need(3, 3, "gravity GX GY GZ");
+      std::copy(values.begin(), values.end(), network.Gravity);
+    }
+    else if (keyword == "floor")
+    {
+      need(1, 3, "floor HEIGHT [STIFFNESS [DAMPING]]");
+      network.Floor = true;
+      network.FloorHeight = values[0];
+      network.FloorStiffness = values.size() > 1 ? values[1] : network.FloorStiffness;
+      network.FloorDamping = values.size() > 2 ? values[2] : network.FloorDamping;
+    }
+    else
+    {
+      throw Error(where + "unknown item '" + keyword + "'; the items are mass, link, gravity, floor.");
+    }
+  }
+  if (anyDrive)
+  {
+    network.DriveOfMass = fixed;
+    network.Drives.assign(1, MassDrive());
+  }
+  return network;
+}
+} // namespace mgm
