@@ -22,8 +22,10 @@ vtk_module_add_module(MGM::Filters
   CLASSES
     vtkMGMFilter
     vtkMGMFlood
+    vtkMGMMassInteractionSource
     vtkMGMMotionMap
     vtkMGMParticleReader
+    vtkMGMParticleWriter
     vtkMGMTetrahedralize
   SOURCES vtkMGMMeshTopology.cxx vtkMGMPipelineHelpers.cxx
   PRIVATE_HEADERS vtkMGMMeshTopology.h vtkMGMPipelineHelpers.h)

@@ -7,6 +7,7 @@
 #include <array>
 #include <cctype>
 #include <cerrno>
+#include <cstdio>
 #include <cstdlib>
 #include <map>
 #include <numeric>
@@ -184,5 +185,20 @@ std::vector<MotionFrame> ReadMotionCSV(std::istream& input, const std::string& s
     frames.push_back(std::move(frame));
   }
   return frames;
+}
+void WriteMotionCSV(std::ostream& output, const std::vector<MotionFrame>& frames)
+{
+  char buffer[160];
+  output << "time,id,x,y,z\n";
+  for (const MotionFrame& frame : frames)
+  {
+    for (std::size_t i = 0; i < frame.Ids.size(); ++i)
+    {
+      std::snprintf(buffer, sizeof buffer, "%.17g,%lld,%.17g,%.17g,%.17g\n", frame.Time,
+        static_cast<long long>(frame.Ids[i]), frame.Points[3 * i], frame.Points[3 * i + 1],
+        frame.Points[3 * i + 2]);
+      output << buffer;
+    }
+  }
 }
 } // namespace mgm

@@ -15,6 +15,7 @@
 
 #include <cstdint>
 #include <istream>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,12 @@ struct MotionFrame
  * malformed row, a missing column, or a particle id given twice in one frame.
  */
 std::vector<MotionFrame> ReadMotionCSV(std::istream& input, const std::string& sourceName);
+
+/**
+ * Write frames as CSV with a `time,id,x,y,z` header, every number with 17 significant
+ * digits, so that ReadMotionCSV gives back exactly the same doubles.
+ */
+void WriteMotionCSV(std::ostream& output, const std::vector<MotionFrame>& frames);
 } // namespace mgm
 
 #endif

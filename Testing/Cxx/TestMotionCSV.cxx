@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
 #include <sstream>
 
 namespace
@@ -81,4 +82,31 @@ TEST(MotionCSV, NonIntegerIdAndEmptyFile)
 {
   EXPECT_NE(ErrorOf("0,1.5,1,2,3\n").find("not an integer"), std::string::npos);
   EXPECT_NE(ErrorOf("# nothing\n").find("no particle rows"), std::string::npos);
+}
+
+TEST(MotionCSV, RoundTripIsExact)
+{
+  std::mt19937_64 rng(20260);
+  std::uniform_real_distribution<double> u(-1e3, 1e3);
+  std::vector<mgm::MotionFrame> frames(5);
+  for (std::size_t f = 0; f < frames.size(); ++f)
+  {
+    frames[f].Time = 0.1 * f + 1e-17 * f; // times and coordinates that need all 17 digits
+    for (std::int64_t id : std::vector<std::int64_t>{ -3, 0, 7, 1234567890123 })
+    {
+      frames[f].Ids.push_back(id);
+      for (int c = 0; c < 3; ++c)
+        frames[f].Points.push_back(u(rng) / 3.0);
+    }
+  }
+  std::stringstream text;
+  mgm::WriteMotionCSV(text, frames);
+  const auto back = mgm::ReadMotionCSV(text, "round.csv");
+  ASSERT_EQ(back.size(), frames.size());
+  for (std::size_t f = 0; f < frames.size(); ++f)
+  {
+    EXPECT_EQ(back[f].Time, frames[f].Time);
+    EXPECT_EQ(back[f].Ids, frames[f].Ids);
+    EXPECT_EQ(back[f].Points, frames[f].Points);
+  }
 }

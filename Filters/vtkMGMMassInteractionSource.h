@@ -1,0 +1,186 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * @class   vtkMGMMassInteractionSource
+ * @brief   A temporal particle motion from a small mass-interaction network (paper 3.1).
+ *
+ * In the spirit of CORDIS-ANIMA: point masses, links (a damped spring with a rest length,
+ * which breaks past BreakingElongation and yields plastically past PlasticYield),
+ * gravity, a floor, fixed and driven points; integrated with velocity Verlet at
+ * TimeStep, one output frame every StepsPerOutput steps (NumberOfOutputs frames from
+ * t = 0). A time step beyond the integrator's stability bound is refused with the bound
+ * in the message.
+ *
+ * The network is
+ *  - a LATTICE of spacing LatticeSpacing filling Bounds, or the inside of the mesh on
+ *    the optional input port 0 (every point linked to its 26 lattice neighbours), or
+ *  - SAMPLED: NumberOfSamples points drawn (Seed) inside the mesh or Bounds, each linked
+ *    to its NumberOfNeighbors nearest, or
+ *  - read from NetworkFileName (the text format of MGMMassInteraction.h:
+ *    `mass X Y Z M [fixed]`, `link A B K C [REST [BREAK [YIELD]]]`, `gravity GX GY GZ`,
+ *    `floor HEIGHT [K [C]]`), which then gives the whole model.
+ *
+ * Scenarios, each one parameter set on the network's bounding box (long axis = its
+ * largest extent), over the whole run:
+ *  - PULL_APART: the two end layers are pulled apart to 1.3 times the length; the links
+ *    across the middle break past 5 % elongation (so it tears there), the others hold;
+ *  - DROP: gravity pulls the network onto a floor a quarter of its height below it;
+ *  - TWIST: one end layer is fixed, the other turns a quarter turn about the long axis;
+ *  - PLASTIC_BEND: a cantilever fixed at one end bends under gravity, links yield at 2 %.
+ * CUSTOM (default) uses the properties as they are (no driven points).
+ *
+ * Output (vtkPolyData, temporal): the masses at the requested time with vertex cells,
+ * line cells for the intact links, point arrays `ParticleId` and `Velocity`, field array
+ * `BrokenLinks` (3 components: the two ParticleIds and the time each link broke, for the
+ * links broken so far). Masses are ParticleIds 0, 1, ...
+ */
+#ifndef vtkMGMMassInteractionSource_h
+#define vtkMGMMassInteractionSource_h
+
+#include "MGMFiltersModule.h" // for export macro
+#include "vtkPolyDataAlgorithm.h"
+
+#include <memory> // for std::unique_ptr
+
+class MGMFILTERS_EXPORT vtkMGMMassInteractionSource : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkMGMMassInteractionSource* New();
+  vtkTypeMacro(vtkMGMMassInteractionSource, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum ScenarioType
+  {
+    CUSTOM = 0,
+    PULL_APART = 1,
+    DROP = 2,
+    TWIST = 3,
+    PLASTIC_BEND = 4,
+  };
+  enum NetworkType
+  {
+    LATTICE = 0,
+    SAMPLED = 1,
+  };
+
+  ///@{
+  /// A ready-made motion. Default CUSTOM.
+  vtkSetClampMacro(Scenario, int, CUSTOM, PLASTIC_BEND);
+  vtkGetMacro(Scenario, int);
+  void SetScenarioToCustom() { this->SetScenario(CUSTOM); }
+  void SetScenarioToPullApart() { this->SetScenario(PULL_APART); }
+  void SetScenarioToDrop() { this->SetScenario(DROP); }
+  void SetScenarioToTwist() { this->SetScenario(TWIST); }
+  void SetScenarioToPlasticBend() { this->SetScenario(PLASTIC_BEND); }
+  ///@}
+
+  ///@{
+  /// How the masses are placed. Default LATTICE.
+  vtkSetClampMacro(Network, int, LATTICE, SAMPLED);
+  vtkGetMacro(Network, int);
+  void SetNetworkToLattice() { this->SetNetwork(LATTICE); }
+  void SetNetworkToSampled() { this->SetNetwork(SAMPLED); }
+  ///@}
+
+  ///@{
+  /// A network file (see the class description); empty (default): build the network.
+  vtkSetStringMacro(NetworkFileName);
+  vtkGetStringMacro(NetworkFileName);
+  ///@}
+
+  ///@{
+  /// The box the network fills without an input mesh. Default that of Data/beam.vtu:
+  /// 0 10 -1 1 -1 1.
+  vtkSetVector6Macro(Bounds, double);
+  vtkGetVector6Macro(Bounds, double);
+  ///@}
+
+  ///@{
+  /// Distance between lattice points. Default 1.
+  vtkSetClampMacro(LatticeSpacing, double, 1e-9, VTK_DOUBLE_MAX);
+  vtkGetMacro(LatticeSpacing, double);
+  ///@}
+
+  ///@{
+  /// SAMPLED: the number of masses (default 50) and the neighbours each links to (default 6).
+  vtkSetClampMacro(NumberOfSamples, int, 1, VTK_INT_MAX);
+  vtkGetMacro(NumberOfSamples, int);
+  vtkSetClampMacro(NumberOfNeighbors, int, 1, 64);
+  vtkGetMacro(NumberOfNeighbors, int);
+  vtkSetMacro(Seed, int);
+  vtkGetMacro(Seed, int);
+  ///@}
+
+  ///@{
+  /// Physics of the built network (kg, N/m, N s/m, ratios). Negative masses or
+  /// stiffnesses are refused at execution with a message.
+  vtkSetMacro(Mass, double);
+  vtkGetMacro(Mass, double);
+  vtkSetMacro(Stiffness, double);
+  vtkGetMacro(Stiffness, double);
+  vtkSetMacro(Damping, double);
+  vtkGetMacro(Damping, double);
+  vtkSetMacro(BreakingElongation, double);
+  vtkGetMacro(BreakingElongation, double);
+  vtkSetMacro(PlasticYield, double);
+  vtkGetMacro(PlasticYield, double);
+  vtkSetVector3Macro(Gravity, double);
+  vtkGetVector3Macro(Gravity, double);
+  vtkSetMacro(Floor, bool);
+  vtkGetMacro(Floor, bool);
+  vtkBooleanMacro(Floor, bool);
+  vtkSetMacro(FloorHeight, double);
+  vtkGetMacro(FloorHeight, double);
+  ///@}
+
+  ///@{
+  /// Integration: the step (s, default 0.002), steps per output frame (default 10) and
+  /// number of output frames (default 60).
+  vtkSetMacro(TimeStep, double);
+  vtkGetMacro(TimeStep, double);
+  vtkSetClampMacro(StepsPerOutput, int, 1, VTK_INT_MAX);
+  vtkGetMacro(StepsPerOutput, int);
+  vtkSetClampMacro(NumberOfOutputs, int, 1, VTK_INT_MAX);
+  vtkGetMacro(NumberOfOutputs, int);
+  ///@}
+
+  /// The largest stable time step of the network the last execution built (s).
+  vtkGetMacro(StableTimeStep, double);
+
+protected:
+  vtkMGMMassInteractionSource();
+  ~vtkMGMMassInteractionSource() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int Scenario = CUSTOM;
+  int Network = LATTICE;
+  char* NetworkFileName = nullptr;
+  double Bounds[6] = { 0, 10, -1, 1, -1, 1 };
+  double LatticeSpacing = 1.0;
+  int NumberOfSamples = 50;
+  int NumberOfNeighbors = 6;
+  int Seed = 2012;
+  double Mass = 1.0;
+  double Stiffness = 100.0;
+  double Damping = 0.5;
+  double BreakingElongation = 0.0;
+  double PlasticYield = 0.0;
+  double Gravity[3] = { 0, 0, 0 };
+  bool Floor = false;
+  double FloorHeight = -2.0;
+  double TimeStep = 0.002;
+  int StepsPerOutput = 10;
+  int NumberOfOutputs = 60;
+  double StableTimeStep = 0.0;
+
+private:
+  struct Cache;
+  std::unique_ptr<Cache> Simulation;
+  vtkMGMMassInteractionSource(const vtkMGMMassInteractionSource&) = delete;
+  void operator=(const vtkMGMMassInteractionSource&) = delete;
+};
+
+#endif
