@@ -132,7 +132,7 @@ void BuildMasses(vtkDataSet* mesh, const double bounds[6], bool lattice, double 
     int n[3];
     for (int a = 0; a < 3; ++a)
     {
-      n[a] = static_cast<int>(std::floor((box[2 * a + 1] - box[2 * a]) / h + 1e-9)) + 1;
+      n[a] = std::max(0, static_cast<int>(std::floor((box[2 * a + 1] - box[2 * a]) / h + 1e-9)) + 1);
     }
     std::vector<std::int64_t> index(static_cast<std::size_t>(n[0]) * n[1] * n[2], -1);
     auto cell = [&](int i, int j, int k) { return i + static_cast<std::size_t>(n[0]) * (j + static_cast<std::size_t>(n[1]) * k); };
@@ -249,8 +249,7 @@ void ApplyScenario(int scenario, double layer, double duration, mgm::MassNetwork
       network.DriveOfMass[i] = scenario == vtkMGMMassInteractionSource::DROP ? -1
         : scenario == vtkMGMMassInteractionSource::PULL_APART              ? 1
                                                                            : 0;
-    else if (x >= box[2 * axis + 1] - layer &&
-      (scenario == vtkMGMMassInteractionSource::PULL_APART || scenario == vtkMGMMassInteractionSource::TWIST))
+    else if (x >= box[2 * axis + 1] - layer && scenario != vtkMGMMassInteractionSource::DROP)
       network.DriveOfMass[i] = 2;
   }
   switch (scenario)
@@ -282,11 +281,23 @@ void ApplyScenario(int scenario, double layer, double duration, mgm::MassNetwork
       break;
     }
     case vtkMGMMassInteractionSource::PLASTIC_BEND:
-      network.Gravity[0] = network.Gravity[1] = 0.0;
-      network.Gravity[2] = -9.81;
+    {
+      // the far end turns 45 degrees about the fixed end's centre over the first half,
+      // then is let go: the yielded links keep most of the bend
+      const int across = axis == 2 ? 0 : 2; // the bend lies in the plane (axis, across)
+      mgm::MassDrive& bend = network.Drives[2];
+      bend.Until = 0.5 * duration;
+      bend.AngularVelocity = 0.25 * Pi / bend.Until;
+      std::fill(bend.Axis, bend.Axis + 3, 0.0);
+      bend.Axis[3 - axis - across] = axis == 0 ? 1.0 : -1.0;
+      for (int a = 0; a < 3; ++a)
+        bend.Center[a] = 0.5 * (box[2 * a] + box[2 * a + 1]);
+      bend.Center[axis] = box[2 * axis];
       for (mgm::MassLink& l : network.Links)
         l.PlasticYield = 0.02;
+      network.Drag = std::max(network.Drag, 5.0 * network.Masses[0]); // settles once let go
       break;
+    }
   }
 }
 } // namespace
@@ -322,6 +333,7 @@ int vtkMGMMassInteractionSource::RequestData(
         BuildMasses(mesh, this->Bounds, this->Network == LATTICE, this->LatticeSpacing, this->NumberOfSamples,
           this->NumberOfNeighbors, this->Seed, prototype, this->Mass, network);
         std::copy(this->Gravity, this->Gravity + 3, network.Gravity);
+        network.Drag = this->Drag;
         network.Floor = this->Floor;
         network.FloorHeight = this->FloorHeight;
       }
@@ -428,6 +440,7 @@ void vtkMGMMassInteractionSource::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "BreakingElongation: " << this->BreakingElongation << ", PlasticYield: " << this->PlasticYield
      << "\n";
   os << indent << "Gravity: " << this->Gravity[0] << " " << this->Gravity[1] << " " << this->Gravity[2] << "\n";
+  os << indent << "Drag: " << this->Drag << "\n";
   os << indent << "Floor: " << this->Floor << " at " << this->FloorHeight << "\n";
   os << indent << "TimeStep: " << this->TimeStep << ", StepsPerOutput: " << this->StepsPerOutput
      << ", NumberOfOutputs: " << this->NumberOfOutputs << "\n";

@@ -5,7 +5,7 @@
  *
  * In the spirit of CORDIS-ANIMA: point masses, links (a damped spring with a rest length,
  * which breaks past BreakingElongation and yields plastically past PlasticYield),
- * gravity, a floor, fixed and driven points; integrated with velocity Verlet at
+ * gravity, a viscous Drag against the still air, a floor, fixed and driven points; integrated with velocity Verlet at
  * TimeStep, one output frame every StepsPerOutput steps (NumberOfOutputs frames from
  * t = 0). A time step beyond the integrator's stability bound is refused with the bound
  * in the message.
@@ -25,7 +25,9 @@
  *    across the middle break past 5 % elongation (so it tears there), the others hold;
  *  - DROP: gravity pulls the network onto a floor a quarter of its height below it;
  *  - TWIST: one end layer is fixed, the other turns a quarter turn about the long axis;
- *  - PLASTIC_BEND: a cantilever fixed at one end bends under gravity, links yield at 2 %.
+ *  - PLASTIC_BEND: one end layer is fixed, the other turns 45 degrees about it over the
+ *    first half of the run and is then let go; links yield at 2 % and a drag of 5 N s/m
+ *    per kg settles it, so it stays bent.
  * CUSTOM (default) uses the properties as they are (no driven points).
  *
  * Output (vtkPolyData, temporal): the masses at the requested time with vertex cells,
@@ -125,6 +127,8 @@ public:
   vtkGetMacro(PlasticYield, double);
   vtkSetVector3Macro(Gravity, double);
   vtkGetVector3Macro(Gravity, double);
+  vtkSetMacro(Drag, double);
+  vtkGetMacro(Drag, double);
   vtkSetMacro(Floor, bool);
   vtkGetMacro(Floor, bool);
   vtkBooleanMacro(Floor, bool);
@@ -169,6 +173,7 @@ protected:
   double BreakingElongation = 0.0;
   double PlasticYield = 0.0;
   double Gravity[3] = { 0, 0, 0 };
+  double Drag = 0.0;
   bool Floor = false;
   double FloorHeight = -2.0;
   double TimeStep = 0.002;

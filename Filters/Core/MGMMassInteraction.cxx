@@ -112,6 +112,7 @@ public:
   void Step(double t, std::vector<std::int64_t>& broken)
   {
     const double dt = Parameters.TimeStep;
+    Time = t + dt;
     const std::int64_t n = static_cast<std::int64_t>(Network.Size());
 #pragma omp parallel for schedule(static)
     for (std::int64_t i = 0; i < n; ++i)
@@ -142,7 +143,8 @@ public:
 private:
   bool Driven(std::size_t i) const
   {
-    return !Network.DriveOfMass.empty() && Network.DriveOfMass[i] >= 0;
+    return !Network.DriveOfMass.empty() && Network.DriveOfMass[i] >= 0 &&
+      Time <= Network.Drives[Network.DriveOfMass[i]].Until;
   }
 
   void ApplyDrives(double t)
@@ -151,11 +153,17 @@ private:
     {
       return;
     }
+    Released.resize(Network.Size(), 0);
     for (std::size_t i = 0; i < Network.Size(); ++i)
     {
       if (Driven(i))
       {
         Drive(Network.Drives[Network.DriveOfMass[i]], &Network.Positions[3 * i], t, &X[3 * i], &V[3 * i]);
+      }
+      else if (Network.DriveOfMass[i] >= 0 && !Released[i])
+      {
+        Released[i] = 1; // the drive stops, then lets go
+        V[3 * i] = V[3 * i + 1] = V[3 * i + 2] = 0.0;
       }
     }
   }
@@ -240,13 +248,15 @@ private:
       }
       for (int c = 0; c < 3; ++c)
       {
-        a[c] = f[c] / m + Network.Gravity[c];
+        a[c] = (f[c] - Network.Drag * velocities[3 * i + c]) / m + Network.Gravity[c];
       }
     }
   }
 
   const MassNetwork& Network;
   const SimulationParameters& Parameters;
+  double Time = 0.0;
+  std::vector<char> Released;
   Incidence Links;
   std::vector<double> Rest;
   std::vector<double> LinkForces, Accelerations;
@@ -256,25 +266,29 @@ private:
 double StabilityBound(const MassNetwork& network)
 {
   std::vector<double> stiffness(network.Size(), 0.0), damping(network.Size(), 0.0);
+  const auto n = static_cast<std::int64_t>(network.Size());
   for (const MassLink& l : network.Links)
   {
     for (std::int64_t i : { l.A, l.B })
     {
-      stiffness[i] += l.Stiffness;
-      damping[i] += l.Damping;
+      if (i >= 0 && i < n) // CheckNetwork reports the others
+      {
+        stiffness[i] += l.Stiffness;
+        damping[i] += l.Damping;
+      }
     }
   }
   double omega2 = 0.0, gamma = 0.0;
   for (std::size_t i = 0; i < network.Size(); ++i)
   {
-    if (!network.DriveOfMass.empty() && network.DriveOfMass[i] >= 0)
+    if ((!network.DriveOfMass.empty() && network.DriveOfMass[i] >= 0) || !(network.Masses[i] > 0.0))
     {
       continue;
     }
     const double floorK = network.Floor ? network.FloorStiffness : 0.0;
     const double floorC = network.Floor ? network.FloorDamping : 0.0;
     omega2 = std::max(omega2, (2.0 * stiffness[i] + floorK) / network.Masses[i]);
-    gamma = std::max(gamma, (2.0 * damping[i] + floorC) / network.Masses[i]);
+    gamma = std::max(gamma, (2.0 * damping[i] + floorC + network.Drag) / network.Masses[i]);
   }
   const double infinity = std::numeric_limits<double>::infinity();
   return std::min(omega2 > 0 ? 2.0 / std::sqrt(omega2) : infinity, gamma > 0 ? 2.0 / gamma : infinity);
@@ -317,6 +331,10 @@ void CheckNetwork(const MassNetwork& network, const SimulationParameters& parame
       throw Error(name + " has stiffness " + std::to_string(l.Stiffness) + " and damping " +
         std::to_string(l.Damping) + ": both must be finite and >= 0.");
     }
+  }
+  if (!(network.Drag >= 0.0) || !std::isfinite(network.Drag))
+  {
+    throw Error("the drag is " + std::to_string(network.Drag) + ": it must be finite and >= 0.");
   }
   if (!(parameters.TimeStep > 0.0) || parameters.StepsPerOutput < 1 || parameters.NumberOfOutputs < 1)
   {

@@ -32,8 +32,10 @@ struct MassLink
 };
 
 /// A prescribed motion: x(t) = c + R(axis, w t) (x0 - c) + v t. All zero: a fixed point.
+/// At Until the masses it drives stop (velocity 0) and are released: they move freely.
 struct MassDrive
 {
+  double Until = 1e300; ///< s
   double Velocity[3] = { 0, 0, 0 };
   double AngularVelocity = 0.0; ///< rad/s about Axis through Center
   double Axis[3] = { 1, 0, 0 };
@@ -49,6 +51,7 @@ struct MassNetwork
   std::vector<MassDrive> Drives;
   std::vector<MassLink> Links;
   double Gravity[3] = { 0, 0, 0 };
+  double Drag = 0.0;  ///< N s/m: a viscous friction of every free mass against the still air
   bool Floor = false; ///< a penalty floor below which masses are pushed back up along z
   double FloorHeight = 0.0;
   double FloorStiffness = 1e4;
