@@ -10,6 +10,7 @@
 #include "vtkDataSet.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkGenericCell.h"
 #include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
@@ -49,6 +50,10 @@ struct Inside
 {
   vtkDataSet* Mesh;
   vtkNew<vtkStaticCellLocator> Locator;
+  vtkNew<vtkGenericCell> Cell;
+  double PCoords[3];
+  double Weights[VTK_CELL_SIZE];
+  double Tolerance2 = 0.0;
   explicit Inside(vtkDataSet* mesh)
     : Mesh(mesh)
   {
@@ -56,6 +61,7 @@ struct Inside
     {
       Locator->SetDataSet(mesh);
       Locator->BuildLocator();
+      this->Tolerance2 = std::pow(1e-9 * mesh->GetLength(), 2);
     }
   }
   bool operator()(double x[3])
@@ -64,7 +70,8 @@ struct Inside
     {
       return true;
     }
-    const vtkIdType cell = this->Locator->FindCell(x);
+    // a small tolerance keeps the points that lie on the mesh's boundary
+    const vtkIdType cell = this->Locator->FindCell(x, this->Tolerance2, this->Cell, this->PCoords, this->Weights);
     return cell >= 0 && vtkCellTypes::GetDimension(this->Mesh->GetCellType(cell)) == 3;
   }
 };

@@ -75,6 +75,22 @@ def main():
     scene.UpdateAnimationUsingDataTimeSteps()
     check(math.isclose(scene.EndTime, 2.0), "animation end time %g" % scene.EndTime)
 
+    # the built-in motion model drives the same chain
+    model = MGMMassInteraction(Scenario="Pull Apart", LatticeSpacing=0.5)  # noqa: F821
+    pulled = MGMMotionMap(Input=MGMFilter(Input=MGMFlood(Input=mesh, Particles=model), Particles=model),  # noqa: F821
+                          Particles=model)
+    end = model.TimestepValues[-1]
+    UpdatePipeline(time=end, proxy=pulled)
+    bounds = pulled.GetDataInformation().GetBounds()
+    check(abs(bounds[0] + 1.5) < 1e-9 and abs(bounds[1] - 11.5) < 1e-9, "pull apart bounds %s" % (bounds,))
+    UpdatePipeline(time=end, proxy=model)
+    broken = servermanager.Fetch(model).GetFieldData().GetArray("BrokenLinks")
+    check(broken is not None and broken.GetNumberOfTuples() > 0, "BrokenLinks of the pull apart")
+
+    inside = MGMMassInteractionInMesh(Input=mesh, LatticeSpacing=0.5)  # noqa: F821
+    UpdatePipeline(time=0.5, proxy=inside)
+    check(inside.GetDataInformation().GetNumberOfPoints() == 525, "the lattice inside the beam")
+
     tetrahedralize = MGMTetrahedralize(Input=Sphere())  # noqa: F821
     UpdatePipeline(proxy=tetrahedralize)
     check(tetrahedralize.GetDataInformation().GetNumberOfCells() > 0, "MGM Tetrahedralize made no tetrahedra")
