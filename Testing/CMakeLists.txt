@@ -62,3 +62,5 @@ add_executable(MGMBenchmarkFlood Benchmark/MGMBenchmarkFlood.cxx)
 target_link_libraries(MGMBenchmarkFlood PRIVATE MGM::Core OpenMP::OpenMP_CXX)
 target_compile_definitions(MGMBenchmarkFlood PRIVATE
   MGM_SCIPY_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/Benchmark/scipy_flood.py")
+add_executable(MGMBenchmarkMassInteraction Benchmark/MGMBenchmarkMassInteraction.cxx)
+target_link_libraries(MGMBenchmarkMassInteraction PRIVATE MGM::Core OpenMP::OpenMP_CXX)

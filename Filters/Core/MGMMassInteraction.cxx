@@ -171,10 +171,14 @@ private:
   /// Breaking (the link is removed for good) and plastic yield (the rest length follows).
   void UpdateLinks(std::vector<std::int64_t>& broken)
   {
-    for (std::size_t k = 0; k < Network.Links.size(); ++k)
+    const std::int64_t links = static_cast<std::int64_t>(Network.Links.size());
+    BrokeNow.assign(Network.Links.size(), 0);
+    bool any = false;
+#pragma omp parallel for schedule(static) reduction(|| : any)
+    for (std::int64_t k = 0; k < links; ++k)
     {
       const MassLink& l = Network.Links[k];
-      if (!Intact[k] || Rest[k] <= 0.0)
+      if (!Intact[k] || Rest[k] <= 0.0 || (l.BreakingElongation <= 0.0 && l.PlasticYield <= 0.0))
       {
         continue;
       }
@@ -183,11 +187,19 @@ private:
       if (l.BreakingElongation > 0.0 && std::abs(elongation) > l.BreakingElongation)
       {
         Intact[k] = 0;
-        broken.push_back(static_cast<std::int64_t>(k));
+        BrokeNow[k] = 1;
+        any = true;
       }
       else if (l.PlasticYield > 0.0 && std::abs(elongation) > l.PlasticYield)
       {
         Rest[k] = length / (1.0 + std::copysign(l.PlasticYield, elongation));
+      }
+    }
+    for (std::int64_t k = 0; any && k < links; ++k) // in link order: the same for any thread count
+    {
+      if (BrokeNow[k])
+      {
+        broken.push_back(k);
       }
     }
   }
@@ -256,7 +268,7 @@ private:
   const MassNetwork& Network;
   const SimulationParameters& Parameters;
   double Time = 0.0;
-  std::vector<char> Released;
+  std::vector<char> Released, BrokeNow;
   Incidence Links;
   std::vector<double> Rest;
   std::vector<double> LinkForces, Accelerations;
