@@ -53,8 +53,11 @@ void NodePosition(vtkUnstructuredGrid* mesh, bool vertexNodes, vtkIdType node, d
 }
 
 /// INSIDE_VOLUME: for every node, the rest particles inside a volume around it (compressed rows).
-void ParticlesInsideVolumes(vtkUnstructuredGrid* mesh, bool vertexNodes, const mgm::vtk::Particles& rest,
-  std::vector<std::int64_t>& offsets, std::vector<std::int64_t>& allowed)
+void ParticlesInsideVolumes(vtkUnstructuredGrid* mesh,
+  bool vertexNodes,
+  const mgm::vtk::Particles& rest,
+  std::vector<std::int64_t>& offsets,
+  std::vector<std::int64_t>& allowed)
 {
   vtkNew<vtkStaticCellLocator> locator;
   locator->SetDataSet(mesh);
@@ -109,7 +112,8 @@ void vtkMGMFilter::SetCount(int count)
 {
   if (count < 1)
   {
-    vtkWarningMacro("Count " << count << " is below 1: using 1 (each node keeps at least one particle).");
+    vtkWarningMacro(
+      "Count " << count << " is below 1: using 1 (each node keeps at least one particle).");
     count = 1;
   }
   if (count != this->Count)
@@ -130,8 +134,9 @@ int vtkMGMFilter::FillInputPortInformation(int port, vtkInformation* info)
   return 1;
 }
 
-int vtkMGMFilter::RequestInformation(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+int vtkMGMFilter::RequestInformation(vtkInformation*,
+  vtkInformationVector**,
+  vtkInformationVector* outputVector)
 {
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
@@ -139,8 +144,9 @@ int vtkMGMFilter::RequestInformation(
   return 1;
 }
 
-int vtkMGMFilter::RequestUpdateExtent(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+int vtkMGMFilter::RequestUpdateExtent(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector*)
 {
   inputVector[0]->GetInformationObject(0)->Remove(
     vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
@@ -153,8 +159,9 @@ int vtkMGMFilter::RequestUpdateExtent(
   return 1;
 }
 
-int vtkMGMFilter::RequestData(
-  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkMGMFilter::RequestData(vtkInformation* request,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
 {
   vtkInformation* particlesInfo = inputVector[1]->GetInformationObject(0);
   double first = 0.0;
@@ -176,16 +183,17 @@ int vtkMGMFilter::RequestData(
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
   const bool vertexNodes = input->GetPointData()->GetArray(mgm::vtk::FloodIdsName) != nullptr;
   vtkDataSetAttributes* attributes = vertexNodes
-    ? static_cast<vtkDataSetAttributes*>(input->GetPointData())
-    : static_cast<vtkDataSetAttributes*>(input->GetCellData());
+                                       ? static_cast<vtkDataSetAttributes*>(input->GetPointData())
+                                       : static_cast<vtkDataSetAttributes*>(input->GetCellData());
   auto* floodIds = vtkIdTypeArray::SafeDownCast(attributes->GetArray(mgm::vtk::FloodIdsName));
-  auto* floodWeights = vtkDoubleArray::SafeDownCast(attributes->GetArray(mgm::vtk::FloodWeightsName));
+  auto* floodWeights =
+    vtkDoubleArray::SafeDownCast(attributes->GetArray(mgm::vtk::FloodWeightsName));
   mgm::vtk::Particles rest;
   if (!floodIds || !floodWeights || !mgm::vtk::ReadRestParticles(input->GetFieldData(), rest))
   {
     vtkErrorMacro("MGM Filter: the input has no "
-      << mgm::vtk::FloodIdsName << " / " << mgm::vtk::FloodWeightsName
-      << " arrays and rest particles: connect the output of MGM Flood to port 0.");
+                  << mgm::vtk::FloodIdsName << " / " << mgm::vtk::FloodWeightsName
+                  << " arrays and rest particles: connect the output of MGM Flood to port 0.");
     return 0;
   }
   const int width = floodIds->GetNumberOfComponents();
@@ -193,9 +201,9 @@ int vtkMGMFilter::RequestData(
   if (counted && this->Count > width)
   {
     vtkErrorMacro("MGM Filter: Count is "
-      << this->Count << " but the flood kept only " << width
-      << " particles per node; raise the flood's MaximumNumberOfParticles to at least "
-      << this->Count << ".");
+                  << this->Count << " but the flood kept only " << width
+                  << " particles per node; raise the flood's MaximumNumberOfParticles to at least "
+                  << this->Count << ".");
     return 0;
   }
 
@@ -203,8 +211,8 @@ int vtkMGMFilter::RequestData(
   std::vector<double> coefficients(rest.Size(), 1.0);
   vtkPointSet* particleSet = particlesInfo ? vtkPointSet::GetData(particlesInfo) : nullptr;
   vtkDataArray* influence = particleSet && this->InfluenceArrayName
-    ? particleSet->GetPointData()->GetArray(this->InfluenceArrayName)
-    : nullptr;
+                              ? particleSet->GetPointData()->GetArray(this->InfluenceArrayName)
+                              : nullptr;
   const auto restIndex = rest.IndexOfId();
   if (influence)
   {
@@ -249,8 +257,11 @@ int vtkMGMFilter::RequestData(
   selection.Coefficients = coefficients.data();
   selection.NumberOfParticles = coefficients.size();
   mgm::SelectionParameters parameters;
-  static const mgm::SelectionMode modes[] = { mgm::SelectionMode::Count, mgm::SelectionMode::Count,
-    mgm::SelectionMode::Interval, mgm::SelectionMode::AtLeast, mgm::SelectionMode::NonPlanar,
+  static const mgm::SelectionMode modes[] = { mgm::SelectionMode::Count,
+    mgm::SelectionMode::Count,
+    mgm::SelectionMode::Interval,
+    mgm::SelectionMode::AtLeast,
+    mgm::SelectionMode::NonPlanar,
     mgm::SelectionMode::InsideVolume };
   parameters.Mode = modes[this->Mode];
   parameters.Count = this->Mode == NEAREST ? 1 : this->Count;
@@ -301,10 +312,11 @@ int vtkMGMFilter::RequestData(
   }
   if (!empty.empty() && this->Unreached == ERROR)
   {
-    vtkErrorMacro("MGM Filter: " << empty.size() << " node(s) have no particle (the first: "
-                                 << (vertexNodes ? "point " : "cell ") << empty[0]
-                                 << "); flood further (cut-off, MaximumNumberOfParticles), choose "
-                                    "another filter mode, or set Unreached to Static or NearestParticle.");
+    vtkErrorMacro(
+      "MGM Filter: " << empty.size() << " node(s) have no particle (the first: "
+                     << (vertexNodes ? "point " : "cell ") << empty[0]
+                     << "); flood further (cut-off, MaximumNumberOfParticles), choose "
+                        "another filter mode, or set Unreached to Static or NearestParticle.");
     return 0;
   }
   if (this->Unreached == NEAREST_PARTICLE)
@@ -318,8 +330,8 @@ int vtkMGMFilter::RequestData(
       {
         const double* y = &rest.Points[3 * p];
         const double d = std::sqrt((x[0] - y[0]) * (x[0] - y[0]) + (x[1] - y[1]) * (x[1] - y[1]) +
-                           (x[2] - y[2]) * (x[2] - y[2])) *
-          coefficients[p];
+                                   (x[2] - y[2]) * (x[2] - y[2])) *
+                         coefficients[p];
         if (d < best)
         {
           best = d;
@@ -330,7 +342,9 @@ int vtkMGMFilter::RequestData(
     }
   }
 
-  mgm::LabelClusters(idPointer, static_cast<std::size_t>(numberOfNodes), count,
+  mgm::LabelClusters(idPointer,
+    static_cast<std::size_t>(numberOfNodes),
+    count,
     reinterpret_cast<std::int64_t*>(clusters->GetPointer(0)));
   if (rest.HasIdArray)
   {
@@ -341,9 +355,9 @@ int vtkMGMFilter::RequestData(
   }
 
   output->ShallowCopy(input);
-  vtkDataSetAttributes* outAttributes = vertexNodes
-    ? static_cast<vtkDataSetAttributes*>(output->GetPointData())
-    : static_cast<vtkDataSetAttributes*>(output->GetCellData());
+  vtkDataSetAttributes* outAttributes =
+    vertexNodes ? static_cast<vtkDataSetAttributes*>(output->GetPointData())
+                : static_cast<vtkDataSetAttributes*>(output->GetCellData());
   outAttributes->AddArray(ids);
   outAttributes->AddArray(weights);
   outAttributes->AddArray(clusters);
@@ -352,7 +366,9 @@ int vtkMGMFilter::RequestData(
 
 void vtkMGMFilter::PrintSelf(ostream& os, vtkIndent indent)
 {
-  static const char* modes[] = { "Nearest", "Count", "Interval", "AtLeast", "NonPlanar", "InsideVolume" };
+  static const char* modes[] = {
+    "Nearest", "Count", "Interval", "AtLeast", "NonPlanar", "InsideVolume"
+  };
   static const char* unreached[] = { "Static", "NearestParticle", "Error" };
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Mode: " << modes[this->Mode] << "\n";
@@ -360,6 +376,7 @@ void vtkMGMFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Interval: " << this->Interval[0] << " " << this->Interval[1] << "\n";
   os << indent << "RelativeInterval: " << this->RelativeInterval << "\n";
   os << indent << "Unreached: " << unreached[this->Unreached] << "\n";
-  os << indent << "InfluenceArrayName: "
-     << (this->InfluenceArrayName ? this->InfluenceArrayName : "(none)") << "\n";
+  os << indent
+     << "InfluenceArrayName: " << (this->InfluenceArrayName ? this->InfluenceArrayName : "(none)")
+     << "\n";
 }

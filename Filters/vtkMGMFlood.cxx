@@ -43,8 +43,10 @@ struct RootFinder
   int NodeDimension;
   bool Hybrid;
 
-  std::vector<std::vector<mgm::FloodRoot>> Find(const mgm::vtk::Particles& particles, int mode,
-    int numberOfRoots, std::vector<std::int64_t>& outside) const
+  std::vector<std::vector<mgm::FloodRoot>> Find(const mgm::vtk::Particles& particles,
+    int mode,
+    int numberOfRoots,
+    std::vector<std::int64_t>& outside) const
   {
     const vtkIdType n = static_cast<vtkIdType>(this->Nodes.size() / 3);
     vtkNew<vtkDoubleArray> coordinates;
@@ -74,8 +76,9 @@ struct RootFinder
     std::vector<std::vector<mgm::FloodRoot>> roots(particles.Size());
     for (std::size_t p = 0; p < particles.Size(); ++p)
     {
-      double x[3] = { particles.Points[3 * p], particles.Points[3 * p + 1],
-        particles.Points[3 * p + 2] };
+      double x[3] = {
+        particles.Points[3 * p], particles.Points[3 * p + 1], particles.Points[3 * p + 2]
+      };
       found->Reset();
       if (mode == vtkMGMFlood::ENCLOSING_CELL)
       {
@@ -106,8 +109,8 @@ struct RootFinder
       {
         const std::int64_t node = found->GetId(i);
         const double* y = &this->Nodes[3 * node];
-        const double d = std::sqrt(
-          (x[0] - y[0]) * (x[0] - y[0]) + (x[1] - y[1]) * (x[1] - y[1]) + (x[2] - y[2]) * (x[2] - y[2]));
+        const double d = std::sqrt((x[0] - y[0]) * (x[0] - y[0]) + (x[1] - y[1]) * (x[1] - y[1]) +
+                                   (x[2] - y[2]) * (x[2] - y[2]));
         roots[p].push_back({ node, this->Hybrid ? d : 0.0 });
       }
     }
@@ -116,16 +119,20 @@ struct RootFinder
 };
 
 /// A one-component node array: point data for vertex nodes, cell data (volumes) for volume nodes.
-std::string ReadNodeArray(vtkUnstructuredGrid* mesh, const char* name, int nodeDimension,
-  const mgm::vtk::MeshTopology& topology, std::vector<double>& values)
+std::string ReadNodeArray(vtkUnstructuredGrid* mesh,
+  const char* name,
+  int nodeDimension,
+  const mgm::vtk::MeshTopology& topology,
+  std::vector<double>& values)
 {
-  vtkDataArray* array = nodeDimension == 0 ? mesh->GetPointData()->GetArray(name)
-                                           : mesh->GetCellData()->GetArray(name);
+  vtkDataArray* array =
+    nodeDimension == 0 ? mesh->GetPointData()->GetArray(name) : mesh->GetCellData()->GetArray(name);
   if (!array || array->GetNumberOfComponents() != 1)
   {
     return std::string("there is no one-component ") + (nodeDimension == 0 ? "point" : "cell") +
-      " array named '" + name + "' on the mesh; name an array of the nodes (" +
-      (nodeDimension == 0 ? "point data for vertex nodes" : "cell data for volume nodes") + ").";
+           " array named '" + name + "' on the mesh; name an array of the nodes (" +
+           (nodeDimension == 0 ? "point data for vertex nodes" : "cell data for volume nodes") +
+           ").";
   }
   if (nodeDimension == 0)
   {
@@ -176,8 +183,8 @@ void vtkMGMFlood::SetMaximumNumberOfParticles(int k)
 {
   if (k < 1)
   {
-    vtkWarningMacro("MaximumNumberOfParticles " << k
-                                                << " is below 1: using 1 (each node keeps at least one particle).");
+    vtkWarningMacro("MaximumNumberOfParticles "
+                    << k << " is below 1: using 1 (each node keeps at least one particle).");
     k = 1;
   }
   if (k != this->MaximumNumberOfParticles)
@@ -194,8 +201,9 @@ int vtkMGMFlood::FillInputPortInformation(int port, vtkInformation* info)
   return 1;
 }
 
-int vtkMGMFlood::RequestInformation(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+int vtkMGMFlood::RequestInformation(vtkInformation*,
+  vtkInformationVector**,
+  vtkInformationVector* outputVector)
 {
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
@@ -203,8 +211,9 @@ int vtkMGMFlood::RequestInformation(
   return 1;
 }
 
-int vtkMGMFlood::RequestUpdateExtent(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+int vtkMGMFlood::RequestUpdateExtent(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector*)
 {
   inputVector[0]->GetInformationObject(0)->Remove(
     vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
@@ -217,8 +226,9 @@ int vtkMGMFlood::RequestUpdateExtent(
   return 1;
 }
 
-int vtkMGMFlood::RequestData(
-  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkMGMFlood::RequestData(vtkInformation* request,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
 {
   vtkInformation* particlesInfo = inputVector[1]->GetInformationObject(0);
   double first = 0.0;
@@ -230,7 +240,7 @@ int vtkMGMFlood::RequestData(
         return 1;
       case mgm::vtk::TimeCheck::Failed:
         vtkErrorMacro("the particles on port 1 did not arrive at their first time step "
-          << first << "; the particle source ignores time requests.");
+                      << first << "; the particle source ignores time requests.");
         return 0;
       case mgm::vtk::TimeCheck::Ready:
         break;
@@ -254,7 +264,7 @@ int vtkMGMFlood::RequestData(
   if (problem.empty() && this->NodeDimension != 0 && this->NodeDimension != 3)
   {
     problem = "NodeDimension is " + std::to_string(this->NodeDimension) +
-      ": nodes are vertices (0) or volumes (3).";
+              ": nodes are vertices (0) or volumes (3).";
   }
   if (!problem.empty())
   {
@@ -288,7 +298,8 @@ int vtkMGMFlood::RequestData(
         std::vector<double> values;
         if (this->ArcWeightArrayName && *this->ArcWeightArrayName)
         {
-          problem = ReadNodeArray(mesh, this->ArcWeightArrayName, this->NodeDimension, topology, values);
+          problem =
+            ReadNodeArray(mesh, this->ArcWeightArrayName, this->NodeDimension, topology, values);
           costs.Arcs = problem.empty() ? mgm::ArcMeans(graph, values.data()) : costs.Arcs;
         }
         else
@@ -297,7 +308,8 @@ int vtkMGMFlood::RequestData(
         }
         if (problem.empty() && this->NodeWeightArrayName && *this->NodeWeightArrayName)
         {
-          problem = ReadNodeArray(mesh, this->NodeWeightArrayName, this->NodeDimension, topology, costs.Nodes);
+          problem = ReadNodeArray(
+            mesh, this->NodeWeightArrayName, this->NodeDimension, topology, costs.Nodes);
         }
         if (!problem.empty())
         {
@@ -317,7 +329,8 @@ int vtkMGMFlood::RequestData(
         {
           names << (i ? ", " : "") << particles.Ids[outside[i]];
         }
-        vtkWarningMacro("MGM Flood: " << outside.size() << " particle(s) lie in no volume of the mesh ("
+        vtkWarningMacro("MGM Flood: " << outside.size()
+                                      << " particle(s) lie in no volume of the mesh ("
                                       << names.str() << (outside.size() > 10 ? ", ..." : "")
                                       << "); their root is their nearest node.");
       }
@@ -327,8 +340,13 @@ int vtkMGMFlood::RequestData(
     {
       this->GraphTime = 0.0;
       timer->StartTimer();
-      mgm::GeometricFlood(nodes.data(), numberOfNodes, particles.Points.data(), particles.Size(),
-        parameters, ids.data(), weights.data());
+      mgm::GeometricFlood(nodes.data(),
+        numberOfNodes,
+        particles.Points.data(),
+        particles.Size(),
+        parameters,
+        ids.data(),
+        weights.data());
     }
   }
   catch (const mgm::Error& e)
@@ -381,8 +399,8 @@ int vtkMGMFlood::RequestData(
     }
     if (p == particles.Size())
     {
-      vtkWarningMacro("MGM Flood: WeightParticleId " << this->WeightParticleId
-                                                     << " is not a particle id; no MGM_ParticleWeight.");
+      vtkWarningMacro("MGM Flood: WeightParticleId "
+                      << this->WeightParticleId << " is not a particle id; no MGM_ParticleWeight.");
     }
     else if (topological)
     {
@@ -395,8 +413,8 @@ int vtkMGMFlood::RequestData(
       {
         const double* x = &nodes[3 * v];
         const double* y = &particles.Points[3 * p];
-        field[v] = std::sqrt(
-          (x[0] - y[0]) * (x[0] - y[0]) + (x[1] - y[1]) * (x[1] - y[1]) + (x[2] - y[2]) * (x[2] - y[2]));
+        field[v] = std::sqrt((x[0] - y[0]) * (x[0] - y[0]) + (x[1] - y[1]) * (x[1] - y[1]) +
+                             (x[2] - y[2]) * (x[2] - y[2]));
       }
     }
   }
@@ -434,8 +452,8 @@ int vtkMGMFlood::RequestData(
 
   output->ShallowCopy(mesh);
   vtkDataSetAttributes* attributes = vertexNodes
-    ? static_cast<vtkDataSetAttributes*>(output->GetPointData())
-    : static_cast<vtkDataSetAttributes*>(output->GetCellData());
+                                       ? static_cast<vtkDataSetAttributes*>(output->GetPointData())
+                                       : static_cast<vtkDataSetAttributes*>(output->GetCellData());
   attributes->AddArray(idArray);
   attributes->AddArray(weightArray);
   if (!field.empty())
@@ -458,8 +476,11 @@ void vtkMGMFlood::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Metric: " << metrics[this->Metric] << "\n";
   os << indent << "NodeDimension: " << this->NodeDimension << "\n";
   os << indent << "ArcDimension: " << this->ArcDimension << "\n";
-  os << indent << "ArcWeightArrayName: " << (this->ArcWeightArrayName ? this->ArcWeightArrayName : "(none)") << "\n";
-  os << indent << "NodeWeightArrayName: " << (this->NodeWeightArrayName ? this->NodeWeightArrayName : "(none)") << "\n";
+  os << indent
+     << "ArcWeightArrayName: " << (this->ArcWeightArrayName ? this->ArcWeightArrayName : "(none)")
+     << "\n";
+  os << indent << "NodeWeightArrayName: "
+     << (this->NodeWeightArrayName ? this->NodeWeightArrayName : "(none)") << "\n";
   os << indent << "RootMode: " << roots[this->RootMode] << "\n";
   os << indent << "NumberOfRoots: " << this->NumberOfRoots << "\n";
   os << indent << "MaximumNumberOfParticles: " << this->MaximumNumberOfParticles << "\n";

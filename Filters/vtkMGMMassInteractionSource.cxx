@@ -71,7 +71,8 @@ struct Inside
       return true;
     }
     // a small tolerance keeps the points that lie on the mesh's boundary
-    const vtkIdType cell = this->Locator->FindCell(x, this->Tolerance2, this->Cell, this->PCoords, this->Weights);
+    const vtkIdType cell =
+      this->Locator->FindCell(x, this->Tolerance2, this->Cell, this->PCoords, this->Weights);
     return cell >= 0 && vtkCellTypes::GetDimension(this->Mesh->GetCellType(cell)) == 3;
   }
 };
@@ -95,8 +96,9 @@ int vtkMGMMassInteractionSource::FillInputPortInformation(int, vtkInformation* i
   return 1;
 }
 
-int vtkMGMMassInteractionSource::RequestInformation(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+int vtkMGMMassInteractionSource::RequestInformation(vtkInformation*,
+  vtkInformationVector**,
+  vtkInformationVector* outputVector)
 {
   std::vector<double> times(this->NumberOfOutputs);
   for (int f = 0; f < this->NumberOfOutputs; ++f)
@@ -104,14 +106,16 @@ int vtkMGMMassInteractionSource::RequestInformation(
     times[f] = static_cast<double>(f) * this->StepsPerOutput * this->TimeStep;
   }
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), times.data(), static_cast<int>(times.size()));
+  outInfo->Set(
+    vtkStreamingDemandDrivenPipeline::TIME_STEPS(), times.data(), static_cast<int>(times.size()));
   const double range[2] = { times.front(), times.back() };
   outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);
   return 1;
 }
 
-int vtkMGMMassInteractionSource::RequestUpdateExtent(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+int vtkMGMMassInteractionSource::RequestUpdateExtent(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector*)
 {
   if (vtkInformation* meshInfo = inputVector[0]->GetInformationObject(0))
   {
@@ -123,8 +127,16 @@ int vtkMGMMassInteractionSource::RequestUpdateExtent(
 namespace
 {
 /// The network of the properties: a lattice or samples, inside the mesh or the bounds.
-void BuildMasses(vtkDataSet* mesh, const double bounds[6], bool lattice, double h, int samples, int neighbours,
-  int seed, const mgm::MassLink& prototype, double mass, mgm::MassNetwork& network)
+void BuildMasses(vtkDataSet* mesh,
+  const double bounds[6],
+  bool lattice,
+  double h,
+  int samples,
+  int neighbours,
+  int seed,
+  const mgm::MassLink& prototype,
+  double mass,
+  mgm::MassNetwork& network)
 {
   double box[6];
   std::copy(bounds, bounds + 6, box);
@@ -139,10 +151,12 @@ void BuildMasses(vtkDataSet* mesh, const double bounds[6], bool lattice, double 
     int n[3];
     for (int a = 0; a < 3; ++a)
     {
-      n[a] = std::max(0, static_cast<int>(std::floor((box[2 * a + 1] - box[2 * a]) / h + 1e-9)) + 1);
+      n[a] =
+        std::max(0, static_cast<int>(std::floor((box[2 * a + 1] - box[2 * a]) / h + 1e-9)) + 1);
     }
     std::vector<std::int64_t> index(static_cast<std::size_t>(n[0]) * n[1] * n[2], -1);
-    auto cell = [&](int i, int j, int k) { return i + static_cast<std::size_t>(n[0]) * (j + static_cast<std::size_t>(n[1]) * k); };
+    auto cell = [&](int i, int j, int k)
+    { return i + static_cast<std::size_t>(n[0]) * (j + static_cast<std::size_t>(n[1]) * k); };
     for (int k = 0; k < n[2]; ++k)
       for (int j = 0; j < n[1]; ++j)
         for (int i = 0; i < n[0]; ++i)
@@ -181,7 +195,7 @@ void BuildMasses(vtkDataSet* mesh, const double bounds[6], bool lattice, double 
       if (attempt > 1000L * samples)
       {
         throw mgm::Error("could not place " + std::to_string(samples) +
-          " samples inside the mesh: is it volumetric and closed?");
+                         " samples inside the mesh: is it volumetric and closed?");
       }
       double x[3];
       for (int a = 0; a < 3; ++a)
@@ -233,7 +247,12 @@ void ApplyScenario(int scenario, double layer, double duration, mgm::MassNetwork
   {
     return;
   }
-  double box[6] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+  double box[6] = { VTK_DOUBLE_MAX,
+    -VTK_DOUBLE_MAX,
+    VTK_DOUBLE_MAX,
+    -VTK_DOUBLE_MAX,
+    VTK_DOUBLE_MAX,
+    -VTK_DOUBLE_MAX };
   for (std::size_t i = 0; i < network.Size(); ++i)
     for (int a = 0; a < 3; ++a)
     {
@@ -253,9 +272,9 @@ void ApplyScenario(int scenario, double layer, double duration, mgm::MassNetwork
   {
     const double x = network.Positions[3 * i + axis];
     if (x <= box[2 * axis] + layer)
-      network.DriveOfMass[i] = scenario == vtkMGMMassInteractionSource::DROP ? -1
-        : scenario == vtkMGMMassInteractionSource::PULL_APART              ? 1
-                                                                           : 0;
+      network.DriveOfMass[i] = scenario == vtkMGMMassInteractionSource::DROP         ? -1
+                               : scenario == vtkMGMMassInteractionSource::PULL_APART ? 1
+                                                                                     : 0;
     else if (x >= box[2 * axis + 1] - layer && scenario != vtkMGMMassInteractionSource::DROP)
       network.DriveOfMass[i] = 2;
   }
@@ -266,8 +285,9 @@ void ApplyScenario(int scenario, double layer, double duration, mgm::MassNetwork
       network.Drives[2].Velocity[axis] = 0.15 * length / duration;
       for (mgm::MassLink& l : network.Links)
       {
-        const bool across =
-          (network.Positions[3 * l.A + axis] - middle) * (network.Positions[3 * l.B + axis] - middle) < 0;
+        const bool across = (network.Positions[3 * l.A + axis] - middle) *
+                              (network.Positions[3 * l.B + axis] - middle) <
+                            0;
         l.BreakingElongation = across ? 0.05 : 0.0;
       }
       break;
@@ -309,13 +329,15 @@ void ApplyScenario(int scenario, double layer, double duration, mgm::MassNetwork
 }
 } // namespace
 
-int vtkMGMMassInteractionSource::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkMGMMassInteractionSource::RequestData(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
 {
   vtkDataSet* mesh = vtkDataSet::GetData(inputVector[0], 0);
   Cache& cache = *this->Simulation;
   const vtkMTimeType meshTime = mesh ? mesh->GetMTime() : 0;
-  if (!cache.Valid || cache.BuildTime < this->GetMTime() || cache.Mesh != mesh || cache.MeshTime != meshTime)
+  if (!cache.Valid || cache.BuildTime < this->GetMTime() || cache.Mesh != mesh ||
+      cache.MeshTime != meshTime)
   {
     cache.Valid = false;
     try
@@ -326,7 +348,8 @@ int vtkMGMMassInteractionSource::RequestData(
         std::ifstream file(this->NetworkFileName);
         if (!file)
         {
-          throw mgm::Error(std::string("cannot open the network file '") + this->NetworkFileName + "'; check the path.");
+          throw mgm::Error(std::string("cannot open the network file '") + this->NetworkFileName +
+                           "'; check the path.");
         }
         network = mgm::ReadMassNetwork(file, this->NetworkFileName);
       }
@@ -337,8 +360,16 @@ int vtkMGMMassInteractionSource::RequestData(
         prototype.Damping = this->Damping;
         prototype.BreakingElongation = this->BreakingElongation;
         prototype.PlasticYield = this->PlasticYield;
-        BuildMasses(mesh, this->Bounds, this->Network == LATTICE, this->LatticeSpacing, this->NumberOfSamples,
-          this->NumberOfNeighbors, this->Seed, prototype, this->Mass, network);
+        BuildMasses(mesh,
+          this->Bounds,
+          this->Network == LATTICE,
+          this->LatticeSpacing,
+          this->NumberOfSamples,
+          this->NumberOfNeighbors,
+          this->Seed,
+          prototype,
+          this->Mass,
+          network);
         std::copy(this->Gravity, this->Gravity + 3, network.Gravity);
         network.Drag = this->Drag;
         network.Floor = this->Floor;
@@ -348,7 +379,8 @@ int vtkMGMMassInteractionSource::RequestData(
       parameters.TimeStep = this->TimeStep;
       parameters.StepsPerOutput = this->StepsPerOutput;
       parameters.NumberOfOutputs = this->NumberOfOutputs;
-      const double duration = std::max(1e-12, (this->NumberOfOutputs - 1) * this->StepsPerOutput * this->TimeStep);
+      const double duration =
+        std::max(1e-12, (this->NumberOfOutputs - 1) * this->StepsPerOutput * this->TimeStep);
       ApplyScenario(this->Scenario, 0.5 * this->LatticeSpacing, duration, network);
       if (network.Size() > 0)
       {
@@ -372,7 +404,8 @@ int vtkMGMMassInteractionSource::RequestData(
   double t = 0.0;
   if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
   {
-    mgm::vtk::SnapToTimeStep(outInfo, outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()), t);
+    mgm::vtk::SnapToTimeStep(
+      outInfo, outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()), t);
   }
   const auto& times = cache.Motion.Times;
   const std::size_t frame = std::min<std::size_t>(
@@ -382,14 +415,18 @@ int vtkMGMMassInteractionSource::RequestData(
   vtkNew<vtkDoubleArray> coordinates;
   coordinates->SetNumberOfComponents(3);
   coordinates->SetNumberOfTuples(n);
-  std::copy(cache.Motion.Positions[frame].begin(), cache.Motion.Positions[frame].end(), coordinates->GetPointer(0));
+  std::copy(cache.Motion.Positions[frame].begin(),
+    cache.Motion.Positions[frame].end(),
+    coordinates->GetPointer(0));
   vtkNew<vtkPoints> points;
   points->SetData(coordinates);
   vtkNew<vtkDoubleArray> velocity;
   velocity->SetName("Velocity");
   velocity->SetNumberOfComponents(3);
   velocity->SetNumberOfTuples(n);
-  std::copy(cache.Motion.Velocities[frame].begin(), cache.Motion.Velocities[frame].end(), velocity->GetPointer(0));
+  std::copy(cache.Motion.Velocities[frame].begin(),
+    cache.Motion.Velocities[frame].end(),
+    velocity->GetPointer(0));
   vtkNew<vtkIdTypeArray> ids;
   ids->SetName(mgm::vtk::ParticleIdArrayName);
   ids->SetNumberOfTuples(n);
@@ -436,17 +473,19 @@ void vtkMGMMassInteractionSource::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Scenario: " << scenarios[this->Scenario] << "\n";
   os << indent << "Network: " << (this->Network == LATTICE ? "Lattice" : "Sampled") << "\n";
-  os << indent << "NetworkFileName: " << (this->NetworkFileName ? this->NetworkFileName : "(none)") << "\n";
-  os << indent << "Bounds: " << this->Bounds[0] << " " << this->Bounds[1] << " " << this->Bounds[2] << " "
-     << this->Bounds[3] << " " << this->Bounds[4] << " " << this->Bounds[5] << "\n";
+  os << indent << "NetworkFileName: " << (this->NetworkFileName ? this->NetworkFileName : "(none)")
+     << "\n";
+  os << indent << "Bounds: " << this->Bounds[0] << " " << this->Bounds[1] << " " << this->Bounds[2]
+     << " " << this->Bounds[3] << " " << this->Bounds[4] << " " << this->Bounds[5] << "\n";
   os << indent << "LatticeSpacing: " << this->LatticeSpacing << "\n";
-  os << indent << "NumberOfSamples: " << this->NumberOfSamples << ", NumberOfNeighbors: " << this->NumberOfNeighbors
-     << ", Seed: " << this->Seed << "\n";
-  os << indent << "Mass: " << this->Mass << ", Stiffness: " << this->Stiffness << ", Damping: " << this->Damping
-     << "\n";
-  os << indent << "BreakingElongation: " << this->BreakingElongation << ", PlasticYield: " << this->PlasticYield
-     << "\n";
-  os << indent << "Gravity: " << this->Gravity[0] << " " << this->Gravity[1] << " " << this->Gravity[2] << "\n";
+  os << indent << "NumberOfSamples: " << this->NumberOfSamples
+     << ", NumberOfNeighbors: " << this->NumberOfNeighbors << ", Seed: " << this->Seed << "\n";
+  os << indent << "Mass: " << this->Mass << ", Stiffness: " << this->Stiffness
+     << ", Damping: " << this->Damping << "\n";
+  os << indent << "BreakingElongation: " << this->BreakingElongation
+     << ", PlasticYield: " << this->PlasticYield << "\n";
+  os << indent << "Gravity: " << this->Gravity[0] << " " << this->Gravity[1] << " "
+     << this->Gravity[2] << "\n";
   os << indent << "Drag: " << this->Drag << "\n";
   os << indent << "Floor: " << this->Floor << " at " << this->FloorHeight << "\n";
   os << indent << "TimeStep: " << this->TimeStep << ", StepsPerOutput: " << this->StepsPerOutput

@@ -5,10 +5,10 @@
  *
  * In the spirit of CORDIS-ANIMA: point masses, links (a damped spring with a rest length,
  * which breaks past BreakingElongation and yields plastically past PlasticYield),
- * gravity, a viscous Drag against the still air, a floor, fixed and driven points; integrated with velocity Verlet at
- * TimeStep, one output frame every StepsPerOutput steps (NumberOfOutputs frames from
- * t = 0). A time step beyond the integrator's stability bound is refused with the bound
- * in the message.
+ * gravity, a viscous Drag against the still air, a floor, fixed and driven points; integrated with
+ * velocity Verlet at TimeStep, one output frame every StepsPerOutput steps (NumberOfOutputs frames
+ * from t = 0). A time step beyond the integrator's stability bound is refused with the bound in the
+ * message.
  *
  * The network is
  *  - a LATTICE of spacing LatticeSpacing filling Bounds, or the inside of the mesh on

@@ -42,7 +42,8 @@ int vtkMGMParticleWriter::FillInputPortInformation(int, vtkInformation* info)
 int vtkMGMParticleWriter::Write()
 {
   const std::string name = this->FileName ? this->FileName : "";
-  const auto ends = [&](const char* suffix) {
+  const auto ends = [&](const char* suffix)
+  {
     const std::string s(suffix);
     return name.size() > s.size() && name.compare(name.size() - s.size(), s.size(), s) == 0;
   };
@@ -51,7 +52,8 @@ int vtkMGMParticleWriter::Write()
     vtkErrorMacro("MGM Particle Writer: FileName '" << name << "' must end in .csv or .pvd.");
     return 0;
   }
-  vtkAlgorithmOutput* connection = this->GetNumberOfInputConnections(0) ? this->GetInputConnection(0, 0) : nullptr;
+  vtkAlgorithmOutput* connection =
+    this->GetNumberOfInputConnections(0) ? this->GetInputConnection(0, 0) : nullptr;
   if (!connection)
   {
     vtkErrorMacro("MGM Particle Writer: no input; connect a particle source.");
@@ -121,7 +123,8 @@ int vtkMGMParticleWriter::Write()
     mgm::WriteMotionCSV(out, frames);
     if (!out)
     {
-      vtkErrorMacro("MGM Particle Writer: could not write '" << name << "'; check the folder and the disk.");
+      vtkErrorMacro(
+        "MGM Particle Writer: could not write '" << name << "'; check the folder and the disk.");
       return 0;
     }
     return 1;
@@ -130,7 +133,8 @@ int vtkMGMParticleWriter::Write()
   const std::string directory = slash == std::string::npos ? "" : name.substr(0, slash + 1);
   const std::string stem = name.substr(directory.size(), name.size() - directory.size() - 4);
   std::ofstream collection(name);
-  collection << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n  <Collection>\n";
+  collection
+    << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n  <Collection>\n";
   for (std::size_t f = 0; f < copies.size(); ++f)
   {
     char file[64];
@@ -146,7 +150,8 @@ int vtkMGMParticleWriter::Write()
     }
     char time[64];
     std::snprintf(time, sizeof time, "%.17g", times[f]);
-    collection << "    <DataSet timestep=\"" << time << "\" part=\"0\" file=\"" << stem + file << "\"/>\n";
+    collection << "    <DataSet timestep=\"" << time << "\" part=\"0\" file=\"" << stem + file
+               << "\"/>\n";
   }
   collection << "  </Collection>\n</VTKFile>\n";
   return collection ? 1 : 0;

@@ -69,7 +69,7 @@ void AllPairs(const std::vector<std::int64_t>& items, std::vector<Pair>& pairs)
 }
 
 /// Each cell's items (edges, faces as sorted keys), then cells sharing an item become pairs.
-template <typename Key, typename KeysOfCell>
+template<typename Key, typename KeysOfCell>
 std::vector<Pair> CellsSharing(const VolumeCells& cells, KeysOfCell keysOf)
 {
   std::vector<std::pair<Key, std::int64_t>> records;
@@ -103,7 +103,7 @@ std::vector<Pair> CellsSharing(const VolumeCells& cells, KeysOfCell keysOf)
 }
 
 /// Visit the edges (sides of the faces) of cell c as ordered pairs (low, high).
-template <typename Visit>
+template<typename Visit>
 void ForEachEdge(const VolumeCells& cells, std::size_t c, Visit visit)
 {
   for (std::int64_t f = cells.CellFaceOffsets[c]; f < cells.CellFaceOffsets[c + 1]; ++f)
@@ -124,8 +124,8 @@ void ForEachEdge(const VolumeCells& cells, std::size_t c, Visit visit)
 /// A face's key: its three smallest point ids (enough to tell faces of a conforming mesh apart).
 std::array<std::int64_t, 3> FaceKey(const VolumeCells& cells, std::int64_t f)
 {
-  std::vector<std::int64_t> ids(
-    cells.FacePoints.begin() + cells.FaceOffsets[f], cells.FacePoints.begin() + cells.FaceOffsets[f + 1]);
+  std::vector<std::int64_t> ids(cells.FacePoints.begin() + cells.FaceOffsets[f],
+    cells.FacePoints.begin() + cells.FaceOffsets[f + 1]);
   std::sort(ids.begin(), ids.end());
   ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
   std::array<std::int64_t, 3> key{ -1, -1, -1 };
@@ -178,22 +178,22 @@ Graph BuildCellGraph(const VolumeCells& cells, int nodeDimension, int arcDimensi
   }
   if (nodeDimension == 3 && arcDimension == 0)
   {
-    pairs = CellsSharing<std::int64_t>(cells, [&](std::size_t c, std::vector<std::int64_t>& keys) {
-      keys = cells.CellPoints(c);
-    });
+    pairs = CellsSharing<std::int64_t>(
+      cells, [&](std::size_t c, std::vector<std::int64_t>& keys) { keys = cells.CellPoints(c); });
     return FromPairs(cells.NumberOfCells(), pairs);
   }
   if (nodeDimension == 3 && arcDimension == 1)
   {
-    pairs = CellsSharing<Pair>(cells, [&](std::size_t c, std::vector<Pair>& keys) {
-      ForEachEdge(cells, c, [&](std::int64_t a, std::int64_t b) { keys.emplace_back(a, b); });
-    });
+    pairs = CellsSharing<Pair>(cells,
+      [&](std::size_t c, std::vector<Pair>& keys)
+      { ForEachEdge(cells, c, [&](std::int64_t a, std::int64_t b) { keys.emplace_back(a, b); }); });
     return FromPairs(cells.NumberOfCells(), pairs);
   }
   if (nodeDimension == 3 && arcDimension == 2)
   {
-    pairs = CellsSharing<std::array<std::int64_t, 3>>(
-      cells, [&](std::size_t c, std::vector<std::array<std::int64_t, 3>>& keys) {
+    pairs = CellsSharing<std::array<std::int64_t, 3>>(cells,
+      [&](std::size_t c, std::vector<std::array<std::int64_t, 3>>& keys)
+      {
         for (std::int64_t f = cells.CellFaceOffsets[c]; f < cells.CellFaceOffsets[c + 1]; ++f)
         {
           keys.push_back(FaceKey(cells, f));
@@ -202,9 +202,9 @@ Graph BuildCellGraph(const VolumeCells& cells, int nodeDimension, int arcDimensi
     return FromPairs(cells.NumberOfCells(), pairs);
   }
   throw Error("nodes of dimension " + std::to_string(nodeDimension) + " with arcs of dimension " +
-    std::to_string(arcDimension) +
-    " is not a graph of the paper: vertex nodes (0) take arcs 1 (edges), 2 (faces) or 3 "
-    "(volumes); volume nodes (3) take arcs 0 (vertices), 1 (edges) or 2 (faces).");
+              std::to_string(arcDimension) +
+              " is not a graph of the paper: vertex nodes (0) take arcs 1 (edges), 2 (faces) or 3 "
+              "(volumes); volume nodes (3) take arcs 0 (vertices), 1 (edges) or 2 (faces).");
 }
 
 std::vector<std::int64_t> ConnectedComponents(const Graph& graph, std::int64_t& numberOfComponents)

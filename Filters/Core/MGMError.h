@@ -14,6 +14,10 @@
 
 namespace mgm
 {
+/// Loops shorter than this run on one thread: a parallel region costs more than it saves,
+/// and idle threads that spin slow down other processes.
+constexpr long long ParallelThreshold = 20000;
+
 class Error : public std::runtime_error
 {
 public:

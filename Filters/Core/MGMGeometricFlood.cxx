@@ -26,7 +26,8 @@ void GeometricFlood(const double* nodes,
   const double cutoff2 = parameters.Cutoff * parameters.Cutoff;
   const std::int64_t n = static_cast<std::int64_t>(numberOfNodes);
 
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(                                                                 \
+  static) if (n * static_cast <std::int64_t>(numberOfParticles) > mgm::ParallelThreshold)
   for (std::int64_t node = 0; node < n; ++node)
   {
     const double* x = nodes + 3 * node;

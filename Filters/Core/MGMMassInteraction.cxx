@@ -50,7 +50,8 @@ void Rotate(const double axis[3], double angle, const double v[3], double out[3]
 {
   const double c = std::cos(angle), s = std::sin(angle);
   const double dot = axis[0] * v[0] + axis[1] * v[1] + axis[2] * v[2];
-  const double cross[3] = { axis[1] * v[2] - axis[2] * v[1], axis[2] * v[0] - axis[0] * v[2],
+  const double cross[3] = { axis[1] * v[2] - axis[2] * v[1],
+    axis[2] * v[0] - axis[0] * v[2],
     axis[0] * v[1] - axis[1] * v[0] };
   for (int k = 0; k < 3; ++k)
   {
@@ -66,7 +67,9 @@ void Drive(const MassDrive& drive, const double* x0, double t, double* x, double
   {
     a = norm > 0 ? a / norm : 0.0;
   }
-  const double r0[3] = { x0[0] - drive.Center[0], x0[1] - drive.Center[1], x0[2] - drive.Center[2] };
+  const double r0[3] = {
+    x0[0] - drive.Center[0], x0[1] - drive.Center[1], x0[2] - drive.Center[2]
+  };
   double r[3];
   Rotate(axis, drive.AngularVelocity * t, r0, r);
   const double w = drive.AngularVelocity;
@@ -81,7 +84,9 @@ void Drive(const MassDrive& drive, const double* x0, double t, double* x, double
 
 double Length(const std::vector<double>& x, std::int64_t a, std::int64_t b)
 {
-  const double d[3] = { x[3 * b] - x[3 * a], x[3 * b + 1] - x[3 * a + 1], x[3 * b + 2] - x[3 * a + 2] };
+  const double d[3] = {
+    x[3 * b] - x[3 * a], x[3 * b + 1] - x[3 * a + 1], x[3 * b + 2] - x[3 * a + 2]
+  };
   return std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
 }
 
@@ -114,7 +119,7 @@ public:
     const double dt = Parameters.TimeStep;
     Time = t + dt;
     const std::int64_t n = static_cast<std::int64_t>(Network.Size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > ParallelThreshold)
     for (std::int64_t i = 0; i < n; ++i)
     {
       for (int k = 0; k < 3; ++k)
@@ -126,7 +131,7 @@ public:
     ApplyDrives(t + dt);
     UpdateLinks(broken);
     ComputeAccelerations(V);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > ParallelThreshold)
     for (std::int64_t i = 0; i < n; ++i)
     {
       for (int k = 0; k < 3; ++k)
@@ -144,7 +149,7 @@ private:
   bool Driven(std::size_t i) const
   {
     return !Network.DriveOfMass.empty() && Network.DriveOfMass[i] >= 0 &&
-      Time <= Network.Drives[Network.DriveOfMass[i]].Until;
+           Time <= Network.Drives[Network.DriveOfMass[i]].Until;
   }
 
   void ApplyDrives(double t)
@@ -158,7 +163,11 @@ private:
     {
       if (Driven(i))
       {
-        Drive(Network.Drives[Network.DriveOfMass[i]], &Network.Positions[3 * i], t, &X[3 * i], &V[3 * i]);
+        Drive(Network.Drives[Network.DriveOfMass[i]],
+          &Network.Positions[3 * i],
+          t,
+          &X[3 * i],
+          &V[3 * i]);
       }
       else if (Network.DriveOfMass[i] >= 0 && !Released[i])
       {
@@ -174,7 +183,7 @@ private:
     const std::int64_t links = static_cast<std::int64_t>(Network.Links.size());
     BrokeNow.assign(Network.Links.size(), 0);
     bool any = false;
-#pragma omp parallel for schedule(static) reduction(|| : any)
+#pragma omp parallel for schedule(static) reduction(|| : any) if (links > ParallelThreshold)
     for (std::int64_t k = 0; k < links; ++k)
     {
       const MassLink& l = Network.Links[k];
@@ -207,7 +216,7 @@ private:
   void ComputeAccelerations(const std::vector<double>& velocities)
   {
     const std::int64_t links = static_cast<std::int64_t>(Network.Links.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (links > ParallelThreshold)
     for (std::int64_t k = 0; k < links; ++k)
     {
       const MassLink& l = Network.Links[k];
@@ -217,7 +226,9 @@ private:
       {
         continue;
       }
-      const double d[3] = { X[3 * l.B] - X[3 * l.A], X[3 * l.B + 1] - X[3 * l.A + 1], X[3 * l.B + 2] - X[3 * l.A + 2] };
+      const double d[3] = {
+        X[3 * l.B] - X[3 * l.A], X[3 * l.B + 1] - X[3 * l.A + 1], X[3 * l.B + 2] - X[3 * l.A + 2]
+      };
       const double length = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
       if (length == 0.0)
       {
@@ -235,7 +246,7 @@ private:
       }
     }
     const std::int64_t n = static_cast<std::int64_t>(Network.Size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > ParallelThreshold)
     for (std::int64_t i = 0; i < n; ++i)
     {
       double* a = &Accelerations[3 * i];
@@ -256,7 +267,7 @@ private:
       if (Network.Floor && X[3 * i + 2] < Network.FloorHeight)
       {
         f[2] += Network.FloorStiffness * (Network.FloorHeight - X[3 * i + 2]) -
-          Network.FloorDamping * velocities[3 * i + 2];
+                Network.FloorDamping * velocities[3 * i + 2];
       }
       for (int c = 0; c < 3; ++c)
       {
@@ -303,7 +314,8 @@ double StabilityBound(const MassNetwork& network)
     gamma = std::max(gamma, (2.0 * damping[i] + floorC + network.Drag) / network.Masses[i]);
   }
   const double infinity = std::numeric_limits<double>::infinity();
-  return std::min(omega2 > 0 ? 2.0 / std::sqrt(omega2) : infinity, gamma > 0 ? 2.0 / gamma : infinity);
+  return std::min(
+    omega2 > 0 ? 2.0 / std::sqrt(omega2) : infinity, gamma > 0 ? 2.0 / gamma : infinity);
 }
 
 void CheckNetwork(const MassNetwork& network, const SimulationParameters& parameters)
@@ -311,10 +323,12 @@ void CheckNetwork(const MassNetwork& network, const SimulationParameters& parame
   const std::size_t n = network.Size();
   if (n == 0)
   {
-    throw Error("the network has no masses: give at least one (a lattice, samples, or 'mass' lines).");
+    throw Error(
+      "the network has no masses: give at least one (a lattice, samples, or 'mass' lines).");
   }
-  if (network.Positions.size() != 3 * n || (!network.Velocities.empty() && network.Velocities.size() != 3 * n) ||
-    (!network.DriveOfMass.empty() && network.DriveOfMass.size() != n))
+  if (network.Positions.size() != 3 * n ||
+      (!network.Velocities.empty() && network.Velocities.size() != 3 * n) ||
+      (!network.DriveOfMass.empty() && network.DriveOfMass.size() != n))
   {
     throw Error("internal: the network's arrays do not match its number of masses");
   }
@@ -323,9 +337,10 @@ void CheckNetwork(const MassNetwork& network, const SimulationParameters& parame
     if (!(network.Masses[i] > 0.0) || !std::isfinite(network.Masses[i]))
     {
       throw Error("mass " + std::to_string(i) + " is " + std::to_string(network.Masses[i]) +
-        " kg: masses must be finite and > 0.");
+                  " kg: masses must be finite and > 0.");
     }
-    if (!network.DriveOfMass.empty() && network.DriveOfMass[i] >= static_cast<int>(network.Drives.size()))
+    if (!network.DriveOfMass.empty() &&
+        network.DriveOfMass[i] >= static_cast<int>(network.Drives.size()))
     {
       throw Error("internal: mass " + std::to_string(i) + " refers to a missing drive");
     }
@@ -333,22 +348,26 @@ void CheckNetwork(const MassNetwork& network, const SimulationParameters& parame
   for (std::size_t k = 0; k < network.Links.size(); ++k)
   {
     const MassLink& l = network.Links[k];
-    const std::string name = "link " + std::to_string(k) + " (" + std::to_string(l.A) + "-" + std::to_string(l.B) + ")";
-    if (l.A < 0 || l.B < 0 || static_cast<std::size_t>(l.A) >= n || static_cast<std::size_t>(l.B) >= n || l.A == l.B)
+    const std::string name =
+      "link " + std::to_string(k) + " (" + std::to_string(l.A) + "-" + std::to_string(l.B) + ")";
+    if (l.A < 0 || l.B < 0 || static_cast<std::size_t>(l.A) >= n ||
+        static_cast<std::size_t>(l.B) >= n || l.A == l.B)
     {
       throw Error(name + " does not join two different masses of the " + std::to_string(n) + ".");
     }
-    if (!(l.Stiffness >= 0.0) || !std::isfinite(l.Stiffness) || !(l.Damping >= 0.0) || !std::isfinite(l.Damping))
+    if (!(l.Stiffness >= 0.0) || !std::isfinite(l.Stiffness) || !(l.Damping >= 0.0) ||
+        !std::isfinite(l.Damping))
     {
       throw Error(name + " has stiffness " + std::to_string(l.Stiffness) + " and damping " +
-        std::to_string(l.Damping) + ": both must be finite and >= 0.");
+                  std::to_string(l.Damping) + ": both must be finite and >= 0.");
     }
   }
   if (!(network.Drag >= 0.0) || !std::isfinite(network.Drag))
   {
     throw Error("the drag is " + std::to_string(network.Drag) + ": it must be finite and >= 0.");
   }
-  if (!(parameters.TimeStep > 0.0) || parameters.StepsPerOutput < 1 || parameters.NumberOfOutputs < 1)
+  if (!(parameters.TimeStep > 0.0) || parameters.StepsPerOutput < 1 ||
+      parameters.NumberOfOutputs < 1)
   {
     throw Error("the time step must be > 0 and the steps per output and number of outputs >= 1.");
   }
@@ -356,9 +375,11 @@ void CheckNetwork(const MassNetwork& network, const SimulationParameters& parame
   if (parameters.TimeStep >= bound)
   {
     std::ostringstream message;
-    message << "the time step " << parameters.TimeStep << " s is beyond the integrator's stability bound "
-            << bound << " s for this network (2 / the highest frequency of its stiffest, lightest masses): use a "
-            << "time step below " << bound << " s, or softer links, or heavier masses.";
+    message
+      << "the time step " << parameters.TimeStep << " s is beyond the integrator's stability bound "
+      << bound
+      << " s for this network (2 / the highest frequency of its stiffest, lightest masses): use a "
+      << "time step below " << bound << " s, or softer links, or heavier masses.";
     throw Error(message.str());
   }
 }
@@ -377,10 +398,12 @@ Motion Simulate(const MassNetwork& network, const SimulationParameters& paramete
       for (int s = 0; s < parameters.StepsPerOutput; ++s)
       {
         integrator.Step(t, pending);
-        t = (static_cast<double>(frame - 1) * parameters.StepsPerOutput + s + 1) * parameters.TimeStep;
+        t = (static_cast<double>(frame - 1) * parameters.StepsPerOutput + s + 1) *
+            parameters.TimeStep;
       }
     }
-    const double time = static_cast<double>(frame) * parameters.StepsPerOutput * parameters.TimeStep;
+    const double time =
+      static_cast<double>(frame) * parameters.StepsPerOutput * parameters.TimeStep;
     for (std::int64_t k : pending)
     {
       motion.Broken.push_back({ network.Links[k].A, network.Links[k].B, time });
@@ -394,8 +417,10 @@ Motion Simulate(const MassNetwork& network, const SimulationParameters& paramete
   return motion;
 }
 
-double Energy(const MassNetwork& network, const std::vector<double>& positions,
-  const std::vector<double>& velocities, const std::vector<char>& intact)
+double Energy(const MassNetwork& network,
+  const std::vector<double>& positions,
+  const std::vector<double>& velocities,
+  const std::vector<char>& intact)
 {
   double energy = 0.0;
   for (std::size_t i = 0; i < network.Size(); ++i)
@@ -403,7 +428,8 @@ double Energy(const MassNetwork& network, const std::vector<double>& positions,
     const double m = network.Masses[i];
     for (int c = 0; c < 3; ++c)
     {
-      energy += 0.5 * m * velocities[3 * i + c] * velocities[3 * i + c] - m * network.Gravity[c] * positions[3 * i + c];
+      energy += 0.5 * m * velocities[3 * i + c] * velocities[3 * i + c] -
+                m * network.Gravity[c] * positions[3 * i + c];
     }
     if (network.Floor && positions[3 * i + 2] < network.FloorHeight)
     {
@@ -458,8 +484,10 @@ MassNetwork ReadMassNetwork(std::istream& input, const std::string& sourceName)
         break;
       }
     }
-    auto need = [&](std::size_t low, std::size_t high, const char* form) {
-      if (values.size() < low || values.size() > high || (!extra.empty() && !(keyword == "mass" && extra == "fixed")))
+    auto need = [&](std::size_t low, std::size_t high, const char* form)
+    {
+      if (values.size() < low || values.size() > high ||
+          (!extra.empty() && !(keyword == "mass" && extra == "fixed")))
       {
         throw Error(where + "expected '" + form + "', got '" + line + "'");
       }
@@ -504,7 +532,8 @@ MassNetwork ReadMassNetwork(std::istream& input, const std::string& sourceName)
     }
     else
     {
-      throw Error(where + "unknown item '" + keyword + "'; the items are mass, link, gravity, floor.");
+      throw Error(
+        where + "unknown item '" + keyword + "'; the items are mass, link, gravity, floor.");
     }
   }
   if (anyDrive)

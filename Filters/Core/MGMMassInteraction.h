@@ -97,8 +97,10 @@ void CheckNetwork(const MassNetwork& network, const SimulationParameters& parame
 Motion Simulate(const MassNetwork& network, const SimulationParameters& parameters);
 
 /// Kinetic + spring + gravity potential energy of a state (for tests and diagnostics).
-double Energy(const MassNetwork& network, const std::vector<double>& positions,
-  const std::vector<double>& velocities, const std::vector<char>& intact);
+double Energy(const MassNetwork& network,
+  const std::vector<double>& positions,
+  const std::vector<double>& velocities,
+  const std::vector<char>& intact);
 
 /**
  * Read a network from the documented text format (one item per line, `#` comments):

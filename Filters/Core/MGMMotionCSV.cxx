@@ -194,8 +194,13 @@ void WriteMotionCSV(std::ostream& output, const std::vector<MotionFrame>& frames
   {
     for (std::size_t i = 0; i < frame.Ids.size(); ++i)
     {
-      std::snprintf(buffer, sizeof buffer, "%.17g,%lld,%.17g,%.17g,%.17g\n", frame.Time,
-        static_cast<long long>(frame.Ids[i]), frame.Points[3 * i], frame.Points[3 * i + 1],
+      std::snprintf(buffer,
+        sizeof buffer,
+        "%.17g,%lld,%.17g,%.17g,%.17g\n",
+        frame.Time,
+        static_cast<long long>(frame.Ids[i]),
+        frame.Points[3 * i],
+        frame.Points[3 * i + 1],
         frame.Points[3 * i + 2]);
       output << buffer;
     }

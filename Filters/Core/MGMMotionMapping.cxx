@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "MGMMotionMapping.h"
+#include "MGMError.h"
 
 namespace mgm
 {
@@ -15,7 +16,7 @@ void MapDisplacements(MotionMethod method,
 {
   const int used = method == MotionMethod::Translation ? 1 : width;
   const std::int64_t n = static_cast<std::int64_t>(numberOfNodes);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > mgm::ParallelThreshold)
   for (std::int64_t node = 0; node < n; ++node)
   {
     double d[3] = { 0.0, 0.0, 0.0 };

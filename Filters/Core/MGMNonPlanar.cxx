@@ -7,13 +7,13 @@
 
 namespace mgm
 {
-int PickNonPlanar(const double* restParticles, const std::vector<std::int64_t>& candidates,
+int PickNonPlanar(const double* restParticles,
+  const std::vector<std::int64_t>& candidates,
   std::int64_t picked[4])
 {
   using Point = CGAL::Exact_predicates_inexact_constructions_kernel::Point_3;
-  auto point = [&](std::int64_t j) {
-    return Point(restParticles[3 * j], restParticles[3 * j + 1], restParticles[3 * j + 2]);
-  };
+  auto point = [&](std::int64_t j)
+  { return Point(restParticles[3 * j], restParticles[3 * j + 1], restParticles[3 * j + 2]); };
   int found = 0;
   Point p[3];
   for (std::int64_t j : candidates)

@@ -19,13 +19,13 @@ void CheckParameters(const SelectionInput& input, const SelectionParameters& par
   if ((mode == SelectionMode::Count || mode == SelectionMode::AtLeast) && parameters.Count < 1)
   {
     throw Error("Count is " + std::to_string(parameters.Count) +
-      ": each node must keep at least one particle; set it to 1 or more.");
+                ": each node must keep at least one particle; set it to 1 or more.");
   }
   if ((mode == SelectionMode::Interval || mode == SelectionMode::AtLeast) &&
-    !(parameters.Low <= parameters.High))
+      !(parameters.Low <= parameters.High))
   {
     throw Error("the interval [" + std::to_string(parameters.Low) + ", " +
-      std::to_string(parameters.High) + "] is empty; give Low <= High.");
+                std::to_string(parameters.High) + "] is empty; give Low <= High.");
   }
   if (mode == SelectionMode::NonPlanar && !parameters.RestParticles)
   {
@@ -42,8 +42,8 @@ void CheckParameters(const SelectionInput& input, const SelectionParameters& par
       if (!(input.Coefficients[j] > 0.0) || !std::isfinite(input.Coefficients[j]))
       {
         throw Error("particle " + std::to_string(j) + " has influence coefficient " +
-          std::to_string(input.Coefficients[j]) +
-          ": coefficients multiply the weights and must be finite and > 0.");
+                    std::to_string(input.Coefficients[j]) +
+                    ": coefficients multiply the weights and must be finite and > 0.");
       }
     }
   }
@@ -59,17 +59,20 @@ int SelectionWidth(const SelectionInput& input, const SelectionParameters& param
     case SelectionMode::NonPlanar:
       return 4;
     default:
-      return std::max(input.FloodWidth, parameters.Mode == SelectionMode::AtLeast ? parameters.Count : 0);
+      return std::max(
+        input.FloodWidth, parameters.Mode == SelectionMode::AtLeast ? parameters.Count : 0);
   }
 }
 
-void Select(const SelectionInput& input, const SelectionParameters& parameters, std::int64_t* ids,
+void Select(const SelectionInput& input,
+  const SelectionParameters& parameters,
+  std::int64_t* ids,
   double* weights)
 {
   CheckParameters(input, parameters);
   const int width = SelectionWidth(input, parameters);
   const std::int64_t n = static_cast<std::int64_t>(input.NumberOfNodes);
-#pragma omp parallel
+#pragma omp parallel if (n > mgm::ParallelThreshold)
   {
     std::vector<std::pair<double, std::int64_t>> candidates, kept;
     std::vector<std::int64_t> order;
@@ -97,13 +100,14 @@ void Select(const SelectionInput& input, const SelectionParameters& parameters, 
         case SelectionMode::Interval:
         case SelectionMode::AtLeast:
         {
-          const double offset = parameters.Relative && !candidates.empty() ? candidates[0].first : 0.0;
+          const double offset =
+            parameters.Relative && !candidates.empty() ? candidates[0].first : 0.0;
           for (std::size_t k = 0; k < candidates.size(); ++k)
           {
             const double w = candidates[k].first - offset;
             const bool inside = w >= parameters.Low && w <= parameters.High;
-            const bool needed =
-              parameters.Mode == SelectionMode::AtLeast && k < static_cast<std::size_t>(parameters.Count);
+            const bool needed = parameters.Mode == SelectionMode::AtLeast &&
+                                k < static_cast<std::size_t>(parameters.Count);
             if (inside || needed)
             {
               kept.push_back(candidates[k]);
@@ -153,8 +157,10 @@ void Select(const SelectionInput& input, const SelectionParameters& parameters, 
   }
 }
 
-std::int64_t LabelClusters(
-  const std::int64_t* ids, std::size_t numberOfNodes, int width, std::int64_t* clusters)
+std::int64_t LabelClusters(const std::int64_t* ids,
+  std::size_t numberOfNodes,
+  int width,
+  std::int64_t* clusters)
 {
   std::map<std::vector<std::int64_t>, std::int64_t> labels;
   std::vector<std::int64_t> key;

@@ -29,11 +29,11 @@ enum class SelectionMode
 
 struct SelectionInput
 {
-  const std::int64_t* FloodIds = nullptr;  ///< FloodWidth particle indices per node, -1 padded
-  const double* FloodWeights = nullptr;    ///< aligned with FloodIds
+  const std::int64_t* FloodIds = nullptr; ///< FloodWidth particle indices per node, -1 padded
+  const double* FloodWeights = nullptr;   ///< aligned with FloodIds
   std::size_t NumberOfNodes = 0;
   int FloodWidth = 0;
-  const double* Coefficients = nullptr;    ///< per particle index, > 0; null: all 1
+  const double* Coefficients = nullptr; ///< per particle index, > 0; null: all 1
   std::size_t NumberOfParticles = 0;
 };
 
@@ -43,8 +43,8 @@ struct SelectionParameters
   int Count = 1;
   double Low = 0.0;
   double High = std::numeric_limits<double>::infinity();
-  bool Relative = true;                      ///< Interval/AtLeast: bounds on weight - best weight
-  const double* RestParticles = nullptr;     ///< NonPlanar: xyz at rest per particle index
+  bool Relative = true;                  ///< Interval/AtLeast: bounds on weight - best weight
+  const double* RestParticles = nullptr; ///< NonPlanar: xyz at rest per particle index
   const std::int64_t* AllowedOffsets = nullptr; ///< InsideVolume: per node, the allowed
   const std::int64_t* Allowed = nullptr;        ///< particle indices (ascending), compressed rows
 };
@@ -58,7 +58,9 @@ int SelectionWidth(const SelectionInput& input, const SelectionParameters& param
  * mgm::Error on Count < 1, a coefficient <= 0 or not finite, Low > High, or a rule's
  * missing input.
  */
-void Select(const SelectionInput& input, const SelectionParameters& parameters, std::int64_t* ids,
+void Select(const SelectionInput& input,
+  const SelectionParameters& parameters,
+  std::int64_t* ids,
   double* weights);
 
 /**
@@ -67,7 +69,8 @@ void Select(const SelectionInput& input, const SelectionParameters& parameters, 
  * coplanar with the three (CGAL's exact orientation predicate). Returns how many were
  * picked (4 unless the candidates are degenerate) into picked[0..3].
  */
-int PickNonPlanar(const double* restParticles, const std::vector<std::int64_t>& candidates,
+int PickNonPlanar(const double* restParticles,
+  const std::vector<std::int64_t>& candidates,
   std::int64_t picked[4]);
 
 /**
@@ -75,8 +78,10 @@ int PickNonPlanar(const double* restParticles, const std::vector<std::int64_t>& 
  * Ids are numbered in order of first appearance, so they are deterministic.
  * Returns the number of clusters.
  */
-std::int64_t LabelClusters(
-  const std::int64_t* ids, std::size_t numberOfNodes, int width, std::int64_t* clusters);
+std::int64_t LabelClusters(const std::int64_t* ids,
+  std::size_t numberOfNodes,
+  int width,
+  std::int64_t* clusters);
 } // namespace mgm
 
 #endif

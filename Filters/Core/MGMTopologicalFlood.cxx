@@ -28,7 +28,8 @@ using MinQueue = std::priority_queue<Label, std::vector<Label>, std::greater<Lab
 
 double ArcCost(const FloodCosts& costs, std::int64_t arc, std::int64_t target)
 {
-  return (costs.Arcs.empty() ? 1.0 : costs.Arcs[arc]) + (costs.Nodes.empty() ? 0.0 : costs.Nodes[target]);
+  return (costs.Arcs.empty() ? 1.0 : costs.Arcs[arc]) +
+         (costs.Nodes.empty() ? 0.0 : costs.Nodes[target]);
 }
 
 void CheckCosts(const Graph& graph, const FloodCosts& costs)
@@ -42,7 +43,7 @@ void CheckCosts(const Graph& graph, const FloodCosts& costs)
     if (!(w >= 0.0) || !std::isfinite(w))
     {
       throw Error("an arc weight is " + std::to_string(w) +
-        ": Dijkstra's flood needs finite weights >= 0; check the arc weight array.");
+                  ": Dijkstra's flood needs finite weights >= 0; check the arc weight array.");
     }
   }
   for (double w : costs.Nodes)
@@ -50,21 +51,24 @@ void CheckCosts(const Graph& graph, const FloodCosts& costs)
     if (!(w >= 0.0) || !std::isfinite(w))
     {
       throw Error("a node weight is " + std::to_string(w) +
-        ": Dijkstra's flood needs finite weights >= 0; check the node weight array.");
+                  ": Dijkstra's flood needs finite weights >= 0; check the node weight array.");
     }
   }
 }
 } // namespace
 
-void TopologicalFlood(const Graph& graph, const FloodCosts& costs,
-  const std::vector<std::vector<FloodRoot>>& roots, const FloodParameters& parameters,
-  std::int64_t* ids, double* weights)
+void TopologicalFlood(const Graph& graph,
+  const FloodCosts& costs,
+  const std::vector<std::vector<FloodRoot>>& roots,
+  const FloodParameters& parameters,
+  std::int64_t* ids,
+  double* weights)
 {
   const int K = parameters.MaximumNumberOfParticles;
   if (K < 1)
   {
     throw Error("MaximumNumberOfParticles is " + std::to_string(K) +
-      ": each node must keep at least one particle; set it to 1 or more.");
+                ": each node must keep at least one particle; set it to 1 or more.");
   }
   CheckCosts(graph, costs);
   const double cutoff =
@@ -87,7 +91,8 @@ void TopologicalFlood(const Graph& graph, const FloodCosts& costs,
   // Dijkstra's order, so a plain queue replaces the heap.
   const bool unit = costs.Arcs.empty() && costs.Nodes.empty();
   std::vector<std::int64_t> layer;
-  auto settle = [&](std::size_t p, double d, std::int64_t v) {
+  auto settle = [&](std::size_t p, double d, std::int64_t v)
+  {
     std::int64_t* nodeIds = ids + v * K;
     double* nodeWeights = weights + v * K;
     if (count[v] == K && nodeWeights[K - 1] <= d)
@@ -107,9 +112,10 @@ void TopologicalFlood(const Graph& graph, const FloodCosts& costs,
   };
   for (std::size_t p = 0; p < roots.size(); ++p)
   {
-    const bool breadthFirst = unit &&
-      std::all_of(roots[p].begin(), roots[p].end(),
-        [&](const FloodRoot& r) { return r.Weight == roots[p].front().Weight; });
+    const bool breadthFirst =
+      unit && std::all_of(roots[p].begin(),
+                roots[p].end(),
+                [&](const FloodRoot& r) { return r.Weight == roots[p].front().Weight; });
     if (breadthFirst && !roots[p].empty() && roots[p].front().Weight <= cutoff)
     {
       layer.clear();
@@ -189,8 +195,9 @@ void TopologicalFlood(const Graph& graph, const FloodCosts& costs,
   }
 }
 
-std::vector<double> SingleParticleFlood(
-  const Graph& graph, const FloodCosts& costs, const std::vector<FloodRoot>& roots)
+std::vector<double> SingleParticleFlood(const Graph& graph,
+  const FloodCosts& costs,
+  const std::vector<FloodRoot>& roots)
 {
   CheckCosts(graph, costs);
   std::vector<double> distance(graph.NumberOfNodes(), std::numeric_limits<double>::infinity());
@@ -229,7 +236,7 @@ std::vector<double> ArcLengths(const Graph& graph, const double* nodePositions)
 {
   std::vector<double> lengths(graph.NumberOfArcs());
   const std::int64_t n = static_cast<std::int64_t>(graph.NumberOfNodes());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > mgm::ParallelThreshold)
   for (std::int64_t v = 0; v < n; ++v)
   {
     const double* x = nodePositions + 3 * v;
@@ -237,7 +244,7 @@ std::vector<double> ArcLengths(const Graph& graph, const double* nodePositions)
     {
       const double* y = nodePositions + 3 * graph.Targets[a];
       lengths[a] = std::sqrt((x[0] - y[0]) * (x[0] - y[0]) + (x[1] - y[1]) * (x[1] - y[1]) +
-        (x[2] - y[2]) * (x[2] - y[2]));
+                             (x[2] - y[2]) * (x[2] - y[2]));
     }
   }
   return lengths;
@@ -247,7 +254,7 @@ std::vector<double> ArcMeans(const Graph& graph, const double* nodeValues)
 {
   std::vector<double> means(graph.NumberOfArcs());
   const std::int64_t n = static_cast<std::int64_t>(graph.NumberOfNodes());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > mgm::ParallelThreshold)
   for (std::int64_t v = 0; v < n; ++v)
   {
     for (std::int64_t a = graph.Offsets[v]; a < graph.Offsets[v + 1]; ++a)

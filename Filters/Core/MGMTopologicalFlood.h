@@ -25,7 +25,8 @@ namespace mgm
 struct FloodRoot
 {
   std::int64_t Node;
-  double Weight; ///< the path weight at the root (0 topologically; the particle's distance for hybrid)
+  double
+    Weight; ///< the path weight at the root (0 topologically; the particle's distance for hybrid)
 };
 
 /// Arc and node weights of a flood; empty vectors mean 1 per arc and 0 per node.
@@ -39,13 +40,17 @@ struct FloodCosts
  * Flood from roots[p] for every particle p; write ids/weights as GeometricFlood does
  * (K per node, ascending, -1 padded; ids are particle indices).
  */
-void TopologicalFlood(const Graph& graph, const FloodCosts& costs,
-  const std::vector<std::vector<FloodRoot>>& roots, const FloodParameters& parameters,
-  std::int64_t* ids, double* weights);
+void TopologicalFlood(const Graph& graph,
+  const FloodCosts& costs,
+  const std::vector<std::vector<FloodRoot>>& roots,
+  const FloodParameters& parameters,
+  std::int64_t* ids,
+  double* weights);
 
 /// The whole weight field of one particle (no K limit): +infinity where unreached.
-std::vector<double> SingleParticleFlood(
-  const Graph& graph, const FloodCosts& costs, const std::vector<FloodRoot>& roots);
+std::vector<double> SingleParticleFlood(const Graph& graph,
+  const FloodCosts& costs,
+  const std::vector<FloodRoot>& roots);
 
 /// Hybrid arc weights: the Euclidean length of every directed arc between node positions.
 std::vector<double> ArcLengths(const Graph& graph, const double* nodePositions);

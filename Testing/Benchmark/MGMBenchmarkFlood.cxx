@@ -34,12 +34,16 @@ struct FloodResult
   std::vector<double> Weights;
 };
 
-FloodResult Topological(const Graph& graph, const TetrahedralBox& box, const std::vector<double>& particles, int K)
+FloodResult Topological(const Graph& graph,
+  const TetrahedralBox& box,
+  const std::vector<double>& particles,
+  int K)
 {
   std::vector<std::vector<FloodRoot>> roots(particles.size() / 3);
   for (std::size_t p = 0; p < roots.size(); ++p)
     roots[p].push_back({ box.NearestVertex(&particles[3 * p]), 0.0 });
-  FloodResult r{ std::vector<std::int64_t>(graph.NumberOfNodes() * K), std::vector<double>(graph.NumberOfNodes() * K) };
+  FloodResult r{ std::vector<std::int64_t>(graph.NumberOfNodes() * K),
+    std::vector<double>(graph.NumberOfNodes() * K) };
   FloodParameters parameters;
   parameters.MaximumNumberOfParticles = K;
   TopologicalFlood(graph, {}, roots, parameters, r.Ids.data(), r.Weights.data());
@@ -52,20 +56,30 @@ FloodResult Geometric(const TetrahedralBox& box, const std::vector<double>& part
   FloodResult r{ std::vector<std::int64_t>(n * K), std::vector<double>(n * K) };
   FloodParameters parameters;
   parameters.MaximumNumberOfParticles = K;
-  GeometricFlood(box.Points.data(), n, particles.data(), particles.size() / 3, parameters, r.Ids.data(),
+  GeometricFlood(box.Points.data(),
+    n,
+    particles.data(),
+    particles.size() / 3,
+    parameters,
+    r.Ids.data(),
     r.Weights.data());
   return r;
 }
 
-template <typename T>
+template<typename T>
 void Dump(const std::string& path, const std::vector<T>& values)
 {
   std::ofstream out(path, std::ios::binary);
-  out.write(reinterpret_cast<const char*>(values.data()), static_cast<std::streamsize>(values.size() * sizeof(T)));
+  out.write(reinterpret_cast<const char*>(values.data()),
+    static_cast<std::streamsize>(values.size() * sizeof(T)));
 }
 
 /// Runs scipy on the dumped graph; returns its median seconds, -1 when it could not run.
-double Scipy(const Graph& graph, const std::vector<std::int64_t>& roots, const FloodResult& ours, int K, int repeats)
+double Scipy(const Graph& graph,
+  const std::vector<std::int64_t>& roots,
+  const FloodResult& ours,
+  int K,
+  int repeats)
 {
   const std::string dir = "/tmp/mgm-benchmark-flood-" + std::to_string(::getpid());
   std::system(("mkdir -p " + dir).c_str());
@@ -73,8 +87,8 @@ double Scipy(const Graph& graph, const std::vector<std::int64_t>& roots, const F
   Dump(dir + "/targets.i64", graph.Targets);
   Dump(dir + "/roots.i64", roots);
   Dump(dir + "/ours.f64", ours.Weights);
-  const std::string command = "/usr/bin/python3 " MGM_SCIPY_SCRIPT " " + dir + " " + std::to_string(K) + " " +
-    std::to_string(repeats);
+  const std::string command = "/usr/bin/python3 " MGM_SCIPY_SCRIPT " " + dir + " " +
+                              std::to_string(K) + " " + std::to_string(repeats);
   FILE* pipe = ::popen(command.c_str(), "r");
   double seconds = -1.0, difference = -1.0;
   if (pipe)
@@ -96,8 +110,8 @@ int main(int argc, char* argv[])
 {
   const bool quick = argc > 1 && std::string(argv[1]) == "--quick";
   const int repeats = quick ? 1 : 5;
-  std::cout << "MGMBenchmarkFlood: " << std::thread::hardware_concurrency() << " cores, " << omp_get_max_threads()
-            << " OpenMP threads; medians of " << repeats << " runs\n";
+  std::cout << "MGMBenchmarkFlood: " << std::thread::hardware_concurrency() << " cores, "
+            << omp_get_max_threads() << " OpenMP threads; medians of " << repeats << " runs\n";
 
   // The paper's case: ~100k tetrahedra, 8 particles.
   {
@@ -106,22 +120,30 @@ int main(int argc, char* argv[])
     Graph graph;
     const double build = MedianSeconds(repeats, [&] { graph = BuildCellGraph(box.Cells, 0, 1); });
     FloodResult geometric, topological;
-    const double tGeometric = MedianSeconds(repeats, [&] { geometric = Geometric(box, particles, 8); });
-    const double tTopological = MedianSeconds(repeats, [&] { topological = Topological(graph, box, particles, 8); });
-    std::printf("%zu tetrahedra, %zu vertices, %zu arcs, 8 particles, K = 8\n", box.Cells.NumberOfCells(),
-      graph.NumberOfNodes(), graph.NumberOfArcs());
-    std::printf("  geometric flood            %8.2f ms   (target <= 5 ms; paper 200 ms)\n", 1e3 * tGeometric);
+    const double tGeometric =
+      MedianSeconds(repeats, [&] { geometric = Geometric(box, particles, 8); });
+    const double tTopological =
+      MedianSeconds(repeats, [&] { topological = Topological(graph, box, particles, 8); });
+    std::printf("%zu tetrahedra, %zu vertices, %zu arcs, 8 particles, K = 8\n",
+      box.Cells.NumberOfCells(),
+      graph.NumberOfNodes(),
+      graph.NumberOfArcs());
+    std::printf(
+      "  geometric flood            %8.2f ms   (target <= 5 ms; paper 200 ms)\n", 1e3 * tGeometric);
     std::printf("  graph build (adjacency)    %8.2f ms\n", 1e3 * build);
-    std::printf("  topological full flood     %8.2f ms   (target <= 50 ms; paper 3500 ms with the adjacency)\n",
+    std::printf("  topological full flood     %8.2f ms   (target <= 50 ms; paper 3500 ms with the "
+                "adjacency)\n",
       1e3 * tTopological);
-    std::printf("  topological incl. build    %8.2f ms   (paper / ours = %.0f x)\n", 1e3 * (build + tTopological),
+    std::printf("  topological incl. build    %8.2f ms   (paper / ours = %.0f x)\n",
+      1e3 * (build + tTopological),
       3.5 / (build + tTopological));
     std::vector<std::int64_t> roots;
     for (std::size_t p = 0; p < 8; ++p)
       roots.push_back(box.NearestVertex(&particles[3 * p]));
     const double scipy = Scipy(graph, roots, topological, 8, repeats);
     if (scipy > 0)
-      std::printf("  scipy.sparse.csgraph.dijkstra / ours = %.2f (same graph, same 8 floods)\n", scipy / tTopological);
+      std::printf("  scipy.sparse.csgraph.dijkstra / ours = %.2f (same graph, same 8 floods)\n",
+        scipy / tTopological);
     else
       std::printf("  scipy comparison did not run (install python3-scipy)\n");
   }
@@ -134,16 +156,23 @@ int main(int argc, char* argv[])
     Graph graph;
     const double build = MedianSeconds(repeats, [&] { graph = BuildCellGraph(box.Cells, 0, 1); });
     FloodResult geometric, topological;
-    const double tGeometric = MedianSeconds(repeats, [&] { geometric = Geometric(box, particles, 8); });
-    const double tTopological = MedianSeconds(repeats, [&] { topological = Topological(graph, box, particles, 8); });
+    const double tGeometric =
+      MedianSeconds(repeats, [&] { geometric = Geometric(box, particles, 8); });
+    const double tTopological =
+      MedianSeconds(repeats, [&] { topological = Topological(graph, box, particles, 8); });
     const double bytesPerNode = 8.0 * (sizeof(std::int64_t) + sizeof(double));
-    std::printf("%zu tetrahedra, %zu vertices, 1000 particles, K = 8\n", box.Cells.NumberOfCells(),
+    std::printf("%zu tetrahedra, %zu vertices, 1000 particles, K = 8\n",
+      box.Cells.NumberOfCells(),
       graph.NumberOfNodes());
     std::printf("  geometric flood            %8.1f ms   (target <= 2000 ms)\n", 1e3 * tGeometric);
     std::printf("  graph build (adjacency)    %8.1f ms\n", 1e3 * build);
-    std::printf("  topological flood          %8.1f ms   (target <= 2000 ms)\n", 1e3 * tTopological);
-    std::printf("  output K x nodes           %8.1f MiB; peak memory %.1f MiB (%.1f MiB before this case)\n",
-      bytesPerNode * graph.NumberOfNodes() / 1048576.0, PeakMemoryMiB(), before);
+    std::printf(
+      "  topological flood          %8.1f ms   (target <= 2000 ms)\n", 1e3 * tTopological);
+    std::printf(
+      "  output K x nodes           %8.1f MiB; peak memory %.1f MiB (%.1f MiB before this case)\n",
+      bytesPerNode * graph.NumberOfNodes() / 1048576.0,
+      PeakMemoryMiB(),
+      before);
   }
   return 0;
 }

@@ -26,7 +26,9 @@ int main(int argc, char* argv[])
         network.Masses.push_back(1.0);
       }
   // six links per mass: along x, y, z and the three face diagonals
-  const int offsets[6][3] = { { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 }, { 1, 1, 0 }, { 1, 0, 1 }, { 0, 1, 1 } };
+  const int offsets[6][3] = {
+    { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 }, { 1, 1, 0 }, { 1, 0, 1 }, { 0, 1, 1 }
+  };
   for (int k = 0; k < n; ++k)
     for (int j = 0; j < n; ++j)
       for (int i = 0; i < n; ++i)
@@ -48,15 +50,26 @@ int main(int argc, char* argv[])
   parameters.TimeStep = 0.002;
   parameters.StepsPerOutput = steps / 10;
   parameters.NumberOfOutputs = 11; // t = 0 and every 100 steps
-  std::printf("MGMBenchmarkMassInteraction: %u cores, %d OpenMP threads\n", std::thread::hardware_concurrency(),
+  std::printf("MGMBenchmarkMassInteraction: %u cores, %d OpenMP threads\n",
+    std::thread::hardware_concurrency(),
     omp_get_max_threads());
-  std::printf("%zu masses, %zu links, %d steps of %g s (stability bound %.4f s)\n", network.Size(),
-    network.Links.size(), steps, parameters.TimeStep, mgm::StabilityBound(network));
+  std::printf("%zu masses, %zu links, %d steps of %g s (stability bound %.4f s)\n",
+    network.Size(),
+    network.Links.size(),
+    steps,
+    parameters.TimeStep,
+    mgm::StabilityBound(network));
   mgm::Motion motion;
-  const double seconds = mgm::benchmark::MedianSeconds(quick ? 1 : 3, [&] { motion = mgm::Simulate(network, parameters); });
-  std::printf("  total %8.2f s (median of %d), %.2f ms per step, %.1f M link updates per second\n", seconds,
-    quick ? 1 : 3, 1e3 * seconds / steps, network.Links.size() * double(steps) / seconds / 1e6);
-  std::printf("  %zu links broke; peak memory %.1f MiB (11 frames of positions and velocities kept)\n",
-    motion.Broken.size(), mgm::benchmark::PeakMemoryMiB());
+  const double seconds = mgm::benchmark::MedianSeconds(
+    quick ? 1 : 3, [&] { motion = mgm::Simulate(network, parameters); });
+  std::printf("  total %8.2f s (median of %d), %.2f ms per step, %.1f M link updates per second\n",
+    seconds,
+    quick ? 1 : 3,
+    1e3 * seconds / steps,
+    network.Links.size() * double(steps) / seconds / 1e6);
+  std::printf(
+    "  %zu links broke; peak memory %.1f MiB (11 frames of positions and velocities kept)\n",
+    motion.Broken.size(),
+    mgm::benchmark::PeakMemoryMiB());
   return 0;
 }

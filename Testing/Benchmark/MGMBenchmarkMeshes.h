@@ -38,22 +38,35 @@ struct TetrahedralBox
       for (int j = 0; j < ny; ++j)
         for (int i = 0; i < nx; ++i)
         {
-          const std::int64_t v[8] = { Id(i, j, k), Id(i + 1, j, k), Id(i + 1, j + 1, k), Id(i, j + 1, k),
-            Id(i, j, k + 1), Id(i + 1, j, k + 1), Id(i + 1, j + 1, k + 1), Id(i, j + 1, k + 1) };
+          const std::int64_t v[8] = { Id(i, j, k),
+            Id(i + 1, j, k),
+            Id(i + 1, j + 1, k),
+            Id(i, j + 1, k),
+            Id(i, j, k + 1),
+            Id(i + 1, j, k + 1),
+            Id(i + 1, j + 1, k + 1),
+            Id(i, j + 1, k + 1) };
           for (int t = 0; t < 6; ++t)
           {
             const std::int64_t a = v[0], b = v[6], c = v[ring[t]], d = v[ring[(t + 1) % 6]];
-            for (auto face : { std::initializer_list<std::int64_t>{ a, c, d }, { b, d, c }, { a, b, c }, { a, d, b } })
+            for (auto face : { std::initializer_list<std::int64_t>{ a, c, d },
+                   { b, d, c },
+                   { a, b, c },
+                   { a, d, b } })
             {
               Cells.FacePoints.insert(Cells.FacePoints.end(), face);
               Cells.FaceOffsets.push_back(static_cast<std::int64_t>(Cells.FacePoints.size()));
             }
-            Cells.CellFaceOffsets.push_back(static_cast<std::int64_t>(Cells.FaceOffsets.size() - 1));
+            Cells.CellFaceOffsets.push_back(
+              static_cast<std::int64_t>(Cells.FaceOffsets.size() - 1));
           }
         }
   }
 
-  std::int64_t Id(int i, int j, int k) const { return i + (N[0] + 1) * (j + static_cast<std::int64_t>(N[1] + 1) * k); }
+  std::int64_t Id(int i, int j, int k) const
+  {
+    return i + (N[0] + 1) * (j + static_cast<std::int64_t>(N[1] + 1) * k);
+  }
 
   /// The nearest vertex of a point inside the box (the grid's rounding).
   std::int64_t NearestVertex(const double* x) const
@@ -83,7 +96,8 @@ inline double MedianSeconds(int repeats, const std::function<void()>& run)
   {
     const auto start = std::chrono::steady_clock::now();
     run();
-    times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    times.push_back(
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }
   std::sort(times.begin(), times.end());
   return times[times.size() / 2];

@@ -16,8 +16,10 @@ mgm::VolumeCells Box(int nx, int ny, int nz, bool tetrahedra)
 {
   mgm::VolumeCells cells;
   cells.NumberOfPoints = static_cast<std::size_t>((nx + 1) * (ny + 1) * (nz + 1));
-  auto id = [&](int i, int j, int k) { return static_cast<std::int64_t>(i + (nx + 1) * (j + (ny + 1) * k)); };
-  auto addFace = [&](std::initializer_list<std::int64_t> f) {
+  auto id = [&](int i, int j, int k)
+  { return static_cast<std::int64_t>(i + (nx + 1) * (j + (ny + 1) * k)); };
+  auto addFace = [&](std::initializer_list<std::int64_t> f)
+  {
     cells.FacePoints.insert(cells.FacePoints.end(), f);
     cells.FaceOffsets.push_back(static_cast<std::int64_t>(cells.FacePoints.size()));
   };
@@ -25,8 +27,14 @@ mgm::VolumeCells Box(int nx, int ny, int nz, bool tetrahedra)
     for (int j = 0; j < ny; ++j)
       for (int i = 0; i < nx; ++i)
       {
-        const std::int64_t v[8] = { id(i, j, k), id(i + 1, j, k), id(i + 1, j + 1, k), id(i, j + 1, k),
-          id(i, j, k + 1), id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1), id(i, j + 1, k + 1) };
+        const std::int64_t v[8] = { id(i, j, k),
+          id(i + 1, j, k),
+          id(i + 1, j + 1, k),
+          id(i, j + 1, k),
+          id(i, j, k + 1),
+          id(i + 1, j, k + 1),
+          id(i + 1, j + 1, k + 1),
+          id(i, j + 1, k + 1) };
         if (!tetrahedra)
         {
           addFace({ v[0], v[3], v[2], v[1] });
@@ -58,7 +66,8 @@ std::set<std::pair<std::int64_t, std::int64_t>> Arcs(const mgm::Graph& g)
   std::set<std::pair<std::int64_t, std::int64_t>> arcs;
   for (std::size_t v = 0; v < g.NumberOfNodes(); ++v)
   {
-    EXPECT_TRUE(std::is_sorted(g.Targets.begin() + g.Offsets[v], g.Targets.begin() + g.Offsets[v + 1]));
+    EXPECT_TRUE(
+      std::is_sorted(g.Targets.begin() + g.Offsets[v], g.Targets.begin() + g.Offsets[v + 1]));
     for (std::int64_t a = g.Offsets[v]; a < g.Offsets[v + 1]; ++a)
     {
       arcs.emplace(static_cast<std::int64_t>(v), g.Targets[a]);
@@ -101,7 +110,7 @@ struct Reference
   }
 };
 
-template <typename Adjacent>
+template<typename Adjacent>
 std::set<std::pair<std::int64_t, std::int64_t>> BrutePairs(std::size_t n, Adjacent adjacent)
 {
   std::set<std::pair<std::int64_t, std::int64_t>> arcs;
@@ -122,14 +131,20 @@ TEST_P(CellGraph, EveryPairMatchesBruteForce)
   const mgm::VolumeCells cells = Box(3, 2, 2, GetParam());
   const Reference ref(cells);
   const std::size_t nc = cells.NumberOfCells(), np = cells.NumberOfPoints;
-  auto shareCount = [&](std::size_t a, std::size_t b) {
+  auto shareCount = [&](std::size_t a, std::size_t b)
+  {
     std::vector<std::int64_t> common;
-    std::set_intersection(ref.CellPoints[a].begin(), ref.CellPoints[a].end(), ref.CellPoints[b].begin(),
-      ref.CellPoints[b].end(), std::back_inserter(common));
+    std::set_intersection(ref.CellPoints[a].begin(),
+      ref.CellPoints[a].end(),
+      ref.CellPoints[b].begin(),
+      ref.CellPoints[b].end(),
+      std::back_inserter(common));
     return common;
   };
-  auto inSomeCell = [&](auto test) {
-    return [&, test](std::size_t a, std::size_t b) {
+  auto inSomeCell = [&](auto test)
+  {
+    return [&, test](std::size_t a, std::size_t b)
+    {
       for (std::size_t c = 0; c < nc; ++c)
         if (test(c, static_cast<std::int64_t>(a), static_cast<std::int64_t>(b)))
           return true;
@@ -138,35 +153,46 @@ TEST_P(CellGraph, EveryPairMatchesBruteForce)
   };
   // vertices through edges, faces, volumes
   EXPECT_EQ(Arcs(mgm::BuildCellGraph(cells, 0, 1)),
-    BrutePairs(np, inSomeCell([&](std::size_t c, std::int64_t a, std::int64_t b) {
-      return ref.CellEdges[c].count({ std::min(a, b), std::max(a, b) }) > 0;
-    })));
+    BrutePairs(np,
+      inSomeCell(
+        [&](std::size_t c, std::int64_t a, std::int64_t b) {
+          return ref.CellEdges[c].count({ std::min(a, b), std::max(a, b) }) > 0;
+        })));
   EXPECT_EQ(Arcs(mgm::BuildCellGraph(cells, 0, 2)),
-    BrutePairs(np, inSomeCell([&](std::size_t c, std::int64_t a, std::int64_t b) {
-      for (const auto& f : ref.CellFaces[c])
-        if (f.count(a) && f.count(b))
-          return true;
-      return false;
-    })));
+    BrutePairs(np,
+      inSomeCell(
+        [&](std::size_t c, std::int64_t a, std::int64_t b)
+        {
+          for (const auto& f : ref.CellFaces[c])
+            if (f.count(a) && f.count(b))
+              return true;
+          return false;
+        })));
   EXPECT_EQ(Arcs(mgm::BuildCellGraph(cells, 0, 3)),
-    BrutePairs(np, inSomeCell([&](std::size_t c, std::int64_t a, std::int64_t b) {
-      return ref.CellPoints[c].count(a) && ref.CellPoints[c].count(b);
-    })));
+    BrutePairs(np,
+      inSomeCell([&](std::size_t c, std::int64_t a, std::int64_t b)
+        { return ref.CellPoints[c].count(a) && ref.CellPoints[c].count(b); })));
   // volumes through vertices, edges, faces
   EXPECT_EQ(Arcs(mgm::BuildCellGraph(cells, 3, 0)),
     BrutePairs(nc, [&](std::size_t a, std::size_t b) { return !shareCount(a, b).empty(); }));
-  EXPECT_EQ(Arcs(mgm::BuildCellGraph(cells, 3, 1)), BrutePairs(nc, [&](std::size_t a, std::size_t b) {
-    for (const auto& e : ref.CellEdges[a])
-      if (ref.CellEdges[b].count(e))
-        return true;
-    return false;
-  }));
-  EXPECT_EQ(Arcs(mgm::BuildCellGraph(cells, 3, 2)), BrutePairs(nc, [&](std::size_t a, std::size_t b) {
-    for (const auto& f : ref.CellFaces[a])
-      if (ref.CellFaces[b].count(f))
-        return true;
-    return false;
-  }));
+  EXPECT_EQ(Arcs(mgm::BuildCellGraph(cells, 3, 1)),
+    BrutePairs(nc,
+      [&](std::size_t a, std::size_t b)
+      {
+        for (const auto& e : ref.CellEdges[a])
+          if (ref.CellEdges[b].count(e))
+            return true;
+        return false;
+      }));
+  EXPECT_EQ(Arcs(mgm::BuildCellGraph(cells, 3, 2)),
+    BrutePairs(nc,
+      [&](std::size_t a, std::size_t b)
+      {
+        for (const auto& f : ref.CellFaces[a])
+          if (ref.CellFaces[b].count(f))
+            return true;
+        return false;
+      }));
 }
 
 INSTANTIATE_TEST_SUITE_P(HexahedraAndTetrahedra, CellGraph, ::testing::Values(false, true));

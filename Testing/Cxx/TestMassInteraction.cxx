@@ -49,14 +49,18 @@ TEST(MassInteraction, TwoMassSpringHasTheAnalyticPeriodAndKeepsItsEnergy)
   double energy0 = mgm::Energy(network, motion.Positions[0], motion.Velocities[0], {}), drift = 0.0;
   for (std::size_t f = 1; f < motion.Times.size(); ++f)
   {
-    const double a = Distance(motion.Positions[f - 1]) - 1.0, b = Distance(motion.Positions[f]) - 1.0;
+    const double a = Distance(motion.Positions[f - 1]) - 1.0,
+                 b = Distance(motion.Positions[f]) - 1.0;
     if (a < 0 && b >= 0)
-      crossings.push_back(motion.Times[f - 1] + (motion.Times[f] - motion.Times[f - 1]) * (-a) / (b - a));
-    drift = std::max(drift, std::abs(mgm::Energy(network, motion.Positions[f], motion.Velocities[f], {}) / energy0 - 1));
+      crossings.push_back(
+        motion.Times[f - 1] + (motion.Times[f] - motion.Times[f - 1]) * (-a) / (b - a));
+    drift = std::max(drift,
+      std::abs(mgm::Energy(network, motion.Positions[f], motion.Velocities[f], {}) / energy0 - 1));
   }
   ASSERT_GE(crossings.size(), 11u);
   const double measured = (crossings[10] - crossings[0]) / 10;
-  EXPECT_NEAR(measured / period, 1.0, 0.01) << "measured " << measured << " s, analytic " << period << " s";
+  EXPECT_NEAR(measured / period, 1.0, 0.01)
+    << "measured " << measured << " s, analytic " << period << " s";
   // velocity Verlet: the energy error is bounded, of order (omega dt)^2 = (2 pi / 200)^2 ~ 1e-3
   EXPECT_LT(drift, 1e-3) << "largest relative energy error over 10 periods";
 }
@@ -87,7 +91,8 @@ TEST(MassInteraction, LinkBreaksAtTheFirstOutputPastItsThresholdAndNeverHeals)
   EXPECT_DOUBLE_EQ(motion.Broken[0].Time, expected);
   for (std::size_t f = 0; f < motion.Times.size(); ++f)
     EXPECT_EQ(motion.Intact[f][0] != 0, motion.Times[f] < expected) << "frame " << f;
-  EXPECT_NEAR(Distance(motion.Positions[40]), 2.0, 1e-9) << "at t = 2 s the length is back to rest, still broken";
+  EXPECT_NEAR(Distance(motion.Positions[40]), 2.0, 1e-9)
+    << "at t = 2 s the length is back to rest, still broken";
 }
 
 TEST(MassInteraction, PlasticLinkKeepsItsNewLength)
@@ -131,15 +136,17 @@ TEST(MassInteraction, FloorStopsAFallingMass)
 
 TEST(MassInteraction, IdenticalOutputForIdenticalParametersAndThreadCounts)
 {
+  // 150 x 150 masses: large enough for the parallel loops to run on two threads
+  const int side = 150;
   mgm::MassNetwork n;
-  for (int i = 0; i < 400; ++i)
+  for (int i = 0; i < side * side; ++i)
   {
-    n.Positions.insert(n.Positions.end(), { double(i % 20), double(i / 20), 0.1 * (i % 7) });
+    n.Positions.insert(n.Positions.end(), { double(i % side), double(i / side), 0.1 * (i % 7) });
     n.Masses.push_back(1.0 + 0.01 * (i % 5));
   }
-  for (int i = 0; i < 400; ++i)
-    for (int j : { i + 1, i + 20, i + 21 })
-      if (j < 400 && (j != i + 1 || (i % 20) != 19))
+  for (int i = 0; i < side * side; ++i)
+    for (int j : { i + 1, i + side, i + side + 1 })
+      if (j < side * side && (j == i + side || (i % side) != side - 1))
       {
         mgm::MassLink l;
         l.A = i;
@@ -172,7 +179,8 @@ TEST(MassInteraction, IdenticalOutputForIdenticalParametersAndThreadCounts)
 TEST(MassInteraction, RefusesBadNetworks)
 {
   mgm::SimulationParameters p;
-  auto message = [&](const mgm::MassNetwork& n) {
+  auto message = [&](const mgm::MassNetwork& n)
+  {
     try
     {
       mgm::Simulate(n, p);
@@ -199,8 +207,9 @@ TEST(MassInteraction, RefusesBadNetworks)
 
 TEST(MassInteraction, TextFormat)
 {
-  std::istringstream text("# a pendulum\nmass 0 0 0 1 fixed\nmass 1 0 0 0.5\nlink 0 1 100 0.1 -1 0.5\n"
-                          "gravity 0 0 -9.81\nfloor -3 2000\n");
+  std::istringstream text(
+    "# a pendulum\nmass 0 0 0 1 fixed\nmass 1 0 0 0.5\nlink 0 1 100 0.1 -1 0.5\n"
+    "gravity 0 0 -9.81\nfloor -3 2000\n");
   const mgm::MassNetwork n = mgm::ReadMassNetwork(text, "pendulum.txt");
   ASSERT_EQ(n.Size(), 2u);
   EXPECT_EQ(n.DriveOfMass, (std::vector<int>{ 0, -1 }));
@@ -208,7 +217,8 @@ TEST(MassInteraction, TextFormat)
   EXPECT_EQ(n.Gravity[2], -9.81);
   EXPECT_TRUE(n.Floor);
   EXPECT_EQ(n.FloorStiffness, 2000);
-  for (const char* bad : { "mass 0 0 1\n", "link 0 1\n", "spring 0 1 2 3\n", "mass 0 0 0 1 heavy\n" })
+  for (const char* bad :
+    { "mass 0 0 1\n", "link 0 1\n", "spring 0 1 2 3\n", "mass 0 0 0 1 heavy\n" })
   {
     std::istringstream in(std::string("# ok\n") + bad);
     try

@@ -14,8 +14,15 @@
 namespace
 {
 /// The COUNT rule through the core's Select.
-void SelectBest(const std::int64_t* floodIds, const double* floodWeights, std::size_t nodes, int width,
-  const double* coefficients, std::size_t particles, int count, std::int64_t* ids, double* weights)
+void SelectBest(const std::int64_t* floodIds,
+  const double* floodWeights,
+  std::size_t nodes,
+  int width,
+  const double* coefficients,
+  std::size_t particles,
+  int count,
+  std::int64_t* ids,
+  double* weights)
 {
   mgm::SelectionInput input;
   input.FloodIds = floodIds;
@@ -111,15 +118,15 @@ TEST(Selection, BestWithCoefficientsMatchesSorting)
 TEST(Selection, SameResultOnOneAndTwoThreads)
 {
   std::mt19937 rng(mgm::test::Seed(99));
-  const Candidates flood = RandomFlood(20000, 8, 50, rng);
-  std::vector<std::int64_t> ids1(20000 * 3), ids2(20000 * 3);
-  std::vector<double> w1(20000 * 3), w2(20000 * 3);
+  const Candidates flood = RandomFlood(60000, 8, 50, rng);
+  std::vector<std::int64_t> ids1(60000 * 3), ids2(60000 * 3);
+  std::vector<double> w1(60000 * 3), w2(60000 * 3);
   omp_set_num_threads(1);
   SelectBest(
-    flood.Ids.data(), flood.Weights.data(), 20000, 8, nullptr, 50, 3, ids1.data(), w1.data());
+    flood.Ids.data(), flood.Weights.data(), 60000, 8, nullptr, 50, 3, ids1.data(), w1.data());
   omp_set_num_threads(2);
   SelectBest(
-    flood.Ids.data(), flood.Weights.data(), 20000, 8, nullptr, 50, 3, ids2.data(), w2.data());
+    flood.Ids.data(), flood.Weights.data(), 60000, 8, nullptr, 50, 3, ids2.data(), w2.data());
   EXPECT_EQ(ids1, ids2);
   EXPECT_EQ(w1, w2);
 }
@@ -190,7 +197,8 @@ TEST(Selection, ClustersAreNodesWithTheSameParticleSet)
 
 namespace
 {
-mgm::SelectionInput OneNode(const std::vector<std::int64_t>& ids, const std::vector<double>& weights)
+mgm::SelectionInput OneNode(const std::vector<std::int64_t>& ids,
+  const std::vector<double>& weights)
 {
   mgm::SelectionInput input;
   input.FloodIds = ids.data();
@@ -201,7 +209,8 @@ mgm::SelectionInput OneNode(const std::vector<std::int64_t>& ids, const std::vec
   return input;
 }
 
-std::vector<std::int64_t> Kept(const mgm::SelectionInput& input, const mgm::SelectionParameters& parameters)
+std::vector<std::int64_t> Kept(const mgm::SelectionInput& input,
+  const mgm::SelectionParameters& parameters)
 {
   const int width = mgm::SelectionWidth(input, parameters);
   std::vector<std::int64_t> ids(width);
@@ -242,7 +251,9 @@ TEST(Selection, IntervalRelativeAbsoluteAndAtLeast)
 TEST(Selection, NonPlanarSkipsCoplanarCandidates)
 {
   // particles 0-3 lie in the plane z = 0, 4 is above it; 5 repeats 0; 6 is on the line 0-1
-  const std::vector<double> rest{ 0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0, 0.3, 0.2, 1, 0, 0, 0, 2, 0, 0 };
+  const std::vector<double> rest{
+    0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0, 0.3, 0.2, 1, 0, 0, 0, 2, 0, 0
+  };
   const std::vector<std::int64_t> ids{ 0, 5, 6, 1, 2, 3, 4 };
   const std::vector<double> weights{ 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7 };
   auto input = OneNode(ids, weights);
@@ -253,7 +264,8 @@ TEST(Selection, NonPlanarSkipsCoplanarCandidates)
   // 5 coincides with 0, 6 and 1 are collinear with 0 -> 0, 6, 2 ... 3 is coplanar -> 4
   EXPECT_EQ(Kept(input, p), (std::vector<std::int64_t>{ 0, 6, 2, 4 }));
   std::int64_t picked[4];
-  EXPECT_EQ(mgm::PickNonPlanar(rest.data(), { 0, 1, 2, 3 }, picked), 3) << "4 coplanar points give 3";
+  EXPECT_EQ(mgm::PickNonPlanar(rest.data(), { 0, 1, 2, 3 }, picked), 3)
+    << "4 coplanar points give 3";
 }
 
 TEST(Selection, InsideVolumeKeepsTheAllowedParticles)

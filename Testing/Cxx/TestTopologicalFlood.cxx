@@ -16,7 +16,8 @@ namespace
 mgm::Graph RandomGraph(std::size_t n, std::size_t chords, std::mt19937& rng)
 {
   std::vector<std::vector<std::int64_t>> rows(n);
-  auto link = [&](std::int64_t a, std::int64_t b) {
+  auto link = [&](std::int64_t a, std::int64_t b)
+  {
     if (a != b && std::find(rows[a].begin(), rows[a].end(), b) == rows[a].end())
     {
       rows[a].push_back(b);
@@ -39,7 +40,9 @@ mgm::Graph RandomGraph(std::size_t n, std::size_t chords, std::mt19937& rng)
 }
 
 /// Textbook Dijkstra (lazy deletion), arc costs as in FloodCosts.
-std::vector<double> Dijkstra(const mgm::Graph& g, const mgm::FloodCosts& costs, const std::vector<mgm::FloodRoot>& roots)
+std::vector<double> Dijkstra(const mgm::Graph& g,
+  const mgm::FloodCosts& costs,
+  const std::vector<mgm::FloodRoot>& roots)
 {
   std::vector<double> d(g.NumberOfNodes(), std::numeric_limits<double>::infinity());
   using Item = std::pair<double, std::int64_t>;
@@ -56,7 +59,8 @@ std::vector<double> Dijkstra(const mgm::Graph& g, const mgm::FloodCosts& costs, 
     for (std::int64_t a = g.Offsets[v]; a < g.Offsets[v + 1]; ++a)
     {
       const std::int64_t t = g.Targets[a];
-      const double nw = w + ((costs.Arcs.empty() ? 1.0 : costs.Arcs[a]) + (costs.Nodes.empty() ? 0.0 : costs.Nodes[t]));
+      const double nw = w + ((costs.Arcs.empty() ? 1.0 : costs.Arcs[a]) +
+                              (costs.Nodes.empty() ? 0.0 : costs.Nodes[t]));
       if (nw < d[t])
         q.push({ d[t] = nw, t });
     }
@@ -64,8 +68,11 @@ std::vector<double> Dijkstra(const mgm::Graph& g, const mgm::FloodCosts& costs, 
   return d;
 }
 
-void CheckAgainstDijkstra(const mgm::Graph& g, const mgm::FloodCosts& costs,
-  const std::vector<std::vector<mgm::FloodRoot>>& roots, int K, double cutoff)
+void CheckAgainstDijkstra(const mgm::Graph& g,
+  const mgm::FloodCosts& costs,
+  const std::vector<std::vector<mgm::FloodRoot>>& roots,
+  int K,
+  double cutoff)
 {
   const std::size_t n = g.NumberOfNodes();
   std::vector<std::int64_t> ids(n * K);
@@ -81,20 +88,25 @@ void CheckAgainstDijkstra(const mgm::Graph& g, const mgm::FloodCosts& costs,
   {
     std::vector<std::pair<double, std::int64_t>> all;
     for (std::size_t p = 0; p < roots.size(); ++p)
-      if (fields[p][v] < std::numeric_limits<double>::infinity() && (cutoff < 0 || fields[p][v] <= cutoff))
+      if (fields[p][v] < std::numeric_limits<double>::infinity() &&
+          (cutoff < 0 || fields[p][v] <= cutoff))
         all.emplace_back(fields[p][v], static_cast<std::int64_t>(p));
     std::sort(all.begin(), all.end());
     for (int k = 0; k < K; ++k)
     {
       const bool present = static_cast<std::size_t>(k) < all.size();
       ASSERT_EQ(ids[v * K + k], present ? all[k].second : -1) << "node " << v << " rank " << k;
-      ASSERT_NEAR(weights[v * K + k], present ? all[k].first : -1.0, 1e-12) << "node " << v << " rank " << k;
+      ASSERT_NEAR(weights[v * K + k], present ? all[k].first : -1.0, 1e-12)
+        << "node " << v << " rank " << k;
     }
   }
 }
 
-std::vector<std::vector<mgm::FloodRoot>> RandomRoots(std::size_t particles, std::size_t n, int perParticle,
-  bool weighted, std::mt19937& rng)
+std::vector<std::vector<mgm::FloodRoot>> RandomRoots(std::size_t particles,
+  std::size_t n,
+  int perParticle,
+  bool weighted,
+  std::mt19937& rng)
 {
   std::uniform_int_distribution<std::int64_t> node(0, static_cast<std::int64_t>(n) - 1);
   std::uniform_real_distribution<double> w(0.0, 0.5);
@@ -151,8 +163,10 @@ TEST(TopologicalFlood, ArcMeansAndRejectedWeights)
   costs.Arcs = { -1.0, -1.0 };
   std::vector<std::int64_t> ids(2);
   std::vector<double> weights(2);
-  EXPECT_THROW(mgm::TopologicalFlood(g, costs, { { { 0, 0.0 } } }, {}, ids.data(), weights.data()), mgm::Error);
+  EXPECT_THROW(mgm::TopologicalFlood(g, costs, { { { 0, 0.0 } } }, {}, ids.data(), weights.data()),
+    mgm::Error);
   mgm::FloodParameters zero;
   zero.MaximumNumberOfParticles = 0;
-  EXPECT_THROW(mgm::TopologicalFlood(g, {}, { { { 0, 0.0 } } }, zero, ids.data(), weights.data()), mgm::Error);
+  EXPECT_THROW(
+    mgm::TopologicalFlood(g, {}, { { { 0, 0.0 } } }, zero, ids.data(), weights.data()), mgm::Error);
 }
