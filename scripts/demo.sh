@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
-# The demo: installs what is missing, builds, then maps the elephant onto its motion and
-# writes out/elephant.pvd (+ .vtu frames), out/particles.pvd and PNG frames in out/png.
+# The demo: installs what is missing, builds, then maps the elephant onto its CSV motion
+# and the beam onto the built-in pull-apart model; writes out/*.pvd (+ frames) and
+# PNG frames in out/png.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
 mgm_build

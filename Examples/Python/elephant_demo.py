@@ -1,14 +1,15 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""The MGM demo: a tetrahedral elephant follows 47 particles that bend and twist it.
+"""The MGM demo: a tetrahedral elephant follows 47 particles that bend and twist it, and
+a hexahedral beam follows the built-in mass-interaction model pulling it apart.
 
     scripts/demo.sh                      # installs, builds, then runs this
     python3 Examples/Python/elephant_demo.py --out out   # with mgm importable
 
-The direct mapping of the paper's Table 1: geometric flood, each vertex keeps its
-nearest particle, and moves by that particle's displacement from the rest shape.
-Writes to --out: elephant.pvd (+ .vtu frames), particles.pvd (+ .vtp frames), and PNG
-frames rendered headlessly through OSMesa in png/.
+Both use the direct mapping of the paper's Table 1: geometric flood, each vertex keeps
+its nearest particle, and moves by that particle's displacement from the rest shape.
+Writes to --out: elephant.pvd and beam.pvd (+ .vtu frames), their particles (.pvd +
+.vtp frames), and PNG frames rendered headlessly through OSMesa in png/.
 """
 import argparse
 import os
@@ -24,11 +25,9 @@ import mgm  # noqa: E402
 from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader  # noqa: E402
 
 
-def build_pipeline(mesh_file, motion_file):
+def build_pipeline(mesh_file, particles):
     mesh = vtkXMLUnstructuredGridReader()
     mesh.SetFileName(mesh_file)
-    particles = mgm.vtkMGMParticleReader()
-    particles.SetFileName(motion_file)
 
     flood = mgm.vtkMGMFlood()  # 4.1.1: weight of every (vertex, particle) pair
     flood.SetInputConnection(mesh.GetOutputPort())
@@ -46,7 +45,7 @@ def build_pipeline(mesh_file, motion_file):
     motion.SetSourceConnection(particles.GetOutputPort())
     motion.SetMethodToMean()
     motion.SetReferenceToInitial()
-    return particles, motion
+    return mesh, motion  # keep the reader alive: a port does not
 
 
 def render_python():
@@ -68,27 +67,37 @@ def main():
         if not os.path.exists(path):
             sys.exit("missing input %s: build the project first (scripts/demo.sh does)" % path)
 
-    start = time.perf_counter()
-    particles, motion = build_pipeline(args.mesh, args.motion)
-    times = mgm.time_steps(motion)
-    if args.frames:
-        times = times[: args.frames]
-    meshes = mgm.write_time_series(motion, os.path.join(args.out, "elephant.pvd"), times)
-    points = mgm.write_time_series(particles, os.path.join(args.out, "particles.pvd"), times)
-    grid = motion.GetOutput()
-    print("mapped %d frames of %d particles onto %d vertices / %d tetrahedra in %.2f s" % (
-        len(times), particles.GetOutput().GetNumberOfPoints(), grid.GetNumberOfPoints(),
-        grid.GetNumberOfCells(), time.perf_counter() - start))
-    print("wrote %s (%d frames)" % (meshes[-1], len(meshes) - 1))
-    print("wrote %s (%d frames)" % (points[-1], len(points) - 1))
+    scenes = []
+    motion_csv = mgm.vtkMGMParticleReader()  # the elephant: a motion from a CSV file
+    motion_csv.SetFileName(args.motion)
+    scenes.append(("elephant", args.mesh, motion_csv, ["--up", "y"]))
+    pull = mgm.vtkMGMMassInteractionSource()  # the beam: the built-in model, pulled apart
+    pull.SetScenarioToPullApart()
+    pull.SetLatticeSpacing(0.5)
+    scenes.append(("beam", os.path.join(SOURCE_DIR, "Data", "beam.vtu"), pull, ["--view", "front", "--elevation", "15"]))
+    renderer = os.path.join(SOURCE_DIR, "Testing", "Render", "mgm_render.py")
+    for name, mesh_file, particles, view in scenes:
+        start = time.perf_counter()
+        _, motion = build_pipeline(mesh_file, particles)
+        times = mgm.time_steps(motion)
+        if args.frames:
+            times = times[: args.frames]
+        meshes = mgm.write_time_series(motion, os.path.join(args.out, name + ".pvd"), times)
+        points = mgm.write_time_series(particles, os.path.join(args.out, name + "-particles.pvd"), times)
+        grid = motion.GetOutput()
+        print("%s: mapped %d frames of %d particles onto %d vertices / %d cells in %.2f s" % (
+            name, len(times), particles.GetOutput().GetNumberOfPoints(), grid.GetNumberOfPoints(),
+            grid.GetNumberOfCells(), time.perf_counter() - start))
+        print("  wrote %s and %s (%d frames each)" % (meshes[-1], points[-1], len(meshes) - 1))
+        if args.no_render:
+            continue
+        command = [render_python(), renderer, "render", meshes[-1], "--all-frames", "--outdir",
+                   os.path.join(args.out, "png"), "--prefix", name, "--array", "MGM_Displacement",
+                   "--particles", points[-1], "--size", "640", "480"] + view
+        subprocess.run(command, check=True)
     if args.no_render:
         return
-    renderer = os.path.join(SOURCE_DIR, "Testing", "Render", "mgm_render.py")
-    command = [render_python(), renderer, "render", meshes[-1], "--all-frames", "--outdir",
-               os.path.join(args.out, "png"), "--prefix", "elephant", "--array", "MGM_Displacement",
-               "--particles", points[-1], "--up", "y", "--size", "640", "480"]
-    subprocess.run(command, check=True)
-    print("open %s in ParaView, or look at %s" % (meshes[-1], os.path.join(args.out, "png")))
+    print("open out/*.pvd in ParaView, or look at %s" % os.path.join(args.out, "png"))
 
 
 if __name__ == "__main__":
