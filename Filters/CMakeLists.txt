@@ -4,11 +4,13 @@
 add_library(MGMCore STATIC
   Core/MGMCellGraph.cxx
   Core/MGMGeometricFlood.cxx
+  Core/MGMInterpolation.cxx
   Core/MGMMassInteraction.cxx
   Core/MGMMotionCSV.cxx
   Core/MGMMotionMapping.cxx
   Core/MGMNonPlanar.cxx
   Core/MGMSelection.cxx
+  Core/MGMShapeMatching.cxx
   Core/MGMSurfaceRepair.cxx
   Core/MGMTetrahedralization.cxx
   Core/MGMTopologicalFlood.cxx)

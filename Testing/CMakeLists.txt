@@ -19,6 +19,7 @@ set(MGM_TEST_ENVIRONMENT
 add_executable(MGMCoreTests
   Cxx/TestCellGraph.cxx
   Cxx/TestGeometricFlood.cxx
+  Cxx/TestInterpolation.cxx
   Cxx/TestMassInteraction.cxx
   Cxx/TestMotionCSV.cxx
   Cxx/TestMotionMapping.cxx

@@ -1,0 +1,300 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "MGMInterpolation.h"
+
+#include "MGMError.h"
+#include "MGMSelection.h" // PickNonPlanar
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace mgm
+{
+namespace
+{
+double Distance(const double* a, const double* b)
+{
+  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+}
+
+LinearMapping Empty(const Association& a)
+{
+  LinearMapping m;
+  m.Width = a.Width;
+  m.Ids.assign(a.NumberOfNodes * a.Width, -1);
+  m.Coefficients.assign(a.NumberOfNodes * a.Width, 0.0);
+  return m;
+}
+
+/// The node's particles, in the association's order.
+std::vector<std::int64_t> ParticlesOf(const Association& a, std::size_t node)
+{
+  std::vector<std::int64_t> ids;
+  for (int k = 0; k < a.Width; ++k)
+  {
+    const std::int64_t j = a.Ids[node * a.Width + k];
+    if (j >= 0)
+    {
+      ids.push_back(j);
+    }
+  }
+  return ids;
+}
+
+void SetMean(LinearMapping& m, std::size_t node, const std::vector<std::int64_t>& ids)
+{
+  for (std::size_t k = 0; k < ids.size(); ++k)
+  {
+    m.Ids[node * m.Width + k] = ids[k];
+    m.Coefficients[node * m.Width + k] = 1.0 / static_cast<double>(ids.size());
+  }
+}
+
+void NoteFallback(LinearMapping& m, const std::string& reason)
+{
+  if (m.Fallbacks++ == 0)
+  {
+    m.FallbackReason = reason;
+  }
+}
+} // namespace
+
+double Kernel::operator()(double r) const
+{
+  const double s = (this->Shape * r) * (this->Shape * r);
+  switch (this->Type)
+  {
+    case KernelType::Gaussian:
+      return std::exp(-s);
+    case KernelType::ShiftedLog:
+      return std::log1p(s);
+    case KernelType::Multiquadric:
+      return std::sqrt(1.0 + s);
+    case KernelType::InverseQuadratic:
+      return 1.0 / (1.0 + s);
+    case KernelType::InverseMultiquadric:
+      return 1.0 / std::sqrt(1.0 + s);
+    case KernelType::ThinPlateSpline:
+      return r > 0.0 ? r * r * std::log(r) : 0.0;
+  }
+  return 0.0;
+}
+
+bool Kernel::Decreasing() const
+{
+  return this->Type == KernelType::Gaussian || this->Type == KernelType::InverseQuadratic ||
+    this->Type == KernelType::InverseMultiquadric;
+}
+
+const char* Kernel::Name() const
+{
+  static const char* names[] = { "gaussian", "shifted log", "multiquadric", "inverse quadratic",
+    "inverse multiquadric", "thin-plate spline" };
+  return names[static_cast<int>(this->Type)];
+}
+
+LinearMapping MeanMapping(const Association& association, bool firstOnly)
+{
+  LinearMapping m = Empty(association);
+  for (std::size_t node = 0; node < association.NumberOfNodes; ++node)
+  {
+    std::vector<std::int64_t> ids = ParticlesOf(association, node);
+    if (firstOnly && ids.size() > 1)
+    {
+      ids.resize(1);
+    }
+    SetMean(m, node, ids);
+  }
+  return m;
+}
+
+LinearMapping WeightedMeanMapping(const Association& association, const double* nodes,
+  const double* particles, const Kernel& kernel)
+{
+  if (!kernel.Decreasing())
+  {
+    throw Error(std::string("the ") + kernel.Name() +
+      " kernel increases with distance: the weighted mean (eq. 4) needs a decreasing kernel "
+      "(gaussian, inverse quadratic, inverse multiquadric).");
+  }
+  LinearMapping m = Empty(association);
+  for (std::size_t node = 0; node < association.NumberOfNodes; ++node)
+  {
+    const std::vector<std::int64_t> ids = ParticlesOf(association, node);
+    double sum = 0.0;
+    for (std::size_t k = 0; k < ids.size(); ++k)
+    {
+      const double w = kernel(Distance(nodes + 3 * node, particles + 3 * ids[k]));
+      m.Ids[node * m.Width + k] = ids[k];
+      m.Coefficients[node * m.Width + k] = w;
+      sum += w;
+    }
+    if (!(sum > 0.0) || !std::isfinite(sum))
+    {
+      NoteFallback(m, "node " + std::to_string(node) + ": every kernel weight vanishes (the particles are far "
+        "for the shape parameter); lower the shape parameter");
+      SetMean(m, node, ids);
+      continue;
+    }
+    for (std::size_t k = 0; k < ids.size(); ++k)
+    {
+      m.Coefficients[node * m.Width + k] /= sum;
+    }
+  }
+  return m;
+}
+
+LinearMapping BarycentricMapping(const Association& association, const double* nodes, const double* particles)
+{
+  LinearMapping m = Empty(association);
+  for (std::size_t node = 0; node < association.NumberOfNodes; ++node)
+  {
+    const std::vector<std::int64_t> ids = ParticlesOf(association, node);
+    std::int64_t picked[4];
+    if (PickNonPlanar(particles, ids, picked) < 4)
+    {
+      NoteFallback(m, "node " + std::to_string(node) + ": its particles are coplanar or coincident at rest, so "
+        "they span no tetrahedron; choose MGM Filter's Non Planar mode");
+      SetMean(m, node, ids);
+      continue;
+    }
+    Eigen::Matrix3d edges;
+    const Eigen::Vector3d p0(particles + 3 * picked[0]);
+    for (int c = 0; c < 3; ++c)
+    {
+      edges.col(c) = Eigen::Vector3d(particles + 3 * picked[c + 1]) - p0;
+    }
+    const Eigen::Vector3d l = edges.fullPivLu().solve(Eigen::Vector3d(nodes + 3 * node) - p0);
+    const double lambda[4] = { 1.0 - l.sum(), l[0], l[1], l[2] };
+    for (int k = 0; k < 4; ++k)
+    {
+      m.Ids[node * m.Width + k] = picked[k];
+      m.Coefficients[node * m.Width + k] = lambda[k];
+    }
+  }
+  return m;
+}
+
+LinearMapping RBFMapping(const Association& association, const std::int64_t* clusters, const double* nodes,
+  const double* particles, const Kernel& kernel, bool affineTerm)
+{
+  LinearMapping m = Empty(association);
+  std::map<std::int64_t, std::vector<std::size_t>> members;
+  for (std::size_t node = 0; node < association.NumberOfNodes; ++node)
+  {
+    members[clusters[node]].push_back(node);
+  }
+  for (const auto& cluster : members)
+  {
+    const std::vector<std::int64_t> ids = ParticlesOf(association, cluster.second.front());
+    const int n = static_cast<int>(ids.size());
+    if (n == 0)
+    {
+      continue;
+    }
+    // [Phi P; P^T 0] (symmetric), factorised once; without the affine term Phi alone.
+    Eigen::FullPivLU<Eigen::MatrixXd> lu;
+    int size = 0;
+    for (bool affine : { affineTerm, false })
+    {
+      size = n + (affine ? 4 : 0);
+      Eigen::MatrixXd system = Eigen::MatrixXd::Zero(size, size);
+      for (int a = 0; a < n; ++a)
+      {
+        for (int b = 0; b < n; ++b)
+        {
+          system(a, b) = kernel(Distance(particles + 3 * ids[a], particles + 3 * ids[b]));
+        }
+        if (affine)
+        {
+          system(a, n) = system(n, a) = 1.0;
+          for (int c = 0; c < 3; ++c)
+          {
+            system(a, n + 1 + c) = system(n + 1 + c, a) = particles[3 * ids[a] + c];
+          }
+        }
+      }
+      lu.compute(system);
+      if (lu.isInvertible())
+      {
+        break;
+      }
+      size = 0;
+    }
+    if (size == 0)
+    {
+      NoteFallback(m, "cluster " + std::to_string(cluster.first) + ": its RBF system is singular (coincident "
+        "particles, or too few for the " + kernel.Name() + " kernel)");
+      for (std::size_t node : cluster.second)
+      {
+        SetMean(m, node, ids);
+      }
+      continue;
+    }
+    if (affineTerm && size == n)
+    {
+      NoteFallback(m, "cluster " + std::to_string(cluster.first) + ": fewer than 4 non-coplanar particles, so "
+        "no affine term");
+    }
+    Eigen::VectorXd row(size);
+    for (std::size_t node : cluster.second)
+    {
+      const double* x = nodes + 3 * node;
+      for (int a = 0; a < n; ++a)
+      {
+        row[a] = kernel(Distance(x, particles + 3 * ids[a]));
+      }
+      if (size > n)
+      {
+        row[n] = 1.0;
+        for (int c = 0; c < 3; ++c)
+        {
+          row[n + 1 + c] = x[c];
+        }
+      }
+      const Eigen::VectorXd c = lu.solve(row); // the system is symmetric: row . A^-1 = (A^-1 row)^T
+      for (int a = 0; a < n; ++a)
+      {
+        m.Ids[node * m.Width + a] = ids[a];
+        m.Coefficients[node * m.Width + a] = c[a];
+      }
+    }
+  }
+  return m;
+}
+
+void ApplyLinearMapping(const LinearMapping& mapping, const double* referenceNodes, std::size_t numberOfNodes,
+  const double* referenceParticles, const double* currentParticles, double* movedNodes, double* displacements)
+{
+  const int width = mapping.Width;
+  const std::int64_t n = static_cast<std::int64_t>(numberOfNodes);
+#pragma omp parallel for schedule(static) if (n > ParallelThreshold)
+  for (std::int64_t node = 0; node < n; ++node)
+  {
+    double d[3] = { 0.0, 0.0, 0.0 };
+    for (int k = 0; k < width; ++k)
+    {
+      const std::int64_t j = mapping.Ids[node * width + k];
+      if (j < 0)
+      {
+        continue;
+      }
+      const double c = mapping.Coefficients[node * width + k];
+      for (int a = 0; a < 3; ++a)
+      {
+        d[a] += c * (currentParticles[3 * j + a] - referenceParticles[3 * j + a]);
+      }
+    }
+    for (int a = 0; a < 3; ++a)
+    {
+      movedNodes[3 * node + a] = referenceNodes[3 * node + a] + d[a];
+      if (displacements)
+      {
+        displacements[3 * node + a] = d[a];
+      }
+    }
+  }
+}
+} // namespace mgm
