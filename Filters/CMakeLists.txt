@@ -7,7 +7,6 @@ add_library(MGMCore STATIC
   Core/MGMInterpolation.cxx
   Core/MGMMassInteraction.cxx
   Core/MGMMotionCSV.cxx
-  Core/MGMMotionMapping.cxx
   Core/MGMNonPlanar.cxx
   Core/MGMSelection.cxx
   Core/MGMShapeMatching.cxx
@@ -24,11 +23,18 @@ vtk_module_add_module(MGM::Filters
   CLASSES
     vtkMGMFilter
     vtkMGMFlood
+    vtkMGMGaussianKernel
+    vtkMGMInverseMultiquadricKernel
+    vtkMGMInverseQuadraticKernel
+    vtkMGMKernel
     vtkMGMMassInteractionSource
     vtkMGMMotionMap
+    vtkMGMMultiquadricKernel
     vtkMGMParticleReader
     vtkMGMParticleWriter
+    vtkMGMShiftedLogKernel
     vtkMGMTetrahedralize
+    vtkMGMThinPlateSplineKernel
   SOURCES vtkMGMMeshTopology.cxx vtkMGMPipelineHelpers.cxx
   PRIVATE_HEADERS vtkMGMMeshTopology.h vtkMGMPipelineHelpers.h)
 vtk_module_include(MGM::Filters PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Core")

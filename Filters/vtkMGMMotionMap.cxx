@@ -1,7 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "vtkMGMMotionMap.h"
 
-#include "MGMMotionMapping.h"
+#include "MGMError.h"
+#include "MGMInterpolation.h"
+#include "MGMSelection.h"
+#include "MGMShapeMatching.h"
+#include "vtkMGMGaussianKernel.h"
 #include "vtkMGMPipelineHelpers.h"
 
 #include "vtkCellData.h"
@@ -19,10 +23,34 @@
 #include <vector>
 
 vtkStandardNewMacro(vtkMGMMotionMap);
+vtkCxxSetObjectMacro(vtkMGMMotionMap, Kernel, vtkMGMKernel);
+
+/// What depends on the rest shape only, kept while only time changes.
+struct vtkMGMMotionMap::Cache
+{
+  vtkMTimeType InputTime = 0;
+  vtkMTimeType ParameterTime = 0;
+  vtkDataObject* Input = nullptr;
+  mgm::LinearMapping Linear;
+  std::unique_ptr<mgm::ShapeMatching> Shape;
+};
 
 vtkMGMMotionMap::vtkMGMMotionMap()
+  : Mapping(new Cache)
 {
   this->SetNumberOfInputPorts(2);
+  this->Kernel = vtkMGMGaussianKernel::New();
+}
+
+vtkMGMMotionMap::~vtkMGMMotionMap()
+{
+  this->SetKernel(nullptr);
+}
+
+vtkMTimeType vtkMGMMotionMap::GetMTime()
+{
+  const vtkMTimeType own = this->Superclass::GetMTime();
+  return this->Kernel ? std::max(own, this->Kernel->GetMTime()) : own;
 }
 
 int vtkMGMMotionMap::FillInputPortInformation(int port, vtkInformation* info)
@@ -196,6 +224,69 @@ int vtkMGMMotionMap::RequestData(vtkInformation* request,
     vtkErrorMacro("MGM Motion Map: " << problem);
     return 0;
   }
+  // The mapping of the rest shape, built once (paper 4.2: only the particles move).
+  Cache& cache = *this->Mapping;
+  if (cache.Input != input || cache.InputTime < input->GetMTime() || cache.ParameterTime < this->GetMTime())
+  {
+    const mgm::Association association{ ids.data(), static_cast<std::size_t>(numberOfNodes), width };
+    std::vector<std::int64_t> clusters(numberOfNodes);
+    mgm::LabelClusters(ids.data(), clusters.size(), width, clusters.data());
+    const mgm::Kernel kernel{ static_cast<mgm::KernelType>(this->Kernel ? this->Kernel->GetFunction() : 0),
+      this->Kernel ? this->Kernel->GetShapeParameter() : 1.0 };
+    cache.Shape.reset();
+    std::size_t fallbacks = 0;
+    std::string reason;
+    try
+    {
+      switch (this->Method)
+      {
+        case TRANSLATION:
+        case MEAN:
+          cache.Linear = mgm::MeanMapping(association, this->Method == TRANSLATION);
+          break;
+        case WEIGHTED_MEAN:
+          cache.Linear = mgm::WeightedMeanMapping(association, restNodes.data(), rest.Points.data(), kernel);
+          break;
+        case BARYCENTRIC:
+          cache.Linear = mgm::BarycentricMapping(association, restNodes.data(), rest.Points.data());
+          break;
+        case RBF:
+          cache.Linear = mgm::RBFMapping(
+            association, clusters.data(), restNodes.data(), rest.Points.data(), kernel, this->PolynomialTerm);
+          break;
+        case SHAPE_MATCHING:
+        {
+          static const mgm::ShapeMatchingMode modes[] = { mgm::ShapeMatchingMode::Rigid,
+            mgm::ShapeMatchingMode::Linear, mgm::ShapeMatchingMode::Quadratic };
+          cache.Shape.reset(new mgm::ShapeMatching(association, clusters.data(), restNodes.data(),
+            rest.Points.data(), rest.Size(), nullptr, modes[this->ShapeMatchingMode], this->Beta));
+          fallbacks = cache.Shape->Fallbacks();
+          reason = cache.Shape->FallbackReason();
+          break;
+        }
+      }
+    }
+    catch (const mgm::Error& e)
+    {
+      vtkErrorMacro("MGM Motion Map: " << e.what());
+      cache.Input = nullptr;
+      return 0;
+    }
+    if (!cache.Shape)
+    {
+      fallbacks = cache.Linear.Fallbacks;
+      reason = cache.Linear.FallbackReason;
+    }
+    if (fallbacks > 0)
+    {
+      vtkWarningMacro("MGM Motion Map: " << fallbacks << " vertices or clusters use the fallback; the first: "
+                                         << reason << ".");
+    }
+    cache.Input = input;
+    cache.InputTime = input->GetMTime();
+    cache.ParameterTime = this->GetMTime();
+  }
+
   vtkNew<vtkPoints> moved;
   moved->SetDataTypeToDouble();
   moved->SetNumberOfPoints(numberOfNodes);
@@ -203,17 +294,16 @@ int vtkMGMMotionMap::RequestData(vtkInformation* request,
   displacement->SetName(mgm::vtk::DisplacementName);
   displacement->SetNumberOfComponents(3);
   displacement->SetNumberOfTuples(numberOfNodes);
-  const auto method =
-    this->Method == TRANSLATION ? mgm::MotionMethod::Translation : mgm::MotionMethod::Mean;
-  mgm::MapDisplacements(method,
-    restNodes.data(),
-    static_cast<std::size_t>(numberOfNodes),
-    ids.data(),
-    width,
-    rest.Points.data(),
-    aligned.data(),
-    vtkDoubleArray::SafeDownCast(moved->GetData())->GetPointer(0),
-    displacement->GetPointer(0));
+  double* movedPointer = vtkDoubleArray::SafeDownCast(moved->GetData())->GetPointer(0);
+  if (cache.Shape)
+  {
+    cache.Shape->Apply(aligned.data(), movedPointer, displacement->GetPointer(0));
+  }
+  else
+  {
+    mgm::ApplyLinearMapping(cache.Linear, restNodes.data(), static_cast<std::size_t>(numberOfNodes),
+      rest.Points.data(), aligned.data(), movedPointer, displacement->GetPointer(0));
+  }
 
   output->ShallowCopy(input);
   output->SetPoints(moved);
@@ -230,6 +320,19 @@ int vtkMGMMotionMap::RequestData(vtkInformation* request,
 void vtkMGMMotionMap::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Method: " << (this->Method == TRANSLATION ? "Translation" : "Mean") << "\n";
+  static const char* methods[] = { "Translation", "Mean", "WeightedMean", "Barycentric", "RBF", "ShapeMatching" };
+  static const char* fits[] = { "Rigid", "Linear", "Quadratic" };
+  os << indent << "Method: " << methods[this->Method] << "\n";
+  os << indent << "Kernel: ";
+  if (this->Kernel)
+  {
+    os << this->Kernel->GetClassName() << " (shape parameter " << this->Kernel->GetShapeParameter() << ")\n";
+  }
+  else
+  {
+    os << "(none)\n";
+  }
+  os << indent << "PolynomialTerm: " << this->PolynomialTerm << "\n";
+  os << indent << "ShapeMatchingMode: " << fits[this->ShapeMatchingMode] << ", Beta: " << this->Beta << "\n";
   os << indent << "Reference: Initial\n";
 }

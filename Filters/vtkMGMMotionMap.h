@@ -3,13 +3,26 @@
  * @class   vtkMGMMotionMap
  * @brief   Motion mapping: moves the mesh vertices by their particles (paper 4.2).
  *
- * Each vertex follows the displacement of the particles the geometrical mapping gave it
- * (`MGM_ParticleIds` from vtkMGMFilter, else `MGM_FloodIds` from vtkMGMFlood), measured
- * from the initial frame (the rest shape Flood recorded): x^t = x^0 + D.
- *  - TRANSLATION: D is the displacement of the first (best) particle: each vertex moves
- *    as a translating rigid block (4.2, one particle).
- *  - MEAN: D is the mean displacement of the vertex's particles (eq. 3); with one
- *    particle per vertex this is the "direct mapping" of Table 1.
+ * Each vertex follows the particles the geometrical mapping gave it (`MGM_ParticleIds`
+ * from vtkMGMFilter, else `MGM_FloodIds` from vtkMGMFlood), measured from the initial
+ * frame (the rest shape Flood recorded):
+ *  - TRANSLATION: the displacement of the first (best) particle: a translating block.
+ *  - MEAN: the mean displacement of the vertex's particles (eq. 3); with one particle per
+ *    vertex this is the "direct mapping" of Table 1.
+ *  - WEIGHTED_MEAN: eq. 4 normalised by eq. 5, with the decreasing Kernel phi.
+ *  - BARYCENTRIC: eq. 6, the barycentric coordinates of the vertex in the tetrahedron of
+ *    its first 4 non-coplanar particles at rest (extrapolating outside it).
+ *  - RBF: eq. 7 per cluster (`MGM_Cluster`): a displacement field interpolating the
+ *    particles' displacements with the Kernel, plus an affine term (PolynomialTerm).
+ *  - SHAPE_MATCHING: eq. 1 per cluster: the best rigid transformation of the cluster's
+ *    particles, or Müller et al. 2005's linear and quadratic fits blended with it (Beta).
+ * What depends on the rest shape (weights, coordinates, factorised RBF systems, shape
+ * matching's rest matrices) is computed once and kept while only time changes; every
+ * frame is then one pass over the vertices. Particle sets that cannot carry a method
+ * (coplanar or coincident particles: singular systems) are detected at rest, reported in
+ * one warning, and use the documented fallback: barycentric and RBF take the mean (RBF
+ * first drops its affine term), shape matching takes the highest fit the particles carry
+ * (quadratic, linear, rigid, translation).
  *
  * Port 0: the output of vtkMGMFilter (or vtkMGMFlood). Port 1: the particles, a temporal
  * source. The output reports the particles' TIME_STEPS and shows the frame of the
@@ -26,6 +39,10 @@
 #include "MGMFiltersModule.h" // for export macro
 #include "vtkUnstructuredGridAlgorithm.h"
 
+#include <memory> // for std::unique_ptr
+
+class vtkMGMKernel;
+
 class MGMFILTERS_EXPORT vtkMGMMotionMap : public vtkUnstructuredGridAlgorithm
 {
 public:
@@ -37,6 +54,16 @@ public:
   {
     TRANSLATION = 0,
     MEAN = 1,
+    WEIGHTED_MEAN = 2,
+    BARYCENTRIC = 3,
+    RBF = 4,
+    SHAPE_MATCHING = 5,
+  };
+  enum ShapeMatchingModeType
+  {
+    RIGID = 0,
+    LINEAR = 1,
+    QUADRATIC = 2,
   };
   enum ReferenceType
   {
@@ -45,11 +72,49 @@ public:
 
   ///@{
   /// How the particles' displacements move a vertex. Default MEAN.
-  vtkSetClampMacro(Method, int, TRANSLATION, MEAN);
+  vtkSetClampMacro(Method, int, TRANSLATION, SHAPE_MATCHING);
   vtkGetMacro(Method, int);
   void SetMethodToTranslation() { this->SetMethod(TRANSLATION); }
   void SetMethodToMean() { this->SetMethod(MEAN); }
+  void SetMethodToWeightedMean() { this->SetMethod(WEIGHTED_MEAN); }
+  void SetMethodToBarycentric() { this->SetMethod(BARYCENTRIC); }
+  void SetMethodToRBF() { this->SetMethod(RBF); }
+  void SetMethodToShapeMatching() { this->SetMethod(SHAPE_MATCHING); }
   ///@}
+
+  ///@{
+  /// The radial function of WEIGHTED_MEAN and RBF. Default a vtkMGMGaussianKernel
+  /// (shape parameter 1).
+  void SetKernel(vtkMGMKernel* kernel);
+  vtkGetObjectMacro(Kernel, vtkMGMKernel);
+  ///@}
+
+  ///@{
+  /// RBF: add the affine term a_0 + a . x of eq. 7 (then affine motions are reproduced
+  /// exactly). Default on.
+  vtkSetMacro(PolynomialTerm, bool);
+  vtkGetMacro(PolynomialTerm, bool);
+  vtkBooleanMacro(PolynomialTerm, bool);
+  ///@}
+
+  ///@{
+  /// SHAPE_MATCHING: the fit. Default RIGID.
+  vtkSetClampMacro(ShapeMatchingMode, int, RIGID, QUADRATIC);
+  vtkGetMacro(ShapeMatchingMode, int);
+  void SetShapeMatchingModeToRigid() { this->SetShapeMatchingMode(RIGID); }
+  void SetShapeMatchingModeToLinear() { this->SetShapeMatchingMode(LINEAR); }
+  void SetShapeMatchingModeToQuadratic() { this->SetShapeMatchingMode(QUADRATIC); }
+  ///@}
+
+  ///@{
+  /// SHAPE_MATCHING linear and quadratic: beta in T = beta A + (1 - beta) R, in [0, 1].
+  /// 0 is rigid, 1 the unconstrained fit. Default 0.5.
+  vtkSetClampMacro(Beta, double, 0.0, 1.0);
+  vtkGetMacro(Beta, double);
+  ///@}
+
+  /// The MTime also follows the kernel's.
+  vtkMTimeType GetMTime() override;
 
   ///@{
   /// The frame displacements are measured from. Default INITIAL.
@@ -63,7 +128,7 @@ public:
 
 protected:
   vtkMGMMotionMap();
-  ~vtkMGMMotionMap() override = default;
+  ~vtkMGMMotionMap() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
@@ -72,8 +137,14 @@ protected:
 
   int Method = MEAN;
   int Reference = INITIAL;
+  vtkMGMKernel* Kernel = nullptr;
+  bool PolynomialTerm = true;
+  int ShapeMatchingMode = RIGID;
+  double Beta = 0.5;
 
 private:
+  struct Cache;
+  std::unique_ptr<Cache> Mapping;
   int Passes = 0;
   double RequestedStep = 0.0;
   vtkMGMMotionMap(const vtkMGMMotionMap&) = delete;

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Mean and translation displacement fields (paper 4.2.2, eq. 3) against the formula.
-#include "MGMMotionMapping.h"
+#include "MGMInterpolation.h"
 #include "MGMTestUtilities.h"
 
 #include <gtest/gtest.h>
@@ -32,18 +32,19 @@ Scene RandomScene(std::mt19937& rng, std::size_t nodes = 5000, std::size_t parti
   return s;
 }
 
-std::vector<double> Map(const Scene& s, mgm::MotionMethod method)
+enum class Method
 {
+  Translation,
+  Mean,
+};
+
+std::vector<double> Map(const Scene& s, Method method)
+{
+  const mgm::Association association{ s.Ids.data(), s.Nodes.size() / 3, s.Width };
+  const mgm::LinearMapping mapping = mgm::MeanMapping(association, method == Method::Translation);
   std::vector<double> moved(s.Nodes.size());
-  mgm::MapDisplacements(method,
-    s.Nodes.data(),
-    s.Nodes.size() / 3,
-    s.Ids.data(),
-    s.Width,
-    s.Rest.data(),
-    s.Current.data(),
-    moved.data(),
-    nullptr);
+  mgm::ApplyLinearMapping(mapping, s.Nodes.data(), s.Nodes.size() / 3, s.Rest.data(), s.Current.data(),
+    moved.data(), nullptr);
   return moved;
 }
 } // namespace
@@ -52,7 +53,7 @@ TEST(MotionMapping, MeanIsTheMeanDisplacement)
 {
   std::mt19937 rng(mgm::test::Seed(3));
   const Scene s = RandomScene(rng);
-  const auto moved = Map(s, mgm::MotionMethod::Mean);
+  const auto moved = Map(s, Method::Mean);
   for (std::size_t i = 0; i < s.Nodes.size() / 3; ++i)
   {
     double sum[3] = { 0, 0, 0 };
@@ -81,10 +82,12 @@ TEST(MotionMapping, TranslationFollowsTheFirstParticle)
 {
   std::mt19937 rng(mgm::test::Seed(5));
   const Scene s = RandomScene(rng);
-  const auto moved = Map(s, mgm::MotionMethod::Translation);
+  const auto moved = Map(s, Method::Translation);
   for (std::size_t i = 0; i < s.Nodes.size() / 3; ++i)
   {
-    const std::int64_t j = s.Ids[i * s.Width];
+    std::int64_t j = -1; // the best particle: the first one present
+    for (int k = 0; k < s.Width && j < 0; ++k)
+      j = s.Ids[i * s.Width + k];
     for (int c = 0; c < 3; ++c)
     {
       const double d = j >= 0 ? s.Current[3 * j + c] - s.Rest[3 * j + c] : 0.0;
@@ -102,7 +105,7 @@ TEST(MotionMapping, RigidTranslationMovesTheMeshRigidly)
   {
     s.Current[j] = s.Rest[j] + t[j % 3];
   }
-  for (auto method : { mgm::MotionMethod::Mean, mgm::MotionMethod::Translation })
+  for (auto method : { Method::Mean, Method::Translation })
   {
     const auto moved = Map(s, method);
     for (std::size_t i = 0; i < s.Nodes.size() / 3; ++i)
@@ -111,10 +114,6 @@ TEST(MotionMapping, RigidTranslationMovesTheMeshRigidly)
       for (int k = 0; k < s.Width; ++k)
       {
         driven = driven || s.Ids[i * s.Width + k] >= 0;
-      }
-      if (method == mgm::MotionMethod::Translation)
-      {
-        driven = s.Ids[i * s.Width] >= 0;
       }
       for (int c = 0; c < 3; ++c)
       {
@@ -130,8 +129,8 @@ TEST(MotionMapping, SameResultOnOneAndTwoThreads)
   std::mt19937 rng(mgm::test::Seed(13));
   const Scene s = RandomScene(rng, 100000, 50);
   omp_set_num_threads(1);
-  const auto one = Map(s, mgm::MotionMethod::Mean);
+  const auto one = Map(s, Method::Mean);
   omp_set_num_threads(2);
-  const auto two = Map(s, mgm::MotionMethod::Mean);
+  const auto two = Map(s, Method::Mean);
   EXPECT_EQ(one, two);
 }
