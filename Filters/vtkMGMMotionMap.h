@@ -21,7 +21,7 @@
  * frame is then one pass over the vertices. Particle sets that cannot carry a method
  * (coplanar or coincident particles: singular systems) are detected at rest, reported in
  * one warning, and use the documented fallback: barycentric and RBF take the mean (RBF
- * first drops its affine term), shape matching takes the highest fit the particles carry
+ * first reduces its affine term to a constant), shape matching takes the highest fit the particles carry
  * (quadratic, linear, rigid, translation).
  *
  * Port 0: the output of vtkMGMFilter (or vtkMGMFlood). Port 1: the particles, a temporal

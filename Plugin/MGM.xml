@@ -1,5 +1,51 @@
 <ServerManagerConfiguration>
   <!-- SPDX-License-Identifier: GPL-3.0-or-later. Labels are pvpython names: keep them. -->
+  <ProxyGroup name="mgm_kernels">
+    <!-- Kernels of MGM Motion Map: another plugin can add its own proxies to this group. -->
+    <Proxy name="Gaussian" class="vtkMGMGaussianKernel" label="Gaussian">
+      <Documentation short_help="phi(r) = exp(-(e r)^2): decreasing, local.">phi(r) = exp(-(e r)^2): decreasing, local.</Documentation>
+      <DoubleVectorProperty name="ShapeParameter" command="SetShapeParameter" number_of_elements="1" default_values="1">
+        <DoubleRangeDomain name="range" min="1e-12"/>
+        <Documentation>e in phi(e r) (1 / length units). Default 1.</Documentation>
+      </DoubleVectorProperty>
+    </Proxy>
+    <Proxy name="InverseQuadratic" class="vtkMGMInverseQuadraticKernel" label="Inverse Quadratic">
+      <Documentation short_help="phi(r) = 1 / (1 + (e r)^2): decreasing.">phi(r) = 1 / (1 + (e r)^2): decreasing.</Documentation>
+      <DoubleVectorProperty name="ShapeParameter" command="SetShapeParameter" number_of_elements="1" default_values="1">
+        <DoubleRangeDomain name="range" min="1e-12"/>
+        <Documentation>e in phi(e r) (1 / length units). Default 1.</Documentation>
+      </DoubleVectorProperty>
+    </Proxy>
+    <Proxy name="InverseMultiquadric" class="vtkMGMInverseMultiquadricKernel" label="Inverse Multiquadric">
+      <Documentation short_help="phi(r) = 1 / sqrt(1 + (e r)^2): decreasing.">phi(r) = 1 / sqrt(1 + (e r)^2): decreasing.</Documentation>
+      <DoubleVectorProperty name="ShapeParameter" command="SetShapeParameter" number_of_elements="1" default_values="1">
+        <DoubleRangeDomain name="range" min="1e-12"/>
+        <Documentation>e in phi(e r) (1 / length units). Default 1.</Documentation>
+      </DoubleVectorProperty>
+    </Proxy>
+    <Proxy name="Multiquadric" class="vtkMGMMultiquadricKernel" label="Multiquadric">
+      <Documentation short_help="phi(r) = sqrt(1 + (e r)^2): increasing, for RBF only.">phi(r) = sqrt(1 + (e r)^2): increasing, for RBF only.</Documentation>
+      <DoubleVectorProperty name="ShapeParameter" command="SetShapeParameter" number_of_elements="1" default_values="1">
+        <DoubleRangeDomain name="range" min="1e-12"/>
+        <Documentation>e in phi(e r) (1 / length units). Default 1.</Documentation>
+      </DoubleVectorProperty>
+    </Proxy>
+    <Proxy name="ShiftedLog" class="vtkMGMShiftedLogKernel" label="Shifted Log">
+      <Documentation short_help="phi(r) = log(1 + (e r)^2): increasing, for RBF only.">phi(r) = log(1 + (e r)^2): increasing, for RBF only.</Documentation>
+      <DoubleVectorProperty name="ShapeParameter" command="SetShapeParameter" number_of_elements="1" default_values="1">
+        <DoubleRangeDomain name="range" min="1e-12"/>
+        <Documentation>e in phi(e r) (1 / length units). Default 1.</Documentation>
+      </DoubleVectorProperty>
+    </Proxy>
+    <Proxy name="ThinPlateSpline" class="vtkMGMThinPlateSplineKernel" label="Thin Plate Spline">
+      <Documentation short_help="phi(r) = r^2 log r, the thin-plate spline: increasing, for RBF only; no shape parameter.">phi(r) = r^2 log r, the thin-plate spline: increasing, for RBF only; no shape parameter.</Documentation>
+      <DoubleVectorProperty name="ShapeParameter" command="SetShapeParameter" number_of_elements="1" default_values="1">
+        <DoubleRangeDomain name="range" min="1e-12"/>
+        <Documentation>e in phi(e r) (1 / length units). Default 1.</Documentation>
+      </DoubleVectorProperty>
+    </Proxy>
+  </ProxyGroup>
+
   <ProxyGroup name="filters">
 
     <SourceProxy name="MGMFlood" class="vtkMGMFlood" label="MGM Flood">
@@ -219,9 +265,48 @@
         <EnumerationDomain name="enum">
           <Entry value="0" text="Translation"/>
           <Entry value="1" text="Mean"/>
+          <Entry value="2" text="Weighted Mean"/>
+          <Entry value="3" text="Barycentric"/>
+          <Entry value="4" text="RBF"/>
+          <Entry value="5" text="Shape Matching"/>
         </EnumerationDomain>
-        <Documentation>How particle displacements move a vertex. Default Mean.</Documentation>
+        <Documentation>How particle displacements move a vertex: Translation (the best particle), Mean (eq. 3),
+          Weighted Mean (eq. 4-5, decreasing Kernel), Barycentric (eq. 6, 4 non-coplanar particles), RBF (eq. 7 per
+          cluster, Kernel, affine term), Shape Matching (eq. 1 per cluster: rigid, linear, quadratic). Default Mean.</Documentation>
       </IntVectorProperty>
+      <ProxyProperty name="Kernel" command="SetKernel">
+        <ProxyListDomain name="proxy_list">
+          <Group name="mgm_kernels"/>
+        </ProxyListDomain>
+        <Hints>
+          <PropertyWidgetDecorator type="CompositeDecorator">
+            <Expression type="or">
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" value="2"/>
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" value="4"/>
+            </Expression>
+          </PropertyWidgetDecorator>
+        </Hints>
+        <Documentation>The radial function phi of Weighted Mean and RBF, with its shape parameter. Default Gaussian.</Documentation>
+      </ProxyProperty>
+      <IntVectorProperty name="PolynomialTerm" command="SetPolynomialTerm" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" value="4"/></Hints>
+        <Documentation>RBF: add eq. 7's affine term (affine motions are then reproduced exactly). Default on.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ShapeMatchingMode" command="SetShapeMatchingMode" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Rigid"/>
+          <Entry value="1" text="Linear"/>
+          <Entry value="2" text="Quadratic"/>
+        </EnumerationDomain>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" value="5"/></Hints>
+        <Documentation>Shape Matching's fit: the rotation, or Müller et al.'s linear or quadratic fit blended with it. Default Rigid.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Beta" command="SetBeta" number_of_elements="1" default_values="0.5">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" value="5"/></Hints>
+        <Documentation>Shape Matching linear / quadratic: beta A + (1 - beta) R; 0 is rigid. Default 0.5.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="Reference" command="SetReference" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum"><Entry value="0" text="Initial"/></EnumerationDomain>
         <Documentation>The frame displacements are measured from. Default Initial (the rest shape).</Documentation>

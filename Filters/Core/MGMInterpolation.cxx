@@ -194,12 +194,18 @@ LinearMapping RBFMapping(const Association& association, const std::int64_t* clu
     {
       continue;
     }
-    // [Phi P; P^T 0] (symmetric), factorised once; without the affine term Phi alone.
+    // [Phi P; P^T 0] (symmetric), factorised once. P is [1 x y z] with the affine term;
+    // when the particles cannot carry it (coplanar, collinear), [1] alone (translations
+    // are still exact), then nothing.
     Eigen::FullPivLU<Eigen::MatrixXd> lu;
-    int size = 0;
-    for (bool affine : { affineTerm, false })
+    int size = 0, terms = 0;
+    for (int polynomial : { 4, 1, 0 })
     {
-      size = n + (affine ? 4 : 0);
+      if (!affineTerm && polynomial > 0)
+      {
+        continue;
+      }
+      size = n + polynomial;
       Eigen::MatrixXd system = Eigen::MatrixXd::Zero(size, size);
       for (int a = 0; a < n; ++a)
       {
@@ -207,18 +213,15 @@ LinearMapping RBFMapping(const Association& association, const std::int64_t* clu
         {
           system(a, b) = kernel(Distance(particles + 3 * ids[a], particles + 3 * ids[b]));
         }
-        if (affine)
+        for (int c = 0; c < polynomial; ++c)
         {
-          system(a, n) = system(n, a) = 1.0;
-          for (int c = 0; c < 3; ++c)
-          {
-            system(a, n + 1 + c) = system(n + 1 + c, a) = particles[3 * ids[a] + c];
-          }
+          system(a, n + c) = system(n + c, a) = c == 0 ? 1.0 : particles[3 * ids[a] + c - 1];
         }
       }
       lu.compute(system);
       if (lu.isInvertible())
       {
+        terms = polynomial;
         break;
       }
       size = 0;
@@ -233,10 +236,10 @@ LinearMapping RBFMapping(const Association& association, const std::int64_t* clu
       }
       continue;
     }
-    if (affineTerm && size == n)
+    if (affineTerm && terms < 4)
     {
       NoteFallback(m, "cluster " + std::to_string(cluster.first) + ": fewer than 4 non-coplanar particles, so "
-        "no affine term");
+        "the affine term is reduced to a constant");
     }
     Eigen::VectorXd row(size);
     for (std::size_t node : cluster.second)
@@ -246,13 +249,9 @@ LinearMapping RBFMapping(const Association& association, const std::int64_t* clu
       {
         row[a] = kernel(Distance(x, particles + 3 * ids[a]));
       }
-      if (size > n)
+      for (int c = 0; c < terms; ++c)
       {
-        row[n] = 1.0;
-        for (int c = 0; c < 3; ++c)
-        {
-          row[n + 1 + c] = x[c];
-        }
+        row[n + c] = c == 0 ? 1.0 : x[c - 1];
       }
       const Eigen::VectorXd c = lu.solve(row); // the system is symmetric: row . A^-1 = (A^-1 row)^T
       for (int a = 0; a < n; ++a)

@@ -74,9 +74,9 @@ LinearMapping BarycentricMapping(const Association& association, const double* n
  * Eq. 7 per cluster (nodes with the same particle set): D(x) = sum_j l_j phi(|p_j - x|) +
  * a_0 + a . x, the l_j and a solved so that D interpolates the particles' displacements
  * and (with the affine term) sum l_j = sum l_j p_j = 0. Each cluster's system is
- * factorised once. A cluster whose system is singular (coincident particles; fewer than
- * 4 non-coplanar particles with the affine term) drops the affine term, then falls back
- * to the mean.
+ * factorised once. A cluster whose particles cannot carry the affine term (fewer than 4
+ * non-coplanar) keeps its constant a_0 (translations stay exact); a singular system
+ * (coincident particles) falls back to the mean.
  */
 LinearMapping RBFMapping(const Association& association, const std::int64_t* clusters,
   const double* nodes, const double* particles, const Kernel& kernel, bool affineTerm);

@@ -70,6 +70,18 @@ def main():
     check(mapped.GetPointData().GetArray("MGM_ParticleIds").GetNumberOfComponents() == 3,
           "At Least keeps up to the flood's K components")
 
+    # every motion mapping method moves the beam rigidly with the rigid particles
+    for method in ("Weighted Mean", "RBF", "Shape Matching"):
+        motion_map.Method = method
+        if method == "RBF":
+            motion_map.Kernel = "Thin Plate Spline"
+        UpdatePipeline(time=2.0, proxy=motion_map)
+        out = servermanager.Fetch(motion_map)
+        worst = max(abs(out.GetPoint(i)[c] - rest.GetPoint(i)[c] - shifts[2][c])
+                    for i in range(rest.GetNumberOfPoints()) for c in range(3))
+        check(worst < 1e-9, "%s: the beam is not translated rigidly (error %g)" % (method, worst))
+    check(motion_map.Kernel.GetXMLName() == "ThinPlateSpline", "the kernel proxy list")
+
     # the animation scene sees the particles' times
     scene = GetAnimationScene()
     scene.UpdateAnimationUsingDataTimeSteps()
