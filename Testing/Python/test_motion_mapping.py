@@ -1,0 +1,124 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""vtkMGMMotionMap's methods through `import mgm`: exact on the motions they can carry,
+the weighted-mean formula in numpy, kernels as objects, singular sets reported."""
+import numpy
+import pytest
+from conftest import Chain, Errors, inside_beam, particle_reader, point_array, points_of, rng, write_motion_csv
+from vtkmodules.util.misc import calldata_type
+from vtkmodules.util.vtkConstants import VTK_STRING
+
+import mgm
+
+
+def rotation(g):
+    q = g.normal(size=4)
+    w, x, y, z = q / numpy.linalg.norm(q)
+    return numpy.array([[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+                        [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+                        [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
+
+
+def chain_for(beam, tmp_path, frames, method, count=6, k=8, mode="Count", **settings):
+    csv = write_motion_csv(tmp_path / "motion.csv", range(len(frames)), range(len(frames[0])), frames)
+    chain = Chain(beam, particle_reader(csv), k=k, count=count, method=method)
+    if mode == "NonPlanar":
+        chain.filter.SetModeToNonPlanar()
+    for name, value in settings.items():
+        getattr(chain.motion, "Set" + name)(value)
+    return chain
+
+
+@pytest.mark.parametrize("method,settings", [
+    ("Barycentric", {}), ("RBF", {}), ("RBF", {"Kernel": mgm.vtkMGMThinPlateSplineKernel()}),
+    ("ShapeMatching", {"ShapeMatchingMode": 0}), ("ShapeMatching", {"ShapeMatchingMode": 1}),
+    ("ShapeMatching", {"ShapeMatchingMode": 2})])
+def test_rigid_motion_moves_the_beam_rigidly(beam, tmp_path, method, settings):
+    g = rng(4301)
+    rest = inside_beam(g, 40)
+    r, t = rotation(g), numpy.array([0.5, -1.0, 2.0])
+    chain = chain_for(beam, tmp_path, [rest, rest @ r.T + t], method, count=10, k=10,
+                      mode="NonPlanar" if method == "Barycentric" else "Count", **settings)
+    expected = points_of(beam.GetOutput()) @ r.T + t
+    numpy.testing.assert_allclose(points_of(chain.at(1)), expected, rtol=0, atol=1e-9)
+
+
+@pytest.mark.parametrize("method", ["Barycentric", "RBF"])
+def test_affine_motion_is_reproduced(beam, tmp_path, method):
+    g = rng(4302)
+    rest = inside_beam(g, 30)
+    a = numpy.eye(3) + g.uniform(-0.3, 0.3, size=(3, 3))
+    t = g.uniform(-1, 1, size=3)
+    chain = chain_for(beam, tmp_path, [rest, rest @ a.T + t], method, count=8, k=8,
+                      mode="NonPlanar" if method == "Barycentric" else "Count")
+    numpy.testing.assert_allclose(points_of(chain.at(1)), points_of(beam.GetOutput()) @ a.T + t, atol=1e-9)
+
+
+def test_weighted_mean_is_eq_4_and_5(beam, tmp_path):
+    g = rng(4303)
+    rest = inside_beam(g, 15)
+    moved = rest + g.normal(scale=0.3, size=rest.shape)
+    kernel = mgm.vtkMGMInverseMultiquadricKernel()
+    kernel.SetShapeParameter(0.7)
+    chain = chain_for(beam, tmp_path, [rest, moved], "WeightedMean", count=5, k=5, Kernel=kernel)
+    out = chain.at(1)
+    nodes = points_of(beam.GetOutput())
+    ids = point_array(out, "MGM_ParticleIds")
+    phi = 1.0 / numpy.sqrt(1.0 + (0.7 * numpy.linalg.norm(rest[ids] - nodes[:, None], axis=2)) ** 2)
+    lam = phi / phi.sum(axis=1, keepdims=True)  # eq. 5
+    expected = nodes + numpy.einsum("nk,nkc->nc", lam, (moved - rest)[ids])  # eq. 4
+    numpy.testing.assert_allclose(points_of(out), expected, atol=1e-13)
+    assert kernel.Evaluate(2.0) == pytest.approx(1.0 / numpy.sqrt(1.0 + 1.96))
+    # the kernel is an object: changing it re-maps
+    kernel.SetShapeParameter(3.0)
+    assert not numpy.allclose(points_of(chain.at(1)), expected)
+
+
+def test_rbf_interpolates_the_particles(beam, tmp_path):
+    """A vertex at a particle's rest position moves with that particle."""
+    g = rng(4304)
+    nodes = points_of(beam.GetOutput())
+    rest = nodes[g.choice(len(nodes), size=12, replace=False)]
+    moved = rest + g.normal(scale=0.4, size=rest.shape)
+    chain = chain_for(beam, tmp_path, [rest, moved], "RBF", count=4, k=4)
+    out = points_of(chain.at(1))
+    for p, q in zip(rest, moved):
+        vertex = numpy.argmin(numpy.linalg.norm(nodes - p, axis=1))
+        numpy.testing.assert_allclose(out[vertex], q, atol=1e-9)
+
+
+def test_increasing_kernel_for_the_weighted_mean_is_refused(beam, tmp_path):
+    g = rng(4305)
+    rest = inside_beam(g, 6)
+    chain = chain_for(beam, tmp_path, [rest, rest + 1], "WeightedMean", count=3, k=3,
+                      Kernel=mgm.vtkMGMMultiquadricKernel())
+    errors = Errors(chain.motion)
+    chain.motion.UpdateTimeStep(1)
+    assert "increases with distance" in errors.text(), errors.text()
+
+
+def test_coplanar_particles_are_reported_with_the_fallback(beam, tmp_path):
+    g = rng(4306)
+    flat = numpy.column_stack([g.uniform(0, 10, 12), g.uniform(-1, 1, 12), numpy.zeros(12)])
+    chain = chain_for(beam, tmp_path, [flat, flat + [0.2, 0.1, 0.0]], "Barycentric", count=4, k=4)
+    warnings = []
+
+    @calldata_type(VTK_STRING)
+    def on_warning(_o, _e, message):
+        warnings.append(message)
+
+    chain.motion.AddObserver("WarningEvent", on_warning)
+    out = chain.at(1)
+    assert "coplanar" in "".join(warnings) and "use the fallback" in "".join(warnings), warnings
+    # the fallback (the mean) still carries the translation exactly
+    numpy.testing.assert_allclose(points_of(out), points_of(beam.GetOutput()) + [0.2, 0.1, 0.0], atol=1e-12)
+
+
+def test_the_rest_shape_mapping_is_kept_while_time_moves(beam, tmp_path):
+    g = rng(4307)
+    rest = inside_beam(g, 20)
+    frames = [rest] + [rest + g.normal(scale=0.2, size=rest.shape) for _ in range(4)]
+    chain = chain_for(beam, tmp_path, frames, "RBF", count=6, k=6)
+    first = [points_of(chain.at(t)).copy() for t in range(5)]
+    again = [points_of(chain.at(t)).copy() for t in (4, 2, 0, 3, 1)]
+    for t, p in zip((4, 2, 0, 3, 1), again):
+        numpy.testing.assert_array_equal(p, first[t])
