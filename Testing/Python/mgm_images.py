@@ -19,8 +19,10 @@ def render_python():
     return python
 
 
-def render(data_file, png, *options):
-    subprocess.run([render_python(), RENDERER, "render", str(data_file), "-o", str(png)] + list(options),
+def render(data_files, png, *options):
+    """Render one file, or several (a list) as panels with --grid."""
+    files = [str(f) for f in data_files] if isinstance(data_files, list) else [str(data_files)]
+    subprocess.run([render_python(), RENDERER, "render"] + files + ["-o", str(png)] + list(options),
                    check=True, capture_output=True, text=True)
     return str(png)
 

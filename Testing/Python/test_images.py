@@ -73,3 +73,35 @@ def test_weight_field_of_one_particle(tmp_path):
                  "--array", "MGM_ParticleWeight", "--range", "0", "1.05", "--up", "y", "--zoom", "0.7",
                  "--size", "400", "300")
     assert_matches_baseline(png, "particle_weight_field", tmp_path)
+
+
+def test_figure_7_six_mappings_of_one_motion(tmp_path):
+    """Figure 7: one frame of one 40-particle motion on the dragon, topological flood keeping
+    at least 10 (left) or 24 (right) particles; rows: RBF gaussian, RBF thin-plate spline,
+    mean. The motion is the built-in mass-interaction model (40 samples inside the dragon,
+    twisted)."""
+    import mgm
+    dragon = read_mesh("dragon.vtu")
+    model = mgm.vtkMGMMassInteractionSource()
+    model.SetInputConnection(dragon.GetOutputPort())
+    model.SetNetworkToSampled()
+    model.SetNumberOfSamples(40)
+    model.SetNumberOfNeighbors(6)
+    model.SetScenarioToTwist()
+    frame = mgm.time_steps(model)[40]
+    panels = []
+    for method, kernel in (("RBF", mgm.vtkMGMGaussianKernel), ("RBF", mgm.vtkMGMThinPlateSplineKernel), ("Mean", None)):
+        for at_least in (10, 24):
+            chain = Chain(dragon, model, k=24, method=method)
+            chain.flood.SetMetricToTopological()
+            chain.filter.SetModeToAtLeast()
+            chain.filter.SetCount(at_least)
+            if kernel:
+                k = kernel()
+                k.SetShapeParameter(0.03)  # about 1 / the dragon's size / 4
+                chain.motion.SetKernel(k)
+            name = "%s_%s_%d.vtu" % (method, kernel.__name__ if kernel else "mean", at_least)
+            panels.append(write(chain.at(frame), tmp_path / name))
+    png = render(panels, tmp_path / "figure_7.png", "--grid", "2x3", "--array", "MGM_Displacement",
+                 "--range", "0", "25", "--size", "300", "240", "--up", "y", "--view", "side", "--zoom", "0.8")
+    assert_matches_baseline(png, "figure_7", tmp_path)

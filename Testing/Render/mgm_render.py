@@ -10,6 +10,7 @@ wrote. Use it from your own tests:
     mgm-render render out/elephant.pvd --frame 30 --array MGM_Displacement -o frame.png
     mgm-render render out/elephant.pvd --all-frames --outdir out/png --array MGM_Displacement
     mgm-render compare frame.png Baseline/frame.png --threshold 0.002 --diff diff.png
+    mgm-render render a.vtu b.vtu c.vtu d.vtu --grid 2x2 -o panels.png   # one camera, one colour range
 
 Images are deterministic: fixed size, multisampling off, a camera fixed from the bounds
 of the first frame (so motion shows as motion), a fixed colour map and range.
@@ -94,23 +95,30 @@ def array_range(datasets, name):
 class Scene:
     """One render window reused for every frame, with a camera fixed from `bounds`."""
 
-    def __init__(self, args, bounds):
+    def __init__(self, args, bounds, panels=(1, 1)):
         self.args = args
-        self.renderer = vtkRenderer()
-        self.renderer.SetBackground(*BACKGROUND)
         self.window = vtkRenderWindow()
         self.window.SetOffScreenRendering(1)
         self.window.SetMultiSamples(0)
-        self.window.SetSize(*args.size)
-        self.window.AddRenderer(self.renderer)
+        columns, rows = panels
+        self.window.SetSize(args.size[0] * columns, args.size[1] * rows)
+        self.renderers = []
+        for index in range(columns * rows):  # left to right, top to bottom
+            c, r = index % columns, index // columns
+            renderer = vtkRenderer()
+            renderer.SetBackground(*BACKGROUND)
+            renderer.SetViewport(c / columns, 1 - (r + 1) / rows, (c + 1) / columns, 1 - r / rows)
+            self.window.AddRenderer(renderer)
+            self.renderers.append(renderer)
+        self.renderer = self.renderers[0]
         self.bounds = bounds
         self.lut = colour_map()
 
-    def place_camera(self):
+    def place_camera(self, renderer=None):
         b = self.bounds
         centre = [(b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2]
         radius = 0.5 * max(1e-12, ((b[1] - b[0]) ** 2 + (b[3] - b[2]) ** 2 + (b[5] - b[4]) ** 2) ** 0.5)
-        camera = self.renderer.GetActiveCamera()
+        camera = (renderer or self.renderer).GetActiveCamera()
         camera.SetFocalPoint(*centre)
         up, front = UP_AXES[self.args.up]
         camera.SetPosition(*[c + f for c, f in zip(centre, front)])
@@ -127,7 +135,18 @@ class Scene:
             camera.SetClippingRange(distance * 1e-3, distance + 4 * radius)
 
     def draw(self, data, particles, scalar_range, out_png):
-        self.renderer.RemoveAllViewProps()
+        self.add(self.renderer, data, particles, scalar_range)
+        self.place_camera()
+        self.save(out_png)
+
+    def draw_panels(self, datasets, scalar_range, out_png):
+        for renderer, data in zip(self.renderers, datasets):
+            self.add(renderer, data, None, scalar_range)
+            self.place_camera(renderer)
+        self.save(out_png)
+
+    def add(self, renderer, data, particles, scalar_range):
+        renderer.RemoveAllViewProps()
         surface = vtkDataSetSurfaceFilter()
         surface.SetInputData(data)
         mapper = vtkPolyDataMapper()
@@ -158,7 +177,7 @@ class Scene:
         if self.args.edges:
             actor.GetProperty().EdgeVisibilityOn()
             actor.GetProperty().SetEdgeColor(0.1, 0.1, 0.1)
-        self.renderer.AddActor(actor)
+        renderer.AddActor(actor)
         if particles is not None:
             sphere = vtkSphereSource()
             b = self.bounds
@@ -173,9 +192,10 @@ class Scene:
             glyph_actor = vtkActor()
             glyph_actor.SetMapper(glyph_mapper)
             glyph_actor.GetProperty().SetColor(0.9, 0.1, 0.1)
-            self.renderer.AddActor(glyph_actor)
+            renderer.AddActor(glyph_actor)
             actor.GetProperty().SetOpacity(self.args.opacity)
-        self.place_camera()
+
+    def save(self, out_png):
         self.window.Render()
         grab = vtkWindowToImageFilter()
         grab.SetInput(self.window)
@@ -189,6 +209,9 @@ class Scene:
 
 
 def render(args):
+    if len(args.input) > 1 or args.grid:
+        return render_panels(args)
+    args.input = args.input[0]
     files = frame_files(args.input)
     particle_files = frame_files(args.particles) if args.particles else None
     if args.all_frames:
@@ -213,6 +236,22 @@ def render(args):
         scene.draw(frames[i], particles, scalar_range, out_png)
         written.append(out_png)
     print("rendered %d frame(s): %s%s" % (len(written), written[0], " ... " + written[-1] if len(written) > 1 else ""))
+    return 0
+
+
+def render_panels(args):
+    """Several files side by side (--grid COLUMNSxROWS): one camera, one colour range."""
+    try:
+        columns, rows = (int(v) for v in (args.grid or "%dx1" % len(args.input)).lower().split("x"))
+    except ValueError:
+        raise UsageError("--grid is COLUMNSxROWS, e.g. 2x3")
+    if columns * rows < len(args.input):
+        raise UsageError("--grid %s has %d panels for %d inputs" % (args.grid, columns * rows, len(args.input)))
+    datasets = [read(frame_files(path)[args.frame]) for path in args.input]
+    scalar_range = tuple(args.range) if args.range else (array_range(datasets, args.array) if args.array else None)
+    scene = Scene(args, datasets[0].GetBounds(), (columns, rows))
+    scene.draw_panels(datasets, scalar_range, args.output)
+    print("rendered %d panels: %s" % (len(datasets), args.output))
     return 0
 
 
@@ -262,7 +301,8 @@ def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     commands = parser.add_subparsers(dest="command", required=True)
     r = commands.add_parser("render", help="render a .vtu/.vtp file or .pvd frames to PNG")
-    r.add_argument("input")
+    r.add_argument("input", nargs="+", help="a file or .pvd series; several with --grid for panels")
+    r.add_argument("--grid", help="COLUMNSxROWS: the inputs as panels of one image, left to right, top to bottom")
     r.add_argument("-o", "--output", default="frame.png")
     r.add_argument("--frame", type=int, default=0, help="frame index of a .pvd series (negative from the end)")
     r.add_argument("--all-frames", action="store_true", help="render every frame into --outdir")
@@ -272,7 +312,7 @@ def main(argv=None):
     r.add_argument("--range", type=float, nargs=2, metavar=("LOW", "HIGH"), help="fixed colour range")
     r.add_argument("--particles", help=".vtp/.pvd particles drawn as red spheres, frame by frame")
     r.add_argument("--opacity", type=float, default=0.6, help="mesh opacity when particles are drawn")
-    r.add_argument("--size", type=int, nargs=2, default=(480, 360), metavar=("W", "H"))
+    r.add_argument("--size", type=int, nargs=2, default=(480, 360), metavar=("W", "H"), help="of one panel")
     r.add_argument("--view", choices=sorted(VIEWS), default="iso")
     r.add_argument("--up", choices=sorted(UP_AXES), default="z", help="the data's up axis")
     r.add_argument("--azimuth", type=float, default=0.0)
