@@ -267,7 +267,20 @@ LinearMapping RBFMapping(const Association& association, const std::int64_t* clu
 void ApplyLinearMapping(const LinearMapping& mapping, const double* referenceNodes, std::size_t numberOfNodes,
   const double* referenceParticles, const double* currentParticles, double* movedNodes, double* displacements)
 {
+  // The particles' displacements once per frame; then one streaming pass over the nodes.
+  std::int64_t particles = 0;
+  for (std::int64_t j : mapping.Ids)
+  {
+    particles = std::max(particles, j + 1);
+  }
+  std::vector<double> delta(3 * particles);
+  for (std::int64_t i = 0; i < 3 * particles; ++i)
+  {
+    delta[i] = currentParticles[i] - referenceParticles[i];
+  }
   const int width = mapping.Width;
+  const std::int64_t* ids = mapping.Ids.data();
+  const double* coefficients = mapping.Coefficients.data();
   const std::int64_t n = static_cast<std::int64_t>(numberOfNodes);
 #pragma omp parallel for schedule(static) if (n > ParallelThreshold)
   for (std::int64_t node = 0; node < n; ++node)
@@ -275,21 +288,22 @@ void ApplyLinearMapping(const LinearMapping& mapping, const double* referenceNod
     double d[3] = { 0.0, 0.0, 0.0 };
     for (int k = 0; k < width; ++k)
     {
-      const std::int64_t j = mapping.Ids[node * width + k];
-      if (j < 0)
+      const std::int64_t j = ids[node * width + k];
+      if (j >= 0)
       {
-        continue;
-      }
-      const double c = mapping.Coefficients[node * width + k];
-      for (int a = 0; a < 3; ++a)
-      {
-        d[a] += c * (currentParticles[3 * j + a] - referenceParticles[3 * j + a]);
+        const double c = coefficients[node * width + k];
+        d[0] += c * delta[3 * j];
+        d[1] += c * delta[3 * j + 1];
+        d[2] += c * delta[3 * j + 2];
       }
     }
     for (int a = 0; a < 3; ++a)
     {
       movedNodes[3 * node + a] = referenceNodes[3 * node + a] + d[a];
-      if (displacements)
+    }
+    if (displacements)
+    {
+      for (int a = 0; a < 3; ++a)
       {
         displacements[3 * node + a] = d[a];
       }
