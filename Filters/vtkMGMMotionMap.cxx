@@ -28,12 +28,37 @@ vtkCxxSetObjectMacro(vtkMGMMotionMap, Kernel, vtkMGMKernel);
 /// What depends on the rest shape only, kept while only time changes.
 struct vtkMGMMotionMap::Cache
 {
+  /// A mapping of one reference shape: linear, or shape matching.
+  struct Mapping
+  {
+    mgm::LinearMapping Linear;
+    std::unique_ptr<mgm::ShapeMatching> Shape;
+  };
+  // Reference INITIAL: the mapping of the rest shape.
   vtkMTimeType InputTime = 0;
   vtkMTimeType ParameterTime = 0;
   vtkDataObject* Input = nullptr;
-  mgm::LinearMapping Linear;
-  std::unique_ptr<mgm::ShapeMatching> Shape;
+  Mapping Rest;
+  // Reference PREVIOUS: the last frame computed, from which the next one continues.
+  int PreviousIndex = -1;
+  vtkDataObject* PreviousInput = nullptr;
+  vtkMTimeType PreviousInputTime = 0;
+  vtkMTimeType PreviousParameterTime = 0;
+  std::vector<double> PreviousNodes, PreviousParticles;
+  // The time steps of the particles and the one asked for downstream.
+  std::vector<double> Steps;
+  int TargetIndex = 0;
+  int RequestedIndex = 0;
 };
+
+namespace
+{
+int IndexOf(const std::vector<double>& steps, double t)
+{
+  const auto found = std::lower_bound(steps.begin(), steps.end(), t);
+  return found == steps.end() ? static_cast<int>(steps.size()) - 1 : static_cast<int>(found - steps.begin());
+}
+} // namespace
 
 vtkMGMMotionMap::vtkMGMMotionMap()
   : Mapping(new Cache)
@@ -81,9 +106,8 @@ int vtkMGMMotionMap::RequestInformation(vtkInformation*,
   return 1;
 }
 
-int vtkMGMMotionMap::RequestUpdateExtent(vtkInformation*,
-  vtkInformationVector** inputVector,
-  vtkInformationVector* outputVector)
+int vtkMGMMotionMap::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   inputVector[0]->GetInformationObject(0)->Remove(
     vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
@@ -98,10 +122,27 @@ int vtkMGMMotionMap::RequestUpdateExtent(vtkInformation*,
   {
     mgm::vtk::FirstTimeStep(particlesInfo, t);
   }
-  if (mgm::vtk::SnapToTimeStep(particlesInfo, t, this->RequestedStep))
+  Cache& cache = *this->Mapping;
+  double target;
+  if (!mgm::vtk::SnapToTimeStep(particlesInfo, t, target))
   {
-    particlesInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP(), this->RequestedStep);
+    cache.Steps.clear();
+    return 1;
   }
+  const double* steps = particlesInfo->Get(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
+  cache.Steps.assign(steps, steps + particlesInfo->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS()));
+  cache.TargetIndex = IndexOf(cache.Steps, target);
+  cache.RequestedIndex = cache.TargetIndex;
+  if (this->Reference == PREVIOUS && cache.TargetIndex > 0)
+  {
+    // forward from the last frame computed; back in time (or nothing yet): from the start
+    const int last = cache.PreviousIndex;
+    cache.RequestedIndex = last >= 0 && last < cache.TargetIndex ? last + 1
+      : last == cache.TargetIndex                                 ? last
+                                                                  : 1;
+  }
+  this->RequestedStep = cache.Steps[cache.RequestedIndex];
+  particlesInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP(), this->RequestedStep);
   return 1;
 }
 
@@ -224,85 +265,140 @@ int vtkMGMMotionMap::RequestData(vtkInformation* request,
     vtkErrorMacro("MGM Motion Map: " << problem);
     return 0;
   }
-  // The mapping of the rest shape, built once (paper 4.2: only the particles move).
-  Cache& cache = *this->Mapping;
-  if (cache.Input != input || cache.InputTime < input->GetMTime() || cache.ParameterTime < this->GetMTime())
-  {
-    const mgm::Association association{ ids.data(), static_cast<std::size_t>(numberOfNodes), width };
-    std::vector<std::int64_t> clusters(numberOfNodes);
-    mgm::LabelClusters(ids.data(), clusters.size(), width, clusters.data());
+  // The mapping of a reference shape (paper 4.2): the rest shape, built once; or, with
+  // the previous-frame reference, the frame before, every frame.
+  const mgm::Association nodeParticles{ ids.data(), static_cast<std::size_t>(numberOfNodes), width };
+  std::vector<std::int64_t> clusters(numberOfNodes);
+  mgm::LabelClusters(ids.data(), clusters.size(), width, clusters.data());
+  auto build = [&](const double* nodes, const double* particles, Cache::Mapping& mapping) {
     const mgm::Kernel kernel{ static_cast<mgm::KernelType>(this->Kernel ? this->Kernel->GetFunction() : 0),
       this->Kernel ? this->Kernel->GetShapeParameter() : 1.0 };
-    cache.Shape.reset();
-    std::size_t fallbacks = 0;
-    std::string reason;
-    try
+    mapping.Shape.reset();
+    switch (this->Method)
     {
-      switch (this->Method)
+      case TRANSLATION:
+      case MEAN:
+        mapping.Linear = mgm::MeanMapping(nodeParticles, this->Method == TRANSLATION);
+        break;
+      case WEIGHTED_MEAN:
+        mapping.Linear = mgm::WeightedMeanMapping(nodeParticles, nodes, particles, kernel);
+        break;
+      case BARYCENTRIC:
+        mapping.Linear = mgm::BarycentricMapping(nodeParticles, nodes, particles);
+        break;
+      case RBF:
+        mapping.Linear =
+          mgm::RBFMapping(nodeParticles, clusters.data(), nodes, particles, kernel, this->PolynomialTerm);
+        break;
+      case SHAPE_MATCHING:
       {
-        case TRANSLATION:
-        case MEAN:
-          cache.Linear = mgm::MeanMapping(association, this->Method == TRANSLATION);
-          break;
-        case WEIGHTED_MEAN:
-          cache.Linear = mgm::WeightedMeanMapping(association, restNodes.data(), rest.Points.data(), kernel);
-          break;
-        case BARYCENTRIC:
-          cache.Linear = mgm::BarycentricMapping(association, restNodes.data(), rest.Points.data());
-          break;
-        case RBF:
-          cache.Linear = mgm::RBFMapping(
-            association, clusters.data(), restNodes.data(), rest.Points.data(), kernel, this->PolynomialTerm);
-          break;
-        case SHAPE_MATCHING:
-        {
-          static const mgm::ShapeMatchingMode modes[] = { mgm::ShapeMatchingMode::Rigid,
-            mgm::ShapeMatchingMode::Linear, mgm::ShapeMatchingMode::Quadratic };
-          cache.Shape.reset(new mgm::ShapeMatching(association, clusters.data(), restNodes.data(),
-            rest.Points.data(), rest.Size(), nullptr, modes[this->ShapeMatchingMode], this->Beta));
-          fallbacks = cache.Shape->Fallbacks();
-          reason = cache.Shape->FallbackReason();
-          break;
-        }
+        static const mgm::ShapeMatchingMode modes[] = { mgm::ShapeMatchingMode::Rigid,
+          mgm::ShapeMatchingMode::Linear, mgm::ShapeMatchingMode::Quadratic };
+        mapping.Shape.reset(new mgm::ShapeMatching(nodeParticles, clusters.data(), nodes, particles,
+          rest.Size(), nullptr, modes[this->ShapeMatchingMode], this->Beta));
+        break;
       }
     }
-    catch (const mgm::Error& e)
+  };
+  auto apply = [&](const Cache::Mapping& mapping, const double* nodes, const double* particles,
+                 const double* current, double* moved) {
+    if (mapping.Shape)
     {
-      vtkErrorMacro("MGM Motion Map: " << e.what());
-      cache.Input = nullptr;
-      return 0;
+      mapping.Shape->Apply(nodes, current, moved, nullptr);
     }
-    if (!cache.Shape)
+    else
     {
-      fallbacks = cache.Linear.Fallbacks;
-      reason = cache.Linear.FallbackReason;
+      mgm::ApplyLinearMapping(mapping.Linear, nodes, static_cast<std::size_t>(numberOfNodes), particles,
+        current, moved, nullptr);
     }
+  };
+  auto warn = [&](const Cache::Mapping& mapping) {
+    const std::size_t fallbacks = mapping.Shape ? mapping.Shape->Fallbacks() : mapping.Linear.Fallbacks;
     if (fallbacks > 0)
     {
-      vtkWarningMacro("MGM Motion Map: " << fallbacks << " vertices or clusters use the fallback; the first: "
-                                         << reason << ".");
+      vtkWarningMacro("MGM Motion Map: "
+        << fallbacks << " vertices or clusters use the fallback; the first: "
+        << (mapping.Shape ? mapping.Shape->FallbackReason() : mapping.Linear.FallbackReason) << ".");
     }
-    cache.Input = input;
-    cache.InputTime = input->GetMTime();
-    cache.ParameterTime = this->GetMTime();
+  };
+
+  Cache& cache = *this->Mapping;
+  std::vector<double> movedNodes(3 * numberOfNodes);
+  try
+  {
+    const bool previous = this->Reference == PREVIOUS && !cache.Steps.empty() && cache.TargetIndex > 0;
+    if (!previous)
+    {
+      if (cache.Input != input || cache.InputTime < input->GetMTime() || cache.ParameterTime < this->GetMTime())
+      {
+        cache.Input = nullptr;
+        build(restNodes.data(), rest.Points.data(), cache.Rest);
+        warn(cache.Rest);
+        cache.Input = input;
+        cache.InputTime = input->GetMTime();
+        cache.ParameterTime = this->GetMTime();
+      }
+      apply(cache.Rest, restNodes.data(), rest.Points.data(), aligned.data(), movedNodes.data());
+    }
+    else
+    {
+      // eq. 2: x^{t+1} = x^t + D(x^t), D from the particles' displacement between t and t+1
+      const bool valid = cache.PreviousIndex >= 0 && cache.PreviousIndex <= cache.TargetIndex &&
+        cache.PreviousInput == input && cache.PreviousInputTime >= input->GetMTime() &&
+        cache.PreviousParameterTime >= this->GetMTime();
+      if (!valid)
+      {
+        cache.PreviousIndex = 0;
+        cache.PreviousNodes = restNodes;
+        cache.PreviousParticles = rest.Points;
+        cache.PreviousInput = input;
+        cache.PreviousInputTime = input->GetMTime();
+        cache.PreviousParameterTime = this->GetMTime();
+      }
+      if (cache.RequestedIndex == cache.PreviousIndex + 1)
+      {
+        Cache::Mapping step;
+        build(cache.PreviousNodes.data(), cache.PreviousParticles.data(), step);
+        if (cache.PreviousIndex == 0)
+        {
+          warn(step);
+        }
+        apply(step, cache.PreviousNodes.data(), cache.PreviousParticles.data(), aligned.data(), movedNodes.data());
+        cache.PreviousNodes = movedNodes;
+        cache.PreviousParticles = aligned;
+        cache.PreviousIndex = cache.RequestedIndex;
+      }
+      if (cache.PreviousIndex < cache.TargetIndex)
+      {
+        request->Set(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING(), 1);
+        return 1; // the next step, on the next pass
+      }
+      request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
+      movedNodes = cache.PreviousNodes;
+    }
+  }
+  catch (const mgm::Error& e)
+  {
+    vtkErrorMacro("MGM Motion Map: " << e.what());
+    cache.Input = nullptr;
+    cache.PreviousIndex = -1;
+    request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
+    return 0;
   }
 
+  vtkNew<vtkDoubleArray> movedArray;
+  movedArray->SetNumberOfComponents(3);
+  movedArray->SetNumberOfTuples(numberOfNodes);
+  std::copy(movedNodes.begin(), movedNodes.end(), movedArray->GetPointer(0));
   vtkNew<vtkPoints> moved;
-  moved->SetDataTypeToDouble();
-  moved->SetNumberOfPoints(numberOfNodes);
+  moved->SetData(movedArray);
   vtkNew<vtkDoubleArray> displacement;
   displacement->SetName(mgm::vtk::DisplacementName);
   displacement->SetNumberOfComponents(3);
   displacement->SetNumberOfTuples(numberOfNodes);
-  double* movedPointer = vtkDoubleArray::SafeDownCast(moved->GetData())->GetPointer(0);
-  if (cache.Shape)
+  for (vtkIdType i = 0; i < 3 * numberOfNodes; ++i)
   {
-    cache.Shape->Apply(aligned.data(), movedPointer, displacement->GetPointer(0));
-  }
-  else
-  {
-    mgm::ApplyLinearMapping(cache.Linear, restNodes.data(), static_cast<std::size_t>(numberOfNodes),
-      rest.Points.data(), aligned.data(), movedPointer, displacement->GetPointer(0));
+    displacement->SetValue(i, movedNodes[i] - restNodes[i]);
   }
 
   output->ShallowCopy(input);
@@ -334,5 +430,5 @@ void vtkMGMMotionMap::PrintSelf(ostream& os, vtkIndent indent)
   }
   os << indent << "PolynomialTerm: " << this->PolynomialTerm << "\n";
   os << indent << "ShapeMatchingMode: " << fits[this->ShapeMatchingMode] << ", Beta: " << this->Beta << "\n";
-  os << indent << "Reference: Initial\n";
+  os << indent << "Reference: " << (this->Reference == INITIAL ? "Initial" : "Previous") << "\n";
 }

@@ -67,7 +67,8 @@ public:
   };
   enum ReferenceType
   {
-    INITIAL = 0, ///< displacements from the rest shape (first time step)
+    INITIAL = 0,  ///< displacements from the rest shape (first time step)
+    PREVIOUS = 1, ///< eq. 2: from the previous time step, the mapping rebuilt on it
   };
 
   ///@{
@@ -117,10 +118,14 @@ public:
   vtkMTimeType GetMTime() override;
 
   ///@{
-  /// The frame displacements are measured from. Default INITIAL.
-  vtkSetClampMacro(Reference, int, INITIAL, INITIAL);
+  /// The frame displacements are measured from. INITIAL (default): the rest shape,
+  /// x^t = x^0 + D. PREVIOUS: the frame before (eq. 2), x^t = x^{t-1} + D(x^{t-1}), the
+  /// mapping's weights rebuilt on every frame: stepping forward continues from the last
+  /// frame computed, stepping back recomputes from the first, any change starts again.
+  vtkSetClampMacro(Reference, int, INITIAL, PREVIOUS);
   vtkGetMacro(Reference, int);
   void SetReferenceToInitial() { this->SetReference(INITIAL); }
+  void SetReferenceToPrevious() { this->SetReference(PREVIOUS); }
   ///@}
 
   /// Connect the particles (port 1). Same as SetInputConnection(1, output).

@@ -308,8 +308,12 @@
         <Documentation>Shape Matching linear / quadratic: beta A + (1 - beta) R; 0 is rigid. Default 0.5.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="Reference" command="SetReference" number_of_elements="1" default_values="0">
-        <EnumerationDomain name="enum"><Entry value="0" text="Initial"/></EnumerationDomain>
-        <Documentation>The frame displacements are measured from. Default Initial (the rest shape).</Documentation>
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Initial"/>
+          <Entry value="1" text="Previous"/>
+        </EnumerationDomain>
+        <Documentation>The frame displacements are measured from: Initial (the rest shape, default), or Previous
+          (eq. 2: the frame before, the mapping rebuilt on it; forward continues, back recomputes from the start).</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="TimestepValues" information_only="1">
         <TimeStepsInformationHelper/>

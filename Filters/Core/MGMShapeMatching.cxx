@@ -59,7 +59,6 @@ struct ShapeMatching::Internals
     Level Use = Level::Translation;
   };
   std::vector<Cluster> Clusters;
-  const double* RestNodes = nullptr;
   double Beta = 0.0;
   std::size_t Fallbacks = 0;
   std::string FallbackReason;
@@ -74,7 +73,6 @@ ShapeMatching::ShapeMatching(const Association& association, const std::int64_t*
   {
     throw Error("Beta is " + std::to_string(beta) + ": it blends the fit with the rotation and lies in [0, 1].");
   }
-  Data->RestNodes = restNodes;
   Data->Beta = beta;
   std::map<std::int64_t, std::size_t> index;
   for (std::size_t node = 0; node < association.NumberOfNodes; ++node)
@@ -162,11 +160,12 @@ const std::string& ShapeMatching::FallbackReason() const
   return Data->FallbackReason;
 }
 
-void ShapeMatching::Apply(const double* currentParticles, double* movedNodes, double* displacements) const
+void ShapeMatching::Apply(
+  const double* restNodes, const double* currentParticles, double* movedNodes, double* displacements) const
 {
   const std::int64_t count = static_cast<std::int64_t>(Data->Clusters.size());
   const double beta = Data->Beta;
-  const double* rest = Data->RestNodes;
+  const double* rest = restNodes;
 #pragma omp parallel for schedule(dynamic, 16) if (count > 64)
   for (std::int64_t ci = 0; ci < count; ++ci)
   {

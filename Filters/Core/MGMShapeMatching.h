@@ -38,8 +38,10 @@ public:
     ShapeMatchingMode mode, double beta);
   ~ShapeMatching();
 
-  /// Move every node for the particles' current positions (OpenMP over clusters).
-  void Apply(const double* currentParticles, double* movedNodes, double* displacements) const;
+  /// Move every node (at `restNodes`, the positions given at construction) for the
+  /// particles' current positions (OpenMP over clusters).
+  void Apply(const double* restNodes, const double* currentParticles, double* movedNodes,
+    double* displacements) const;
 
   /// Clusters whose particles cannot carry the chosen mode (collinear, coplanar, too few)
   /// and use a lower one (quadratic -> linear -> rigid -> translation); the first, said plainly.

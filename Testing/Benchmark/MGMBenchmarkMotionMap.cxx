@@ -242,7 +242,7 @@ int main(int argc, char* argv[])
     {
       ShapeMatching matching(association, clusters.data(), nodes.data(), rest.data(), p, nullptr, mode, 0.5);
       f = 0;
-      const double t = MedianSeconds(frames, [&] { matching.Apply(motion[f++ % frames].data(), moved.data(), nullptr); });
+      const double t = MedianSeconds(frames, [&] { matching.Apply(nodes.data(), motion[f++ % frames].data(), moved.data(), nullptr); });
       std::printf("  ShapeMatching (%s)       %8.2f ms per frame\n", mode == ShapeMatchingMode::Rigid ? "rigid " : "linear",
         1e3 * t);
     }

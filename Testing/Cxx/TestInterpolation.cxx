@@ -86,7 +86,7 @@ std::vector<double> MoveShape(const Scene& s, mgm::ShapeMatchingMode mode, doubl
   mgm::ShapeMatching matching(s.Association(), s.Clusters.data(), s.Nodes.data(), s.Particles.data(),
     s.Particles.size() / 3, nullptr, mode, beta);
   std::vector<double> moved(s.Nodes.size());
-  matching.Apply(current.data(), moved.data(), nullptr);
+  matching.Apply(s.Nodes.data(), current.data(), moved.data(), nullptr);
   return moved;
 }
 

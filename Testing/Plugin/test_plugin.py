@@ -81,6 +81,10 @@ def main():
                     for i in range(rest.GetNumberOfPoints()) for c in range(3))
         check(worst < 1e-9, "%s: the beam is not translated rigidly (error %g)" % (method, worst))
     check(motion_map.Kernel.GetXMLName() == "ThinPlateSpline", "the kernel proxy list")
+    motion_map.Reference = "Previous"
+    UpdatePipeline(time=2.0, proxy=motion_map)
+    out = servermanager.Fetch(motion_map)
+    check(abs(out.GetPoint(0)[1] - rest.GetPoint(0)[1] - shifts[2][1]) < 1e-9, "the previous-frame reference")
 
     # the animation scene sees the particles' times
     scene = GetAnimationScene()

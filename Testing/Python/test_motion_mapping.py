@@ -122,3 +122,67 @@ def test_the_rest_shape_mapping_is_kept_while_time_moves(beam, tmp_path):
     again = [points_of(chain.at(t)).copy() for t in (4, 2, 0, 3, 1)]
     for t, p in zip((4, 2, 0, 3, 1), again):
         numpy.testing.assert_array_equal(p, first[t])
+
+
+def affine_frames(g, rest, count):
+    frames = [rest]
+    for _ in range(count - 1):
+        a = numpy.eye(3) + g.uniform(-0.2, 0.2, size=(3, 3))
+        frames.append(rest @ a.T + g.uniform(-0.5, 0.5, size=3))
+    return frames
+
+
+def rigid_frames(g, rest, count):
+    return [rest] + [rest @ rotation(g).T + g.uniform(-1, 1, size=3) for _ in range(count - 1)]
+
+
+@pytest.mark.parametrize("method,frames_of,tolerance", [
+    ("Mean", None, 1e-12), ("Translation", None, 1e-12), ("Barycentric", affine_frames, 1e-9),
+    ("RBF", affine_frames, 1e-9), ("ShapeMatching", rigid_frames, 1e-9)])
+def test_previous_and_initial_references_agree_where_they_must(beam, tmp_path, method, frames_of, tolerance):
+    g = rng(4401)
+    rest = inside_beam(g, 30)
+    frames = frames_of(g, rest, 5) if frames_of else [rest] + [rest + g.normal(scale=0.3, size=rest.shape)
+                                                                for _ in range(4)]
+    mode = "NonPlanar" if method == "Barycentric" else "Count"
+    initial = chain_for(beam, tmp_path, frames, method, count=8, k=8, mode=mode)
+    previous = chain_for(beam, tmp_path, frames, method, count=8, k=8, mode=mode)
+    previous.motion.SetReferenceToPrevious()
+    for t in range(5):
+        numpy.testing.assert_allclose(points_of(previous.at(t)), points_of(initial.at(t)), atol=tolerance,
+                                      err_msg="%s at %d" % (method, t))
+
+
+def test_previous_reference_is_eq_2_step_by_step(beam, tmp_path):
+    """Weighted mean on the previous frame, against the same steps done in numpy."""
+    g = rng(4402)
+    rest = inside_beam(g, 12)
+    frames = [rest]
+    for _ in range(4):
+        frames.append(frames[-1] + g.normal(scale=0.25, size=rest.shape))
+    chain = chain_for(beam, tmp_path, frames, "WeightedMean", count=4, k=4)
+    chain.motion.SetReferenceToPrevious()
+    ids = point_array(chain.at(0), "MGM_ParticleIds")
+    x = points_of(beam.GetOutput())
+    for t in range(1, 5):
+        phi = numpy.exp(-numpy.linalg.norm(frames[t - 1][ids] - x[:, None], axis=2) ** 2)  # gaussian, e = 1
+        x = x + numpy.einsum("nk,nkc->nc", phi / phi.sum(axis=1, keepdims=True), (frames[t] - frames[t - 1])[ids])
+        numpy.testing.assert_allclose(points_of(chain.at(t)), x, atol=1e-12, err_msg="frame %d" % t)
+    initial = chain_for(beam, tmp_path, frames, "WeightedMean", count=4, k=4)
+    assert not numpy.allclose(points_of(initial.at(4)), x, atol=1e-6), "the references should differ here"
+
+
+def test_previous_reference_scrubs_to_the_same_frames(beam, tmp_path):
+    g = rng(4403)
+    rest = inside_beam(g, 20)
+    frames = [rest] + [rest + g.normal(scale=0.3, size=rest.shape) for _ in range(5)]
+    chain = chain_for(beam, tmp_path, frames, "RBF", count=6, k=6)
+    chain.motion.SetReferenceToPrevious()
+    forward = [points_of(chain.at(t)).copy() for t in range(6)]
+    for t in (3, 5, 1, 4, 0, 5, 2):
+        numpy.testing.assert_array_equal(points_of(chain.at(t)), forward[t], err_msg="frame %d" % t)
+    # a change upstream starts again from the first frame, and the shared source still works
+    chain.flood.SetMaximumNumberOfParticles(7)
+    numpy.testing.assert_allclose(points_of(chain.at(4)), forward[4], atol=1e-12)
+    chain.motion.SetReferenceToInitial()
+    assert not numpy.array_equal(points_of(chain.at(4)), forward[4])
