@@ -148,3 +148,27 @@ def test_motion_map_refuses_a_mapping_on_volumes(beam, tmp_path):
     chain.flood.SetArcDimension(2)
     message = failed_update(chain)
     assert "the mapping is on volumes" in message and "NodeDimension 0" in message, message
+
+
+def test_a_frame_missing_particles(beam, tmp_path):
+    g = rng(14)
+    rest = inside_beam(g, 5)
+    path = tmp_path / "gap.csv"
+    with open(path, "w") as out:
+        out.write("time,id,x,y,z\n")
+        for t in range(3):
+            for i in range(5):
+                if not (t == 1 and i == 2):  # particle 2 is missing at t = 1
+                    out.write("%d,%d,%r,%r,%r\n" % ((t, i) + tuple(rest[i] + 0.1 * t)))
+    chain = Chain(beam, particle_reader(path))
+    message = failed_update(chain, time=1)
+    assert "particle 2" in message and "missing from this frame" in message, message
+    numpy.testing.assert_allclose(points_of(chain.at(2)), points_of(beam.GetOutput()) + 0.2, atol=1e-12)
+
+
+def test_times_outside_the_motion_show_its_first_and_last_frames(beam, tmp_path):
+    chain = Chain(beam, particle_reader(good_motion(tmp_path)))
+    numpy.testing.assert_array_equal(points_of(chain.at(-10.0)), points_of(beam.GetOutput()))
+    numpy.testing.assert_allclose(points_of(chain.at(99.0)), points_of(beam.GetOutput()) + 0.1, atol=1e-12)
+    chain.motion.SetReferenceToPrevious()
+    numpy.testing.assert_allclose(points_of(chain.at(99.0)), points_of(beam.GetOutput()) + 0.1, atol=1e-12)
