@@ -52,6 +52,16 @@ void SetMean(LinearMapping& m, std::size_t node, const std::vector<std::int64_t>
   }
 }
 
+/// The mapping is complete: note how many particles it reads.
+LinearMapping Finished(LinearMapping m)
+{
+  for (std::int64_t j : m.Ids)
+  {
+    m.NumberOfParticles = std::max(m.NumberOfParticles, j + 1);
+  }
+  return m;
+}
+
 void NoteFallback(LinearMapping& m, const std::string& reason)
 {
   if (m.Fallbacks++ == 0)
@@ -107,7 +117,7 @@ LinearMapping MeanMapping(const Association& association, bool firstOnly)
     }
     SetMean(m, node, ids);
   }
-  return m;
+  return Finished(std::move(m));
 }
 
 LinearMapping WeightedMeanMapping(const Association& association, const double* nodes,
@@ -143,7 +153,7 @@ LinearMapping WeightedMeanMapping(const Association& association, const double* 
       m.Coefficients[node * m.Width + k] /= sum;
     }
   }
-  return m;
+  return Finished(std::move(m));
 }
 
 LinearMapping BarycentricMapping(const Association& association, const double* nodes, const double* particles)
@@ -174,7 +184,7 @@ LinearMapping BarycentricMapping(const Association& association, const double* n
       m.Coefficients[node * m.Width + k] = lambda[k];
     }
   }
-  return m;
+  return Finished(std::move(m));
 }
 
 LinearMapping RBFMapping(const Association& association, const std::int64_t* clusters, const double* nodes,
@@ -261,18 +271,14 @@ LinearMapping RBFMapping(const Association& association, const std::int64_t* clu
       }
     }
   }
-  return m;
+  return Finished(std::move(m));
 }
 
 void ApplyLinearMapping(const LinearMapping& mapping, const double* referenceNodes, std::size_t numberOfNodes,
   const double* referenceParticles, const double* currentParticles, double* movedNodes, double* displacements)
 {
   // The particles' displacements once per frame; then one streaming pass over the nodes.
-  std::int64_t particles = 0;
-  for (std::int64_t j : mapping.Ids)
-  {
-    particles = std::max(particles, j + 1);
-  }
+  const std::int64_t particles = mapping.NumberOfParticles;
   std::vector<double> delta(3 * particles);
   for (std::int64_t i = 0; i < 3 * particles; ++i)
   {

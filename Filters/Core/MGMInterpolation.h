@@ -44,6 +44,7 @@ struct LinearMapping
   int Width = 0;
   std::vector<std::int64_t> Ids;
   std::vector<double> Coefficients;
+  std::int64_t NumberOfParticles = 0; ///< 1 + the largest particle index used
   std::size_t Fallbacks = 0;    ///< nodes (or clusters) that fell back to the mean
   std::string FallbackReason;   ///< the first fallback, said plainly
 };

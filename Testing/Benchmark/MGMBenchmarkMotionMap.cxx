@@ -106,11 +106,18 @@ int main(int argc, char* argv[])
       ApplyLinearMapping(mapping, nodes.data(), n, rest.data(), motion[f++ % frames].data(), moved.data(),
         displacement.data());
     });
-    // bytes per vertex: rest point, moved point, displacement (3 doubles each), 4 ids, 4 coefficients
-    const double bytes = n * (3 * 8.0 * 3 + 4 * 8.0 + 4 * 8.0);
+    // memory traffic per vertex: reads of the rest point, 4 ids and 4 coefficients; writes of
+    // the moved point and the displacement, each write also reading its line first
+    const double bytes = n * (24.0 + 4 * 8.0 + 4 * 8.0 + 2 * (24.0 + 24.0));
     std::vector<char> a(256u << 20, 1), b(256u << 20);
-    const double copy = MedianSeconds(5, [&] { std::memcpy(b.data(), a.data(), a.size()); });
-    const double bandwidth = 2.0 * a.size() / copy; // read + write
+    const double copy = MedianSeconds(5, [&] { // on every thread, as the mapping runs
+#pragma omp parallel
+      {
+        const std::size_t chunk = a.size() / omp_get_num_threads(), begin = chunk * omp_get_thread_num();
+        std::memcpy(b.data() + begin, a.data() + begin, chunk);
+      }
+    });
+    const double bandwidth = 3.0 * a.size() / copy; // read, and write (with its read for ownership)
     std::printf("%zu vertices, %zu particles, K = 4, WeightedMean (gaussian):\n", n, p);
     std::printf("  MGM                   %8.2f ms per frame (target <= 10 ms), %.0f MB moved: %.1f GB/s, %.0f %% of "
                 "the copy bandwidth (%.1f GB/s)\n",
