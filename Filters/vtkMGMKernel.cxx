@@ -5,7 +5,8 @@
 
 double vtkMGMKernel::Evaluate(double r) const
 {
-  const mgm::Kernel kernel{ static_cast<mgm::KernelType>(this->GetFunction()), this->ShapeParameter };
+  const mgm::Kernel kernel{ static_cast<mgm::KernelType>(this->GetFunction()),
+    this->ShapeParameter };
   return kernel(r);
 }
 

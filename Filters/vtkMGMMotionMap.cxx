@@ -9,6 +9,7 @@
 #include "vtkMGMPipelineHelpers.h"
 
 #include "vtkCellData.h"
+#include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
@@ -20,6 +21,7 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkUnstructuredGrid.h"
 
+#include <cmath>
 #include <vector>
 
 vtkStandardNewMacro(vtkMGMMotionMap);
@@ -56,7 +58,8 @@ namespace
 int IndexOf(const std::vector<double>& steps, double t)
 {
   const auto found = std::lower_bound(steps.begin(), steps.end(), t);
-  return found == steps.end() ? static_cast<int>(steps.size()) - 1 : static_cast<int>(found - steps.begin());
+  return found == steps.end() ? static_cast<int>(steps.size()) - 1
+                              : static_cast<int>(found - steps.begin());
 }
 } // namespace
 
@@ -70,6 +73,7 @@ vtkMGMMotionMap::vtkMGMMotionMap()
 vtkMGMMotionMap::~vtkMGMMotionMap()
 {
   this->SetKernel(nullptr);
+  this->SetShapeMatchingWeightArrayName(nullptr);
 }
 
 vtkMTimeType vtkMGMMotionMap::GetMTime()
@@ -106,8 +110,9 @@ int vtkMGMMotionMap::RequestInformation(vtkInformation*,
   return 1;
 }
 
-int vtkMGMMotionMap::RequestUpdateExtent(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkMGMMotionMap::RequestUpdateExtent(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
 {
   inputVector[0]->GetInformationObject(0)->Remove(
     vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
@@ -130,7 +135,8 @@ int vtkMGMMotionMap::RequestUpdateExtent(
     return 1;
   }
   const double* steps = particlesInfo->Get(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
-  cache.Steps.assign(steps, steps + particlesInfo->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS()));
+  cache.Steps.assign(
+    steps, steps + particlesInfo->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS()));
   cache.TargetIndex = IndexOf(cache.Steps, target);
   cache.RequestedIndex = cache.TargetIndex;
   if (this->Reference == PREVIOUS && cache.TargetIndex > 0)
@@ -138,8 +144,8 @@ int vtkMGMMotionMap::RequestUpdateExtent(
     // forward from the last frame computed; back in time (or nothing yet): from the start
     const int last = cache.PreviousIndex;
     cache.RequestedIndex = last >= 0 && last < cache.TargetIndex ? last + 1
-      : last == cache.TargetIndex                                 ? last
-                                                                  : 1;
+                           : last == cache.TargetIndex           ? last
+                                                                 : 1;
   }
   this->RequestedStep = cache.Steps[cache.RequestedIndex];
   particlesInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP(), this->RequestedStep);
@@ -202,6 +208,7 @@ int vtkMGMMotionMap::RequestData(vtkInformation* request,
   // Current positions in rest order: by ParticleId when the frame has it, else by index.
   std::vector<double> aligned(rest.Points);
   std::vector<char> present(rest.Size(), 0);
+  std::vector<std::int64_t> restIndexOf(current.Size(), -1); // of each current particle
   if (current.HasIdArray)
   {
     const auto restIndex = rest.IndexOfId();
@@ -217,6 +224,7 @@ int vtkMGMMotionMap::RequestData(vtkInformation* request,
       {
         std::copy_n(&current.Points[3 * i], 3, &aligned[3 * index]);
         present[index] = 1;
+        restIndexOf[i] = index;
       }
     }
   }
@@ -224,6 +232,10 @@ int vtkMGMMotionMap::RequestData(vtkInformation* request,
   {
     aligned = current.Points;
     present.assign(rest.Size(), 1);
+    for (std::size_t i = 0; i < current.Size(); ++i)
+    {
+      restIndexOf[i] = static_cast<std::int64_t>(i);
+    }
   }
   else
   {
@@ -265,13 +277,44 @@ int vtkMGMMotionMap::RequestData(vtkInformation* request,
     vtkErrorMacro("MGM Motion Map: " << problem);
     return 0;
   }
+  // eq. 1's omega: a particle array, else 1 for every particle
+  std::vector<double> omega;
+  vtkDataArray* omegaArray =
+    this->ShapeMatchingWeightArrayName && this->Method == SHAPE_MATCHING
+      ? particleSet->GetPointData()->GetArray(this->ShapeMatchingWeightArrayName)
+      : nullptr;
+  if (omegaArray)
+  {
+    omega.assign(rest.Size(), 1.0);
+    for (std::size_t i = 0; i < current.Size(); ++i)
+    {
+      const double w = omegaArray->GetComponent(static_cast<vtkIdType>(i), 0);
+      if (!(w > 0.0) || !std::isfinite(w))
+      {
+        vtkErrorMacro("MGM Motion Map: particle "
+                      << current.Ids[i] << " has weight " << w << " in '"
+                      << this->ShapeMatchingWeightArrayName
+                      << "': shape matching's weights must be finite and > 0.");
+        return 0;
+      }
+      if (restIndexOf[i] >= 0)
+      {
+        omega[restIndexOf[i]] = w;
+      }
+    }
+  }
+
   // The mapping of a reference shape (paper 4.2): the rest shape, built once; or, with
   // the previous-frame reference, the frame before, every frame.
-  const mgm::Association nodeParticles{ ids.data(), static_cast<std::size_t>(numberOfNodes), width };
+  const mgm::Association nodeParticles{
+    ids.data(), static_cast<std::size_t>(numberOfNodes), width
+  };
   std::vector<std::int64_t> clusters(numberOfNodes);
   mgm::LabelClusters(ids.data(), clusters.size(), width, clusters.data());
-  auto build = [&](const double* nodes, const double* particles, Cache::Mapping& mapping) {
-    const mgm::Kernel kernel{ static_cast<mgm::KernelType>(this->Kernel ? this->Kernel->GetFunction() : 0),
+  auto build = [&](const double* nodes, const double* particles, Cache::Mapping& mapping)
+  {
+    const mgm::Kernel kernel{ static_cast<mgm::KernelType>(
+                                this->Kernel ? this->Kernel->GetFunction() : 0),
       this->Kernel ? this->Kernel->GetShapeParameter() : 1.0 };
     mapping.Shape.reset();
     switch (this->Method)
@@ -287,38 +330,58 @@ int vtkMGMMotionMap::RequestData(vtkInformation* request,
         mapping.Linear = mgm::BarycentricMapping(nodeParticles, nodes, particles);
         break;
       case RBF:
-        mapping.Linear =
-          mgm::RBFMapping(nodeParticles, clusters.data(), nodes, particles, kernel, this->PolynomialTerm);
+        mapping.Linear = mgm::RBFMapping(
+          nodeParticles, clusters.data(), nodes, particles, kernel, this->PolynomialTerm);
         break;
       case SHAPE_MATCHING:
       {
         static const mgm::ShapeMatchingMode modes[] = { mgm::ShapeMatchingMode::Rigid,
-          mgm::ShapeMatchingMode::Linear, mgm::ShapeMatchingMode::Quadratic };
-        mapping.Shape.reset(new mgm::ShapeMatching(nodeParticles, clusters.data(), nodes, particles,
-          rest.Size(), nullptr, modes[this->ShapeMatchingMode], this->Beta));
+          mgm::ShapeMatchingMode::Linear,
+          mgm::ShapeMatchingMode::Quadratic };
+        mapping.Shape.reset(new mgm::ShapeMatching(nodeParticles,
+          clusters.data(),
+          nodes,
+          particles,
+          rest.Size(),
+          omega.empty() ? nullptr : omega.data(),
+          modes[this->ShapeMatchingMode],
+          this->Beta));
         break;
       }
     }
   };
-  auto apply = [&](const Cache::Mapping& mapping, const double* nodes, const double* particles,
-                 const double* current, double* moved) {
+  auto apply = [&](const Cache::Mapping& mapping,
+                 const double* nodes,
+                 const double* particles,
+                 const double* current,
+                 double* moved)
+  {
     if (mapping.Shape)
     {
       mapping.Shape->Apply(nodes, current, moved, nullptr);
     }
     else
     {
-      mgm::ApplyLinearMapping(mapping.Linear, nodes, static_cast<std::size_t>(numberOfNodes), particles,
-        current, moved, nullptr);
+      mgm::ApplyLinearMapping(mapping.Linear,
+        nodes,
+        static_cast<std::size_t>(numberOfNodes),
+        particles,
+        current,
+        moved,
+        nullptr);
     }
   };
-  auto warn = [&](const Cache::Mapping& mapping) {
-    const std::size_t fallbacks = mapping.Shape ? mapping.Shape->Fallbacks() : mapping.Linear.Fallbacks;
+  auto warn = [&](const Cache::Mapping& mapping)
+  {
+    const std::size_t fallbacks =
+      mapping.Shape ? mapping.Shape->Fallbacks() : mapping.Linear.Fallbacks;
     if (fallbacks > 0)
     {
-      vtkWarningMacro("MGM Motion Map: "
-        << fallbacks << " vertices or clusters use the fallback; the first: "
-        << (mapping.Shape ? mapping.Shape->FallbackReason() : mapping.Linear.FallbackReason) << ".");
+      vtkWarningMacro("MGM Motion Map: " << fallbacks
+                                         << " vertices or clusters use the fallback; the first: "
+                                         << (mapping.Shape ? mapping.Shape->FallbackReason()
+                                                           : mapping.Linear.FallbackReason)
+                                         << ".");
     }
   };
 
@@ -326,10 +389,12 @@ int vtkMGMMotionMap::RequestData(vtkInformation* request,
   std::vector<double> movedNodes(3 * numberOfNodes);
   try
   {
-    const bool previous = this->Reference == PREVIOUS && !cache.Steps.empty() && cache.TargetIndex > 0;
+    const bool previous =
+      this->Reference == PREVIOUS && !cache.Steps.empty() && cache.TargetIndex > 0;
     if (!previous)
     {
-      if (cache.Input != input || cache.InputTime < input->GetMTime() || cache.ParameterTime < this->GetMTime())
+      if (cache.Input != input || cache.InputTime < input->GetMTime() ||
+          cache.ParameterTime < this->GetMTime())
       {
         cache.Input = nullptr;
         build(restNodes.data(), rest.Points.data(), cache.Rest);
@@ -344,8 +409,9 @@ int vtkMGMMotionMap::RequestData(vtkInformation* request,
     {
       // eq. 2: x^{t+1} = x^t + D(x^t), D from the particles' displacement between t and t+1
       const bool valid = cache.PreviousIndex >= 0 && cache.PreviousIndex <= cache.TargetIndex &&
-        cache.PreviousInput == input && cache.PreviousInputTime >= input->GetMTime() &&
-        cache.PreviousParameterTime >= this->GetMTime();
+                         cache.PreviousInput == input &&
+                         cache.PreviousInputTime >= input->GetMTime() &&
+                         cache.PreviousParameterTime >= this->GetMTime();
       if (!valid)
       {
         cache.PreviousIndex = 0;
@@ -363,7 +429,11 @@ int vtkMGMMotionMap::RequestData(vtkInformation* request,
         {
           warn(step);
         }
-        apply(step, cache.PreviousNodes.data(), cache.PreviousParticles.data(), aligned.data(), movedNodes.data());
+        apply(step,
+          cache.PreviousNodes.data(),
+          cache.PreviousParticles.data(),
+          aligned.data(),
+          movedNodes.data());
         cache.PreviousNodes = movedNodes;
         cache.PreviousParticles = aligned;
         cache.PreviousIndex = cache.RequestedIndex;
@@ -416,19 +486,26 @@ int vtkMGMMotionMap::RequestData(vtkInformation* request,
 void vtkMGMMotionMap::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  static const char* methods[] = { "Translation", "Mean", "WeightedMean", "Barycentric", "RBF", "ShapeMatching" };
+  static const char* methods[] = {
+    "Translation", "Mean", "WeightedMean", "Barycentric", "RBF", "ShapeMatching"
+  };
   static const char* fits[] = { "Rigid", "Linear", "Quadratic" };
   os << indent << "Method: " << methods[this->Method] << "\n";
   os << indent << "Kernel: ";
   if (this->Kernel)
   {
-    os << this->Kernel->GetClassName() << " (shape parameter " << this->Kernel->GetShapeParameter() << ")\n";
+    os << this->Kernel->GetClassName() << " (shape parameter " << this->Kernel->GetShapeParameter()
+       << ")\n";
   }
   else
   {
     os << "(none)\n";
   }
   os << indent << "PolynomialTerm: " << this->PolynomialTerm << "\n";
-  os << indent << "ShapeMatchingMode: " << fits[this->ShapeMatchingMode] << ", Beta: " << this->Beta << "\n";
+  os << indent << "ShapeMatchingMode: " << fits[this->ShapeMatchingMode] << ", Beta: " << this->Beta
+     << "\n";
+  os << indent << "ShapeMatchingWeightArrayName: "
+     << (this->ShapeMatchingWeightArrayName ? this->ShapeMatchingWeightArrayName : "(none)")
+     << "\n";
   os << indent << "Reference: " << (this->Reference == INITIAL ? "Initial" : "Previous") << "\n";
 }

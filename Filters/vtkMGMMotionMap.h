@@ -21,8 +21,8 @@
  * frame is then one pass over the vertices. Particle sets that cannot carry a method
  * (coplanar or coincident particles: singular systems) are detected at rest, reported in
  * one warning, and use the documented fallback: barycentric and RBF take the mean (RBF
- * first reduces its affine term to a constant), shape matching takes the highest fit the particles carry
- * (quadratic, linear, rigid, translation).
+ * first reduces its affine term to a constant), shape matching takes the highest fit the particles
+ * carry (quadratic, linear, rigid, translation).
  *
  * Port 0: the output of vtkMGMFilter (or vtkMGMFlood). Port 1: the particles, a temporal
  * source. The output reports the particles' TIME_STEPS and shows the frame of the
@@ -114,6 +114,13 @@ public:
   vtkGetMacro(Beta, double);
   ///@}
 
+  ///@{
+  /// SHAPE_MATCHING: the particles' point array of eq. 1's weights omega (> 0), read with
+  /// the frame that builds the mapping. Default none: 1 for every particle.
+  vtkSetStringMacro(ShapeMatchingWeightArrayName);
+  vtkGetStringMacro(ShapeMatchingWeightArrayName);
+  ///@}
+
   /// The MTime also follows the kernel's.
   vtkMTimeType GetMTime() override;
 
@@ -146,6 +153,7 @@ protected:
   bool PolynomialTerm = true;
   int ShapeMatchingMode = RIGID;
   double Beta = 0.5;
+  char* ShapeMatchingWeightArrayName = nullptr;
 
 private:
   struct Cache;

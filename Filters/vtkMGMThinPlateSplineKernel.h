@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 /**
  * @class   vtkMGMThinPlateSplineKernel
- * @brief   phi(r) = r^2 log r, the thin-plate spline (the paper's Figure 7 'spline' row): increasing, no shape parameter; for RBFs only.
+ * @brief   phi(r) = r^2 log r, the thin-plate spline (the paper's Figure 7 'spline' row):
+ * increasing, no shape parameter; for RBFs only.
  * @sa vtkMGMKernel vtkMGMMotionMap
  */
 #ifndef vtkMGMThinPlateSplineKernel_h

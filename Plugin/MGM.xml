@@ -307,6 +307,11 @@
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" value="5"/></Hints>
         <Documentation>Shape Matching linear / quadratic: beta A + (1 - beta) R; 0 is rigid. Default 0.5.</Documentation>
       </DoubleVectorProperty>
+      <StringVectorProperty name="ShapeMatchingWeightArrayName" command="SetShapeMatchingWeightArrayName"
+        number_of_elements="1" default_values="" panel_visibility="advanced">
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" value="5"/></Hints>
+        <Documentation>Shape Matching: a particle array of eq. 1's weights omega (> 0). Empty (default): 1 each.</Documentation>
+      </StringVectorProperty>
       <IntVectorProperty name="Reference" command="SetReference" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Initial"/>

@@ -16,7 +16,8 @@ namespace
 {
 double Distance(const double* a, const double* b)
 {
-  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+  return std::sqrt(
+    (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
 }
 
 LinearMapping Empty(const Association& a)
@@ -95,13 +96,17 @@ double Kernel::operator()(double r) const
 bool Kernel::Decreasing() const
 {
   return this->Type == KernelType::Gaussian || this->Type == KernelType::InverseQuadratic ||
-    this->Type == KernelType::InverseMultiquadric;
+         this->Type == KernelType::InverseMultiquadric;
 }
 
 const char* Kernel::Name() const
 {
-  static const char* names[] = { "gaussian", "shifted log", "multiquadric", "inverse quadratic",
-    "inverse multiquadric", "thin-plate spline" };
+  static const char* names[] = { "gaussian",
+    "shifted log",
+    "multiquadric",
+    "inverse quadratic",
+    "inverse multiquadric",
+    "thin-plate spline" };
   return names[static_cast<int>(this->Type)];
 }
 
@@ -120,12 +125,15 @@ LinearMapping MeanMapping(const Association& association, bool firstOnly)
   return Finished(std::move(m));
 }
 
-LinearMapping WeightedMeanMapping(const Association& association, const double* nodes,
-  const double* particles, const Kernel& kernel)
+LinearMapping WeightedMeanMapping(const Association& association,
+  const double* nodes,
+  const double* particles,
+  const Kernel& kernel)
 {
   if (!kernel.Decreasing())
   {
-    throw Error(std::string("the ") + kernel.Name() +
+    throw Error(
+      std::string("the ") + kernel.Name() +
       " kernel increases with distance: the weighted mean (eq. 4) needs a decreasing kernel "
       "(gaussian, inverse quadratic, inverse multiquadric).");
   }
@@ -143,8 +151,10 @@ LinearMapping WeightedMeanMapping(const Association& association, const double* 
     }
     if (!(sum > 0.0) || !std::isfinite(sum))
     {
-      NoteFallback(m, "node " + std::to_string(node) + ": every kernel weight vanishes (the particles are far "
-        "for the shape parameter); lower the shape parameter");
+      NoteFallback(m,
+        "node " + std::to_string(node) +
+          ": every kernel weight vanishes (the particles are far "
+          "for the shape parameter); lower the shape parameter");
       SetMean(m, node, ids);
       continue;
     }
@@ -156,7 +166,9 @@ LinearMapping WeightedMeanMapping(const Association& association, const double* 
   return Finished(std::move(m));
 }
 
-LinearMapping BarycentricMapping(const Association& association, const double* nodes, const double* particles)
+LinearMapping BarycentricMapping(const Association& association,
+  const double* nodes,
+  const double* particles)
 {
   LinearMapping m = Empty(association);
   for (std::size_t node = 0; node < association.NumberOfNodes; ++node)
@@ -165,8 +177,10 @@ LinearMapping BarycentricMapping(const Association& association, const double* n
     std::int64_t picked[4];
     if (PickNonPlanar(particles, ids, picked) < 4)
     {
-      NoteFallback(m, "node " + std::to_string(node) + ": its particles are coplanar or coincident at rest, so "
-        "they span no tetrahedron; choose MGM Filter's Non Planar mode");
+      NoteFallback(m,
+        "node " + std::to_string(node) +
+          ": its particles are coplanar or coincident at rest, so "
+          "they span no tetrahedron; choose MGM Filter's Non Planar mode");
       SetMean(m, node, ids);
       continue;
     }
@@ -187,8 +201,12 @@ LinearMapping BarycentricMapping(const Association& association, const double* n
   return Finished(std::move(m));
 }
 
-LinearMapping RBFMapping(const Association& association, const std::int64_t* clusters, const double* nodes,
-  const double* particles, const Kernel& kernel, bool affineTerm)
+LinearMapping RBFMapping(const Association& association,
+  const std::int64_t* clusters,
+  const double* nodes,
+  const double* particles,
+  const Kernel& kernel,
+  bool affineTerm)
 {
   LinearMapping m = Empty(association);
   std::map<std::int64_t, std::vector<std::size_t>> members;
@@ -238,8 +256,11 @@ LinearMapping RBFMapping(const Association& association, const std::int64_t* clu
     }
     if (size == 0)
     {
-      NoteFallback(m, "cluster " + std::to_string(cluster.first) + ": its RBF system is singular (coincident "
-        "particles, or too few for the " + kernel.Name() + " kernel)");
+      NoteFallback(m,
+        "cluster " + std::to_string(cluster.first) +
+          ": its RBF system is singular (coincident "
+          "particles, or too few for the " +
+          kernel.Name() + " kernel)");
       for (std::size_t node : cluster.second)
       {
         SetMean(m, node, ids);
@@ -248,8 +269,10 @@ LinearMapping RBFMapping(const Association& association, const std::int64_t* clu
     }
     if (affineTerm && terms < 4)
     {
-      NoteFallback(m, "cluster " + std::to_string(cluster.first) + ": fewer than 4 non-coplanar particles, so "
-        "the affine term is reduced to a constant");
+      NoteFallback(m,
+        "cluster " + std::to_string(cluster.first) +
+          ": fewer than 4 non-coplanar particles, so "
+          "the affine term is reduced to a constant");
     }
     Eigen::VectorXd row(size);
     for (std::size_t node : cluster.second)
@@ -274,8 +297,13 @@ LinearMapping RBFMapping(const Association& association, const std::int64_t* clu
   return Finished(std::move(m));
 }
 
-void ApplyLinearMapping(const LinearMapping& mapping, const double* referenceNodes, std::size_t numberOfNodes,
-  const double* referenceParticles, const double* currentParticles, double* movedNodes, double* displacements)
+void ApplyLinearMapping(const LinearMapping& mapping,
+  const double* referenceNodes,
+  std::size_t numberOfNodes,
+  const double* referenceParticles,
+  const double* currentParticles,
+  double* movedNodes,
+  double* displacements)
 {
   // The particles' displacements once per frame; then one streaming pass over the nodes.
   const std::int64_t particles = mapping.NumberOfParticles;

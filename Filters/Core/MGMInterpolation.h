@@ -45,8 +45,8 @@ struct LinearMapping
   std::vector<std::int64_t> Ids;
   std::vector<double> Coefficients;
   std::int64_t NumberOfParticles = 0; ///< 1 + the largest particle index used
-  std::size_t Fallbacks = 0;    ///< nodes (or clusters) that fell back to the mean
-  std::string FallbackReason;   ///< the first fallback, said plainly
+  std::size_t Fallbacks = 0;          ///< nodes (or clusters) that fell back to the mean
+  std::string FallbackReason;         ///< the first fallback, said plainly
 };
 
 /// The association of the geometrical mapping: Width particle indices per node, -1 padded.
@@ -62,13 +62,16 @@ LinearMapping MeanMapping(const Association& association, bool firstOnly);
 
 /// Eq. 4-5: weights phi(|p_j - x|) normalised to sum 1. Throws mgm::Error for a kernel
 /// that is not decreasing. A node whose weights all vanish falls back to the mean.
-LinearMapping WeightedMeanMapping(const Association& association, const double* nodes,
-  const double* particles, const Kernel& kernel);
+LinearMapping WeightedMeanMapping(const Association& association,
+  const double* nodes,
+  const double* particles,
+  const Kernel& kernel);
 
 /// Eq. 6: barycentric coordinates of the node in the tetrahedron of its first 4
 /// non-coplanar particles (outside it they extrapolate). Fewer than 4 non-coplanar
 /// particles: the mean of the particles (counted in Fallbacks).
-LinearMapping BarycentricMapping(const Association& association, const double* nodes,
+LinearMapping BarycentricMapping(const Association& association,
+  const double* nodes,
   const double* particles);
 
 /**
@@ -79,13 +82,21 @@ LinearMapping BarycentricMapping(const Association& association, const double* n
  * non-coplanar) keeps its constant a_0 (translations stay exact); a singular system
  * (coincident particles) falls back to the mean.
  */
-LinearMapping RBFMapping(const Association& association, const std::int64_t* clusters,
-  const double* nodes, const double* particles, const Kernel& kernel, bool affineTerm);
+LinearMapping RBFMapping(const Association& association,
+  const std::int64_t* clusters,
+  const double* nodes,
+  const double* particles,
+  const Kernel& kernel,
+  bool affineTerm);
 
 /// x = x_ref + sum_j c_j (current_j - reference_j), for every node (OpenMP).
-void ApplyLinearMapping(const LinearMapping& mapping, const double* referenceNodes,
-  std::size_t numberOfNodes, const double* referenceParticles, const double* currentParticles,
-  double* movedNodes, double* displacements);
+void ApplyLinearMapping(const LinearMapping& mapping,
+  const double* referenceNodes,
+  std::size_t numberOfNodes,
+  const double* referenceParticles,
+  const double* currentParticles,
+  double* movedNodes,
+  double* displacements);
 } // namespace mgm
 
 #endif

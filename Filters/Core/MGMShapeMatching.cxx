@@ -20,7 +20,8 @@ using Matrix39 = Eigen::Matrix<double, 3, 9>;
 Vector9 Quadratic(const Eigen::Vector3d& q)
 {
   Vector9 v;
-  v << q[0], q[1], q[2], q[0] * q[0], q[1] * q[1], q[2] * q[2], q[0] * q[1], q[1] * q[2], q[2] * q[0];
+  v << q[0], q[1], q[2], q[0] * q[0], q[1] * q[1], q[2] * q[2], q[0] * q[1], q[1] * q[2],
+    q[2] * q[0];
   return v;
 }
 
@@ -64,14 +65,20 @@ struct ShapeMatching::Internals
   std::string FallbackReason;
 };
 
-ShapeMatching::ShapeMatching(const Association& association, const std::int64_t* clusters, const double* restNodes,
-  const double* restParticles, std::size_t numberOfParticles, const double* weights, ShapeMatchingMode mode,
+ShapeMatching::ShapeMatching(const Association& association,
+  const std::int64_t* clusters,
+  const double* restNodes,
+  const double* restParticles,
+  std::size_t numberOfParticles,
+  const double* weights,
+  ShapeMatchingMode mode,
   double beta)
   : Data(new Internals)
 {
   if (!(beta >= 0.0 && beta <= 1.0))
   {
-    throw Error("Beta is " + std::to_string(beta) + ": it blends the fit with the rotation and lies in [0, 1].");
+    throw Error("Beta is " + std::to_string(beta) +
+                ": it blends the fit with the rotation and lies in [0, 1].");
   }
   Data->Beta = beta;
   std::map<std::int64_t, std::size_t> index;
@@ -92,9 +99,9 @@ ShapeMatching::ShapeMatching(const Association& association, const std::int64_t*
     }
     Data->Clusters[found.first->second].Nodes.push_back(static_cast<std::int64_t>(node));
   }
-  const Level wanted = mode == ShapeMatchingMode::Rigid ? Level::Rigid
-    : mode == ShapeMatchingMode::Linear                 ? Level::Linear
-                                                        : Level::Quadratic;
+  const Level wanted = mode == ShapeMatchingMode::Rigid    ? Level::Rigid
+                       : mode == ShapeMatchingMode::Linear ? Level::Linear
+                                                           : Level::Quadratic;
   for (Internals::Cluster& c : Data->Clusters)
   {
     if (c.Particles.empty())
@@ -114,7 +121,8 @@ ShapeMatching::ShapeMatching(const Association& association, const std::int64_t*
     Matrix9 quadratic = Matrix9::Zero();
     for (std::size_t i = 0; i < c.Particles.size(); ++i)
     {
-      const Eigen::Vector3d q = Eigen::Vector3d(restParticles + 3 * c.Particles[i]) - c.RestCentroid;
+      const Eigen::Vector3d q =
+        Eigen::Vector3d(restParticles + 3 * c.Particles[i]) - c.RestCentroid;
       c.Q.push_back(q);
       aqq += c.Weights[i] * q * q.transpose();
       const Vector9 q9 = Quadratic(q);
@@ -142,8 +150,10 @@ ShapeMatching::ShapeMatching(const Association& association, const std::int64_t*
     {
       static const char* names[] = { "translation", "rigid", "linear", "quadratic" };
       Data->FallbackReason = "a cluster of " + std::to_string(c.Particles.size()) +
-        " particles cannot carry a " + names[static_cast<int>(wanted)] + " match (too few, collinear or coplanar "
-        "at rest) and uses a " + names[static_cast<int>(c.Use)] + " one";
+                             " particles cannot carry a " + names[static_cast<int>(wanted)] +
+                             " match (too few, collinear or coplanar "
+                             "at rest) and uses a " +
+                             names[static_cast<int>(c.Use)] + " one";
     }
   }
 }
@@ -160,8 +170,10 @@ const std::string& ShapeMatching::FallbackReason() const
   return Data->FallbackReason;
 }
 
-void ShapeMatching::Apply(
-  const double* restNodes, const double* currentParticles, double* movedNodes, double* displacements) const
+void ShapeMatching::Apply(const double* restNodes,
+  const double* currentParticles,
+  double* movedNodes,
+  double* displacements) const
 {
   const std::int64_t count = static_cast<std::int64_t>(Data->Clusters.size());
   const double beta = Data->Beta;
@@ -220,7 +232,8 @@ void ShapeMatching::Apply(
       if (!c.Particles.empty())
       {
         const Eigen::Vector3d q = x0 - c.RestCentroid;
-        x = centroid + (c.Use == Level::Quadratic ? Eigen::Vector3d(t9 * Quadratic(q)) : Eigen::Vector3d(t * q));
+        x = centroid + (c.Use == Level::Quadratic ? Eigen::Vector3d(t9 * Quadratic(q))
+                                                  : Eigen::Vector3d(t * q));
       }
       for (int a = 0; a < 3; ++a)
       {

@@ -33,14 +33,21 @@ class ShapeMatching
 public:
   /// Precompute every cluster's rest shape. `weights` (per particle index, may be null)
   /// are eq. 1's omega; beta in [0, 1] blends the linear or quadratic fit with the rotation.
-  ShapeMatching(const Association& association, const std::int64_t* clusters, const double* restNodes,
-    const double* restParticles, std::size_t numberOfParticles, const double* weights,
-    ShapeMatchingMode mode, double beta);
+  ShapeMatching(const Association& association,
+    const std::int64_t* clusters,
+    const double* restNodes,
+    const double* restParticles,
+    std::size_t numberOfParticles,
+    const double* weights,
+    ShapeMatchingMode mode,
+    double beta);
   ~ShapeMatching();
 
   /// Move every node (at `restNodes`, the positions given at construction) for the
   /// particles' current positions (OpenMP over clusters).
-  void Apply(const double* restNodes, const double* currentParticles, double* movedNodes,
+  void Apply(const double* restNodes,
+    const double* currentParticles,
+    double* movedNodes,
     double* displacements) const;
 
   /// Clusters whose particles cannot carry the chosen mode (collinear, coplanar, too few)

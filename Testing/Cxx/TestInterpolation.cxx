@@ -52,12 +52,15 @@ Scene MakeScene(std::mt19937& rng, std::size_t nodes, std::size_t particles, int
 }
 
 /// x -> M x + t for every point.
-std::vector<double> Transform(const std::vector<double>& points, const double m[9], const double t[3])
+std::vector<double> Transform(const std::vector<double>& points,
+  const double m[9],
+  const double t[3])
 {
   std::vector<double> out(points.size());
   for (std::size_t i = 0; i < points.size() / 3; ++i)
     for (int r = 0; r < 3; ++r)
-      out[3 * i + r] = m[3 * r] * points[3 * i] + m[3 * r + 1] * points[3 * i + 1] + m[3 * r + 2] * points[3 * i + 2] + t[r];
+      out[3 * i + r] = m[3 * r] * points[3 * i] + m[3 * r + 1] * points[3 * i + 1] +
+                       m[3 * r + 2] * points[3 * i + 2] + t[r];
   return out;
 }
 
@@ -69,28 +72,55 @@ void RandomRotation(std::mt19937& rng, double m[9])
   for (double& x : q)
     x /= n;
   const double w = q[0], x = q[1], y = q[2], z = q[3];
-  const double r[9] = { 1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y), 2 * (x * y + w * z),
-    1 - 2 * (x * x + z * z), 2 * (y * z - w * x), 2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y) };
+  const double r[9] = { 1 - 2 * (y * y + z * z),
+    2 * (x * y - w * z),
+    2 * (x * z + w * y),
+    2 * (x * y + w * z),
+    1 - 2 * (x * x + z * z),
+    2 * (y * z - w * x),
+    2 * (x * z - w * y),
+    2 * (y * z + w * x),
+    1 - 2 * (x * x + y * y) };
   std::copy(r, r + 9, m);
 }
 
-std::vector<double> MoveLinear(const Scene& s, const mgm::LinearMapping& m, const std::vector<double>& current)
+std::vector<double> MoveLinear(const Scene& s,
+  const mgm::LinearMapping& m,
+  const std::vector<double>& current)
 {
   std::vector<double> moved(s.Nodes.size());
-  mgm::ApplyLinearMapping(m, s.Nodes.data(), s.Nodes.size() / 3, s.Particles.data(), current.data(), moved.data(), nullptr);
+  mgm::ApplyLinearMapping(m,
+    s.Nodes.data(),
+    s.Nodes.size() / 3,
+    s.Particles.data(),
+    current.data(),
+    moved.data(),
+    nullptr);
   return moved;
 }
 
-std::vector<double> MoveShape(const Scene& s, mgm::ShapeMatchingMode mode, double beta, const std::vector<double>& current)
+std::vector<double> MoveShape(const Scene& s,
+  mgm::ShapeMatchingMode mode,
+  double beta,
+  const std::vector<double>& current)
 {
-  mgm::ShapeMatching matching(s.Association(), s.Clusters.data(), s.Nodes.data(), s.Particles.data(),
-    s.Particles.size() / 3, nullptr, mode, beta);
+  mgm::ShapeMatching matching(s.Association(),
+    s.Clusters.data(),
+    s.Nodes.data(),
+    s.Particles.data(),
+    s.Particles.size() / 3,
+    nullptr,
+    mode,
+    beta);
   std::vector<double> moved(s.Nodes.size());
   matching.Apply(s.Nodes.data(), current.data(), moved.data(), nullptr);
   return moved;
 }
 
-void ExpectNear(const std::vector<double>& a, const std::vector<double>& b, double tolerance, const char* what)
+void ExpectNear(const std::vector<double>& a,
+  const std::vector<double>& b,
+  double tolerance,
+  const char* what)
 {
   ASSERT_EQ(a.size(), b.size());
   double worst = 0;
@@ -112,21 +142,40 @@ TEST(MotionMethods, RigidMotionIsReproducedByEveryMethodThatCanRepresentIt)
   const double t[3] = { 0.3, -1.2, 2.0 };
   const auto current = Transform(s.Particles, r, t);
   const auto expected = Transform(s.Nodes, r, t);
-  ExpectNear(MoveLinear(s, mgm::BarycentricMapping(s.Association(), s.Nodes.data(), s.Particles.data()), current),
-    expected, 1e-9, "barycentric");
-  for (const auto& kernel : { Gaussian, ThinPlate, mgm::Kernel{ mgm::KernelType::Multiquadric, 1.0 } })
-    ExpectNear(MoveLinear(s, mgm::RBFMapping(s.Association(), s.Clusters.data(), s.Nodes.data(), s.Particles.data(), kernel, true), current),
-      expected, 1e-9, kernel.Name());
-  for (auto mode : { mgm::ShapeMatchingMode::Rigid, mgm::ShapeMatchingMode::Linear, mgm::ShapeMatchingMode::Quadratic })
+  ExpectNear(
+    MoveLinear(
+      s, mgm::BarycentricMapping(s.Association(), s.Nodes.data(), s.Particles.data()), current),
+    expected,
+    1e-9,
+    "barycentric");
+  for (const auto& kernel :
+    { Gaussian, ThinPlate, mgm::Kernel{ mgm::KernelType::Multiquadric, 1.0 } })
+    ExpectNear(
+      MoveLinear(s,
+        mgm::RBFMapping(
+          s.Association(), s.Clusters.data(), s.Nodes.data(), s.Particles.data(), kernel, true),
+        current),
+      expected,
+      1e-9,
+      kernel.Name());
+  for (auto mode : { mgm::ShapeMatchingMode::Rigid,
+         mgm::ShapeMatchingMode::Linear,
+         mgm::ShapeMatchingMode::Quadratic })
     for (double beta : { 0.0, 0.5, 1.0 })
       ExpectNear(MoveShape(s, mode, beta, current), expected, 1e-9, "shape matching");
   // the mean methods carry translations only
   const double identity[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };
   const auto shifted = Transform(s.Particles, identity, t);
   const auto shiftedNodes = Transform(s.Nodes, identity, t);
-  ExpectNear(MoveLinear(s, mgm::WeightedMeanMapping(s.Association(), s.Nodes.data(), s.Particles.data(), Gaussian), shifted),
-    shiftedNodes, 1e-12, "weighted mean");
-  ExpectNear(MoveLinear(s, mgm::MeanMapping(s.Association(), false), shifted), shiftedNodes, 1e-12, "mean");
+  ExpectNear(
+    MoveLinear(s,
+      mgm::WeightedMeanMapping(s.Association(), s.Nodes.data(), s.Particles.data(), Gaussian),
+      shifted),
+    shiftedNodes,
+    1e-12,
+    "weighted mean");
+  ExpectNear(
+    MoveLinear(s, mgm::MeanMapping(s.Association(), false), shifted), shiftedNodes, 1e-12, "mean");
 }
 
 TEST(MotionMethods, AffineMotionIsReproducedByBarycentricAndAffineRBF)
@@ -140,10 +189,20 @@ TEST(MotionMethods, AffineMotionIsReproducedByBarycentricAndAffineRBF)
   const double t[3] = { u(rng), u(rng), u(rng) };
   const auto current = Transform(s.Particles, m, t);
   const auto expected = Transform(s.Nodes, m, t);
-  ExpectNear(MoveLinear(s, mgm::BarycentricMapping(s.Association(), s.Nodes.data(), s.Particles.data()), current),
-    expected, 1e-9, "barycentric");
-  ExpectNear(MoveLinear(s, mgm::RBFMapping(s.Association(), s.Clusters.data(), s.Nodes.data(), s.Particles.data(), Gaussian, true), current),
-    expected, 1e-9, "rbf with its affine term");
+  ExpectNear(
+    MoveLinear(
+      s, mgm::BarycentricMapping(s.Association(), s.Nodes.data(), s.Particles.data()), current),
+    expected,
+    1e-9,
+    "barycentric");
+  ExpectNear(
+    MoveLinear(s,
+      mgm::RBFMapping(
+        s.Association(), s.Clusters.data(), s.Nodes.data(), s.Particles.data(), Gaussian, true),
+      current),
+    expected,
+    1e-9,
+    "rbf with its affine term");
 }
 
 TEST(MotionMethods, RBFInterpolatesTheParticles)
@@ -157,7 +216,10 @@ TEST(MotionMethods, RBFInterpolatesTheParticles)
   const auto current = RandomPoints(30, rng);
   for (bool affine : { true, false })
   {
-    const auto moved = MoveLinear(s, mgm::RBFMapping(s.Association(), s.Clusters.data(), s.Nodes.data(), s.Particles.data(), Gaussian, affine), current);
+    const auto moved = MoveLinear(s,
+      mgm::RBFMapping(
+        s.Association(), s.Clusters.data(), s.Nodes.data(), s.Particles.data(), Gaussian, affine),
+      current);
     for (std::size_t i = 0; i < 500; ++i)
       for (int c = 0; c < 3; ++c)
         ASSERT_NEAR(moved[3 * i + c], current[3 * s.Ids[i * s.Width] + c], 1e-9) << "node " << i;
@@ -170,7 +232,9 @@ TEST(MotionMethods, WeightedMeanIsTheFormula)
   const Scene s = MakeScene(rng, 1000, 20, 5);
   const auto current = RandomPoints(20, rng);
   const mgm::Kernel kernel{ mgm::KernelType::InverseQuadratic, 2.0 };
-  const auto moved = MoveLinear(s, mgm::WeightedMeanMapping(s.Association(), s.Nodes.data(), s.Particles.data(), kernel), current);
+  const auto moved = MoveLinear(s,
+    mgm::WeightedMeanMapping(s.Association(), s.Nodes.data(), s.Particles.data(), kernel),
+    current);
   for (std::size_t i = 0; i < 1000; ++i)
   {
     double sum = 0, d[3] = { 0, 0, 0 };
@@ -188,7 +252,9 @@ TEST(MotionMethods, WeightedMeanIsTheFormula)
     for (int c = 0; c < 3; ++c)
       ASSERT_NEAR(moved[3 * i + c], s.Nodes[3 * i + c] + d[c] / sum, 1e-13) << "node " << i;
   }
-  EXPECT_THROW(mgm::WeightedMeanMapping(s.Association(), s.Nodes.data(), s.Particles.data(), ThinPlate), mgm::Error);
+  EXPECT_THROW(
+    mgm::WeightedMeanMapping(s.Association(), s.Nodes.data(), s.Particles.data(), ThinPlate),
+    mgm::Error);
 }
 
 TEST(MotionMethods, SingularParticleSetsFallBackAndSaySo)
@@ -201,18 +267,22 @@ TEST(MotionMethods, SingularParticleSetsFallBackAndSaySo)
   const auto bary = mgm::BarycentricMapping(a, nodes.data(), particles.data());
   EXPECT_EQ(bary.Fallbacks, 1u);
   EXPECT_NE(bary.FallbackReason.find("coplanar"), std::string::npos) << bary.FallbackReason;
-  const auto rbf = mgm::RBFMapping(a, clusters.data(), nodes.data(), particles.data(), Gaussian, true);
+  const auto rbf =
+    mgm::RBFMapping(a, clusters.data(), nodes.data(), particles.data(), Gaussian, true);
   EXPECT_EQ(rbf.Fallbacks, 1u) << "no affine term on coplanar particles";
   // coincident particles: the RBF system is singular with or without the affine term
   const std::vector<double> same{ 0, 0, 0, 0, 0, 0, 1, 0, 0 };
   const std::vector<std::int64_t> three{ 0, 1, 2 };
   const mgm::Association b{ three.data(), 1, 3 };
-  const auto singular = mgm::RBFMapping(b, clusters.data(), nodes.data(), same.data(), Gaussian, true);
+  const auto singular =
+    mgm::RBFMapping(b, clusters.data(), nodes.data(), same.data(), Gaussian, true);
   EXPECT_NE(singular.FallbackReason.find("singular"), std::string::npos) << singular.FallbackReason;
   EXPECT_DOUBLE_EQ(singular.Coefficients[0], 1.0 / 3.0) << "the mean";
-  mgm::ShapeMatching line(b, clusters.data(), nodes.data(), same.data(), 3, nullptr, mgm::ShapeMatchingMode::Linear, 0.5);
+  mgm::ShapeMatching line(
+    b, clusters.data(), nodes.data(), same.data(), 3, nullptr, mgm::ShapeMatchingMode::Linear, 0.5);
   EXPECT_EQ(line.Fallbacks(), 1u);
-  EXPECT_NE(line.FallbackReason().find("uses a translation"), std::string::npos) << line.FallbackReason();
+  EXPECT_NE(line.FallbackReason().find("uses a translation"), std::string::npos)
+    << line.FallbackReason();
 }
 
 TEST(MotionMethods, SameResultOnOneAndTwoThreads)
@@ -220,7 +290,8 @@ TEST(MotionMethods, SameResultOnOneAndTwoThreads)
   std::mt19937 rng(mgm::test::Seed(4205));
   const Scene s = MakeScene(rng, 60000, 200, 4);
   const auto current = RandomPoints(200, rng);
-  const auto mapping = mgm::WeightedMeanMapping(s.Association(), s.Nodes.data(), s.Particles.data(), Gaussian);
+  const auto mapping =
+    mgm::WeightedMeanMapping(s.Association(), s.Nodes.data(), s.Particles.data(), Gaussian);
   omp_set_num_threads(1);
   const auto one = MoveLinear(s, mapping, current);
   const auto shapeOne = MoveShape(s, mgm::ShapeMatchingMode::Linear, 0.3, current);

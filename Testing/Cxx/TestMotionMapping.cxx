@@ -43,8 +43,13 @@ std::vector<double> Map(const Scene& s, Method method)
   const mgm::Association association{ s.Ids.data(), s.Nodes.size() / 3, s.Width };
   const mgm::LinearMapping mapping = mgm::MeanMapping(association, method == Method::Translation);
   std::vector<double> moved(s.Nodes.size());
-  mgm::ApplyLinearMapping(mapping, s.Nodes.data(), s.Nodes.size() / 3, s.Rest.data(), s.Current.data(),
-    moved.data(), nullptr);
+  mgm::ApplyLinearMapping(mapping,
+    s.Nodes.data(),
+    s.Nodes.size() / 3,
+    s.Rest.data(),
+    s.Current.data(),
+    moved.data(),
+    nullptr);
   return moved;
 }
 } // namespace

@@ -186,3 +186,50 @@ def test_previous_reference_scrubs_to_the_same_frames(beam, tmp_path):
     numpy.testing.assert_allclose(points_of(chain.at(4)), forward[4], atol=1e-12)
     chain.motion.SetReferenceToInitial()
     assert not numpy.array_equal(points_of(chain.at(4)), forward[4])
+
+
+def test_shape_matching_weights_omega(beam):
+    """Eq. 1's omega: a heavy particle pulls the fit to itself; the translation stays exact."""
+    from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkPoints
+    from vtkmodules.vtkCommonDataModel import vtkPolyData
+    g = rng(4404)
+    rest = inside_beam(g, 10)
+    moved = rest + g.normal(scale=0.3, size=rest.shape)
+    omega = numpy.ones(10)
+    omega[3] = 1000.0
+
+    def particles(positions, weights):
+        poly, pts, w = vtkPolyData(), vtkPoints(), vtkDoubleArray()
+        pts.SetDataTypeToDouble()
+        w.SetName("Omega")
+        for p, c in zip(positions, weights):
+            pts.InsertNextPoint(*p)
+            w.InsertNextValue(c)
+        poly.SetPoints(pts)
+        poly.GetPointData().AddArray(w)
+        return poly
+
+    def run(weights, name):
+        flood = mgm.vtkMGMFlood()
+        flood.SetInputConnection(beam.GetOutputPort())
+        flood.SetInputData(1, particles(rest, weights))
+        flood.SetMaximumNumberOfParticles(10)
+        select = mgm.vtkMGMFilter()
+        select.SetInputConnection(flood.GetOutputPort())
+        select.SetModeToCount()
+        select.SetCount(10)
+        motion = mgm.vtkMGMMotionMap()
+        motion.SetInputConnection(select.GetOutputPort())
+        motion.SetInputData(1, particles(moved, weights))
+        motion.SetMethodToShapeMatching()
+        motion.SetShapeMatchingWeightArrayName(name)
+        motion.Update()
+        return points_of(motion.GetOutput())
+
+    plain, weighted = run(numpy.ones(10), "Omega"), run(omega, "Omega")
+    numpy.testing.assert_array_equal(run(omega, None), plain)  # no array named: omega = 1
+    nodes = points_of(beam.GetOutput())
+    # the weighted centroid follows particle 3: the vertex nearest to it moves almost with it
+    v = numpy.argmin(numpy.linalg.norm(nodes - rest[3], axis=1))
+    assert numpy.linalg.norm((weighted[v] - nodes[v]) - (moved[3] - rest[3])) < \
+        numpy.linalg.norm((plain[v] - nodes[v]) - (moved[3] - rest[3]))
