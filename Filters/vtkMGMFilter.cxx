@@ -138,9 +138,7 @@ int vtkMGMFilter::RequestInformation(vtkInformation*,
   vtkInformationVector**,
   vtkInformationVector* outputVector)
 {
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
-  outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_RANGE());
+  mgm::vtk::RemoveTimeSteps(outputVector);
   return 1;
 }
 
@@ -148,14 +146,7 @@ int vtkMGMFilter::RequestUpdateExtent(vtkInformation*,
   vtkInformationVector** inputVector,
   vtkInformationVector*)
 {
-  inputVector[0]->GetInformationObject(0)->Remove(
-    vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
-  vtkInformation* particlesInfo = inputVector[1]->GetInformationObject(0);
-  double first;
-  if (particlesInfo && mgm::vtk::FirstTimeStep(particlesInfo, first))
-  {
-    particlesInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP(), first);
-  }
+  mgm::vtk::RequestRestParticles(inputVector);
   return 1;
 }
 
@@ -163,21 +154,16 @@ int vtkMGMFilter::RequestData(vtkInformation* request,
   vtkInformationVector** inputVector,
   vtkInformationVector* outputVector)
 {
-  vtkInformation* particlesInfo = inputVector[1]->GetInformationObject(0);
-  double first = 0.0;
-  if (particlesInfo && mgm::vtk::FirstTimeStep(particlesInfo, first))
+  std::string timeProblem;
+  switch (mgm::vtk::CheckRestParticles(request, inputVector, this->Passes, timeProblem))
   {
-    switch (mgm::vtk::CheckReceivedTime(request, particlesInfo, first, this->Passes))
-    {
-      case mgm::vtk::TimeCheck::AskAgain:
-        return 1;
-      case mgm::vtk::TimeCheck::Failed:
-        vtkErrorMacro(
-          "the particles on port 1 did not arrive at their first time step " << first << ".");
-        return 0;
-      case mgm::vtk::TimeCheck::Ready:
-        break;
-    }
+    case mgm::vtk::TimeCheck::AskAgain:
+      return 1; // one more pass: another stage had the particles at its own time
+    case mgm::vtk::TimeCheck::Failed:
+      vtkErrorMacro("MGM Filter: " << timeProblem);
+      return 0;
+    case mgm::vtk::TimeCheck::Ready:
+      break;
   }
   vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0], 0);
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
@@ -209,6 +195,7 @@ int vtkMGMFilter::RequestData(vtkInformation* request,
 
   // Coefficients by rest-particle index, from the particles' influence array when given.
   std::vector<double> coefficients(rest.Size(), 1.0);
+  vtkInformation* particlesInfo = inputVector[1]->GetInformationObject(0);
   vtkPointSet* particleSet = particlesInfo ? vtkPointSet::GetData(particlesInfo) : nullptr;
   vtkDataArray* influence = particleSet && this->InfluenceArrayName
                               ? particleSet->GetPointData()->GetArray(this->InfluenceArrayName)

@@ -205,9 +205,7 @@ int vtkMGMFlood::RequestInformation(vtkInformation*,
   vtkInformationVector**,
   vtkInformationVector* outputVector)
 {
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
-  outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_RANGE());
+  mgm::vtk::RemoveTimeSteps(outputVector);
   return 1;
 }
 
@@ -215,14 +213,7 @@ int vtkMGMFlood::RequestUpdateExtent(vtkInformation*,
   vtkInformationVector** inputVector,
   vtkInformationVector*)
 {
-  inputVector[0]->GetInformationObject(0)->Remove(
-    vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
-  vtkInformation* particlesInfo = inputVector[1]->GetInformationObject(0);
-  double first;
-  if (mgm::vtk::FirstTimeStep(particlesInfo, first))
-  {
-    particlesInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP(), first);
-  }
+  mgm::vtk::RequestRestParticles(inputVector);
   return 1;
 }
 
@@ -230,21 +221,16 @@ int vtkMGMFlood::RequestData(vtkInformation* request,
   vtkInformationVector** inputVector,
   vtkInformationVector* outputVector)
 {
-  vtkInformation* particlesInfo = inputVector[1]->GetInformationObject(0);
-  double first = 0.0;
-  if (mgm::vtk::FirstTimeStep(particlesInfo, first))
+  std::string timeProblem;
+  switch (mgm::vtk::CheckRestParticles(request, inputVector, this->Passes, timeProblem))
   {
-    switch (mgm::vtk::CheckReceivedTime(request, particlesInfo, first, this->Passes))
-    {
-      case mgm::vtk::TimeCheck::AskAgain:
-        return 1;
-      case mgm::vtk::TimeCheck::Failed:
-        vtkErrorMacro("the particles on port 1 did not arrive at their first time step "
-                      << first << "; the particle source ignores time requests.");
-        return 0;
-      case mgm::vtk::TimeCheck::Ready:
-        break;
-    }
+    case mgm::vtk::TimeCheck::AskAgain:
+      return 1; // one more pass: another stage had the particles at its own time
+    case mgm::vtk::TimeCheck::Failed:
+      vtkErrorMacro("MGM Flood: " << timeProblem);
+      return 0;
+    case mgm::vtk::TimeCheck::Ready:
+      break;
   }
   vtkUnstructuredGrid* mesh = vtkUnstructuredGrid::GetData(inputVector[0], 0);
   vtkPointSet* particleSet = vtkPointSet::GetData(inputVector[1], 0);

@@ -9,6 +9,7 @@
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
+#include "vtkInformationVector.h"
 #include "vtkPointData.h"
 #include "vtkPointSet.h"
 #include "vtkPoints.h"
@@ -219,6 +220,45 @@ TimeCheck CheckReceivedTime(vtkInformation* request,
   request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
   passes = 0;
   return TimeCheck::Failed;
+}
+
+void RemoveTimeSteps(vtkInformationVector* outputVector)
+{
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
+  outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_RANGE());
+}
+
+void RequestRestParticles(vtkInformationVector** inputVector)
+{
+  inputVector[0]->GetInformationObject(0)->Remove(
+    vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
+  vtkInformation* particlesInfo = inputVector[1]->GetInformationObject(0);
+  double first;
+  if (particlesInfo && FirstTimeStep(particlesInfo, first))
+  {
+    particlesInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP(), first);
+  }
+}
+
+TimeCheck CheckRestParticles(vtkInformation* request,
+  vtkInformationVector** inputVector,
+  int& passes,
+  std::string& message)
+{
+  vtkInformation* particlesInfo = inputVector[1]->GetInformationObject(0);
+  double first = 0.0;
+  if (!particlesInfo || !FirstTimeStep(particlesInfo, first))
+  {
+    return TimeCheck::Ready;
+  }
+  const TimeCheck check = CheckReceivedTime(request, particlesInfo, first, passes);
+  if (check == TimeCheck::Failed)
+  {
+    message = "the particles on port 1 did not arrive at their first time step " +
+              std::to_string(first) + "; the particle source ignores time requests.";
+  }
+  return check;
 }
 } // namespace vtk
 } // namespace mgm

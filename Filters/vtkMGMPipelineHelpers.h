@@ -18,6 +18,7 @@
 class vtkDataSet;
 class vtkFieldData;
 class vtkInformation;
+class vtkInformationVector;
 class vtkPointSet;
 class vtkUnstructuredGrid;
 
@@ -102,5 +103,17 @@ TimeCheck CheckReceivedTime(vtkInformation* request,
   vtkInformation* inputInfo,
   double wanted,
   int& passes);
+
+/// The stages that read the rest shape (Flood, Filter): their output carries no time.
+void RemoveTimeSteps(vtkInformationVector* outputVector);
+
+/// ...they ask the mesh (port 0) for no time, the particles (port 1) for their first step.
+void RequestRestParticles(vtkInformationVector** inputVector);
+
+/// ...and check that the particles arrived at it. Failed comes with the message to report.
+TimeCheck CheckRestParticles(vtkInformation* request,
+  vtkInformationVector** inputVector,
+  int& passes,
+  std::string& message);
 } // namespace vtk
 } // namespace mgm

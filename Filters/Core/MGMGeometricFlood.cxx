@@ -8,6 +8,16 @@
 
 namespace mgm
 {
+void CheckFloodParameters(const FloodParameters& parameters)
+{
+  if (parameters.MaximumNumberOfParticles < 1)
+  {
+    throw Error("MaximumNumberOfParticles is " +
+                std::to_string(parameters.MaximumNumberOfParticles) +
+                ": each node must keep at least one particle; set it to 1 or more.");
+  }
+}
+
 void GeometricFlood(const double* nodes,
   std::size_t numberOfNodes,
   const double* particles,
@@ -16,12 +26,8 @@ void GeometricFlood(const double* nodes,
   std::int64_t* ids,
   double* weights)
 {
+  CheckFloodParameters(parameters);
   const int K = parameters.MaximumNumberOfParticles;
-  if (K < 1)
-  {
-    throw Error("MaximumNumberOfParticles is " + std::to_string(K) +
-                ": each node must keep at least one particle; set it to 1 or more.");
-  }
   const bool hasCutoff = parameters.Cutoff >= 0.0;
   const double cutoff2 = parameters.Cutoff * parameters.Cutoff;
   const std::int64_t n = static_cast<std::int64_t>(numberOfNodes);

@@ -22,6 +22,9 @@ struct FloodParameters
   double Cutoff = -1.0;             ///< weights above it are dropped; < 0 means no cut-off
 };
 
+/// Throws mgm::Error unless K >= 1 (every flood checks its parameters with it).
+void CheckFloodParameters(const FloodParameters& parameters);
+
 /**
  * For each of the `numberOfNodes` nodes (xyz interleaved in `nodes`), write the indices
  * of its K nearest particles (xyz interleaved in `particles`) to `ids[node*K + k]` and the

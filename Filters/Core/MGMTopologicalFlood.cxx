@@ -64,12 +64,8 @@ void TopologicalFlood(const Graph& graph,
   std::int64_t* ids,
   double* weights)
 {
+  CheckFloodParameters(parameters);
   const int K = parameters.MaximumNumberOfParticles;
-  if (K < 1)
-  {
-    throw Error("MaximumNumberOfParticles is " + std::to_string(K) +
-                ": each node must keep at least one particle; set it to 1 or more.");
-  }
   CheckCosts(graph, costs);
   const double cutoff =
     parameters.Cutoff >= 0.0 ? parameters.Cutoff : std::numeric_limits<double>::infinity();
