@@ -12,7 +12,8 @@ add_library(MGMCore STATIC
   Core/MGMShapeMatching.cxx
   Core/MGMSurfaceRepair.cxx
   Core/MGMTetrahedralization.cxx
-  Core/MGMTopologicalFlood.cxx)
+  Core/MGMTopologicalFlood.cxx
+  Core/MGMUnsew.cxx)
 add_library(MGM::Core ALIAS MGMCore)
 set_target_properties(MGMCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(MGMCore PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Core>")

@@ -25,7 +25,8 @@ add_executable(MGMCoreTests
   Cxx/TestMotionMapping.cxx
   Cxx/TestSelection.cxx
   Cxx/TestTetrahedralization.cxx
-  Cxx/TestTopologicalFlood.cxx)
+  Cxx/TestTopologicalFlood.cxx
+  Cxx/TestUnsew.cxx)
 target_link_libraries(MGMCoreTests PRIVATE MGM::Core GTest::gtest_main OpenMP::OpenMP_CXX)
 include(GoogleTest)
 gtest_discover_tests(MGMCoreTests TEST_PREFIX "core." PROPERTIES LABELS core)

@@ -2,6 +2,7 @@
 #include "MGMCellGraph.h"
 
 #include "MGMError.h"
+#include "MGMUnsew.h" // FaceKey
 
 #include <algorithm>
 #include <array>
@@ -121,6 +122,8 @@ void ForEachEdge(const VolumeCells& cells, std::size_t c, Visit visit)
   }
 }
 
+} // namespace
+
 /// A face's key: its three smallest point ids (enough to tell faces of a conforming mesh apart).
 std::array<std::int64_t, 3> FaceKey(const VolumeCells& cells, std::int64_t f)
 {
@@ -135,7 +138,6 @@ std::array<std::int64_t, 3> FaceKey(const VolumeCells& cells, std::int64_t f)
   }
   return key;
 }
-} // namespace
 
 std::vector<std::int64_t> VolumeCells::CellPoints(std::size_t c) const
 {

@@ -11,56 +11,6 @@
 
 namespace
 {
-/// A box of nx*ny*nz cubes, each as one hexahedron (6 quad faces) or 6 tetrahedra.
-mgm::VolumeCells Box(int nx, int ny, int nz, bool tetrahedra)
-{
-  mgm::VolumeCells cells;
-  cells.NumberOfPoints = static_cast<std::size_t>((nx + 1) * (ny + 1) * (nz + 1));
-  auto id = [&](int i, int j, int k)
-  { return static_cast<std::int64_t>(i + (nx + 1) * (j + (ny + 1) * k)); };
-  auto addFace = [&](std::initializer_list<std::int64_t> f)
-  {
-    cells.FacePoints.insert(cells.FacePoints.end(), f);
-    cells.FaceOffsets.push_back(static_cast<std::int64_t>(cells.FacePoints.size()));
-  };
-  for (int k = 0; k < nz; ++k)
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i)
-      {
-        const std::int64_t v[8] = { id(i, j, k),
-          id(i + 1, j, k),
-          id(i + 1, j + 1, k),
-          id(i, j + 1, k),
-          id(i, j, k + 1),
-          id(i + 1, j, k + 1),
-          id(i + 1, j + 1, k + 1),
-          id(i, j + 1, k + 1) };
-        if (!tetrahedra)
-        {
-          addFace({ v[0], v[3], v[2], v[1] });
-          addFace({ v[4], v[5], v[6], v[7] });
-          addFace({ v[0], v[1], v[5], v[4] });
-          addFace({ v[1], v[2], v[6], v[5] });
-          addFace({ v[2], v[3], v[7], v[6] });
-          addFace({ v[3], v[0], v[4], v[7] });
-          cells.CellFaceOffsets.push_back(static_cast<std::int64_t>(cells.FaceOffsets.size() - 1));
-          continue;
-        }
-        // six tetrahedra around the diagonal v0-v6 (a conforming split of the grid)
-        const int ring[6] = { 1, 2, 3, 7, 4, 5 };
-        for (int t = 0; t < 6; ++t)
-        {
-          const std::int64_t a = v[0], b = v[6], c = v[ring[t]], d = v[ring[(t + 1) % 6]];
-          addFace({ a, c, d });
-          addFace({ b, d, c });
-          addFace({ a, b, c });
-          addFace({ a, d, b });
-          cells.CellFaceOffsets.push_back(static_cast<std::int64_t>(cells.FaceOffsets.size() - 1));
-        }
-      }
-  return cells;
-}
-
 std::set<std::pair<std::int64_t, std::int64_t>> Arcs(const mgm::Graph& g)
 {
   std::set<std::pair<std::int64_t, std::int64_t>> arcs;
@@ -128,7 +78,7 @@ class CellGraph : public ::testing::TestWithParam<bool>
 
 TEST_P(CellGraph, EveryPairMatchesBruteForce)
 {
-  const mgm::VolumeCells cells = Box(3, 2, 2, GetParam());
+  const mgm::VolumeCells cells = mgm::test::Box(3, 2, 2, GetParam());
   const Reference ref(cells);
   const std::size_t nc = cells.NumberOfCells(), np = cells.NumberOfPoints;
   auto shareCount = [&](std::size_t a, std::size_t b)
@@ -199,7 +149,7 @@ INSTANTIATE_TEST_SUITE_P(HexahedraAndTetrahedra, CellGraph, ::testing::Values(fa
 
 TEST(CellGraphErrors, RefusesAPairOutsideThePaper)
 {
-  const mgm::VolumeCells cells = Box(1, 1, 1, false);
+  const mgm::VolumeCells cells = mgm::test::Box(1, 1, 1, false);
   EXPECT_THROW(mgm::BuildCellGraph(cells, 0, 0), mgm::Error);
   EXPECT_THROW(mgm::BuildCellGraph(cells, 3, 3), mgm::Error);
   EXPECT_THROW(mgm::BuildCellGraph(cells, 1, 2), mgm::Error);
