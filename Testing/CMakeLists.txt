@@ -69,3 +69,7 @@ target_link_libraries(MGMBenchmarkMassInteraction PRIVATE MGM::Core OpenMP::Open
 add_executable(MGMBenchmarkMotionMap Benchmark/MGMBenchmarkMotionMap.cxx)
 target_link_libraries(MGMBenchmarkMotionMap PRIVATE MGM::Core OpenMP::OpenMP_CXX
   VTK::CommonCore VTK::CommonDataModel VTK::CommonTransforms VTK::FiltersPoints)
+add_test(NAME example.pull_apart
+  COMMAND "${MGM_PVPYTHON}" "${CMAKE_SOURCE_DIR}/Examples/ParaView/pull_apart.py" --out "${CMAKE_CURRENT_BINARY_DIR}/example-out")
+set_tests_properties(example.pull_apart PROPERTIES LABELS example ENVIRONMENT "${MGM_TEST_ENVIRONMENT}"
+  PASS_REGULAR_EXPRESSION "pulled the beam to x in \\[-1\\.[45][0-9], 11\\.[45][0-9]\\]")
