@@ -154,16 +154,10 @@ int vtkMGMFilter::RequestData(vtkInformation* request,
   vtkInformationVector** inputVector,
   vtkInformationVector* outputVector)
 {
-  std::string timeProblem;
-  switch (mgm::vtk::CheckRestParticles(request, inputVector, this->Passes, timeProblem))
+  int result = 0;
+  if (!mgm::vtk::RestParticlesReady(this, "MGM Filter", request, inputVector, this->Passes, result))
   {
-    case mgm::vtk::TimeCheck::AskAgain:
-      return 1; // one more pass: another stage had the particles at its own time
-    case mgm::vtk::TimeCheck::Failed:
-      vtkErrorMacro("MGM Filter: " << timeProblem);
-      return 0;
-    case mgm::vtk::TimeCheck::Ready:
-      break;
+    return result;
   }
   vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0], 0);
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);

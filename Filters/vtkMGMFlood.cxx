@@ -221,16 +221,10 @@ int vtkMGMFlood::RequestData(vtkInformation* request,
   vtkInformationVector** inputVector,
   vtkInformationVector* outputVector)
 {
-  std::string timeProblem;
-  switch (mgm::vtk::CheckRestParticles(request, inputVector, this->Passes, timeProblem))
+  int result = 0;
+  if (!mgm::vtk::RestParticlesReady(this, "MGM Flood", request, inputVector, this->Passes, result))
   {
-    case mgm::vtk::TimeCheck::AskAgain:
-      return 1; // one more pass: another stage had the particles at its own time
-    case mgm::vtk::TimeCheck::Failed:
-      vtkErrorMacro("MGM Flood: " << timeProblem);
-      return 0;
-    case mgm::vtk::TimeCheck::Ready:
-      break;
+    return result;
   }
   vtkUnstructuredGrid* mesh = vtkUnstructuredGrid::GetData(inputVector[0], 0);
   vtkPointSet* particleSet = vtkPointSet::GetData(inputVector[1], 0);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "vtkMGMPipelineHelpers.h"
 
+#include "vtkAlgorithm.h"
 #include "vtkCellData.h"
 #include "vtkCellTypes.h"
 #include "vtkDataArray.h"
@@ -241,24 +242,34 @@ void RequestRestParticles(vtkInformationVector** inputVector)
   }
 }
 
-TimeCheck CheckRestParticles(vtkInformation* request,
+bool RestParticlesReady(vtkAlgorithm* self,
+  const char* stage,
+  vtkInformation* request,
   vtkInformationVector** inputVector,
   int& passes,
-  std::string& message)
+  int& result)
 {
   vtkInformation* particlesInfo = inputVector[1]->GetInformationObject(0);
   double first = 0.0;
   if (!particlesInfo || !FirstTimeStep(particlesInfo, first))
   {
-    return TimeCheck::Ready;
+    return true;
   }
-  const TimeCheck check = CheckReceivedTime(request, particlesInfo, first, passes);
-  if (check == TimeCheck::Failed)
+  switch (CheckReceivedTime(request, particlesInfo, first, passes))
   {
-    message = "the particles on port 1 did not arrive at their first time step " +
-              std::to_string(first) + "; the particle source ignores time requests.";
+    case TimeCheck::AskAgain:
+      result = 1; // one more pass: another stage had the particles at its own time
+      return false;
+    case TimeCheck::Failed:
+      vtkErrorWithObjectMacro(self,
+        << stage << ": the particles on port 1 did not arrive at their first time step " << first
+        << "; the particle source ignores time requests.");
+      result = 0;
+      return false;
+    case TimeCheck::Ready:
+      break;
   }
-  return check;
+  return true;
 }
 } // namespace vtk
 } // namespace mgm

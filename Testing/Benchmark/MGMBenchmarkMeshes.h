@@ -3,6 +3,7 @@
 #ifndef MGMBenchmarkMeshes_h
 #define MGMBenchmarkMeshes_h
 
+#include "../Cxx/MGMTestUtilities.h" // the tetrahedral box of the tests
 #include "MGMCellGraph.h"
 
 #include <algorithm>
@@ -26,41 +27,13 @@ struct TetrahedralBox
 
   TetrahedralBox(int nx, int ny, int nz)
     : N{ nx, ny, nz }
+    , Cells(mgm::test::Box(nx, ny, nz, true))
   {
-    Cells.NumberOfPoints = static_cast<std::size_t>(nx + 1) * (ny + 1) * (nz + 1);
     Points.reserve(3 * Cells.NumberOfPoints);
     for (int k = 0; k <= nz; ++k)
       for (int j = 0; j <= ny; ++j)
         for (int i = 0; i <= nx; ++i)
           Points.insert(Points.end(), { double(i), double(j), double(k) });
-    const int ring[6] = { 1, 2, 3, 7, 4, 5 };
-    for (int k = 0; k < nz; ++k)
-      for (int j = 0; j < ny; ++j)
-        for (int i = 0; i < nx; ++i)
-        {
-          const std::int64_t v[8] = { Id(i, j, k),
-            Id(i + 1, j, k),
-            Id(i + 1, j + 1, k),
-            Id(i, j + 1, k),
-            Id(i, j, k + 1),
-            Id(i + 1, j, k + 1),
-            Id(i + 1, j + 1, k + 1),
-            Id(i, j + 1, k + 1) };
-          for (int t = 0; t < 6; ++t)
-          {
-            const std::int64_t a = v[0], b = v[6], c = v[ring[t]], d = v[ring[(t + 1) % 6]];
-            for (auto face : { std::initializer_list<std::int64_t>{ a, c, d },
-                   { b, d, c },
-                   { a, b, c },
-                   { a, d, b } })
-            {
-              Cells.FacePoints.insert(Cells.FacePoints.end(), face);
-              Cells.FaceOffsets.push_back(static_cast<std::int64_t>(Cells.FacePoints.size()));
-            }
-            Cells.CellFaceOffsets.push_back(
-              static_cast<std::int64_t>(Cells.FaceOffsets.size() - 1));
-          }
-        }
   }
 
   std::int64_t Id(int i, int j, int k) const
