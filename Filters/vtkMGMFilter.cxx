@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "vtkMGMFilter.h"
 
+#include "MGMGeometry.h"
+
 #include "MGMError.h"
 #include "MGMSelection.h"
 #include "vtkMGMPipelineHelpers.h"
@@ -194,7 +196,6 @@ int vtkMGMFilter::RequestData(vtkInformation* request,
   vtkDataArray* influence = particleSet && this->InfluenceArrayName
                               ? particleSet->GetPointData()->GetArray(this->InfluenceArrayName)
                               : nullptr;
-  const auto restIndex = rest.IndexOfId();
   if (influence)
   {
     mgm::vtk::Particles current;
@@ -204,22 +205,19 @@ int vtkMGMFilter::RequestData(vtkInformation* request,
       vtkErrorMacro("MGM Filter: " << problem);
       return 0;
     }
+    std::vector<std::int64_t> restIndexOf;
+    mgm::vtk::MatchToRest(rest, current, restIndexOf); // unmatched particles keep 1
     for (std::size_t i = 0; i < current.Size(); ++i)
     {
-      std::int64_t index = static_cast<std::int64_t>(i);
-      if (rest.HasIdArray)
+      if (restIndexOf[i] >= 0)
       {
-        auto found = restIndex.find(current.Ids[i]);
-        index = found == restIndex.end() ? -1 : found->second;
-      }
-      if (index >= 0 && static_cast<std::size_t>(index) < coefficients.size())
-      {
-        coefficients[index] = influence->GetComponent(static_cast<vtkIdType>(i), 0);
+        coefficients[restIndexOf[i]] = influence->GetComponent(static_cast<vtkIdType>(i), 0);
       }
     }
   }
 
   // ParticleId values -> rest indices for the core, and back.
+  const auto restIndex = rest.IndexOfId();
   const vtkIdType numberOfNodes = floodIds->GetNumberOfTuples();
   std::vector<std::int64_t> candidates(reinterpret_cast<std::int64_t*>(floodIds->GetPointer(0)),
     reinterpret_cast<std::int64_t*>(floodIds->GetPointer(0)) + numberOfNodes * width);
@@ -310,9 +308,7 @@ int vtkMGMFilter::RequestData(vtkInformation* request,
       for (std::size_t p = 0; p < rest.Size(); ++p)
       {
         const double* y = &rest.Points[3 * p];
-        const double d = std::sqrt((x[0] - y[0]) * (x[0] - y[0]) + (x[1] - y[1]) * (x[1] - y[1]) +
-                                   (x[2] - y[2]) * (x[2] - y[2])) *
-                         coefficients[p];
+        const double d = mgm::Distance(x, y) * coefficients[p];
         if (d < best)
         {
           best = d;

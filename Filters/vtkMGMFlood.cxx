@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "vtkMGMFlood.h"
 
+#include "MGMGeometry.h"
+
 #include "MGMCellGraph.h"
 #include "MGMError.h"
 #include "MGMGeometricFlood.h"
@@ -109,8 +111,7 @@ struct RootFinder
       {
         const std::int64_t node = found->GetId(i);
         const double* y = &this->Nodes[3 * node];
-        const double d = std::sqrt((x[0] - y[0]) * (x[0] - y[0]) + (x[1] - y[1]) * (x[1] - y[1]) +
-                                   (x[2] - y[2]) * (x[2] - y[2]));
+        const double d = mgm::Distance(x, y);
         roots[p].push_back({ node, this->Hybrid ? d : 0.0 });
       }
     }
@@ -393,8 +394,7 @@ int vtkMGMFlood::RequestData(vtkInformation* request,
       {
         const double* x = &nodes[3 * v];
         const double* y = &particles.Points[3 * p];
-        field[v] = std::sqrt((x[0] - y[0]) * (x[0] - y[0]) + (x[1] - y[1]) * (x[1] - y[1]) +
-                             (x[2] - y[2]) * (x[2] - y[2]));
+        field[v] = mgm::Distance(x, y);
       }
     }
   }

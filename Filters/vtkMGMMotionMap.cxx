@@ -206,38 +206,8 @@ int vtkMGMMotionMap::RequestData(vtkInformation* request,
   }
 
   // Current positions in rest order: by ParticleId when the frame has it, else by index.
-  std::vector<double> aligned(rest.Points);
-  std::vector<char> present(rest.Size(), 0);
-  std::vector<std::int64_t> restIndexOf(current.Size(), -1); // of each current particle
-  if (current.HasIdArray)
-  {
-    const auto restIndex = rest.IndexOfId();
-    for (std::size_t i = 0; i < current.Size(); ++i)
-    {
-      std::int64_t index = current.Ids[i];
-      if (rest.HasIdArray)
-      {
-        auto found = restIndex.find(index);
-        index = found == restIndex.end() ? -1 : found->second;
-      }
-      if (index >= 0 && static_cast<std::size_t>(index) < rest.Size())
-      {
-        std::copy_n(&current.Points[3 * i], 3, &aligned[3 * index]);
-        present[index] = 1;
-        restIndexOf[i] = index;
-      }
-    }
-  }
-  else if (current.Size() == rest.Size())
-  {
-    aligned = current.Points;
-    present.assign(rest.Size(), 1);
-    for (std::size_t i = 0; i < current.Size(); ++i)
-    {
-      restIndexOf[i] = static_cast<std::int64_t>(i);
-    }
-  }
-  else
+  std::vector<std::int64_t> restIndexOf; // of each current particle
+  if (!mgm::vtk::MatchToRest(rest, current, restIndexOf))
   {
     vtkErrorMacro(
       "MGM Motion Map at time step "
@@ -245,6 +215,16 @@ int vtkMGMMotionMap::RequestData(vtkInformation* request,
       << rest.Size() << " at rest to " << current.Size()
       << "; add a ParticleId point array to the motion so particles can be matched across frames.");
     return 0;
+  }
+  std::vector<double> aligned(rest.Points);
+  std::vector<char> present(rest.Size(), 0);
+  for (std::size_t i = 0; i < current.Size(); ++i)
+  {
+    if (restIndexOf[i] >= 0)
+    {
+      std::copy_n(&current.Points[3 * i], 3, &aligned[3 * restIndexOf[i]]);
+      present[restIndexOf[i]] = 1;
+    }
   }
 
   const vtkIdType numberOfNodes = input->GetNumberOfPoints();
@@ -309,8 +289,16 @@ int vtkMGMMotionMap::RequestData(vtkInformation* request,
   const mgm::Association nodeParticles{
     ids.data(), static_cast<std::size_t>(numberOfNodes), width
   };
-  std::vector<std::int64_t> clusters(numberOfNodes);
-  mgm::LabelClusters(ids.data(), clusters.size(), width, clusters.data());
+  std::vector<std::int64_t> clusters; // for RBF and shape matching, labelled when first needed
+  auto clustersOf = [&]()
+  {
+    if (clusters.empty())
+    {
+      clusters.resize(numberOfNodes);
+      mgm::LabelClusters(ids.data(), clusters.size(), width, clusters.data());
+    }
+    return clusters.data();
+  };
   auto build = [&](const double* nodes, const double* particles, Cache::Mapping& mapping)
   {
     const mgm::Kernel kernel{ static_cast<mgm::KernelType>(
@@ -331,7 +319,7 @@ int vtkMGMMotionMap::RequestData(vtkInformation* request,
         break;
       case RBF:
         mapping.Linear = mgm::RBFMapping(
-          nodeParticles, clusters.data(), nodes, particles, kernel, this->PolynomialTerm);
+          nodeParticles, clustersOf(), nodes, particles, kernel, this->PolynomialTerm);
         break;
       case SHAPE_MATCHING:
       {
@@ -339,7 +327,7 @@ int vtkMGMMotionMap::RequestData(vtkInformation* request,
           mgm::ShapeMatchingMode::Linear,
           mgm::ShapeMatchingMode::Quadratic };
         mapping.Shape.reset(new mgm::ShapeMatching(nodeParticles,
-          clusters.data(),
+          clustersOf(),
           nodes,
           particles,
           rest.Size(),
@@ -386,7 +374,10 @@ int vtkMGMMotionMap::RequestData(vtkInformation* request,
   };
 
   Cache& cache = *this->Mapping;
-  std::vector<double> movedNodes(3 * numberOfNodes);
+  vtkNew<vtkDoubleArray> movedArray;
+  movedArray->SetNumberOfComponents(3);
+  movedArray->SetNumberOfTuples(numberOfNodes);
+  double* movedNodes = movedArray->GetPointer(0);
   try
   {
     const bool previous =
@@ -403,7 +394,7 @@ int vtkMGMMotionMap::RequestData(vtkInformation* request,
         cache.InputTime = input->GetMTime();
         cache.ParameterTime = this->GetMTime();
       }
-      apply(cache.Rest, restNodes.data(), rest.Points.data(), aligned.data(), movedNodes.data());
+      apply(cache.Rest, restNodes.data(), rest.Points.data(), aligned.data(), movedNodes);
     }
     else
     {
@@ -433,8 +424,8 @@ int vtkMGMMotionMap::RequestData(vtkInformation* request,
           cache.PreviousNodes.data(),
           cache.PreviousParticles.data(),
           aligned.data(),
-          movedNodes.data());
-        cache.PreviousNodes = movedNodes;
+          movedNodes);
+        cache.PreviousNodes.assign(movedNodes, movedNodes + 3 * numberOfNodes);
         cache.PreviousParticles = aligned;
         cache.PreviousIndex = cache.RequestedIndex;
       }
@@ -444,7 +435,7 @@ int vtkMGMMotionMap::RequestData(vtkInformation* request,
         return 1; // the next step, on the next pass
       }
       request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
-      movedNodes = cache.PreviousNodes;
+      std::copy(cache.PreviousNodes.begin(), cache.PreviousNodes.end(), movedNodes);
     }
   }
   catch (const mgm::Error& e)
@@ -456,10 +447,6 @@ int vtkMGMMotionMap::RequestData(vtkInformation* request,
     return 0;
   }
 
-  vtkNew<vtkDoubleArray> movedArray;
-  movedArray->SetNumberOfComponents(3);
-  movedArray->SetNumberOfTuples(numberOfNodes);
-  std::copy(movedNodes.begin(), movedNodes.end(), movedArray->GetPointer(0));
   vtkNew<vtkPoints> moved;
   moved->SetData(movedArray);
   vtkNew<vtkDoubleArray> displacement;
@@ -468,7 +455,7 @@ int vtkMGMMotionMap::RequestData(vtkInformation* request,
   displacement->SetNumberOfTuples(numberOfNodes);
   for (vtkIdType i = 0; i < 3 * numberOfNodes; ++i)
   {
-    displacement->SetValue(i, movedNodes[i] - restNodes[i]);
+    displacement->GetPointer(0)[i] = movedNodes[i] - restNodes[i];
   }
 
   output->ShallowCopy(input);

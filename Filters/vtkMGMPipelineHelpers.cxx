@@ -8,6 +8,7 @@
 #include "vtkDataObject.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkFloatArray.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -27,6 +28,58 @@ namespace mgm
 {
 namespace vtk
 {
+void CopyPoints(vtkPoints* points, std::vector<double>& xyz)
+{
+  const vtkIdType n = points ? points->GetNumberOfPoints() : 0;
+  xyz.resize(3 * n);
+  vtkDataArray* data = points ? points->GetData() : nullptr;
+  if (auto* doubles = vtkDoubleArray::SafeDownCast(data))
+  {
+    std::copy_n(doubles->GetPointer(0), 3 * n, xyz.data());
+  }
+  else if (auto* floats = vtkFloatArray::SafeDownCast(data))
+  {
+    std::copy_n(floats->GetPointer(0), 3 * n, xyz.data());
+  }
+  else
+  {
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      points->GetPoint(i, &xyz[3 * i]);
+    }
+  }
+}
+
+bool MatchToRest(const Particles& rest,
+  const Particles& current,
+  std::vector<std::int64_t>& restIndex)
+{
+  restIndex.assign(current.Size(), -1);
+  if (!current.HasIdArray)
+  {
+    for (std::size_t i = 0; i < std::min(current.Size(), rest.Size()); ++i)
+    {
+      restIndex[i] = static_cast<std::int64_t>(i);
+    }
+    return current.Size() == rest.Size();
+  }
+  const auto indexOfId = rest.IndexOfId();
+  for (std::size_t i = 0; i < current.Size(); ++i)
+  {
+    std::int64_t index = current.Ids[i];
+    if (rest.HasIdArray)
+    {
+      auto found = indexOfId.find(index);
+      index = found == indexOfId.end() ? -1 : found->second;
+    }
+    if (index >= 0 && static_cast<std::size_t>(index) < rest.Size())
+    {
+      restIndex[i] = index;
+    }
+  }
+  return true;
+}
+
 std::unordered_map<std::int64_t, std::int64_t> Particles::IndexOfId() const
 {
   std::unordered_map<std::int64_t, std::int64_t> index;
@@ -54,10 +107,9 @@ std::string ExtractParticles(vtkPointSet* input, const char* role, Particles& pa
   particles.Ids.resize(n);
   vtkDataArray* idArray = input->GetPointData()->GetArray(ParticleIdArrayName);
   particles.HasIdArray = idArray && idArray->GetNumberOfComponents() == 1;
-  vtkPoints* points = input->GetPoints();
+  CopyPoints(input->GetPoints(), particles.Points);
   for (vtkIdType i = 0; i < n; ++i)
   {
-    points->GetPoint(i, &particles.Points[3 * i]);
     particles.Ids[i] =
       particles.HasIdArray ? static_cast<std::int64_t>(idArray->GetComponent(i, 0)) : i;
   }
@@ -123,16 +175,13 @@ bool ReadRestParticles(vtkFieldData* fieldData, Particles& particles)
 
 std::string ExtractPoints(vtkPointSet* mesh, std::vector<double>& points)
 {
-  const vtkIdType n = mesh->GetNumberOfPoints();
-  points.resize(3 * n);
-  vtkPoints* meshPoints = mesh->GetPoints();
-  for (vtkIdType i = 0; i < n; ++i)
+  CopyPoints(mesh->GetPoints(), points);
+  for (std::size_t i = 0; i < points.size(); i += 3)
   {
-    double* p = &points[3 * i];
-    meshPoints->GetPoint(i, p);
-    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+    if (!std::isfinite(points[i]) || !std::isfinite(points[i + 1]) || !std::isfinite(points[i + 2]))
     {
-      return "the mesh point " + std::to_string(i) + " has a non-finite coordinate; fix the mesh.";
+      return "the mesh point " + std::to_string(i / 3) +
+             " has a non-finite coordinate; fix the mesh.";
     }
   }
   return std::string();

@@ -21,6 +21,7 @@ class vtkFieldData;
 class vtkInformation;
 class vtkInformationVector;
 class vtkPointSet;
+class vtkPoints;
 class vtkUnstructuredGrid;
 
 namespace mgm
@@ -57,9 +58,21 @@ struct Particles
  */
 std::string ExtractParticles(vtkPointSet* input, const char* role, Particles& particles);
 
+/**
+ * For each particle of `current`, its index in `rest` (-1: not at rest): by ParticleId when
+ * `current` has the array, else by position. Returns false when neither has ids and their
+ * numbers differ (then the positions are matched as far as they go).
+ */
+bool MatchToRest(const Particles& rest,
+  const Particles& current,
+  std::vector<std::int64_t>& restIndex);
+
 /// Store the rest particles in field data, and read them back (false when absent).
 void WriteRestParticles(const Particles& particles, vtkFieldData* fieldData);
 bool ReadRestParticles(vtkFieldData* fieldData, Particles& particles);
+
+/// Points as doubles, xyz interleaved (double and float arrays copied at once).
+void CopyPoints(vtkPoints* points, std::vector<double>& xyz);
 
 /// Mesh points as doubles; empty string or the message naming a non-finite point.
 std::string ExtractPoints(vtkPointSet* mesh, std::vector<double>& points);

@@ -3,6 +3,7 @@
 
 #include "MGMError.h"
 #include "MGMTetrahedralization.h"
+#include "vtkMGMPipelineHelpers.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
@@ -43,11 +44,8 @@ int vtkMGMTetrahedralize::RequestData(vtkInformation*,
   triangulate->Update();
   vtkPolyData* surface = triangulate->GetOutput();
 
-  std::vector<double> points(3 * surface->GetNumberOfPoints());
-  for (vtkIdType i = 0; i < surface->GetNumberOfPoints(); ++i)
-  {
-    surface->GetPoint(i, &points[3 * i]);
-  }
+  std::vector<double> points;
+  mgm::vtk::CopyPoints(surface->GetPoints(), points);
   std::vector<std::int64_t> triangles;
   triangles.reserve(3 * surface->GetNumberOfPolys());
   auto iter = vtk::TakeSmartPointer(surface->GetPolys()->NewIterator());

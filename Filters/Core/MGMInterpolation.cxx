@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "MGMInterpolation.h"
 
+#include "MGMGeometry.h"
+
 #include "MGMError.h"
 #include "MGMSelection.h" // PickNonPlanar
 
@@ -14,11 +16,6 @@ namespace mgm
 {
 namespace
 {
-double Distance(const double* a, const double* b)
-{
-  return std::sqrt(
-    (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
-}
 
 LinearMapping Empty(const Association& a)
 {

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "MGMMassInteraction.h"
 
+#include "MGMGeometry.h"
+
 #include "MGMError.h"
 
 #include <algorithm>
@@ -84,10 +86,7 @@ void Drive(const MassDrive& drive, const double* x0, double t, double* x, double
 
 double Length(const std::vector<double>& x, std::int64_t a, std::int64_t b)
 {
-  const double d[3] = {
-    x[3 * b] - x[3 * a], x[3 * b + 1] - x[3 * a + 1], x[3 * b + 2] - x[3 * a + 2]
-  };
-  return std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+  return Distance(&x[3 * a], &x[3 * b]);
 }
 
 class Integrator

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "MGMTopologicalFlood.h"
 
+#include "MGMGeometry.h"
+
 #include "MGMError.h"
 
 #include <algorithm>
@@ -239,8 +241,7 @@ std::vector<double> ArcLengths(const Graph& graph, const double* nodePositions)
     for (std::int64_t a = graph.Offsets[v]; a < graph.Offsets[v + 1]; ++a)
     {
       const double* y = nodePositions + 3 * graph.Targets[a];
-      lengths[a] = std::sqrt((x[0] - y[0]) * (x[0] - y[0]) + (x[1] - y[1]) * (x[1] - y[1]) +
-                             (x[2] - y[2]) * (x[2] - y[2]));
+      lengths[a] = Distance(x, y);
     }
   }
   return lengths;
