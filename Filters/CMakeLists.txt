@@ -6,6 +6,7 @@ add_library(MGMCore STATIC
   Core/MGMGeometricFlood.cxx
   Core/MGMInterpolation.cxx
   Core/MGMMassInteraction.cxx
+  Core/MGMMotionFunction.cxx
   Core/MGMMotionCSV.cxx
   Core/MGMNonPlanar.cxx
   Core/MGMSelection.cxx

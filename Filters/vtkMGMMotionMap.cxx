@@ -2,9 +2,7 @@
 #include "vtkMGMMotionMap.h"
 
 #include "MGMError.h"
-#include "MGMInterpolation.h"
-#include "MGMSelection.h"
-#include "MGMShapeMatching.h"
+#include "MGMMotionFunction.h"
 #include "vtkMGMGaussianKernel.h"
 #include "vtkMGMPipelineHelpers.h"
 
@@ -30,17 +28,11 @@ vtkCxxSetObjectMacro(vtkMGMMotionMap, Kernel, vtkMGMKernel);
 /// What depends on the rest shape only, kept while only time changes.
 struct vtkMGMMotionMap::Cache
 {
-  /// A mapping of one reference shape: linear, or shape matching.
-  struct Mapping
-  {
-    mgm::LinearMapping Linear;
-    std::unique_ptr<mgm::ShapeMatching> Shape;
-  };
   // Reference INITIAL: the mapping of the rest shape.
   vtkMTimeType InputTime = 0;
   vtkMTimeType ParameterTime = 0;
   vtkDataObject* Input = nullptr;
-  Mapping Rest;
+  mgm::MotionFunction Rest;
   // Reference PREVIOUS: the last frame computed, from which the next one continues.
   int PreviousIndex = -1;
   vtkDataObject* PreviousInput = nullptr;
@@ -289,87 +281,42 @@ int vtkMGMMotionMap::RequestData(vtkInformation* request,
   const mgm::Association nodeParticles{
     ids.data(), static_cast<std::size_t>(numberOfNodes), width
   };
-  std::vector<std::int64_t> clusters; // for RBF and shape matching, labelled when first needed
-  auto clustersOf = [&]()
+  mgm::vtk::MotionRecord record;
+  record.Parameters.Method = static_cast<mgm::MotionMethod>(this->Method);
+  record.Parameters.Kernel = { static_cast<mgm::KernelType>(
+                                 this->Kernel ? this->Kernel->GetFunction() : 0),
+    this->Kernel ? this->Kernel->GetShapeParameter() : 1.0 };
+  record.Parameters.AffineTerm = this->PolynomialTerm;
+  record.Parameters.Mode = static_cast<mgm::ShapeMatchingMode>(this->ShapeMatchingMode);
+  record.Parameters.Beta = this->Beta;
+  record.PreviousReference = this->Reference == PREVIOUS;
+  if (omegaArray)
   {
-    if (clusters.empty())
-    {
-      clusters.resize(numberOfNodes);
-      mgm::LabelClusters(ids.data(), clusters.size(), width, clusters.data());
-    }
-    return clusters.data();
-  };
-  auto build = [&](const double* nodes, const double* particles, Cache::Mapping& mapping)
+    record.WeightArray = this->ShapeMatchingWeightArrayName;
+  }
+  const mgm::MotionParameters& parameters = record.Parameters;
+  auto build = [&](const double* nodes, const double* particles, mgm::MotionFunction& mapping)
   {
-    const mgm::Kernel kernel{ static_cast<mgm::KernelType>(
-                                this->Kernel ? this->Kernel->GetFunction() : 0),
-      this->Kernel ? this->Kernel->GetShapeParameter() : 1.0 };
-    mapping.Shape.reset();
-    switch (this->Method)
-    {
-      case TRANSLATION:
-      case MEAN:
-        mapping.Linear = mgm::MeanMapping(nodeParticles, this->Method == TRANSLATION);
-        break;
-      case WEIGHTED_MEAN:
-        mapping.Linear = mgm::WeightedMeanMapping(nodeParticles, nodes, particles, kernel);
-        break;
-      case BARYCENTRIC:
-        mapping.Linear = mgm::BarycentricMapping(nodeParticles, nodes, particles);
-        break;
-      case RBF:
-        mapping.Linear = mgm::RBFMapping(
-          nodeParticles, clustersOf(), nodes, particles, kernel, this->PolynomialTerm);
-        break;
-      case SHAPE_MATCHING:
-      {
-        static const mgm::ShapeMatchingMode modes[] = { mgm::ShapeMatchingMode::Rigid,
-          mgm::ShapeMatchingMode::Linear,
-          mgm::ShapeMatchingMode::Quadratic };
-        mapping.Shape.reset(new mgm::ShapeMatching(nodeParticles,
-          clustersOf(),
-          nodes,
-          particles,
-          rest.Size(),
-          omega.empty() ? nullptr : omega.data(),
-          modes[this->ShapeMatchingMode],
-          this->Beta));
-        break;
-      }
-    }
+    mapping.Build(parameters,
+      nodeParticles,
+      nodes,
+      particles,
+      rest.Size(),
+      omega.empty() ? nullptr : omega.data());
   };
-  auto apply = [&](const Cache::Mapping& mapping,
+  auto apply = [&](const mgm::MotionFunction& mapping,
                  const double* nodes,
                  const double* particles,
                  const double* current,
                  double* moved)
+  { mapping.Apply(nodes, static_cast<std::size_t>(numberOfNodes), particles, current, moved); };
+  auto warn = [&](const mgm::MotionFunction& mapping)
   {
-    if (mapping.Shape)
+    if (mapping.Fallbacks() > 0)
     {
-      mapping.Shape->Apply(nodes, current, moved, nullptr);
-    }
-    else
-    {
-      mgm::ApplyLinearMapping(mapping.Linear,
-        nodes,
-        static_cast<std::size_t>(numberOfNodes),
-        particles,
-        current,
-        moved,
-        nullptr);
-    }
-  };
-  auto warn = [&](const Cache::Mapping& mapping)
-  {
-    const std::size_t fallbacks =
-      mapping.Shape ? mapping.Shape->Fallbacks() : mapping.Linear.Fallbacks;
-    if (fallbacks > 0)
-    {
-      vtkWarningMacro("MGM Motion Map: " << fallbacks
+      vtkWarningMacro("MGM Motion Map: " << mapping.Fallbacks()
                                          << " vertices or clusters use the fallback; the first: "
-                                         << (mapping.Shape ? mapping.Shape->FallbackReason()
-                                                           : mapping.Linear.FallbackReason)
-                                         << ".");
+                                         << mapping.FallbackReason() << ".");
     }
   };
 
@@ -414,7 +361,7 @@ int vtkMGMMotionMap::RequestData(vtkInformation* request,
       }
       if (cache.RequestedIndex == cache.PreviousIndex + 1)
       {
-        Cache::Mapping step;
+        mgm::MotionFunction step;
         build(cache.PreviousNodes.data(), cache.PreviousParticles.data(), step);
         if (cache.PreviousIndex == 0)
         {
@@ -461,6 +408,7 @@ int vtkMGMMotionMap::RequestData(vtkInformation* request,
   output->ShallowCopy(input);
   output->SetPoints(moved);
   output->GetPointData()->AddArray(displacement);
+  mgm::vtk::WriteMotionRecord(record, output->GetFieldData());
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
   {

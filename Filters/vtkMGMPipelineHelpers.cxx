@@ -17,6 +17,7 @@
 #include "vtkPoints.h"
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkStringArray.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 
@@ -151,6 +152,49 @@ void WriteRestParticles(const Particles& particles, vtkFieldData* fieldData)
   std::copy(particles.Ids.begin(), particles.Ids.end(), ids->GetPointer(0));
   fieldData->AddArray(points);
   fieldData->AddArray(ids);
+}
+
+void WriteMotionRecord(const MotionRecord& record, vtkFieldData* fieldData)
+{
+  const MotionParameters& p = record.Parameters;
+  vtkNew<vtkDoubleArray> values;
+  values->SetName(MotionParametersName);
+  for (double v : { static_cast<double>(p.Method), static_cast<double>(p.Kernel.Type),
+         p.Kernel.Shape, p.AffineTerm ? 1.0 : 0.0, static_cast<double>(p.Mode), p.Beta,
+         record.PreviousReference ? 1.0 : 0.0 })
+  {
+    values->InsertNextValue(v);
+  }
+  fieldData->AddArray(values);
+  fieldData->RemoveArray(MotionWeightArrayName);
+  if (!record.WeightArray.empty())
+  {
+    vtkNew<vtkStringArray> name;
+    name->SetName(MotionWeightArrayName);
+    name->InsertNextValue(record.WeightArray);
+    fieldData->AddArray(name);
+  }
+}
+
+bool ReadMotionRecord(vtkFieldData* fieldData, MotionRecord& record)
+{
+  auto* values = vtkDoubleArray::SafeDownCast(fieldData->GetArray(MotionParametersName));
+  if (!values || values->GetNumberOfValues() != 7)
+  {
+    return false;
+  }
+  const double* v = values->GetPointer(0);
+  MotionParameters& p = record.Parameters;
+  p.Method = static_cast<MotionMethod>(static_cast<int>(v[0]));
+  p.Kernel.Type = static_cast<KernelType>(static_cast<int>(v[1]));
+  p.Kernel.Shape = v[2];
+  p.AffineTerm = v[3] != 0.0;
+  p.Mode = static_cast<ShapeMatchingMode>(static_cast<int>(v[4]));
+  p.Beta = v[5];
+  record.PreviousReference = v[6] != 0.0;
+  auto* name = vtkStringArray::SafeDownCast(fieldData->GetAbstractArray(MotionWeightArrayName));
+  record.WeightArray = name && name->GetNumberOfValues() > 0 ? name->GetValue(0) : std::string();
+  return true;
 }
 
 bool ReadRestParticles(vtkFieldData* fieldData, Particles& particles)

@@ -10,6 +10,8 @@
 #ifndef vtkMGMPipelineHelpers_h
 #define vtkMGMPipelineHelpers_h
 
+#include "MGMMotionFunction.h"
+
 #include <cstdint>
 #include <string>
 #include <unordered_map>
@@ -39,6 +41,26 @@ constexpr const char* DisplacementName = "MGM_Displacement";
 constexpr const char* RestParticlesName = "MGM_RestParticles";
 constexpr const char* RestParticleIdsName = "MGM_RestParticleIds";
 constexpr const char* ParticleIdArrayName = "ParticleId";
+constexpr const char* MotionParametersName = "MGM_MotionParameters";
+constexpr const char* MotionWeightArrayName = "MGM_MotionWeightArray";
+constexpr const char* SourcePointIdName = "MGM_SourcePointId";
+constexpr const char* SourceCellIdName = "MGM_SourceCellId";
+constexpr const char* FragmentName = "MGM_Fragment";
+constexpr const char* CrackFaceName = "MGM_CrackFace";
+constexpr const char* TearEventsName = "MGM_TearEvents";
+constexpr const char* TearEventCellsName = "MGM_TearEventCells";
+constexpr const char* BrokenLinksName = "BrokenLinks";
+
+/// How vtkMGMMotionMap moved the mesh, recorded in its output's field data so that
+/// vtkMGMTear moves the points a tear changes with the same function.
+struct MotionRecord
+{
+  MotionParameters Parameters;
+  bool PreviousReference = false;
+  std::string WeightArray; ///< shape matching's omega array on the particles, or empty
+};
+void WriteMotionRecord(const MotionRecord& record, vtkFieldData* fieldData);
+bool ReadMotionRecord(vtkFieldData* fieldData, MotionRecord& record);
 
 /// Particle positions and ids as raw arrays; ids are the `ParticleId` array or the index.
 struct Particles
