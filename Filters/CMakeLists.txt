@@ -3,6 +3,7 @@
 # Core: a static library of its own so the unit tests link the very same code.
 add_library(MGMCore STATIC
   Core/MGMCellGraph.cxx
+  Core/MGMCellSplit.cxx
   Core/MGMGeometricFlood.cxx
   Core/MGMInterpolation.cxx
   Core/MGMMassInteraction.cxx
@@ -12,6 +13,7 @@ add_library(MGMCore STATIC
   Core/MGMSelection.cxx
   Core/MGMShapeMatching.cxx
   Core/MGMSurfaceRepair.cxx
+  Core/MGMTear.cxx
   Core/MGMTetrahedralization.cxx
   Core/MGMTopologicalFlood.cxx
   Core/MGMUnsew.cxx)

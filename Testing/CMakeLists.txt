@@ -24,6 +24,7 @@ add_executable(MGMCoreTests
   Cxx/TestMotionCSV.cxx
   Cxx/TestMotionMapping.cxx
   Cxx/TestSelection.cxx
+  Cxx/TestTear.cxx
   Cxx/TestTetrahedralization.cxx
   Cxx/TestTopologicalFlood.cxx
   Cxx/TestUnsew.cxx)

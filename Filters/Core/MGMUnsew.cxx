@@ -2,7 +2,6 @@
 #include "MGMUnsew.h"
 
 #include <algorithm>
-#include <map>
 #include <numeric>
 
 namespace mgm
@@ -17,103 +16,136 @@ std::int64_t Find(std::vector<std::int64_t>& parent, std::int64_t a)
   }
   return a;
 }
+
+bool FaceHasPoint(const VolumeCells& cells, std::int64_t f, std::int64_t v)
+{
+  const auto begin = cells.FacePoints.begin() + cells.FaceOffsets[f];
+  const auto end = cells.FacePoints.begin() + cells.FaceOffsets[f + 1];
+  return std::find(begin, end, v) != end;
+}
 } // namespace
+
+PointStars BuildPointStars(const VolumeCells& cells, const std::vector<char>& alive)
+{
+  PointStars stars(cells.NumberOfPoints);
+  for (std::size_t c = 0; c < cells.NumberOfCells(); ++c)
+  {
+    if (alive.empty() || alive[c])
+    {
+      for (std::int64_t id : cells.CellPoints(c))
+      {
+        stars[id].push_back(static_cast<std::int64_t>(c));
+      }
+    }
+  }
+  return stars;
+}
+
+std::vector<std::pair<std::int64_t, std::int64_t>> UnsewAround(VolumeCells& cells,
+  PointStars& stars,
+  const std::vector<char>& faceCut,
+  const std::vector<std::int64_t>& points)
+{
+  std::vector<std::pair<std::int64_t, std::int64_t>> copies;
+  std::vector<std::int64_t> parent;
+  // (key, position in the star, cut) of the faces at v
+  std::vector<std::pair<std::array<std::int64_t, 3>, std::pair<std::int64_t, char>>> faces;
+  for (std::int64_t v : points)
+  {
+    const std::vector<std::int64_t> around = stars[v];
+    faces.clear();
+    for (std::size_t s = 0; s < around.size(); ++s)
+    {
+      const std::int64_t c = around[s];
+      for (std::int64_t f = cells.CellFaceOffsets[c]; f < cells.CellFaceOffsets[c + 1]; ++f)
+      {
+        if (FaceHasPoint(cells, f, v))
+        {
+          faces.push_back({ FaceKey(cells, f), { static_cast<std::int64_t>(s), faceCut[f] } });
+        }
+      }
+    }
+    // a face is cut when either of its two sides says so
+    std::sort(faces.begin(), faces.end());
+    parent.resize(around.size());
+    std::iota(parent.begin(), parent.end(), 0);
+    for (std::size_t a = 0; a < faces.size();)
+    {
+      std::size_t b = a + 1;
+      char cut = faces[a].second.second;
+      while (b < faces.size() && faces[b].first == faces[a].first)
+      {
+        cut = static_cast<char>(cut | faces[b].second.second);
+        ++b;
+      }
+      for (std::size_t k = a + 1; !cut && k < b; ++k)
+      {
+        parent[Find(parent, faces[k].second.first)] = Find(parent, faces[a].second.first);
+      }
+      a = b;
+    }
+    // the group of the first cell keeps v; every other group gets a copy
+    std::vector<std::int64_t> idOfGroup(around.size(), -1);
+    std::vector<std::int64_t> kept;
+    for (std::size_t s = 0; s < around.size(); ++s)
+    {
+      const std::int64_t group = Find(parent, static_cast<std::int64_t>(s));
+      if (idOfGroup[group] < 0)
+      {
+        idOfGroup[group] = s == 0 ? v : static_cast<std::int64_t>(cells.NumberOfPoints++);
+        if (s != 0)
+        {
+          copies.emplace_back(idOfGroup[group], v);
+          stars.emplace_back();
+        }
+      }
+      const std::int64_t id = idOfGroup[group];
+      const std::int64_t c = around[s];
+      if (id == v)
+      {
+        kept.push_back(c);
+        continue;
+      }
+      stars[id].push_back(c);
+      const auto begin = cells.FacePoints.begin() + cells.FaceOffsets[cells.CellFaceOffsets[c]];
+      const auto end = cells.FacePoints.begin() + cells.FaceOffsets[cells.CellFaceOffsets[c + 1]];
+      std::replace(begin, end, v, id);
+    }
+    stars[v] = kept;
+  }
+  return copies;
+}
 
 UnsewResult UnsewFaces(const VolumeCells& cells,
   const std::vector<std::array<std::int64_t, 3>>& cutFaces)
 {
   std::vector<std::array<std::int64_t, 3>> cut(cutFaces);
   std::sort(cut.begin(), cut.end());
-  const auto isCut = [&](const std::array<std::int64_t, 3>& key)
-  { return std::binary_search(cut.begin(), cut.end(), key); };
-  const std::size_t n = cells.NumberOfPoints, numberOfCells = cells.NumberOfCells();
-  // the vertices of the cut faces, and every point's cells
-  std::vector<char> onCut(n, 0);
-  std::vector<std::vector<std::int64_t>> star(n);
-  for (std::size_t c = 0; c < numberOfCells; ++c)
-  {
-    for (std::int64_t id : cells.CellPoints(c))
-    {
-      star[id].push_back(static_cast<std::int64_t>(c));
-    }
-    for (std::int64_t f = cells.CellFaceOffsets[c]; f < cells.CellFaceOffsets[c + 1]; ++f)
-    {
-      if (isCut(FaceKey(cells, f)))
-      {
-        for (std::int64_t i = cells.FaceOffsets[f]; i < cells.FaceOffsets[f + 1]; ++i)
-        {
-          onCut[cells.FacePoints[i]] = 1;
-        }
-      }
-    }
-  }
-
   UnsewResult result;
   result.Cells = cells;
-  result.SourcePoint.resize(n);
-  std::iota(result.SourcePoint.begin(), result.SourcePoint.end(), 0);
-  std::vector<std::int64_t> parent;
-  for (std::size_t v = 0; v < n; ++v)
+  std::vector<char> faceCut(cells.FaceOffsets.size() - 1, 0);
+  std::vector<std::int64_t> points;
+  for (std::size_t f = 0; f < faceCut.size(); ++f)
   {
-    if (!onCut[v])
+    if (std::binary_search(cut.begin(), cut.end(), FaceKey(cells, static_cast<std::int64_t>(f))))
     {
-      continue;
-    }
-    // group the cells around v through the faces at v that are not cut
-    const std::vector<std::int64_t>& around = star[v];
-    parent.resize(around.size());
-    std::iota(parent.begin(), parent.end(), 0);
-    std::map<std::array<std::int64_t, 3>, std::int64_t> firstWithFace;
-    for (std::size_t s = 0; s < around.size(); ++s)
-    {
-      const std::int64_t c = around[s];
-      for (std::int64_t f = cells.CellFaceOffsets[c]; f < cells.CellFaceOffsets[c + 1]; ++f)
-      {
-        const auto begin = cells.FacePoints.begin() + cells.FaceOffsets[f];
-        const auto end = cells.FacePoints.begin() + cells.FaceOffsets[f + 1];
-        const auto key = FaceKey(cells, f);
-        if (std::find(begin, end, static_cast<std::int64_t>(v)) == end || isCut(key))
-        {
-          continue;
-        }
-        auto seen = firstWithFace.emplace(key, static_cast<std::int64_t>(s));
-        if (!seen.second)
-        {
-          parent[Find(parent, static_cast<std::int64_t>(s))] = Find(parent, seen.first->second);
-        }
-      }
-    }
-    // the group of the first cell keeps v; every other group gets a copy
-    std::map<std::int64_t, std::int64_t> copyOfGroup;
-    for (std::size_t s = 0; s < around.size(); ++s)
-    {
-      const std::int64_t group = Find(parent, static_cast<std::int64_t>(s));
-      auto found = copyOfGroup.find(group);
-      if (found == copyOfGroup.end())
-      {
-        const std::int64_t id = copyOfGroup.empty()
-                                  ? static_cast<std::int64_t>(v)
-                                  : static_cast<std::int64_t>(result.SourcePoint.size());
-        if (id != static_cast<std::int64_t>(v))
-        {
-          result.SourcePoint.push_back(static_cast<std::int64_t>(v));
-          ++result.Duplicated;
-        }
-        found = copyOfGroup.emplace(group, id).first;
-      }
-      if (found->second == static_cast<std::int64_t>(v))
-      {
-        continue;
-      }
-      const std::int64_t c = around[s];
-      const auto begin =
-        result.Cells.FacePoints.begin() + result.Cells.FaceOffsets[result.Cells.CellFaceOffsets[c]];
-      const auto end = result.Cells.FacePoints.begin() +
-                       result.Cells.FaceOffsets[result.Cells.CellFaceOffsets[c + 1]];
-      std::replace(begin, end, static_cast<std::int64_t>(v), found->second);
+      faceCut[f] = 1;
+      points.insert(points.end(),
+        cells.FacePoints.begin() + cells.FaceOffsets[f],
+        cells.FacePoints.begin() + cells.FaceOffsets[f + 1]);
     }
   }
-  result.Cells.NumberOfPoints = result.SourcePoint.size();
+  std::sort(points.begin(), points.end());
+  points.erase(std::unique(points.begin(), points.end()), points.end());
+  PointStars stars = BuildPointStars(cells);
+  const auto copies = UnsewAround(result.Cells, stars, faceCut, points);
+  result.SourcePoint.resize(cells.NumberOfPoints);
+  std::iota(result.SourcePoint.begin(), result.SourcePoint.end(), 0);
+  for (const auto& copy : copies)
+  {
+    result.SourcePoint.push_back(copy.second);
+  }
+  result.Duplicated = copies.size();
   return result;
 }
 

@@ -1,0 +1,197 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "MGMCellSplit.h"
+
+#include <algorithm>
+#include <limits>
+#include <utility>
+
+namespace mgm
+{
+namespace
+{
+using Polygon = std::vector<std::int64_t>;
+
+/// Split a face; `negative` / `positive` get the parts (empty when none). False when the
+/// face has no clear chord.
+bool SplitFace(const Polygon& face,
+  const std::function<int(std::int64_t)>& side,
+  const std::function<std::int64_t(std::int64_t, std::int64_t)>& crossing,
+  Polygon& negative,
+  Polygon& positive)
+{
+  negative.clear();
+  positive.clear();
+  Polygon points;
+  std::vector<int> sides;
+  const std::size_t n = face.size();
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    const std::int64_t a = face[k], b = face[(k + 1) % n];
+    const int sa = side(a), sb = side(b);
+    points.push_back(a);
+    sides.push_back(sa);
+    if (sa * sb == -1)
+    {
+      points.push_back(sa < 0 ? crossing(a, b) : crossing(b, a));
+      sides.push_back(0);
+    }
+  }
+  const bool hasNegative = std::count(sides.begin(), sides.end(), -1) > 0;
+  const bool hasPositive = std::count(sides.begin(), sides.end(), 1) > 0;
+  if (!hasNegative && !hasPositive)
+  {
+    return false;
+  }
+  if (!hasNegative || !hasPositive)
+  {
+    (hasNegative ? negative : positive) = points;
+    return true;
+  }
+  // the chords' ends: the single 0 between a run of one side and a run of the other
+  const std::size_t m = points.size();
+  std::vector<std::size_t> nonzero;
+  for (std::size_t k = 0; k < m; ++k)
+  {
+    if (sides[k] != 0)
+    {
+      nonzero.push_back(k);
+    }
+  }
+  std::size_t toPositive = m, toNegative = m;
+  for (std::size_t q = 0; q < nonzero.size(); ++q)
+  {
+    const std::size_t from = nonzero[q], to = nonzero[(q + 1) % nonzero.size()];
+    if (sides[from] == sides[to])
+    {
+      continue;
+    }
+    const std::size_t gap = (to + m - from) % m - 1;
+    std::size_t& end = sides[from] < 0 ? toPositive : toNegative;
+    if (gap != 1 || end != m)
+    {
+      return false;
+    }
+    end = (from + 1) % m;
+  }
+  for (std::size_t k = toNegative;; k = (k + 1) % m)
+  {
+    negative.push_back(points[k]);
+    if (k == toPositive)
+    {
+      break;
+    }
+  }
+  for (std::size_t k = toPositive;; k = (k + 1) % m)
+  {
+    positive.push_back(points[k]);
+    if (k == toNegative)
+    {
+      break;
+    }
+  }
+  return true;
+}
+
+/// The loop of the edges of `faces` that no other face of them runs back along; empty
+/// when they do not make exactly one simple loop.
+Polygon OpenBoundary(const std::vector<Polygon>& faces)
+{
+  std::vector<std::pair<std::int64_t, std::int64_t>> edges;
+  for (const Polygon& f : faces)
+  {
+    for (std::size_t k = 0; k < f.size(); ++k)
+    {
+      edges.emplace_back(f[k], f[(k + 1) % f.size()]);
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  std::vector<std::pair<std::int64_t, std::int64_t>> open;
+  for (const auto& e : edges)
+  {
+    if (!std::binary_search(edges.begin(), edges.end(), std::make_pair(e.second, e.first)))
+    {
+      open.push_back(e);
+    }
+  }
+  if (open.size() < 3)
+  {
+    return {};
+  }
+  for (std::size_t k = 1; k < open.size(); ++k)
+  {
+    if (open[k].first == open[k - 1].first)
+    {
+      return {}; // two loops through one point
+    }
+  }
+  Polygon loop{ open.front().first };
+  std::int64_t at = open.front().second;
+  while (at != loop.front() && loop.size() <= open.size())
+  {
+    loop.push_back(at);
+    const auto next = std::lower_bound(
+      open.begin(), open.end(), std::make_pair(at, std::numeric_limits<std::int64_t>::min()));
+    if (next == open.end() || next->first != at)
+    {
+      return {};
+    }
+    at = next->second;
+  }
+  if (loop.size() != open.size())
+  {
+    return {}; // more than one loop
+  }
+  std::rotate(loop.begin(), std::min_element(loop.begin(), loop.end()), loop.end());
+  return loop;
+}
+} // namespace
+
+bool SplitCell(const VolumeCells& cells,
+  std::int64_t c,
+  const std::function<int(std::int64_t)>& side,
+  const std::function<std::int64_t(std::int64_t, std::int64_t)>& crossing,
+  CellPieces& pieces)
+{
+  pieces = CellPieces();
+  Polygon negative, positive;
+  const std::int64_t first = cells.CellFaceOffsets[c];
+  for (std::int64_t f = first; f < cells.CellFaceOffsets[c + 1]; ++f)
+  {
+    const Polygon face(cells.FacePoints.begin() + cells.FaceOffsets[f],
+      cells.FacePoints.begin() + cells.FaceOffsets[f + 1]);
+    if (!SplitFace(face, side, crossing, negative, positive))
+    {
+      pieces = CellPieces();
+      return false;
+    }
+    if (!negative.empty())
+    {
+      pieces.Negative.push_back(negative);
+      pieces.NegativeParent.push_back(static_cast<int>(f - first));
+    }
+    if (!positive.empty())
+    {
+      pieces.Positive.push_back(positive);
+      pieces.PositiveParent.push_back(static_cast<int>(f - first));
+    }
+  }
+  // the negative piece runs the cut loop backwards, the positive one forwards
+  const Polygon loop = OpenBoundary(pieces.Negative);
+  Polygon back;
+  if (!loop.empty())
+  {
+    back.push_back(loop.front());
+    back.insert(back.end(), loop.rbegin(), loop.rend() - 1);
+  }
+  if (loop.empty() || pieces.Positive.empty() || OpenBoundary(pieces.Positive) != back)
+  {
+    pieces = CellPieces();
+    return false;
+  }
+  pieces.Negative.push_back(back);
+  pieces.NegativeParent.push_back(-1);
+  pieces.Positive.push_back(loop);
+  pieces.PositiveParent.push_back(-1);
+  return true;
+}
+} // namespace mgm

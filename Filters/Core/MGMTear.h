@@ -1,0 +1,154 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * @file MGMTear.h
+ * @brief The topological mapping of paper 4.3: a volumetric mesh that tears along the
+ * frontier between the influence areas of two particles.
+ *
+ * The influence area G_i of particle P_i is the set of points whose association (the
+ * filtered geometrical mapping, 4.1.2) holds P_i. The frontier between G_i and G_j is
+ * - well-defined, shared (Figure 4.1.a): G_i and G_j meet in a thin layer of points, each
+ *   next to both exclusive parts; the cut follows those points;
+ * - well-defined, touching (Figure 4.2.a): disjoint, but a mesh edge joins them; the cut
+ *   runs between points: the edges from G_i to G_j get a new point (4.2.b), and every cell
+ *   across is split in two (Figure 6, MGMCellSplit);
+ * - ill-defined (Figure 5): overlapping, or disjoint and not touching. It is remapped
+ *   locally with another parameter: the points of G_i u G_j go to the nearer of P_i, P_j
+ *   at rest (the geometric flood with one particle kept, restricted to the two), which
+ *   gives a touching or shared frontier when the union is connected; else no tear.
+ * Then the faces between the two sides are unsewn (MGMUnsew), and each side keeps only its
+ * own particle: the points on P_i's side lose P_j and those on P_j's side lose P_i; new
+ * points take the particles of the edge end on their side (the local re-flood that cannot
+ * cross the cut). Everything is local: the work visits G_i, G_j and their cells only.
+ */
+#ifndef MGMTear_h
+#define MGMTear_h
+
+#include "MGMCellGraph.h"
+#include "MGMUnsew.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace mgm
+{
+enum class Frontier
+{
+  NoCells = 0,    ///< one of the particles drives no point
+  Shared = 1,     ///< well-defined, through shared points (Figure 4.1)
+  Touching = 2,   ///< well-defined, between points (Figure 4.2)
+  Remapped = 3,   ///< ill-defined (Figure 5), made well-defined by the local remap
+  IllDefined = 4, ///< ill-defined even after the remap: not torn
+};
+const char* FrontierName(Frontier frontier);
+
+struct TearResult
+{
+  Frontier Type = Frontier::NoCells;
+  std::vector<std::int64_t> SourceCells;   ///< original cells split or unsewn, ascending
+  std::size_t SplitCells = 0;              ///< cells cut in two
+  std::size_t Inserted = 0;                ///< points inserted on edges
+  std::size_t FrontierPoints = 0;          ///< points of the unsewn faces
+  std::size_t Duplicated = 0;              ///< copies made by the unsewing
+  std::vector<std::int64_t> ChangedPoints; ///< points whose particles changed (new included)
+};
+
+/// A mesh of volumes with, for every point, its rest position and its particles.
+class TearingMesh
+{
+public:
+  /// `ids` / `weights` (may be null): `width` particle indices (and weights) per point,
+  /// -1 padded. `numberOfParticles` bounds the indices.
+  TearingMesh(const VolumeCells& cells,
+    const double* restPoints,
+    const std::int64_t* ids,
+    const double* weights,
+    int width,
+    std::size_t numberOfParticles);
+
+  /// Tear along the frontier between particles pi and pj (indices), at rest positions
+  /// `restParticles` (xyz per particle).
+  TearResult Tear(std::int64_t pi, std::int64_t pj, const double* restParticles);
+
+  std::size_t NumberOfPoints() const { return this->Cells.NumberOfPoints; }
+  /// Every cell ever made; the live ones have Alive[c] != 0 (a split cell dies).
+  VolumeCells Cells;
+  std::vector<char> Alive;
+  std::vector<std::int64_t> SourceCell;  ///< the original cell each cell comes from
+  std::vector<std::int64_t> SourcePoint; ///< the original point, -1 for inserted points
+  std::vector<double> Rest;              ///< xyz at rest per point
+  std::vector<std::int64_t> Ids;         ///< Width per point
+  std::vector<double> Weights;           ///< Width per point
+  int Width = 0;
+  std::vector<char> Changed;   ///< the point's particles are not its source point's
+  std::vector<char> FaceCrack; ///< per face of Cells: a face of a tear
+
+  /// Points sharing an edge with v (sides of the faces around it), ascending.
+  std::vector<std::int64_t> EdgeNeighbours(std::int64_t v) const;
+
+private:
+  PointStars Stars;
+  std::vector<std::vector<std::int64_t>> Areas; ///< points of each particle
+  void SetParticles(std::int64_t point, const std::int64_t* ids, const double* weights);
+};
+
+/// The pieces of the live cells through shared faces (a label per cell, -1 for dead
+/// ones), and the faces of live cells that no other live cell shares (cell-face indices
+/// into Cells), in one pass.
+void FaceConnectivity(const TearingMesh& mesh,
+  std::vector<std::int64_t>& fragments,
+  std::int64_t& numberOfFragments,
+  std::vector<std::int64_t>& boundaryFaces);
+
+enum class EventKind
+{
+  ParticleElongation = 0,
+  ParticleCompression = 1,
+  EdgeElongation = 2,
+  EdgeCompression = 3,
+  BrokenLink = 4,
+};
+
+/// An event of 4.3: a measure past a threshold, or a link the motion model broke.
+struct TearEvent
+{
+  EventKind Kind = EventKind::ParticleElongation;
+  std::int64_t A = -1, B = -1;   ///< particles (indices), or the edge's points
+  std::int64_t Pi = -1, Pj = -1; ///< the particles whose frontier tears
+  double Ratio = 1.0;            ///< length / rest length (broken links: 0)
+  double Severity = 0.0;         ///< how far past its threshold; the order of handling
+};
+
+/// Pairs of particles whose influence areas meet or touch: the best particles of the two
+/// ends of each mesh edge, and the first two particles of each point. With rest lengths.
+struct ParticlePair
+{
+  std::int64_t A, B;
+  double RestLength;
+};
+std::vector<ParticlePair> NeighbourPairs(const TearingMesh& mesh, const double* restParticles);
+
+/**
+ * Elongation (length / rest length > elongation) and compression (< compression) of the
+ * pairs for the particles at `current`; thresholds <= 0 are off. Pairs of zero rest
+ * length are skipped (counted in `skipped`).
+ */
+void ParticleEvents(const std::vector<ParticlePair>& pairs,
+  const double* current,
+  double elongation,
+  double compression,
+  std::vector<TearEvent>& events,
+  std::size_t& skipped);
+
+/// The same on the edges of the live cells, for the points at `current`; the event's
+/// particles are the first of each end that the other end lacks (none: not listed).
+void EdgeEvents(const TearingMesh& mesh,
+  const double* current,
+  double elongation,
+  double compression,
+  std::vector<TearEvent>& events);
+
+/// Most severe first; ties by kind, then A, then B (deterministic).
+void SortEvents(std::vector<TearEvent>& events);
+} // namespace mgm
+
+#endif

@@ -1,0 +1,308 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Tearing (paper 4.3): a frontier between points splits the cells across it (Figure 4.2,
+// Figure 6), one through shared points only unsews (Figure 4.1); volumes are kept, no
+// piece is inverted, the copies are the frontier's points, each side keeps its particle;
+// an inner frontier leaves an inner crack; ill-defined frontiers are remapped or refused.
+#include "MGMGeometry.h"
+#include "MGMTear.h"
+#include "MGMTestUtilities.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+namespace
+{
+struct Scene
+{
+  mgm::VolumeCells Cells;
+  std::vector<double> Points;
+  std::vector<double> Particles;
+  std::vector<std::int64_t> Ids; // Width per point
+  int Width = 1;
+};
+
+/// A box mesh with its points jittered (seeded), and the association of each point to its
+/// nearest particle; points within `tie` of equidistant get both of the two nearest.
+Scene MakeScene(int nx,
+  int ny,
+  int nz,
+  bool tetrahedra,
+  std::vector<double> particles,
+  std::mt19937& rng,
+  double jitter,
+  double tie)
+{
+  Scene s;
+  s.Cells = mgm::test::Box(nx, ny, nz, tetrahedra);
+  s.Particles = std::move(particles);
+  s.Width = 2;
+  std::uniform_real_distribution<double> u(-jitter, jitter);
+  for (std::size_t id = 0; id < s.Cells.NumberOfPoints; ++id)
+  {
+    const int g[3] = { static_cast<int>(id % (nx + 1)),
+      static_cast<int>((id / (nx + 1)) % (ny + 1)),
+      static_cast<int>(id / ((nx + 1) * (ny + 1))) };
+    const int n[3] = { nx, ny, nz };
+    for (int k = 0; k < 3; ++k)
+    {
+      const bool inner = g[k] > 0 && g[k] < n[k];
+      s.Points.push_back(g[k] + (inner ? u(rng) : 0.0));
+    }
+  }
+  const std::size_t np = s.Particles.size() / 3;
+  for (std::size_t v = 0; v < s.Cells.NumberOfPoints; ++v)
+  {
+    std::vector<std::pair<double, std::int64_t>> d;
+    for (std::size_t p = 0; p < np; ++p)
+    {
+      d.emplace_back(mgm::Distance(&s.Points[3 * v], &s.Particles[3 * p]), p);
+    }
+    std::sort(d.begin(), d.end());
+    s.Ids.push_back(d[0].second);
+    s.Ids.push_back(np > 1 && d[1].first - d[0].first < tie ? d[1].second : -1);
+  }
+  return s;
+}
+
+double SignedVolume(const mgm::TearingMesh& mesh, std::size_t c)
+{
+  const mgm::VolumeCells& cells = mesh.Cells;
+  const double* apex = &mesh.Rest[3 * cells.CellPoints(c)[0]];
+  double total = 0;
+  for (std::int64_t f = cells.CellFaceOffsets[c]; f < cells.CellFaceOffsets[c + 1]; ++f)
+  {
+    const std::int64_t b = cells.FaceOffsets[f], e = cells.FaceOffsets[f + 1];
+    const double* p0 = &mesh.Rest[3 * cells.FacePoints[b]];
+    for (std::int64_t i = b + 1; i + 1 < e; ++i)
+    {
+      const double* p1 = &mesh.Rest[3 * cells.FacePoints[i]];
+      const double* p2 = &mesh.Rest[3 * cells.FacePoints[i + 1]];
+      double a[3], u[3], v[3];
+      for (int k = 0; k < 3; ++k)
+      {
+        a[k] = p0[k] - apex[k];
+        u[k] = p1[k] - apex[k];
+        v[k] = p2[k] - apex[k];
+      }
+      total += (a[0] * (u[1] * v[2] - u[2] * v[1]) - a[1] * (u[0] * v[2] - u[2] * v[0]) +
+                 a[2] * (u[0] * v[1] - u[1] * v[0])) /
+               6.0;
+    }
+  }
+  return total;
+}
+
+double TotalVolume(const mgm::TearingMesh& mesh)
+{
+  double total = 0;
+  for (std::size_t c = 0; c < mesh.Cells.NumberOfCells(); ++c)
+  {
+    total += mesh.Alive[c] ? SignedVolume(mesh, c) : 0.0;
+  }
+  return total;
+}
+
+/// The properties every tear must keep (issue 5): volume, orientation, no unused point.
+void CheckInvariants(const mgm::TearingMesh& mesh, double restVolume, double sign)
+{
+  EXPECT_NEAR(TotalVolume(mesh), restVolume, 1e-12 * std::fabs(restVolume));
+  std::vector<char> used(mesh.NumberOfPoints(), 0);
+  std::size_t inverted = 0;
+  for (std::size_t c = 0; c < mesh.Cells.NumberOfCells(); ++c)
+  {
+    if (!mesh.Alive[c])
+      continue;
+    const bool bad = !(sign * SignedVolume(mesh, c) > 1e-9);
+    inverted += bad;
+    if (bad)
+      std::cout << "cell " << c << " of source " << mesh.SourceCell[c] << ": volume "
+                << SignedVolume(mesh, c) << ", "
+                << mesh.Cells.CellFaceOffsets[c + 1] - mesh.Cells.CellFaceOffsets[c] << " faces"
+                << std::endl;
+    for (std::int64_t v : mesh.Cells.CellPoints(c))
+      used[v] = 1;
+  }
+  EXPECT_EQ(inverted, 0u) << "pieces inverted or of zero volume";
+  EXPECT_EQ(std::count(used.begin(), used.end(), 0), 0) << "points used by no cell";
+}
+
+std::int64_t Fragments(const mgm::TearingMesh& mesh)
+{
+  std::vector<std::int64_t> labels, boundary;
+  std::int64_t n = 0;
+  mgm::FaceConnectivity(mesh, labels, n, boundary);
+  return n;
+}
+
+bool HasParticle(const mgm::TearingMesh& mesh, std::int64_t v, std::int64_t p)
+{
+  const auto* ids = &mesh.Ids[v * mesh.Width];
+  return std::find(ids, ids + mesh.Width, p) != ids + mesh.Width;
+}
+
+class Tear : public ::testing::TestWithParam<bool> // tetrahedra or hexahedra
+{
+};
+} // namespace
+
+TEST_P(Tear, BetweenPointsSplitsTheCellsAcrossAndCutsTheBeam)
+{
+  std::mt19937 rng(mgm::test::Seed(20261213));
+  for (int trial = 0; trial < 8; ++trial)
+  {
+    // two particles at the beam's ends, a little off its axis: an oblique frontier
+    std::uniform_real_distribution<double> u(-0.6, 0.6);
+    Scene s = MakeScene(7,
+      3,
+      3,
+      GetParam(),
+      { 0.0, 1.5 + u(rng), 1.5 + u(rng), 7.0 + u(rng), 1.5 + u(rng), 1.5 + u(rng) },
+      rng,
+      GetParam() && trial > 0 ? 0.2 : 0.0,
+      0.0); // hexahedra keep planar faces
+    mgm::TearingMesh mesh(s.Cells, s.Points.data(), s.Ids.data(), nullptr, s.Width, 2);
+    const double volume = TotalVolume(mesh);
+    const mgm::TearResult r = mesh.Tear(0, 1, s.Particles.data());
+    ASSERT_EQ(r.Type, mgm::Frontier::Touching) << "trial " << trial;
+    EXPECT_GT(r.SplitCells, 0u);
+    EXPECT_GT(r.Inserted, 0u);
+    CheckInvariants(mesh, volume, volume > 0 ? 1.0 : -1.0);
+    EXPECT_EQ(Fragments(mesh), 2) << "trial " << trial;
+    // a cut across the beam: every point of the cut is duplicated once
+    EXPECT_EQ(r.Duplicated, r.FrontierPoints);
+    // each side moves by its own particle only
+    std::vector<std::int64_t> labels, boundary;
+    std::int64_t n = 0;
+    mgm::FaceConnectivity(mesh, labels, n, boundary);
+    for (std::size_t c = 0; c < mesh.Cells.NumberOfCells(); ++c)
+    {
+      if (!mesh.Alive[c])
+        continue;
+      for (std::int64_t v : mesh.Cells.CellPoints(c))
+      {
+        const std::int64_t other = HasParticle(mesh, v, 0) ? 1 : 0;
+        EXPECT_FALSE(HasParticle(mesh, v, other)) << "point " << v << " on both sides";
+      }
+    }
+  }
+}
+
+TEST_P(Tear, ThroughSharedPointsOnlyUnsews)
+{
+  mgm::test::Seed(0);
+  std::mt19937 rng(0);
+  // particles symmetric about x = 3: the points of that plane are shared (Figure 4.1)
+  Scene s = MakeScene(6, 2, 2, GetParam(), { 0.0, 1.0, 1.0, 6.0, 1.0, 1.0 }, rng, 0.0, 1e-9);
+  mgm::TearingMesh mesh(s.Cells, s.Points.data(), s.Ids.data(), nullptr, s.Width, 2);
+  const double volume = TotalVolume(mesh);
+  const mgm::TearResult r = mesh.Tear(0, 1, s.Particles.data());
+  EXPECT_EQ(r.Type, mgm::Frontier::Shared);
+  EXPECT_EQ(r.SplitCells, 0u);
+  EXPECT_EQ(r.Inserted, 0u);
+  EXPECT_EQ(r.FrontierPoints, 9u); // the 3 x 3 points of the plane
+  EXPECT_EQ(r.Duplicated, 9u);
+  CheckInvariants(mesh, volume, volume > 0 ? 1.0 : -1.0);
+  EXPECT_EQ(Fragments(mesh), 2);
+}
+
+TEST_P(Tear, AnInnerFrontierLeavesAnInnerCrack)
+{
+  mgm::test::Seed(0);
+  std::mt19937 rng(0);
+  // a 3 x 3 x 3 lattice of particles; tear the centre from its +x neighbour only
+  std::vector<double> particles;
+  for (int k = 0; k < 3; ++k)
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < 3; ++i)
+        for (double c : { 1.5 + 3 * i + 0.1, 1.5 + 3 * j + 0.05, 1.5 + 3 * k + 0.02 })
+          particles.push_back(c);
+  Scene s = MakeScene(9, 9, 9, GetParam(), particles, rng, 0.0, 0.0);
+  mgm::TearingMesh mesh(s.Cells, s.Points.data(), s.Ids.data(), nullptr, s.Width, 27);
+  const double volume = TotalVolume(mesh);
+  std::vector<std::int64_t> labels, boundary;
+  std::int64_t n = 0;
+  mgm::FaceConnectivity(mesh, labels, n, boundary);
+  const std::size_t outer = boundary.size();
+  const mgm::TearResult r = mesh.Tear(13, 14, s.Particles.data());
+  EXPECT_NE(r.Type, mgm::Frontier::IllDefined);
+  CheckInvariants(mesh, volume, volume > 0 ? 1.0 : -1.0);
+  mgm::FaceConnectivity(mesh, labels, n, boundary);
+  EXPECT_EQ(n, 1) << "an inner crack does not split the mesh";
+  std::size_t crack = 0;
+  for (std::int64_t f : boundary)
+    crack += mesh.FaceCrack[f];
+  EXPECT_GT(crack, 0u);
+  EXPECT_GT(boundary.size(), outer) << "the crack faces bound the volume";
+  EXPECT_LT(r.Duplicated, r.FrontierPoints) << "the crack's rim stays sewn";
+}
+
+TEST_P(Tear, IllDefinedFrontiersAreRemappedOrRefused)
+{
+  mgm::test::Seed(0);
+  std::mt19937 rng(0);
+  // overlapping areas (Figure 5.1): every point of the middle third has both particles
+  Scene s = MakeScene(6, 2, 2, GetParam(), { 0.0, 1.0, 1.0, 6.0, 1.0, 1.0 }, rng, 0.0, 2.5);
+  mgm::TearingMesh overlapping(s.Cells, s.Points.data(), s.Ids.data(), nullptr, s.Width, 2);
+  const double volume = TotalVolume(overlapping);
+  const mgm::TearResult r = overlapping.Tear(0, 1, s.Particles.data());
+  EXPECT_EQ(r.Type, mgm::Frontier::Remapped);
+  CheckInvariants(overlapping, volume, volume > 0 ? 1.0 : -1.0);
+  EXPECT_EQ(Fragments(overlapping), 2);
+  // disjoint and not touching (Figure 5.2): a third particle's area lies between
+  Scene t =
+    MakeScene(6, 2, 2, GetParam(), { 0.0, 1.0, 1.0, 6.0, 1.0, 1.0, 3.0, 1.0, 1.0 }, rng, 0.0, 0.0);
+  mgm::TearingMesh apart(t.Cells, t.Points.data(), t.Ids.data(), nullptr, t.Width, 3);
+  const std::size_t points = apart.NumberOfPoints();
+  EXPECT_EQ(apart.Tear(0, 1, t.Particles.data()).Type, mgm::Frontier::IllDefined);
+  EXPECT_EQ(apart.NumberOfPoints(), points);
+  EXPECT_EQ(Fragments(apart), 1);
+  // a particle that drives no point
+  EXPECT_EQ(apart.Tear(0, 0, t.Particles.data()).Type, mgm::Frontier::NoCells);
+}
+
+TEST_P(Tear, TheSameTearsGiveTheSameMesh)
+{
+  const std::uint32_t seed = mgm::test::Seed(7);
+  auto run = [&]()
+  {
+    std::mt19937 rng(seed);
+    const auto particles = mgm::test::RandomPoints(12, rng, 0.5, 5.5);
+    Scene s = MakeScene(6, 6, 6, GetParam(), particles, rng, GetParam() ? 0.2 : 0.0, 0.0);
+    mgm::TearingMesh mesh(s.Cells, s.Points.data(), s.Ids.data(), nullptr, s.Width, 12);
+    const double volume = TotalVolume(mesh);
+    for (const auto& pair : mgm::NeighbourPairs(mesh, s.Particles.data()))
+      if ((pair.A + pair.B) % 3 == 0)
+        mesh.Tear(pair.A, pair.B, s.Particles.data());
+    CheckInvariants(mesh, volume, volume > 0 ? 1.0 : -1.0);
+    return mesh;
+  };
+  const mgm::TearingMesh a = run(), b = run();
+  EXPECT_GT(a.NumberOfPoints(), 343u);
+  EXPECT_EQ(a.Cells.FacePoints, b.Cells.FacePoints);
+  EXPECT_EQ(a.Rest, b.Rest);
+  EXPECT_EQ(a.Ids, b.Ids);
+}
+
+INSTANTIATE_TEST_SUITE_P(HexahedraAndTetrahedra,
+  Tear,
+  ::testing::Values(false, true),
+  [](const ::testing::TestParamInfo<bool>& info)
+  { return info.param ? "Tetrahedra" : "Hexahedra"; });
+
+TEST(TearEvents, ElongationCompressionAndOrder)
+{
+  const std::vector<mgm::ParticlePair> pairs{ { 0, 1, 1.0 }, { 1, 2, 1.0 }, { 0, 2, 0.0 } };
+  const double current[] = { 0, 0, 0, 3, 0, 0, 3, 0, 0 }; // 0-1 stretched 3x, 1-2 crushed to 0
+  std::vector<mgm::TearEvent> events;
+  std::size_t skipped = 0;
+  mgm::ParticleEvents(pairs, current, 2.0, 0.5, events, skipped);
+  mgm::SortEvents(events);
+  ASSERT_EQ(events.size(), 2u);
+  EXPECT_EQ(skipped, 1u);
+  EXPECT_EQ(events[0].Kind, mgm::EventKind::ParticleCompression); // zero length: the worst
+  EXPECT_EQ(events[0].Ratio, 0.0);
+  EXPECT_EQ(events[1].Kind, mgm::EventKind::ParticleElongation);
+  EXPECT_DOUBLE_EQ(events[1].Ratio, 3.0);
+}
