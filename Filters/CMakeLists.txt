@@ -37,6 +37,7 @@ vtk_module_add_module(MGM::Filters
     vtkMGMParticleReader
     vtkMGMParticleWriter
     vtkMGMShiftedLogKernel
+    vtkMGMTear
     vtkMGMTetrahedralize
     vtkMGMThinPlateSplineKernel
   SOURCES vtkMGMMeshTopology.cxx vtkMGMPipelineHelpers.cxx

@@ -115,6 +115,16 @@ bool PiecesKeepOrientation(const VolumeCells& cells,
 }
 } // namespace
 
+double CellVolume(const VolumeCells& cells, std::size_t c, const double* points)
+{
+  std::vector<std::vector<std::int64_t>> faces;
+  for (std::int64_t f = cells.CellFaceOffsets[c]; f < cells.CellFaceOffsets[c + 1]; ++f)
+  {
+    faces.push_back(FacePoints(cells, f));
+  }
+  return PolyhedronVolume(faces, [&](std::int64_t id) { return points + 3 * id; });
+}
+
 const char* FrontierName(Frontier frontier)
 {
   switch (frontier)
@@ -253,11 +263,15 @@ TearResult TearingMesh::Tear(std::int64_t pi, std::int64_t pj, const double* res
     return di - dj;
   };
   // where the plane between the particles crosses edge a (-1) b (+1), off its ends
-  auto crossingPoint = [&](std::int64_t a, std::int64_t b)
+  auto crossingParameter = [&](std::int64_t a, std::int64_t b)
   {
     const double fa = bisector(&this->Rest[3 * a]), fb = bisector(&this->Rest[3 * b]);
-    double t = fa < 0.0 && fb > 0.0 ? fa / (fa - fb) : 0.5;
-    t = std::min(0.9, std::max(0.1, t));
+    const double t = fa < 0.0 && fb > 0.0 ? fa / (fa - fb) : 0.5;
+    return std::min(0.9, std::max(0.1, t));
+  };
+  auto crossingPoint = [&](std::int64_t a, std::int64_t b)
+  {
+    const double t = crossingParameter(a, b);
     std::array<double, 3> x;
     for (int k = 0; k < 3; ++k)
     {
@@ -541,6 +555,7 @@ TearResult TearingMesh::Tear(std::int64_t pi, std::int64_t pj, const double* res
     }
     realId[temporary] = id;
     ends[id] = { a, b };
+    this->Inserted[id] = { a, b, crossingParameter(a, b) };
     side[id] = 0;
     ++result.Inserted;
   }
@@ -666,9 +681,15 @@ TearResult TearingMesh::Tear(std::int64_t pi, std::int64_t pj, const double* res
     {
       ends[copy.first] = ends[v];
     }
+    const auto inserted = this->Inserted.find(v);
+    if (inserted != this->Inserted.end())
+    {
+      this->Inserted[copy.first] = inserted->second;
+    }
     side[copy.first] = 0;
   }
   result.Duplicated = copies.size();
+  result.Copies = copies;
 
   // Each side keeps its own particle (the local re-flood that cannot cross the cut).
   const auto width = static_cast<std::size_t>(this->Width);

@@ -27,6 +27,7 @@
 #include "MGMUnsew.h"
 
 #include <cstdint>
+#include <map>
 #include <vector>
 
 namespace mgm
@@ -50,7 +51,12 @@ struct TearResult
   std::size_t FrontierPoints = 0;          ///< points of the unsewn faces
   std::size_t Duplicated = 0;              ///< copies made by the unsewing
   std::vector<std::int64_t> ChangedPoints; ///< points whose particles changed (new included)
+  std::vector<std::pair<std::int64_t, std::int64_t>> Copies; ///< (copy, point) of the unsewing
 };
+
+/// Signed volume of cell c at `points` (faces fanned from one point): positive when the
+/// faces turn outwards (counterclockwise seen from outside).
+double CellVolume(const VolumeCells& cells, std::size_t c, const double* points);
 
 /// A mesh of volumes with, for every point, its rest position and its particles.
 class TearingMesh
@@ -81,6 +87,13 @@ public:
   int Width = 0;
   std::vector<char> Changed;   ///< the point's particles are not its source point's
   std::vector<char> FaceCrack; ///< per face of Cells: a face of a tear
+  /// Points inserted on edges (and their copies): x = (1 - T) x_A + T x_B at rest.
+  struct EdgePoint
+  {
+    std::int64_t A, B;
+    double T;
+  };
+  std::map<std::int64_t, EdgePoint> Inserted;
 
   /// Points sharing an edge with v (sides of the faces around it), ascending.
   std::vector<std::int64_t> EdgeNeighbours(std::int64_t v) const;

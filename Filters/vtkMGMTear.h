@@ -1,0 +1,129 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * @class   vtkMGMTear
+ * @brief   Topological mapping: the mesh tears, splits and fractures where the motion
+ *          says so (paper 4.3).
+ *
+ * At every time step, in order, the filter looks for events:
+ *  - particle events: a pair of particles whose influence areas meet or touch, stretched
+ *    beyond ElongationThreshold (length / rest length) or compressed under
+ *    CompressionThreshold;
+ *  - edge events: the same measures on the edges of the deformed mesh (the event's
+ *    particles are the first ones that each end of the edge has and the other lacks);
+ *  - broken links: the `BrokenLinks` field array of the particles (particle A, particle
+ *    B, time of the break), as vtkMGMMassInteractionSource writes it.
+ * Each event names the frontier between the two particles' influence areas, which is
+ * classified (well-defined through shared points or between points; ill-defined,
+ * remapped locally to the nearer of the two particles at rest) and torn: cells across it
+ * are split in two (through edges only or through vertices, Figure 6), the faces between
+ * the two sides unsewn (Figure 4), and each side keeps only its own particle, so from then
+ * on it moves with its side. Tears persist: the state is carried from one time step to the
+ * next; asking for an earlier time recomputes from the first step, so scrubbing time gives
+ * the same output for the same time, and any parameter change upstream or here starts
+ * again. At most MaximumTearsPerStep events tear per time step (most severe first; the
+ * others wait for the next steps, with a warning).
+ *
+ * Points whose particles changed are moved by the same motion function as vtkMGMMotionMap
+ * (which records it in its output, `MGM_MotionParameters`); the other points keep the
+ * motion map's positions.
+ *
+ * Port 0: the output of vtkMGMMotionMap. Port 1: the particles (the same temporal source).
+ *
+ * Output 0: the torn mesh (volumetric cells; pieces of split cells are tetrahedra or
+ * polyhedra) with the input's arrays, the updated association (`MGM_ParticleIds` /
+ * `MGM_Weights`, or the flood's), `MGM_Displacement`, `MGM_SourcePointId` (the input point
+ * each point copies; -1 for points inserted on edges), cell data `MGM_SourceCellId` and
+ * `MGM_Fragment` (pieces connected through faces), field data `MGM_TearEvents` (one tuple
+ * per event handled: time, kind, A, B, particle i, particle j, ratio, frontier type, cells
+ * split, points inserted, points duplicated) and `MGM_TearEventCells` (event index, input
+ * cell id of every cell it touched).
+ * Output 1: the surface of every fragment (polygons), crack faces included and marked by
+ * cell data `MGM_CrackFace`, with `MGM_Fragment`: what renders inner fractures.
+ *
+ * @sa vtkMGMMotionMap vtkMGMMassInteractionSource
+ */
+#ifndef vtkMGMTear_h
+#define vtkMGMTear_h
+
+#include "MGMFiltersModule.h" // for export macro
+#include "vtkUnstructuredGridAlgorithm.h"
+
+#include <memory> // for std::unique_ptr
+
+class MGMFILTERS_EXPORT vtkMGMTear : public vtkUnstructuredGridAlgorithm
+{
+public:
+  static vtkMGMTear* New();
+  vtkTypeMacro(vtkMGMTear, vtkUnstructuredGridAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// Measure particle pairs against their rest distance. Default on.
+  vtkSetMacro(ParticleEvents, bool);
+  vtkGetMacro(ParticleEvents, bool);
+  vtkBooleanMacro(ParticleEvents, bool);
+  ///@}
+
+  ///@{
+  /// Measure the edges of the deformed mesh against their rest length. Default off.
+  vtkSetMacro(EdgeEvents, bool);
+  vtkGetMacro(EdgeEvents, bool);
+  vtkBooleanMacro(EdgeEvents, bool);
+  ///@}
+
+  ///@{
+  /// Tear where the motion model broke a link (`BrokenLinks` field array). Default on.
+  vtkSetMacro(BrokenLinkEvents, bool);
+  vtkGetMacro(BrokenLinkEvents, bool);
+  vtkBooleanMacro(BrokenLinkEvents, bool);
+  ///@}
+
+  ///@{
+  /// Length / rest length above which a pair or an edge tears; 0 turns elongation off.
+  /// Default 1.5.
+  vtkSetClampMacro(ElongationThreshold, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(ElongationThreshold, double);
+  ///@}
+
+  ///@{
+  /// Length / rest length below which a pair or an edge tears (crushing), in [0, 1];
+  /// 0 turns compression off (default).
+  vtkSetClampMacro(CompressionThreshold, double, 0.0, 1.0);
+  vtkGetMacro(CompressionThreshold, double);
+  ///@}
+
+  ///@{
+  /// Events torn per time step at most, the most severe first. Default 100.
+  vtkSetClampMacro(MaximumTearsPerStep, int, 0, VTK_INT_MAX);
+  vtkGetMacro(MaximumTearsPerStep, int);
+  ///@}
+
+  /// Connect the particles (port 1). Same as SetInputConnection(1, output).
+  void SetSourceConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
+
+protected:
+  vtkMGMTear();
+  ~vtkMGMTear() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  bool ParticleEvents = true;
+  bool EdgeEvents = false;
+  bool BrokenLinkEvents = true;
+  double ElongationThreshold = 1.5;
+  double CompressionThreshold = 0.0;
+  int MaximumTearsPerStep = 100;
+
+private:
+  struct State;
+  std::unique_ptr<State> Torn;
+  int Passes = 0;
+  vtkMGMTear(const vtkMGMTear&) = delete;
+  void operator=(const vtkMGMTear&) = delete;
+};
+
+#endif
