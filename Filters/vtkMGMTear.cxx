@@ -356,6 +356,7 @@ void vtkMGMTear::State::Reset(vtkUnstructuredGrid* input,
   const std::vector<double>& moved)
 {
   this->Mesh.reset();
+  this->LastIndex = -1;
   this->Rest = rest;
   this->RestIndex = rest.IndexOfId();
   this->Motion = motion;
@@ -761,7 +762,7 @@ void vtkMGMTear::State::BuildCells(vtkUnstructuredGrid* input)
       this->Faces->InsertNextValue(e - b);
       for (std::int64_t i = 0; i < e - b; ++i)
       {
-        this->Faces->InsertNextValue(cells.FacePoints[outward ? b + i : e - 1 - i]);
+        this->Faces->InsertNextValue(cells.FacePoints[outward || i == 0 ? b + i : e - i]);
       }
     }
   }

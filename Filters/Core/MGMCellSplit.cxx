@@ -188,10 +188,15 @@ bool SplitCell(const VolumeCells& cells,
     pieces = CellPieces();
     return false;
   }
-  pieces.Negative.push_back(back);
-  pieces.NegativeParent.push_back(-1);
-  pieces.Positive.push_back(loop);
-  pieces.PositiveParent.push_back(-1);
+  // the cut, fanned into triangles from its smallest point: the same surface for both
+  // pieces (and for any reader) even where the cut points are not coplanar
+  for (std::size_t k = 1; k + 1 < loop.size(); ++k)
+  {
+    pieces.Negative.push_back({ loop[0], loop[k + 1], loop[k] });
+    pieces.NegativeParent.push_back(-1);
+    pieces.Positive.push_back({ loop[0], loop[k], loop[k + 1] });
+    pieces.PositiveParent.push_back(-1);
+  }
   return true;
 }
 } // namespace mgm

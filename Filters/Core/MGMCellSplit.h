@@ -9,8 +9,8 @@
  * is cut at a new point (Figure 4.2.b), so the separation goes through edges only or also
  * through the 0 points (Figure 6.2). Every face is split along the chord between its two 0
  * points that separate its -1 and +1 runs; the pieces' open boundaries close on one cut
- * polygon, listed from its smallest point id in both pieces (opposite orientations), so
- * that the two pieces' volumes add up to the cell's.
+ * polygon, fanned into triangles from its smallest point id in both pieces (opposite
+ * orientations), so that the two pieces' volumes add up to the cell's.
  */
 #ifndef MGMCellSplit_h
 #define MGMCellSplit_h
@@ -25,7 +25,7 @@ namespace mgm
 {
 struct CellPieces
 {
-  /// Faces of each piece (points in order), the cut polygon last.
+  /// Faces of each piece (points in order), the cut last (a fan of triangles).
   std::vector<std::vector<std::int64_t>> Negative, Positive;
   /// For every face of a piece: the cell's face it lies in (local index), -1 for the cut.
   std::vector<int> NegativeParent, PositiveParent;

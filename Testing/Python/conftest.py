@@ -11,7 +11,11 @@ import numpy
 import pytest
 from vtkmodules.util import numpy_support
 from vtkmodules.util.misc import calldata_type
+from vtkmodules.util.vtkAlgorithm import VTKPythonAlgorithmBase
 from vtkmodules.util.vtkConstants import VTK_STRING
+from vtkmodules.vtkCommonCore import vtkPoints
+from vtkmodules.vtkCommonDataModel import vtkPolyData
+from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline
 from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
 
 import mgm
@@ -130,3 +134,40 @@ def nearest(points, particles, k):
     d = numpy.linalg.norm(points[:, None, :] - particles[None, :, :], axis=2)
     order = numpy.argsort(d, axis=1, kind="stable")[:, :k]
     return order, numpy.take_along_axis(d, order, axis=1)
+
+
+class Motion(VTKPythonAlgorithmBase):
+    """A temporal particle source from arrays: positions[f] (n x 3) at times[f], with
+    ParticleId, and optional broken links [(a, b, time)] as the `BrokenLinks` field array."""
+
+    def __init__(self, times, positions, ids=None, broken_links=()):
+        VTKPythonAlgorithmBase.__init__(self, nInputPorts=0, nOutputPorts=1, outputType="vtkPolyData")
+        self.times = [float(t) for t in times]
+        self.positions = [numpy.asarray(p, dtype=float) for p in positions]
+        self.ids = numpy.arange(len(self.positions[0])) if ids is None else numpy.asarray(ids)
+        self.broken_links = [tuple(map(float, link)) for link in broken_links]
+
+    def RequestInformation(self, request, inInfo, outInfo):
+        info = outInfo.GetInformationObject(0)
+        info.Set(vtkStreamingDemandDrivenPipeline.TIME_STEPS(), self.times, len(self.times))
+        info.Set(vtkStreamingDemandDrivenPipeline.TIME_RANGE(), [self.times[0], self.times[-1]], 2)
+        return 1
+
+    def RequestData(self, request, inInfo, outInfo):
+        info = outInfo.GetInformationObject(0)
+        t = info.Get(vtkStreamingDemandDrivenPipeline.UPDATE_TIME_STEP()) if info.Has(
+            vtkStreamingDemandDrivenPipeline.UPDATE_TIME_STEP()) else self.times[0]
+        frame = max(i for i, s in enumerate(self.times) if s <= t + 1e-12) if t >= self.times[0] else 0
+        output = vtkPolyData.GetData(outInfo)
+        points = vtkPoints()
+        points.SetData(numpy_support.numpy_to_vtk(self.positions[frame], deep=1))
+        output.SetPoints(points)
+        ids = numpy_support.numpy_to_vtkIdTypeArray(self.ids.astype(numpy.int64), deep=1)
+        ids.SetName("ParticleId")
+        output.GetPointData().AddArray(ids)
+        links = [link for link in self.broken_links if link[2] <= self.times[frame]]
+        array = numpy_support.numpy_to_vtk(numpy.array(links, dtype=float).reshape(-1, 3), deep=1)
+        array.SetName("BrokenLinks")
+        output.GetFieldData().AddArray(array)
+        output.GetInformation().Set(output.DATA_TIME_STEP(), self.times[frame])
+        return 1

@@ -1,0 +1,328 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""vtkMGMTear (paper 4.3): the mesh tears where the motion says so, and stays torn.
+
+Checked against independent computations: cell volumes from the faces (numpy), VTK's
+vtkConnectivityFilter for the fragments, the crack faces of the fragment surfaces for
+the duplicated points, the rest shape for the copies; scrubbing, parameters and thread
+counts for the state over time; the bad inputs of issue 5.
+"""
+import os
+import subprocess
+import sys
+
+import numpy
+import pytest
+from conftest import Chain, Errors, Motion, point_array, points_of, read_mesh
+from meshes import mesh_of
+from vtkmodules.util import numpy_support
+from vtkmodules.vtkCommonCore import vtkIdList
+from vtkmodules.vtkCommonDataModel import (VTK_HEXAHEDRON, VTK_POLYHEDRON, VTK_PYRAMID, VTK_TETRA, VTK_WEDGE)
+from vtkmodules.vtkCommonExecutionModel import vtkTrivialProducer
+from vtkmodules.vtkFiltersCore import vtkAppendFilter, vtkConnectivityFilter
+
+import mgm
+
+
+def producer(grid):
+    p = vtkTrivialProducer()
+    p.SetOutput(grid)
+    return p
+
+
+def tear_of(chain, particles, **settings):
+    tear = mgm.vtkMGMTear()
+    tear.SetInputConnection(chain.motion.GetOutputPort())
+    tear.SetSourceConnection(particles.GetOutputPort())
+    for name, value in settings.items():
+        getattr(tear, "Set" + name)(value)
+    return tear
+
+
+def at(tear, time):
+    tear.UpdateTimeStep(time)
+    return tear.GetOutput(), tear.GetOutputDataObject(1)
+
+
+def cell_faces(grid, c):
+    if grid.GetCellType(c) == VTK_POLYHEDRON:
+        ids = vtkIdList()
+        grid.GetFaceStream(c, ids)
+        stream, faces, k = [ids.GetId(i) for i in range(ids.GetNumberOfIds())], [], 1
+        for _ in range(stream[0]):
+            faces.append(stream[k + 1:k + 1 + stream[k]])
+            k += 1 + stream[k]
+        return faces
+    cell = grid.GetCell(c)
+    return [[cell.GetFace(f).GetPointId(i) for i in range(cell.GetFace(f).GetNumberOfPoints())]
+            for f in range(cell.GetNumberOfFaces())]
+
+
+def cell_volumes(grid, points):
+    """Divergence theorem over each cell's faces (fanned): independent of VTK's quadrature."""
+    volumes = []
+    for c in range(grid.GetNumberOfCells()):
+        total = 0.0
+        for face in cell_faces(grid, c):
+            p = points[face]
+            for i in range(1, len(face) - 1):
+                total += numpy.dot(p[0], numpy.cross(p[i], p[i + 1])) / 6.0
+        volumes.append(total)
+    return numpy.array(volumes)
+
+
+def rest_points(out):
+    return points_of(out) - point_array(out, "MGM_Displacement")
+
+
+def connectivity_labels(grid):
+    f = vtkConnectivityFilter()
+    f.SetInputData(grid)
+    f.SetExtractionModeToAllRegions()
+    f.ColorRegionsOn()
+    f.Update()
+    return numpy_support.vtk_to_numpy(f.GetOutput().GetCellData().GetArray("RegionId")), f.GetNumberOfExtractedRegions()
+
+
+def same_partition(a, b):
+    pairs = set(zip(a.tolist(), b.tolist()))
+    return len(pairs) == len(set(a.tolist())) == len(set(b.tolist()))
+
+
+def check_torn_mesh(mesh, out, surface):
+    """The correctness properties of issue 5 on one output."""
+    rest_in = points_of(mesh)
+    rest_out = rest_points(out)
+    v_in = numpy.abs(cell_volumes(mesh, rest_in)).sum()
+    v_out = cell_volumes(out, rest_out)
+    assert abs(numpy.abs(v_out).sum() - v_in) <= 1e-12 * v_in, "the volume changed"
+    assert (numpy.abs(v_out) > 1e-9 * v_in / len(v_out)).all(), "a cell of zero volume"
+    used = numpy.zeros(out.GetNumberOfPoints(), bool)
+    for c in range(out.GetNumberOfCells()):
+        ids = vtkIdList()
+        out.GetCellPoints(c, ids)
+        used[[ids.GetId(i) for i in range(ids.GetNumberOfIds())]] = True
+    assert used.all(), "%d points used by no cell" % (~used).sum()
+    fragments = numpy_support.vtk_to_numpy(out.GetCellData().GetArray("MGM_Fragment"))
+    labels, count = connectivity_labels(out)
+    assert count == fragments.max() + 1 and same_partition(fragments, labels)
+    source = point_array(out, "MGM_SourcePointId")
+    copies = source >= 0
+    numpy.testing.assert_allclose(rest_out[copies], rest_in[source[copies]], rtol=0, atol=1e-12)
+    crack = numpy_support.vtk_to_numpy(surface.GetCellData().GetArray("MGM_CrackFace"))
+    return fragments, source, crack
+
+
+def pull_apart_beam(spacing=1.0, **settings):
+    beam = read_mesh("beam.vtu")
+    s = mgm.vtkMGMMassInteractionSource()
+    s.SetScenarioToPullApart()
+    s.SetLatticeSpacing(spacing)
+    chain = Chain(beam, s, k=4)
+    return beam, s, chain, tear_of(chain, s, **settings)
+
+
+def test_the_beam_tears_in_two_where_links_break():
+    beam, s, chain, tear = pull_apart_beam(ParticleEvents=False)
+    out, surface = at(tear, mgm.time_steps(s)[-1])
+    fragments, source, crack = check_torn_mesh(beam.GetOutput(), out, surface)
+    assert fragments.max() == 1
+    events = numpy_support.vtk_to_numpy(out.GetFieldData().GetArray("MGM_TearEvents")).reshape(-1, 11)
+    assert (events[:, 1] == 4).all(), "broken links only"
+    # the copies are the points of the cut: those of one side's crack faces
+    crack_points = set()
+    faces = surface.GetPolys()
+    faces.InitTraversal()
+    ids = vtkIdList()
+    face_fragment = numpy_support.vtk_to_numpy(surface.GetCellData().GetArray("MGM_Fragment"))
+    f = 0
+    while faces.GetNextCell(ids):
+        if crack[f] and face_fragment[f] == 0:
+            crack_points.update(ids.GetId(i) for i in range(ids.GetNumberOfIds()))
+        f += 1
+    assert events[:, 10].sum() == len(crack_points) > 0
+    assert events[:, 9].sum() == (source < 0).sum() // 2, "each inserted point, one copy"
+    # each side moves by its own particles
+    particles = point_array(out, "MGM_ParticleIds")
+    sides = [set(), set()]
+    for c in range(out.GetNumberOfCells()):
+        cell = vtkIdList()
+        out.GetCellPoints(c, cell)
+        for i in range(cell.GetNumberOfIds()):
+            sides[fragments[c]].update(particles[cell.GetId(i)][particles[cell.GetId(i)] >= 0].tolist())
+    assert not sides[0] & sides[1]
+
+
+@pytest.mark.parametrize("cell_type", [VTK_TETRA, VTK_HEXAHEDRON, VTK_WEDGE, VTK_PYRAMID, VTK_POLYHEDRON])
+def test_every_cell_type_tears_between_two_particles(cell_type):
+    grid = mesh_of(cell_type, (6, 3, 3))
+    mesh = producer(grid)
+    # two particles a little off the box's axis, pulled apart along x
+    rest = numpy.array([[0.7, 1.1, 1.3], [5.3, 1.3, 1.4]])
+    times = [0.0, 1.0, 2.0]
+    positions = [rest + numpy.array([[-d, 0, 0], [d, 0, 0]]) for d in (0.0, 0.5, 3.0)]
+    motion = Motion(times, positions)
+    chain = Chain(mesh, motion, k=2)
+    tear = tear_of(chain, motion, ElongationThreshold=1.5)
+    out, surface = at(tear, 2.0)
+    fragments, source, _ = check_torn_mesh(grid, out, surface)
+    assert fragments.max() == 1
+    frontier = numpy_support.vtk_to_numpy(out.GetFieldData().GetArray("MGM_TearEvents"))[:, 7]
+    assert list(frontier) == [2], "one tear, between points (Figure 4.2)"
+    x = points_of(out)[:, 0]
+    left = numpy.unique(numpy.concatenate([[out.GetCell(c).GetPointId(i) for i in range(out.GetCell(c).GetNumberOfPoints())]
+                                           for c in range(out.GetNumberOfCells()) if fragments[c] == 0]))
+    assert x[left].max() < x[numpy.setdiff1d(numpy.arange(len(x)), left)].min(), "the halves moved apart"
+
+
+def test_scrubbing_gives_the_same_frames_and_parameters_recompute():
+    _, s, _, tear = pull_apart_beam(spacing=1.0, BrokenLinkEvents=False, ElongationThreshold=1.2)
+    steps = mgm.time_steps(s)
+    middle, last = steps[20], steps[-1]  # the first tears come at 0.4, more at 0.42
+
+    def snapshot(time):
+        out, surface = at(tear, time)
+        cells = numpy_support.vtk_to_numpy(out.GetCells().GetConnectivityArray()).copy()
+        return points_of(out).copy(), cells, out.GetFieldData().GetArray("MGM_TearEvents").GetNumberOfTuples()
+
+    first_last, first_middle = snapshot(last), snapshot(middle)
+    assert first_last[2] > first_middle[2] > 0, "tears accumulate"
+    for again in (snapshot(last), snapshot(middle), snapshot(last)):
+        reference = first_last if again[2] == first_last[2] else first_middle
+        for a, b in zip(again[:2], reference[:2]):
+            numpy.testing.assert_array_equal(a, b)
+    tear.SetElongationThreshold(1.5)
+    other = snapshot(last)[0]
+    assert other.shape != first_last[0].shape or not numpy.array_equal(other, first_last[0]), \
+        "a parameter change recomputes"
+    tear.SetElongationThreshold(1.2)
+    for a, b in zip(snapshot(last)[:2], first_last[:2]):
+        numpy.testing.assert_array_equal(a, b)
+
+
+def test_three_thresholds_give_three_animations():
+    counts = []
+    for threshold in (1.05, 1.1, 1.3):
+        _, s, _, tear = pull_apart_beam(BrokenLinkEvents=False, ElongationThreshold=threshold)
+        out, _ = at(tear, mgm.time_steps(s)[-1])
+        counts.append(out.GetPoints().GetNumberOfPoints())
+    assert counts[0] > counts[1] > counts[2]
+
+
+def test_the_same_output_on_one_and_two_threads(tmp_path):
+    script = os.path.join(os.path.dirname(__file__), "tear_to_npz.py")
+    outputs = []
+    for threads in ("1", "2"):
+        out = tmp_path / ("tear_%s.npz" % threads)
+        subprocess.run([sys.executable, script, str(out)], env=dict(os.environ, OMP_NUM_THREADS=threads),
+                       check=True)
+        outputs.append(numpy.load(out))
+    assert outputs[0]["events"].shape[0] > 0
+    for name in outputs[0].files:
+        numpy.testing.assert_array_equal(outputs[0][name], outputs[1][name], err_msg=name)
+
+
+def two_groups(grid, spread):
+    """Particles on a 2 x 2 x 2 lattice in the box, the x > middle half moved by spread(t)."""
+    lo, hi = numpy.array(grid.GetBounds()[0::2]), numpy.array(grid.GetBounds()[1::2])
+    rest = numpy.array([lo + (hi - lo) * (numpy.array([i, j, k]) + 0.5) / 2
+                        for k in range(2) for j in range(2) for i in range(2)])
+    times = [0.0, 1.0, 2.0]
+    moved = [rest + numpy.outer(rest[:, 0] > (lo[0] + hi[0]) / 2, [spread(t), 0, 0]) for t in times]
+    return Motion(times, moved)
+
+
+def test_thresholds_that_tear_everything_at_once_hold_the_limit():
+    grid = mesh_of(VTK_TETRA, (4, 4, 4))
+    mesh = producer(grid)
+    motion = two_groups(grid, lambda t: 0.0)
+    chain = Chain(mesh, motion, k=2)
+    tear = tear_of(chain, motion, ElongationThreshold=0.5, MaximumTearsPerStep=3)  # even at rest
+    warnings = []
+    tear.AddObserver("WarningEvent", lambda *_: warnings.append(1))
+    out, surface = at(tear, 0.0)
+    events = numpy_support.vtk_to_numpy(out.GetFieldData().GetArray("MGM_TearEvents")).reshape(-1, 11)
+    assert len(events) == 3 and warnings
+    check_torn_mesh(grid, out, surface)
+
+
+def test_an_event_on_particles_that_drive_no_cell():
+    grid = mesh_of(VTK_HEXAHEDRON, (4, 3, 2))
+    mesh = producer(grid)
+    rest = numpy.array([[1.0, 1.0, 0.9], [3.0, 1.0, 0.9], [50.0, 50.0, 50.0]])  # the third is far away
+    motion = Motion([0.0, 1.0], [rest, rest], broken_links=[(0, 2, 1.0)])
+    chain = Chain(mesh, motion, k=1)
+    tear = tear_of(chain, motion)
+    messages = []
+    tear.AddObserver("WarningEvent", lambda *_: messages.append(1))
+    out, _ = at(tear, 1.0)
+    assert messages, "a warning names the particles"
+    events = numpy_support.vtk_to_numpy(out.GetFieldData().GetArray("MGM_TearEvents")).reshape(-1, 11)
+    assert len(events) == 1 and events[0, 7] == 0, "logged as 'no cells'"
+    assert out.GetNumberOfPoints() == grid.GetNumberOfPoints() and out.GetNumberOfCells() == grid.GetNumberOfCells()
+
+
+def test_a_mesh_already_in_pieces():
+    a, b = mesh_of(VTK_TETRA, (4, 2, 2)), mesh_of(VTK_TETRA, (4, 2, 2))
+    append = vtkAppendFilter()
+    append.AddInputData(a)
+    shifted = vtkTrivialProducer()
+    from vtkmodules.vtkFiltersGeneral import vtkTransformFilter
+    from vtkmodules.vtkCommonTransforms import vtkTransform
+    move = vtkTransform()
+    move.Translate(0, 5, 0)
+    t = vtkTransformFilter()
+    t.SetInputData(b)
+    t.SetTransform(move)
+    t.Update()
+    append.AddInputData(t.GetOutput())
+    append.Update()
+    grid = append.GetOutput()
+    mesh = producer(grid)
+    rest = numpy.array([[0.5, 0.8, 0.9], [3.5, 0.8, 0.9], [2.0, 5.8, 0.9]])
+    motion = Motion([0.0, 1.0], [rest, rest + [[-2, 0, 0], [2, 0, 0], [0, 0, 0]]])
+    chain = Chain(mesh, motion, k=1)
+    out, surface = at(tear_of(chain, motion), 1.0)
+    fragments, _, _ = check_torn_mesh(grid, out, surface)
+    assert fragments.max() + 1 == 3
+
+
+def test_a_pair_compressed_to_zero_length():
+    grid = mesh_of(VTK_TETRA, (4, 2, 2))
+    mesh = producer(grid)
+    rest = numpy.array([[0.8, 0.8, 0.9], [3.2, 0.8, 0.9]])
+    motion = Motion([0.0, 1.0, 2.0], [rest, rest + [[0.6, 0, 0], [-0.6, 0, 0]], numpy.full((2, 3), 2.0)])
+    chain = Chain(mesh, motion, k=1)
+    out, surface = at(tear_of(chain, motion, CompressionThreshold=0.1), 2.0)
+    events = numpy_support.vtk_to_numpy(out.GetFieldData().GetArray("MGM_TearEvents")).reshape(-1, 11)
+    assert len(events) == 1 and events[0, 1] == 1 and events[0, 6] == 0.0, "compression, ratio 0"
+    assert numpy.isfinite(points_of(out)).all()
+    check_torn_mesh(grid, out, surface)
+
+
+def test_an_inner_frontier_leaves_an_inner_crack():
+    grid = mesh_of(VTK_TETRA, (9, 9, 9))
+    mesh = producer(grid)
+    lo, hi = numpy.array(grid.GetBounds()[0::2]), numpy.array(grid.GetBounds()[1::2])
+    rest = numpy.array([lo + (hi - lo) * (numpy.array([i, j, k]) + 0.5) / 3 + [0.05, 0.03, 0.02]
+                        for k in range(3) for j in range(3) for i in range(3)])
+    moved = rest.copy()
+    moved[13, 0] -= 1.0  # the centre and its +x neighbour move apart
+    moved[14, 0] += 1.0
+    motion = Motion([0.0, 1.0], [rest, moved])
+    chain = Chain(mesh, motion, k=1)
+    out, surface = at(tear_of(chain, motion, ElongationThreshold=1.3), 1.0)
+    fragments, _, crack = check_torn_mesh(grid, out, surface)
+    assert fragments.max() == 0, "one piece"
+    assert crack.sum() > 0, "crack faces inside the volume"
+
+
+def test_the_input_must_be_a_motion_map_output():
+    grid = mesh_of(VTK_TETRA, (2, 2, 2))
+    motion = Motion([0.0], [numpy.zeros((1, 3))])
+    mesh = producer(grid)  # the ports do not keep their algorithms alive
+    tear = mgm.vtkMGMTear()
+    tear.SetInputConnection(mesh.GetOutputPort())
+    tear.SetSourceConnection(motion.GetOutputPort())
+    errors = Errors(tear)
+    tear.Update()
+    assert "MGM Motion Map" in errors.text() and tear.GetOutput().GetNumberOfCells() == 0
