@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <map>
 #include <numeric>
+#include <set>
 #include <tuple>
 #include <unordered_map>
 
@@ -366,6 +367,7 @@ TearResult TearingMesh::Tear(std::int64_t pi, std::int64_t pj, const double* res
   std::vector<CellPieces> pieces;
   std::map<std::int64_t, std::size_t> indexAcross;
   std::vector<char> valid;
+  std::set<std::int64_t> snapped; // points of P_i's side moved onto the frontier
   for (int attempt = 0;; ++attempt)
   {
     std::vector<std::int64_t> candidates;
@@ -489,7 +491,6 @@ TearResult TearingMesh::Tear(std::int64_t pi, std::int64_t pj, const double* res
     {
       break;
     }
-    std::vector<std::int64_t> snapped;
     for (const auto& s : side)
     {
       if (s.second < 0)
@@ -498,7 +499,7 @@ TearResult TearingMesh::Tear(std::int64_t pi, std::int64_t pj, const double* res
         {
           if (sideOf(n) > 0)
           {
-            snapped.push_back(s.first);
+            snapped.insert(s.first);
             break;
           }
         }
@@ -691,6 +692,10 @@ TearResult TearingMesh::Tear(std::int64_t pi, std::int64_t pj, const double* res
   result.Duplicated = copies.size();
   result.Copies = copies;
 
+  if (frontierPoints.empty())
+  {
+    return result; // nothing separates the two sides here: nothing changes
+  }
   // Each side keeps its own particle (the local re-flood that cannot cross the cut).
   const auto width = static_cast<std::size_t>(this->Width);
   std::map<std::int64_t, std::vector<std::int64_t>> endIds;
@@ -737,7 +742,10 @@ TearResult TearingMesh::Tear(std::int64_t pi, std::int64_t pj, const double* res
       {
         if (std::find(ids.begin(), ids.end(), own) == ids.end())
         {
-          *o = own;
+          if (result.Type == Frontier::Remapped)
+          {
+            *o = own; // the remap moved the point to the other particle
+          }
         }
         else
         {
@@ -762,6 +770,24 @@ TearResult TearingMesh::Tear(std::int64_t pi, std::int64_t pj, const double* res
       result.ChangedPoints.push_back(v);
     }
   }
+  // No particle reaches across the cut: every particle of the frontier keeps the part of
+  // its area connected to it (the local re-flood); points left without a particle take
+  // one from a neighbour on their side.
+  std::set<std::int64_t> involved{ pi, pj };
+  for (const auto& s : side)
+  {
+    for (std::size_t k = 0; k < width; ++k)
+    {
+      if (this->Ids[s.first * width + k] >= 0)
+      {
+        involved.insert(this->Ids[s.first * width + k]);
+      }
+    }
+  }
+  for (std::int64_t p : involved)
+  {
+    this->Reflood(p, restParticles, result.ChangedPoints);
+  }
   std::sort(result.ChangedPoints.begin(), result.ChangedPoints.end());
   result.ChangedPoints.erase(std::unique(result.ChangedPoints.begin(), result.ChangedPoints.end()),
     result.ChangedPoints.end());
@@ -769,6 +795,96 @@ TearResult TearingMesh::Tear(std::int64_t pi, std::int64_t pj, const double* res
   result.SourceCells.erase(
     std::unique(result.SourceCells.begin(), result.SourceCells.end()), result.SourceCells.end());
   return result;
+}
+
+void TearingMesh::Reflood(std::int64_t p,
+  const double* restParticles,
+  std::vector<std::int64_t>& changed)
+{
+  const std::vector<std::int64_t> area = this->Areas[p];
+  if (area.size() < 2)
+  {
+    return;
+  }
+  // from the point of the area nearest to the particle, through the area only
+  std::int64_t seed = area.front();
+  for (std::int64_t v : area)
+  {
+    if (Distance(&this->Rest[3 * v], restParticles + 3 * p) <
+        Distance(&this->Rest[3 * seed], restParticles + 3 * p))
+    {
+      seed = v;
+    }
+  }
+  std::set<std::int64_t> inArea(area.begin(), area.end()), reached{ seed };
+  std::vector<std::int64_t> front{ seed };
+  while (!front.empty())
+  {
+    const std::int64_t v = front.back();
+    front.pop_back();
+    for (std::int64_t n : this->EdgeNeighbours(v))
+    {
+      if (inArea.count(n) && reached.insert(n).second)
+      {
+        front.push_back(n);
+      }
+    }
+  }
+  if (reached.size() == area.size())
+  {
+    return;
+  }
+  const auto w = static_cast<std::size_t>(this->Width);
+  std::vector<std::int64_t> orphans;
+  for (std::int64_t v : area)
+  {
+    if (reached.count(v))
+    {
+      continue;
+    }
+    std::vector<std::int64_t> ids(this->Ids.begin() + v * w, this->Ids.begin() + (v + 1) * w);
+    std::vector<double> weights(this->Weights.begin() + v * w, this->Weights.begin() + (v + 1) * w);
+    const auto k = std::find(ids.begin(), ids.end(), p) - ids.begin();
+    ids.erase(ids.begin() + k);
+    ids.push_back(-1);
+    weights.erase(weights.begin() + k);
+    weights.push_back(0.0);
+    this->SetParticles(v, ids.data(), weights.data());
+    this->Changed[v] = 1;
+    changed.push_back(v);
+    if (ids[0] < 0)
+    {
+      orphans.push_back(v);
+    }
+  }
+  for (bool progress = true; progress && !orphans.empty();)
+  {
+    progress = false;
+    for (auto o = orphans.begin(); o != orphans.end();)
+    {
+      std::int64_t taken = -1;
+      for (std::int64_t n : this->EdgeNeighbours(*o))
+      {
+        if (this->Ids[n * w] >= 0)
+        {
+          taken = n;
+          break;
+        }
+      }
+      if (taken < 0)
+      {
+        ++o;
+        continue;
+      }
+      std::vector<std::int64_t> ids(w, -1);
+      std::vector<double> weights(w, 0.0);
+      ids[0] = this->Ids[taken * w];
+      weights[0] = this->Weights[taken * w];
+      this->SetParticles(*o, ids.data(), weights.data());
+      o = orphans.erase(o);
+      progress = true;
+    }
+  }
 }
 
 void FaceConnectivity(const TearingMesh& mesh,

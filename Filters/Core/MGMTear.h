@@ -17,8 +17,10 @@
  *   gives a touching or shared frontier when the union is connected; else no tear.
  * Then the faces between the two sides are unsewn (MGMUnsew), and each side keeps only its
  * own particle: the points on P_i's side lose P_j and those on P_j's side lose P_i; new
- * points take the particles of the edge end on their side (the local re-flood that cannot
- * cross the cut). Everything is local: the work visits G_i, G_j and their cells only.
+ * points take the particles of the edge end on their side; and every particle of the
+ * frontier keeps only the part of its area still connected to it (the local re-flood that
+ * cannot cross the cut: a point cut off from all its particles takes a neighbour's).
+ * Everything is local: the work visits the areas of the particles involved and their cells.
  */
 #ifndef MGMTear_h
 #define MGMTear_h
@@ -102,6 +104,8 @@ private:
   PointStars Stars;
   std::vector<std::vector<std::int64_t>> Areas; ///< points of each particle
   void SetParticles(std::int64_t point, const std::int64_t* ids, const double* weights);
+  /// Keep particle p only on the part of its area connected to it; list changed points.
+  void Reflood(std::int64_t p, const double* restParticles, std::vector<std::int64_t>& changed);
 };
 
 /// The pieces of the live cells through shared faces (a label per cell, -1 for dead

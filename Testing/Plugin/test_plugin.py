@@ -103,6 +103,24 @@ def main():
     broken = servermanager.Fetch(model).GetFieldData().GetArray("BrokenLinks")
     check(broken is not None and broken.GetNumberOfTuples() > 0, "BrokenLinks of the pull apart")
 
+    # the pulled beam tears in two where the model's links broke; scrubbing keeps the tears
+    # (particles a vertex apart: each one's area spans several vertices)
+    coarse = MGMMassInteraction(Scenario="Pull Apart", LatticeSpacing=1.0)  # noqa: F821
+    moved = MGMMotionMap(Input=MGMFilter(Input=MGMFlood(Input=mesh, Particles=coarse), Particles=coarse),  # noqa: F821
+                         Particles=coarse)
+    tear = MGMTear(Input=moved, Particles=coarse, ParticleEvents=0)  # noqa: F821
+    check(list(tear.TimestepValues) == list(coarse.TimestepValues), "MGM Tear follows the particles' times")
+    fragments = []
+    for t in (end, coarse.TimestepValues[len(coarse.TimestepValues) // 2], end):
+        UpdatePipeline(time=t, proxy=tear)
+        torn = servermanager.Fetch(tear)
+        fragments.append(torn.GetCellData().GetArray("MGM_Fragment").GetRange()[1] + 1)
+        check(torn.GetFieldData().GetArray("MGM_TearEvents") is not None, "MGM_TearEvents")
+    check(fragments[0] == fragments[2] == 2, "the beam in two pieces at the end: %s" % fragments)
+    UpdatePipeline(time=end, proxy=tear)
+    check(tear.GetDataInformation(1).GetNumberOfCells() > 0, "the fragments' surfaces on output 1")
+    check(tear.GetCellDataInformation().GetArray("MGM_Fragment") is not None, "MGM_Fragment in the GUI's data")
+
     inside = MGMMassInteractionInMesh(Input=mesh, LatticeSpacing=0.5)  # noqa: F821
     UpdatePipeline(time=0.5, proxy=inside)
     check(inside.GetDataInformation().GetNumberOfPoints() == 525, "the lattice inside the beam")
@@ -110,7 +128,7 @@ def main():
     tetrahedralize = MGMTetrahedralize(Input=Sphere())  # noqa: F821
     UpdatePipeline(proxy=tetrahedralize)
     check(tetrahedralize.GetDataInformation().GetNumberOfCells() > 0, "MGM Tetrahedralize made no tetrahedra")
-    print("test_plugin: MGM Flood -> Filter -> Motion Map in pvpython: ok")
+    print("test_plugin: MGM Flood -> Filter -> Motion Map -> Tear in pvpython: ok")
 
 
 if __name__ == "__main__":

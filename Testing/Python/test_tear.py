@@ -128,19 +128,22 @@ def test_the_beam_tears_in_two_where_links_break():
     assert fragments.max() == 1
     events = numpy_support.vtk_to_numpy(out.GetFieldData().GetArray("MGM_TearEvents")).reshape(-1, 11)
     assert (events[:, 1] == 4).all(), "broken links only"
-    # the copies are the points of the cut: those of one side's crack faces
-    crack_points = set()
+    # the two sides of the cut meet point for point: each crack point has its twin across
+    crack_points = [set(), set()]
     faces = surface.GetPolys()
     faces.InitTraversal()
     ids = vtkIdList()
     face_fragment = numpy_support.vtk_to_numpy(surface.GetCellData().GetArray("MGM_Fragment"))
     f = 0
     while faces.GetNextCell(ids):
-        if crack[f] and face_fragment[f] == 0:
-            crack_points.update(ids.GetId(i) for i in range(ids.GetNumberOfIds()))
+        if crack[f]:
+            crack_points[face_fragment[f]].update(ids.GetId(i) for i in range(ids.GetNumberOfIds()))
         f += 1
-    assert events[:, 10].sum() == len(crack_points) > 0
-    assert events[:, 9].sum() == (source < 0).sum() // 2, "each inserted point, one copy"
+    rest = rest_points(out)
+    sides = [set(map(tuple, rest[sorted(p)].round(9))) for p in crack_points]
+    assert len(sides[0]) == 25 and sides[0] <= sides[1], "the 5 x 5 points of the cross-section, twice"
+    added = out.GetNumberOfPoints() - beam.GetOutput().GetNumberOfPoints()
+    assert events[:, 9].sum() + events[:, 10].sum() == added, "the log counts every point added"
     # each side moves by its own particles
     particles = point_array(out, "MGM_ParticleIds")
     sides = [set(), set()]
