@@ -67,6 +67,8 @@ target_compile_definitions(MGMBenchmarkFlood PRIVATE
   MGM_SCIPY_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/Benchmark/scipy_flood.py")
 add_executable(MGMBenchmarkMassInteraction Benchmark/MGMBenchmarkMassInteraction.cxx)
 target_link_libraries(MGMBenchmarkMassInteraction PRIVATE MGM::Core OpenMP::OpenMP_CXX)
+add_executable(MGMBenchmarkTear Benchmark/MGMBenchmarkTear.cxx)
+target_link_libraries(MGMBenchmarkTear PRIVATE MGM::Core OpenMP::OpenMP_CXX)
 add_executable(MGMBenchmarkMotionMap Benchmark/MGMBenchmarkMotionMap.cxx)
 target_link_libraries(MGMBenchmarkMotionMap PRIVATE MGM::Core OpenMP::OpenMP_CXX
   VTK::CommonCore VTK::CommonDataModel VTK::CommonTransforms VTK::FiltersPoints)
