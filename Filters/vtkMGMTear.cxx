@@ -583,9 +583,8 @@ void vtkMGMTear::State::Advance(vtkMGMTear* self,
   mgm::SortEvents(events);
 
   // 3. the tears, most severe first, at most MaximumTearsPerStep
-  int torn = 0;
+  std::vector<mgm::TearEvent> chosen;
   std::size_t waiting = 0;
-  bool changed = false;
   for (const mgm::TearEvent& e : events)
   {
     const auto key = std::make_pair(std::min(e.Pi, e.Pj), std::max(e.Pi, e.Pj));
@@ -593,43 +592,56 @@ void vtkMGMTear::State::Advance(vtkMGMTear* self,
     {
       continue;
     }
-    if (torn >= self->GetMaximumTearsPerStep())
+    if (static_cast<int>(chosen.size()) >= self->GetMaximumTearsPerStep())
     {
       ++waiting;
       continue;
     }
     this->Handled.insert(key);
-    ++torn;
-    const mgm::TearResult result = mesh.Tear(e.Pi, e.Pj, this->Rest.Points.data());
-    const bool particlesNamed =
-      e.Kind != mgm::EventKind::EdgeElongation && e.Kind != mgm::EventKind::EdgeCompression;
-    const double index = static_cast<double>(this->Events.size() / EventWidth);
-    for (double value : { time,
-           static_cast<double>(e.Kind),
-           static_cast<double>(particlesNamed ? this->IdOf(e.A) : e.A),
-           static_cast<double>(particlesNamed ? this->IdOf(e.B) : e.B),
-           static_cast<double>(this->IdOf(e.Pi)),
-           static_cast<double>(this->IdOf(e.Pj)),
-           e.Ratio,
-           static_cast<double>(result.Type),
-           static_cast<double>(result.SplitCells),
-           static_cast<double>(result.Inserted),
-           static_cast<double>(result.Duplicated) })
+    chosen.push_back(e);
+  }
+  const int torn = static_cast<int>(chosen.size());
+  bool changed = false;
+  for (const mgm::TearPlan& plan :
+    mgm::PlanTears(this->Pairs, this->Handled, chosen, this->Rest.Size()))
+  {
+    const mgm::TearResult result = mesh.Tear(plan.GroupI, plan.GroupJ, this->Rest.Points.data());
+    for (std::size_t n = 0; n < plan.Events.size(); ++n)
     {
-      this->Events.push_back(value);
-    }
-    for (std::int64_t c : result.SourceCells)
-    {
-      this->EventCells.push_back(static_cast<vtkIdType>(index));
-      this->EventCells.push_back(this->Topology.CellIds[c]);
-    }
-    if (result.Type == mgm::Frontier::NoCells && !this->WarnedNoCells)
-    {
-      vtkWarningWithObjectMacro(self,
-        "MGM Tear at time "
-          << time << ": particles " << this->IdOf(e.Pi) << " and " << this->IdOf(e.Pj)
-          << " passed a threshold, but one of them drives no point of the mesh: nothing to tear.");
-      this->WarnedNoCells = true;
+      // the plan's first event carries what the tear did
+      const mgm::TearEvent& e = chosen[plan.Events[n]];
+      const bool particlesNamed =
+        e.Kind != mgm::EventKind::EdgeElongation && e.Kind != mgm::EventKind::EdgeCompression;
+      const double index = static_cast<double>(this->Events.size() / EventWidth);
+      const double first = n == 0 ? 1.0 : 0.0;
+      for (double value : { time,
+             static_cast<double>(e.Kind),
+             static_cast<double>(particlesNamed ? this->IdOf(e.A) : e.A),
+             static_cast<double>(particlesNamed ? this->IdOf(e.B) : e.B),
+             static_cast<double>(this->IdOf(e.Pi)),
+             static_cast<double>(this->IdOf(e.Pj)),
+             e.Ratio,
+             static_cast<double>(result.Type),
+             first * static_cast<double>(result.SplitCells),
+             first * static_cast<double>(result.Inserted),
+             first * static_cast<double>(result.Duplicated) })
+      {
+        this->Events.push_back(value);
+      }
+      for (std::size_t c = 0; n == 0 && c < result.SourceCells.size(); ++c)
+      {
+        this->EventCells.push_back(static_cast<vtkIdType>(index));
+        this->EventCells.push_back(this->Topology.CellIds[result.SourceCells[c]]);
+      }
+      if (result.Type == mgm::Frontier::NoCells && !this->WarnedNoCells)
+      {
+        vtkWarningWithObjectMacro(self,
+          "MGM Tear at time "
+            << time << ": particles " << this->IdOf(e.Pi) << " and " << this->IdOf(e.Pj)
+            << " passed a threshold, but one of them drives no point of the mesh: nothing to "
+               "tear.");
+        this->WarnedNoCells = true;
+      }
     }
     if (!result.ChangedPoints.empty())
     {

@@ -233,46 +233,88 @@ void TearingMesh::SetParticles(std::int64_t point, const std::int64_t* ids, cons
 
 TearResult TearingMesh::Tear(std::int64_t pi, std::int64_t pj, const double* restParticles)
 {
+  return this->Tear(
+    std::vector<std::int64_t>{ pi }, std::vector<std::int64_t>{ pj }, restParticles);
+}
+
+TearResult TearingMesh::Tear(const std::vector<std::int64_t>& groupI,
+  const std::vector<std::int64_t>& groupJ,
+  const double* restParticles)
+{
   TearResult result;
   const auto firstNew = static_cast<std::int64_t>(this->NumberOfPoints());
   const auto numberOfParticles = static_cast<std::int64_t>(this->Areas.size());
-  if (pi == pj || pi < 0 || pj < 0 || pi >= numberOfParticles || pj >= numberOfParticles ||
-      this->Areas[pi].empty() || this->Areas[pj].empty())
+  const std::set<std::int64_t> inI(groupI.begin(), groupI.end()), inJ(groupJ.begin(), groupJ.end());
+  for (std::int64_t p : groupI)
   {
-    return result;
+    if (p < 0 || p >= numberOfParticles || inJ.count(p))
+    {
+      return result;
+    }
+  }
+  for (std::int64_t p : groupJ)
+  {
+    if (p < 0 || p >= numberOfParticles)
+    {
+      return result;
+    }
   }
   // The two influence areas: bit 1 for G_i, bit 2 for G_j.
   std::map<std::int64_t, int> member;
-  for (std::int64_t v : this->Areas[pi])
+  for (int g = 0; g < 2; ++g)
   {
-    member[v] |= 1;
+    for (std::int64_t p : g == 0 ? groupI : groupJ)
+    {
+      for (std::int64_t v : this->Areas[p])
+      {
+        member[v] |= 1 << g;
+      }
+    }
   }
-  for (std::int64_t v : this->Areas[pj])
+  bool hasI = false, hasJ = false;
+  for (const auto& m : member)
   {
-    member[v] |= 2;
+    hasI = hasI || (m.second & 1);
+    hasJ = hasJ || (m.second & 2);
   }
-  const double* xi = restParticles + 3 * pi;
-  const double* xj = restParticles + 3 * pj;
-  auto bisector = [&](const double* x) // < 0 on P_i's side of the plane between them
+  if (!hasI || !hasJ)
+  {
+    return result;
+  }
+  // the first particle of each group in a point's list
+  auto firstOf = [&](std::int64_t v, const std::set<std::int64_t>& group)
+  {
+    for (int k = 0; k < this->Width; ++k)
+    {
+      if (group.count(this->Ids[v * this->Width + k]))
+      {
+        return this->Ids[v * this->Width + k];
+      }
+    }
+    return *group.begin();
+  };
+  // < 0 on P_i's side of the plane between particles i and j
+  auto bisector = [&](const double* x, std::int64_t i, std::int64_t j)
   {
     double di = 0, dj = 0;
     for (int k = 0; k < 3; ++k)
     {
-      di += (x[k] - xi[k]) * (x[k] - xi[k]);
-      dj += (x[k] - xj[k]) * (x[k] - xj[k]);
+      di += (x[k] - restParticles[3 * i + k]) * (x[k] - restParticles[3 * i + k]);
+      dj += (x[k] - restParticles[3 * j + k]) * (x[k] - restParticles[3 * j + k]);
     }
     return di - dj;
   };
-  // where the plane between the particles crosses edge a (-1) b (+1), off its ends
-  auto crossingParameter = [&](std::int64_t a, std::int64_t b)
+  // where the plane between the ends' particles crosses edge a (-1) b (+1), off its ends
+  auto crossingParameter = [&](std::int64_t a, std::int64_t b, bool clamp)
   {
-    const double fa = bisector(&this->Rest[3 * a]), fb = bisector(&this->Rest[3 * b]);
-    const double t = fa < 0.0 && fb > 0.0 ? fa / (fa - fb) : 0.5;
-    return std::min(0.9, std::max(0.1, t));
+    const std::int64_t i = firstOf(a, inI), j = firstOf(b, inJ);
+    const double fa = bisector(&this->Rest[3 * a], i, j), fb = bisector(&this->Rest[3 * b], i, j);
+    const double t = fa <= 0.0 && fb >= 0.0 && fa < fb ? fa / (fa - fb) : 0.5;
+    return clamp ? std::min(0.9, std::max(0.1, t)) : t;
   };
   auto crossingPoint = [&](std::int64_t a, std::int64_t b)
   {
-    const double t = crossingParameter(a, b);
+    const double t = crossingParameter(a, b, true);
     std::array<double, 3> x;
     for (int k = 0; k < 3; ++k)
     {
@@ -339,10 +381,16 @@ TearResult TearingMesh::Tear(std::int64_t pi, std::int64_t pj, const double* res
   }
   if (!wellDefined)
   {
-    // the local remap (Figure 5): each point of G_i u G_j to the nearer of P_i, P_j
+    // the local remap (Figure 5): each point of G_i n G_j to the nearer of its particles
     for (auto& s : side)
     {
-      s.second = bisector(&this->Rest[3 * s.first]) <= 0.0 ? -1 : 1;
+      const int m = memberOf(s.first);
+      s.second =
+        m == 1   ? -1
+        : m == 2 ? 1
+        : bisector(&this->Rest[3 * s.first], firstOf(s.first, inI), firstOf(s.first, inJ)) <= 0.0
+          ? -1
+          : 1;
     }
     if (!touching())
     {
@@ -356,6 +404,33 @@ TearResult TearingMesh::Tear(std::int64_t pi, std::int64_t pj, const double* res
     const auto found = side.find(v);
     return found == side.end() ? 0 : found->second;
   };
+  // A point that the plane between the particles passes (almost) through is on the
+  // frontier: the separation goes through it (Figure 6.2), not through a sliver beside it.
+  std::vector<std::int64_t> onPlane;
+  for (const auto& s : side)
+  {
+    if (s.second == 0)
+    {
+      continue;
+    }
+    for (std::int64_t n : this->EdgeNeighbours(s.first))
+    {
+      if (sideOf(n) == -s.second)
+      {
+        const std::int64_t a = s.second < 0 ? s.first : n, b = s.second < 0 ? n : s.first;
+        const double t = crossingParameter(a, b, false);
+        if (s.second < 0 ? t < 0.1 : t > 0.9)
+        {
+          onPlane.push_back(s.first);
+          break;
+        }
+      }
+    }
+  }
+  for (std::int64_t v : onPlane)
+  {
+    side[v] = 0;
+  }
 
   // The cells across the frontier and their split (Figure 6); crossings get temporary ids.
   // Where a cell cannot be split (hexahedra at the rim of a frontier inside the volume),
@@ -413,7 +488,8 @@ TearResult TearingMesh::Tear(std::int64_t pi, std::int64_t pj, const double* res
             centroid[k] += this->Rest[3 * v + k] / all;
           }
         }
-        cellSide[c] = bisector(centroid) <= 0.0 ? -1 : 1;
+        const std::int64_t v = this->Cells.CellPoints(c)[0];
+        cellSide[c] = bisector(centroid, firstOf(v, inI), firstOf(v, inJ)) <= 0.0 ? -1 : 1;
       }
     }
     std::map<std::int64_t, std::array<double, 3>> temporaryPoint;
@@ -556,7 +632,7 @@ TearResult TearingMesh::Tear(std::int64_t pi, std::int64_t pj, const double* res
     }
     realId[temporary] = id;
     ends[id] = { a, b };
-    this->Inserted[id] = { a, b, crossingParameter(a, b) };
+    this->Inserted[id] = { a, b, crossingParameter(a, b, true) };
     side[id] = 0;
     ++result.Inserted;
   }
@@ -734,26 +810,23 @@ TearResult TearingMesh::Tear(std::int64_t pi, std::int64_t pj, const double* res
       ids = endIds[end->second.second];
       weights = endWeights[end->second.second];
     }
-    if (where != 0)
+    const std::set<std::int64_t>& own = where < 0 ? inI : inJ;
+    const std::set<std::int64_t>& other = where < 0 ? inJ : inI;
+    if (where != 0 &&
+        std::any_of(ids.begin(), ids.end(), [&](std::int64_t p) { return own.count(p) > 0; }))
     {
-      const std::int64_t own = where < 0 ? pi : pj, other = where < 0 ? pj : pi;
-      const auto o = std::find(ids.begin(), ids.end(), other);
-      if (o != ids.end())
+      for (std::size_t k = 0; k < ids.size();)
       {
-        if (std::find(ids.begin(), ids.end(), own) == ids.end())
+        if (other.count(ids[k]))
         {
-          if (result.Type == Frontier::Remapped)
-          {
-            *o = own; // the remap moved the point to the other particle
-          }
-        }
-        else
-        {
-          const auto k = o - ids.begin();
-          ids.erase(o);
+          ids.erase(ids.begin() + k);
           ids.push_back(-1);
           weights.erase(weights.begin() + k);
           weights.push_back(0.0);
+        }
+        else
+        {
+          ++k;
         }
       }
     }
@@ -773,7 +846,8 @@ TearResult TearingMesh::Tear(std::int64_t pi, std::int64_t pj, const double* res
   // No particle reaches across the cut: every particle of the frontier keeps the part of
   // its area connected to it (the local re-flood); points left without a particle take
   // one from a neighbour on their side.
-  std::set<std::int64_t> involved{ pi, pj };
+  std::set<std::int64_t> involved(inI);
+  involved.insert(inJ.begin(), inJ.end());
   for (const auto& s : side)
   {
     for (std::size_t k = 0; k < width; ++k)
@@ -1121,5 +1195,52 @@ void SortEvents(std::vector<TearEvent>& events)
       return std::make_tuple(static_cast<int>(x.Kind), x.A, x.B) <
              std::make_tuple(static_cast<int>(y.Kind), y.A, y.B);
     });
+}
+std::vector<TearPlan> PlanTears(const std::vector<ParticlePair>& pairs,
+  const std::set<std::pair<std::int64_t, std::int64_t>>& torn,
+  const std::vector<TearEvent>& events,
+  std::size_t numberOfParticles)
+{
+  std::vector<std::int64_t> parent(numberOfParticles);
+  std::iota(parent.begin(), parent.end(), 0);
+  for (const ParticlePair& p : pairs)
+  {
+    if (!torn.count({ std::min(p.A, p.B), std::max(p.A, p.B) }))
+    {
+      const std::int64_t a = Find(parent, p.A), b = Find(parent, p.B);
+      parent[std::max(a, b)] = std::min(a, b);
+    }
+  }
+  std::vector<TearPlan> plans;
+  std::map<std::pair<std::int64_t, std::int64_t>, std::size_t> planOfPieces;
+  for (std::size_t e = 0; e < events.size(); ++e)
+  {
+    const std::int64_t a = Find(parent, events[e].Pi), b = Find(parent, events[e].Pj);
+    if (a == b)
+    {
+      plans.push_back({ { events[e].Pi }, { events[e].Pj }, { e } });
+      continue;
+    }
+    const auto found = planOfPieces.emplace(std::make_pair(a, b), plans.size());
+    if (found.second)
+    {
+      TearPlan plan;
+      for (std::size_t p = 0; p < numberOfParticles; ++p)
+      {
+        const std::int64_t root = Find(parent, static_cast<std::int64_t>(p));
+        if (root == a)
+        {
+          plan.GroupI.push_back(static_cast<std::int64_t>(p));
+        }
+        else if (root == b)
+        {
+          plan.GroupJ.push_back(static_cast<std::int64_t>(p));
+        }
+      }
+      plans.push_back(plan);
+    }
+    plans[found.first->second].Events.push_back(e);
+  }
+  return plans;
 }
 } // namespace mgm

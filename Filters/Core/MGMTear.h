@@ -30,6 +30,7 @@
 
 #include <cstdint>
 #include <map>
+#include <set>
 #include <vector>
 
 namespace mgm
@@ -76,6 +77,11 @@ public:
   /// Tear along the frontier between particles pi and pj (indices), at rest positions
   /// `restParticles` (xyz per particle).
   TearResult Tear(std::int64_t pi, std::int64_t pj, const double* restParticles);
+  /// The same between two groups of particles (disjoint): G_i is the union of the areas
+  /// of the first group, G_j of the second (several events that separate two pieces).
+  TearResult Tear(const std::vector<std::int64_t>& groupI,
+    const std::vector<std::int64_t>& groupJ,
+    const double* restParticles);
 
   std::size_t NumberOfPoints() const { return this->Cells.NumberOfPoints; }
   /// Every cell ever made; the live ones have Alive[c] != 0 (a split cell dies).
@@ -166,6 +172,25 @@ void EdgeEvents(const TearingMesh& mesh,
 
 /// Most severe first; ties by kind, then A, then B (deterministic).
 void SortEvents(std::vector<TearEvent>& events);
+
+/// One tear to make: between two groups of particles, for some of the events.
+struct TearPlan
+{
+  std::vector<std::int64_t> GroupI, GroupJ;
+  std::vector<std::size_t> Events; ///< indices into the events given, ascending
+};
+
+/**
+ * The tears for `events` (already chosen, in order), the pairs in `torn` being torn
+ * (these events' included). Where the torn pairs leave the particles in pieces that no
+ * untorn neighbour pair joins, the events between two pieces tear once, between the
+ * pieces' areas (a cut across the whole frontier, not one crack per pair); the others tear
+ * between their two particles (a crack that ends inside the volume).
+ */
+std::vector<TearPlan> PlanTears(const std::vector<ParticlePair>& pairs,
+  const std::set<std::pair<std::int64_t, std::int64_t>>& torn,
+  const std::vector<TearEvent>& events,
+  std::size_t numberOfParticles);
 } // namespace mgm
 
 #endif
