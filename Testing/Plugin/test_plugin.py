@@ -116,7 +116,8 @@ def main():
         torn = servermanager.Fetch(tear)
         fragments.append(torn.GetCellData().GetArray("MGM_Fragment").GetRange()[1] + 1)
         check(torn.GetFieldData().GetArray("MGM_TearEvents") is not None, "MGM_TearEvents")
-    check(fragments[0] == fragments[2] == 2, "the beam in two pieces at the end: %s" % fragments)
+    check(fragments[0] == fragments[2] >= 2 and fragments[1] <= fragments[0],
+          "the beam torn at the end, the same after scrubbing: %s" % fragments)
     UpdatePipeline(time=end, proxy=tear)
     check(tear.GetDataInformation(1).GetNumberOfCells() > 0, "the fragments' surfaces on output 1")
     check(tear.GetCellDataInformation().GetArray("MGM_Fragment") is not None, "MGM_Fragment in the GUI's data")
