@@ -103,6 +103,7 @@ struct vtkMGMTear::State
 private:
   std::vector<double> Omega(vtkPointSet* particles) const;
   void MoveChangedPoints(vtkPointSet* particles, const std::vector<double>& current);
+  std::vector<mgm::ParticlePair> IntactLinks(vtkPointSet* particles) const;
   void PlaceNewPoints(const mgm::TearResult& result);
   void BuildCells(vtkUnstructuredGrid* input);
   std::vector<double> PreviousPositions;
@@ -505,6 +506,41 @@ void vtkMGMTear::State::PlaceNewPoints(const mgm::TearResult& result)
   }
 }
 
+std::vector<mgm::ParticlePair> vtkMGMTear::State::IntactLinks(vtkPointSet* particles) const
+{
+  std::vector<mgm::ParticlePair> links;
+  auto* poly = vtkPolyData::SafeDownCast(particles);
+  if (!poly || poly->GetNumberOfLines() == 0)
+  {
+    return links;
+  }
+  mgm::vtk::Particles current;
+  std::vector<std::int64_t> restIndexOf;
+  if (!mgm::vtk::ExtractParticles(particles, "particles", current).empty() ||
+    !mgm::vtk::MatchToRest(this->Rest, current, restIndexOf))
+  {
+    return links;
+  }
+  vtkNew<vtkIdTypeArray> legacy;
+  poly->GetLines()->ExportLegacyFormat(legacy);
+  const vtkIdType* c = legacy->GetPointer(0);
+  const vtkIdType* end = c + legacy->GetNumberOfValues();
+  while (c < end)
+  {
+    const vtkIdType n = *c++;
+    for (vtkIdType k = 0; k + 1 < n; ++k)
+    {
+      const std::int64_t a = restIndexOf[c[k]], b = restIndexOf[c[k + 1]];
+      if (a >= 0 && b >= 0 && a != b)
+      {
+        links.push_back({ std::min(a, b), std::max(a, b), 0.0 });
+      }
+    }
+    c += n;
+  }
+  return links;
+}
+
 void vtkMGMTear::State::Advance(vtkMGMTear* self,
   vtkPointSet* particles,
   const std::vector<double>& current,
@@ -602,10 +638,16 @@ void vtkMGMTear::State::Advance(vtkMGMTear* self,
   }
   const int torn = static_cast<int>(chosen.size());
   bool changed = false;
-  for (const mgm::TearPlan& plan :
-    mgm::PlanTears(this->Pairs, this->Handled, chosen, this->Rest.Size()))
+  // the pieces the particles make: the motion model's intact links when it gives them
+  // (lines), else the neighbour pairs not torn
+  const std::vector<mgm::ParticlePair> intact = this->IntactLinks(particles);
+  const auto plans = intact.empty()
+    ? mgm::PlanTears(this->Pairs, this->Handled, chosen, this->Rest.Size())
+    : mgm::PlanTears(intact, {}, chosen, this->Rest.Size());
+  for (const mgm::TearPlan& plan : plans)
   {
     const mgm::TearResult result = mesh.Tear(plan.GroupI, plan.GroupJ, this->Rest.Points.data());
+    if (getenv("MGM_DEBUG")) std::cerr << "plan " << plan.GroupI.size() << " " << plan.GroupJ.size() << " events " << plan.Events.size() << " type " << int(result.Type) << " dup " << result.Duplicated << " intact " << intact.size() << "\n";
     for (std::size_t n = 0; n < plan.Events.size(); ++n)
     {
       // the plan's first event carries what the tear did

@@ -959,6 +959,15 @@ void TearingMesh::Reflood(std::int64_t p,
       progress = true;
     }
   }
+  // a piece cut off with no particle of its own keeps following p
+  for (std::int64_t v : orphans)
+  {
+    std::vector<std::int64_t> ids(w, -1);
+    std::vector<double> weights(w, 0.0);
+    ids[0] = p;
+    weights[0] = 1.0;
+    this->SetParticles(v, ids.data(), weights.data());
+  }
 }
 
 void FaceConnectivity(const TearingMesh& mesh,

@@ -100,6 +100,22 @@ class Chain:
         return self.motion.GetOutput()
 
 
+def tear_of(chain, particles, **settings):
+    """vtkMGMTear after the chain's motion map, with settings such as ElongationThreshold=1.2."""
+    tear = mgm.vtkMGMTear()
+    tear.SetInputConnection(chain.motion.GetOutputPort())
+    tear.SetSourceConnection(particles.GetOutputPort())
+    for name, value in settings.items():
+        getattr(tear, "Set" + name)(value)
+    return tear
+
+
+def at(tear, time):
+    """The torn mesh and the fragments' surfaces at a time."""
+    tear.UpdateTimeStep(time)
+    return tear.GetOutput(), tear.GetOutputDataObject(1)
+
+
 class Errors:
     """Collects the vtkErrorMacro messages of the algorithms it watches."""
 

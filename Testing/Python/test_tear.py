@@ -12,7 +12,7 @@ import sys
 
 import numpy
 import pytest
-from conftest import Chain, Errors, Motion, point_array, points_of, read_mesh
+from conftest import Chain, Errors, Motion, at, point_array, points_of, read_mesh, tear_of
 from meshes import mesh_of
 from vtkmodules.util import numpy_support
 from vtkmodules.vtkCommonCore import vtkIdList
@@ -27,20 +27,6 @@ def producer(grid):
     p = vtkTrivialProducer()
     p.SetOutput(grid)
     return p
-
-
-def tear_of(chain, particles, **settings):
-    tear = mgm.vtkMGMTear()
-    tear.SetInputConnection(chain.motion.GetOutputPort())
-    tear.SetSourceConnection(particles.GetOutputPort())
-    for name, value in settings.items():
-        getattr(tear, "Set" + name)(value)
-    return tear
-
-
-def at(tear, time):
-    tear.UpdateTimeStep(time)
-    return tear.GetOutput(), tear.GetOutputDataObject(1)
 
 
 def cell_faces(grid, c):

@@ -27,7 +27,7 @@ import numpy  # noqa: E402
 from vtkmodules.util import numpy_support  # noqa: E402
 from vtkmodules.vtkFiltersGeometry import vtkDataSetSurfaceFilter  # noqa: E402
 from vtkmodules.vtkFiltersSources import vtkSphereSource  # noqa: E402
-from vtkmodules.vtkFiltersCore import vtkGlyph3D  # noqa: E402
+from vtkmodules.vtkFiltersCore import vtkGlyph3D, vtkThreshold  # noqa: E402
 from vtkmodules.vtkIOImage import vtkPNGReader, vtkPNGWriter  # noqa: E402
 from vtkmodules.vtkIOXML import vtkXMLGenericDataObjectReader  # noqa: E402
 from vtkmodules.vtkRenderingCore import (  # noqa: E402
@@ -178,6 +178,24 @@ class Scene:
             actor.GetProperty().EdgeVisibilityOn()
             actor.GetProperty().SetEdgeColor(0.1, 0.1, 0.1)
         renderer.AddActor(actor)
+        cracks = data.GetCellData().GetArray("MGM_CrackFace") if self.args.cracks else None
+        if cracks is not None:
+            # the crack faces of MGM Tear's fragment surfaces, opaque inside the translucent rest
+            inside = vtkThreshold()
+            inside.SetInputData(data)
+            inside.SetInputArrayToProcess(0, 0, 0, 1, "MGM_CrackFace")  # cell data
+            inside.SetUpperThreshold(0.5)
+            inside.SetThresholdFunction(vtkThreshold.THRESHOLD_UPPER)
+            crack_surface = vtkDataSetSurfaceFilter()
+            crack_surface.SetInputConnection(inside.GetOutputPort())
+            crack_mapper = vtkPolyDataMapper()
+            crack_mapper.SetInputConnection(crack_surface.GetOutputPort())
+            crack_mapper.ScalarVisibilityOff()
+            crack_actor = vtkActor()
+            crack_actor.SetMapper(crack_mapper)
+            crack_actor.GetProperty().SetColor(0.85, 0.15, 0.10)
+            renderer.AddActor(crack_actor)
+            actor.GetProperty().SetOpacity(self.args.opacity)
         if particles is not None:
             sphere = vtkSphereSource()
             b = self.bounds
@@ -311,7 +329,9 @@ def main(argv=None):
     r.add_argument("--array", help="point (else cell) array to colour by; vectors by magnitude")
     r.add_argument("--range", type=float, nargs=2, metavar=("LOW", "HIGH"), help="fixed colour range")
     r.add_argument("--particles", help=".vtp/.pvd particles drawn as red spheres, frame by frame")
-    r.add_argument("--opacity", type=float, default=0.6, help="mesh opacity when particles are drawn")
+    r.add_argument("--cracks", action="store_true",
+                   help="MGM Tear's fragment surfaces: draw the crack faces (MGM_CrackFace) opaque, the rest translucent")
+    r.add_argument("--opacity", type=float, default=0.6, help="mesh opacity when particles or cracks are drawn")
     r.add_argument("--size", type=int, nargs=2, default=(480, 360), metavar=("W", "H"), help="of one panel")
     r.add_argument("--view", choices=sorted(VIEWS), default="iso")
     r.add_argument("--up", choices=sorted(UP_AXES), default="z", help="the data's up axis")
