@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
 # The demo: installs what is missing, builds, then maps the elephant onto its CSV motion
-# and the beam onto the built-in pull-apart model; writes out/*.pvd (+ frames) and
+# and the beam onto the built-in pull-apart model (torn where its links break); writes out/*.pvd (+ frames) and
 # PNG frames in out/png.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: GPL-3.0-or-later
 """The MGM demo: a tetrahedral elephant follows 47 particles that bend and twist it, and
-a hexahedral beam follows the built-in mass-interaction model pulling it apart.
+a hexahedral beam follows the built-in mass-interaction model pulling it apart, and tears
+in two where the model's links break (vtkMGMTear).
 
     scripts/demo.sh                      # installs, builds, then runs this
     python3 Examples/Python/elephant_demo.py --out out   # with mgm importable
@@ -25,7 +26,7 @@ import mgm  # noqa: E402
 from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader  # noqa: E402
 
 
-def build_pipeline(mesh_file, particles):
+def build_pipeline(mesh_file, particles, tear=False):
     mesh = vtkXMLUnstructuredGridReader()
     mesh.SetFileName(mesh_file)
 
@@ -45,7 +46,14 @@ def build_pipeline(mesh_file, particles):
     motion.SetSourceConnection(particles.GetOutputPort())
     motion.SetMethodToMean()
     motion.SetReferenceToInitial()
-    return mesh, motion  # keep the reader alive: a port does not
+    if not tear:
+        return mesh, motion, None  # keep the reader alive: a port does not
+    torn = mgm.vtkMGMTear()  # 4.3: the mesh tears where the model's links break
+    torn.SetInputConnection(motion.GetOutputPort())
+    torn.SetSourceConnection(particles.GetOutputPort())
+    torn.SetParticleEvents(False)
+    torn.SetBrokenLinkEvents(True)
+    return mesh, torn, motion
 
 
 def render_python():
@@ -70,15 +78,16 @@ def main():
     scenes = []
     motion_csv = mgm.vtkMGMParticleReader()  # the elephant: a motion from a CSV file
     motion_csv.SetFileName(args.motion)
-    scenes.append(("elephant", args.mesh, motion_csv, ["--up", "y"]))
+    scenes.append(("elephant", args.mesh, motion_csv, False, ["--up", "y"]))
     pull = mgm.vtkMGMMassInteractionSource()  # the beam: the built-in model, pulled apart
     pull.SetScenarioToPullApart()
     pull.SetLatticeSpacing(0.5)
-    scenes.append(("beam", os.path.join(SOURCE_DIR, "Data", "beam.vtu"), pull, ["--view", "front", "--elevation", "15"]))
+    scenes.append(("beam", os.path.join(SOURCE_DIR, "Data", "beam.vtu"), pull, True,
+                   ["--view", "front", "--elevation", "15"]))
     renderer = os.path.join(SOURCE_DIR, "Testing", "Render", "mgm_render.py")
-    for name, mesh_file, particles, view in scenes:
+    for name, mesh_file, particles, tear, view in scenes:
         start = time.perf_counter()
-        _, motion = build_pipeline(mesh_file, particles)
+        _, motion, _ = build_pipeline(mesh_file, particles, tear)
         times = mgm.time_steps(motion)
         if args.frames:
             times = times[: args.frames]
@@ -88,6 +97,10 @@ def main():
         print("%s: mapped %d frames of %d particles onto %d vertices / %d cells in %.2f s" % (
             name, len(times), particles.GetOutput().GetNumberOfPoints(), grid.GetNumberOfPoints(),
             grid.GetNumberOfCells(), time.perf_counter() - start))
+        if tear:
+            events = grid.GetFieldData().GetArray("MGM_TearEvents")
+            print("  torn: %d events, %d fragments at the end" % (
+                events.GetNumberOfTuples(), grid.GetCellData().GetArray("MGM_Fragment").GetRange()[1] + 1))
         print("  wrote %s and %s (%d frames each)" % (meshes[-1], points[-1], len(meshes) - 1))
         if args.no_render:
             continue

@@ -311,3 +311,52 @@ def test_the_input_must_be_a_motion_map_output():
     errors = Errors(tear)
     tear.Update()
     assert "MGM Motion Map" in errors.text() and tear.GetOutput().GetNumberOfCells() == 0
+
+
+def test_edge_events_tear_where_the_mesh_stretches():
+    grid = mesh_of(VTK_TETRA, (6, 3, 3))
+    mesh = producer(grid)
+    rest = numpy.array([[0.7, 1.1, 1.3], [5.3, 1.3, 1.4]])
+    motion = Motion([0.0, 1.0, 2.0], [rest + [[-d, 0, 0], [d, 0, 0]] for d in (0.0, 0.5, 3.0)])
+    chain = Chain(mesh, motion, k=2, method="WeightedMean")
+    out, surface = at(tear_of(chain, motion, ParticleEvents=False, EdgeEvents=True, ElongationThreshold=1.5), 2.0)
+    events = numpy_support.vtk_to_numpy(out.GetFieldData().GetArray("MGM_TearEvents")).reshape(-1, 11)
+    assert len(events) >= 1 and (events[:, 1] == 2).all(), "edge elongation events"
+    fragments, _, _ = check_torn_mesh(grid, out, surface)
+    assert fragments.max() == 1
+
+
+@pytest.mark.parametrize("method", ["WeightedMean", "RBF", "ShapeMatching", "Previous"])
+def test_the_motion_map_function_carries_over(method):
+    """Points the tears left alone are where the motion map put them; the torn halves
+    follow their own particles with the same method (and the previous-frame reference)."""
+    grid = mesh_of(VTK_TETRA, (8, 3, 3))
+    mesh = producer(grid)
+    lo, hi = numpy.array(grid.GetBounds()[0::2]), numpy.array(grid.GetBounds()[1::2])
+    rest = numpy.array([lo + (hi - lo) * (numpy.array([i, j, k]) + 0.5) / [4, 2, 2] + [0.03, 0.02, 0.01]
+                        for k in range(2) for j in range(2) for i in range(4)])
+    right = rest[:, 0] > (lo[0] + hi[0]) / 2
+    times = [0.0, 1.0, 2.0, 3.0]
+    motion = Motion(times, [rest + numpy.outer(right, [1.5 * t, 0.2 * t, 0]) for t in times])
+    chain = Chain(mesh, motion, k=4, count=4, method="Mean" if method == "Previous" else method)
+    if method == "Previous":
+        chain.motion.SetReferenceToPrevious()
+    tear = tear_of(chain, motion, ElongationThreshold=1.3)
+    out, surface = at(tear, 3.0)
+    fragments, source, _ = check_torn_mesh(grid, out, surface)
+    assert fragments.max() >= 1
+    mapped = points_of(chain.motion.GetOutput())
+    ids_in = point_array(chain.motion.GetOutput(), "MGM_ParticleIds")
+    ids_out = point_array(out, "MGM_ParticleIds")
+    moved = points_of(out)
+    same = [v for v in range(out.GetNumberOfPoints()) if source[v] >= 0 and (ids_out[v] == ids_in[source[v]]).all()]
+    assert len(same) > grid.GetNumberOfPoints() // 2
+    numpy.testing.assert_allclose(moved[same], mapped[source[same]], rtol=0, atol=1e-9)
+    # every point of the right half moved with the right particles only
+    x = rest_points(out)[:, 0]
+    right_points = x > (lo[0] + hi[0]) / 2 + 0.6
+    assert numpy.isin(ids_out[right_points][ids_out[right_points] >= 0], numpy.where(right)[0]).all()
+    # scrubbing back and forth gives the same frame
+    again, _ = at(tear, 1.0)
+    again, _ = at(tear, 3.0)
+    numpy.testing.assert_array_equal(points_of(again), moved)
