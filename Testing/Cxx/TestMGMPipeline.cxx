@@ -1,13 +1,17 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The Flood -> Filter -> MotionMap chain from C++: a rigid translation of the particles
-// moves every vertex of the beam by exactly that translation, at every time step.
+// The Flood -> Filter -> MotionMap -> Tear chain from C++: a rigid translation of the
+// particles moves every vertex of the beam by exactly that translation, at every time
+// step; then the beam's two halves move apart and the tear cuts it in two.
 // Usage: TestMGMPipeline <beam.vtu> <scratch directory>
 #include "vtkMGMFilter.h"
 #include "vtkMGMFlood.h"
 #include "vtkMGMMotionMap.h"
 #include "vtkMGMParticleReader.h"
+#include "vtkMGMTear.h"
 
+#include "vtkCellData.h"
 #include "vtkDataArray.h"
+#include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
@@ -108,7 +112,37 @@ int main(int argc, char* argv[])
       }
     }
   }
+  // the right half pulled away at t = 2: the tear cuts the beam in two, and stays cut
+  {
+    std::ofstream out(csv);
+    out << "time,id,x,y,z\n";
+    for (int t = 0; t < 3; ++t)
+    {
+      for (int i = 0; i < 10; ++i)
+      {
+        out << t << "," << 100 + i << "," << 0.5 + i + (i >= 5 ? 1.5 * t : 0.0) << ",0,0\n";
+      }
+    }
+  }
+  particles->Modified();
+  vtkNew<vtkMGMTear> tear;
+  tear->SetInputConnection(motion->GetOutputPort());
+  tear->SetSourceConnection(particles->GetOutputPort());
+  tear->SetElongationThreshold(1.5);
+  for (int t : { 2, 0, 2 })
+  {
+    tear->UpdateTimeStep(t);
+    vtkDataArray* fragment = tear->GetOutput()->GetCellData()->GetArray("MGM_Fragment");
+    vtkDataArray* events = tear->GetOutput()->GetFieldData()->GetArray("MGM_TearEvents");
+    const int expected = t == 2 ? 2 : 1;
+    if (!fragment || !events || static_cast<int>(fragment->GetRange()[1]) + 1 != expected)
+    {
+      return Fail("time " + std::to_string(t) + ": the torn beam is not in " +
+                  std::to_string(expected) + " piece(s)");
+    }
+  }
   std::remove(csv.c_str());
-  std::cout << "TestMGMPipeline: rigid translation reproduced at every time step" << std::endl;
+  std::cout << "TestMGMPipeline: rigid translation reproduced at every time step; the beam tore"
+            << std::endl;
   return EXIT_SUCCESS;
 }
