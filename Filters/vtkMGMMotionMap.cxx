@@ -85,20 +85,8 @@ int vtkMGMMotionMap::RequestInformation(vtkInformation*,
   vtkInformationVector** inputVector,
   vtkInformationVector* outputVector)
 {
-  vtkInformation* particlesInfo = inputVector[1]->GetInformationObject(0);
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  for (auto* key : { vtkStreamingDemandDrivenPipeline::TIME_STEPS(),
-         vtkStreamingDemandDrivenPipeline::TIME_RANGE() })
-  {
-    if (particlesInfo->Has(key))
-    {
-      outInfo->CopyEntry(particlesInfo, key);
-    }
-    else
-    {
-      outInfo->Remove(key);
-    }
-  }
+  mgm::vtk::CopyTimeSteps(
+    inputVector[1]->GetInformationObject(0), outputVector->GetInformationObject(0));
   return 1;
 }
 
@@ -110,15 +98,7 @@ int vtkMGMMotionMap::RequestUpdateExtent(vtkInformation*,
     vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
   vtkInformation* particlesInfo = inputVector[1]->GetInformationObject(0);
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  double t = 0.0;
-  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
-  {
-    t = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
-  }
-  else
-  {
-    mgm::vtk::FirstTimeStep(particlesInfo, t);
-  }
+  const double t = mgm::vtk::RequestedTime(outInfo, particlesInfo);
   Cache& cache = *this->Mapping;
   double target;
   if (!mgm::vtk::SnapToTimeStep(particlesInfo, t, target))

@@ -159,8 +159,12 @@ void WriteMotionRecord(const MotionRecord& record, vtkFieldData* fieldData)
   const MotionParameters& p = record.Parameters;
   vtkNew<vtkDoubleArray> values;
   values->SetName(MotionParametersName);
-  for (double v : { static_cast<double>(p.Method), static_cast<double>(p.Kernel.Type),
-         p.Kernel.Shape, p.AffineTerm ? 1.0 : 0.0, static_cast<double>(p.Mode), p.Beta,
+  for (double v : { static_cast<double>(p.Method),
+         static_cast<double>(p.Kernel.Type),
+         p.Kernel.Shape,
+         p.AffineTerm ? 1.0 : 0.0,
+         static_cast<double>(p.Mode),
+         p.Beta,
          record.PreviousReference ? 1.0 : 0.0 })
   {
     values->InsertNextValue(v);
@@ -314,6 +318,36 @@ TimeCheck CheckReceivedTime(vtkInformation* request,
   request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
   passes = 0;
   return TimeCheck::Failed;
+}
+
+double RequestedTime(vtkInformation* outInfo, vtkInformation* inputInfo)
+{
+  double t = 0.0;
+  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
+  {
+    t = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
+  }
+  else
+  {
+    FirstTimeStep(inputInfo, t);
+  }
+  return t;
+}
+
+void CopyTimeSteps(vtkInformation* from, vtkInformation* to)
+{
+  for (auto* key : { vtkStreamingDemandDrivenPipeline::TIME_STEPS(),
+         vtkStreamingDemandDrivenPipeline::TIME_RANGE() })
+  {
+    if (from->Has(key))
+    {
+      to->CopyEntry(from, key);
+    }
+    else
+    {
+      to->Remove(key);
+    }
+  }
 }
 
 void RemoveTimeSteps(vtkInformationVector* outputVector)

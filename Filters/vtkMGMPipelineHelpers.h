@@ -102,6 +102,14 @@ std::string ExtractPoints(vtkPointSet* mesh, std::vector<double>& points);
 /// Empty string when the mesh has at least one volumetric cell, else what is wrong.
 std::string CheckVolumetricMesh(vtkUnstructuredGrid* mesh);
 
+/// Copy TIME_STEPS and TIME_RANGE from an input's information to an output's (or remove
+/// them there when the input has none).
+void CopyTimeSteps(vtkInformation* from, vtkInformation* to);
+
+/// The time asked of an output: its UPDATE_TIME_STEP, else the input's first time step
+/// (0 when the input is not temporal).
+double RequestedTime(vtkInformation* outInfo, vtkInformation* inputInfo);
+
 /// First of the input's TIME_STEPS; false when the input is not temporal.
 bool FirstTimeStep(vtkInformation* inputInfo, double& time);
 

@@ -135,22 +135,10 @@ int vtkMGMTear::RequestInformation(vtkInformation*,
   vtkInformationVector** inputVector,
   vtkInformationVector* outputVector)
 {
-  vtkInformation* particlesInfo = inputVector[1]->GetInformationObject(0);
   for (int port = 0; port < 2; ++port)
   {
-    vtkInformation* outInfo = outputVector->GetInformationObject(port);
-    for (auto* key : { vtkStreamingDemandDrivenPipeline::TIME_STEPS(),
-           vtkStreamingDemandDrivenPipeline::TIME_RANGE() })
-    {
-      if (particlesInfo->Has(key))
-      {
-        outInfo->CopyEntry(particlesInfo, key);
-      }
-      else
-      {
-        outInfo->Remove(key);
-      }
-    }
+    mgm::vtk::CopyTimeSteps(
+      inputVector[1]->GetInformationObject(0), outputVector->GetInformationObject(port));
   }
   return 1;
 }
@@ -163,15 +151,7 @@ int vtkMGMTear::RequestUpdateExtent(vtkInformation*,
   vtkInformation* meshInfo = inputVector[0]->GetInformationObject(0);
   vtkInformation* particlesInfo = inputVector[1]->GetInformationObject(0);
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  double t = 0.0;
-  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
-  {
-    t = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
-  }
-  else
-  {
-    mgm::vtk::FirstTimeStep(particlesInfo, t);
-  }
+  const double t = mgm::vtk::RequestedTime(outInfo, particlesInfo);
   // a change anywhere upstream, or here, starts again from the first step
   const vtkMTimeType meshTime = PipelineTime(this, 0), particleTime = PipelineTime(this, 1);
   if (meshTime != state.MeshPipeline || particleTime != state.ParticlePipeline ||
@@ -517,7 +497,7 @@ std::vector<mgm::ParticlePair> vtkMGMTear::State::IntactLinks(vtkPointSet* parti
   mgm::vtk::Particles current;
   std::vector<std::int64_t> restIndexOf;
   if (!mgm::vtk::ExtractParticles(particles, "particles", current).empty() ||
-    !mgm::vtk::MatchToRest(this->Rest, current, restIndexOf))
+      !mgm::vtk::MatchToRest(this->Rest, current, restIndexOf))
   {
     return links;
   }
@@ -642,12 +622,15 @@ void vtkMGMTear::State::Advance(vtkMGMTear* self,
   // (lines), else the neighbour pairs not torn
   const std::vector<mgm::ParticlePair> intact = this->IntactLinks(particles);
   const auto plans = intact.empty()
-    ? mgm::PlanTears(this->Pairs, this->Handled, chosen, this->Rest.Size())
-    : mgm::PlanTears(intact, {}, chosen, this->Rest.Size());
+                       ? mgm::PlanTears(this->Pairs, this->Handled, chosen, this->Rest.Size())
+                       : mgm::PlanTears(intact, {}, chosen, this->Rest.Size());
   for (const mgm::TearPlan& plan : plans)
   {
     const mgm::TearResult result = mesh.Tear(plan.GroupI, plan.GroupJ, this->Rest.Points.data());
-    if (getenv("MGM_DEBUG")) std::cerr << "plan " << plan.GroupI.size() << " " << plan.GroupJ.size() << " events " << plan.Events.size() << " type " << int(result.Type) << " dup " << result.Duplicated << " intact " << intact.size() << "\n";
+    if (getenv("MGM_DEBUG"))
+      std::cerr << "plan " << plan.GroupI.size() << " " << plan.GroupJ.size() << " events "
+                << plan.Events.size() << " type " << int(result.Type) << " dup "
+                << result.Duplicated << " intact " << intact.size() << "\n";
     for (std::size_t n = 0; n < plan.Events.size(); ++n)
     {
       // the plan's first event carries what the tear did

@@ -53,6 +53,38 @@ Graph BuildCellGraph(const VolumeCells& cells, int nodeDimension, int arcDimensi
 
 /// Connected components of a graph: a label per node (numbered from 0 by lowest node).
 std::vector<std::int64_t> ConnectedComponents(const Graph& graph, std::int64_t& numberOfComponents);
+
+/// Union-find: the root of a's set (path halving).
+inline std::int64_t FindRoot(std::vector<std::int64_t>& parent, std::int64_t a)
+{
+  while (parent[a] != a)
+  {
+    a = parent[a] = parent[parent[a]];
+  }
+  return a;
+}
+
+/// Call edge(a, b) for every side of every face of the cells with alive[c] != 0 (an edge
+/// is met once per face around it).
+template<typename Edge>
+void ForEachFaceSide(const VolumeCells& cells, const std::vector<char>& alive, Edge edge)
+{
+  for (std::size_t c = 0; c < cells.NumberOfCells(); ++c)
+  {
+    if (!alive[c])
+    {
+      continue;
+    }
+    for (std::int64_t f = cells.CellFaceOffsets[c]; f < cells.CellFaceOffsets[c + 1]; ++f)
+    {
+      const std::int64_t b = cells.FaceOffsets[f], n = cells.FaceOffsets[f + 1] - b;
+      for (std::int64_t k = 0; k < n; ++k)
+      {
+        edge(cells.FacePoints[b + k], cells.FacePoints[b + (k + 1) % n]);
+      }
+    }
+  }
+}
 } // namespace mgm
 
 #endif

@@ -16,14 +16,6 @@ namespace mgm
 {
 namespace
 {
-std::int64_t Find(std::vector<std::int64_t>& parent, std::int64_t a)
-{
-  while (parent[a] != a)
-  {
-    a = parent[a] = parent[parent[a]];
-  }
-  return a;
-}
 
 /// Cells of `stars` holding every point of `points` (ascending).
 std::vector<std::int64_t> CellsWithAll(const PointStars& stars,
@@ -999,8 +991,8 @@ void FaceConnectivity(const TearingMesh& mesh,
     std::size_t b = a + 1;
     while (b < faces.size() && faces[b].first == faces[a].first)
     {
-      const std::int64_t x = Find(parent, cellOfFace[faces[a].second]);
-      const std::int64_t y = Find(parent, cellOfFace[faces[b].second]);
+      const std::int64_t x = FindRoot(parent, cellOfFace[faces[a].second]);
+      const std::int64_t y = FindRoot(parent, cellOfFace[faces[b].second]);
       parent[std::max(x, y)] = std::min(x, y);
       ++b;
     }
@@ -1022,7 +1014,7 @@ void FaceConnectivity(const TearingMesh& mesh,
   {
     if (mesh.Alive[c])
     {
-      std::int64_t& root = label[Find(parent, static_cast<std::int64_t>(c))];
+      std::int64_t& root = label[FindRoot(parent, static_cast<std::int64_t>(c))];
       if (root < 0)
       {
         root = numberOfFragments++;
@@ -1043,27 +1035,15 @@ std::vector<ParticlePair> NeighbourPairs(const TearingMesh& mesh, const double* 
     {
       pairs.emplace_back(std::min(a, b), std::max(a, b));
     }
-  };
-  for (std::size_t c = 0; c < cells.NumberOfCells(); ++c)
-  {
-    if (!mesh.Alive[c])
-    {
-      continue;
-    }
-    for (std::int64_t f = cells.CellFaceOffsets[c]; f < cells.CellFaceOffsets[c + 1]; ++f)
-    {
-      const std::int64_t b = cells.FaceOffsets[f], n = cells.FaceOffsets[f + 1] - b;
-      for (std::int64_t k = 0; k < n; ++k)
-      {
-        add(mesh.Ids[cells.FacePoints[b + k] * w], mesh.Ids[cells.FacePoints[b + (k + 1) % n] * w]);
-      }
-    }
-    if (pairs.size() > 1u << 20)
+    if (pairs.size() > 1u << 22) // an edge is met once per face: keep the list short
     {
       std::sort(pairs.begin(), pairs.end());
       pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
     }
-  }
+  };
+  ForEachFaceSide(cells,
+    mesh.Alive,
+    [&](std::int64_t a, std::int64_t b) { add(mesh.Ids[a * w], mesh.Ids[b * w]); });
   for (std::size_t v = 0; w > 1 && v < mesh.NumberOfPoints(); ++v)
   {
     add(mesh.Ids[v * w], mesh.Ids[v * w + 1]);
@@ -1139,48 +1119,38 @@ void EdgeEvents(const TearingMesh& mesh,
   const VolumeCells& cells = mesh.Cells;
   const int w = mesh.Width;
   std::vector<TearEvent> found;
-  for (std::size_t c = 0; c < cells.NumberOfCells(); ++c)
-  {
-    if (!mesh.Alive[c])
+  ForEachFaceSide(cells,
+    mesh.Alive,
+    [&](std::int64_t a, std::int64_t b)
     {
-      continue;
-    }
-    for (std::int64_t f = cells.CellFaceOffsets[c]; f < cells.CellFaceOffsets[c + 1]; ++f)
-    {
-      const std::int64_t b = cells.FaceOffsets[f], n = cells.FaceOffsets[f + 1] - b;
-      for (std::int64_t k = 0; k < n; ++k)
+      const std::int64_t u = std::min(a, b), v = std::max(a, b);
+      const double rest = Distance(&mesh.Rest[3 * u], &mesh.Rest[3 * v]);
+      TearEvent event;
+      if (!(rest > 0.0) || !Measure(Distance(current + 3 * u, current + 3 * v) / rest,
+                             elongation,
+                             compression,
+                             true,
+                             event))
       {
-        const std::int64_t u = std::min(cells.FacePoints[b + k], cells.FacePoints[b + (k + 1) % n]);
-        const std::int64_t v = std::max(cells.FacePoints[b + k], cells.FacePoints[b + (k + 1) % n]);
-        const double rest = Distance(&mesh.Rest[3 * u], &mesh.Rest[3 * v]);
-        TearEvent event;
-        if (!(rest > 0.0) || !Measure(Distance(current + 3 * u, current + 3 * v) / rest,
-                               elongation,
-                               compression,
-                               true,
-                               event))
-        {
-          continue;
-        }
-        const std::int64_t* iu = &mesh.Ids[u * w];
-        const std::int64_t* iv = &mesh.Ids[v * w];
-        for (int q = 0; q < w && event.Pi < 0; ++q)
-        {
-          event.Pi = iu[q] >= 0 && std::find(iv, iv + w, iu[q]) == iv + w ? iu[q] : -1;
-        }
-        for (int q = 0; q < w && event.Pj < 0; ++q)
-        {
-          event.Pj = iv[q] >= 0 && std::find(iu, iu + w, iv[q]) == iu + w ? iv[q] : -1;
-        }
-        if (event.Pi >= 0 && event.Pj >= 0)
-        {
-          event.A = u;
-          event.B = v;
-          found.push_back(event);
-        }
+        return;
       }
-    }
-  }
+      const std::int64_t* iu = &mesh.Ids[u * w];
+      const std::int64_t* iv = &mesh.Ids[v * w];
+      for (int q = 0; q < w && event.Pi < 0; ++q)
+      {
+        event.Pi = iu[q] >= 0 && std::find(iv, iv + w, iu[q]) == iv + w ? iu[q] : -1;
+      }
+      for (int q = 0; q < w && event.Pj < 0; ++q)
+      {
+        event.Pj = iv[q] >= 0 && std::find(iu, iu + w, iv[q]) == iu + w ? iv[q] : -1;
+      }
+      if (event.Pi >= 0 && event.Pj >= 0)
+      {
+        event.A = u;
+        event.B = v;
+        found.push_back(event);
+      }
+    });
   std::sort(found.begin(),
     found.end(),
     [](const TearEvent& x, const TearEvent& y) { return std::tie(x.A, x.B) < std::tie(y.A, y.B); });
@@ -1216,7 +1186,7 @@ std::vector<TearPlan> PlanTears(const std::vector<ParticlePair>& pairs,
   {
     if (!torn.count({ std::min(p.A, p.B), std::max(p.A, p.B) }))
     {
-      const std::int64_t a = Find(parent, p.A), b = Find(parent, p.B);
+      const std::int64_t a = FindRoot(parent, p.A), b = FindRoot(parent, p.B);
       parent[std::max(a, b)] = std::min(a, b);
     }
   }
@@ -1224,7 +1194,7 @@ std::vector<TearPlan> PlanTears(const std::vector<ParticlePair>& pairs,
   std::map<std::pair<std::int64_t, std::int64_t>, std::size_t> planOfPieces;
   for (std::size_t e = 0; e < events.size(); ++e)
   {
-    const std::int64_t a = Find(parent, events[e].Pi), b = Find(parent, events[e].Pj);
+    const std::int64_t a = FindRoot(parent, events[e].Pi), b = FindRoot(parent, events[e].Pj);
     if (a == b)
     {
       plans.push_back({ { events[e].Pi }, { events[e].Pj }, { e } });
@@ -1236,7 +1206,7 @@ std::vector<TearPlan> PlanTears(const std::vector<ParticlePair>& pairs,
       TearPlan plan;
       for (std::size_t p = 0; p < numberOfParticles; ++p)
       {
-        const std::int64_t root = Find(parent, static_cast<std::int64_t>(p));
+        const std::int64_t root = FindRoot(parent, static_cast<std::int64_t>(p));
         if (root == a)
         {
           plan.GroupI.push_back(static_cast<std::int64_t>(p));

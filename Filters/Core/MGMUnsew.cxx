@@ -8,14 +8,6 @@ namespace mgm
 {
 namespace
 {
-std::int64_t Find(std::vector<std::int64_t>& parent, std::int64_t a)
-{
-  while (parent[a] != a)
-  {
-    a = parent[a] = parent[parent[a]];
-  }
-  return a;
-}
 
 bool FaceHasPoint(const VolumeCells& cells, std::int64_t f, std::int64_t v)
 {
@@ -80,7 +72,7 @@ std::vector<std::pair<std::int64_t, std::int64_t>> UnsewAround(VolumeCells& cell
       }
       for (std::size_t k = a + 1; !cut && k < b; ++k)
       {
-        parent[Find(parent, faces[k].second.first)] = Find(parent, faces[a].second.first);
+        parent[FindRoot(parent, faces[k].second.first)] = FindRoot(parent, faces[a].second.first);
       }
       a = b;
     }
@@ -89,7 +81,7 @@ std::vector<std::pair<std::int64_t, std::int64_t>> UnsewAround(VolumeCells& cell
     std::vector<std::int64_t> kept;
     for (std::size_t s = 0; s < around.size(); ++s)
     {
-      const std::int64_t group = Find(parent, static_cast<std::int64_t>(s));
+      const std::int64_t group = FindRoot(parent, static_cast<std::int64_t>(s));
       if (idOfGroup[group] < 0)
       {
         idOfGroup[group] = s == 0 ? v : static_cast<std::int64_t>(cells.NumberOfPoints++);

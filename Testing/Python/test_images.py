@@ -6,7 +6,7 @@ import os
 import numpy
 from conftest import Chain, Motion, at, particle_reader, read_mesh, data_file, tear_of, write_motion_csv
 from vtkmodules.util import numpy_support
-from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter
+from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter, vtkXMLUnstructuredGridWriter
 from mgm_images import BASELINES, assert_matches_baseline, compare, render
 
 ELEPHANT_VIEW = ["--array", "MGM_Displacement", "--range", "0", "0.3", "--up", "y", "--zoom", "0.7",
@@ -14,7 +14,8 @@ ELEPHANT_VIEW = ["--array", "MGM_Displacement", "--range", "0", "0.3", "--up", "
 
 
 def write(grid, path):
-    writer = vtkXMLUnstructuredGridWriter()
+    """A .vtu (or, for polygons, .vtp) file of a dataset, for the renderer."""
+    writer = vtkXMLPolyDataWriter() if grid.IsA("vtkPolyData") else vtkXMLUnstructuredGridWriter()
     writer.SetFileName(str(path))
     writer.SetInputData(grid)
     assert writer.Write()
@@ -108,15 +109,6 @@ def test_figure_7_six_mappings_of_one_motion(tmp_path):
     assert_matches_baseline(png, "figure_7", tmp_path)
 
 
-def write_polydata(data, path):
-    from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
-    writer = vtkXMLPolyDataWriter()
-    writer.SetFileName(str(path))
-    writer.SetInputData(data)
-    assert writer.Write()
-    return str(path)
-
-
 def lattice_inside(mesh, divisions):
     """Particles on a lattice inside a mesh, `divisions` across its largest side."""
     import mgm
@@ -177,7 +169,7 @@ def test_figure_10_the_dragon_fractures(tmp_path):
     out, surface = at(tear_of(chain, motion, ElongationThreshold=1.2), times[-1])
     sizes = fragments_of(out)
     assert (sizes > 1000).sum() == 2 and sizes.sum() > 0.99 * dragon.GetOutput().GetNumberOfCells(), sizes
-    png = render(write_polydata(surface, tmp_path / "dragon.vtp"), tmp_path / "figure_10.png", "--array",
+    png = render(write(surface, tmp_path / "dragon.vtp"), tmp_path / "figure_10.png", "--array",
                  "MGM_Fragment", "--range", "0", "3", "--up", "y", "--view", "side", "--size", "400", "340")
     assert_matches_baseline(png, "figure_10", tmp_path)
 
@@ -199,6 +191,6 @@ def test_figure_11_internal_fractures(tmp_path):
     assert crack.sum() > 100, "crack faces inside"
     sizes = fragments_of(out)
     assert sizes.max() > 0.9 * sizes.sum(), "the elephant holds together around its inner cracks"
-    png = render(write_polydata(surface, tmp_path / "elephant.vtp"), tmp_path / "figure_11.png", "--cracks",
+    png = render(write(surface, tmp_path / "elephant.vtp"), tmp_path / "figure_11.png", "--cracks",
                  "--opacity", "0.25", "--up", "y", "--zoom", "0.7", "--size", "400", "340")
     assert_matches_baseline(png, "figure_11", tmp_path)
