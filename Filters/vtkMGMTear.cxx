@@ -627,10 +627,6 @@ void vtkMGMTear::State::Advance(vtkMGMTear* self,
   for (const mgm::TearPlan& plan : plans)
   {
     const mgm::TearResult result = mesh.Tear(plan.GroupI, plan.GroupJ, this->Rest.Points.data());
-    if (getenv("MGM_DEBUG"))
-      std::cerr << "plan " << plan.GroupI.size() << " " << plan.GroupJ.size() << " events "
-                << plan.Events.size() << " type " << int(result.Type) << " dup "
-                << result.Duplicated << " intact " << intact.size() << "\n";
     for (std::size_t n = 0; n < plan.Events.size(); ++n)
     {
       // the plan's first event carries what the tear did

@@ -144,6 +144,24 @@ Polygon OpenBoundary(const std::vector<Polygon>& faces)
   std::rotate(loop.begin(), std::min_element(loop.begin(), loop.end()), loop.end());
   return loop;
 }
+/// A plane meets a face that is not in it along a chord: two points at most. Three
+/// points of the loop on one face (0 points there made so by a tolerance) would make the
+/// cut overlap the face, a piece with two faces in one place.
+bool LoopMeetsFacesInChords(const VolumeCells& cells, std::int64_t c, Polygon loop)
+{
+  std::sort(loop.begin(), loop.end());
+  for (std::int64_t f = cells.CellFaceOffsets[c]; f < cells.CellFaceOffsets[c + 1]; ++f)
+  {
+    const auto count = std::count_if(cells.FacePoints.begin() + cells.FaceOffsets[f],
+      cells.FacePoints.begin() + cells.FaceOffsets[f + 1],
+      [&](std::int64_t v) { return std::binary_search(loop.begin(), loop.end(), v); });
+    if (count > 2)
+    {
+      return false;
+    }
+  }
+  return true;
+}
 } // namespace
 
 bool SplitCell(const VolumeCells& cells,
@@ -183,7 +201,8 @@ bool SplitCell(const VolumeCells& cells,
     back.push_back(loop.front());
     back.insert(back.end(), loop.rbegin(), loop.rend() - 1);
   }
-  if (loop.empty() || pieces.Positive.empty() || OpenBoundary(pieces.Positive) != back)
+  if (loop.empty() || pieces.Positive.empty() || OpenBoundary(pieces.Positive) != back ||
+      !LoopMeetsFacesInChords(cells, c, loop))
   {
     pieces = CellPieces();
     return false;

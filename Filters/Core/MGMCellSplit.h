@@ -35,7 +35,8 @@ struct CellPieces
  * Split cell `c` of `cells`. `side(id)` gives a point's side, `crossing(a, b)` the point
  * that cuts the edge from a (-1) to b (+1). False, and no pieces, when the sides give no
  * single clear frontier in the cell (a face with more than two runs, two 0 points side
- * by side between runs, a face all 0, or more than one cut polygon): the paper's case
+ * by side between runs, a face all 0, more than one cut polygon, or a cut polygon with more
+ * than two points on one face): the paper's case
  * "all vertices associated with P_i and at least one with P_j" and its kin.
  */
 bool SplitCell(const VolumeCells& cells,

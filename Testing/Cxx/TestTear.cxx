@@ -3,6 +3,7 @@
 // Figure 6), one through shared points only unsews (Figure 4.1); volumes are kept, no
 // piece is inverted, the copies are the frontier's points, each side keeps its particle;
 // an inner frontier leaves an inner crack; ill-defined frontiers are remapped or refused.
+#include "MGMCellSplit.h"
 #include "MGMGeometry.h"
 #include "MGMTear.h"
 #include "MGMTestUtilities.h"
@@ -10,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <set>
 
 namespace
@@ -104,7 +106,55 @@ double TotalVolume(const mgm::TearingMesh& mesh)
   return total;
 }
 
-/// The properties every tear must keep (issue 5): volume, orientation, no unused point.
+/// Points where cells meet that are not joined through a face holding the point: two
+/// pieces pinned together at a point or along an edge (faces compared as point sets).
+std::size_t PinnedPoints(const mgm::TearingMesh& mesh)
+{
+  const mgm::VolumeCells& cells = mesh.Cells;
+  std::map<std::vector<std::int64_t>, std::vector<std::int64_t>> cellsOfFace;
+  std::vector<std::vector<std::int64_t>> star(mesh.NumberOfPoints());
+  for (std::size_t c = 0; c < cells.NumberOfCells(); ++c)
+  {
+    if (!mesh.Alive[c])
+      continue;
+    for (std::int64_t f = cells.CellFaceOffsets[c]; f < cells.CellFaceOffsets[c + 1]; ++f)
+    {
+      std::vector<std::int64_t> face(cells.FacePoints.begin() + cells.FaceOffsets[f],
+        cells.FacePoints.begin() + cells.FaceOffsets[f + 1]);
+      std::sort(face.begin(), face.end());
+      cellsOfFace[face].push_back(static_cast<std::int64_t>(c));
+    }
+    for (std::int64_t v : cells.CellPoints(c))
+      star[v].push_back(static_cast<std::int64_t>(c));
+  }
+  std::size_t pinned = 0;
+  for (std::size_t v = 0; v < star.size(); ++v)
+  {
+    // grow the group of the first cell through the faces holding v
+    std::set<std::int64_t> reached{ star[v].empty() ? -1 : star[v][0] }, todo(reached);
+    while (!star[v].empty() && !todo.empty())
+    {
+      const std::int64_t c = *todo.begin();
+      todo.erase(todo.begin());
+      for (std::int64_t f = cells.CellFaceOffsets[c]; f < cells.CellFaceOffsets[c + 1]; ++f)
+      {
+        std::vector<std::int64_t> face(cells.FacePoints.begin() + cells.FaceOffsets[f],
+          cells.FacePoints.begin() + cells.FaceOffsets[f + 1]);
+        std::sort(face.begin(), face.end());
+        if (!std::binary_search(face.begin(), face.end(), static_cast<std::int64_t>(v)))
+          continue;
+        for (std::int64_t d : cellsOfFace[face])
+          if (reached.insert(d).second)
+            todo.insert(d);
+      }
+    }
+    pinned += !star[v].empty() && reached.size() != star[v].size();
+  }
+  return pinned;
+}
+
+/// The properties every tear must keep (issue 5): volume, orientation, no unused point,
+/// no pieces pinned together at a point.
 void CheckInvariants(const mgm::TearingMesh& mesh, double restVolume, double sign)
 {
   EXPECT_NEAR(TotalVolume(mesh), restVolume, 1e-12 * std::fabs(restVolume));
@@ -126,6 +176,7 @@ void CheckInvariants(const mgm::TearingMesh& mesh, double restVolume, double sig
   }
   EXPECT_EQ(inverted, 0u) << "pieces inverted or of zero volume";
   EXPECT_EQ(std::count(used.begin(), used.end(), 0), 0) << "points used by no cell";
+  EXPECT_EQ(PinnedPoints(mesh), 0u) << "cells touching at a point without a face between";
 }
 
 std::int64_t Fragments(const mgm::TearingMesh& mesh)
@@ -305,4 +356,26 @@ TEST(TearEvents, ElongationCompressionAndOrder)
   EXPECT_EQ(events[0].Ratio, 0.0);
   EXPECT_EQ(events[1].Kind, mgm::EventKind::ParticleElongation);
   EXPECT_DOUBLE_EQ(events[1].Ratio, 3.0);
+}
+
+TEST(CellSplit, ACutOnlyMeetsAFaceAlongAChord)
+{
+  // a cube, its top face (z = 1) on P_j's side, point 2 of the bottom on P_i's and the
+  // other three bottom points on the frontier: a plane through them would hold the whole
+  // bottom, so a cut through them overlaps the bottom face; refused (the tear then moves
+  // the frontier onto the points instead)
+  const mgm::VolumeCells cube = mgm::test::Box(1, 1, 1, false);
+  std::map<std::pair<std::int64_t, std::int64_t>, std::int64_t> inserted; // one per edge
+  auto crossing = [&](std::int64_t a, std::int64_t b)
+  { return inserted.emplace(std::make_pair(a, b), 100 + inserted.size()).first->second; };
+  mgm::CellPieces pieces;
+  auto overlapping = [](std::int64_t v) { return v >= 4 ? 1 : v == 2 ? -1 : 0; };
+  EXPECT_FALSE(mgm::SplitCell(cube, 0, overlapping, crossing, pieces));
+  EXPECT_TRUE(pieces.Negative.empty() && pieces.Positive.empty());
+  // the same cube cut between its bottom and top: two pieces, the cut meets every side
+  // face in one chord
+  auto across = [](std::int64_t v) { return v >= 4 ? 1 : -1; };
+  ASSERT_TRUE(mgm::SplitCell(cube, 0, across, crossing, pieces));
+  EXPECT_EQ(pieces.Negative.size(), 5u + 2u); // bottom, 4 halves of the sides, 2 triangles
+  EXPECT_EQ(pieces.Positive.size(), 5u + 2u);
 }

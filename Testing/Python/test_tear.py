@@ -12,7 +12,7 @@ import sys
 
 import numpy
 import pytest
-from conftest import Chain, Errors, Motion, at, point_array, points_of, read_mesh, tear_of
+from conftest import Chain, Errors, Motion, at, point_array, points_of, read_mesh, rng, tear_of
 from meshes import mesh_of
 from vtkmodules.util import numpy_support
 from vtkmodules.vtkCommonCore import vtkIdList
@@ -74,6 +74,33 @@ def same_partition(a, b):
     return len(pairs) == len(set(a.tolist())) == len(set(b.tolist()))
 
 
+def pinned_points(grid):
+    """Points whose cells are not all joined through faces that hold the point: pieces
+    pinned together at a point or along an edge (faces compared as point sets)."""
+    faces = [[frozenset(f) for f in cell_faces(grid, c)] for c in range(grid.GetNumberOfCells())]
+    star, cells_of_face = {}, {}
+    for c, fs in enumerate(faces):
+        for f in fs:
+            cells_of_face.setdefault(f, []).append(c)
+            for p in f:
+                star.setdefault(p, set()).add(c)
+    pinned = []
+    for p, cells in star.items():
+        first = min(cells)
+        reached, todo = {first}, [first]
+        while todo:
+            c = todo.pop()
+            for f in faces[c]:
+                if p in f:
+                    for d in cells_of_face[f]:
+                        if d not in reached:
+                            reached.add(d)
+                            todo.append(d)
+        if reached != cells:
+            pinned.append(p)
+    return pinned
+
+
 def check_torn_mesh(mesh, out, surface):
     """The correctness properties of issue 5 on one output."""
     rest_in = points_of(mesh)
@@ -88,6 +115,8 @@ def check_torn_mesh(mesh, out, surface):
         out.GetCellPoints(c, ids)
         used[[ids.GetId(i) for i in range(ids.GetNumberOfIds())]] = True
     assert used.all(), "%d points used by no cell" % (~used).sum()
+    pinned = pinned_points(out)
+    assert not pinned, "cells meet at points %s without a face between them" % pinned[:5]
     fragments = numpy_support.vtk_to_numpy(out.GetCellData().GetArray("MGM_Fragment"))
     labels, count = connectivity_labels(out)
     assert count == fragments.max() + 1 and same_partition(fragments, labels)
@@ -360,3 +389,37 @@ def test_the_motion_map_function_carries_over(method):
     again, _ = at(tear, 1.0)
     again, _ = at(tear, 3.0)
     numpy.testing.assert_array_equal(points_of(again), moved)
+
+
+def random_scene(seed):
+    """A box of one cell type, particles anywhere in it flying apart along random straight
+    lines with noise, random broken links, thresholds, K, method and limit."""
+    g = rng(seed)
+    cell_type = [VTK_TETRA, VTK_HEXAHEDRON, VTK_WEDGE, VTK_PYRAMID, VTK_POLYHEDRON][g.integers(0, 5)]
+    grid = mesh_of(cell_type, tuple(int(n) for n in g.integers(2, 7, size=3)))
+    lo, hi = numpy.array(grid.GetBounds()[0::2]), numpy.array(grid.GetBounds()[1::2])
+    count = int(g.integers(2, 40))
+    rest = g.uniform(lo, hi, size=(count, 3))
+    times = numpy.linspace(0.0, 1.0, int(g.integers(2, 7)))
+    size = (hi - lo).max()
+    velocity = g.normal(size=(count, 3)) * size * g.uniform(0.05, 0.6)
+    frames = [rest + velocity * t ** 2 + (g.normal(size=(count, 3)) * 0.02 * size if t > 0 else 0) for t in times]
+    links = [(*g.integers(0, count, 2), float(g.choice(times))) for _ in range(int(g.integers(1, 10)))] \
+        if g.random() < 0.5 else []
+    motion = Motion(times, frames, broken_links=links)
+    chain = Chain(producer(grid), motion, k=int(g.integers(1, 6)), method=str(g.choice(["Mean", "WeightedMean"])))
+    tear = tear_of(chain, motion, ElongationThreshold=float(g.uniform(1.01, 2.0)),
+                   CompressionThreshold=float(g.choice([0.0, g.uniform(0.1, 0.9)])),
+                   EdgeEvents=bool(g.random() < 0.3), MaximumTearsPerStep=int(g.integers(1, 200)))
+    return grid, chain, tear, times
+
+
+@pytest.mark.parametrize("seed", [0, 2, 7, 16, 63])
+def test_random_motions_keep_every_property_at_every_step(seed):
+    """Many events of every kind, one after the other, on every cell type: the properties
+    of check_torn_mesh after each step (these seeds once pinned pieces together: cuts
+    through points snapped onto the frontier overlapped a face of the cell they split)."""
+    grid, chain, tear, times = random_scene(seed)
+    for t in times:
+        out, surface = at(tear, t)
+        check_torn_mesh(grid, out, surface)
