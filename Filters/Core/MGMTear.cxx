@@ -583,22 +583,25 @@ TearResult TearingMesh::Tear(const std::vector<std::int64_t>& groupI,
   // particles where it crosses the edge, kept off the edge's ends.
   std::map<std::int64_t, std::int64_t> realId; // temporary -> point
   std::map<std::int64_t, std::pair<std::int64_t, std::int64_t>> ends;
+  std::vector<std::int64_t> used; // the temporary ids of the pieces kept
+  for (std::size_t k = 0; k < across.size(); ++k)
+  {
+    for (const auto& face : pieces[k].Negative)
+    {
+      for (std::int64_t id : face)
+      {
+        if (valid[k] && id < 0)
+        {
+          used.push_back(id);
+        }
+      }
+    }
+  }
+  std::sort(used.begin(), used.end());
   for (const auto& e : crossingIndex)
   {
     const std::int64_t temporary = -2 - e.second;
-    bool used = false;
-    for (std::size_t k = 0; k < across.size() && !used; ++k)
-    {
-      if (!valid[k])
-      {
-        continue;
-      }
-      for (const auto& face : pieces[k].Negative)
-      {
-        used = used || std::find(face.begin(), face.end(), temporary) != face.end();
-      }
-    }
-    if (!used)
+    if (!std::binary_search(used.begin(), used.end(), temporary))
     {
       continue;
     }
