@@ -201,6 +201,33 @@ std::vector<std::int64_t> TearingMesh::EdgeNeighbours(std::int64_t v) const
   return result;
 }
 
+const std::vector<std::int64_t>& TearingMesh::Neighbours(std::int64_t v)
+{
+  // grows only when points were added, never inside a loop over a list it returned
+  if (this->NeighboursKnown.size() < this->NumberOfPoints())
+  {
+    this->NeighboursKnown.resize(this->NumberOfPoints(), 0);
+    this->KnownNeighbours.resize(this->NumberOfPoints());
+  }
+  if (!this->NeighboursKnown[v])
+  {
+    this->KnownNeighbours[v] = this->EdgeNeighbours(v);
+    this->NeighboursKnown[v] = 1;
+  }
+  return this->KnownNeighbours[v];
+}
+
+void TearingMesh::ForgetNeighbours(std::int64_t cell)
+{
+  for (std::int64_t v : this->Cells.CellPoints(static_cast<std::size_t>(cell)))
+  {
+    if (static_cast<std::size_t>(v) < this->NeighboursKnown.size())
+    {
+      this->NeighboursKnown[v] = 0;
+    }
+  }
+}
+
 void TearingMesh::SetParticles(std::int64_t point, const std::int64_t* ids, const double* weights)
 {
   std::int64_t* current = &this->Ids[point * this->Width];
@@ -335,7 +362,7 @@ TearResult TearingMesh::Tear(const std::vector<std::int64_t>& groupI,
     {
       // thin: every shared point is next to both exclusive parts (a single path, 4.1.a)
       int next = 0;
-      for (std::int64_t n : this->EdgeNeighbours(m->first))
+      for (std::int64_t n : this->Neighbours(m->first))
       {
         const int b = memberOf(n);
         next |= b == 1 ? 1 : b == 2 ? 2 : 0;
@@ -350,7 +377,7 @@ TearResult TearingMesh::Tear(const std::vector<std::int64_t>& groupI,
     {
       if (s.second == -1)
       {
-        for (std::int64_t n : this->EdgeNeighbours(s.first))
+        for (std::int64_t n : this->Neighbours(s.first))
         {
           const auto found = side.find(n);
           if (found != side.end() && found->second == 1)
@@ -405,7 +432,7 @@ TearResult TearingMesh::Tear(const std::vector<std::int64_t>& groupI,
     {
       continue;
     }
-    for (std::int64_t n : this->EdgeNeighbours(s.first))
+    for (std::int64_t n : this->Neighbours(s.first))
     {
       if (sideOf(n) == -s.second)
       {
@@ -563,7 +590,7 @@ TearResult TearingMesh::Tear(const std::vector<std::int64_t>& groupI,
     {
       if (s.second < 0)
       {
-        for (std::int64_t n : this->EdgeNeighbours(s.first))
+        for (std::int64_t n : this->Neighbours(s.first))
         {
           if (sideOf(n) > 0)
           {
@@ -643,6 +670,7 @@ TearResult TearingMesh::Tear(const std::vector<std::int64_t>& groupI,
     ++result.SplitCells;
     result.SourceCells.push_back(this->SourceCell[c]);
     this->Alive[c] = 0;
+    this->ForgetNeighbours(c);
     cellSide.erase(c);
     for (std::int64_t v : this->Cells.CellPoints(c))
     {
@@ -674,6 +702,7 @@ TearResult TearingMesh::Tear(const std::vector<std::int64_t>& groupI,
       {
         this->Stars[v].push_back(piece);
       }
+      this->ForgetNeighbours(piece);
       cellSide[piece] = s == 0 ? -1 : 1;
     }
   }
@@ -726,6 +755,13 @@ TearResult TearingMesh::Tear(const std::vector<std::int64_t>& groupI,
   result.FrontierPoints = frontierPoints.size();
 
   // Unsew them; the copies keep their source's rest position and particles.
+  for (std::int64_t v : frontierPoints)
+  {
+    for (std::int64_t c : this->Stars[v])
+    {
+      this->ForgetNeighbours(c); // their points may change
+    }
+  }
   const auto copies = UnsewAround(this->Cells, this->Stars, this->FaceCrack, frontierPoints);
   for (const auto& copy : copies)
   {
@@ -891,7 +927,7 @@ void TearingMesh::Reflood(std::int64_t p,
   {
     const std::int64_t v = front.back();
     front.pop_back();
-    for (std::int64_t n : this->EdgeNeighbours(v))
+    for (std::int64_t n : this->Neighbours(v))
     {
       if (inArea.count(n) && reached.insert(n).second)
       {
@@ -932,7 +968,7 @@ void TearingMesh::Reflood(std::int64_t p,
     for (auto o = orphans.begin(); o != orphans.end();)
     {
       std::int64_t taken = -1;
-      for (std::int64_t n : this->EdgeNeighbours(*o))
+      for (std::int64_t n : this->Neighbours(*o))
       {
         if (this->Ids[n * w] >= 0)
         {

@@ -109,6 +109,11 @@ public:
 private:
   PointStars Stars;
   std::vector<std::vector<std::int64_t>> Areas; ///< points of each particle
+  /// EdgeNeighbours of the points asked so far, forgotten where the cells change.
+  std::vector<std::vector<std::int64_t>> KnownNeighbours;
+  std::vector<char> NeighboursKnown;
+  const std::vector<std::int64_t>& Neighbours(std::int64_t v);
+  void ForgetNeighbours(std::int64_t cell);
   void SetParticles(std::int64_t point, const std::int64_t* ids, const double* weights);
   /// Keep particle p only on the part of its area connected to it; list changed points.
   void Reflood(std::int64_t p, const double* restParticles, std::vector<std::int64_t>& changed);
