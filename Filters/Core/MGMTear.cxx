@@ -17,6 +17,71 @@ namespace mgm
 namespace
 {
 
+/// Point ids to small values in a sorted vector: iteration in id order (the order the
+/// tear visits points in, so the order new ids are given in) and lookups without a tree
+/// node per entry. New keys are new points most of the time: appended.
+class PointMap
+{
+public:
+  using Entry = std::pair<std::int64_t, int>;
+  /// From (point, bits) pairs in any order, the bits of a point or-ed together.
+  static PointMap OrOf(std::vector<Entry> pairs)
+  {
+    std::sort(pairs.begin(), pairs.end());
+    PointMap map;
+    for (const Entry& e : pairs)
+    {
+      if (!map.Entries.empty() && map.Entries.back().first == e.first)
+      {
+        map.Entries.back().second |= e.second;
+      }
+      else
+      {
+        map.Entries.push_back(e);
+      }
+    }
+    return map;
+  }
+  int& operator[](std::int64_t key)
+  {
+    auto at = this->LowerBound(key);
+    if (at == this->Entries.end() || at->first != key)
+    {
+      at = this->Entries.insert(at, Entry(key, 0));
+    }
+    return at->second;
+  }
+  /// The value of a point, 0 when it has none.
+  int Get(std::int64_t key) const
+  {
+    const auto at = const_cast<PointMap*>(this)->LowerBound(key);
+    return at != this->Entries.end() && at->first == key ? at->second : 0;
+  }
+  bool Has(std::int64_t key) const
+  {
+    const auto at = const_cast<PointMap*>(this)->LowerBound(key);
+    return at != this->Entries.end() && at->first == key;
+  }
+  std::vector<Entry>::iterator begin() { return this->Entries.begin(); }
+  std::vector<Entry>::iterator end() { return this->Entries.end(); }
+  std::vector<Entry>::const_iterator begin() const { return this->Entries.begin(); }
+  std::vector<Entry>::const_iterator end() const { return this->Entries.end(); }
+
+private:
+  std::vector<Entry> Entries;
+  std::vector<Entry>::iterator LowerBound(std::int64_t key)
+  {
+    if (!this->Entries.empty() && this->Entries.back().first < key)
+    {
+      return this->Entries.end();
+    }
+    return std::lower_bound(this->Entries.begin(),
+      this->Entries.end(),
+      key,
+      [](const Entry& e, std::int64_t k) { return e.first < k; });
+  }
+};
+
 /// Cells of `stars` holding every point of `points` (ascending).
 std::vector<std::int64_t> CellsWithAll(const PointStars& stars,
   const std::vector<std::int64_t>& points)
@@ -279,17 +344,18 @@ TearResult TearingMesh::Tear(const std::vector<std::int64_t>& groupI,
     }
   }
   // The two influence areas: bit 1 for G_i, bit 2 for G_j.
-  std::map<std::int64_t, int> member;
+  std::vector<PointMap::Entry> bits;
   for (int g = 0; g < 2; ++g)
   {
     for (std::int64_t p : g == 0 ? groupI : groupJ)
     {
       for (std::int64_t v : this->Areas[p])
       {
-        member[v] |= 1 << g;
+        bits.emplace_back(v, 1 << g);
       }
     }
   }
+  const PointMap member = PointMap::OrOf(std::move(bits));
   bool hasI = false, hasJ = false;
   for (const auto& m : member)
   {
@@ -341,11 +407,7 @@ TearResult TearingMesh::Tear(const std::vector<std::int64_t>& groupI,
     }
     return x;
   };
-  auto memberOf = [&](std::int64_t v)
-  {
-    const auto found = member.find(v);
-    return found == member.end() ? 0 : found->second;
-  };
+  auto memberOf = [&](std::int64_t v) { return member.Get(v); };
 
   // Classify the frontier (paper 4.3).
   bool shared = false, onlyI = false, onlyJ = false;
@@ -370,7 +432,7 @@ TearResult TearingMesh::Tear(const std::vector<std::int64_t>& groupI,
       wellDefined = next == 3;
     }
   }
-  std::map<std::int64_t, int> side; // -1: P_i's, +1: P_j's, 0: both
+  PointMap side; // -1: P_i's, +1: P_j's, 0: both
   auto touching = [&]()
   {
     for (const auto& s : side)
@@ -379,8 +441,7 @@ TearResult TearingMesh::Tear(const std::vector<std::int64_t>& groupI,
       {
         for (std::int64_t n : this->Neighbours(s.first))
         {
-          const auto found = side.find(n);
-          if (found != side.end() && found->second == 1)
+          if (side.Get(n) == 1)
           {
             return true;
           }
@@ -418,11 +479,7 @@ TearResult TearingMesh::Tear(const std::vector<std::int64_t>& groupI,
     }
     result.Type = Frontier::Remapped;
   }
-  auto sideOf = [&](std::int64_t v)
-  {
-    const auto found = side.find(v);
-    return found == side.end() ? 0 : found->second;
-  };
+  auto sideOf = [&](std::int64_t v) { return side.Get(v); };
   // A point that the plane between the particles passes (almost) through is on the
   // frontier: the separation goes through it (Figure 6.2), not through a sliver beside it.
   std::vector<std::int64_t> onPlane;
