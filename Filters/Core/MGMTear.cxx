@@ -4,6 +4,7 @@
 #include "MGMCellSplit.h"
 #include "MGMError.h"
 #include "MGMGeometry.h"
+#include "MGMPointMap.h"
 
 #include <algorithm>
 #include <map>
@@ -16,71 +17,6 @@ namespace mgm
 {
 namespace
 {
-
-/// Point ids to small values in a sorted vector: iteration in id order (the order the
-/// tear visits points in, so the order new ids are given in) and lookups without a tree
-/// node per entry. New keys are new points most of the time: appended.
-class PointMap
-{
-public:
-  using Entry = std::pair<std::int64_t, int>;
-  /// From (point, bits) pairs in any order, the bits of a point or-ed together.
-  static PointMap OrOf(std::vector<Entry> pairs)
-  {
-    std::sort(pairs.begin(), pairs.end());
-    PointMap map;
-    for (const Entry& e : pairs)
-    {
-      if (!map.Entries.empty() && map.Entries.back().first == e.first)
-      {
-        map.Entries.back().second |= e.second;
-      }
-      else
-      {
-        map.Entries.push_back(e);
-      }
-    }
-    return map;
-  }
-  int& operator[](std::int64_t key)
-  {
-    auto at = this->LowerBound(key);
-    if (at == this->Entries.end() || at->first != key)
-    {
-      at = this->Entries.insert(at, Entry(key, 0));
-    }
-    return at->second;
-  }
-  /// The value of a point, 0 when it has none.
-  int Get(std::int64_t key) const
-  {
-    const auto at = const_cast<PointMap*>(this)->LowerBound(key);
-    return at != this->Entries.end() && at->first == key ? at->second : 0;
-  }
-  bool Has(std::int64_t key) const
-  {
-    const auto at = const_cast<PointMap*>(this)->LowerBound(key);
-    return at != this->Entries.end() && at->first == key;
-  }
-  std::vector<Entry>::iterator begin() { return this->Entries.begin(); }
-  std::vector<Entry>::iterator end() { return this->Entries.end(); }
-  std::vector<Entry>::const_iterator begin() const { return this->Entries.begin(); }
-  std::vector<Entry>::const_iterator end() const { return this->Entries.end(); }
-
-private:
-  std::vector<Entry> Entries;
-  std::vector<Entry>::iterator LowerBound(std::int64_t key)
-  {
-    if (!this->Entries.empty() && this->Entries.back().first < key)
-    {
-      return this->Entries.end();
-    }
-    return std::lower_bound(this->Entries.begin(),
-      this->Entries.end(),
-      key,
-      [](const Entry& e, std::int64_t k) { return e.first < k; });
-  }
-};
 
 /// Cells of `stars` holding every point of `points` (ascending).
 std::vector<std::int64_t> CellsWithAll(const PointStars& stars,

@@ -5,6 +5,7 @@
 // an inner frontier leaves an inner crack; ill-defined frontiers are remapped or refused.
 #include "MGMCellSplit.h"
 #include "MGMGeometry.h"
+#include "MGMPointMap.h"
 #include "MGMTear.h"
 #include "MGMTestUtilities.h"
 
@@ -378,4 +379,30 @@ TEST(CellSplit, ACutOnlyMeetsAFaceAlongAChord)
   ASSERT_TRUE(mgm::SplitCell(cube, 0, across, crossing, pieces));
   EXPECT_EQ(pieces.Negative.size(), 5u + 2u); // bottom, 4 halves of the sides, 2 triangles
   EXPECT_EQ(pieces.Positive.size(), 5u + 2u);
+}
+
+TEST(PointMap, AgreesWithAStandardMap)
+{
+  std::mt19937 rng(mgm::test::Seed(31));
+  std::uniform_int_distribution<std::int64_t> key(0, 200);
+  std::uniform_int_distribution<int> bit(0, 3);
+  std::vector<mgm::PointMap::Entry> pairs;
+  std::map<std::int64_t, int> reference;
+  for (int k = 0; k < 300; ++k)
+  {
+    const std::int64_t v = key(rng);
+    const int b = 1 << bit(rng);
+    pairs.emplace_back(v, b);
+    reference[v] |= b;
+  }
+  mgm::PointMap map = mgm::PointMap::OrOf(pairs);
+  for (int k = 0; k < 300; ++k) // changes, new keys in the middle and past the end
+  {
+    const std::int64_t v = key(rng) + (k % 3 == 0 ? 200 : 0);
+    map[v] = reference[v] = bit(rng) - 1;
+  }
+  EXPECT_EQ(std::vector<mgm::PointMap::Entry>(map.begin(), map.end()),
+    std::vector<mgm::PointMap::Entry>(reference.begin(), reference.end()));
+  for (std::int64_t v = -1; v < 500; ++v)
+    EXPECT_EQ(map.Get(v), reference.count(v) ? reference[v] : 0) << "point " << v;
 }
