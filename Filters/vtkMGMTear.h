@@ -14,7 +14,8 @@
  *    B, time of the break), as vtkMGMMassInteractionSource writes it.
  * Each event names the frontier between the two particles' influence areas, which is
  * classified (well-defined through shared points or between points; ill-defined,
- * remapped locally to the nearer of the two particles at rest) and torn: cells across it
+ * remapped locally: overlapping areas to the nearer of the two particles at rest, areas
+ * that do not meet grown by a local flood until they do) and torn: cells across it
  * are split in two (through edges only or through vertices, Figure 6), the faces between
  * the two sides unsewn (Figure 4), and each side keeps only its own particle, so from then
  * on it moves with its side. Tears persist: the state is carried from one time step to the

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <iterator>
 #include <utility>
 #include <vector>
 
@@ -38,6 +39,18 @@ public:
     }
     return map;
   }
+  /// Add entries of keys not in the map yet, sorted, in one pass.
+  void Merge(const std::vector<Entry>& sorted)
+  {
+    std::vector<Entry> both;
+    both.reserve(this->Entries.size() + sorted.size());
+    std::merge(this->Entries.begin(),
+      this->Entries.end(),
+      sorted.begin(),
+      sorted.end(),
+      std::back_inserter(both));
+    this->Entries.swap(both);
+  }
   int& operator[](std::int64_t key)
   {
     auto at = LowerBound(this->Entries, key);
@@ -52,6 +65,11 @@ public:
   {
     const auto at = LowerBound(this->Entries, key);
     return at != this->Entries.end() && at->first == key ? at->second : 0;
+  }
+  bool Has(std::int64_t key) const
+  {
+    const auto at = LowerBound(this->Entries, key);
+    return at != this->Entries.end() && at->first == key;
   }
   std::vector<Entry>::iterator begin() { return this->Entries.begin(); }
   std::vector<Entry>::iterator end() { return this->Entries.end(); }

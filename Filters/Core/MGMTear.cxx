@@ -408,6 +408,53 @@ TearResult TearingMesh::Tear(const std::vector<std::int64_t>& groupI,
           ? -1
           : 1;
     }
+    // Areas that do not meet (Figure 5.2: other particles' points between them) grow by
+    // a local flood, ring by ring through the mesh edges, until the two fronts meet; a
+    // point takes the side it is reached from, the nearer particle's when both reach it
+    // in one ring. No meeting within as many points as the areas hold: refused.
+    std::vector<std::int64_t> front;
+    for (const auto& s : side)
+    {
+      front.push_back(s.first);
+    }
+    const std::size_t limit = front.size();
+    std::size_t grown = 0;
+    bool met = touching();
+    std::vector<PointMap::Entry> reached, ring;
+    while (!met && !front.empty() && grown <= limit)
+    {
+      reached.clear();
+      for (std::int64_t v : front)
+      {
+        for (std::int64_t n : this->Neighbours(v))
+        {
+          if (!side.Has(n))
+          {
+            reached.emplace_back(n, side.Get(v) < 0 ? 1 : 2);
+          }
+        }
+      }
+      const PointMap next = PointMap::OrOf(std::move(reached));
+      ring.assign(next.begin(), next.end());
+      reached.clear();
+      front.clear();
+      for (auto& r : ring)
+      {
+        const bool nearerI = bisector(&this->Rest[3 * r.first], *inI.begin(), *inJ.begin()) <= 0;
+        r.second = r.second == 1 || (r.second == 3 && nearerI) ? -1 : 1;
+        front.push_back(r.first);
+      }
+      side.Merge(ring);
+      grown += ring.size();
+      // only the new points can make the two sides meet
+      for (std::size_t k = 0; k < ring.size() && !met; ++k)
+      {
+        for (std::int64_t n : this->Neighbours(ring[k].first))
+        {
+          met = met || side.Get(n) == -ring[k].second;
+        }
+      }
+    }
     if (!touching())
     {
       result.Type = Frontier::IllDefined;

@@ -14,7 +14,10 @@
  * - ill-defined (Figure 5): overlapping, or disjoint and not touching. It is remapped
  *   locally with another parameter: the points of G_i u G_j go to the nearer of P_i, P_j
  *   at rest (the geometric flood with one particle kept, restricted to the two), which
- *   gives a touching or shared frontier when the union is connected; else no tear.
+ *   gives a touching frontier when the union is connected; areas still apart (other
+ *   particles' points between, 5.2) grow by a local flood through the mesh edges, ring by
+ *   ring, until they meet; when no path joins them within as many points as they hold,
+ *   no tear.
  * Then the faces between the two sides are unsewn (MGMUnsew), and each side keeps only its
  * own particle: the points on P_i's side lose P_j and those on P_j's side lose P_i; new
  * points take the particles of the edge end on their side; and every particle of the

@@ -302,16 +302,47 @@ TEST_P(Tear, IllDefinedFrontiersAreRemappedOrRefused)
   EXPECT_EQ(r.Type, mgm::Frontier::Remapped);
   CheckInvariants(overlapping, volume, volume > 0 ? 1.0 : -1.0);
   EXPECT_EQ(Fragments(overlapping), 2);
-  // disjoint and not touching (Figure 5.2): a third particle's area lies between
+  // disjoint and not touching (Figure 5.2): a third particle's area lies between; the
+  // two areas grow through it until they meet, and the cut goes through its middle
   Scene t =
     MakeScene(6, 2, 2, GetParam(), { 0.0, 1.0, 1.0, 6.0, 1.0, 1.0, 3.0, 1.0, 1.0 }, rng, 0.0, 0.0);
   mgm::TearingMesh apart(t.Cells, t.Points.data(), t.Ids.data(), nullptr, t.Width, 3);
-  const std::size_t points = apart.NumberOfPoints();
-  EXPECT_EQ(apart.Tear(0, 1, t.Particles.data()).Type, mgm::Frontier::IllDefined);
-  EXPECT_EQ(apart.NumberOfPoints(), points);
-  EXPECT_EQ(Fragments(apart), 1);
+  const mgm::TearResult grown = apart.Tear(0, 1, t.Particles.data());
+  EXPECT_EQ(grown.Type, mgm::Frontier::Remapped);
+  CheckInvariants(apart, volume, volume > 0 ? 1.0 : -1.0);
+  EXPECT_EQ(Fragments(apart), 2);
+  for (std::size_t v = 0; v < apart.NumberOfPoints(); ++v) // the cut at x = 3
+    EXPECT_FALSE(HasParticle(apart, v, 0) && apart.Rest[3 * v] > 3.0 + 1e-9) << "point " << v;
   // a particle that drives no point
   EXPECT_EQ(apart.Tear(0, 0, t.Particles.data()).Type, mgm::Frontier::NoCells);
+  // areas with no path between them (a mesh in two boxes a cube apart): refused,
+  // nothing changes
+  Scene u = MakeScene(2, 2, 2, GetParam(), { 1.0, 1.0, 1.0 }, rng, 0.0, 0.0);
+  const std::size_t n = u.Cells.NumberOfPoints;
+  mgm::VolumeCells boxes = u.Cells;
+  boxes.NumberOfPoints = 2 * n;
+  for (std::size_t c = 0; c < u.Cells.NumberOfCells(); ++c)
+    boxes.CellFaceOffsets.push_back(
+      u.Cells.CellFaceOffsets[c + 1] + u.Cells.CellFaceOffsets.back());
+  for (std::size_t f = 1; f < u.Cells.FaceOffsets.size(); ++f)
+    boxes.FaceOffsets.push_back(
+      u.Cells.FaceOffsets[f] + static_cast<std::int64_t>(u.Cells.FacePoints.size()));
+  for (std::int64_t id : u.Cells.FacePoints)
+    boxes.FacePoints.push_back(id + static_cast<std::int64_t>(n));
+  std::vector<double> points = u.Points;
+  std::vector<std::int64_t> ids;
+  for (std::size_t v = 0; v < 2 * n; ++v)
+  {
+    if (v >= n)
+      points.insert(points.end(),
+        { u.Points[3 * (v - n)] + 3.0, u.Points[3 * (v - n) + 1], u.Points[3 * (v - n) + 2] });
+    ids.insert(ids.end(), { v < n ? 0 : 1, -1 });
+  }
+  mgm::TearingMesh separate(boxes, points.data(), ids.data(), nullptr, 2, 2);
+  const double particles[] = { 1.0, 1.0, 1.0, 4.0, 1.0, 1.0 };
+  EXPECT_EQ(separate.Tear(0, 1, particles).Type, mgm::Frontier::IllDefined);
+  EXPECT_EQ(separate.NumberOfPoints(), 2 * n);
+  EXPECT_EQ(Fragments(separate), 2);
 }
 
 TEST_P(Tear, TheSameTearsGiveTheSameMesh)

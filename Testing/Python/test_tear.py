@@ -259,6 +259,30 @@ def test_thresholds_that_tear_everything_at_once_hold_the_limit():
     check_torn_mesh(grid, out, surface)
 
 
+def test_a_broken_link_across_a_third_particle_grows_the_areas_until_they_meet():
+    """Figure 5.2: the link between the end particles breaks, the middle particle's area
+    lies between theirs; the two areas grow through it until they meet and the box is cut
+    there (logged as remapped); the middle particle keeps the side its centre is on."""
+    grid = mesh_of(VTK_HEXAHEDRON, (6, 2, 2))
+    mesh = producer(grid)
+    rest = numpy.array([[0.5, 1.0, 1.0], [5.5, 1.0, 1.0], [3.2, 1.0, 1.0]])
+    moved = rest + [[-1.0, 0, 0], [1.0, 0, 0], [0.0, 0, 0]]
+    motion = Motion([0.0, 1.0], [rest, moved], broken_links=[(0, 1, 1.0)])
+    chain = Chain(mesh, motion, k=1)
+    out, surface = at(tear_of(chain, motion, ParticleEvents=False), 1.0)
+    fragments, _, _ = check_torn_mesh(grid, out, surface)
+    events = numpy_support.vtk_to_numpy(out.GetFieldData().GetArray("MGM_TearEvents")).reshape(-1, 11)
+    assert len(events) == 1 and events[0, 7] == 3, "one event, remapped"
+    assert fragments.max() == 1, "two pieces"
+    particles = point_array(out, "MGM_ParticleIds").reshape(out.GetNumberOfPoints(), -1)[:, 0]
+    pieces = {}
+    for c in range(out.GetNumberOfCells()):
+        ids = vtkIdList()
+        out.GetCellPoints(c, ids)
+        pieces.setdefault(fragments[c], set()).update(particles[[ids.GetId(i) for i in range(ids.GetNumberOfIds())]].tolist())
+    assert sorted(map(sorted, pieces.values())) in ([[0], [1, 2]], [[0, 2], [1]]), pieces
+
+
 def test_an_event_on_particles_that_drive_no_cell():
     grid = mesh_of(VTK_HEXAHEDRON, (4, 3, 2))
     mesh = producer(grid)
