@@ -71,6 +71,22 @@ struct vtkMGMTear::State
   mgm::MotionFunction Function;
   bool FunctionBuilt = false;
   std::vector<double> Positions, PreviousParticles;
+  std::vector<double> BuildOmega; // the shape matching weights Function was built with
+  bool UseBuildOmega = false;     // rebuild Function with them (after a checkpoint)
+  // what Advance changes, kept at some steps so that going back in time starts from the
+  // nearest earlier one instead of the first step
+  struct Checkpoint
+  {
+    int Index;
+    mgm::TearingMesh Mesh;
+    std::set<std::pair<std::int64_t, std::int64_t>> Handled;
+    std::vector<double> Events;
+    std::vector<vtkIdType> EventCells;
+    bool WarnedLimit, WarnedNoCells, WarnedUnknownLink, FunctionBuilt;
+    std::vector<std::int64_t> ChangedPoints;
+    std::vector<double> BuildOmega, Positions, PreviousPositions, PreviousParticles;
+  };
+  std::vector<Checkpoint> Checkpoints; // ascending Index
   // the output's cells, rebuilt when the topology changes
   int TopologyVersion = 0, CellsVersion = -1;
   vtkSmartPointer<vtkUnsignedCharArray> Types;
@@ -99,6 +115,10 @@ struct vtkMGMTear::State
     vtkDoubleArray* weights,
     vtkUnstructuredGrid* output,
     vtkPolyData* surface);
+  /// Keep the state of step LastIndex when it falls on the checkpoints' spacing.
+  void KeepCheckpoint();
+  /// Go back to the latest checkpoint at or before step `index`; false if there is none.
+  bool RestoreCheckpoint(int index);
 
 private:
   std::vector<double> Omega(vtkPointSet* particles) const;
@@ -158,6 +178,7 @@ int vtkMGMTear::RequestUpdateExtent(vtkInformation*,
       this->GetMTime() != state.Parameters)
   {
     state.LastIndex = -1;
+    state.Checkpoints.clear();
     state.MeshPipeline = meshTime;
     state.ParticlePipeline = particleTime;
     state.Parameters = this->GetMTime();
@@ -178,9 +199,14 @@ int vtkMGMTear::RequestUpdateExtent(vtkInformation*,
   {
     state.Steps = all;
     state.LastIndex = -1;
+    state.Checkpoints.clear();
   }
   state.TargetIndex = static_cast<int>(
     std::lower_bound(state.Steps.begin(), state.Steps.end(), target) - state.Steps.begin());
+  if (state.LastIndex > state.TargetIndex && !state.RestoreCheckpoint(state.TargetIndex))
+  {
+    state.LastIndex = -1; // back to the first step
+  }
   const int last = state.LastIndex;
   state.RequestedIndex = last >= 0 && last < state.TargetIndex ? last + 1
                          : last == state.TargetIndex           ? last
@@ -305,6 +331,7 @@ int vtkMGMTear::RequestData(vtkInformation* request,
     {
       state.Advance(this, particleSet, aligned, moved, step);
       state.LastIndex = state.RequestedIndex;
+      state.KeepCheckpoint();
     }
   }
   catch (const mgm::Error& e)
@@ -338,6 +365,8 @@ void vtkMGMTear::State::Reset(vtkUnstructuredGrid* input,
 {
   this->Mesh.reset();
   this->LastIndex = -1;
+  this->Checkpoints.clear();
+  this->UseBuildOmega = false;
   this->Rest = rest;
   this->RestIndex = rest.IndexOfId();
   this->Motion = motion;
@@ -444,7 +473,10 @@ void vtkMGMTear::State::MoveChangedPoints(vtkPointSet* particles,
     {
       std::copy_n(&mesh.Ids[w * this->ChangedPoints[k]], w, &ids[w * k]);
     }
-    const std::vector<double> omega = this->Omega(particles);
+    const std::vector<double> omega =
+      this->UseBuildOmega && !previous ? this->BuildOmega : this->Omega(particles);
+    this->BuildOmega = omega;
+    this->UseBuildOmega = false;
     this->Function.Build(this->Motion.Parameters,
       mgm::Association{ ids.data(), m, mesh.Width },
       nodes.data(),
@@ -704,6 +736,72 @@ void vtkMGMTear::State::Advance(vtkMGMTear* self,
   }
   this->PreviousPositions = this->Positions;
   this->PreviousParticles = current;
+}
+
+void vtkMGMTear::State::KeepCheckpoint()
+{
+  // at most 16 checkpoints, in at most 512 MiB: evenly spaced over the steps
+  const mgm::TearingMesh& mesh = *this->Mesh;
+  const double bytes = 8.0 * (3.0 * static_cast<double>(mesh.Cells.FacePoints.size()) +
+                               12.0 * static_cast<double>(mesh.NumberOfPoints()) +
+                               static_cast<double>(this->Positions.size()) * 3.0);
+  const int most = static_cast<int>(std::min(16.0, 512.0 * 1024 * 1024 / bytes));
+  const int count = static_cast<int>(this->Steps.size());
+  if (most < 1 || count < 2)
+  {
+    return;
+  }
+  const int spacing = (count + most - 1) / most;
+  if (this->LastIndex % spacing != 0 ||
+      (!this->Checkpoints.empty() && this->Checkpoints.back().Index >= this->LastIndex))
+  {
+    return;
+  }
+  this->Checkpoints.push_back(Checkpoint{ this->LastIndex,
+    mesh,
+    this->Handled,
+    this->Events,
+    this->EventCells,
+    this->WarnedLimit,
+    this->WarnedNoCells,
+    this->WarnedUnknownLink,
+    this->FunctionBuilt,
+    this->ChangedPoints,
+    this->BuildOmega,
+    this->Positions,
+    this->PreviousPositions,
+    this->PreviousParticles });
+}
+
+bool vtkMGMTear::State::RestoreCheckpoint(int index)
+{
+  while (!this->Checkpoints.empty() && this->Checkpoints.back().Index > index)
+  {
+    this->Checkpoints.pop_back(); // the later ones are made again on the way forward
+  }
+  if (this->Checkpoints.empty() || !this->Mesh)
+  {
+    return false;
+  }
+  const Checkpoint& c = this->Checkpoints.back();
+  this->LastIndex = c.Index;
+  *this->Mesh = c.Mesh;
+  this->Handled = c.Handled;
+  this->Events = c.Events;
+  this->EventCells = c.EventCells;
+  this->WarnedLimit = c.WarnedLimit;
+  this->WarnedNoCells = c.WarnedNoCells;
+  this->WarnedUnknownLink = c.WarnedUnknownLink;
+  this->ChangedPoints = c.ChangedPoints;
+  this->BuildOmega = c.BuildOmega;
+  this->Positions = c.Positions;
+  this->PreviousPositions = c.PreviousPositions;
+  this->PreviousParticles = c.PreviousParticles;
+  // the motion function is built again, from the same inputs
+  this->FunctionBuilt = false;
+  this->UseBuildOmega = c.FunctionBuilt;
+  ++this->TopologyVersion;
+  return true;
 }
 
 void vtkMGMTear::State::BuildCells(vtkUnstructuredGrid* input)

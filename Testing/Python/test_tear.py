@@ -17,7 +17,7 @@ from meshes import mesh_of
 from vtkmodules.util import numpy_support
 from vtkmodules.vtkCommonCore import vtkIdList
 from vtkmodules.vtkCommonDataModel import (VTK_HEXAHEDRON, VTK_POLYHEDRON, VTK_PYRAMID, VTK_TETRA, VTK_WEDGE)
-from vtkmodules.vtkCommonExecutionModel import vtkTrivialProducer
+from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline, vtkTrivialProducer
 from vtkmodules.vtkFiltersCore import vtkAppendFilter, vtkConnectivityFilter
 
 import mgm
@@ -211,6 +211,40 @@ def test_scrubbing_gives_the_same_frames_and_parameters_recompute():
     tear.SetElongationThreshold(1.2)
     for a, b in zip(snapshot(last)[:2], first_last[:2]):
         numpy.testing.assert_array_equal(a, b)
+
+
+def test_going_back_in_time_starts_from_a_nearby_step():
+    """Scrubbing back starts again from a kept step near the one asked (at most 16 kept),
+    not from the first, and gives what a filter that never went back gives."""
+    grid = mesh_of(VTK_TETRA, (8, 3, 3))
+    lo, hi = numpy.array(grid.GetBounds()[0::2]), numpy.array(grid.GetBounds()[1::2])
+    rest = numpy.array([lo + (hi - lo) * (numpy.array([i, j, k]) + 0.5) / [4, 2, 2]
+                        for k in range(2) for j in range(2) for i in range(4)])
+    right = rest[:, 0] > (lo[0] + hi[0]) / 2
+    times = numpy.linspace(0.0, 4.0, 41)
+    motion = Motion(times, [rest + numpy.outer(right, [1.5 * t, 0.3 * numpy.sin(t), 0]) for t in times])
+    asked = []
+    answer = motion.RequestData
+    motion.RequestData = lambda request, inInfo, outInfo: (asked.append(
+        outInfo.GetInformationObject(0).Get(vtkStreamingDemandDrivenPipeline.UPDATE_TIME_STEP())),
+        answer(request, inInfo, outInfo))[1]
+    chain = Chain(producer(grid), motion, k=4, count=4, method="ShapeMatching")
+    tear = tear_of(chain, motion, ElongationThreshold=1.2, MaximumTearsPerStep=2)
+
+    def snapshot(filter, time):
+        out, _ = at(filter, time)
+        return (points_of(out).copy(), numpy_support.vtk_to_numpy(out.GetCells().GetConnectivityArray()).copy(),
+                numpy_support.vtk_to_numpy(out.GetFieldData().GetArray("MGM_TearEvents")).copy())
+
+    snapshot(tear, times[-1])
+    for k in (35, 29, 17, 3):
+        asked.clear()
+        again = snapshot(tear, times[k])
+        assert min(asked) >= times[k] - 3 * (times[1] - times[0]) - 1e-12, "step %d started from %g" % (k, min(asked))
+        fresh = snapshot(tear_of(chain, motion, ElongationThreshold=1.2, MaximumTearsPerStep=2), times[k])
+        assert len(again[2]) > 0 or k < 10
+        for a, b in zip(again, fresh):
+            numpy.testing.assert_array_equal(a, b)
 
 
 def test_three_thresholds_give_three_animations():
