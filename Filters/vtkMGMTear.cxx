@@ -740,19 +740,20 @@ void vtkMGMTear::State::Advance(vtkMGMTear* self,
 
 void vtkMGMTear::State::KeepCheckpoint()
 {
-  // at most 16 checkpoints, in at most 512 MiB: evenly spaced over the steps
+  // at most 16 checkpoints, in at most 256 MiB: evenly spaced over the steps (not the
+  // first: going back there starts again anyway)
   const mgm::TearingMesh& mesh = *this->Mesh;
+  // (faces and their offsets; per point its stars, neighbours, particles and positions)
   const double bytes = 8.0 * (3.0 * static_cast<double>(mesh.Cells.FacePoints.size()) +
-                               12.0 * static_cast<double>(mesh.NumberOfPoints()) +
-                               static_cast<double>(this->Positions.size()) * 3.0);
-  const int most = static_cast<int>(std::min(16.0, 512.0 * 1024 * 1024 / bytes));
+                               64.0 * static_cast<double>(mesh.NumberOfPoints()));
+  const int most = static_cast<int>(std::min(16.0, 256.0 * 1024 * 1024 / bytes));
   const int count = static_cast<int>(this->Steps.size());
   if (most < 1 || count < 2)
   {
     return;
   }
   const int spacing = (count + most - 1) / most;
-  if (this->LastIndex % spacing != 0 ||
+  if (this->LastIndex == 0 || this->LastIndex % spacing != 0 ||
       (!this->Checkpoints.empty() && this->Checkpoints.back().Index >= this->LastIndex))
   {
     return;

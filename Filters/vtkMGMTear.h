@@ -20,7 +20,7 @@
  * the two sides unsewn (Figure 4), and each side keeps only its own particle, so from then
  * on it moves with its side. Tears persist: the state is carried from one time step to the
  * next; asking for an earlier time recomputes from the nearest earlier step kept (at most
- * 16, evenly spaced, within 512 MiB) or from the first step, so scrubbing time gives
+ * 16, evenly spaced, within 256 MiB) or from the first step, so scrubbing time gives
  * the same output for the same time, and any parameter change upstream or here starts
  * again. At most MaximumTearsPerStep events tear per time step (most severe first; the
  * others wait for the next steps, with a warning).
