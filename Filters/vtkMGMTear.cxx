@@ -86,6 +86,25 @@ struct vtkMGMTear::State
     std::vector<std::int64_t> ChangedPoints;
     std::vector<double> BuildOmega, Positions, PreviousPositions, PreviousParticles;
   };
+  /// copy(kept, now) for every member of a checkpoint but its mesh, and its counterpart in
+  /// the state.
+  template<typename Copy>
+  void EachKept(Checkpoint& c, Copy copy)
+  {
+    copy(c.Index, this->LastIndex);
+    copy(c.Handled, this->Handled);
+    copy(c.Events, this->Events);
+    copy(c.EventCells, this->EventCells);
+    copy(c.WarnedLimit, this->WarnedLimit);
+    copy(c.WarnedNoCells, this->WarnedNoCells);
+    copy(c.WarnedUnknownLink, this->WarnedUnknownLink);
+    copy(c.FunctionBuilt, this->FunctionBuilt);
+    copy(c.ChangedPoints, this->ChangedPoints);
+    copy(c.BuildOmega, this->BuildOmega);
+    copy(c.Positions, this->Positions);
+    copy(c.PreviousPositions, this->PreviousPositions);
+    copy(c.PreviousParticles, this->PreviousParticles);
+  }
   std::vector<Checkpoint> Checkpoints; // ascending Index
   // the output's cells, rebuilt when the topology changes
   int TopologyVersion = 0, CellsVersion = -1;
@@ -758,20 +777,8 @@ void vtkMGMTear::State::KeepCheckpoint()
   {
     return;
   }
-  this->Checkpoints.push_back(Checkpoint{ this->LastIndex,
-    mesh,
-    this->Handled,
-    this->Events,
-    this->EventCells,
-    this->WarnedLimit,
-    this->WarnedNoCells,
-    this->WarnedUnknownLink,
-    this->FunctionBuilt,
-    this->ChangedPoints,
-    this->BuildOmega,
-    this->Positions,
-    this->PreviousPositions,
-    this->PreviousParticles });
+  this->Checkpoints.push_back(Checkpoint{ 0, mesh });
+  this->EachKept(this->Checkpoints.back(), [](auto& kept, const auto& now) { kept = now; });
 }
 
 bool vtkMGMTear::State::RestoreCheckpoint(int index)
@@ -784,23 +791,11 @@ bool vtkMGMTear::State::RestoreCheckpoint(int index)
   {
     return false;
   }
-  const Checkpoint& c = this->Checkpoints.back();
-  this->LastIndex = c.Index;
-  *this->Mesh = c.Mesh;
-  this->Handled = c.Handled;
-  this->Events = c.Events;
-  this->EventCells = c.EventCells;
-  this->WarnedLimit = c.WarnedLimit;
-  this->WarnedNoCells = c.WarnedNoCells;
-  this->WarnedUnknownLink = c.WarnedUnknownLink;
-  this->ChangedPoints = c.ChangedPoints;
-  this->BuildOmega = c.BuildOmega;
-  this->Positions = c.Positions;
-  this->PreviousPositions = c.PreviousPositions;
-  this->PreviousParticles = c.PreviousParticles;
+  *this->Mesh = this->Checkpoints.back().Mesh;
+  this->EachKept(this->Checkpoints.back(), [](const auto& kept, auto& now) { now = kept; });
   // the motion function is built again, from the same inputs
+  this->UseBuildOmega = this->FunctionBuilt;
   this->FunctionBuilt = false;
-  this->UseBuildOmega = c.FunctionBuilt;
   ++this->TopologyVersion;
   return true;
 }

@@ -455,7 +455,7 @@ TearResult TearingMesh::Tear(const std::vector<std::int64_t>& groupI,
         }
       }
     }
-    if (!touching())
+    if (!met)
     {
       result.Type = Frontier::IllDefined;
       return result;
@@ -653,11 +653,15 @@ TearResult TearingMesh::Tear(const std::vector<std::int64_t>& groupI,
   std::vector<std::int64_t> used; // the temporary ids of the pieces kept
   for (std::size_t k = 0; k < across.size(); ++k)
   {
+    if (!valid[k])
+    {
+      continue;
+    }
     for (const auto& face : pieces[k].Negative)
     {
       for (std::int64_t id : face)
       {
-        if (valid[k] && id < 0)
+        if (id < 0)
         {
           used.push_back(id);
         }
