@@ -16,7 +16,8 @@ add_library(MGMCore STATIC
   Core/MGMTear.cxx
   Core/MGMTetrahedralization.cxx
   Core/MGMTopologicalFlood.cxx
-  Core/MGMUnsew.cxx)
+  Core/MGMUnsew.cxx
+  Core/MGMValidation.cxx)
 add_library(MGM::Core ALIAS MGMCore)
 set_target_properties(MGMCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(MGMCore PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Core>")
@@ -25,6 +26,7 @@ install(TARGETS MGMCore MGMCoreDependencies EXPORT MGM ARCHIVE DESTINATION "${CM
 
 vtk_module_add_module(MGM::Filters
   CLASSES
+    vtkMGMExecutive
     vtkMGMFilter
     vtkMGMFlood
     vtkMGMGaussianKernel

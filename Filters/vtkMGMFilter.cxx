@@ -5,6 +5,7 @@
 
 #include "MGMError.h"
 #include "MGMSelection.h"
+#include "vtkMGMExecutive.h"
 #include "vtkMGMPipelineHelpers.h"
 
 #include "vtkCellData.h"
@@ -28,6 +29,11 @@
 #include <vector>
 
 vtkStandardNewMacro(vtkMGMFilter);
+
+vtkExecutive* vtkMGMFilter::CreateDefaultExecutive()
+{
+  return vtkMGMExecutive::New();
+}
 
 namespace
 {
@@ -180,6 +186,13 @@ int vtkMGMFilter::RequestData(vtkInformation* request,
   }
   const int width = floodIds->GetNumberOfComponents();
   const bool counted = this->Mode == COUNT || this->Mode == AT_LEAST;
+  if (counted && static_cast<std::size_t>(this->Count) > rest.Size())
+  {
+    vtkErrorMacro("MGM Filter: Count is " << this->Count << " but there are only " << rest.Size()
+                                          << " particles; lower Count to at most " << rest.Size()
+                                          << ".");
+    return 0;
+  }
   if (counted && this->Count > width)
   {
     vtkErrorMacro("MGM Filter: Count is "
@@ -196,10 +209,26 @@ int vtkMGMFilter::RequestData(vtkInformation* request,
   vtkDataArray* influence = particleSet && this->InfluenceArrayName
                               ? particleSet->GetPointData()->GetArray(this->InfluenceArrayName)
                               : nullptr;
+  if (particleSet && this->InfluenceArrayName && *this->InfluenceArrayName && !influence &&
+      std::string(this->InfluenceArrayName) != "Influence")
+  {
+    vtkErrorMacro("MGM Filter: the particles have no point array named '"
+                  << this->InfluenceArrayName
+                  << "' (InfluenceArrayName); name one of their arrays, or leave it empty "
+                     "for a coefficient of 1 everywhere.");
+    return 0;
+  }
   if (influence)
   {
     mgm::vtk::Particles current;
     std::string problem = mgm::vtk::ExtractParticles(particleSet, "particles at rest", current);
+    if (problem.empty())
+    {
+      problem = mgm::vtk::CheckArrayShape(influence,
+        std::string("the influence array '") + this->InfluenceArrayName + "'",
+        static_cast<vtkIdType>(current.Size()),
+        1);
+    }
     if (!problem.empty())
     {
       vtkErrorMacro("MGM Filter: " << problem);
@@ -217,16 +246,14 @@ int vtkMGMFilter::RequestData(vtkInformation* request,
   }
 
   // ParticleId values -> rest indices for the core, and back.
-  const auto restIndex = rest.IndexOfId();
-  const vtkIdType numberOfNodes = floodIds->GetNumberOfTuples();
-  std::vector<std::int64_t> candidates(reinterpret_cast<std::int64_t*>(floodIds->GetPointer(0)),
-    reinterpret_cast<std::int64_t*>(floodIds->GetPointer(0)) + numberOfNodes * width);
-  if (rest.HasIdArray)
+  const vtkIdType numberOfNodes = vertexNodes ? input->GetNumberOfPoints() : input->GetNumberOfCells();
+  std::vector<std::int64_t> candidates;
+  const std::string problem =
+    mgm::vtk::AssociationIndices(floodIds, floodWeights, numberOfNodes, rest, candidates);
+  if (!problem.empty())
   {
-    for (std::int64_t& id : candidates)
-    {
-      id = id < 0 ? -1 : restIndex.at(id);
-    }
+    vtkErrorMacro("MGM Filter: " << problem);
+    return 0;
   }
   mgm::SelectionInput selection;
   selection.FloodIds = candidates.data();
@@ -252,6 +279,15 @@ int vtkMGMFilter::RequestData(vtkInformation* request,
   if (this->Mode == INSIDE_VOLUME)
   {
     ParticlesInsideVolumes(input, vertexNodes, rest, allowedOffsets, allowed);
+    if (allowed.empty())
+    {
+      vtkErrorMacro("MGM Filter: Inside Volume keeps the particles inside the volumes around "
+                    "each node, but none of the "
+                    << rest.Size()
+                    << " particles lies inside a volume of the mesh at rest; move the "
+                       "particles into the mesh or choose another mode (Count, Nearest).");
+      return 0;
+    }
     parameters.AllowedOffsets = allowedOffsets.data();
     parameters.Allowed = allowed.data();
   }

@@ -102,8 +102,9 @@ public:
   ///@}
 
   ///@{
-  /// Name of the particles' point array of coefficients. Default "Influence"; a missing
-  /// array means coefficient 1 for every particle.
+  /// Name of the particles' point array of coefficients (finite, > 0). Default
+  /// "Influence"; when the particles have no array of the default name (or the name is
+  /// empty) every coefficient is 1. Any other name must exist: a typo is an error.
   vtkSetStringMacro(InfluenceArrayName);
   vtkGetStringMacro(InfluenceArrayName);
   ///@}
@@ -112,6 +113,8 @@ public:
   void SetSourceConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
 
 protected:
+  /// vtkMGMExecutive: a failed request ends a multi-pass update.
+  vtkExecutive* CreateDefaultExecutive() override;
   vtkMGMFilter();
   ~vtkMGMFilter() override;
 

@@ -7,7 +7,9 @@
 #include "MGMError.h"
 #include "MGMGeometricFlood.h"
 #include "MGMTopologicalFlood.h"
+#include "MGMValidation.h"
 #include "vtkMGMMeshTopology.h"
+#include "vtkMGMExecutive.h"
 #include "vtkMGMPipelineHelpers.h"
 
 #include "vtkCellData.h"
@@ -33,6 +35,11 @@
 #include <sstream>
 
 vtkStandardNewMacro(vtkMGMFlood);
+
+vtkExecutive* vtkMGMFlood::CreateDefaultExecutive()
+{
+  return vtkMGMExecutive::New();
+}
 
 namespace
 {
@@ -134,6 +141,14 @@ std::string ReadNodeArray(vtkUnstructuredGrid* mesh,
            " array named '" + name + "' on the mesh; name an array of the nodes (" +
            (nodeDimension == 0 ? "point data for vertex nodes" : "cell data for volume nodes") +
            ").";
+  }
+  const std::string shape = mgm::vtk::CheckArrayShape(array,
+    std::string("the node weight array '") + name + "'",
+    nodeDimension == 0 ? mesh->GetNumberOfPoints() : mesh->GetNumberOfCells(),
+    1);
+  if (!shape.empty())
+  {
+    return shape;
   }
   if (nodeDimension == 0)
   {
@@ -247,6 +262,10 @@ int vtkMGMFlood::RequestData(vtkInformation* request,
     problem = "NodeDimension is " + std::to_string(this->NodeDimension) +
               ": nodes are vertices (0) or volumes (3).";
   }
+  if (problem.empty())
+  {
+    problem = mgm::CheckFinite({ { "Cutoff", this->Cutoff } });
+  }
   if (!problem.empty())
   {
     vtkErrorMacro("MGM Flood: " << problem);
@@ -257,10 +276,31 @@ int vtkMGMFlood::RequestData(vtkInformation* request,
   const bool topological = this->Metric != GEOMETRIC;
   vtkNew<vtkTimerLog> timer;
   timer->StartTimer();
-  const mgm::vtk::MeshTopology topology = mgm::vtk::ExtractMeshTopology(mesh, points);
+  mgm::vtk::MeshTopology topology;
+  try
+  {
+    topology = mgm::vtk::ExtractMeshTopology(mesh, points);
+  }
+  catch (const mgm::Error& e)
+  {
+    vtkErrorMacro("MGM Flood: " << e.what());
+    return 0;
+  }
   const std::vector<double>& nodes = vertexNodes ? points : topology.Centroids;
   const std::size_t numberOfNodes = nodes.size() / 3;
-  const int K = this->MaximumNumberOfParticles;
+  // a node cannot keep more particles than there are: K beyond that only pads with -1
+  const int K = static_cast<int>(
+    std::min<std::size_t>(static_cast<std::size_t>(this->MaximumNumberOfParticles), particles.Size()));
+  // ids and weights here and in the output arrays: 4 x 8 bytes per (node, particle)
+  problem = mgm::CheckMemory(32.0 * static_cast<double>(numberOfNodes) * K,
+    "keeping " + std::to_string(K) + " particles for each of the " +
+      std::to_string(numberOfNodes) + " nodes",
+    "lower MaximumNumberOfParticles");
+  if (!problem.empty())
+  {
+    vtkErrorMacro("MGM Flood: " << problem);
+    return 0;
+  }
   std::vector<std::int64_t> ids(numberOfNodes * K);
   std::vector<double> weights(numberOfNodes * K);
   mgm::FloodParameters parameters;

@@ -117,7 +117,8 @@ public:
 
   ///@{
   /// K, the number of best particles kept for each node. Default 8; values below 1 are
-  /// raised to 1 with a warning.
+  /// raised to 1 with a warning. The output arrays have min(K, number of particles)
+  /// components: a node cannot keep more particles than there are.
   void SetMaximumNumberOfParticles(int k);
   vtkGetMacro(MaximumNumberOfParticles, int);
   ///@}
@@ -144,6 +145,8 @@ public:
   void SetSourceConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
 
 protected:
+  /// vtkMGMExecutive: a failed request ends a multi-pass update.
+  vtkExecutive* CreateDefaultExecutive() override;
   vtkMGMFlood();
   ~vtkMGMFlood() override;
 

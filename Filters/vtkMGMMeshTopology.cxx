@@ -8,8 +8,11 @@
 #include "vtkNew.h"
 #include "vtkUnstructuredGrid.h"
 
+#include "MGMError.h"
+
 #include <algorithm>
 #include <map>
+#include <string>
 
 namespace mgm
 {
@@ -20,10 +23,17 @@ namespace
 /// Faces of a cell type as lists of local point indices.
 using FaceTable = std::vector<std::vector<int>>;
 
-FaceTable ReadFaceTable(vtkUnstructuredGrid* mesh, vtkIdType cellId, vtkGenericCell* cell)
+FaceTable ReadFaceTable(int type, vtkGenericCell* cell)
 {
-  mesh->GetCell(cellId, cell);
-  vtkIdList* cellPoints = cell->GetPointIds();
+  // a canonical cell of the type, its points numbered 0..n-1: GetFace then gives the
+  // local indices directly (a mesh cell may repeat a point, which would hide them)
+  cell->SetCellType(type);
+  const vtkIdType n = cell->GetNumberOfPoints();
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    cell->GetPointIds()->SetId(i, i);
+    cell->GetPoints()->SetPoint(i, 0.0, 0.0, 0.0);
+  }
   FaceTable table;
   for (int f = 0; f < cell->GetNumberOfFaces(); ++f)
   {
@@ -31,11 +41,31 @@ FaceTable ReadFaceTable(vtkUnstructuredGrid* mesh, vtkIdType cellId, vtkGenericC
     std::vector<int> local;
     for (vtkIdType i = 0; i < facePoints->GetNumberOfIds(); ++i)
     {
-      local.push_back(static_cast<int>(cellPoints->IsId(facePoints->GetId(i))));
+      local.push_back(static_cast<int>(facePoints->GetId(i)));
     }
     table.push_back(local);
   }
   return table;
+}
+
+/// The points a cell of a fixed-size type must have (its canonical cell's).
+std::size_t RequiredPoints(const FaceTable& table)
+{
+  int largest = -1;
+  for (const auto& face : table)
+  {
+    for (int local : face)
+    {
+      largest = std::max(largest, local);
+    }
+  }
+  return static_cast<std::size_t>(largest + 1);
+}
+
+std::string CellName(vtkIdType c, int type)
+{
+  return "the mesh's cell " + std::to_string(c) + " (" + vtkCellTypes::GetClassNameFromTypeId(type) +
+         ")";
 }
 } // namespace
 
@@ -62,9 +92,23 @@ MeshTopology ExtractMeshTopology(vtkUnstructuredGrid* mesh, const std::vector<do
       vtkIdType numberOfFaces;
       const vtkIdType* stream;
       mesh->GetFaceStream(c, numberOfFaces, stream);
+      if (!stream || numberOfFaces < 4)
+      {
+        throw Error(CellName(c, type) + " has " + std::to_string(numberOfFaces) +
+                    " faces: a polyhedron needs at least 4; fix its face stream.");
+      }
       for (vtkIdType f = 0; f < numberOfFaces; ++f)
       {
         const vtkIdType n = *stream++;
+        for (vtkIdType k = 0; k < n; ++k)
+        {
+          if (stream[k] < 0 || stream[k] >= mesh->GetNumberOfPoints() || n < 3)
+          {
+            throw Error(CellName(c, type) + " has a face with " + std::to_string(n) +
+                        " points, one of them " + std::to_string(stream[k]) + ", of the mesh's " +
+                        std::to_string(mesh->GetNumberOfPoints()) + "; fix its face stream.");
+          }
+        }
         cells.FacePoints.insert(cells.FacePoints.end(), stream, stream + n);
         cells.FaceOffsets.push_back(static_cast<std::int64_t>(cells.FacePoints.size()));
         stream += n;
@@ -75,9 +119,15 @@ MeshTopology ExtractMeshTopology(vtkUnstructuredGrid* mesh, const std::vector<do
       auto found = tables.find(type);
       if (found == tables.end())
       {
-        found = tables.emplace(type, ReadFaceTable(mesh, c, cell)).first;
+        found = tables.emplace(type, ReadFaceTable(type, cell)).first;
       }
       mesh->GetCellPoints(c, npts, pts);
+      const std::size_t required = RequiredPoints(found->second);
+      if (static_cast<std::size_t>(npts) != required || found->second.empty())
+      {
+        throw Error(CellName(c, type) + " has " + std::to_string(npts) + " points; its type has " +
+                    std::to_string(required) + ". Fix the cell.");
+      }
       for (const std::vector<int>& face : found->second)
       {
         for (int local : face)

@@ -29,7 +29,9 @@ struct MeshTopology
   std::vector<double> Centroids;     ///< xyz per volumetric cell: mean of its points
 };
 
-/// The volumetric cells of `mesh` (cells of another dimension are left out).
+/// The volumetric cells of `mesh` (cells of another dimension are left out). Throws
+/// mgm::Error naming a cell whose number of points does not match its type, or a
+/// polyhedron whose face stream is broken; point ids are checked by CheckVolumetricMesh.
 MeshTopology ExtractMeshTopology(vtkUnstructuredGrid* mesh, const std::vector<double>& points);
 } // namespace vtk
 } // namespace mgm

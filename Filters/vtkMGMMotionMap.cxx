@@ -4,6 +4,8 @@
 #include "MGMError.h"
 #include "MGMMotionFunction.h"
 #include "vtkMGMGaussianKernel.h"
+#include "MGMValidation.h"
+#include "vtkMGMExecutive.h"
 #include "vtkMGMPipelineHelpers.h"
 
 #include "vtkCellData.h"
@@ -23,6 +25,11 @@
 #include <vector>
 
 vtkStandardNewMacro(vtkMGMMotionMap);
+
+vtkExecutive* vtkMGMMotionMap::CreateDefaultExecutive()
+{
+  return vtkMGMExecutive::New();
+}
 vtkCxxSetObjectMacro(vtkMGMMotionMap, Kernel, vtkMGMKernel);
 
 /// What depends on the rest shape only, kept while only time changes.
@@ -169,8 +176,19 @@ int vtkMGMMotionMap::RequestData(vtkInformation* request,
                      "(or MGM Flood) to port 0.");
     return 0;
   }
+  std::string problem = mgm::vtk::CheckRequestedTime(outputVector->GetInformationObject(0));
+  if (problem.empty())
+  {
+    problem = mgm::CheckFinite({ { "Beta", this->Beta },
+      { "the kernel's ShapeParameter", this->Kernel ? this->Kernel->GetShapeParameter() : 1.0 } });
+  }
+  if (!problem.empty())
+  {
+    vtkErrorMacro("MGM Motion Map: " << problem);
+    return 0;
+  }
   mgm::vtk::Particles current;
-  std::string problem = mgm::vtk::ExtractParticles(particleSet, "particles", current);
+  problem = mgm::vtk::ExtractParticles(particleSet, "particles", current);
   if (!problem.empty())
   {
     vtkErrorMacro("MGM Motion Map at time step " << step << ": " << problem);
@@ -201,21 +219,19 @@ int vtkMGMMotionMap::RequestData(vtkInformation* request,
 
   const vtkIdType numberOfNodes = input->GetNumberOfPoints();
   const int width = association->GetNumberOfComponents();
-  std::vector<std::int64_t> ids(reinterpret_cast<std::int64_t*>(association->GetPointer(0)),
-    reinterpret_cast<std::int64_t*>(association->GetPointer(0)) + numberOfNodes * width);
-  const auto restIndex = rest.IndexOfId();
-  for (std::int64_t& id : ids)
+  std::vector<std::int64_t> ids;
+  problem = mgm::vtk::AssociationIndices(association, nullptr, numberOfNodes, rest, ids);
+  if (!problem.empty())
   {
-    if (id < 0)
-    {
-      continue;
-    }
-    const std::int64_t particleId = id;
-    id = rest.HasIdArray ? restIndex.at(particleId) : particleId;
-    if (!present[id])
+    vtkErrorMacro("MGM Motion Map: " << problem);
+    return 0;
+  }
+  for (std::size_t k = 0; k < ids.size(); ++k)
+  {
+    if (ids[k] >= 0 && !present[ids[k]])
     {
       vtkErrorMacro("MGM Motion Map at time step "
-                    << step << ": particle " << particleId
+                    << step << ": particle " << rest.Ids[ids[k]]
                     << " drives mesh vertices but is missing from this frame; the motion must give "
                        "every particle at every time step.");
       return 0;
@@ -235,8 +251,26 @@ int vtkMGMMotionMap::RequestData(vtkInformation* request,
     this->ShapeMatchingWeightArrayName && this->Method == SHAPE_MATCHING
       ? particleSet->GetPointData()->GetArray(this->ShapeMatchingWeightArrayName)
       : nullptr;
+  if (this->ShapeMatchingWeightArrayName && *this->ShapeMatchingWeightArrayName &&
+      this->Method == SHAPE_MATCHING && !omegaArray)
+  {
+    vtkErrorMacro("MGM Motion Map: the particles have no point array named '"
+                  << this->ShapeMatchingWeightArrayName
+                  << "' (ShapeMatchingWeightArrayName); name one of their arrays, or leave it "
+                     "empty for omega = 1.");
+    return 0;
+  }
   if (omegaArray)
   {
+    problem = mgm::vtk::CheckArrayShape(omegaArray,
+      std::string("the shape matching weight array '") + this->ShapeMatchingWeightArrayName + "'",
+      static_cast<vtkIdType>(current.Size()),
+      1);
+    if (!problem.empty())
+    {
+      vtkErrorMacro("MGM Motion Map: " << problem);
+      return 0;
+    }
     omega.assign(rest.Size(), 1.0);
     for (std::size_t i = 0; i < current.Size(); ++i)
     {

@@ -2,6 +2,7 @@
 #include "vtkMGMPipelineHelpers.h"
 
 #include "vtkAlgorithm.h"
+#include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkCellTypes.h"
 #include "vtkDataArray.h"
@@ -15,13 +16,20 @@
 #include "vtkPointData.h"
 #include "vtkPointSet.h"
 #include "vtkPoints.h"
+#include "vtkSetGet.h"
+#include "vtkTypeInt32Array.h"
+#include "vtkTypeInt64Array.h"
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 
+#include "MGMValidation.h"
+
 #include <algorithm>
+#include <climits>
+#include <type_traits>
 #include <cmath>
 #include <unordered_set>
 
@@ -95,6 +103,71 @@ std::unordered_map<std::int64_t, std::int64_t> Particles::IndexOfId() const
   return index;
 }
 
+std::string CheckArrayShape(vtkAbstractArray* array,
+  const std::string& what,
+  vtkIdType tuples,
+  int components)
+{
+  if (components > 0 && array->GetNumberOfComponents() != components)
+  {
+    return what + " has " + std::to_string(array->GetNumberOfComponents()) +
+           " components; it needs " + std::to_string(components) + ".";
+  }
+  if (array->GetNumberOfTuples() != tuples)
+  {
+    return what + " has " + std::to_string(array->GetNumberOfTuples()) + " values for " +
+           std::to_string(tuples) + " points or cells; give it one per point (or cell).";
+  }
+  return std::string();
+}
+
+namespace
+{
+template<typename T>
+std::string ReadIdValues(const T* values, vtkIdType n, const std::string& what, std::int64_t* ids)
+{
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const T v = values[i];
+    bool ok;
+    if (std::is_floating_point<T>::value)
+    {
+      ok = mgm::IdFromDouble(static_cast<double>(v), ids[i]);
+    }
+    else
+    {
+      ok = !(v < T(0)) && static_cast<std::uint64_t>(v) <= static_cast<std::uint64_t>(INT64_MAX);
+      ids[i] = static_cast<std::int64_t>(v);
+    }
+    if (!ok)
+    {
+      return what + " gives point " + std::to_string(i) + " the id " +
+             mgm::Number(static_cast<double>(v)) +
+             ": particle ids are integers from 0 (-1 marks no particle in the MGM arrays); "
+             "renumber the particles.";
+    }
+  }
+  return std::string();
+}
+} // namespace
+
+std::string ReadIds(vtkDataArray* array, const std::string& what, std::vector<std::int64_t>& ids)
+{
+  const vtkIdType n = array->GetNumberOfTuples();
+  ids.resize(n);
+  if (n == 0)
+  {
+    return std::string();
+  }
+  switch (array->GetDataType())
+  {
+    vtkTemplateMacro(return ReadIdValues(
+      static_cast<const VTK_TT*>(array->GetVoidPointer(0)), n, what, ids.data()));
+    default:
+      return what + " is of type " + array->GetDataTypeAsString() + "; give integer ids.";
+  }
+}
+
 std::string ExtractParticles(vtkPointSet* input, const char* role, Particles& particles)
 {
   const std::string what = std::string("the ") + role;
@@ -105,24 +178,42 @@ std::string ExtractParticles(vtkPointSet* input, const char* role, Particles& pa
   }
   const vtkIdType n = input->GetNumberOfPoints();
   particles.Points.resize(3 * n);
-  particles.Ids.resize(n);
-  vtkDataArray* idArray = input->GetPointData()->GetArray(ParticleIdArrayName);
-  particles.HasIdArray = idArray && idArray->GetNumberOfComponents() == 1;
-  CopyPoints(input->GetPoints(), particles.Points);
-  for (vtkIdType i = 0; i < n; ++i)
+  vtkAbstractArray* ids = input->GetPointData()->GetAbstractArray(ParticleIdArrayName);
+  particles.HasIdArray = ids != nullptr;
+  if (ids)
   {
-    particles.Ids[i] =
-      particles.HasIdArray ? static_cast<std::int64_t>(idArray->GetComponent(i, 0)) : i;
+    const std::string name = std::string("the ") + ParticleIdArrayName + " array of " + what;
+    auto* idArray = vtkDataArray::SafeDownCast(ids);
+    std::string problem = idArray ? CheckArrayShape(idArray, name, n, 1)
+                                  : name + " is not numeric; give integer ids.";
+    if (problem.empty())
+    {
+      problem = ReadIds(idArray, name, particles.Ids);
+    }
+    if (!problem.empty())
+    {
+      return problem;
+    }
   }
-  for (vtkIdType i = 0; i < n; ++i)
+  else
   {
-    const double* p = &particles.Points[3 * i];
-    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+    particles.Ids.resize(n);
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      particles.Ids[i] = i;
+    }
+  }
+  CopyPoints(input->GetPoints(), particles.Points);
+  std::string problem = mgm::CheckCoordinates(particles.Points.data(),
+    static_cast<std::size_t>(n),
+    [&](std::size_t i)
     {
       return what + ": particle " + std::to_string(particles.Ids[i]) + " (point " +
-             std::to_string(i) + ") has a non-finite position (" + std::to_string(p[0]) + ", " +
-             std::to_string(p[1]) + ", " + std::to_string(p[2]) + "); remove it or fix the motion.";
-    }
+             std::to_string(i) + ")";
+    });
+  if (!problem.empty())
+  {
+    return problem;
   }
   if (particles.HasIdArray)
   {
@@ -137,6 +228,38 @@ std::string ExtractParticles(vtkPointSet* input, const char* role, Particles& pa
     }
   }
   return std::string();
+}
+
+std::string AssociationIndices(vtkIdTypeArray* ids,
+  vtkDoubleArray* weights,
+  vtkIdType tuples,
+  const Particles& rest,
+  std::vector<std::int64_t>& indices)
+{
+  const std::string name = std::string("the association array ") + ids->GetName();
+  std::string problem = CheckArrayShape(ids, name, tuples, 0);
+  if (problem.empty() && ids->GetNumberOfComponents() < 1)
+  {
+    problem = name + " has no components.";
+  }
+  if (problem.empty() && weights)
+  {
+    problem = CheckArrayShape(weights,
+      std::string("the weight array ") + weights->GetName(),
+      tuples,
+      ids->GetNumberOfComponents());
+  }
+  if (problem.empty())
+  {
+    problem = mgm::IdsToIndices(reinterpret_cast<const std::int64_t*>(ids->GetPointer(0)),
+      static_cast<std::size_t>(tuples) * ids->GetNumberOfComponents(),
+      ids->GetNumberOfComponents(),
+      rest.IndexOfId(),
+      rest.Size(),
+      name,
+      indices);
+  }
+  return problem;
 }
 
 void WriteRestParticles(const Particles& particles, vtkFieldData* fieldData)
@@ -224,15 +347,9 @@ bool ReadRestParticles(vtkFieldData* fieldData, Particles& particles)
 std::string ExtractPoints(vtkPointSet* mesh, std::vector<double>& points)
 {
   CopyPoints(mesh->GetPoints(), points);
-  for (std::size_t i = 0; i < points.size(); i += 3)
-  {
-    if (!std::isfinite(points[i]) || !std::isfinite(points[i + 1]) || !std::isfinite(points[i + 2]))
-    {
-      return "the mesh point " + std::to_string(i / 3) +
-             " has a non-finite coordinate; fix the mesh.";
-    }
-  }
-  return std::string();
+  return mgm::CheckCoordinates(points.data(),
+    points.size() / 3,
+    [](std::size_t i) { return "the mesh point " + std::to_string(i); });
 }
 
 std::string CheckVolumetricMesh(vtkUnstructuredGrid* mesh)
@@ -241,6 +358,34 @@ std::string CheckVolumetricMesh(vtkUnstructuredGrid* mesh)
   {
     return "the mesh has no cells: connect a volumetric mesh (tetrahedra, hexahedra, wedges, "
            "pyramids or polyhedra) to port 0; a surface can be filled with vtkMGMTetrahedralize.";
+  }
+  vtkCellArray* cells = mesh->GetCells();
+  std::string problem;
+  if (cells->IsStorage64Bit())
+  {
+    problem = mgm::CheckConnectivity(
+      reinterpret_cast<const std::int64_t*>(cells->GetOffsetsArray64()->GetPointer(0)),
+      static_cast<std::size_t>(cells->GetNumberOfCells()),
+      reinterpret_cast<const std::int64_t*>(cells->GetConnectivityArray64()->GetPointer(0)),
+      static_cast<std::size_t>(cells->GetNumberOfConnectivityIds()),
+      static_cast<std::size_t>(mesh->GetNumberOfPoints()));
+  }
+  else
+  {
+    const auto* offsets = cells->GetOffsetsArray32()->GetPointer(0);
+    const auto* connectivity = cells->GetConnectivityArray32()->GetPointer(0);
+    const std::vector<std::int64_t> offsets64(offsets, offsets + cells->GetNumberOfCells() + 1);
+    const std::vector<std::int64_t> connectivity64(
+      connectivity, connectivity + cells->GetNumberOfConnectivityIds());
+    problem = mgm::CheckConnectivity(offsets64.data(),
+      offsets64.size() - 1,
+      connectivity64.data(),
+      connectivity64.size(),
+      static_cast<std::size_t>(mesh->GetNumberOfPoints()));
+  }
+  if (!problem.empty())
+  {
+    return problem;
   }
   vtkUnsignedCharArray* types = mesh->GetDistinctCellTypesArray();
   for (vtkIdType i = 0; i < types->GetNumberOfValues(); ++i)
@@ -278,6 +423,16 @@ bool SnapToTimeStep(vtkInformation* inputInfo, double t, double& step)
   const double* last = std::upper_bound(steps, steps + n, t);
   step = last == steps ? steps[0] : *(last - 1);
   return true;
+}
+
+std::string CheckRequestedTime(vtkInformation* outInfo)
+{
+  auto* key = vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP();
+  if (outInfo && outInfo->Has(key) && std::isnan(outInfo->Get(key)))
+  {
+    return "the requested time is NaN; ask for a number (UpdateTimeStep(t)).";
+  }
+  return std::string();
 }
 
 bool ReceivedTimeStep(vtkInformation* inputInfo, double& time)

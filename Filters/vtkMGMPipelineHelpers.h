@@ -11,13 +11,18 @@
 #define vtkMGMPipelineHelpers_h
 
 #include "MGMMotionFunction.h"
+#include "vtkType.h"
 
 #include <cstdint>
 #include <string>
 #include <unordered_map>
 #include <vector>
 
+class vtkAbstractArray;
 class vtkAlgorithm;
+class vtkDataArray;
+class vtkDoubleArray;
+class vtkIdTypeArray;
 class vtkDataSet;
 class vtkFieldData;
 class vtkInformation;
@@ -76,9 +81,32 @@ struct Particles
 
 /**
  * Read positions and ids. Returns an empty string on success, otherwise the message:
- * no particles, a non-finite coordinate (naming the particle), a repeated id.
+ * no particles, a non-finite or overflowing coordinate (naming the particle), a
+ * ParticleId array of the wrong shape or with an id that is not an integer >= 0, a
+ * repeated id.
  */
 std::string ExtractParticles(vtkPointSet* input, const char* role, Particles& particles);
+
+/// Empty, or the message: `array` (called `what`) must have `tuples` tuples and, when
+/// `components` > 0, that many components.
+std::string CheckArrayShape(vtkAbstractArray* array,
+  const std::string& what,
+  vtkIdType tuples,
+  int components);
+
+/// A one-component id array as int64, read exactly (integer types never through double;
+/// floating types must hold integers); every id >= 0.
+std::string ReadIds(vtkDataArray* array, const std::string& what, std::vector<std::int64_t>& ids);
+
+/**
+ * An association (MGM_FloodIds or MGM_ParticleIds, with its weights when given) as rest
+ * indices: checks its shape against `tuples` and every id against the rest particles.
+ */
+std::string AssociationIndices(vtkIdTypeArray* ids,
+  vtkDoubleArray* weights,
+  vtkIdType tuples,
+  const Particles& rest,
+  std::vector<std::int64_t>& indices);
 
 /**
  * For each particle of `current`, its index in `rest` (-1: not at rest): by ParticleId when
@@ -117,17 +145,12 @@ bool FirstTimeStep(vtkInformation* inputInfo, double& time);
 /// the first step when t is before it. False when the input is not temporal.
 bool SnapToTimeStep(vtkInformation* inputInfo, double t, double& step);
 
+/// Empty, or the message when the time asked of an output (UPDATE_TIME_STEP) is NaN.
+std::string CheckRequestedTime(vtkInformation* outInfo);
+
 /// The DATA_TIME_STEP of the data an input port received; false when it carries none.
 bool ReceivedTimeStep(vtkInformation* inputInfo, double& time);
-} // namespace vtk
-} // namespace mgm
 
-#endif
-
-namespace mgm
-{
-namespace vtk
-{
 enum class TimeCheck
 {
   Ready,    ///< the particles are at the wanted time (or not temporal): compute
@@ -165,3 +188,5 @@ bool RestParticlesReady(vtkAlgorithm* self,
   int& result);
 } // namespace vtk
 } // namespace mgm
+
+#endif

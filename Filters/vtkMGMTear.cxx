@@ -5,7 +5,9 @@
 #include "MGMMotionFunction.h"
 #include "MGMSelection.h"
 #include "MGMTear.h"
+#include "MGMValidation.h"
 #include "vtkMGMMeshTopology.h"
+#include "vtkMGMExecutive.h"
 #include "vtkMGMPipelineHelpers.h"
 
 #include "vtkCellArray.h"
@@ -34,6 +36,11 @@
 #include <set>
 
 vtkStandardNewMacro(vtkMGMTear);
+
+vtkExecutive* vtkMGMTear::CreateDefaultExecutive()
+{
+  return vtkMGMExecutive::New();
+}
 
 namespace
 {
@@ -327,8 +334,30 @@ int vtkMGMTear::RequestData(vtkInformation* request,
                 mgm::vtk::MotionParametersName +
                 " field data): connect MGM Motion Map to port 0 and the particles to port 1.");
   }
+  const vtkIdType numberOfPoints = input->GetNumberOfPoints();
+  std::string problem = mgm::vtk::CheckArrayShape(displacement,
+    std::string("the input's ") + mgm::vtk::DisplacementName, numberOfPoints, 3);
+  if (problem.empty() && associationWeights)
+  {
+    problem = mgm::vtk::CheckArrayShape(associationWeights,
+      std::string("the input's ") + associationWeights->GetName(),
+      numberOfPoints,
+      association->GetNumberOfComponents());
+  }
+  if (problem.empty())
+  {
+    problem = mgm::CheckFinite({ { "ElongationThreshold", this->ElongationThreshold },
+      { "CompressionThreshold", this->CompressionThreshold } });
+  }
+  if (problem.empty())
+  {
+    problem = mgm::vtk::CheckRequestedTime(outputVector->GetInformationObject(0));
+  }
   mgm::vtk::Particles current;
-  std::string problem = mgm::vtk::ExtractParticles(particleSet, "particles", current);
+  if (problem.empty())
+  {
+    problem = mgm::vtk::ExtractParticles(particleSet, "particles", current);
+  }
   std::vector<double> moved;
   if (problem.empty())
   {
@@ -401,24 +430,12 @@ void vtkMGMTear::State::Reset(vtkUnstructuredGrid* input,
     throw mgm::Error("the mesh has no volumetric cell to tear.");
   }
   const int width = association->GetNumberOfComponents();
-  const vtkIdType n = input->GetNumberOfPoints();
-  std::vector<std::int64_t> ids(static_cast<std::size_t>(n * width));
-  for (vtkIdType i = 0; i < n * width; ++i)
+  std::vector<std::int64_t> ids;
+  const std::string problem = mgm::vtk::AssociationIndices(
+    association, weights, input->GetNumberOfPoints(), rest, ids);
+  if (!problem.empty())
   {
-    const std::int64_t id = association->GetPointer(0)[i];
-    if (id < 0)
-    {
-      ids[i] = -1;
-      continue;
-    }
-    const auto found = this->RestIndex.find(id);
-    if (rest.HasIdArray ? found == this->RestIndex.end()
-                        : id >= static_cast<std::int64_t>(rest.Size()))
-    {
-      throw mgm::Error("point " + std::to_string(i / width) + " names particle " +
-                       std::to_string(id) + ", which is not among the rest particles.");
-    }
-    ids[i] = rest.HasIdArray ? found->second : id;
+    throw mgm::Error(problem);
   }
   this->Mesh.reset(new mgm::TearingMesh(this->Topology.Cells,
     restPoints.data(),
@@ -449,16 +466,34 @@ std::vector<double> vtkMGMTear::State::Omega(vtkPointSet* particles) const
   if (array)
   {
     mgm::vtk::Particles current;
-    mgm::vtk::ExtractParticles(particles, "particles", current);
+    std::string problem = mgm::vtk::ExtractParticles(particles, "particles", current);
+    if (problem.empty())
+    {
+      problem = mgm::vtk::CheckArrayShape(array,
+        "the shape matching weight array '" + this->Motion.WeightArray + "'",
+        static_cast<vtkIdType>(current.Size()),
+        1);
+    }
+    if (!problem.empty())
+    {
+      throw mgm::Error(problem);
+    }
     std::vector<std::int64_t> restIndexOf;
     omega.assign(this->Rest.Size(), 1.0);
     if (mgm::vtk::MatchToRest(this->Rest, current, restIndexOf))
     {
       for (std::size_t i = 0; i < current.Size(); ++i)
       {
+        const double w = array->GetComponent(static_cast<vtkIdType>(i), 0);
+        if (!(w > 0.0) || !std::isfinite(w))
+        {
+          throw mgm::Error("particle " + std::to_string(current.Ids[i]) + " has weight " +
+                           mgm::Number(w) + " in '" + this->Motion.WeightArray +
+                           "': shape matching's weights must be finite and > 0.");
+        }
         if (restIndexOf[i] >= 0)
         {
-          omega[restIndexOf[i]] = array->GetComponent(static_cast<vtkIdType>(i), 0);
+          omega[restIndexOf[i]] = w;
         }
       }
     }
@@ -561,6 +596,11 @@ std::vector<mgm::ParticlePair> vtkMGMTear::State::IntactLinks(vtkPointSet* parti
     const vtkIdType n = *c++;
     for (vtkIdType k = 0; k + 1 < n; ++k)
     {
+      if (c[k] < 0 || c[k + 1] < 0 || static_cast<std::size_t>(c[k]) >= restIndexOf.size() ||
+          static_cast<std::size_t>(c[k + 1]) >= restIndexOf.size())
+      {
+        continue; // a line to a point that does not exist joins nothing
+      }
       const std::int64_t a = restIndexOf[c[k]], b = restIndexOf[c[k + 1]];
       if (a >= 0 && b >= 0 && a != b)
       {
@@ -603,14 +643,35 @@ void vtkMGMTear::State::Advance(vtkMGMTear* self,
   {
     mgm::EdgeEvents(mesh, this->Positions.data(), elongation, compression, events);
   }
-  auto* links = vtkDataArray::SafeDownCast(
-    particles->GetFieldData()->GetAbstractArray(mgm::vtk::BrokenLinksName));
-  if (self->GetBrokenLinkEvents() && links && links->GetNumberOfComponents() == 3)
+  vtkAbstractArray* linkArray =
+    particles->GetFieldData()->GetAbstractArray(mgm::vtk::BrokenLinksName);
+  auto* links = vtkDataArray::SafeDownCast(linkArray);
+  if (self->GetBrokenLinkEvents() && linkArray &&
+      (!links || links->GetNumberOfComponents() != 3))
+  {
+    throw mgm::Error(std::string("the particles' field array ") + mgm::vtk::BrokenLinksName +
+                     " has " + std::to_string(linkArray->GetNumberOfComponents()) +
+                     " components of type " + linkArray->GetDataTypeAsString() +
+                     "; it needs 3 numbers per link (particle A, particle B, time), or turn "
+                     "BrokenLinkEvents off.");
+  }
+  if (self->GetBrokenLinkEvents() && links)
   {
     for (vtkIdType k = 0; k < links->GetNumberOfTuples(); ++k)
     {
       double link[3];
       links->GetTuple(k, link);
+      std::int64_t a, b;
+      if (!mgm::IdFromDouble(link[0], a) || !mgm::IdFromDouble(link[1], b) || a == b ||
+          std::isnan(link[2]))
+      {
+        throw mgm::Error(std::string("the broken link ") + std::to_string(k) + " of " +
+                         mgm::vtk::BrokenLinksName + " is (" + mgm::Number(link[0]) + ", " +
+                         mgm::Number(link[1]) + ", " + mgm::Number(link[2]) +
+                         "): a link joins two different particle ids (integers >= 0) and has "
+                         "a time; fix the motion's " +
+                         mgm::vtk::BrokenLinksName + ".");
+      }
       if (link[2] > time)
       {
         continue;

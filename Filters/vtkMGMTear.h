@@ -104,6 +104,8 @@ public:
   void SetSourceConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
 
 protected:
+  /// vtkMGMExecutive: a failed request ends a multi-pass update.
+  vtkExecutive* CreateDefaultExecutive() override;
   vtkMGMTear();
   ~vtkMGMTear() override;
 

@@ -48,7 +48,7 @@
 
   <ProxyGroup name="filters">
 
-    <SourceProxy name="MGMFlood" class="vtkMGMFlood" label="MGM Flood">
+    <SourceProxy name="MGMFlood" class="vtkMGMFlood" executive="vtkMGMExecutive" label="MGM Flood">
       <Documentation
         short_help="Weight every (vertex, particle) pair and keep the K best particles per vertex."
         long_help="Weighting step of the Motion/Geometry Mapping (Jund et al. 2012, section 4.1.1).">
@@ -158,7 +158,7 @@
       <Hints><ShowInMenu category="MGM"/></Hints>
     </SourceProxy>
 
-    <SourceProxy name="MGMFilter" class="vtkMGMFilter" label="MGM Filter">
+    <SourceProxy name="MGMFilter" class="vtkMGMFilter" executive="vtkMGMExecutive" label="MGM Filter">
       <Documentation
         short_help="Keep a subset of the flooded particles for every vertex."
         long_help="Filtering step of the Motion/Geometry Mapping (Jund et al. 2012, section 4.1.2).">
@@ -242,7 +242,7 @@
       <Hints><ShowInMenu category="MGM"/></Hints>
     </SourceProxy>
 
-    <SourceProxy name="MGMMotionMap" class="vtkMGMMotionMap" label="MGM Motion Map">
+    <SourceProxy name="MGMMotionMap" class="vtkMGMMotionMap" executive="vtkMGMExecutive" label="MGM Motion Map">
       <Documentation
         short_help="Move the mesh vertices by the displacements of their particles."
         long_help="Motion mapping of the Motion/Geometry Mapping (Jund et al. 2012, section 4.2).">
@@ -326,7 +326,7 @@
       <Hints><ShowInMenu category="MGM"/></Hints>
     </SourceProxy>
 
-    <SourceProxy name="MGMTear" class="vtkMGMTear" label="MGM Tear">
+    <SourceProxy name="MGMTear" class="vtkMGMTear" executive="vtkMGMExecutive" label="MGM Tear">
       <Documentation
         short_help="Tear, split and fracture the mesh where the motion stretches or breaks it."
         long_help="Topological mapping of the Motion/Geometry Mapping (Jund et al. 2012, section 4.3).">

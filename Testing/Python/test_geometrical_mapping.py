@@ -405,7 +405,7 @@ def test_bad_input_messages(beam, tmp_path):
     f.SetInputData(1, particle_set(positions))
     errors = Errors(f)
     f.Update()
-    assert "mesh point 7 has a non-finite coordinate" in errors.text(), errors.text()
+    assert "mesh point 7 has a non-finite position" in errors.text(), errors.text()
     # an unknown graph
     f = mgm.vtkMGMFlood()
     f.SetInputData(0, mesh)

@@ -155,7 +155,7 @@ def test_shared_source_after_a_flood_change(beam, tmp_path):
         out = chain.at(TIMES[2])
         assert point_array(out, "MGM_FloodIds").shape[1] == k
         numpy.testing.assert_allclose(points_of(out), expected, atol=1e-12)
-    chain.filter.SetInfluenceArrayName("None")  # and the same for Filter
+    chain.filter.SetInfluenceArrayName("")  # no influence array; and the same for Filter
     numpy.testing.assert_allclose(points_of(chain.at(TIMES[2])), expected, atol=1e-12)
 
 

@@ -1,0 +1,36 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "vtkMGMExecutive.h"
+
+#include "vtkAlgorithm.h"
+#include "vtkDataObject.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
+
+vtkStandardNewMacro(vtkMGMExecutive);
+
+vtkTypeBool vtkMGMExecutive::ProcessRequest(vtkInformation* request,
+  vtkInformationVector** inInfo,
+  vtkInformationVector* outInfo)
+{
+  const vtkTypeBool result = this->Superclass::ProcessRequest(request, inInfo, outInfo);
+  if (!result && request->Has(REQUEST_DATA()))
+  {
+    // the request failed (here or upstream): end the walk through time steps and leave
+    // no half-computed output behind
+    this->ContinueExecuting = 0;
+    for (int port = 0; port < outInfo->GetNumberOfInformationObjects(); ++port)
+    {
+      if (vtkDataObject* data = outInfo->GetInformationObject(port)->Get(vtkDataObject::DATA_OBJECT()))
+      {
+        data->Initialize();
+      }
+    }
+  }
+  return result;
+}
+
+void vtkMGMExecutive::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+}

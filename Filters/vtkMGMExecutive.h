@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * @class vtkMGMExecutive
+ * @brief The executive of the MGM stages: a failed request ends a multi-pass update.
+ *
+ * The temporal stages walk through time steps one pipeline pass at a time
+ * (`CONTINUE_EXECUTING`, the pattern of VTK 9.2's vtkTemporalStatistics). VTK 9.2's
+ * vtkStreamingDemandDrivenPipeline loops `while (ContinueExecuting)`, and only a
+ * completed RequestData clears that flag: when an upstream stage fails in the middle of
+ * such a walk (a NaN position in a later frame), the stage's RequestData is never called
+ * again and the update spins forever. This executive clears the flag whenever a data
+ * request fails and empties the outputs, so the update returns with the upstream error
+ * and an empty output, whatever the stage and however time moves.
+ *
+ * Every vtkMGM stage creates it by default; the ParaView proxies name it in their XML
+ * (`executive="vtkMGMExecutive"`), as ParaView otherwise sets its own.
+ */
+#ifndef vtkMGMExecutive_h
+#define vtkMGMExecutive_h
+
+#include "MGMFiltersModule.h" // for export macro
+#include "vtkCompositeDataPipeline.h"
+
+class MGMFILTERS_EXPORT vtkMGMExecutive : public vtkCompositeDataPipeline
+{
+public:
+  static vtkMGMExecutive* New();
+  vtkTypeMacro(vtkMGMExecutive, vtkCompositeDataPipeline);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  vtkTypeBool ProcessRequest(vtkInformation* request,
+    vtkInformationVector** inInfo,
+    vtkInformationVector* outInfo) override;
+
+protected:
+  vtkMGMExecutive() = default;
+  ~vtkMGMExecutive() override = default;
+
+private:
+  vtkMGMExecutive(const vtkMGMExecutive&) = delete;
+  void operator=(const vtkMGMExecutive&) = delete;
+};
+
+#endif
