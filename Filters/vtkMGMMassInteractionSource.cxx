@@ -3,6 +3,7 @@
 
 #include "MGMError.h"
 #include "MGMMassInteraction.h"
+#include "MGMValidation.h"
 #include "vtkMGMPipelineHelpers.h"
 
 #include "vtkCellArray.h"
@@ -22,6 +23,8 @@
 #include "vtkStaticCellLocator.h"
 #include "vtkStaticPointLocator.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+
+#include <vtksys/SystemTools.hxx>
 
 #include <algorithm>
 #include <cmath>
@@ -100,6 +103,15 @@ int vtkMGMMassInteractionSource::RequestInformation(vtkInformation*,
   vtkInformationVector**,
   vtkInformationVector* outputVector)
 {
+  // the frames' times here and downstream: refuse a number no machine could hold
+  const std::string problem = mgm::CheckMemory(8.0 * this->NumberOfOutputs,
+    "the time steps of " + std::to_string(this->NumberOfOutputs) + " output frames",
+    "lower NumberOfOutputs");
+  if (!problem.empty())
+  {
+    vtkErrorMacro("MGM Mass Interaction: " << problem);
+    return 0;
+  }
   std::vector<double> times(this->NumberOfOutputs);
   for (int f = 0; f < this->NumberOfOutputs; ++f)
   {
@@ -146,6 +158,28 @@ void BuildMasses(vtkDataSet* mesh,
   }
   Inside inside(mesh);
   std::set<std::pair<std::int64_t, std::int64_t>> pairs;
+  // what the network will take, before any allocation: a lattice's index table and
+  // masses and up to 13 links per mass; samples and their neighbours' links
+  const double linkBytes = sizeof(mgm::MassLink) + 40.0; // the link and its pair in the set
+  double cells = 1.0;
+  for (int a = 0; a < 3 && lattice; ++a)
+  {
+    cells *= std::floor(std::max(0.0, box[2 * a + 1] - box[2 * a]) / h + 1e-9) + 1.0;
+  }
+  const std::string problem = lattice
+    ? mgm::CheckMemory(cells * (8.0 + 32.0 + 13.0 * linkBytes),
+        "a lattice of spacing " + mgm::Number(h) + " over the box of size " +
+          mgm::Number(box[1] - box[0]) + " x " + mgm::Number(box[3] - box[2]) + " x " +
+          mgm::Number(box[5] - box[4]) + " (" + mgm::Number(cells) + " lattice points)",
+        "raise LatticeSpacing")
+    : mgm::CheckMemory(static_cast<double>(samples) * (32.0 + neighbours * linkBytes),
+        std::to_string(samples) + " sampled masses with " + std::to_string(neighbours) +
+          " neighbours each",
+        "lower NumberOfSamples");
+  if (!problem.empty())
+  {
+    throw mgm::Error(problem);
+  }
   if (lattice)
   {
     int n[3];
@@ -342,14 +376,37 @@ int vtkMGMMassInteractionSource::RequestData(vtkInformation*,
     cache.Valid = false;
     try
     {
+      const std::string problem = mgm::CheckFinite({ { "Bounds[0]", this->Bounds[0] },
+        { "Bounds[1]", this->Bounds[1] },
+        { "Bounds[2]", this->Bounds[2] },
+        { "Bounds[3]", this->Bounds[3] },
+        { "Bounds[4]", this->Bounds[4] },
+        { "Bounds[5]", this->Bounds[5] },
+        { "LatticeSpacing", this->LatticeSpacing },
+        { "Mass", this->Mass },
+        { "Stiffness", this->Stiffness },
+        { "Damping", this->Damping },
+        { "BreakingElongation", this->BreakingElongation },
+        { "PlasticYield", this->PlasticYield },
+        { "Gravity[0]", this->Gravity[0] },
+        { "Gravity[1]", this->Gravity[1] },
+        { "Gravity[2]", this->Gravity[2] },
+        { "Drag", this->Drag },
+        { "FloorHeight", this->FloorHeight },
+        { "TimeStep", this->TimeStep } });
+      if (!problem.empty())
+      {
+        throw mgm::Error(problem);
+      }
       mgm::MassNetwork network;
       if (this->NetworkFileName && *this->NetworkFileName)
       {
         std::ifstream file(this->NetworkFileName);
-        if (!file)
+        if (!file || vtksys::SystemTools::FileIsDirectory(this->NetworkFileName))
         {
           throw mgm::Error(std::string("cannot open the network file '") + this->NetworkFileName +
-                           "'; check the path.");
+                           (file ? "' (it is a directory)" : "'") +
+                           "; check the path: it names a text file of mass and link lines.");
         }
         network = mgm::ReadMassNetwork(file, this->NetworkFileName);
       }
@@ -379,6 +436,11 @@ int vtkMGMMassInteractionSource::RequestData(vtkInformation*,
       parameters.TimeStep = this->TimeStep;
       parameters.StepsPerOutput = this->StepsPerOutput;
       parameters.NumberOfOutputs = this->NumberOfOutputs;
+      parameters.Progress = [this](double done)
+      {
+        this->UpdateProgress(done);
+        return !this->GetAbortExecute();
+      };
       const double duration =
         std::max(1e-12, (this->NumberOfOutputs - 1) * this->StepsPerOutput * this->TimeStep);
       ApplyScenario(this->Scenario, 0.5 * this->LatticeSpacing, duration, network);

@@ -16,6 +16,8 @@
 #include "vtkPolyData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
+#include <vtksys/SystemTools.hxx>
+
 #include <algorithm>
 #include <fstream>
 #include <string>
@@ -50,7 +52,14 @@ int vtkMGMParticleReader::CanReadFile(const char* fileName)
   {
     if (!line.empty() && line[0] != '#')
     {
-      return std::count(line.begin(), line.end(), ',') >= 4 ? 1 : 0;
+      for (char separator : { ',', ';', '\t' })
+      {
+        if (std::count(line.begin(), line.end(), separator) >= 4)
+        {
+          return 1;
+        }
+      }
+      return 0;
     }
   }
   return 0;
@@ -69,9 +78,11 @@ int vtkMGMParticleReader::RequestInformation(vtkInformation*,
   if (this->Motion->FileName != this->FileName || this->Motion->ReadTime < this->GetMTime())
   {
     std::ifstream file(this->FileName);
-    if (!file)
+    if (!file || vtksys::SystemTools::FileIsDirectory(this->FileName))
     {
-      vtkErrorMacro("MGM Particle Reader: cannot open '" << this->FileName << "'; check the path.");
+      vtkErrorMacro("MGM Particle Reader: cannot open '"
+                    << this->FileName << "'" << (file ? " (it is a directory)" : "")
+                    << "; check the path: it names a CSV file of time, id, x, y, z rows.");
       return 0;
     }
     this->Motion->Frames.clear();

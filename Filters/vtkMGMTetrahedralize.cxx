@@ -3,6 +3,7 @@
 
 #include "MGMError.h"
 #include "MGMTetrahedralization.h"
+#include "MGMValidation.h"
 #include "vtkMGMPipelineHelpers.h"
 
 #include "vtkCellArray.h"
@@ -36,6 +37,23 @@ int vtkMGMTetrahedralize::RequestData(vtkInformation*,
   {
     vtkErrorMacro("MGM Tetrahedralize: the input has no polygons; give a closed triangle surface.");
     return 0;
+  }
+  for (vtkCellArray* cells : { input->GetPolys(), input->GetStrips() })
+  {
+    vtkNew<vtkIdTypeArray> offsets, connectivity;
+    offsets->DeepCopy(cells->GetOffsetsArray());
+    connectivity->DeepCopy(cells->GetConnectivityArray());
+    const std::string problem =
+      mgm::CheckConnectivity(reinterpret_cast<const std::int64_t*>(offsets->GetPointer(0)),
+        static_cast<std::size_t>(cells->GetNumberOfCells()),
+        reinterpret_cast<const std::int64_t*>(connectivity->GetPointer(0)),
+        static_cast<std::size_t>(connectivity->GetNumberOfValues()),
+        static_cast<std::size_t>(input->GetNumberOfPoints()));
+    if (!problem.empty())
+    {
+      vtkErrorMacro("MGM Tetrahedralize: " << std::string("the surface's") + problem.substr(10));
+      return 0;
+    }
   }
   vtkNew<vtkTriangleFilter> triangulate;
   triangulate->SetInputData(input);

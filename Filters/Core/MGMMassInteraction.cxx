@@ -4,9 +4,11 @@
 #include "MGMGeometry.h"
 
 #include "MGMError.h"
+#include "MGMValidation.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <sstream>
 
@@ -360,15 +362,79 @@ void CheckNetwork(const MassNetwork& network, const SimulationParameters& parame
       throw Error(name + " has stiffness " + std::to_string(l.Stiffness) + " and damping " +
                   std::to_string(l.Damping) + ": both must be finite and >= 0.");
     }
+    if (!(std::fabs(l.RestLength) <= CoordinateLimit) ||
+        !(l.BreakingElongation >= 0.0 && l.BreakingElongation <= CoordinateLimit) ||
+        !(l.PlasticYield >= 0.0 && l.PlasticYield <= CoordinateLimit))
+    {
+      throw Error(name + " has rest length " + Number(l.RestLength) + ", breaking elongation " +
+                  Number(l.BreakingElongation) + " and plastic yield " + Number(l.PlasticYield) +
+                  ": the rest length is finite (< 0: the initial distance), the others finite "
+                  "and >= 0 (0: off).");
+    }
+  }
+  std::string problem = CheckCoordinates(
+    network.Positions.data(), n, [](std::size_t i) { return "mass " + std::to_string(i); });
+  if (problem.empty() && !network.Velocities.empty())
+  {
+    problem = CheckCoordinates(network.Velocities.data(),
+      n,
+      [](std::size_t i) { return "the velocity of mass " + std::to_string(i); });
+  }
+  if (problem.empty())
+  {
+    problem = CheckFinite({ { "gravity x", network.Gravity[0] },
+      { "gravity y", network.Gravity[1] },
+      { "gravity z", network.Gravity[2] },
+      { "floor height", network.Floor ? network.FloorHeight : 0.0 } });
+  }
+  if (problem.empty() && network.Floor &&
+      !(network.FloorStiffness >= 0.0 && std::isfinite(network.FloorStiffness) &&
+        network.FloorDamping >= 0.0 && std::isfinite(network.FloorDamping)))
+  {
+    problem = "the floor has stiffness " + Number(network.FloorStiffness) + " and damping " +
+              Number(network.FloorDamping) + ": both must be finite and >= 0.";
+  }
+  if (!problem.empty())
+  {
+    throw Error(problem);
   }
   if (!(network.Drag >= 0.0) || !std::isfinite(network.Drag))
   {
     throw Error("the drag is " + std::to_string(network.Drag) + ": it must be finite and >= 0.");
   }
-  if (!(parameters.TimeStep > 0.0) || parameters.StepsPerOutput < 1 ||
-      parameters.NumberOfOutputs < 1)
+  if (!(parameters.TimeStep > 0.0) || !std::isfinite(parameters.TimeStep) ||
+      parameters.StepsPerOutput < 1 || parameters.NumberOfOutputs < 1)
   {
-    throw Error("the time step must be > 0 and the steps per output and number of outputs >= 1.");
+    throw Error("the time step must be finite and > 0, and the steps per output and number of "
+                "outputs >= 1.");
+  }
+  const double steps = static_cast<double>(parameters.NumberOfOutputs - 1) * parameters.StepsPerOutput;
+  const double work = steps * static_cast<double>(n + network.Links.size());
+  if (work > WorkLimit())
+  {
+    char figures[128];
+    std::snprintf(figures,
+      sizeof figures,
+      "%.3g integration steps of %zu masses and %zu links (%.3g updates, past the limit of %.3g)",
+      steps,
+      n,
+      network.Links.size(),
+      work,
+      WorkLimit());
+    throw Error(std::string("the simulation would run ") + figures +
+                ": lower StepsPerOutput or NumberOfOutputs, or use a coarser network (or raise "
+                "the limit with the environment variable MGM_WORK_LIMIT).");
+  }
+  // every output frame keeps positions and velocities (48 bytes per mass) and the links'
+  // states (1 byte per link)
+  problem = CheckMemory(static_cast<double>(parameters.NumberOfOutputs) *
+                          (48.0 * static_cast<double>(n) + static_cast<double>(network.Links.size())),
+    "keeping " + std::to_string(parameters.NumberOfOutputs) + " output frames of " +
+      std::to_string(n) + " masses",
+    "lower NumberOfOutputs or use a coarser network");
+  if (!problem.empty())
+  {
+    throw Error(problem);
   }
   const double bound = StabilityBound(network);
   if (parameters.TimeStep >= bound)
@@ -399,6 +465,20 @@ Motion Simulate(const MassNetwork& network, const SimulationParameters& paramete
         integrator.Step(t, pending);
         t = (static_cast<double>(frame - 1) * parameters.StepsPerOutput + s + 1) *
             parameters.TimeStep;
+      }
+      if (parameters.Progress &&
+          !parameters.Progress(static_cast<double>(frame) / parameters.NumberOfOutputs))
+      {
+        throw Error("the simulation was stopped at frame " + std::to_string(frame) + ".");
+      }
+      const std::string diverged = CheckCoordinates(integrator.X.data(),
+        network.Size(),
+        [](std::size_t i) { return "mass " + std::to_string(i); });
+      if (!diverged.empty())
+      {
+        throw Error("the simulation diverged at output frame " + std::to_string(frame) + ": " +
+                    diverged.substr(0, diverged.find(';')) +
+                    "; use a smaller time step, softer links or heavier masses.");
       }
     }
     const double time =
@@ -512,6 +592,11 @@ MassNetwork ReadMassNetwork(std::istream& input, const std::string& sourceName)
       l.Stiffness = values[2];
       l.Damping = values[3];
       l.RestLength = values.size() > 4 ? values[4] : -1.0;
+      if (l.RestLength < 0.0 && l.RestLength != -1.0)
+      {
+        throw Error(where + "the rest length " + Number(l.RestLength) +
+                    " is negative; give a length >= 0, or -1 for the initial distance.");
+      }
       l.BreakingElongation = values.size() > 5 ? values[5] : 0.0;
       l.PlasticYield = values.size() > 6 ? values[6] : 0.0;
       network.Links.push_back(l);

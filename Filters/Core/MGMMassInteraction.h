@@ -15,6 +15,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <istream>
 #include <string>
 #include <vector>
@@ -65,6 +66,9 @@ struct SimulationParameters
   double TimeStep = 1e-3;   ///< s
   int StepsPerOutput = 10;  ///< integration steps between two output frames
   int NumberOfOutputs = 60; ///< frames, the first at t = 0
+  /// Called after each output frame with the fraction done; returning false stops the
+  /// simulation (Simulate then throws). Empty: never called.
+  std::function<bool(double)> Progress;
 };
 
 struct BrokenLink
@@ -90,7 +94,9 @@ struct Motion
 double StabilityBound(const MassNetwork& network);
 
 /// Check the network; throws mgm::Error saying what is wrong (no masses, a negative
-/// mass or stiffness, a link to a missing mass, a time step beyond the stability bound).
+/// mass or stiffness, a link to a missing mass, a non-finite or overflowing position,
+/// rest length, breaking or yield value, gravity or floor, a time step beyond the
+/// stability bound, a run past WorkLimit() or frames past MemoryLimitBytes()).
 void CheckNetwork(const MassNetwork& network, const SimulationParameters& parameters);
 
 /// Integrate and return every output frame. Throws as CheckNetwork does.

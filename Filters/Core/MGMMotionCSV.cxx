@@ -2,14 +2,17 @@
 #include "MGMMotionCSV.h"
 
 #include "MGMError.h"
+#include "MGMValidation.h"
 
 #include <algorithm>
 #include <array>
 #include <cctype>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
+#include <iterator>
 #include <numeric>
 
 namespace mgm
@@ -30,20 +33,89 @@ std::string Trim(const std::string& s)
   return s.substr(b, e - b);
 }
 
-std::vector<std::string> SplitFields(const std::string& line)
+std::vector<std::string> SplitFields(const std::string& line, char separator)
 {
   std::vector<std::string> fields;
   std::size_t start = 0;
   for (;;)
   {
-    const std::size_t comma = line.find(',', start);
-    fields.push_back(Trim(line.substr(start, comma - start)));
-    if (comma == std::string::npos)
+    const std::size_t next = line.find(separator, start);
+    fields.push_back(Trim(line.substr(start, next - start)));
+    if (next == std::string::npos)
     {
       return fields;
     }
-    start = comma + 1;
+    start = next + 1;
   }
+}
+
+/// The lines of the whole text, whatever their ending (LF, CR LF or CR alone), without
+/// a UTF-8 byte-order mark.
+std::vector<std::string> SplitLines(std::istream& input)
+{
+  std::string text((std::istreambuf_iterator<char>(input)), std::istreambuf_iterator<char>());
+  if (text.compare(0, 3, "\xEF\xBB\xBF") == 0)
+  {
+    text.erase(0, 3);
+  }
+  std::vector<std::string> lines;
+  std::size_t start = 0;
+  for (std::size_t i = 0; i <= text.size(); ++i)
+  {
+    if (i == text.size() || text[i] == '\n' || text[i] == '\r')
+    {
+      if (i < text.size() || i > start)
+      {
+        lines.push_back(text.substr(start, i - start));
+      }
+      if (i + 1 < text.size() && text[i] == '\r' && text[i + 1] == '\n')
+      {
+        ++i;
+      }
+      start = i + 1;
+    }
+  }
+  return lines;
+}
+
+/// The separator of a row: a comma, else a semicolon, else a tab.
+char Separator(const std::string& row)
+{
+  for (char c : { ',', ';', '\t' })
+  {
+    if (row.find(c) != std::string::npos)
+    {
+      return c;
+    }
+  }
+  return ',';
+}
+
+/// A particle id: an integer >= 0, read exactly (never through double), or a number
+/// with a zero fraction below 2^53 ("3.0").
+bool ParseId(const std::string& field, std::int64_t& id)
+{
+  if (field.empty())
+  {
+    return false;
+  }
+  char* end = nullptr;
+  errno = 0;
+  const long long value = std::strtoll(field.c_str(), &end, 10);
+  if (end == field.c_str() + field.size() && errno != ERANGE)
+  {
+    id = static_cast<std::int64_t>(value);
+    return true;
+  }
+  end = nullptr;
+  const double real = std::strtod(field.c_str(), &end);
+  if (end != field.c_str() + field.size() || !(std::fabs(real) < 9007199254740992.0) ||
+      std::floor(real) != real)
+  {
+    return false;
+  }
+  id = static_cast<std::int64_t>(real);
+  return true;
 }
 
 bool ParseNumber(const std::string& field, double& value)
@@ -67,8 +139,11 @@ std::string Lower(std::string s)
   return s;
 }
 
-/// Column of time, id, x, y, z in a header row; -1 where a name is absent.
-std::array<int, 5> HeaderColumns(const std::vector<std::string>& names)
+/// Column of time, id, x, y, z in a header row; -1 where a name is absent. Throws when
+/// two columns name the same role.
+const char* const roleNames[5] = { "time", "particle id", "x", "y", "z" };
+
+std::array<int, 5> HeaderColumns(const std::vector<std::string>& names, const std::string& where)
 {
   std::array<int, 5> columns{ -1, -1, -1, -1, -1 };
   for (std::size_t i = 0; i < names.size(); ++i)
@@ -87,7 +162,14 @@ std::array<int, 5> HeaderColumns(const std::vector<std::string>& names)
     {
       role = 2 + (n[0] - 'x');
     }
-    if (role >= 0 && columns[role] < 0)
+    if (role >= 0 && columns[role] >= 0)
+    {
+      throw Error(where + "columns " + std::to_string(columns[role] + 1) + " ('" +
+                  Excerpt(names[columns[role]]) + "') and " + std::to_string(i + 1) + " ('" +
+                  Excerpt(names[i]) + "') both name the " + roleNames[role] +
+                  "; keep one of them.");
+    }
+    if (role >= 0)
     {
       columns[role] = static_cast<int>(i);
     }
@@ -98,42 +180,48 @@ std::array<int, 5> HeaderColumns(const std::vector<std::string>& names)
 
 std::vector<MotionFrame> ReadMotionCSV(std::istream& input, const std::string& sourceName)
 {
-  static const char* roleNames[5] = { "time", "particle id", "x", "y", "z" };
   std::array<int, 5> columns{ 0, 1, 2, 3, 4 };
   bool firstRow = true;
+  char separator = ',';
   // time -> (id -> xyz, line of first appearance)
   std::map<double, std::map<std::int64_t, std::pair<std::array<double, 3>, std::size_t>>> rows;
-  std::string line;
-  std::size_t lineNumber = 0;
-  while (std::getline(input, line))
+  const std::vector<std::string> lines = SplitLines(input);
+  for (std::size_t lineNumber = 1; lineNumber <= lines.size(); ++lineNumber)
   {
-    ++lineNumber;
-    const std::string trimmed = Trim(line);
+    const std::string trimmed = Trim(lines[lineNumber - 1]);
     if (trimmed.empty() || trimmed[0] == '#')
     {
       continue;
     }
-    const std::vector<std::string> fields = SplitFields(trimmed);
     const std::string where = sourceName + ":" + std::to_string(lineNumber) + ": ";
+    if (firstRow)
+    {
+      separator = Separator(trimmed);
+    }
+    const std::vector<std::string> fields = SplitFields(trimmed, separator);
+    const std::string row = ". The row: '" + Excerpt(trimmed) + "'";
     if (firstRow)
     {
       firstRow = false;
       double unused;
       if (!ParseNumber(fields[0], unused))
       {
-        columns = HeaderColumns(fields);
+        columns = HeaderColumns(fields, where);
         for (int role = 0; role < 5; ++role)
         {
           if (columns[role] < 0)
           {
             throw Error(where + "the header has no " + roleNames[role] +
-                        " column; name the columns time (or frame), id, x, y, z.");
+                        " column; name the columns time (or frame), id, x, y, z, separated by "
+                        "commas, semicolons or tabs. The header: '" +
+                        Excerpt(trimmed) + "'");
           }
         }
         continue;
       }
     }
     double values[5];
+    std::int64_t id = 0;
     for (int role = 0; role < 5; ++role)
     {
       const std::size_t c = static_cast<std::size_t>(columns[role]);
@@ -141,19 +229,26 @@ std::vector<MotionFrame> ReadMotionCSV(std::istream& input, const std::string& s
       {
         throw Error(where + "the row has " + std::to_string(fields.size()) + " fields and no " +
                     roleNames[role] + " (column " + std::to_string(c + 1) +
-                    "): each row needs time, id, x, y, z. The row: '" + trimmed + "'");
+                    "): each row needs time, id, x, y, z" + row);
       }
-      if (!ParseNumber(fields[c], values[role]))
+      if (role == 1 ? !ParseId(fields[c], id) : !ParseNumber(fields[c], values[role]))
       {
-        throw Error(where + "the " + roleNames[role] + " field '" + fields[c] +
-                    "' is not a number. The row: '" + trimmed + "'");
+        double number;
+        const bool numeric = role == 1 && ParseNumber(fields[c], number);
+        throw Error(where + "the " + roleNames[role] + " field '" + Excerpt(fields[c]) +
+                    (numeric ? "' is not an integer" : "' is not a number") + row);
       }
     }
-    const double idValue = values[1];
-    const auto id = static_cast<std::int64_t>(idValue);
-    if (static_cast<double>(id) != idValue)
+    if (!std::isfinite(values[0]))
     {
-      throw Error(where + "the particle id '" + fields[columns[1]] + "' is not an integer.");
+      throw Error(where + "the time '" + Excerpt(fields[columns[0]]) +
+                  "' is not finite; every frame needs a finite time" + row);
+    }
+    if (id < 0)
+    {
+      throw Error(where + "the particle id " + std::to_string(id) +
+                  " is negative; particle ids are integers from 0 (-1 marks no particle in "
+                  "the MGM arrays): renumber the particles" + row);
     }
     auto& frame = rows[values[0]];
     auto inserted = frame.emplace(
@@ -161,7 +256,7 @@ std::vector<MotionFrame> ReadMotionCSV(std::istream& input, const std::string& s
     if (!inserted.second)
     {
       throw Error(where + "particle " + std::to_string(id) + " appears twice at time " +
-                  fields[columns[0]] + " (first on line " +
+                  Excerpt(fields[columns[0]]) + " (first on line " +
                   std::to_string(inserted.first->second.second) +
                   "); give each particle one row per frame.");
     }

@@ -66,6 +66,11 @@ SurfaceDefects InspectSurface(const std::vector<double>& points,
 std::size_t RepairSelfIntersections(std::vector<double>& points,
   std::vector<std::int64_t>& triangles)
 {
+  const std::string problem = CheckSurface(points, triangles);
+  if (!problem.empty())
+  {
+    throw Error(problem);
+  }
   Mesh mesh = ToSurfaceMesh(points, triangles);
   std::vector<std::pair<Mesh::Face_index, Mesh::Face_index>> pairs;
   PMP::self_intersections(mesh, std::back_inserter(pairs));

@@ -2,9 +2,13 @@
 #include "MGMTetrahedralization.h"
 
 #include "MGMError.h"
+#include "MGMGeometry.h"
+#include "MGMValidation.h"
 
 #include <tetgen.h> // TETLIBRARY is defined by the build (MGM::CoreDependencies)
 
+#include <algorithm>
+#include <cmath>
 #include <sstream>
 #include <string>
 
@@ -35,25 +39,98 @@ std::string TetGenDiagnosis(int code)
 }
 } // namespace
 
+std::string CheckSurface(const std::vector<double>& points,
+  const std::vector<std::int64_t>& triangles)
+{
+  const std::size_t numberOfPoints = points.size() / 3;
+  const std::size_t numberOfTriangles = triangles.size() / 3;
+  if (numberOfPoints < 4 || numberOfTriangles < 4)
+  {
+    return "the surface has " + std::to_string(numberOfPoints) + " points and " +
+           std::to_string(numberOfTriangles) +
+           " triangles: a closed surface needs at least 4 of each.";
+  }
+  for (std::size_t k = 0; k < triangles.size(); ++k)
+  {
+    const std::int64_t id = triangles[k];
+    if (id < 0 || static_cast<std::size_t>(id) >= numberOfPoints)
+    {
+      return "triangle " + std::to_string(k / 3) + " refers to point " + std::to_string(id) +
+             " but the surface has " + std::to_string(numberOfPoints) +
+             " points; fix the triangles (point ids are 0-based).";
+    }
+  }
+  for (std::size_t i = 0; i < numberOfPoints; ++i)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const double x = points[3 * i + c];
+      if (!(std::fabs(x) <= TetGenCoordinateLimit))
+      {
+        return "the surface point " + std::to_string(i) + " has the coordinate " + Number(x) +
+               (std::isfinite(x) ? "; TetGen works within +-1e15: rescale the surface."
+                                 : "; remove the point (even unused points reach TetGen) or fix "
+                                   "it.");
+      }
+    }
+  }
+  return std::string();
+}
+
+std::string CheckTetrahedralizationParameters(const std::vector<double>& points,
+  const std::vector<std::int64_t>& triangles,
+  const TetrahedralizationParameters& parameters)
+{
+  std::string problem = CheckFinite({ { "RadiusEdgeRatio", parameters.RadiusEdgeRatio },
+    { "MaximumVolume", parameters.MaximumVolume } });
+  if (!problem.empty())
+  {
+    return problem;
+  }
+  if (parameters.RadiusEdgeRatio > 0.0 && parameters.RadiusEdgeRatio < SmallestRadiusEdgeRatio)
+  {
+    return "RadiusEdgeRatio is " + Number(parameters.RadiusEdgeRatio) +
+           ": TetGen's refinement does not end below 1.1; give 1.1 or more (1.4 is a good "
+           "default), or 0 for no quality refinement.";
+  }
+  if (parameters.MaximumVolume > 0.0)
+  {
+    // the enclosed volume (divergence theorem), and about two tetrahedra per MaximumVolume
+    double volume = 0.0;
+    for (std::size_t t = 0; 3 * t + 2 < triangles.size(); ++t)
+    {
+      const double* a = &points[3 * triangles[3 * t]];
+      const double* b = &points[3 * triangles[3 * t + 1]];
+      const double* c = &points[3 * triangles[3 * t + 2]];
+      volume += (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
+                  a[2] * (b[0] * c[1] - b[1] * c[0])) /
+                6.0;
+    }
+    const double tetrahedra = 2.0 * std::fabs(volume) / parameters.MaximumVolume;
+    // TetGen keeps about 300 bytes per tetrahedron (its mesh, the points, the output)
+    problem = CheckMemory(300.0 * tetrahedra,
+      "MaximumVolume " + Number(parameters.MaximumVolume) + " in a volume of " +
+        Number(std::fabs(volume)) + " (about " + Number(std::round(tetrahedra)) +
+        " tetrahedra)",
+      "raise MaximumVolume");
+  }
+  return problem;
+}
+
 TetrahedralMesh Tetrahedralize(const std::vector<double>& points,
   const std::vector<std::int64_t>& triangles,
   const TetrahedralizationParameters& parameters)
 {
   const std::size_t numberOfPoints = points.size() / 3;
   const std::size_t numberOfTriangles = triangles.size() / 3;
-  if (numberOfPoints < 4 || numberOfTriangles < 4)
+  std::string problem = CheckSurface(points, triangles);
+  if (problem.empty())
   {
-    throw Error("the surface has " + std::to_string(numberOfPoints) + " points and " +
-                std::to_string(numberOfTriangles) +
-                " triangles: a closed surface needs at least 4 of each.");
+    problem = CheckTetrahedralizationParameters(points, triangles, parameters);
   }
-  for (std::int64_t id : triangles)
+  if (!problem.empty())
   {
-    if (id < 0 || static_cast<std::size_t>(id) >= numberOfPoints)
-    {
-      throw Error("a triangle refers to point " + std::to_string(id) + " of " +
-                  std::to_string(numberOfPoints) + ".");
-    }
+    throw Error(problem);
   }
   const SurfaceDefects defects = InspectSurface(points, triangles);
   if (defects.IntersectingPairs > 0)
@@ -113,6 +190,28 @@ TetrahedralMesh Tetrahedralize(const std::vector<double>& points,
   }
   TetrahedralMesh mesh;
   mesh.Points.assign(out.pointlist, out.pointlist + 3 * out.numberofpoints);
+  if (parameters.MaximumVolume > 0.0)
+  {
+    double largest = 0.0;
+    for (int t = 0; t < out.numberoftetrahedra; ++t)
+    {
+      const int* v = &out.tetrahedronlist[t * out.numberofcorners];
+      largest = std::max(largest,
+        std::fabs(TetrahedronVolume(&mesh.Points[3 * v[0]],
+          &mesh.Points[3 * v[1]],
+          &mesh.Points[3 * v[2]],
+          &mesh.Points[3 * v[3]])));
+    }
+    if (largest > parameters.MaximumVolume * (1.0 + 1e-9))
+    {
+      throw Error("MaximumVolume " + Number(parameters.MaximumVolume) +
+                  " is not met: the largest tetrahedron has volume " + Number(largest) +
+                  (parameters.PreserveSurface
+                      ? ", as TetGen adds no point on the surface when PreserveSurface is on; "
+                        "turn PreserveSurface off, or give a finer surface."
+                      : "; give a finer surface."));
+    }
+  }
   mesh.Tetrahedra.resize(4 * static_cast<std::size_t>(out.numberoftetrahedra));
   for (int t = 0; t < out.numberoftetrahedra; ++t)
   {

@@ -11,6 +11,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace mgm
@@ -33,9 +34,35 @@ struct TetrahedralMesh
  * Tetrahedralize the closed surface given by `points` (xyz interleaved) and `triangles`
  * (3 ids each). The surface is inspected first (InspectSurface): TetGen 1.5 may crash on
  * the error path of a self-intersecting or open surface, so such input never reaches it.
- * Throws mgm::Error naming the defect, or with TetGen's diagnosis.
+ * Throws mgm::Error naming the defect (CheckSurface, CheckTetrahedralizationParameters),
+ * or with TetGen's diagnosis.
  */
 TetrahedralMesh Tetrahedralize(const std::vector<double>& points,
+  const std::vector<std::int64_t>& triangles,
+  const TetrahedralizationParameters& parameters);
+
+/// Coordinates beyond this magnitude are refused: TetGen 1.5's point sort does not end
+/// on them.
+constexpr double TetGenCoordinateLimit = 1e15;
+
+/// Radius-edge ratio bounds below this are refused: TetGen's refinement does not end.
+constexpr double SmallestRadiusEdgeRatio = 1.1;
+
+/**
+ * Empty, or what makes the surface unfit for CGAL and TetGen: too few points or
+ * triangles, a triangle naming a point that does not exist, a point (used or not) that
+ * is not finite or beyond TetGenCoordinateLimit.
+ */
+std::string CheckSurface(const std::vector<double>& points,
+  const std::vector<std::int64_t>& triangles);
+
+/**
+ * Empty, or why TetGen would not terminate or would not fit in memory with these
+ * parameters on this surface: a radius-edge ratio in (0, SmallestRadiusEdgeRatio), a
+ * MaximumVolume that asks for more tetrahedra than MemoryLimitBytes() holds (estimated
+ * from the enclosed volume).
+ */
+std::string CheckTetrahedralizationParameters(const std::vector<double>& points,
   const std::vector<std::int64_t>& triangles,
   const TetrahedralizationParameters& parameters);
 
@@ -54,7 +81,7 @@ SurfaceDefects InspectSurface(const std::vector<double>& points,
  * Repair self-intersections of a triangle surface in place with CGAL
  * (holes closed, then intersecting triangles removed and their holes re-filled).
  * Returns the number of intersecting face pairs found before the repair (0: untouched).
- * Throws mgm::Error when intersections remain.
+ * Throws mgm::Error when the surface fails CheckSurface or intersections remain.
  */
 std::size_t RepairSelfIntersections(std::vector<double>& points,
   std::vector<std::int64_t>& triangles);
