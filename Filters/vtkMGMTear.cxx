@@ -291,8 +291,12 @@ int vtkMGMTear::RequestData(vtkInformation* request,
   {
     for (int port = 1; port >= 0; --port)
     {
-      switch (mgm::vtk::CheckReceivedTime(
-        request, inputVector[port]->GetInformationObject(0), step, this->Passes))
+      vtkInformation* info = inputVector[port]->GetInformationObject(0);
+      if (port == 0 && !info->Has(vtkStreamingDemandDrivenPipeline::TIME_STEPS()))
+      {
+        continue; // a mesh that is not temporal: its data's time stamp says nothing
+      }
+      switch (mgm::vtk::CheckReceivedTime(request, info, step, this->Passes[port]))
       {
         case mgm::vtk::TimeCheck::AskAgain:
           return 1;

@@ -125,7 +125,7 @@ protected:
 private:
   struct State;
   std::unique_ptr<State> Torn;
-  int Passes = 0;
+  int Passes[2] = { 0, 0 }; ///< the passes of the current request, per input port
   vtkMGMTear(const vtkMGMTear&) = delete;
   void operator=(const vtkMGMTear&) = delete;
 };

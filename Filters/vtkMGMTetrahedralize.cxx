@@ -38,6 +38,19 @@ int vtkMGMTetrahedralize::RequestData(vtkInformation*,
     vtkErrorMacro("MGM Tetrahedralize: the input has no polygons; give a closed triangle surface.");
     return 0;
   }
+  std::vector<double> inputPoints;
+  mgm::vtk::CopyPoints(input->GetPoints(), inputPoints);
+  std::string problem = mgm::CheckSurfacePoints(inputPoints);
+  if (problem.empty())
+  {
+    problem = mgm::CheckFinite(
+      { { "RadiusEdgeRatio", this->RadiusEdgeRatio }, { "MaximumVolume", this->MaximumVolume } });
+  }
+  if (!problem.empty())
+  {
+    vtkErrorMacro("MGM Tetrahedralize: " << problem);
+    return 0;
+  }
   for (vtkCellArray* cells : { input->GetPolys(), input->GetStrips() })
   {
     vtkNew<vtkIdTypeArray> offsets, connectivity;

@@ -27,7 +27,8 @@ add_executable(MGMCoreTests
   Cxx/TestTear.cxx
   Cxx/TestTetrahedralization.cxx
   Cxx/TestTopologicalFlood.cxx
-  Cxx/TestUnsew.cxx)
+  Cxx/TestUnsew.cxx
+  Cxx/TestValidation.cxx)
 target_link_libraries(MGMCoreTests PRIVATE MGM::Core GTest::gtest_main OpenMP::OpenMP_CXX)
 include(GoogleTest)
 gtest_discover_tests(MGMCoreTests TEST_PREFIX "core." PROPERTIES LABELS core)

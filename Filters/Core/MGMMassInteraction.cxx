@@ -409,7 +409,8 @@ void CheckNetwork(const MassNetwork& network, const SimulationParameters& parame
                 "outputs >= 1.");
   }
   const double steps = static_cast<double>(parameters.NumberOfOutputs - 1) * parameters.StepsPerOutput;
-  const double work = steps * static_cast<double>(n + network.Links.size());
+  // a step costs about one update per mass and link, and ten for its own overhead
+  const double work = steps * static_cast<double>(n + network.Links.size() + 10);
   if (work > WorkLimit())
   {
     char figures[128];

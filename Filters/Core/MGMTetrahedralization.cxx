@@ -39,6 +39,21 @@ std::string TetGenDiagnosis(int code)
 }
 } // namespace
 
+std::string CheckSurfacePoints(const std::vector<double>& points)
+{
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    const double x = points[i];
+    if (!(std::fabs(x) <= TetGenCoordinateLimit))
+    {
+      return "the surface point " + std::to_string(i / 3) + " has the coordinate " + Number(x) +
+             (std::isfinite(x) ? "; TetGen works within +-1e15: rescale the surface."
+                               : "; remove the point (even unused points reach TetGen) or fix it.");
+    }
+  }
+  return std::string();
+}
+
 std::string CheckSurface(const std::vector<double>& points,
   const std::vector<std::int64_t>& triangles)
 {
@@ -60,21 +75,7 @@ std::string CheckSurface(const std::vector<double>& points,
              " points; fix the triangles (point ids are 0-based).";
     }
   }
-  for (std::size_t i = 0; i < numberOfPoints; ++i)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      const double x = points[3 * i + c];
-      if (!(std::fabs(x) <= TetGenCoordinateLimit))
-      {
-        return "the surface point " + std::to_string(i) + " has the coordinate " + Number(x) +
-               (std::isfinite(x) ? "; TetGen works within +-1e15: rescale the surface."
-                                 : "; remove the point (even unused points reach TetGen) or fix "
-                                   "it.");
-      }
-    }
-  }
-  return std::string();
+  return CheckSurfacePoints(points);
 }
 
 std::string CheckTetrahedralizationParameters(const std::vector<double>& points,

@@ -48,6 +48,10 @@ constexpr double TetGenCoordinateLimit = 1e15;
 /// Radius-edge ratio bounds below this are refused: TetGen's refinement does not end.
 constexpr double SmallestRadiusEdgeRatio = 1.1;
 
+/// Empty, or the first point (used or not) that is not finite or beyond
+/// TetGenCoordinateLimit.
+std::string CheckSurfacePoints(const std::vector<double>& points);
+
 /**
  * Empty, or what makes the surface unfit for CGAL and TetGen: too few points or
  * triangles, a triangle naming a point that does not exist, a point (used or not) that

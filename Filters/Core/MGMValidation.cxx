@@ -141,7 +141,7 @@ double MemoryLimitBytes()
 
 double WorkLimit()
 {
-  return EnvironmentOr("MGM_WORK_LIMIT", 2e10);
+  return EnvironmentOr("MGM_WORK_LIMIT", 2e9);
 }
 
 std::string CheckMemory(double bytes, const std::string& what, const std::string& remedy)

@@ -75,8 +75,8 @@ std::string CheckConnectivity(const std::int64_t* offsets,
 /// environment variable MGM_MEMORY_LIMIT_MIB (MiB) when it is set.
 double MemoryLimitBytes();
 
-/// The work (integration steps x (masses + links)) one simulation may take: 2e10, or the
-/// environment variable MGM_WORK_LIMIT when it is set.
+/// The work (integration steps x (masses + links + 10)) one simulation may take: 2e9
+/// (a few minutes at most on one core), or the environment variable MGM_WORK_LIMIT.
 double WorkLimit();
 
 /**

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <random>
 #include <sstream>
 
@@ -92,7 +93,7 @@ TEST(MotionCSV, RoundTripIsExact)
   for (std::size_t f = 0; f < frames.size(); ++f)
   {
     frames[f].Time = 0.1 * f + 1e-17 * f; // times and coordinates that need all 17 digits
-    for (std::int64_t id : std::vector<std::int64_t>{ -3, 0, 7, 1234567890123 })
+    for (std::int64_t id : std::vector<std::int64_t>{ 0, 7, 1234567890123, 9007199254740993, INT64_MAX })
     {
       frames[f].Ids.push_back(id);
       for (int c = 0; c < 3; ++c)
@@ -109,4 +110,51 @@ TEST(MotionCSV, RoundTripIsExact)
     EXPECT_EQ(back[f].Ids, frames[f].Ids);
     EXPECT_EQ(back[f].Points, frames[f].Points);
   }
+}
+
+// Hostile input (each case of the bad-input issue that reaches the parser).
+TEST(MotionCSV, LineEndingsByteOrderMarkAndSeparators)
+{
+  const std::vector<std::string> texts = { "time,id,x,y,z\r0,1,1,2,3\r1,1,4,5,6\r",
+    "\xEF\xBB\xBFtime,id,x,y,z\r\n0,1,1,2,3\r\n1,1,4,5,6\r\n",
+    "time\tid\tx\ty\tz\n0\t1\t1\t2\t3\n1\t1\t4\t5\t6\n",
+    "time;id;x;y;z\n0;1;1;2;3\n1;1;4;5;6" };
+  for (const std::string& text : texts)
+  {
+    const auto frames = Read(text);
+    ASSERT_EQ(frames.size(), 2u) << text;
+    EXPECT_EQ(frames[1].Ids, (std::vector<std::int64_t>{ 1 }));
+    EXPECT_EQ(frames[1].Points, (std::vector<double>{ 4, 5, 6 }));
+  }
+}
+
+TEST(MotionCSV, IdsAbove2To53AreReadExactly)
+{
+  const auto frames = Read("0,9007199254740993,0,0,0\n0,9007199254740992,1,1,1\n");
+  ASSERT_EQ(frames.size(), 1u);
+  EXPECT_EQ(frames[0].Ids, (std::vector<std::int64_t>{ 9007199254740992, 9007199254740993 }));
+  EXPECT_NE(ErrorOf("0,9223372036854775808,0,0,0\n").find("not an integer"), std::string::npos);
+}
+
+TEST(MotionCSV, NonFiniteTimesNegativeIdsAndRepeatedColumnsAreRefused)
+{
+  for (const char* time : { "inf", "-inf", "nan" })
+  {
+    const std::string error = ErrorOf(std::string("0,1,0,0,0\n") + time + ",1,1,1,1\n");
+    EXPECT_NE(error.find("motion.csv:2:"), std::string::npos) << error;
+    EXPECT_NE(error.find("not finite"), std::string::npos) << error;
+  }
+  EXPECT_NE(ErrorOf("nan,1,0,0,0\n1,1,0,0,0\n").find("motion.csv:1:"), std::string::npos);
+  const std::string negative = ErrorOf("0,-6,0,0,0\n");
+  EXPECT_NE(negative.find("particle id -6 is negative"), std::string::npos) << negative;
+  const std::string twice = ErrorOf("time,id,x,x,y,z\n0,1,0,0,0,0\n");
+  EXPECT_NE(twice.find("columns 3 ('x') and 4 ('x') both name the x"), std::string::npos) << twice;
+}
+
+TEST(MotionCSV, MessagesQuoteAtMost80CharactersOfALine)
+{
+  const std::string field(10 * 1000 * 1000, '7');
+  const std::string error = ErrorOf("0,1,0,0," + field + "x\n");
+  EXPECT_LT(error.size(), 600u);
+  EXPECT_NE(error.find("characters)"), std::string::npos) << error.substr(0, 300);
 }
