@@ -53,7 +53,7 @@ set_property(TEST python.test_images APPEND PROPERTY LABELS image)
 # pvpython, with the plugin loaded from the build tree.
 find_program(MGM_PVPYTHON pvpython REQUIRED)
 add_test(NAME plugin.test_plugin COMMAND "${MGM_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/test_plugin.py")
-set_tests_properties(plugin.test_plugin PROPERTIES LABELS plugin ENVIRONMENT "${MGM_TEST_ENVIRONMENT}")
+set_tests_properties(plugin.test_plugin PROPERTIES LABELS plugin TIMEOUT 300 ENVIRONMENT "${MGM_TEST_ENVIRONMENT}")
 
 # The examples run as a user runs them (the demo, shortened).
 add_test(NAME example.elephant_demo

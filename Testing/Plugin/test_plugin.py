@@ -122,6 +122,25 @@ def main():
     check(tear.GetDataInformation(1).GetNumberOfCells() > 0, "the fragments' surfaces on output 1")
     check(tear.GetCellDataInformation().GetArray("MGM_Fragment") is not None, "MGM_Fragment in the GUI's data")
 
+    # a motion that fails at its third frame (a NaN position): the tear asked for a later
+    # time returns with the motion map's error and an empty output (it used to spin)
+    failing = os.path.join(tempfile.mkdtemp(), "failing.csv")
+    with open(failing, "w") as out:
+        out.write("time,id,x,y,z\n")
+        for t in range(4):
+            for i in range(6):
+                x = "nan" if (t, i) == (2, 3) else repr(1.0 + 1.6 * i + 0.1 * t)
+                out.write("%d,%d,%s,0,0\n" % (t, i, x))
+    bad = MGMParticleReader(FileName=failing)  # noqa: F821
+    bad_tear = MGMTear(Input=MGMMotionMap(Input=MGMFilter(Input=MGMFlood(Input=mesh, Particles=bad),  # noqa: F821
+                                                          Particles=bad), Particles=bad), Particles=bad)
+    check(bad_tear.GetClientSideObject().GetExecutive().GetClassName() == "vtkMGMExecutive",
+          "the proxies use vtkMGMExecutive")
+    UpdatePipeline(time=3.0, proxy=bad_tear)
+    check(bad_tear.GetDataInformation().GetNumberOfPoints() == 0, "a failed step gives an empty output")
+    UpdatePipeline(time=1.0, proxy=bad_tear)
+    check(bad_tear.GetDataInformation().GetNumberOfPoints() > 0, "the steps before the failure still tear")
+
     inside = MGMMassInteractionInMesh(Input=mesh, LatticeSpacing=0.5)  # noqa: F821
     UpdatePipeline(time=0.5, proxy=inside)
     check(inside.GetDataInformation().GetNumberOfPoints() == 525, "the lattice inside the beam")
