@@ -9,6 +9,14 @@ if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif ()
 
+# The fuzz targets build alone (clang, no VTK): configure preset "fuzz".
+option(MGM_FUZZ "Build only the libFuzzer targets of Testing/Fuzz (needs clang)" OFF)
+if (MGM_FUZZ)
+  enable_testing()
+  add_subdirectory(Testing/Fuzz)
+  return()
+endif ()
+
 include(GNUInstallDirs)
 set(BUILD_SHARED_LIBS ON) # one libMGMFilters.so for Python and the plugin
 include(CTest) # before CGAL: its config turns BUILD_TESTING off

@@ -27,9 +27,12 @@ add_executable(MGMCoreTests
   Cxx/TestTear.cxx
   Cxx/TestTetrahedralization.cxx
   Cxx/TestTopologicalFlood.cxx
+  Cxx/TestFuzzCorpus.cxx
   Cxx/TestUnsew.cxx
   Cxx/TestValidation.cxx)
 target_link_libraries(MGMCoreTests PRIVATE MGM::Core GTest::gtest_main OpenMP::OpenMP_CXX)
+target_include_directories(MGMCoreTests PRIVATE Fuzz)
+target_compile_definitions(MGMCoreTests PRIVATE "MGM_FUZZ_CORPUS=\"${CMAKE_CURRENT_SOURCE_DIR}/Fuzz/corpus\"")
 include(GoogleTest)
 gtest_discover_tests(MGMCoreTests TEST_PREFIX "core." PROPERTIES LABELS core)
 

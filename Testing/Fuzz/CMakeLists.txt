@@ -1,0 +1,26 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# libFuzzer targets of the parsers and boundary checks (configure preset "fuzz": clang,
+# AddressSanitizer + UndefinedBehaviorSanitizer). Built alone: the Core sources they
+# need, no VTK. Each CTest runs one target for MGM_FUZZ_RUNS inputs from its corpus.
+set(MGM_FUZZ_RUNS 1000000 CACHE STRING "inputs each fuzz test runs")
+set(mgm_fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+add_library(MGMFuzzCore STATIC
+  ../../Filters/Core/MGMMassInteraction.cxx
+  ../../Filters/Core/MGMMotionCSV.cxx
+  ../../Filters/Core/MGMValidation.cxx)
+target_include_directories(MGMFuzzCore PUBLIC ../../Filters/Core)
+target_compile_options(MGMFuzzCore PRIVATE -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -Wno-unknown-pragmas)
+foreach (target IN ITEMS MotionCSV MassNetwork Validation)
+  add_executable(Fuzz${target} Fuzz${target}.cxx)
+  target_compile_options(Fuzz${target} PRIVATE ${mgm_fuzz_flags})
+  target_link_options(Fuzz${target} PRIVATE ${mgm_fuzz_flags})
+  target_link_libraries(Fuzz${target} PRIVATE MGMFuzzCore)
+  # a working copy of the committed corpus grows; the committed one stays as it is
+  set(work "${CMAKE_CURRENT_BINARY_DIR}/corpus/${target}")
+  file(MAKE_DIRECTORY "${work}")
+  add_test(NAME fuzz.${target}
+    COMMAND Fuzz${target} -runs=${MGM_FUZZ_RUNS} -max_len=4096 -timeout=10 -rss_limit_mb=4096
+      -print_final_stats=1 "${work}" "${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target}")
+  set_tests_properties(fuzz.${target} PROPERTIES LABELS fuzz TIMEOUT 3600
+    ENVIRONMENT "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+endforeach ()

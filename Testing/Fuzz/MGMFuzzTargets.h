@@ -1,0 +1,161 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * @file MGMFuzzTargets.h
+ * @brief What the fuzz targets run on one input: the CSV motion parser, the network text
+ * parser (and the network's checks), and the boundary checks on raw mesh and id arrays.
+ *
+ * Bad input must end in mgm::Error (caught here) or in a result; anything else (another
+ * exception, a sanitizer report, a hang) is a bug. The libFuzzer targets (Fuzz*.cxx,
+ * preset "fuzz") and the ordinary test TestFuzzCorpus (every committed corpus and
+ * regression input) call the same functions.
+ */
+#ifndef MGMFuzzTargets_h
+#define MGMFuzzTargets_h
+
+#include "MGMError.h"
+#include "MGMMassInteraction.h"
+#include "MGMMotionCSV.h"
+#include "MGMValidation.h"
+
+#include <cstdint>
+#include <cstring>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace mgm
+{
+namespace fuzz
+{
+inline void MotionCSV(const std::uint8_t* data, std::size_t size)
+{
+  std::istringstream text(std::string(reinterpret_cast<const char*>(data), size));
+  try
+  {
+    for (const MotionFrame& frame : ReadMotionCSV(text, "fuzz.csv"))
+    {
+      if (frame.Points.size() != 3 * frame.Ids.size() || !std::isfinite(frame.Time))
+      {
+        throw std::logic_error("a frame whose points do not match its ids, or a non-finite time");
+      }
+    }
+  }
+  catch (const Error&)
+  {
+  }
+}
+
+inline void MassNetwork(const std::uint8_t* data, std::size_t size)
+{
+  std::istringstream text(std::string(reinterpret_cast<const char*>(data), size));
+  try
+  {
+    mgm::MassNetwork network = ReadMassNetwork(text, "fuzz.txt");
+    SimulationParameters parameters;
+    parameters.NumberOfOutputs = 3;
+    parameters.StepsPerOutput = 2;
+    parameters.TimeStep = 1e-4;
+    if (network.Size() <= 200 && network.Links.size() <= 1000)
+    {
+      Simulate(network, parameters); // checks the network first
+    }
+    else
+    {
+      CheckNetwork(network, parameters);
+    }
+  }
+  catch (const Error&)
+  {
+  }
+}
+
+/// Reads typed values from the input, zeros once it runs out.
+class Reader
+{
+public:
+  Reader(const std::uint8_t* data, std::size_t size)
+    : Data(data)
+    , Size(size)
+  {
+  }
+  template<typename T>
+  T Next()
+  {
+    T value{};
+    const std::size_t n = std::min(sizeof(T), this->Size - this->Position);
+    std::memcpy(&value, this->Data + this->Position, n);
+    this->Position += n;
+    return value;
+  }
+
+private:
+  const std::uint8_t* Data;
+  std::size_t Size, Position = 0;
+};
+
+inline void Validation(const std::uint8_t* data, std::size_t size)
+{
+  Reader in(data, size);
+  const std::size_t points = in.Next<std::uint8_t>() % 32, cells = in.Next<std::uint8_t>() % 16;
+  std::vector<std::int64_t> offsets(cells + 1);
+  for (std::int64_t& o : offsets)
+  {
+    o = in.Next<std::int8_t>();
+  }
+  std::vector<std::int64_t> connectivity(in.Next<std::uint8_t>() % 64);
+  for (std::int64_t& id : connectivity)
+  {
+    id = in.Next<std::int16_t>();
+  }
+  CheckConnectivity(offsets.data(), cells, connectivity.data(), connectivity.size(), points);
+
+  std::vector<double> xyz(3 * points);
+  for (double& x : xyz)
+  {
+    x = in.Next<double>();
+  }
+  CheckCoordinates(xyz.data(), points, [](std::size_t i) { return std::to_string(i); });
+  std::int64_t id;
+  for (double x : xyz)
+  {
+    if (IdFromDouble(x, id) && (id < 0 || static_cast<double>(id) != x))
+    {
+      throw std::logic_error("IdFromDouble changed a value");
+    }
+  }
+
+  const int width = 1 + in.Next<std::uint8_t>() % 4;
+  std::unordered_map<std::int64_t, std::int64_t> indexOfId;
+  const std::size_t particles = in.Next<std::uint8_t>() % 8;
+  for (std::size_t p = 0; p < particles && (in.Next<std::uint8_t>() & 1); ++p)
+  {
+    indexOfId.emplace(in.Next<std::int16_t>(), static_cast<std::int64_t>(p));
+  }
+  std::vector<std::int64_t> association(width * (in.Next<std::uint8_t>() % 8));
+  for (std::int64_t& a : association)
+  {
+    a = in.Next<std::int16_t>();
+  }
+  std::vector<std::int64_t> indices;
+  const std::string problem = IdsToIndices(association.data(),
+    association.size(),
+    width,
+    indexOfId,
+    indexOfId.empty() ? particles : indexOfId.size(),
+    "fuzz",
+    indices);
+  for (std::size_t k = 0; problem.empty() && k < indices.size(); ++k)
+  {
+    if (indices[k] < -1 || indices[k] >= static_cast<std::int64_t>(std::max(particles, indexOfId.size())))
+    {
+      throw std::logic_error("IdsToIndices gave an index out of range");
+    }
+  }
+  CheckFinite({ { "a", in.Next<double>() }, { "b", in.Next<double>() } });
+  CheckMemory(in.Next<double>(), "fuzz", "none");
+  Excerpt(std::string(reinterpret_cast<const char*>(data), size), in.Next<std::uint8_t>());
+}
+} // namespace fuzz
+} // namespace mgm
+
+#endif
