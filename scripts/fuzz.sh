@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
+# The libFuzzer targets of Testing/Fuzz: installs clang 14 and its fuzzer runtime if
+# missing, builds them with ASan + UBSan (preset "fuzz") and runs each for 10^6 inputs
+# (MGM_FUZZ_RUNS to change it). Inputs that crash are written to build-fuzz/Testing/Fuzz/.
+set -euo pipefail
+MGM_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+missing=()
+for package in clang-14 libclang-rt-14-dev cmake ninja-build; do
+  dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" || missing+=("$package")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  as_root() { if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi; }
+  as_root apt-get update -q
+  as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+cd "$MGM_ROOT"
+cmake --preset fuzz ${MGM_FUZZ_RUNS:+-DMGM_FUZZ_RUNS=$MGM_FUZZ_RUNS}
+cmake --build --preset fuzz
+ctest --preset fuzz
