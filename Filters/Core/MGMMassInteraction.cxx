@@ -569,7 +569,7 @@ MassNetwork ReadMassNetwork(std::istream& input, const std::string& sourceName)
       if (values.size() < low || values.size() > high ||
           (!extra.empty() && !(keyword == "mass" && extra == "fixed")))
       {
-        throw Error(where + "expected '" + form + "', got '" + line + "'");
+        throw Error(where + "expected '" + form + "', got '" + Excerpt(line) + "'");
       }
     };
     if (keyword == "mass")
@@ -584,11 +584,9 @@ MassNetwork ReadMassNetwork(std::istream& input, const std::string& sourceName)
     {
       need(4, 7, "link A B STIFFNESS DAMPING [REST_LENGTH [BREAKING_ELONGATION [PLASTIC_YIELD]]]");
       MassLink l;
-      l.A = static_cast<std::int64_t>(values[0]);
-      l.B = static_cast<std::int64_t>(values[1]);
-      if (static_cast<double>(l.A) != values[0] || static_cast<double>(l.B) != values[1])
+      if (!IdFromDouble(values[0], l.A) || !IdFromDouble(values[1], l.B))
       {
-        throw Error(where + "link ends must be mass numbers (integers), got '" + line + "'");
+        throw Error(where + "link ends must be mass numbers (integers from 0), got '" + Excerpt(line) + "'");
       }
       l.Stiffness = values[2];
       l.Damping = values[3];
@@ -618,7 +616,7 @@ MassNetwork ReadMassNetwork(std::istream& input, const std::string& sourceName)
     else
     {
       throw Error(
-        where + "unknown item '" + keyword + "'; the items are mass, link, gravity, floor.");
+        where + "unknown item '" + Excerpt(keyword) + "'; the items are mass, link, gravity, floor.");
     }
   }
   if (anyDrive)
