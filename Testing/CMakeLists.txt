@@ -80,3 +80,20 @@ add_test(NAME example.pull_apart
   COMMAND "${MGM_PVPYTHON}" "${CMAKE_SOURCE_DIR}/Examples/ParaView/pull_apart.py" --out "${CMAKE_CURRENT_BINARY_DIR}/example-out")
 set_tests_properties(example.pull_apart PROPERTIES LABELS example ENVIRONMENT "${MGM_TEST_ENVIRONMENT}"
   PASS_REGULAR_EXPRESSION "pulled the beam to x in \\[-1\\.[45][0-9], 11\\.[45][0-9]\\]")
+
+# valgrind's memcheck over the C++ chain and the Python chain on small cases (label
+# memcheck: not in the default preset; `cmake --workflow --preset memcheck`).
+find_program(MGM_VALGRIND valgrind)
+if (MGM_VALGRIND)
+  # memory errors everywhere; leaks in the C++ program only (Python's own VTK module
+  # initialisation keeps allocations that memcheck reports as lost)
+  set(mgm_memcheck "${MGM_VALGRIND}" --error-exitcode=9 --suppressions=${CMAKE_CURRENT_SOURCE_DIR}/valgrind.supp -q)
+  add_test(NAME memcheck.TestMGMPipeline
+    COMMAND ${mgm_memcheck} --leak-check=full --errors-for-leak-kinds=definite $<TARGET_FILE:TestMGMPipeline> "${CMAKE_SOURCE_DIR}/Data/beam.vtu" "${CMAKE_CURRENT_BINARY_DIR}")
+  add_test(NAME memcheck.python_chain
+    COMMAND ${mgm_memcheck} --leak-check=no "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider
+      "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_pipeline.py" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_hostile_input.py"
+      -k "direct_mapping or shared_source or association or short or nan_parameters or cell_naming")
+  set_tests_properties(memcheck.TestMGMPipeline memcheck.python_chain PROPERTIES LABELS memcheck TIMEOUT 1800
+    ENVIRONMENT "${MGM_TEST_ENVIRONMENT};PYTHONMALLOC=malloc")
+endif ()
