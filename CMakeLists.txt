@@ -17,6 +17,17 @@ if (MGM_FUZZ)
   return()
 endif ()
 
+# Under the sanitize preset the Python interpreters (python3, pvpython) that load the
+# instrumented library need the sanitizer runtimes first: the build's mesh generation and
+# the tests run them with this LD_PRELOAD.
+set(MGM_SANITIZER_PRELOAD "" CACHE STRING
+  "Sanitizer runtimes to preload into Python processes (LD_PRELOAD value); empty: none")
+set(MGM_PROCESS_ENVIRONMENT)
+if (MGM_SANITIZER_PRELOAD)
+  list(APPEND MGM_PROCESS_ENVIRONMENT "LD_PRELOAD=${MGM_SANITIZER_PRELOAD}" "PYTHONMALLOC=malloc"
+    "ASAN_OPTIONS=detect_leaks=0:verify_asan_link_order=0" "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+endif ()
+
 include(GNUInstallDirs)
 set(BUILD_SHARED_LIBS ON) # one libMGMFilters.so for Python and the plugin
 include(CTest) # before CGAL: its config turns BUILD_TESTING off

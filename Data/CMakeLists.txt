@@ -17,7 +17,7 @@ foreach (entry IN LISTS mgm_meshes)
   list(GET entry 2 ratio)
   set(output "${CMAKE_CURRENT_BINARY_DIR}/${name}.vtu")
   add_custom_command(OUTPUT "${output}"
-    COMMAND ${CMAKE_COMMAND} -E env "${mgm_data_env}"
+    COMMAND ${CMAKE_COMMAND} -E env "${mgm_data_env}" ${MGM_PROCESS_ENVIRONMENT}
       "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/make_tetrahedral_mesh.py"
       "${surface}" "${output}" --radius-edge-ratio ${ratio}
     DEPENDS MGM::Filters "${CMAKE_CURRENT_SOURCE_DIR}/make_tetrahedral_mesh.py" "${CMAKE_CURRENT_SOURCE_DIR}/mgm_data.py"

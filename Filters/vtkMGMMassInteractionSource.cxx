@@ -442,7 +442,7 @@ int vtkMGMMassInteractionSource::RequestData(vtkInformation*,
         return !this->GetAbortExecute();
       };
       const double duration =
-        std::max(1e-12, (this->NumberOfOutputs - 1) * this->StepsPerOutput * this->TimeStep);
+        std::max(1e-12, static_cast<double>(this->NumberOfOutputs - 1) * this->StepsPerOutput * this->TimeStep);
       ApplyScenario(this->Scenario, 0.5 * this->LatticeSpacing, duration, network);
       if (network.Size() > 0)
       {

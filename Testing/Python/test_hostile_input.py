@@ -27,14 +27,22 @@ NAN, INF = float("nan"), float("inf")
 
 def isolated(body, seconds=60, memory_gib=4):
     """Run `body` (Python, with conftest's names imported) in a child process; returns its
-    standard output and error. Fails if the child runs out of time, memory, or crashes."""
+    standard output and error. Fails if the child runs out of time, memory, or crashes.
+    Under AddressSanitizer (the sanitize preset preloads it), whose shadow memory needs a
+    large address space, the cap is on resident memory instead."""
+    env = os.environ.copy()
+    sanitized = "libasan" in env.get("LD_PRELOAD", "")
+    if sanitized:
+        env["ASAN_OPTIONS"] = env.get("ASAN_OPTIONS", "") + ":hard_rss_limit_mb=%d" % (memory_gib << 10)
+
     def limits():
-        cap = memory_gib << 30
-        resource.setrlimit(resource.RLIMIT_AS, (cap, cap))
+        if not sanitized:
+            cap = memory_gib << 30
+            resource.setrlimit(resource.RLIMIT_AS, (cap, cap))
     script = "from conftest import *\nfrom vtkmodules.util import numpy_support\nimport mgm, numpy\n" + textwrap.dedent(body)
     try:
         child = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True,
-                               timeout=seconds, preexec_fn=limits, env=os.environ.copy())
+                               timeout=seconds, preexec_fn=limits, env=env)
     except subprocess.TimeoutExpired:
         pytest.fail("still running after %d s: it hangs" % seconds)
     assert child.returncode == 0, "exit %d\n%s\n%s" % (child.returncode, child.stdout, child.stderr[-3000:])
