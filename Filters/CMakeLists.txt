@@ -14,6 +14,7 @@ add_library(MGMCore STATIC
   Core/MGMShapeMatching.cxx
   Core/MGMSurfaceRepair.cxx
   Core/MGMTear.cxx
+  Core/MGMTearTimeline.cxx
   Core/MGMTetrahedralization.cxx
   Core/MGMTopologicalFlood.cxx
   Core/MGMUnsew.cxx
@@ -42,7 +43,7 @@ vtk_module_add_module(MGM::Filters
     vtkMGMTear
     vtkMGMTetrahedralize
     vtkMGMThinPlateSplineKernel
-  SOURCES vtkMGMMeshTopology.cxx vtkMGMPipelineHelpers.cxx
-  PRIVATE_HEADERS vtkMGMMeshTopology.h vtkMGMPipelineHelpers.h)
+  SOURCES vtkMGMMeshTopology.cxx vtkMGMPipelineHelpers.cxx vtkMGMTearOutput.cxx
+  PRIVATE_HEADERS vtkMGMMeshTopology.h vtkMGMPipelineHelpers.h vtkMGMTearOutput.h)
 vtk_module_include(MGM::Filters PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Core")
 vtk_module_link(MGM::Filters PRIVATE MGM::Core)

@@ -52,6 +52,11 @@
 
 #include <memory> // for std::unique_ptr
 
+namespace mgm
+{
+struct TearParameters;
+}
+
 class MGMFILTERS_EXPORT vtkMGMTear : public vtkUnstructuredGridAlgorithm
 {
 public:
@@ -123,6 +128,7 @@ protected:
   int MaximumTearsPerStep = 100;
 
 private:
+  mgm::TearParameters Parameters() const;
   struct State;
   std::unique_ptr<State> Torn;
   int Passes[2] = { 0, 0 }; ///< the passes of the current request, per input port

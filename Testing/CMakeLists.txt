@@ -13,7 +13,8 @@ set(MGM_TEST_ENVIRONMENT
   "MGM_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
   "MGM_BUILD_DIR=${CMAKE_BINARY_DIR}"
   "MGM_RENDER_PYTHON=${MGM_RENDER_PYTHON}"
-  "MGM_PLUGIN=$<TARGET_FILE:MGMPlugin>")
+  "MGM_PLUGIN=$<TARGET_FILE:MGMPlugin>"
+  ${MGM_PROCESS_ENVIRONMENT})
 
 # Core (no VTK): GoogleTest.
 add_executable(MGMCoreTests
@@ -25,6 +26,7 @@ add_executable(MGMCoreTests
   Cxx/TestMotionMapping.cxx
   Cxx/TestSelection.cxx
   Cxx/TestTear.cxx
+  Cxx/TestTearTimeline.cxx
   Cxx/TestTetrahedralization.cxx
   Cxx/TestTopologicalFlood.cxx
   Cxx/TestFuzzCorpus.cxx

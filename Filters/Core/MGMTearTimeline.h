@@ -1,0 +1,187 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * @file MGMTearTimeline.h
+ * @brief The tearing of paper 4.3 over time: a mesh that tears step after step, and
+ * stays torn.
+ *
+ * A TearTimeline starts from the rest shape (Reset) and advances one time step at a time
+ * from plain arrays: the particles of the step, the mesh as the motion map moved it, the
+ * links the motion model broke. Each step
+ * 1. places the points: a point whose particles a tear changed moves by the motion
+ *    function of 4.2 built for its new association (the same function the motion map
+ *    used), the others where the motion map put their source point;
+ * 2. finds the events (particle pairs or mesh edges past a threshold, broken links);
+ * 3. tears for the most severe ones not handled yet, at most MaximumTearsPerStep, planned
+ *    so that events that separate two pieces cut once across the whole frontier
+ *    (PlanTears, TearingMesh::Tear);
+ * 4. from then on moves the changed points by their own side's particles.
+ * Checkpoints, evenly spaced over the steps, let going back in time start from the
+ * nearest earlier one rather than from the first step.
+ *
+ * @sa TearingMesh PlanTears MotionFunction
+ */
+#ifndef MGMTearTimeline_h
+#define MGMTearTimeline_h
+
+#include "MGMMotionFunction.h"
+#include "MGMTear.h"
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <set>
+#include <string>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+namespace mgm
+{
+/// The events that tear, and how many per step (vtkMGMTear's settings).
+struct TearParameters
+{
+  bool ParticleEvents = true;       ///< particle pairs against their rest distance
+  bool EdgeEvents = false;          ///< mesh edges against their rest length
+  bool BrokenLinkEvents = true;     ///< the links the motion model broke
+  double ElongationThreshold = 1.5; ///< length / rest length above which it tears; 0: off
+  double CompressionThreshold = 0;  ///< length / rest length below which it tears; 0: off
+  int MaximumTearsPerStep = 100;    ///< the most severe first; the others wait
+};
+
+/// The motion function's parameters and reference, as the motion map used them.
+struct TearMotion
+{
+  MotionParameters Parameters;
+  bool PreviousReference = false; ///< eq. 2: the previous frame, else the rest shape
+};
+
+/// One time step's input, every array in the timeline's numbering.
+struct TearFrame
+{
+  double Time = 0;
+  const double* Particles = nullptr; ///< xyz per rest particle (missing ones at rest)
+  const double* MovedMesh = nullptr; ///< xyz per input point, as the motion map moved it
+  /// Broken links as the motion gives them: (particle id A, particle id B, time) triples.
+  const double* BrokenLinks = nullptr;
+  std::size_t NumberOfBrokenLinks = 0;
+  /// The motion model's intact links (rest indices): the pieces the particles make.
+  /// Empty: the neighbour pairs not torn.
+  std::vector<ParticlePair> IntactLinks;
+  /// Shape matching's omega per rest particle, asked only when the motion function is
+  /// built; empty function or empty result: every omega is 1.
+  std::function<std::vector<double>()> Omega;
+};
+
+/// One row of the event log (MGM_TearEvents): an event that tore, with what the tear did
+/// (the counts on the first event of each tear, 0 on the others it served).
+struct TearRecord
+{
+  double Time;
+  EventKind Kind;
+  std::int64_t A, B;                 ///< particle ids, or the edge's points
+  std::int64_t ParticleI, ParticleJ; ///< ids of the particles whose frontier tore
+  double Ratio;
+  Frontier Type;
+  std::int64_t SplitCells, InsertedPoints, DuplicatedPoints;
+};
+
+class TearTimeline
+{
+public:
+  TearTimeline();
+  ~TearTimeline();
+
+  /**
+   * Start at the rest shape. `cells` and `restPoints` are the mesh at rest, `movedPoints`
+   * where the motion map put it at the first step; `association` holds `width` rest
+   * particle indices per point (-1 padded) and `weights` (may be null) their weights;
+   * `restParticles` / `restIds` the particles at rest and their ids. Throws mgm::Error.
+   */
+  void Reset(const VolumeCells& cells,
+    const std::vector<double>& restPoints,
+    const std::vector<double>& movedPoints,
+    const std::int64_t* association,
+    const double* weights,
+    int width,
+    const std::vector<double>& restParticles,
+    const std::vector<std::int64_t>& restIds,
+    const TearMotion& motion);
+
+  /// Advance to step `index` (after LastIndex) with that step's frame. Returns the
+  /// warnings of this step (each kind is said once per timeline). Throws mgm::Error.
+  std::vector<std::string> Advance(int index,
+    const TearParameters& parameters,
+    const TearFrame& frame);
+
+  /// The step of the current state; -1 before the first Advance or after Forget.
+  int LastIndex() const { return this->State.Last; }
+  /// Forget the state and the checkpoints: the next step starts from Reset.
+  void Forget();
+  bool Started() const { return this->Mesh != nullptr; }
+
+  /// Keep the state when LastIndex falls on the checkpoints' spacing over
+  /// `numberOfSteps` steps (at most 16 checkpoints, in at most 256 MiB).
+  void KeepCheckpoint(int numberOfSteps);
+  /// Go back to the latest checkpoint at or before step `index`; false if there is none.
+  bool RestoreCheckpoint(int index);
+
+  const TearingMesh& Torn() const { return *this->Mesh; }
+  /// xyz per point of the torn mesh at the current step.
+  const std::vector<double>& Positions() const { return this->State.Current; }
+  const std::vector<TearRecord>& Records() const { return this->State.Log; }
+  /// (record, original cell index) for every cell each tear split or unsewed.
+  const std::vector<std::pair<std::int64_t, std::int64_t>>& RecordCells() const
+  {
+    return this->State.LogCells;
+  }
+  /// Changes whenever the cells change (a tear, a reset, a checkpoint restored).
+  int TopologyVersion() const { return this->Version; }
+  /// The id of rest particle `index`.
+  std::int64_t IdOf(std::int64_t index) const { return this->RestIds[index]; }
+
+private:
+  /// Everything a checkpoint keeps but the mesh.
+  struct Kept
+  {
+    int Last = -1;
+    std::set<std::pair<std::int64_t, std::int64_t>> Handled;
+    std::vector<TearRecord> Log;
+    std::vector<std::pair<std::int64_t, std::int64_t>> LogCells;
+    bool WarnedLimit = false, WarnedNoCells = false, WarnedUnknownLink = false;
+    bool FunctionBuilt = false;
+    std::vector<std::int64_t> ChangedPoints;
+    std::vector<double> BuildOmega, Current, PreviousPositions, PreviousParticles;
+  };
+
+  void MoveChangedPoints(const TearFrame& frame);
+  void CollectEvents(const TearParameters& parameters,
+    const TearFrame& frame,
+    std::vector<TearEvent>& events,
+    std::vector<std::string>& warnings);
+  void PlaceNewPoints(const TearResult& result);
+  void LogTear(const TearFrame& frame,
+    const TearPlan& plan,
+    const std::vector<TearEvent>& chosen,
+    const TearResult& result,
+    std::vector<std::string>& warnings);
+
+  std::unique_ptr<TearingMesh> Mesh;
+  std::vector<double> RestParticles;
+  std::vector<std::int64_t> RestIds;
+  std::unordered_map<std::int64_t, std::int64_t> RestIndex; ///< id -> rest index
+  TearMotion Motion;
+  std::vector<ParticlePair> Pairs;
+  MotionFunction Function;
+  bool UseBuildOmega = false; ///< rebuild Function with BuildOmega (after a checkpoint)
+  int Version = 0;
+  Kept State; ///< what a checkpoint keeps, with the mesh
+  struct Checkpoint
+  {
+    TearingMesh Mesh;
+    Kept State;
+  };
+  std::vector<Checkpoint> Checkpoints; ///< ascending step
+};
+} // namespace mgm
+
+#endif

@@ -1,0 +1,330 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "vtkMGMTearOutput.h"
+
+#include "MGMGeometry.h"
+#include "MGMSelection.h"
+#include "vtkMGMPipelineHelpers.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkCellType.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdList.h"
+#include "vtkIdTypeArray.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <algorithm>
+
+namespace mgm
+{
+namespace vtk
+{
+namespace
+{
+constexpr int EventWidth = 11; // the components of MGM_TearEvents
+} // namespace
+
+void TearOutput::BuildCells(const TearTimeline& timeline,
+  const MeshTopology& topology,
+  vtkUnstructuredGrid* input)
+{
+  const mgm::TearingMesh& mesh = timeline.Torn();
+  const mgm::VolumeCells& cells = mesh.Cells;
+  const std::size_t original = topology.Cells.NumberOfCells();
+  this->Types = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  this->CellArray = vtkSmartPointer<vtkCellArray>::New();
+  this->FaceLocations = vtkSmartPointer<vtkIdTypeArray>::New();
+  this->Faces = vtkSmartPointer<vtkIdTypeArray>::New();
+  bool polyhedra = false;
+  std::vector<vtkIdType> points;
+  std::vector<std::pair<std::int64_t, std::int64_t>> renamed;
+  for (std::size_t c = 0; c < cells.NumberOfCells(); ++c)
+  {
+    if (!mesh.Alive[c])
+    {
+      continue;
+    }
+    const std::int64_t firstFace = cells.CellFaceOffsets[c], endFace = cells.CellFaceOffsets[c + 1];
+    const int type = c < original ? input->GetCellType(topology.CellIds[c]) : VTK_POLYHEDRON;
+    points.clear();
+    if (c < original && type != VTK_POLYHEDRON)
+    {
+      // an input cell: its own point order, with the ids the tears gave it
+      vtkIdType n;
+      const vtkIdType* ids;
+      input->GetCellPoints(topology.CellIds[c], n, ids);
+      renamed.clear();
+      for (std::int64_t i = cells.FaceOffsets[firstFace]; i < cells.FaceOffsets[endFace]; ++i)
+      {
+        if (cells.FacePoints[i] != topology.Cells.FacePoints[i])
+        {
+          renamed.emplace_back(topology.Cells.FacePoints[i], cells.FacePoints[i]);
+        }
+      }
+      for (vtkIdType k = 0; k < n; ++k)
+      {
+        const auto found = std::find_if(renamed.begin(),
+          renamed.end(),
+          [&](const std::pair<std::int64_t, std::int64_t>& r) { return r.first == ids[k]; });
+        points.push_back(found == renamed.end() ? ids[k] : found->second);
+      }
+      this->Types->InsertNextValue(static_cast<unsigned char>(type));
+      this->CellArray->InsertNextCell(static_cast<vtkIdType>(points.size()), points.data());
+      this->FaceLocations->InsertNextValue(-1);
+      continue;
+    }
+    const std::vector<std::int64_t> distinct = cells.CellPoints(c);
+    const bool outward = mgm::CellVolume(cells, c, mesh.Rest.data()) > 0.0;
+    if (distinct.size() == 4 && endFace - firstFace == 4)
+    {
+      // a tetrahedron, ordered so that VTK sees it positive
+      points.assign(distinct.begin(), distinct.end());
+      if (mgm::TetrahedronVolume(&mesh.Rest[3 * points[0]],
+            &mesh.Rest[3 * points[1]],
+            &mesh.Rest[3 * points[2]],
+            &mesh.Rest[3 * points[3]]) < 0.0)
+      {
+        std::swap(points[1], points[2]);
+      }
+      this->Types->InsertNextValue(VTK_TETRA);
+      this->CellArray->InsertNextCell(4, points.data());
+      this->FaceLocations->InsertNextValue(-1);
+      continue;
+    }
+    // a polyhedron, faces turned outwards
+    polyhedra = true;
+    points.assign(distinct.begin(), distinct.end());
+    this->Types->InsertNextValue(VTK_POLYHEDRON);
+    this->CellArray->InsertNextCell(static_cast<vtkIdType>(points.size()), points.data());
+    this->FaceLocations->InsertNextValue(this->Faces->GetNumberOfValues());
+    this->Faces->InsertNextValue(endFace - firstFace);
+    for (std::int64_t f = firstFace; f < endFace; ++f)
+    {
+      const std::int64_t b = cells.FaceOffsets[f], e = cells.FaceOffsets[f + 1];
+      this->Faces->InsertNextValue(e - b);
+      for (std::int64_t i = 0; i < e - b; ++i)
+      {
+        this->Faces->InsertNextValue(cells.FacePoints[outward || i == 0 ? b + i : e - i]);
+      }
+    }
+  }
+  if (!polyhedra)
+  {
+    this->FaceLocations = nullptr;
+    this->Faces = nullptr;
+  }
+  // fragments and the surface of every fragment, crack faces included
+  mgm::FaceConnectivity(mesh, this->Fragments, this->NumberOfFragments, this->BoundaryFaces);
+  this->Surface = vtkSmartPointer<vtkCellArray>::New();
+  for (std::int64_t f : this->BoundaryFaces)
+  {
+    const std::int64_t b = cells.FaceOffsets[f], e = cells.FaceOffsets[f + 1];
+    points.assign(cells.FacePoints.begin() + b, cells.FacePoints.begin() + e);
+    this->Surface->InsertNextCell(static_cast<vtkIdType>(points.size()), points.data());
+  }
+  this->CellsVersion = timeline.TopologyVersion();
+}
+
+void TearOutput::Write(const TearTimeline& timeline,
+  const MeshTopology& topology,
+  vtkUnstructuredGrid* input,
+  vtkIdTypeArray* association,
+  vtkDoubleArray* associationWeights,
+  vtkUnstructuredGrid* output,
+  vtkPolyData* surface)
+{
+  const mgm::TearingMesh& mesh = timeline.Torn();
+  const std::vector<double>& positions = timeline.Positions();
+  if (this->CellsVersion != timeline.TopologyVersion())
+  {
+    this->BuildCells(timeline, topology, input);
+  }
+  const auto n = static_cast<vtkIdType>(mesh.NumberOfPoints());
+  vtkNew<vtkDoubleArray> xyz;
+  xyz->SetNumberOfComponents(3);
+  xyz->SetNumberOfTuples(n);
+  std::copy(positions.begin(), positions.end(), xyz->GetPointer(0));
+  vtkNew<vtkPoints> points;
+  points->SetData(xyz);
+  output->SetPoints(points);
+  if (this->FaceLocations)
+  {
+    output->SetCells(this->Types, this->CellArray, this->FaceLocations, this->Faces);
+  }
+  else
+  {
+    output->SetCells(this->Types, this->CellArray);
+  }
+
+  // point data: the input's, from the point each point copies (an edge's point: its end)
+  vtkNew<vtkIdList> from, to;
+  from->SetNumberOfIds(n);
+  to->SetNumberOfIds(n);
+  std::vector<vtkIdType> representative(static_cast<std::size_t>(n));
+  for (vtkIdType v = 0; v < n; ++v)
+  {
+    const std::int64_t source = mesh.SourcePoint[v];
+    representative[v] = source >= 0 ? source : representative[mesh.Inserted.at(v).A];
+  }
+  for (vtkIdType v = 0; v < n; ++v)
+  {
+    from->SetId(v, representative[v]);
+    to->SetId(v, v);
+  }
+  vtkPointData* outPD = output->GetPointData();
+  outPD->CopyAllocate(input->GetPointData(), n);
+  outPD->CopyData(input->GetPointData(), from, to);
+  const int w = mesh.Width;
+  vtkNew<vtkIdTypeArray> ids;
+  ids->SetName(association->GetName());
+  ids->SetNumberOfComponents(w);
+  ids->SetNumberOfTuples(n);
+  for (vtkIdType i = 0; i < n * w; ++i)
+  {
+    ids->GetPointer(0)[i] = mesh.Ids[i] < 0 ? -1 : timeline.IdOf(mesh.Ids[i]);
+  }
+  outPD->AddArray(ids);
+  if (associationWeights)
+  {
+    vtkNew<vtkDoubleArray> weights;
+    weights->SetName(associationWeights->GetName());
+    weights->SetNumberOfComponents(w);
+    weights->SetNumberOfTuples(n);
+    for (vtkIdType i = 0; i < n * w; ++i)
+    {
+      weights->GetPointer(0)[i] = mesh.Ids[i] < 0 ? -1.0 : mesh.Weights[i];
+    }
+    outPD->AddArray(weights);
+  }
+  if (outPD->GetArray(mgm::vtk::ClusterName))
+  {
+    vtkNew<vtkIdTypeArray> clusters;
+    clusters->SetName(mgm::vtk::ClusterName);
+    clusters->SetNumberOfTuples(n);
+    mgm::LabelClusters(reinterpret_cast<const std::int64_t*>(ids->GetPointer(0)),
+      static_cast<std::size_t>(n),
+      w,
+      reinterpret_cast<std::int64_t*>(clusters->GetPointer(0)));
+    outPD->AddArray(clusters);
+  }
+  vtkNew<vtkDoubleArray> displacement;
+  displacement->SetName(mgm::vtk::DisplacementName);
+  displacement->SetNumberOfComponents(3);
+  displacement->SetNumberOfTuples(n);
+  for (vtkIdType i = 0; i < 3 * n; ++i)
+  {
+    displacement->GetPointer(0)[i] = positions[i] - mesh.Rest[i];
+  }
+  outPD->AddArray(displacement);
+  vtkNew<vtkIdTypeArray> sourcePoint;
+  sourcePoint->SetName(mgm::vtk::SourcePointIdName);
+  sourcePoint->SetNumberOfTuples(n);
+  std::copy(mesh.SourcePoint.begin(), mesh.SourcePoint.end(), sourcePoint->GetPointer(0));
+  outPD->AddArray(sourcePoint);
+
+  // cell data: the input's, from the cell each cell comes from
+  const vtkIdType numberOfCells = this->Types->GetNumberOfValues();
+  vtkNew<vtkIdList> fromCells, toCells;
+  vtkNew<vtkIdTypeArray> sourceCell, fragment;
+  sourceCell->SetName(mgm::vtk::SourceCellIdName);
+  fragment->SetName(mgm::vtk::FragmentName);
+  for (std::size_t c = 0; c < mesh.Cells.NumberOfCells(); ++c)
+  {
+    if (mesh.Alive[c])
+    {
+      const vtkIdType inputCell = topology.CellIds[mesh.SourceCell[c]];
+      toCells->InsertNextId(fromCells->GetNumberOfIds());
+      fromCells->InsertNextId(inputCell);
+      sourceCell->InsertNextValue(inputCell);
+      fragment->InsertNextValue(this->Fragments[c]);
+    }
+  }
+  vtkCellData* outCD = output->GetCellData();
+  outCD->CopyAllocate(input->GetCellData(), numberOfCells);
+  outCD->CopyData(input->GetCellData(), fromCells, toCells);
+  outCD->AddArray(sourceCell);
+  outCD->AddArray(fragment);
+
+  // field data: the input's and the event log
+  output->GetFieldData()->ShallowCopy(input->GetFieldData());
+  vtkNew<vtkDoubleArray> events;
+  events->SetName(mgm::vtk::TearEventsName);
+  events->SetNumberOfComponents(EventWidth);
+  const char* names[EventWidth] = { "Time",
+    "Kind",
+    "A",
+    "B",
+    "ParticleI",
+    "ParticleJ",
+    "Ratio",
+    "Frontier",
+    "SplitCells",
+    "InsertedPoints",
+    "DuplicatedPoints" };
+  for (int k = 0; k < EventWidth; ++k)
+  {
+    events->SetComponentName(k, names[k]);
+  }
+  const std::vector<mgm::TearRecord>& records = timeline.Records();
+  events->SetNumberOfTuples(static_cast<vtkIdType>(records.size()));
+  double* row = events->GetPointer(0);
+  for (const mgm::TearRecord& r : records)
+  {
+    for (double value : { r.Time,
+           static_cast<double>(r.Kind),
+           static_cast<double>(r.A),
+           static_cast<double>(r.B),
+           static_cast<double>(r.ParticleI),
+           static_cast<double>(r.ParticleJ),
+           r.Ratio,
+           static_cast<double>(r.Type),
+           static_cast<double>(r.SplitCells),
+           static_cast<double>(r.InsertedPoints),
+           static_cast<double>(r.DuplicatedPoints) })
+    {
+      *row++ = value;
+    }
+  }
+  output->GetFieldData()->AddArray(events);
+  vtkNew<vtkIdTypeArray> eventCells;
+  eventCells->SetName(mgm::vtk::TearEventCellsName);
+  eventCells->SetNumberOfComponents(2);
+  eventCells->SetComponentName(0, "Event");
+  eventCells->SetComponentName(1, "CellId");
+  const auto& recordCells = timeline.RecordCells();
+  eventCells->SetNumberOfTuples(static_cast<vtkIdType>(recordCells.size()));
+  vtkIdType* pair = eventCells->GetPointer(0);
+  for (const auto& rc : recordCells)
+  {
+    *pair++ = static_cast<vtkIdType>(rc.first);
+    *pair++ = topology.CellIds[rc.second];
+  }
+  output->GetFieldData()->AddArray(eventCells);
+
+  // output 1: the fragments' surfaces
+  surface->SetPoints(points);
+  surface->SetPolys(this->Surface);
+  surface->GetPointData()->ShallowCopy(outPD);
+  vtkNew<vtkIdTypeArray> faceFragment;
+  faceFragment->SetName(mgm::vtk::FragmentName);
+  vtkNew<vtkUnsignedCharArray> crack;
+  crack->SetName(mgm::vtk::CrackFaceName);
+  std::vector<std::int64_t> cellOfFace;
+  for (std::int64_t f : this->BoundaryFaces)
+  {
+    const auto cell =
+      std::upper_bound(mesh.Cells.CellFaceOffsets.begin(), mesh.Cells.CellFaceOffsets.end(), f) -
+      mesh.Cells.CellFaceOffsets.begin() - 1;
+    faceFragment->InsertNextValue(this->Fragments[cell]);
+    crack->InsertNextValue(mesh.FaceCrack[f]);
+  }
+  surface->GetCellData()->AddArray(faceFragment);
+  surface->GetCellData()->AddArray(crack);
+}
+} // namespace vtk
+} // namespace mgm

@@ -1,0 +1,62 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * @file vtkMGMTearOutput.h
+ * @brief Private: vtkMGMTear's outputs from the core's TearTimeline.
+ *
+ * The torn mesh (the input cells with the ids the tears gave them, new cells as
+ * tetrahedra or polyhedra, the input's point and cell data carried from the source point
+ * and cell, the association, MGM_Displacement, MGM_SourcePointId, MGM_SourceCellId,
+ * MGM_Fragment, the event log) and the fragments' surfaces. The cells are rebuilt only
+ * when the timeline's topology changed.
+ */
+#ifndef vtkMGMTearOutput_h
+#define vtkMGMTearOutput_h
+
+#include "MGMTearTimeline.h"
+#include "vtkMGMMeshTopology.h"
+#include "vtkSmartPointer.h"
+
+class vtkCellArray;
+class vtkDoubleArray;
+class vtkIdTypeArray;
+class vtkPolyData;
+class vtkUnsignedCharArray;
+class vtkUnstructuredGrid;
+
+namespace mgm
+{
+namespace vtk
+{
+class TearOutput
+{
+public:
+  /// Write the timeline's current state. `input` is the torn stage's input (the motion
+  /// map's output), `topology` its volumetric cells, `association` / `weights` the arrays
+  /// the motion map used (their names are kept).
+  void Write(const TearTimeline& timeline,
+    const MeshTopology& topology,
+    vtkUnstructuredGrid* input,
+    vtkIdTypeArray* association,
+    vtkDoubleArray* weights,
+    vtkUnstructuredGrid* output,
+    vtkPolyData* surface);
+
+  /// Forget the cells built (a new input).
+  void Clear() { this->CellsVersion = -1; }
+
+private:
+  void BuildCells(const TearTimeline& timeline,
+    const MeshTopology& topology,
+    vtkUnstructuredGrid* input);
+  int CellsVersion = -1;
+  vtkSmartPointer<vtkUnsignedCharArray> Types;
+  vtkSmartPointer<vtkCellArray> CellArray;
+  vtkSmartPointer<vtkIdTypeArray> FaceLocations, Faces;
+  vtkSmartPointer<vtkCellArray> Surface;
+  std::vector<std::int64_t> Fragments, BoundaryFaces;
+  std::int64_t NumberOfFragments = 0;
+};
+} // namespace vtk
+} // namespace mgm
+
+#endif
