@@ -14,6 +14,10 @@ add_library(MGMCore STATIC
   Core/MGMShapeMatching.cxx
   Core/MGMSurfaceRepair.cxx
   Core/MGMTear.cxx
+  Core/MGMTearCut.cxx
+  Core/MGMTearEvents.cxx
+  Core/MGMTearFrontier.cxx
+  Core/MGMTearSeparation.cxx
   Core/MGMTearTimeline.cxx
   Core/MGMTetrahedralization.cxx
   Core/MGMTopologicalFlood.cxx

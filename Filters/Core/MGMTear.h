@@ -110,6 +110,7 @@ public:
   std::vector<std::int64_t> EdgeNeighbours(std::int64_t v) const;
 
 private:
+  friend struct TearSession; // the steps of one tear (MGMTearSession.h)
   PointStars Stars;
   std::vector<std::vector<std::int64_t>> Areas; ///< points of each particle
   /// EdgeNeighbours of the points asked so far, forgotten where the cells change.

@@ -1,0 +1,325 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The separation (paper 4.3): the faces between the two sides, all of whose points are on
+// the frontier, become cracks and are unsewn (Figure 4.1, MGMUnsew); each side keeps only
+// its own particles, new points those of the edge end on their side; and every particle
+// of the frontier keeps only the part of its area still connected to it (the local
+// re-flood that cannot cross the cut).
+#include "MGMTearSession.h"
+
+#include "MGMGeometry.h"
+
+#include <algorithm>
+
+namespace mgm
+{
+namespace
+{
+/// The face of cell d with the same key as `key`, or -1.
+std::int64_t FaceOfCell(const VolumeCells& cells,
+  std::int64_t d,
+  const std::array<std::int64_t, 3>& key)
+{
+  for (std::int64_t f = cells.CellFaceOffsets[d]; f < cells.CellFaceOffsets[d + 1]; ++f)
+  {
+    if (FaceKey(cells, f) == key)
+    {
+      return f;
+    }
+  }
+  return -1;
+}
+} // namespace
+
+bool TearSession::Unsew()
+{
+  // The faces between the two sides, all of whose points are on the frontier (Figure 4.1).
+  for (const auto& cs : this->CellSide)
+  {
+    const std::int64_t c = cs.first;
+    if (cs.second == 0)
+    {
+      continue;
+    }
+    for (std::int64_t f = this->Mesh.Cells.CellFaceOffsets[c];
+         f < this->Mesh.Cells.CellFaceOffsets[c + 1];
+         ++f)
+    {
+      const std::vector<std::int64_t> face = FacePoints(this->Mesh.Cells, f);
+      if (std::any_of(
+            face.begin(), face.end(), [&](std::int64_t v) { return this->SideOf(v) != 0; }))
+      {
+        continue;
+      }
+      const auto key = FaceKey(this->Mesh.Cells, f);
+      for (std::int64_t d : CellsWithAll(this->Mesh.Stars, face))
+      {
+        const auto found = this->CellSide.find(d);
+        if (d == c || found == this->CellSide.end() || found->second != -cs.second)
+        {
+          continue;
+        }
+        const std::int64_t g = FaceOfCell(this->Mesh.Cells, d, key);
+        if (g >= 0)
+        {
+          this->Mesh.FaceCrack[f] = this->Mesh.FaceCrack[g] = 1;
+          this->FrontierPoints.insert(this->FrontierPoints.end(), face.begin(), face.end());
+          this->Result.SourceCells.push_back(this->Mesh.SourceCell[c]);
+        }
+      }
+    }
+  }
+  std::sort(this->FrontierPoints.begin(), this->FrontierPoints.end());
+  this->FrontierPoints.erase(std::unique(this->FrontierPoints.begin(), this->FrontierPoints.end()),
+    this->FrontierPoints.end());
+  this->Result.FrontierPoints = this->FrontierPoints.size();
+
+  // Unsew them; the copies keep their source's rest position and particles.
+  for (std::int64_t v : this->FrontierPoints)
+  {
+    for (std::int64_t c : this->Mesh.Stars[v])
+    {
+      this->Mesh.ForgetNeighbours(c); // their points may change
+    }
+  }
+  const auto copies =
+    UnsewAround(this->Mesh.Cells, this->Mesh.Stars, this->Mesh.FaceCrack, this->FrontierPoints);
+  for (const auto& copy : copies)
+  {
+    const std::int64_t v = copy.second;
+    for (int k = 0; k < 3; ++k)
+    {
+      this->Mesh.Rest.push_back(this->Mesh.Rest[3 * v + k]);
+    }
+    this->Mesh.SourcePoint.push_back(this->Mesh.SourcePoint[v]);
+    this->Mesh.Ids.insert(this->Mesh.Ids.end(),
+      this->Mesh.Ids.begin() + v * this->Mesh.Width,
+      this->Mesh.Ids.begin() + (v + 1) * this->Mesh.Width);
+    this->Mesh.Weights.insert(this->Mesh.Weights.end(),
+      this->Mesh.Weights.begin() + v * this->Mesh.Width,
+      this->Mesh.Weights.begin() + (v + 1) * this->Mesh.Width);
+    this->Mesh.Changed.push_back(1);
+    for (int k = 0; k < this->Mesh.Width; ++k)
+    {
+      if (this->Mesh.Ids[copy.first * this->Mesh.Width + k] >= 0)
+      {
+        this->Mesh.Areas[this->Mesh.Ids[copy.first * this->Mesh.Width + k]].push_back(copy.first);
+      }
+    }
+    if (this->Ends.count(v))
+    {
+      this->Ends[copy.first] = this->Ends[v];
+    }
+    const auto inserted = this->Mesh.Inserted.find(v);
+    if (inserted != this->Mesh.Inserted.end())
+    {
+      this->Mesh.Inserted[copy.first] = inserted->second;
+    }
+    this->Side[copy.first] = 0;
+  }
+  this->Result.Duplicated = copies.size();
+  this->Result.Copies = copies;
+  return !this->FrontierPoints.empty(); // else nothing separates the two sides here
+}
+
+void TearSession::SeparateParticles()
+{
+  // Each side keeps its own particle (the local re-flood that cannot cross the cut).
+  const auto width = static_cast<std::size_t>(this->Mesh.Width);
+  std::map<std::int64_t, std::vector<std::int64_t>> endIds;
+  std::map<std::int64_t, std::vector<double>> endWeights;
+  for (const auto& e : this->Ends)
+  {
+    for (std::int64_t v : { e.second.first, e.second.second })
+    {
+      endIds[v].assign(
+        this->Mesh.Ids.begin() + v * width, this->Mesh.Ids.begin() + (v + 1) * width);
+      endWeights[v].assign(
+        this->Mesh.Weights.begin() + v * width, this->Mesh.Weights.begin() + (v + 1) * width);
+    }
+  }
+  for (const auto& s : this->Side)
+  {
+    const std::int64_t v = s.first;
+    int where = s.second;
+    if (where == 0)
+    {
+      bool negative = false, positive = false;
+      for (std::int64_t c : this->Mesh.Stars[v])
+      {
+        const auto found = this->CellSide.find(c);
+        negative = negative || (found != this->CellSide.end() && found->second < 0);
+        positive = positive || (found != this->CellSide.end() && found->second > 0);
+      }
+      where = negative == positive ? 0 : negative ? -1 : 1;
+    }
+    std::vector<std::int64_t> ids(
+      this->Mesh.Ids.begin() + v * width, this->Mesh.Ids.begin() + (v + 1) * width);
+    std::vector<double> weights(
+      this->Mesh.Weights.begin() + v * width, this->Mesh.Weights.begin() + (v + 1) * width);
+    const auto end = this->Ends.find(v);
+    if (end != this->Ends.end() && where > 0)
+    {
+      ids = endIds[end->second.second];
+      weights = endWeights[end->second.second];
+    }
+    const std::set<std::int64_t>& own = where < 0 ? this->InI : this->InJ;
+    const std::set<std::int64_t>& other = where < 0 ? this->InJ : this->InI;
+    if (where != 0 &&
+        std::any_of(ids.begin(), ids.end(), [&](std::int64_t p) { return own.count(p) > 0; }))
+    {
+      for (std::size_t k = 0; k < ids.size();)
+      {
+        if (other.count(ids[k]))
+        {
+          ids.erase(ids.begin() + k);
+          ids.push_back(-1);
+          weights.erase(weights.begin() + k);
+          weights.push_back(0.0);
+        }
+        else
+        {
+          ++k;
+        }
+      }
+    }
+    const bool differs =
+      !std::equal(ids.begin(), ids.end(), this->Mesh.Ids.begin() + v * width) ||
+      !std::equal(weights.begin(), weights.end(), this->Mesh.Weights.begin() + v * width);
+    if (differs)
+    {
+      this->Mesh.SetParticles(v, ids.data(), weights.data());
+      this->Mesh.Changed[v] = 1;
+    }
+    if (differs || v >= this->FirstNew)
+    {
+      this->Result.ChangedPoints.push_back(v);
+    }
+  }
+  // No particle reaches across the cut: every particle of the frontier keeps the part of
+  // its area connected to it (the local re-flood); points left without a particle take
+  // one from a neighbour on their side.
+  std::set<std::int64_t> involved(this->InI);
+  involved.insert(this->InJ.begin(), this->InJ.end());
+  for (const auto& s : this->Side)
+  {
+    for (std::size_t k = 0; k < width; ++k)
+    {
+      if (this->Mesh.Ids[s.first * width + k] >= 0)
+      {
+        involved.insert(this->Mesh.Ids[s.first * width + k]);
+      }
+    }
+  }
+  for (std::int64_t p : involved)
+  {
+    this->Mesh.Reflood(p, this->RestParticles, this->Result.ChangedPoints);
+  }
+  std::sort(this->Result.ChangedPoints.begin(), this->Result.ChangedPoints.end());
+  this->Result.ChangedPoints.erase(
+    std::unique(this->Result.ChangedPoints.begin(), this->Result.ChangedPoints.end()),
+    this->Result.ChangedPoints.end());
+  std::sort(this->Result.SourceCells.begin(), this->Result.SourceCells.end());
+  this->Result.SourceCells.erase(
+    std::unique(this->Result.SourceCells.begin(), this->Result.SourceCells.end()),
+    this->Result.SourceCells.end());
+}
+
+void TearingMesh::Reflood(std::int64_t p,
+  const double* restParticles,
+  std::vector<std::int64_t>& changed)
+{
+  const std::vector<std::int64_t> area = this->Areas[p];
+  if (area.size() < 2)
+  {
+    return;
+  }
+  // from the point of the area nearest to the particle, through the area only
+  std::int64_t seed = area.front();
+  for (std::int64_t v : area)
+  {
+    if (Distance(&this->Rest[3 * v], restParticles + 3 * p) <
+        Distance(&this->Rest[3 * seed], restParticles + 3 * p))
+    {
+      seed = v;
+    }
+  }
+  std::set<std::int64_t> inArea(area.begin(), area.end()), reached{ seed };
+  std::vector<std::int64_t> front{ seed };
+  while (!front.empty())
+  {
+    const std::int64_t v = front.back();
+    front.pop_back();
+    for (std::int64_t n : this->Neighbours(v))
+    {
+      if (inArea.count(n) && reached.insert(n).second)
+      {
+        front.push_back(n);
+      }
+    }
+  }
+  if (reached.size() == area.size())
+  {
+    return;
+  }
+  const auto w = static_cast<std::size_t>(this->Width);
+  std::vector<std::int64_t> orphans;
+  for (std::int64_t v : area)
+  {
+    if (reached.count(v))
+    {
+      continue;
+    }
+    std::vector<std::int64_t> ids(this->Ids.begin() + v * w, this->Ids.begin() + (v + 1) * w);
+    std::vector<double> weights(this->Weights.begin() + v * w, this->Weights.begin() + (v + 1) * w);
+    const auto k = std::find(ids.begin(), ids.end(), p) - ids.begin();
+    ids.erase(ids.begin() + k);
+    ids.push_back(-1);
+    weights.erase(weights.begin() + k);
+    weights.push_back(0.0);
+    this->SetParticles(v, ids.data(), weights.data());
+    this->Changed[v] = 1;
+    changed.push_back(v);
+    if (ids[0] < 0)
+    {
+      orphans.push_back(v);
+    }
+  }
+  for (bool progress = true; progress && !orphans.empty();)
+  {
+    progress = false;
+    for (auto o = orphans.begin(); o != orphans.end();)
+    {
+      std::int64_t taken = -1;
+      for (std::int64_t n : this->Neighbours(*o))
+      {
+        if (this->Ids[n * w] >= 0)
+        {
+          taken = n;
+          break;
+        }
+      }
+      if (taken < 0)
+      {
+        ++o;
+        continue;
+      }
+      std::vector<std::int64_t> ids(w, -1);
+      std::vector<double> weights(w, 0.0);
+      ids[0] = this->Ids[taken * w];
+      weights[0] = this->Weights[taken * w];
+      this->SetParticles(*o, ids.data(), weights.data());
+      o = orphans.erase(o);
+      progress = true;
+    }
+  }
+  // a piece cut off with no particle of its own keeps following p
+  for (std::int64_t v : orphans)
+  {
+    std::vector<std::int64_t> ids(w, -1);
+    std::vector<double> weights(w, 0.0);
+    ids[0] = p;
+    weights[0] = 1.0;
+    this->SetParticles(v, ids.data(), weights.data());
+  }
+}
+} // namespace mgm
