@@ -36,141 +36,161 @@ bool PiecesKeepOrientation(const VolumeCells& cells,
 }
 } // namespace
 
-void TearSession::FindCellsAcross()
+void TearSession::SideCellsAround()
 {
-  // The cells across the frontier and their split (Figure 6); crossings get temporary ids.
-  std::map<std::int64_t, std::size_t> indexAcross;
-  std::set<std::int64_t> snapped; // points of P_i's side moved onto the frontier
-  for (int attempt = 0;; ++attempt)
+  // the cells of the region's points: across (0) or on one side
+  std::vector<std::int64_t> candidates;
+  candidates.clear();
+  for (const auto& s : this->Side)
   {
-    std::vector<std::int64_t> candidates;
-    candidates.clear();
-    for (const auto& s : this->Side)
+    candidates.insert(
+      candidates.end(), this->Mesh.Stars[s.first].begin(), this->Mesh.Stars[s.first].end());
+  }
+  std::sort(candidates.begin(), candidates.end());
+  candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+  this->CellSide.clear();
+  this->Across.clear();
+  this->CrossingIndex.clear();
+  for (std::int64_t c : candidates)
+  {
+    int negative = 0, positive = 0, all = 0, bothParticles = 0;
+    for (std::int64_t v : this->Mesh.Cells.CellPoints(c))
     {
-      candidates.insert(
-        candidates.end(), this->Mesh.Stars[s.first].begin(), this->Mesh.Stars[s.first].end());
+      const int s = this->SideOf(v);
+      negative += s < 0;
+      positive += s > 0;
+      bothParticles += this->MemberOf(v) != 0 && s == 0;
+      ++all;
     }
-    std::sort(candidates.begin(), candidates.end());
-    candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
-    this->CellSide.clear();
-    this->Across.clear();
-    this->CrossingIndex.clear();
-    indexAcross.clear();
-    for (std::int64_t c : candidates)
+    if (negative && positive)
     {
-      int negative = 0, positive = 0, all = 0, bothParticles = 0;
+      this->Across.push_back(c);
+      this->CellSide[c] = 0;
+    }
+    else if (negative || positive)
+    {
+      this->CellSide[c] = negative ? -1 : 1;
+    }
+    else if (bothParticles == all)
+    {
+      // a cell all on the frontier goes to the side of its centroid
+      double centroid[3] = { 0, 0, 0 };
       for (std::int64_t v : this->Mesh.Cells.CellPoints(c))
       {
-        const int s = this->SideOf(v);
-        negative += s < 0;
-        positive += s > 0;
-        bothParticles += this->MemberOf(v) != 0 && s == 0;
-        ++all;
+        for (int k = 0; k < 3; ++k)
+        {
+          centroid[k] += this->Mesh.Rest[3 * v + k] / all;
+        }
+      }
+      const std::int64_t v = this->Mesh.Cells.CellPoints(c)[0];
+      this->CellSide[c] =
+        this->Bisector(centroid, this->FirstOf(v, this->InI), this->FirstOf(v, this->InJ)) <= 0.0
+          ? -1
+          : 1;
+    }
+  }
+}
+
+std::vector<std::int64_t> TearSession::SplitCandidates(
+  std::map<std::int64_t, std::size_t>& indexAcross)
+{
+  // the split of every cell across; crossings get temporary ids (-2, -3, ...)
+  std::map<std::int64_t, std::array<double, 3>> temporaryPoint;
+  auto temporaryCrossing = [&](std::int64_t a, std::int64_t b)
+  {
+    const auto found = this->CrossingIndex.emplace(
+      std::make_pair(a, b), static_cast<std::int64_t>(this->CrossingIndex.size()));
+    const std::int64_t id = -2 - found.first->second;
+    if (found.second)
+    {
+      temporaryPoint[id] = this->CrossingPoint(a, b);
+    }
+    return id;
+  };
+  auto position = [&](std::int64_t id)
+  { return id < 0 ? temporaryPoint.at(id).data() : &this->Mesh.Rest[3 * id]; };
+  auto temporarySide = [&](std::int64_t v) { return v < 0 ? 0 : this->SideOf(v); };
+  this->Pieces.assign(this->Across.size(), CellPieces());
+  std::vector<std::int64_t> invalid;
+  indexAcross.clear();
+  for (std::size_t k = 0; k < this->Across.size(); ++k)
+  {
+    indexAcross[this->Across[k]] = k;
+    if (!SplitCell(
+          this->Mesh.Cells, this->Across[k], temporarySide, temporaryCrossing, this->Pieces[k]) ||
+        !PiecesKeepOrientation(this->Mesh.Cells, this->Across[k], this->Pieces[k], position))
+    {
+      invalid.push_back(this->Across[k]);
+    }
+  }
+  return invalid;
+}
+
+void TearSession::KeepWholeAround(std::vector<std::int64_t> invalid,
+  const std::map<std::int64_t, std::size_t>& indexAcross)
+{
+  // A cell that cannot be split keeps its faces and edges whole: so must the cells that
+  // share a face or an edge of it from one side to the other.
+  this->Valid.assign(this->Across.size(), 1);
+  for (std::int64_t c : invalid)
+  {
+    this->Valid[indexAcross.at(c)] = 0;
+  }
+  while (!invalid.empty())
+  {
+    const std::int64_t c = invalid.back();
+    invalid.pop_back();
+    for (std::int64_t f = this->Mesh.Cells.CellFaceOffsets[c];
+         f < this->Mesh.Cells.CellFaceOffsets[c + 1];
+         ++f)
+    {
+      const std::vector<std::int64_t> face = FacePoints(this->Mesh.Cells, f);
+      std::vector<std::vector<std::int64_t>> shared;
+      bool negative = false, positive = false;
+      for (std::size_t k = 0; k < face.size(); ++k)
+      {
+        const std::int64_t a = face[k], b = face[(k + 1) % face.size()];
+        negative = negative || this->SideOf(a) < 0;
+        positive = positive || this->SideOf(a) > 0;
+        if (this->SideOf(a) * this->SideOf(b) == -1)
+        {
+          shared.push_back({ a, b });
+        }
       }
       if (negative && positive)
       {
-        this->Across.push_back(c);
-        this->CellSide[c] = 0;
+        shared.push_back(face);
       }
-      else if (negative || positive)
+      for (const auto& points : shared)
       {
-        this->CellSide[c] = negative ? -1 : 1;
-      }
-      else if (bothParticles == all)
-      {
-        // a cell all on the frontier goes to the side of its centroid
-        double centroid[3] = { 0, 0, 0 };
-        for (std::int64_t v : this->Mesh.Cells.CellPoints(c))
+        for (std::int64_t d : CellsWithAll(this->Mesh.Stars, points))
         {
-          for (int k = 0; k < 3; ++k)
+          const auto found = indexAcross.find(d);
+          if (found != indexAcross.end() && this->Valid[found->second])
           {
-            centroid[k] += this->Mesh.Rest[3 * v + k] / all;
-          }
-        }
-        const std::int64_t v = this->Mesh.Cells.CellPoints(c)[0];
-        this->CellSide[c] =
-          this->Bisector(centroid, this->FirstOf(v, this->InI), this->FirstOf(v, this->InJ)) <= 0.0
-            ? -1
-            : 1;
-      }
-    }
-    std::map<std::int64_t, std::array<double, 3>> temporaryPoint;
-    auto temporaryCrossing = [&](std::int64_t a, std::int64_t b)
-    {
-      const auto found = this->CrossingIndex.emplace(
-        std::make_pair(a, b), static_cast<std::int64_t>(this->CrossingIndex.size()));
-      const std::int64_t id = -2 - found.first->second;
-      if (found.second)
-      {
-        temporaryPoint[id] = this->CrossingPoint(a, b);
-      }
-      return id;
-    };
-    auto position = [&](std::int64_t id)
-    { return id < 0 ? temporaryPoint.at(id).data() : &this->Mesh.Rest[3 * id]; };
-    auto temporarySide = [&](std::int64_t v) { return v < 0 ? 0 : this->SideOf(v); };
-    this->Pieces.assign(this->Across.size(), CellPieces());
-    std::vector<std::int64_t> invalid;
-    for (std::size_t k = 0; k < this->Across.size(); ++k)
-    {
-      indexAcross[this->Across[k]] = k;
-      if (!SplitCell(
-            this->Mesh.Cells, this->Across[k], temporarySide, temporaryCrossing, this->Pieces[k]) ||
-          !PiecesKeepOrientation(this->Mesh.Cells, this->Across[k], this->Pieces[k], position))
-      {
-        invalid.push_back(this->Across[k]);
-      }
-    }
-    // A cell that cannot be split keeps its faces and edges whole: so must the cells that
-    // share a face or an edge of it from one side to the other.
-    this->Valid.assign(this->Across.size(), 1);
-    for (std::int64_t c : invalid)
-    {
-      this->Valid[indexAcross[c]] = 0;
-    }
-    while (!invalid.empty())
-    {
-      const std::int64_t c = invalid.back();
-      invalid.pop_back();
-      for (std::int64_t f = this->Mesh.Cells.CellFaceOffsets[c];
-           f < this->Mesh.Cells.CellFaceOffsets[c + 1];
-           ++f)
-      {
-        const std::vector<std::int64_t> face = FacePoints(this->Mesh.Cells, f);
-        std::vector<std::vector<std::int64_t>> shared;
-        bool negative = false, positive = false;
-        for (std::size_t k = 0; k < face.size(); ++k)
-        {
-          const std::int64_t a = face[k], b = face[(k + 1) % face.size()];
-          negative = negative || this->SideOf(a) < 0;
-          positive = positive || this->SideOf(a) > 0;
-          if (this->SideOf(a) * this->SideOf(b) == -1)
-          {
-            shared.push_back({ a, b });
-          }
-        }
-        if (negative && positive)
-        {
-          shared.push_back(face);
-        }
-        for (const auto& points : shared)
-        {
-          for (std::int64_t d : CellsWithAll(this->Mesh.Stars, points))
-          {
-            const auto found = indexAcross.find(d);
-            if (found != indexAcross.end() && this->Valid[found->second])
-            {
-              this->Valid[found->second] = 0;
-              invalid.push_back(d);
-            }
+            this->Valid[found->second] = 0;
+            invalid.push_back(d);
           }
         }
       }
     }
+  }
+}
+
+void TearSession::FindCellsAcross()
+{
+  // The cells across the frontier and their split (Figure 6). Where a cell cannot be
+  // split, the points of P_i's side next to P_j's move onto the frontier, once.
+  std::map<std::int64_t, std::size_t> indexAcross;
+  for (int attempt = 0;; ++attempt)
+  {
+    this->SideCellsAround();
+    this->KeepWholeAround(this->SplitCandidates(indexAcross), indexAcross);
     if (attempt == 1 || std::count(this->Valid.begin(), this->Valid.end(), 0) == 0)
     {
       break;
     }
+    std::vector<std::int64_t> snapped; // points of P_i's side moved onto the frontier
     for (const auto& s : this->Side)
     {
       if (s.second < 0)
@@ -179,7 +199,7 @@ void TearSession::FindCellsAcross()
         {
           if (this->SideOf(n) > 0)
           {
-            snapped.insert(s.first);
+            snapped.push_back(s.first);
             break;
           }
         }
@@ -197,7 +217,7 @@ void TearSession::SplitCellsAcross()
   // The points inserted on the cut edges (Figure 4.2.b), on the plane between the
   // particles where it crosses the edge, kept off the edge's ends.
   std::map<std::int64_t, std::int64_t> realId; // temporary -> point
-  std::vector<std::int64_t> used; // the temporary ids of the pieces kept
+  std::vector<std::int64_t> used;              // the temporary ids of the pieces kept
   for (std::size_t k = 0; k < this->Across.size(); ++k)
   {
     if (!this->Valid[k])

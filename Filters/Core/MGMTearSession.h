@@ -84,6 +84,12 @@ struct TearSession
   /// The cells across the frontier and their split; cells that cannot be split move the
   /// frontier onto the points once.
   void FindCellsAcross();
+  void SideCellsAround();
+  /// The cells across that cannot be split (indexAcross: their index in Across).
+  std::vector<std::int64_t> SplitCandidates(std::map<std::int64_t, std::size_t>& indexAcross);
+  /// Mark them and, through shared faces and edges, their neighbours across, not valid.
+  void KeepWholeAround(std::vector<std::int64_t> invalid,
+    const std::map<std::int64_t, std::size_t>& indexAcross);
   /// Insert the points of the cut edges and replace the split cells by their pieces.
   void SplitCellsAcross();
 
