@@ -7,6 +7,7 @@ add_library(MGMCore STATIC
   Core/MGMGeometricFlood.cxx
   Core/MGMInterpolation.cxx
   Core/MGMMassInteraction.cxx
+  Core/MGMMassNetworks.cxx
   Core/MGMMotionFunction.cxx
   Core/MGMMotionCSV.cxx
   Core/MGMNonPlanar.cxx

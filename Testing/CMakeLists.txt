@@ -22,6 +22,7 @@ add_executable(MGMCoreTests
   Cxx/TestGeometricFlood.cxx
   Cxx/TestInterpolation.cxx
   Cxx/TestMassInteraction.cxx
+  Cxx/TestMassNetworks.cxx
   Cxx/TestMotionCSV.cxx
   Cxx/TestMotionMapping.cxx
   Cxx/TestSelection.cxx

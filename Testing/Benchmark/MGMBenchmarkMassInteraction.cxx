@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Benchmark of the mass-interaction model: ~100,000 masses, ~600,000 links, 1,000 steps
+// Benchmark of the mass-interaction model: ~50,000 masses, ~620,000 links, 1,000 steps
 // (velocity Verlet, damped links that may break). Prints time per step, link updates per
 // second, and peak memory. Usage: MGMBenchmarkMassInteraction [--quick]
 #include "MGMBenchmarkMeshes.h"
 #include "MGMMassInteraction.h"
+#include "MGMMassNetworks.h"
 
 #include <omp.h>
 
@@ -14,35 +15,18 @@
 int main(int argc, char* argv[])
 {
   const bool quick = argc > 1 && std::string(argv[1]) == "--quick";
-  const int n = quick ? 12 : 47; // n^3 masses
+  const int n = quick ? 12 : 37; // n^3 masses
   const int steps = quick ? 50 : 1000;
+  // the lattice of the mass-interaction source: n^3 masses of spacing 1, each linked to
+  // its 26 neighbours (13 links per mass)
   mgm::MassNetwork network;
-  auto id = [&](int i, int j, int k) { return static_cast<std::int64_t>(i + n * (j + n * k)); };
-  for (int k = 0; k < n; ++k)
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i)
-      {
-        network.Positions.insert(network.Positions.end(), { double(i), double(j), double(k) });
-        network.Masses.push_back(1.0);
-      }
-  // six links per mass: along x, y, z and the three face diagonals
-  const int offsets[6][3] = {
-    { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 }, { 1, 1, 0 }, { 1, 0, 1 }, { 0, 1, 1 }
-  };
-  for (int k = 0; k < n; ++k)
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i)
-        for (const auto& o : offsets)
-          if (i + o[0] < n && j + o[1] < n && k + o[2] < n)
-          {
-            mgm::MassLink l;
-            l.A = id(i, j, k);
-            l.B = id(i + o[0], j + o[1], k + o[2]);
-            l.Stiffness = 100.0;
-            l.Damping = 0.5;
-            l.BreakingElongation = 0.5;
-            network.Links.push_back(l);
-          }
+  const double box[6] = { 0, n - 1.0, 0, n - 1.0, 0, n - 1.0 };
+  mgm::MassLink link;
+  link.Stiffness = 100.0;
+  link.Damping = 0.5;
+  link.BreakingElongation = 0.5;
+  mgm::BuildLatticeNetwork(
+    box, 1.0, [](const double*) { return true; }, link, 1.0, network);
   network.Gravity[2] = -9.81;
   network.Floor = true;
   network.FloorHeight = -1.0;
