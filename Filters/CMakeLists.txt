@@ -45,6 +45,7 @@ vtk_module_add_module(MGM::Filters
     vtkMGMParticleReader
     vtkMGMParticleWriter
     vtkMGMShiftedLogKernel
+    vtkMGMStage
     vtkMGMTear
     vtkMGMTetrahedralize
     vtkMGMThinPlateSplineKernel

@@ -5,7 +5,6 @@
 
 #include "MGMError.h"
 #include "MGMSelection.h"
-#include "vtkMGMExecutive.h"
 #include "vtkMGMPipelineHelpers.h"
 
 #include "vtkCellData.h"
@@ -29,11 +28,6 @@
 #include <vector>
 
 vtkStandardNewMacro(vtkMGMFilter);
-
-vtkExecutive* vtkMGMFilter::CreateDefaultExecutive()
-{
-  return vtkMGMExecutive::New();
-}
 
 namespace
 {
@@ -106,8 +100,8 @@ void ParticlesInsideVolumes(vtkUnstructuredGrid* mesh,
 } // namespace
 
 vtkMGMFilter::vtkMGMFilter()
+  : vtkMGMStage("MGM Filter", REST, true)
 {
-  this->SetNumberOfInputPorts(2);
   this->SetInfluenceArrayName("Influence");
 }
 
@@ -131,42 +125,10 @@ void vtkMGMFilter::SetCount(int count)
   }
 }
 
-int vtkMGMFilter::FillInputPortInformation(int port, vtkInformation* info)
-{
-  info->Set(
-    vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), port == 0 ? "vtkUnstructuredGrid" : "vtkPointSet");
-  if (port == 1)
-  {
-    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
-  }
-  return 1;
-}
-
-int vtkMGMFilter::RequestInformation(vtkInformation*,
-  vtkInformationVector**,
-  vtkInformationVector* outputVector)
-{
-  mgm::vtk::RemoveTimeSteps(outputVector);
-  return 1;
-}
-
-int vtkMGMFilter::RequestUpdateExtent(vtkInformation*,
-  vtkInformationVector** inputVector,
-  vtkInformationVector*)
-{
-  mgm::vtk::RequestRestParticles(inputVector);
-  return 1;
-}
-
-int vtkMGMFilter::RequestData(vtkInformation* request,
+int vtkMGMFilter::Execute(vtkInformation* request,
   vtkInformationVector** inputVector,
   vtkInformationVector* outputVector)
 {
-  int result = 0;
-  if (!mgm::vtk::RestParticlesReady(this, "MGM Filter", request, inputVector, this->Passes, result))
-  {
-    return result;
-  }
   vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0], 0);
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
   const bool vertexNodes = input->GetPointData()->GetArray(mgm::vtk::FloodIdsName) != nullptr;
@@ -246,7 +208,8 @@ int vtkMGMFilter::RequestData(vtkInformation* request,
   }
 
   // ParticleId values -> rest indices for the core, and back.
-  const vtkIdType numberOfNodes = vertexNodes ? input->GetNumberOfPoints() : input->GetNumberOfCells();
+  const vtkIdType numberOfNodes =
+    vertexNodes ? input->GetNumberOfPoints() : input->GetNumberOfCells();
   std::vector<std::int64_t> candidates;
   const std::string problem =
     mgm::vtk::AssociationIndices(floodIds, floodWeights, numberOfNodes, rest, candidates);

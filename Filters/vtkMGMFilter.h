@@ -34,13 +34,13 @@
 #define vtkMGMFilter_h
 
 #include "MGMFiltersModule.h" // for export macro
-#include "vtkUnstructuredGridAlgorithm.h"
+#include "vtkMGMStage.h"
 
-class MGMFILTERS_EXPORT vtkMGMFilter : public vtkUnstructuredGridAlgorithm
+class MGMFILTERS_EXPORT vtkMGMFilter : public vtkMGMStage
 {
 public:
   static vtkMGMFilter* New();
-  vtkTypeMacro(vtkMGMFilter, vtkUnstructuredGridAlgorithm);
+  vtkTypeMacro(vtkMGMFilter, vtkMGMStage);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   enum ModeType
@@ -109,19 +109,11 @@ public:
   vtkGetStringMacro(InfluenceArrayName);
   ///@}
 
-  /// Connect the particles (port 1). Same as SetInputConnection(1, output).
-  void SetSourceConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
-
 protected:
-  /// vtkMGMExecutive: a failed request ends a multi-pass update.
-  vtkExecutive* CreateDefaultExecutive() override;
   vtkMGMFilter();
   ~vtkMGMFilter() override;
 
-  int FillInputPortInformation(int port, vtkInformation* info) override;
-  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
-  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int Execute(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int Mode = NEAREST;
   int Count = 4;
@@ -131,7 +123,6 @@ protected:
   char* InfluenceArrayName = nullptr;
 
 private:
-  int Passes = 0;
   vtkMGMFilter(const vtkMGMFilter&) = delete;
   void operator=(const vtkMGMFilter&) = delete;
 };

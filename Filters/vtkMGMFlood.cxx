@@ -9,7 +9,6 @@
 #include "MGMTopologicalFlood.h"
 #include "MGMValidation.h"
 #include "vtkMGMMeshTopology.h"
-#include "vtkMGMExecutive.h"
 #include "vtkMGMPipelineHelpers.h"
 
 #include "vtkCellData.h"
@@ -35,11 +34,6 @@
 #include <sstream>
 
 vtkStandardNewMacro(vtkMGMFlood);
-
-vtkExecutive* vtkMGMFlood::CreateDefaultExecutive()
-{
-  return vtkMGMExecutive::New();
-}
 
 namespace
 {
@@ -171,8 +165,8 @@ std::string ReadNodeArray(vtkUnstructuredGrid* mesh,
 } // namespace
 
 vtkMGMFlood::vtkMGMFlood()
+  : vtkMGMStage("MGM Flood", REST)
 {
-  this->SetNumberOfInputPorts(2);
 }
 
 vtkMGMFlood::~vtkMGMFlood()
@@ -210,38 +204,10 @@ void vtkMGMFlood::SetMaximumNumberOfParticles(int k)
   }
 }
 
-int vtkMGMFlood::FillInputPortInformation(int port, vtkInformation* info)
-{
-  info->Set(
-    vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), port == 0 ? "vtkUnstructuredGrid" : "vtkPointSet");
-  return 1;
-}
-
-int vtkMGMFlood::RequestInformation(vtkInformation*,
-  vtkInformationVector**,
-  vtkInformationVector* outputVector)
-{
-  mgm::vtk::RemoveTimeSteps(outputVector);
-  return 1;
-}
-
-int vtkMGMFlood::RequestUpdateExtent(vtkInformation*,
-  vtkInformationVector** inputVector,
-  vtkInformationVector*)
-{
-  mgm::vtk::RequestRestParticles(inputVector);
-  return 1;
-}
-
-int vtkMGMFlood::RequestData(vtkInformation* request,
+int vtkMGMFlood::Execute(vtkInformation* request,
   vtkInformationVector** inputVector,
   vtkInformationVector* outputVector)
 {
-  int result = 0;
-  if (!mgm::vtk::RestParticlesReady(this, "MGM Flood", request, inputVector, this->Passes, result))
-  {
-    return result;
-  }
   vtkUnstructuredGrid* mesh = vtkUnstructuredGrid::GetData(inputVector[0], 0);
   vtkPointSet* particleSet = vtkPointSet::GetData(inputVector[1], 0);
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
@@ -289,12 +255,12 @@ int vtkMGMFlood::RequestData(vtkInformation* request,
   const std::vector<double>& nodes = vertexNodes ? points : topology.Centroids;
   const std::size_t numberOfNodes = nodes.size() / 3;
   // a node cannot keep more particles than there are: K beyond that only pads with -1
-  const int K = static_cast<int>(
-    std::min<std::size_t>(static_cast<std::size_t>(this->MaximumNumberOfParticles), particles.Size()));
+  const int K = static_cast<int>(std::min<std::size_t>(
+    static_cast<std::size_t>(this->MaximumNumberOfParticles), particles.Size()));
   // ids and weights here and in the output arrays: 4 x 8 bytes per (node, particle)
   problem = mgm::CheckMemory(32.0 * static_cast<double>(numberOfNodes) * K,
-    "keeping " + std::to_string(K) + " particles for each of the " +
-      std::to_string(numberOfNodes) + " nodes",
+    "keeping " + std::to_string(K) + " particles for each of the " + std::to_string(numberOfNodes) +
+      " nodes",
     "lower MaximumNumberOfParticles");
   if (!problem.empty())
   {

@@ -40,13 +40,13 @@
 #define vtkMGMFlood_h
 
 #include "MGMFiltersModule.h" // for export macro
-#include "vtkUnstructuredGridAlgorithm.h"
+#include "vtkMGMStage.h"
 
-class MGMFILTERS_EXPORT vtkMGMFlood : public vtkUnstructuredGridAlgorithm
+class MGMFILTERS_EXPORT vtkMGMFlood : public vtkMGMStage
 {
 public:
   static vtkMGMFlood* New();
-  vtkTypeMacro(vtkMGMFlood, vtkUnstructuredGridAlgorithm);
+  vtkTypeMacro(vtkMGMFlood, vtkMGMStage);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   enum MetricType
@@ -141,19 +141,11 @@ public:
   vtkGetMacro(GraphTime, double);
   vtkGetMacro(FloodTime, double);
 
-  /// Connect the particles (port 1). Same as SetInputConnection(1, output).
-  void SetSourceConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
-
 protected:
-  /// vtkMGMExecutive: a failed request ends a multi-pass update.
-  vtkExecutive* CreateDefaultExecutive() override;
   vtkMGMFlood();
   ~vtkMGMFlood() override;
 
-  int FillInputPortInformation(int port, vtkInformation* info) override;
-  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
-  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int Execute(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int Metric = GEOMETRIC;
   int NodeDimension = 0;
@@ -169,7 +161,6 @@ protected:
   double FloodTime = 0.0;
 
 private:
-  int Passes = 0;
   vtkMGMFlood(const vtkMGMFlood&) = delete;
   void operator=(const vtkMGMFlood&) = delete;
 };

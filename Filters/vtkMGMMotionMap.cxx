@@ -3,9 +3,8 @@
 
 #include "MGMError.h"
 #include "MGMMotionFunction.h"
-#include "vtkMGMGaussianKernel.h"
 #include "MGMValidation.h"
-#include "vtkMGMExecutive.h"
+#include "vtkMGMGaussianKernel.h"
 #include "vtkMGMPipelineHelpers.h"
 
 #include "vtkCellData.h"
@@ -26,10 +25,6 @@
 
 vtkStandardNewMacro(vtkMGMMotionMap);
 
-vtkExecutive* vtkMGMMotionMap::CreateDefaultExecutive()
-{
-  return vtkMGMExecutive::New();
-}
 vtkCxxSetObjectMacro(vtkMGMMotionMap, Kernel, vtkMGMKernel);
 
 /// What depends on the rest shape only, kept while only time changes.
@@ -63,9 +58,9 @@ int IndexOf(const std::vector<double>& steps, double t)
 } // namespace
 
 vtkMGMMotionMap::vtkMGMMotionMap()
-  : Mapping(new Cache)
+  : vtkMGMStage("MGM Motion Map", TEMPORAL)
+  , Mapping(new Cache)
 {
-  this->SetNumberOfInputPorts(2);
   this->Kernel = vtkMGMGaussianKernel::New();
 }
 
@@ -79,22 +74,6 @@ vtkMTimeType vtkMGMMotionMap::GetMTime()
 {
   const vtkMTimeType own = this->Superclass::GetMTime();
   return this->Kernel ? std::max(own, this->Kernel->GetMTime()) : own;
-}
-
-int vtkMGMMotionMap::FillInputPortInformation(int port, vtkInformation* info)
-{
-  info->Set(
-    vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), port == 0 ? "vtkUnstructuredGrid" : "vtkPointSet");
-  return 1;
-}
-
-int vtkMGMMotionMap::RequestInformation(vtkInformation*,
-  vtkInformationVector** inputVector,
-  vtkInformationVector* outputVector)
-{
-  mgm::vtk::CopyTimeSteps(
-    inputVector[1]->GetInformationObject(0), outputVector->GetInformationObject(0));
-  return 1;
 }
 
 int vtkMGMMotionMap::RequestUpdateExtent(vtkInformation*,
@@ -131,7 +110,7 @@ int vtkMGMMotionMap::RequestUpdateExtent(vtkInformation*,
   return 1;
 }
 
-int vtkMGMMotionMap::RequestData(vtkInformation* request,
+int vtkMGMMotionMap::Execute(vtkInformation* request,
   vtkInformationVector** inputVector,
   vtkInformationVector* outputVector)
 {
@@ -139,16 +118,10 @@ int vtkMGMMotionMap::RequestData(vtkInformation* request,
   double step = 0.0;
   if (mgm::vtk::SnapToTimeStep(particlesInfo, this->RequestedStep, step))
   {
-    switch (mgm::vtk::CheckReceivedTime(request, particlesInfo, step, this->Passes))
+    int result = 0;
+    if (!this->InputsArrived(request, inputVector, step, false, result))
     {
-      case mgm::vtk::TimeCheck::AskAgain:
-        return 1;
-      case mgm::vtk::TimeCheck::Failed:
-        vtkErrorMacro("MGM Motion Map: the particles did not arrive at the requested time step "
-                      << step << ".");
-        return 0;
-      case mgm::vtk::TimeCheck::Ready:
-        break;
+      return result;
     }
   }
   vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0], 0);

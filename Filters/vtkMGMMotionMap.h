@@ -37,17 +37,17 @@
 #define vtkMGMMotionMap_h
 
 #include "MGMFiltersModule.h" // for export macro
-#include "vtkUnstructuredGridAlgorithm.h"
+#include "vtkMGMStage.h"
 
 #include <memory> // for std::unique_ptr
 
 class vtkMGMKernel;
 
-class MGMFILTERS_EXPORT vtkMGMMotionMap : public vtkUnstructuredGridAlgorithm
+class MGMFILTERS_EXPORT vtkMGMMotionMap : public vtkMGMStage
 {
 public:
   static vtkMGMMotionMap* New();
-  vtkTypeMacro(vtkMGMMotionMap, vtkUnstructuredGridAlgorithm);
+  vtkTypeMacro(vtkMGMMotionMap, vtkMGMStage);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   enum MethodType
@@ -135,19 +135,12 @@ public:
   void SetReferenceToPrevious() { this->SetReference(PREVIOUS); }
   ///@}
 
-  /// Connect the particles (port 1). Same as SetInputConnection(1, output).
-  void SetSourceConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
-
 protected:
-  /// vtkMGMExecutive: a failed request ends a multi-pass update.
-  vtkExecutive* CreateDefaultExecutive() override;
   vtkMGMMotionMap();
   ~vtkMGMMotionMap() override;
 
-  int FillInputPortInformation(int port, vtkInformation* info) override;
-  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int Execute(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int Method = MEAN;
   int Reference = INITIAL;
@@ -160,7 +153,6 @@ protected:
 private:
   struct Cache;
   std::unique_ptr<Cache> Mapping;
-  int Passes = 0;
   double RequestedStep = 0.0;
   vtkMGMMotionMap(const vtkMGMMotionMap&) = delete;
   void operator=(const vtkMGMMotionMap&) = delete;

@@ -4,7 +4,6 @@
 #include "MGMError.h"
 #include "MGMTearTimeline.h"
 #include "MGMValidation.h"
-#include "vtkMGMExecutive.h"
 #include "vtkMGMMeshTopology.h"
 #include "vtkMGMPipelineHelpers.h"
 #include "vtkMGMTearOutput.h"
@@ -28,11 +27,6 @@
 #include <cmath>
 
 vtkStandardNewMacro(vtkMGMTear);
-
-vtkExecutive* vtkMGMTear::CreateDefaultExecutive()
-{
-  return vtkMGMExecutive::New();
-}
 
 namespace
 {
@@ -67,36 +61,17 @@ struct vtkMGMTear::State
 };
 
 vtkMGMTear::vtkMGMTear()
-  : Torn(new State)
+  : vtkMGMStage("MGM Tear", TEMPORAL)
+  , Torn(new State)
 {
-  this->SetNumberOfInputPorts(2);
   this->SetNumberOfOutputPorts(2);
 }
 
 vtkMGMTear::~vtkMGMTear() = default;
 
-int vtkMGMTear::FillInputPortInformation(int port, vtkInformation* info)
-{
-  info->Set(
-    vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), port == 0 ? "vtkUnstructuredGrid" : "vtkPointSet");
-  return 1;
-}
-
 int vtkMGMTear::FillOutputPortInformation(int port, vtkInformation* info)
 {
   info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 0 ? "vtkUnstructuredGrid" : "vtkPolyData");
-  return 1;
-}
-
-int vtkMGMTear::RequestInformation(vtkInformation*,
-  vtkInformationVector** inputVector,
-  vtkInformationVector* outputVector)
-{
-  for (int port = 0; port < 2; ++port)
-  {
-    mgm::vtk::CopyTimeSteps(
-      inputVector[1]->GetInformationObject(0), outputVector->GetInformationObject(port));
-  }
   return 1;
 }
 
@@ -295,36 +270,21 @@ struct FrameInput
 };
 } // namespace
 
-int vtkMGMTear::RequestData(vtkInformation* request,
+int vtkMGMTear::Execute(vtkInformation* request,
   vtkInformationVector** inputVector,
   vtkInformationVector* outputVector)
 {
   State& state = *this->Torn;
   const bool temporal = !state.Steps.empty();
   const double step = temporal ? state.Steps[state.RequestedIndex] : 0.0;
-  if (temporal)
+  int result = 0;
+  if (temporal && !this->InputsArrived(request, inputVector, step, true, result))
   {
-    for (int port = 1; port >= 0; --port)
+    if (result == 0)
     {
-      vtkInformation* info = inputVector[port]->GetInformationObject(0);
-      if (port == 0 && !info->Has(vtkStreamingDemandDrivenPipeline::TIME_STEPS()))
-      {
-        continue; // a mesh that is not temporal: its data's time stamp says nothing
-      }
-      switch (mgm::vtk::CheckReceivedTime(request, info, step, this->Passes[port]))
-      {
-        case mgm::vtk::TimeCheck::AskAgain:
-          return 1;
-        case mgm::vtk::TimeCheck::Failed:
-          vtkErrorMacro("MGM Tear: the " << (port ? "particles" : "moved mesh")
-                                         << " did not arrive at the requested time step " << step
-                                         << ".");
-          state.Timeline.Forget();
-          return 0;
-        case mgm::vtk::TimeCheck::Ready:
-          break;
-      }
+      state.Timeline.Forget();
     }
+    return result;
   }
   vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0], 0);
   vtkPointSet* particleSet = vtkPointSet::GetData(inputVector[1], 0);

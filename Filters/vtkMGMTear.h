@@ -48,7 +48,7 @@
 #define vtkMGMTear_h
 
 #include "MGMFiltersModule.h" // for export macro
-#include "vtkUnstructuredGridAlgorithm.h"
+#include "vtkMGMStage.h"
 
 #include <memory> // for std::unique_ptr
 
@@ -57,11 +57,11 @@ namespace mgm
 struct TearParameters;
 }
 
-class MGMFILTERS_EXPORT vtkMGMTear : public vtkUnstructuredGridAlgorithm
+class MGMFILTERS_EXPORT vtkMGMTear : public vtkMGMStage
 {
 public:
   static vtkMGMTear* New();
-  vtkTypeMacro(vtkMGMTear, vtkUnstructuredGridAlgorithm);
+  vtkTypeMacro(vtkMGMTear, vtkMGMStage);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -105,20 +105,13 @@ public:
   vtkGetMacro(MaximumTearsPerStep, int);
   ///@}
 
-  /// Connect the particles (port 1). Same as SetInputConnection(1, output).
-  void SetSourceConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
-
 protected:
-  /// vtkMGMExecutive: a failed request ends a multi-pass update.
-  vtkExecutive* CreateDefaultExecutive() override;
   vtkMGMTear();
   ~vtkMGMTear() override;
 
-  int FillInputPortInformation(int port, vtkInformation* info) override;
   int FillOutputPortInformation(int port, vtkInformation* info) override;
-  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int Execute(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   bool ParticleEvents = true;
   bool EdgeEvents = false;
@@ -131,7 +124,6 @@ private:
   mgm::TearParameters Parameters() const;
   struct State;
   std::unique_ptr<State> Torn;
-  int Passes[2] = { 0, 0 }; ///< the passes of the current request, per input port
   vtkMGMTear(const vtkMGMTear&) = delete;
   void operator=(const vtkMGMTear&) = delete;
 };

@@ -45,6 +45,13 @@ target_link_libraries(TestMGMPipeline PRIVATE MGM::Filters VTK::CommonCore VTK::
 add_test(NAME vtk.TestMGMPipeline COMMAND TestMGMPipeline "${CMAKE_SOURCE_DIR}/Data/beam.vtu" "${CMAKE_CURRENT_BINARY_DIR}")
 set_tests_properties(vtk.TestMGMPipeline PROPERTIES LABELS vtk)
 
+# The stage contract from C++: a stage derived from vtkMGMStage outside the module.
+add_executable(TestMGMStage Cxx/TestMGMStage.cxx)
+target_link_libraries(TestMGMStage PRIVATE MGM::Filters VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel)
+target_include_directories(TestMGMStage PRIVATE "${CMAKE_SOURCE_DIR}/Filters/Core")
+add_test(NAME vtk.TestMGMStage COMMAND TestMGMStage)
+set_tests_properties(vtk.TestMGMStage PROPERTIES LABELS vtk)
+
 # Python through `import mgm` (pytest), one CTest per file so they run in parallel.
 file(GLOB mgm_python_tests RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}/Python" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_*.py")
 foreach (test_file IN LISTS mgm_python_tests)

@@ -1,0 +1,140 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "vtkMGMStage.h"
+
+#include "MGMError.h"
+#include "vtkMGMExecutive.h"
+#include "vtkMGMPipelineHelpers.h"
+
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkPointSet.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+
+#include <exception>
+#include <new>
+
+vtkMGMStage::vtkMGMStage(const char* stageName, TimeRole role, bool particlesOptional)
+  : StageName(stageName)
+  , Role(role)
+  , ParticlesOptional(particlesOptional)
+{
+  this->SetNumberOfInputPorts(2);
+}
+
+vtkMGMStage::~vtkMGMStage() = default;
+
+vtkExecutive* vtkMGMStage::CreateDefaultExecutive()
+{
+  return vtkMGMExecutive::New();
+}
+
+int vtkMGMStage::FillInputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(
+    vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), port == 0 ? "vtkUnstructuredGrid" : "vtkPointSet");
+  if (port == 1 && this->ParticlesOptional)
+  {
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
+  return 1;
+}
+
+int vtkMGMStage::RequestInformation(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
+{
+  if (this->Role == REST)
+  {
+    mgm::vtk::RemoveTimeSteps(outputVector);
+    return 1;
+  }
+  for (int port = 0; port < this->GetNumberOfOutputPorts(); ++port)
+  {
+    mgm::vtk::CopyTimeSteps(
+      inputVector[1]->GetInformationObject(0), outputVector->GetInformationObject(port));
+  }
+  return 1;
+}
+
+int vtkMGMStage::RequestUpdateExtent(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector*)
+{
+  mgm::vtk::RequestRestParticles(inputVector);
+  return 1;
+}
+
+bool vtkMGMStage::InputsArrived(vtkInformation* request,
+  vtkInformationVector** inputVector,
+  double step,
+  bool meshToo,
+  int& result)
+{
+  for (int port = 1; port >= (meshToo ? 0 : 1); --port)
+  {
+    vtkInformation* info = inputVector[port]->GetInformationObject(0);
+    if (port == 0 && !info->Has(vtkStreamingDemandDrivenPipeline::TIME_STEPS()))
+    {
+      continue; // a mesh that is not temporal: its data's time stamp says nothing
+    }
+    switch (mgm::vtk::CheckReceivedTime(request, info, step, this->Passes[port]))
+    {
+      case mgm::vtk::TimeCheck::AskAgain:
+        result = 1; // one more pass: another stage had the particles at its own time
+        return false;
+      case mgm::vtk::TimeCheck::Failed:
+        vtkErrorMacro(<< this->StageName << ": the " << (port ? "particles" : "moved mesh")
+                      << " did not arrive at the requested time step " << step << ".");
+        result = 0;
+        return false;
+      case mgm::vtk::TimeCheck::Ready:
+        break;
+    }
+  }
+  return true;
+}
+
+void vtkMGMStage::ReportError(const std::string& message)
+{
+  vtkErrorMacro(<< this->StageName << ": " << message);
+}
+
+int vtkMGMStage::RequestData(vtkInformation* request,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
+{
+  if (this->Role == REST)
+  {
+    int result = 0;
+    if (!mgm::vtk::RestParticlesReady(
+          this, this->StageName, request, inputVector, this->Passes[1], result))
+    {
+      return result;
+    }
+  }
+  try
+  {
+    return this->Execute(request, inputVector, outputVector);
+  }
+  catch (const mgm::Error& e)
+  {
+    this->ReportError(e.what());
+  }
+  catch (const std::bad_alloc&)
+  {
+    this->ReportError("out of memory; lower the sizes asked for (or raise MGM_MEMORY_LIMIT_MIB "
+                      "only if the machine has the memory).");
+  }
+  catch (const std::exception& e)
+  {
+    this->ReportError(std::string("unexpected failure: ") + e.what());
+  }
+  request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
+  return 0;
+}
+
+void vtkMGMStage::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "StageName: " << this->StageName << "\n";
+}

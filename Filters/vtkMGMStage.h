@@ -1,0 +1,96 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * @class   vtkMGMStage
+ * @brief   The base of the four MGM stages: two ports, the time rules, one error path.
+ *
+ * Flood, Filter, MotionMap and Tear take the mesh (or the previous stage's output,
+ * vtkUnstructuredGrid) on port 0 and the particles (any vtkPointSet, temporal or not) on
+ * port 1 (SetSourceConnection). What they share is written here once:
+ * - the executive (vtkMGMExecutive: a failed request ends a multi-pass update and leaves
+ *   empty outputs);
+ * - the time rules of the pipeline (paper 4: the mapping is computed at rest, the motion
+ *   at each time). A REST stage (Flood, Filter) reads the particles at their first time
+ *   step and its output carries no TIME_STEPS, so moving in time never re-executes it; a
+ *   TEMPORAL stage (MotionMap, Tear) reports the particles' time steps on its outputs and
+ *   chooses the step it asks for (RequestUpdateExtent);
+ * - the shared-source check: one particle source feeds a rest stage at its first step and a
+ *   temporal stage at time t through one output port, so a stage may receive the particles
+ *   of another stage's time; it then asks for one more pass (InputsArrived);
+ * - one error path: an exception from the stage's work (mgm::Error with its message, or
+ *   any std::exception such as std::bad_alloc) becomes an error message naming the stage
+ *   and an empty output; nothing leaves RequestData.
+ * A subclass implements Execute (and, when temporal, RequestUpdateExtent).
+ *
+ * @sa vtkMGMFlood vtkMGMFilter vtkMGMMotionMap vtkMGMTear vtkMGMExecutive
+ */
+#ifndef vtkMGMStage_h
+#define vtkMGMStage_h
+
+#include "MGMFiltersModule.h" // for export macro
+#include "vtkUnstructuredGridAlgorithm.h"
+
+#include <string> // for std::string
+
+class MGMFILTERS_EXPORT vtkMGMStage : public vtkUnstructuredGridAlgorithm
+{
+public:
+  vtkTypeMacro(vtkMGMStage, vtkUnstructuredGridAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// Connect the particles (port 1). Same as SetInputConnection(1, output).
+  void SetSourceConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
+
+  /// The stage's name in messages ("MGM Flood", ...).
+  const char* GetStageName() const { return this->StageName; }
+
+  enum TimeRole
+  {
+    REST,     ///< reads the particles at their first time step; its output has no time
+    TEMPORAL, ///< follows the particles' time steps
+  };
+
+protected:
+  vtkMGMStage(const char* stageName, TimeRole role, bool particlesOptional = false);
+  ~vtkMGMStage() override;
+
+  vtkExecutive* CreateDefaultExecutive() override;
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  /// REST: remove the time steps from the output; TEMPORAL: copy the particles' time steps
+  /// and range to every output port.
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// REST: ask the mesh for no time and the particles for their first time step.
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// REST: check that the particles arrived at their first step; then Execute, with every
+  /// exception turned into an error message and an empty output.
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) final;
+
+  /// The stage's work: 1 on success, 0 after reporting an error (or throw).
+  virtual int Execute(vtkInformation* request,
+    vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) = 0;
+
+  /**
+   * The shared-source check at time step `step` for the particles (port 1) and, when
+   * `meshToo` and the mesh is temporal, the moved mesh (port 0): true when the data are at
+   * that step; false when the caller must return `result` at once (1: one more pass was
+   * asked for; 0: still the wrong time, the error reported).
+   */
+  bool InputsArrived(vtkInformation* request,
+    vtkInformationVector** inputVector,
+    double step,
+    bool meshToo,
+    int& result);
+
+  /// Report `message` as this stage's error ("<StageName>: message").
+  void ReportError(const std::string& message);
+
+private:
+  const char* StageName;
+  TimeRole Role;
+  bool ParticlesOptional;
+  int Passes[2] = { 0, 0 }; ///< the passes of the current request, per input port
+  vtkMGMStage(const vtkMGMStage&) = delete;
+  void operator=(const vtkMGMStage&) = delete;
+};
+
+#endif
