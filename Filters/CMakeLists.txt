@@ -13,6 +13,7 @@ add_library(MGMCore STATIC
   Core/MGMNonPlanar.cxx
   Core/MGMSelection.cxx
   Core/MGMShapeMatching.cxx
+  Core/MGMStageRecord.cxx
   Core/MGMSurfaceRepair.cxx
   Core/MGMTear.cxx
   Core/MGMTearCut.cxx

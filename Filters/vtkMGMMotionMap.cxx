@@ -268,7 +268,7 @@ int vtkMGMMotionMap::Execute(vtkInformation* request,
   const mgm::Association nodeParticles{
     ids.data(), static_cast<std::size_t>(numberOfNodes), width
   };
-  mgm::vtk::MotionRecord record;
+  mgm::MotionRecord record;
   record.Parameters.Method = static_cast<mgm::MotionMethod>(this->Method);
   record.Parameters.Kernel = { static_cast<mgm::KernelType>(
                                  this->Kernel ? this->Kernel->GetFunction() : 0),

@@ -17,11 +17,11 @@
 #include "vtkPointSet.h"
 #include "vtkPoints.h"
 #include "vtkSetGet.h"
-#include "vtkTypeInt32Array.h"
-#include "vtkTypeInt64Array.h"
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
+#include "vtkTypeInt32Array.h"
+#include "vtkTypeInt64Array.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 
@@ -29,8 +29,8 @@
 
 #include <algorithm>
 #include <climits>
-#include <type_traits>
 #include <cmath>
+#include <type_traits>
 #include <unordered_set>
 
 namespace mgm
@@ -184,8 +184,8 @@ std::string ExtractParticles(vtkPointSet* input, const char* role, Particles& pa
   {
     const std::string name = std::string("the ") + ParticleIdArrayName + " array of " + what;
     auto* idArray = vtkDataArray::SafeDownCast(ids);
-    std::string problem = idArray ? CheckArrayShape(idArray, name, n, 1)
-                                  : name + " is not numeric; give integer ids.";
+    std::string problem =
+      idArray ? CheckArrayShape(idArray, name, n, 1) : name + " is not numeric; give integer ids.";
     if (problem.empty())
     {
       problem = ReadIds(idArray, name, particles.Ids);
@@ -279,19 +279,16 @@ void WriteRestParticles(const Particles& particles, vtkFieldData* fieldData)
 
 void WriteMotionRecord(const MotionRecord& record, vtkFieldData* fieldData)
 {
-  const MotionParameters& p = record.Parameters;
+  const auto numbers = EncodeMotionRecord(record);
   vtkNew<vtkDoubleArray> values;
   values->SetName(MotionParametersName);
-  for (double v : { static_cast<double>(p.Method),
-         static_cast<double>(p.Kernel.Type),
-         p.Kernel.Shape,
-         p.AffineTerm ? 1.0 : 0.0,
-         static_cast<double>(p.Mode),
-         p.Beta,
-         record.PreviousReference ? 1.0 : 0.0 })
+  values->SetNumberOfComponents(static_cast<int>(numbers.size()));
+  for (std::size_t k = 0; k < numbers.size(); ++k)
   {
-    values->InsertNextValue(v);
+    values->SetComponentName(static_cast<vtkIdType>(k), MotionRecordFields[k]);
   }
+  values->SetNumberOfTuples(1);
+  std::copy(numbers.begin(), numbers.end(), values->GetPointer(0));
   fieldData->AddArray(values);
   fieldData->RemoveArray(MotionWeightArrayName);
   if (!record.WeightArray.empty())
@@ -305,20 +302,18 @@ void WriteMotionRecord(const MotionRecord& record, vtkFieldData* fieldData)
 
 bool ReadMotionRecord(vtkFieldData* fieldData, MotionRecord& record)
 {
-  auto* values = vtkDoubleArray::SafeDownCast(fieldData->GetArray(MotionParametersName));
-  if (!values || values->GetNumberOfValues() != 7)
+  vtkDataArray* values = fieldData->GetArray(MotionParametersName);
+  if (!values)
   {
     return false;
   }
-  const double* v = values->GetPointer(0);
-  MotionParameters& p = record.Parameters;
-  p.Method = static_cast<MotionMethod>(static_cast<int>(v[0]));
-  p.Kernel.Type = static_cast<KernelType>(static_cast<int>(v[1]));
-  p.Kernel.Shape = v[2];
-  p.AffineTerm = v[3] != 0.0;
-  p.Mode = static_cast<ShapeMatchingMode>(static_cast<int>(v[4]));
-  p.Beta = v[5];
-  record.PreviousReference = v[6] != 0.0;
+  std::vector<double> numbers(static_cast<std::size_t>(values->GetNumberOfValues()));
+  for (vtkIdType k = 0; k < values->GetNumberOfValues(); ++k)
+  {
+    numbers[k] = values->GetComponent(
+      k / values->GetNumberOfComponents(), k % values->GetNumberOfComponents());
+  }
+  record = DecodeMotionRecord(numbers.data(), numbers.size());
   auto* name = vtkStringArray::SafeDownCast(fieldData->GetAbstractArray(MotionWeightArrayName));
   record.WeightArray = name && name->GetNumberOfValues() > 0 ? name->GetValue(0) : std::string();
   return true;

@@ -10,7 +10,7 @@
 #ifndef vtkMGMPipelineHelpers_h
 #define vtkMGMPipelineHelpers_h
 
-#include "MGMMotionFunction.h"
+#include "MGMStageRecord.h"
 #include "vtkType.h"
 
 #include <cstdint>
@@ -56,14 +56,9 @@ constexpr const char* TearEventsName = "MGM_TearEvents";
 constexpr const char* TearEventCellsName = "MGM_TearEventCells";
 constexpr const char* BrokenLinksName = "BrokenLinks";
 
-/// How vtkMGMMotionMap moved the mesh, recorded in its output's field data so that
-/// vtkMGMTear moves the points a tear changes with the same function.
-struct MotionRecord
-{
-  MotionParameters Parameters;
-  bool PreviousReference = false;
-  std::string WeightArray; ///< shape matching's omega array on the particles, or empty
-};
+/// How vtkMGMMotionMap moved the mesh (MGMStageRecord.h), in its output's field data so
+/// that vtkMGMTear moves the points a tear changes with the same function. Read returns
+/// false when the record is absent and throws mgm::Error when it is not valid.
 void WriteMotionRecord(const MotionRecord& record, vtkFieldData* fieldData);
 bool ReadMotionRecord(vtkFieldData* fieldData, MotionRecord& record);
 

@@ -47,7 +47,7 @@ struct vtkMGMTear::State
   int TargetIndex = 0, RequestedIndex = 0;
   mgm::vtk::Particles Rest;
   mgm::vtk::MeshTopology Topology;
-  mgm::vtk::MotionRecord Motion;
+  mgm::MotionRecord Motion;
   mgm::TearTimeline Timeline;
   mgm::vtk::TearOutput Output;
 
@@ -56,7 +56,7 @@ struct vtkMGMTear::State
     vtkDoubleArray* weights,
     vtkDoubleArray* displacement,
     const mgm::vtk::Particles& rest,
-    const mgm::vtk::MotionRecord& motion,
+    const mgm::MotionRecord& motion,
     const std::vector<double>& moved);
 };
 
@@ -304,7 +304,7 @@ int vtkMGMTear::Execute(vtkInformation* request,
   auto* displacement =
     vtkDoubleArray::SafeDownCast(input->GetPointData()->GetArray(mgm::vtk::DisplacementName));
   mgm::vtk::Particles rest;
-  mgm::vtk::MotionRecord motion;
+  mgm::MotionRecord motion;
   if (!association || !displacement || !mgm::vtk::ReadRestParticles(input->GetFieldData(), rest) ||
       !mgm::vtk::ReadMotionRecord(input->GetFieldData(), motion))
   {
@@ -415,7 +415,7 @@ void vtkMGMTear::State::Reset(vtkUnstructuredGrid* input,
   vtkDoubleArray* weights,
   vtkDoubleArray* displacement,
   const mgm::vtk::Particles& rest,
-  const mgm::vtk::MotionRecord& motion,
+  const mgm::MotionRecord& motion,
   const std::vector<double>& moved)
 {
   this->Rest = rest;

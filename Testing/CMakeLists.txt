@@ -26,6 +26,7 @@ add_executable(MGMCoreTests
   Cxx/TestMotionCSV.cxx
   Cxx/TestMotionMapping.cxx
   Cxx/TestSelection.cxx
+  Cxx/TestStageRecord.cxx
   Cxx/TestTear.cxx
   Cxx/TestTearTimeline.cxx
   Cxx/TestTetrahedralization.cxx

@@ -86,6 +86,8 @@ double Kernel::operator()(double r) const
       return 1.0 / std::sqrt(1.0 + s);
     case KernelType::ThinPlateSpline:
       return r > 0.0 ? r * r * std::log(r) : 0.0;
+    case KernelType::Custom:
+      return this->Function(r);
   }
   return 0.0;
 }
@@ -93,11 +95,16 @@ double Kernel::operator()(double r) const
 bool Kernel::Decreasing() const
 {
   return this->Type == KernelType::Gaussian || this->Type == KernelType::InverseQuadratic ||
-         this->Type == KernelType::InverseMultiquadric;
+         this->Type == KernelType::InverseMultiquadric ||
+         (this->Type == KernelType::Custom && this->CustomDecreasing);
 }
 
 const char* Kernel::Name() const
 {
+  if (this->Type == KernelType::Custom)
+  {
+    return this->CustomName.empty() ? "custom" : this->CustomName.c_str();
+  }
   static const char* names[] = { "gaussian",
     "shifted log",
     "multiquadric",

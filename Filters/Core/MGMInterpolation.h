@@ -13,6 +13,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -26,12 +27,19 @@ enum class KernelType
   InverseQuadratic,    ///< 1 / (1 + (e r)^2)
   InverseMultiquadric, ///< 1 / sqrt(1 + (e r)^2)
   ThinPlateSpline,     ///< r^2 log r (0 at r = 0); no shape parameter
+  Custom,              ///< Kernel::Function, given by the caller (another library's kernel)
 };
 
+/// phi(r) of eq. 4-7. Evaluated only where coefficients are built (at rest, or at the
+/// reference frame), never per frame: a custom function costs nothing in the animation.
 struct Kernel
 {
   KernelType Type = KernelType::Gaussian;
   double Shape = 1.0; ///< e, in 1 / length units
+  /// Custom: phi(r), the shape parameter already applied; thread-safe.
+  std::function<double(double)> Function;
+  bool CustomDecreasing = false; ///< Custom: whether phi decreases on R+
+  std::string CustomName;        ///< Custom: its name in messages
   double operator()(double r) const;
   /// Whether phi decreases from R+ to R+ (what the weighted mean of eq. 4 needs).
   bool Decreasing() const;
