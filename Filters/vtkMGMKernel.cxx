@@ -3,11 +3,28 @@
 
 #include "MGMInterpolation.h"
 
-double vtkMGMKernel::Evaluate(double r) const
+static_assert(vtkMGMKernel::CUSTOM == static_cast<int>(mgm::KernelType::Custom),
+  "CUSTOM is the core's custom kernel");
+
+double vtkMGMKernel::EvaluateFunction(double r) const
 {
-  const mgm::Kernel kernel{ static_cast<mgm::KernelType>(this->GetFunction()),
-    this->ShapeParameter };
+  const int function = this->GetFunction();
+  if (function == CUSTOM)
+  {
+    return 0.0; // a custom kernel overrides this
+  }
+  mgm::Kernel kernel;
+  kernel.Type = static_cast<mgm::KernelType>(function);
+  kernel.Shape = this->ShapeParameter;
   return kernel(r);
+}
+
+bool vtkMGMKernel::IsDecreasing() const
+{
+  const int function = this->GetFunction();
+  mgm::Kernel kernel;
+  kernel.Type = static_cast<mgm::KernelType>(function);
+  return function != CUSTOM && kernel.Decreasing();
 }
 
 void vtkMGMKernel::PrintSelf(ostream& os, vtkIndent indent)

@@ -8,6 +8,13 @@
  * The weighted mean needs a decreasing kernel (gaussian, inverse quadratic, inverse
  * multiquadric); RBFs take any of them.
  *
+ * Kernels are open: a subclass from another library or plugin overrides
+ * EvaluateFunction (and IsDecreasing when it decreases) and leaves GetFunction to return
+ * CUSTOM; every method that takes a kernel then uses it. The function is evaluated only
+ * where coefficients are built (at rest, or at the reference frame), from several threads
+ * at once: it must be thread-safe (const, no state changed). The motion map hands the
+ * kernel to the tear beside its output (vtkMGMMotionMap::KERNEL()).
+ *
  * @sa vtkMGMGaussianKernel vtkMGMShiftedLogKernel vtkMGMMultiquadricKernel
  * vtkMGMInverseQuadraticKernel vtkMGMInverseMultiquadricKernel vtkMGMThinPlateSplineKernel
  */
@@ -29,11 +36,23 @@ public:
   vtkGetMacro(ShapeParameter, double);
   ///@}
 
-  /// The function, for the core (an mgm::KernelType value).
-  virtual int GetFunction() const = 0;
+  /// GetFunction of a kernel that the core does not know (mgm::KernelType::Custom).
+  static constexpr int CUSTOM = 6;
 
-  /// phi(r) for this kernel and shape parameter (the core's own evaluation).
-  double Evaluate(double r) const;
+  /// The function, for the core: an mgm::KernelType value for the built-in kernels,
+  /// CUSTOM (default) for a kernel that overrides EvaluateFunction.
+  virtual int GetFunction() const { return CUSTOM; }
+
+  /// phi(r) for this kernel and shape parameter: the core's own evaluation for a built-in
+  /// kernel; a custom kernel overrides it (thread-safe).
+  virtual double EvaluateFunction(double r) const;
+
+  /// Whether phi decreases on [0, inf) (the weighted mean needs it). Built-in kernels
+  /// say it; a custom kernel that decreases overrides it. Default false.
+  virtual bool IsDecreasing() const;
+
+  /// Same as EvaluateFunction.
+  double Evaluate(double r) const { return this->EvaluateFunction(r); }
 
 protected:
   vtkMGMKernel() = default;

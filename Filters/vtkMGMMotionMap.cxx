@@ -12,6 +12,7 @@
 #include "vtkDoubleArray.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
+#include "vtkInformationObjectBaseKey.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -26,6 +27,7 @@
 vtkStandardNewMacro(vtkMGMMotionMap);
 
 vtkCxxSetObjectMacro(vtkMGMMotionMap, Kernel, vtkMGMKernel);
+vtkInformationKeyMacro(vtkMGMMotionMap, KERNEL, ObjectBase);
 
 /// What depends on the rest shape only, kept while only time changes.
 struct vtkMGMMotionMap::Cache
@@ -270,9 +272,7 @@ int vtkMGMMotionMap::Execute(vtkInformation* request,
   };
   mgm::MotionRecord record;
   record.Parameters.Method = static_cast<mgm::MotionMethod>(this->Method);
-  record.Parameters.Kernel = { static_cast<mgm::KernelType>(
-                                 this->Kernel ? this->Kernel->GetFunction() : 0),
-    this->Kernel ? this->Kernel->GetShapeParameter() : 1.0 };
+  record.Parameters.Kernel = mgm::vtk::CoreKernel(this->Kernel);
   record.Parameters.AffineTerm = this->PolynomialTerm;
   record.Parameters.Mode = static_cast<mgm::ShapeMatchingMode>(this->ShapeMatchingMode);
   record.Parameters.Beta = this->Beta;
@@ -396,6 +396,14 @@ int vtkMGMMotionMap::Execute(vtkInformation* request,
   output->SetPoints(moved);
   output->GetPointData()->AddArray(displacement);
   mgm::vtk::WriteMotionRecord(record, output->GetFieldData());
+  if (record.Parameters.Kernel.Type == mgm::KernelType::Custom)
+  {
+    output->GetInformation()->Set(KERNEL(), this->Kernel);
+  }
+  else
+  {
+    output->GetInformation()->Remove(KERNEL());
+  }
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
   {

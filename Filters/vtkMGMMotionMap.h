@@ -41,6 +41,7 @@
 
 #include <memory> // for std::unique_ptr
 
+class vtkInformationObjectBaseKey;
 class vtkMGMKernel;
 
 class MGMFILTERS_EXPORT vtkMGMMotionMap : public vtkMGMStage
@@ -89,6 +90,10 @@ public:
   void SetKernel(vtkMGMKernel* kernel);
   vtkGetObjectMacro(Kernel, vtkMGMKernel);
   ///@}
+
+  /// The kernel a custom-kernel mapping used, on the output data object's information,
+  /// for vtkMGMTear (the motion record in the field data names built-in kernels only).
+  static vtkInformationObjectBaseKey* KERNEL();
 
   ///@{
   /// RBF: add the affine term a_0 + a . x of eq. 7 (then affine motions are reproduced

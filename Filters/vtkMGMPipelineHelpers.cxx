@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "vtkMGMPipelineHelpers.h"
 
+#include "vtkMGMKernel.h"
+
 #include "vtkAlgorithm.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -275,6 +277,25 @@ void WriteRestParticles(const Particles& particles, vtkFieldData* fieldData)
   std::copy(particles.Ids.begin(), particles.Ids.end(), ids->GetPointer(0));
   fieldData->AddArray(points);
   fieldData->AddArray(ids);
+}
+
+Kernel CoreKernel(vtkMGMKernel* kernel)
+{
+  Kernel core;
+  if (!kernel)
+  {
+    return core;
+  }
+  core.Type = static_cast<KernelType>(kernel->GetFunction());
+  core.Shape = kernel->GetShapeParameter();
+  if (core.Type == KernelType::Custom)
+  {
+    vtkSmartPointer<vtkMGMKernel> keep(kernel);
+    core.Function = [keep](double r) { return keep->EvaluateFunction(r); };
+    core.CustomDecreasing = kernel->IsDecreasing();
+    core.CustomName = kernel->GetClassName();
+  }
+  return core;
 }
 
 void WriteMotionRecord(const MotionRecord& record, vtkFieldData* fieldData)

@@ -23,6 +23,7 @@ class vtkAlgorithm;
 class vtkDataArray;
 class vtkDoubleArray;
 class vtkIdTypeArray;
+class vtkMGMKernel;
 class vtkDataSet;
 class vtkFieldData;
 class vtkInformation;
@@ -61,6 +62,11 @@ constexpr const char* BrokenLinksName = "BrokenLinks";
 /// false when the record is absent and throws mgm::Error when it is not valid.
 void WriteMotionRecord(const MotionRecord& record, vtkFieldData* fieldData);
 bool ReadMotionRecord(vtkFieldData* fieldData, MotionRecord& record);
+
+/// The core's kernel for a vtkMGMKernel (null: the default gaussian): a built-in one by
+/// its type and shape; a custom one through its EvaluateFunction, the kernel kept alive
+/// by the returned function.
+Kernel CoreKernel(vtkMGMKernel* kernel);
 
 /// Particle positions and ids as raw arrays; ids are the `ParticleId` array or the index.
 struct Particles

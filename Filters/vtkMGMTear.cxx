@@ -4,7 +4,9 @@
 #include "MGMError.h"
 #include "MGMTearTimeline.h"
 #include "MGMValidation.h"
+#include "vtkMGMKernel.h"
 #include "vtkMGMMeshTopology.h"
+#include "vtkMGMMotionMap.h"
 #include "vtkMGMPipelineHelpers.h"
 #include "vtkMGMTearOutput.h"
 
@@ -312,6 +314,17 @@ int vtkMGMTear::Execute(vtkInformation* request,
                 mgm::vtk::ParticleIdsName + ", " + mgm::vtk::DisplacementName + " or the " +
                 mgm::vtk::MotionParametersName +
                 " field data): connect MGM Motion Map to port 0 and the particles to port 1.");
+  }
+  if (motion.Parameters.Kernel.Type == mgm::KernelType::Custom)
+  {
+    auto* kernel =
+      vtkMGMKernel::SafeDownCast(input->GetInformation()->Get(vtkMGMMotionMap::KERNEL()));
+    if (!kernel)
+    {
+      return fail("the motion map used a custom kernel, which did not come with its output "
+                  "(a file keeps only the built-in kernels): connect MGM Motion Map to port 0.");
+    }
+    motion.Parameters.Kernel = mgm::vtk::CoreKernel(kernel);
   }
   const vtkIdType numberOfPoints = input->GetNumberOfPoints();
   std::string problem = mgm::vtk::CheckArrayShape(

@@ -53,6 +53,12 @@ target_include_directories(TestMGMStage PRIVATE "${CMAKE_SOURCE_DIR}/Filters/Cor
 add_test(NAME vtk.TestMGMStage COMMAND TestMGMStage)
 set_tests_properties(vtk.TestMGMStage PROPERTIES LABELS vtk)
 
+# Kernels from outside the module, in every method that takes one, and through the tear.
+add_executable(TestCustomKernel Cxx/TestCustomKernel.cxx)
+target_link_libraries(TestCustomKernel PRIVATE MGM::Filters VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+add_test(NAME vtk.TestCustomKernel COMMAND TestCustomKernel "${CMAKE_SOURCE_DIR}/Data/beam.vtu")
+set_tests_properties(vtk.TestCustomKernel PROPERTIES LABELS vtk)
+
 # Python through `import mgm` (pytest), one CTest per file so they run in parallel.
 file(GLOB mgm_python_tests RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}/Python" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_*.py")
 foreach (test_file IN LISTS mgm_python_tests)
