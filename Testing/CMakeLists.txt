@@ -14,6 +14,7 @@ set(MGM_TEST_ENVIRONMENT
   "MGM_BUILD_DIR=${CMAKE_BINARY_DIR}"
   "MGM_RENDER_PYTHON=${MGM_RENDER_PYTHON}"
   "MGM_PLUGIN=$<TARGET_FILE:MGMPlugin>"
+  "MGM_KERNEL_PLUGIN=$<TARGET_FILE:MGMWendlandKernel>"
   ${MGM_PROCESS_ENVIRONMENT})
 
 # Core (no VTK): GoogleTest.
@@ -70,10 +71,25 @@ foreach (test_file IN LISTS mgm_python_tests)
 endforeach ()
 set_property(TEST python.test_images APPEND PROPERTY LABELS image)
 
+# A second ParaView plugin, as another library would write it: a kernel for MGM Motion
+# Map (installed only with the component mgm_testing).
+paraview_plugin_scan(
+  PLUGIN_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/WendlandKernel/paraview.plugin"
+  PROVIDES_PLUGINS mgm_test_plugins
+  ENABLE_BY_DEFAULT ON
+  HIDE_PLUGINS_FROM_CACHE ON)
+paraview_plugin_build(
+  PLUGINS ${mgm_test_plugins}
+  PLUGINS_COMPONENT mgm_testing
+  INSTALL_HEADERS OFF
+  LIBRARY_SUBDIRECTORY "paraview-plugins")
+
 # pvpython, with the plugin loaded from the build tree.
 find_program(MGM_PVPYTHON pvpython REQUIRED)
 add_test(NAME plugin.test_plugin COMMAND "${MGM_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/test_plugin.py")
 set_tests_properties(plugin.test_plugin PROPERTIES LABELS plugin TIMEOUT 300 ENVIRONMENT "${MGM_TEST_ENVIRONMENT}")
+add_test(NAME plugin.test_kernel_plugin COMMAND "${MGM_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/test_kernel_plugin.py")
+set_tests_properties(plugin.test_kernel_plugin PROPERTIES LABELS plugin TIMEOUT 300 ENVIRONMENT "${MGM_TEST_ENVIRONMENT}")
 
 # The examples run as a user runs them (the demo, shortened).
 add_test(NAME example.elephant_demo
