@@ -8,10 +8,10 @@ add_library(MGMCore STATIC
   Core/MGMInterpolation.cxx
   Core/MGMMassInteraction.cxx
   Core/MGMMassNetworks.cxx
-  Core/MGMMotionFunction.cxx
+  Core/MGMMotionMap.cxx
   Core/MGMMotionCSV.cxx
   Core/MGMNonPlanar.cxx
-  Core/MGMSelection.cxx
+  Core/MGMFilter.cxx
   Core/MGMShapeMatching.cxx
   Core/MGMStageRecord.cxx
   Core/MGMSurfaceRepair.cxx

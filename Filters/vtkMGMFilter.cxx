@@ -4,7 +4,7 @@
 #include "MGMGeometry.h"
 
 #include "MGMError.h"
-#include "MGMSelection.h"
+#include "MGMFilter.h"
 #include "vtkMGMPipelineHelpers.h"
 
 #include "vtkCellData.h"
@@ -218,20 +218,20 @@ int vtkMGMFilter::Execute(vtkInformation* request,
     vtkErrorMacro("MGM Filter: " << problem);
     return 0;
   }
-  mgm::SelectionInput selection;
+  mgm::FilterInput selection;
   selection.FloodIds = candidates.data();
   selection.FloodWeights = floodWeights->GetPointer(0);
   selection.NumberOfNodes = static_cast<std::size_t>(numberOfNodes);
   selection.FloodWidth = width;
   selection.Coefficients = coefficients.data();
   selection.NumberOfParticles = coefficients.size();
-  mgm::SelectionParameters parameters;
-  static const mgm::SelectionMode modes[] = { mgm::SelectionMode::Count,
-    mgm::SelectionMode::Count,
-    mgm::SelectionMode::Interval,
-    mgm::SelectionMode::AtLeast,
-    mgm::SelectionMode::NonPlanar,
-    mgm::SelectionMode::InsideVolume };
+  mgm::FilterParameters parameters;
+  static const mgm::FilterMode modes[] = { mgm::FilterMode::Count,
+    mgm::FilterMode::Count,
+    mgm::FilterMode::Interval,
+    mgm::FilterMode::AtLeast,
+    mgm::FilterMode::NonPlanar,
+    mgm::FilterMode::InsideVolume };
   parameters.Mode = modes[this->Mode];
   parameters.Count = this->Mode == NEAREST ? 1 : this->Count;
   parameters.Low = this->Interval[0];
@@ -254,7 +254,7 @@ int vtkMGMFilter::Execute(vtkInformation* request,
     parameters.AllowedOffsets = allowedOffsets.data();
     parameters.Allowed = allowed.data();
   }
-  const int count = mgm::SelectionWidth(selection, parameters);
+  const int count = mgm::FilterWidth(selection, parameters);
   vtkNew<vtkIdTypeArray> ids;
   ids->SetName(mgm::vtk::ParticleIdsName);
   ids->SetNumberOfComponents(count);

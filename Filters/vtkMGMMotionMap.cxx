@@ -2,7 +2,7 @@
 #include "vtkMGMMotionMap.h"
 
 #include "MGMError.h"
-#include "MGMMotionFunction.h"
+#include "MGMMotionMap.h"
 #include "MGMValidation.h"
 #include "vtkMGMGaussianKernel.h"
 #include "vtkMGMPipelineHelpers.h"

@@ -2,7 +2,7 @@
 #include "vtkMGMTearOutput.h"
 
 #include "MGMGeometry.h"
-#include "MGMSelection.h"
+#include "MGMFilter.h"
 #include "vtkMGMPipelineHelpers.h"
 
 #include "vtkCellArray.h"

@@ -9,7 +9,7 @@ if (NOT EXISTS "${MGM_RENDER_PYTHON}")
     "Run scripts/setup.sh (it creates the render venv) or set MGM_RENDER_PYTHON.")
 endif ()
 set(MGM_TEST_ENVIRONMENT
-  "PYTHONPATH=${MGM_BUILD_PYTHONPATH}:${CMAKE_SOURCE_DIR}/Testing/Python:${CMAKE_SOURCE_DIR}/Data"
+  "PYTHONPATH=${MGM_BUILD_PYTHONPATH}:${CMAKE_SOURCE_DIR}/Testing/Python:${CMAKE_SOURCE_DIR}/Testing/Support:${CMAKE_SOURCE_DIR}/Data"
   "MGM_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
   "MGM_BUILD_DIR=${CMAKE_BINARY_DIR}"
   "MGM_RENDER_PYTHON=${MGM_RENDER_PYTHON}"
@@ -20,23 +20,23 @@ set(MGM_TEST_ENVIRONMENT
 # Core (no VTK): GoogleTest.
 add_executable(MGMCoreTests
   Cxx/TestCellGraph.cxx
+  Cxx/TestFilter.cxx
+  Cxx/TestFuzzCorpus.cxx
   Cxx/TestGeometricFlood.cxx
-  Cxx/TestInterpolation.cxx
   Cxx/TestMassInteraction.cxx
   Cxx/TestMassNetworks.cxx
   Cxx/TestMotionCSV.cxx
-  Cxx/TestMotionMapping.cxx
-  Cxx/TestSelection.cxx
+  Cxx/TestMotionMap.cxx
+  Cxx/TestMotionMapMean.cxx
   Cxx/TestStageRecord.cxx
   Cxx/TestTear.cxx
   Cxx/TestTearTimeline.cxx
   Cxx/TestTetrahedralization.cxx
   Cxx/TestTopologicalFlood.cxx
-  Cxx/TestFuzzCorpus.cxx
   Cxx/TestUnsew.cxx
   Cxx/TestValidation.cxx)
 target_link_libraries(MGMCoreTests PRIVATE MGM::Core GTest::gtest_main OpenMP::OpenMP_CXX)
-target_include_directories(MGMCoreTests PRIVATE Fuzz)
+target_include_directories(MGMCoreTests PRIVATE Fuzz Support)
 target_compile_definitions(MGMCoreTests PRIVATE "MGM_FUZZ_CORPUS=\"${CMAKE_CURRENT_SOURCE_DIR}/Fuzz/corpus\"")
 include(GoogleTest)
 gtest_discover_tests(MGMCoreTests TEST_PREFIX "core." PROPERTIES LABELS core)
@@ -98,6 +98,7 @@ add_test(NAME example.elephant_demo
 set_tests_properties(example.elephant_demo PROPERTIES LABELS example ENVIRONMENT "${MGM_TEST_ENVIRONMENT}")
 
 # Benchmarks: executables that print figures and ratios (not tests). See README.
+# (their shared meshes are in Support/, as the tests' helpers)
 add_executable(MGMBenchmarkFlood Benchmark/MGMBenchmarkFlood.cxx)
 target_link_libraries(MGMBenchmarkFlood PRIVATE MGM::Core OpenMP::OpenMP_CXX)
 target_compile_definitions(MGMBenchmarkFlood PRIVATE
@@ -109,6 +110,9 @@ target_link_libraries(MGMBenchmarkTear PRIVATE MGM::Core OpenMP::OpenMP_CXX)
 add_executable(MGMBenchmarkMotionMap Benchmark/MGMBenchmarkMotionMap.cxx)
 target_link_libraries(MGMBenchmarkMotionMap PRIVATE MGM::Core OpenMP::OpenMP_CXX
   VTK::CommonCore VTK::CommonDataModel VTK::CommonTransforms VTK::FiltersPoints)
+foreach (benchmark IN ITEMS MGMBenchmarkFlood MGMBenchmarkMassInteraction MGMBenchmarkTear MGMBenchmarkMotionMap)
+  target_include_directories(${benchmark} PRIVATE Support)
+endforeach ()
 add_test(NAME example.pull_apart
   COMMAND "${MGM_PVPYTHON}" "${CMAKE_SOURCE_DIR}/Examples/ParaView/pull_apart.py" --out "${CMAKE_CURRENT_BINARY_DIR}/example-out")
 set_tests_properties(example.pull_apart PROPERTIES LABELS example ENVIRONMENT "${MGM_TEST_ENVIRONMENT}"

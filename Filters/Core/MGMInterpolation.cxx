@@ -4,7 +4,7 @@
 #include "MGMGeometry.h"
 
 #include "MGMError.h"
-#include "MGMSelection.h" // PickNonPlanar
+#include "MGMFilter.h" // PickNonPlanar
 
 #include <Eigen/Dense>
 

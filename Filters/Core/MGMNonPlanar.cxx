@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The "4 non-planar particles" rule of Table 1 (declared in MGMSelection.h), with CGAL's
+// The "4 non-planar particles" rule of Table 1 (declared in MGMFilter.h), with CGAL's
 // exact predicates: a degenerate (coplanar) quadruple is never taken for a valid one.
-#include "MGMSelection.h"
+#include "MGMFilter.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 

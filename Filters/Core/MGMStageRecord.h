@@ -14,7 +14,7 @@
 #ifndef MGMStageRecord_h
 #define MGMStageRecord_h
 
-#include "MGMMotionFunction.h"
+#include "MGMMotionMap.h"
 
 #include <array>
 #include <string>

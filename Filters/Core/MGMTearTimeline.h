@@ -23,7 +23,7 @@
 #ifndef MGMTearTimeline_h
 #define MGMTearTimeline_h
 
-#include "MGMMotionFunction.h"
+#include "MGMMotionMap.h"
 #include "MGMTear.h"
 
 #include <cstdint>

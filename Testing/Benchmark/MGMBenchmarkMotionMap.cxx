@@ -10,7 +10,7 @@
 #include "MGMBenchmarkMeshes.h"
 #include "MGMGeometricFlood.h"
 #include "MGMInterpolation.h"
-#include "MGMSelection.h"
+#include "MGMFilter.h"
 #include "MGMShapeMatching.h"
 
 #include "vtkDoubleArray.h"

@@ -7,7 +7,7 @@
 // build and topological flood, K = 1), the same run.
 // Usage: MGMBenchmarkTear [--quick]   (medians of 5 events; --quick: small meshes only)
 #include "MGMBenchmarkMeshes.h"
-#include "MGMMotionFunction.h"
+#include "MGMMotionMap.h"
 #include "MGMTear.h"
 #include "MGMTopologicalFlood.h"
 

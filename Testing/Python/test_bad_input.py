@@ -2,11 +2,10 @@
 """Bad input: a clear message (what, where, what to do), no crash, and the pipeline
 recovers once the input is fixed."""
 import numpy
-from conftest import Chain, Errors, inside_beam, particle_reader, points_of, rng, write_motion_csv
+from mgm_testing import Chain, Errors, inside_beam, particle_reader, points_of, producer, rng, write_motion_csv
 from vtkmodules.vtkCommonCore import vtkPoints
 from vtkmodules.vtkCommonDataModel import VTK_TRIANGLE, vtkPolyData, vtkUnstructuredGrid
 from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
-from vtkmodules.vtkCommonExecutionModel import vtkTrivialProducer
 
 import mgm
 
@@ -16,11 +15,6 @@ def good_motion(tmp_path, name="motion.csv"):
     rest = inside_beam(g, 5)
     return write_motion_csv(tmp_path / name, [0, 1], range(5), [rest, rest + 0.1])
 
-
-def producer(data):
-    p = vtkTrivialProducer()
-    p.SetOutput(data)
-    return p
 
 
 def failed_update(chain, *algorithms, time=1.0):

@@ -11,12 +11,11 @@ import textwrap
 
 import numpy
 import pytest
-from conftest import (Chain, Errors, Motion, inside_beam, particle_reader, point_array, points_of,
-                      read_mesh, rng, tear_of)
+from mgm_testing import (Chain, Errors, Motion, inside_beam, particle_reader, point_array, points_of, producer,
+                         read_mesh, rng, tear_of)
 from vtkmodules.util import numpy_support
 from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIdTypeArray, vtkPoints
 from vtkmodules.vtkCommonDataModel import VTK_TETRA, vtkPolyData, vtkUnstructuredGrid
-from vtkmodules.vtkCommonExecutionModel import vtkTrivialProducer
 from vtkmodules.vtkFiltersCore import vtkCleanPolyData
 from vtkmodules.vtkFiltersSources import vtkCubeSource
 
@@ -26,7 +25,7 @@ NAN, INF = float("nan"), float("inf")
 
 
 def isolated(body, seconds=60, memory_gib=4):
-    """Run `body` (Python, with conftest's names imported) in a child process; returns its
+    """Run `body` (Python, with mgm_testing's names imported) in a child process; returns its
     standard output and error. Fails if the child runs out of time, memory, or crashes.
     Under AddressSanitizer (the sanitize preset preloads it), whose shadow memory needs a
     large address space, the cap is on resident memory instead."""
@@ -39,7 +38,7 @@ def isolated(body, seconds=60, memory_gib=4):
         if not sanitized:
             cap = memory_gib << 30
             resource.setrlimit(resource.RLIMIT_AS, (cap, cap))
-    script = "from conftest import *\nfrom vtkmodules.util import numpy_support\nimport mgm, numpy\n" + textwrap.dedent(body)
+    script = "from mgm_testing import *\nfrom vtkmodules.util import numpy_support\nimport mgm, numpy\n" + textwrap.dedent(body)
     try:
         child = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True,
                                timeout=seconds, preexec_fn=limits, env=env)
@@ -48,11 +47,6 @@ def isolated(body, seconds=60, memory_gib=4):
     assert child.returncode == 0, "exit %d\n%s\n%s" % (child.returncode, child.stdout, child.stderr[-3000:])
     return child.stdout + child.stderr
 
-
-def producer(data):
-    p = vtkTrivialProducer()
-    p.SetOutput(data)
-    return p
 
 
 def particle_set(positions, ids=None, id_array=None):

@@ -4,7 +4,7 @@ comparison fails on a visibly different image."""
 import os
 
 import numpy
-from conftest import Chain, Motion, at, particle_reader, read_mesh, data_file, tear_of, write_motion_csv
+from mgm_testing import Chain, Motion, at, particle_reader, read_mesh, data_file, tear_of, write_motion_csv
 from vtkmodules.util import numpy_support
 from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter, vtkXMLUnstructuredGridWriter
 from mgm_images import BASELINES, assert_matches_baseline, compare, render

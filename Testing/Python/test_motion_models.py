@@ -4,7 +4,7 @@ import math
 
 import numpy
 import pytest
-from conftest import Chain, Errors, data_file, particle_reader, point_array, points_of, read_mesh
+from mgm_testing import Chain, Errors, data_file, particle_reader, point_array, points_of, read_mesh
 from vtkmodules.util import numpy_support
 from vtkmodules.vtkCommonDataModel import vtkCellLocator
 

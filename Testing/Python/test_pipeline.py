@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """The Flood -> Filter -> MotionMap chain through `import mgm`, against numpy references."""
 import numpy
-from conftest import (Chain, inside_beam, nearest, particle_reader, point_array, points_of, rng,
+from mgm_testing import (Chain, inside_beam, nearest, particle_reader, point_array, points_of, rng,
                       write_motion_csv)
 from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline as Pipeline
 

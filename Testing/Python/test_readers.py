@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Motion input: the CSV reader and ParaView's .pvd reader as temporal particle sources."""
 import numpy
-from conftest import Chain, inside_beam, nearest, particle_reader, point_array, points_of, rng, write_motion_csv
+from mgm_testing import Chain, inside_beam, nearest, particle_reader, point_array, points_of, rng, write_motion_csv
 from vtkmodules.vtkCommonCore import vtkIdTypeArray, vtkPoints
 from vtkmodules.vtkCommonDataModel import vtkPolyData
 from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter

@@ -15,7 +15,7 @@ import os
 
 import numpy
 import pytest
-from conftest import Errors, Motion, particle_reader, write_motion_csv
+from mgm_testing import Errors, Motion, particle_reader, write_motion_csv
 from meshes import mesh_of
 from vtkmodules.util import numpy_support
 from vtkmodules.vtkCommonDataModel import VTK_HEXAHEDRON, VTK_TETRA, VTK_WEDGE

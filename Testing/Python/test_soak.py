@@ -3,7 +3,7 @@
 Tetrahedralize, good and bad settings in turn: the resident memory stays flat (nothing
 leaks per execution, failed ones included)."""
 import numpy
-from conftest import Chain, Errors, Motion, inside_beam, read_mesh, rng, tear_of
+from mgm_testing import Chain, Errors, Motion, inside_beam, read_mesh, rng, tear_of
 from vtkmodules.vtkFiltersCore import vtkCleanPolyData
 from vtkmodules.vtkFiltersSources import vtkSphereSource
 

@@ -12,7 +12,7 @@ import sys
 
 import numpy
 import pytest
-from conftest import Chain, Errors, Motion, at, point_array, points_of, read_mesh, rng, tear_of
+from mgm_testing import Chain, Errors, Motion, at, point_array, points_of, producer, read_mesh, rng, tear_of
 from meshes import mesh_of
 from vtkmodules.util import numpy_support
 from vtkmodules.vtkCommonCore import vtkIdList
@@ -22,11 +22,6 @@ from vtkmodules.vtkFiltersCore import vtkAppendFilter, vtkConnectivityFilter
 
 import mgm
 
-
-def producer(grid):
-    p = vtkTrivialProducer()
-    p.SetOutput(grid)
-    return p
 
 
 def cell_faces(grid, c):
@@ -257,7 +252,7 @@ def test_three_thresholds_give_three_animations():
 
 
 def test_the_same_output_on_one_and_two_threads(tmp_path):
-    script = os.path.join(os.path.dirname(__file__), "tear_to_npz.py")
+    script = os.path.join(os.path.dirname(__file__), "..", "Support", "tear_to_npz.py")
     outputs = []
     for threads in ("1", "2"):
         out = tmp_path / ("tear_%s.npz" % threads)

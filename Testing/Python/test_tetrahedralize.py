@@ -2,7 +2,7 @@
 """vtkMGMTetrahedralize: the tetrahedra fill exactly the volume the surface encloses."""
 import numpy
 import pytest
-from conftest import Errors, read_mesh
+from mgm_testing import Errors, read_mesh
 from vtkmodules.vtkFiltersCore import vtkTriangleFilter
 from vtkmodules.vtkFiltersGeometry import vtkDataSetSurfaceFilter
 from vtkmodules.vtkFiltersSources import vtkSphereSource

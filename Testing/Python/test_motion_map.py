@@ -3,7 +3,7 @@
 the weighted-mean formula in numpy, kernels as objects, singular sets reported."""
 import numpy
 import pytest
-from conftest import Chain, Errors, inside_beam, particle_reader, point_array, points_of, rng, write_motion_csv
+from mgm_testing import Chain, Errors, inside_beam, particle_reader, point_array, points_of, rng, write_motion_csv
 from vtkmodules.util.misc import calldata_type
 from vtkmodules.util.vtkConstants import VTK_STRING
 

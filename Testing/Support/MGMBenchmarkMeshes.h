@@ -3,7 +3,7 @@
 #ifndef MGMBenchmarkMeshes_h
 #define MGMBenchmarkMeshes_h
 
-#include "../Cxx/MGMTestUtilities.h" // the tetrahedral box of the tests
+#include "MGMTestUtilities.h" // the tetrahedral box of the tests
 #include "MGMCellGraph.h"
 
 #include <algorithm>

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "MGMMotionFunction.h"
+#include "MGMMotionMap.h"
 
-#include "MGMSelection.h"
+#include "MGMFilter.h"
 
 #include <vector>
 

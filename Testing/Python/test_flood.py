@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""Geometrical mapping (paper 4.1): every metric, graph, root mode and filter mode of
-vtkMGMFlood / vtkMGMFilter against independent computations: a plain Dijkstra written
-here over adjacency read from VTK's own cell API, numpy distances, VTK's cell locator."""
+"""vtkMGMFlood (paper 4.1.1): every metric, graph and root mode against independent
+computations: a plain Dijkstra written here over adjacency read from VTK's own cell API,
+numpy distances, VTK's cell locator."""
 import heapq
 import os
 import subprocess
@@ -9,7 +9,7 @@ import sys
 
 import numpy
 import pytest
-from conftest import Errors, inside_beam, point_array, points_of, read_mesh, rng
+from mgm_testing import Errors, inside_beam, particle_set, point_array, points_of, producer, read_mesh, rng
 from meshes import cell_faces_neighbours, mesh_of, vertex_edges
 from vtkmodules.util import numpy_support
 from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkPoints
@@ -25,27 +25,6 @@ import mgm
 CELL_TYPES = {"tetra": VTK_TETRA, "hexahedron": VTK_HEXAHEDRON, "wedge": VTK_WEDGE, "pyramid": VTK_PYRAMID,
               "polyhedron": VTK_POLYHEDRON}
 
-
-def particle_set(positions, influence=None):
-    points = vtkPoints()
-    points.SetDataTypeToDouble()
-    for p in positions:
-        points.InsertNextPoint(*p)
-    poly = vtkPolyData()
-    poly.SetPoints(points)
-    if influence is not None:
-        array = vtkDoubleArray()
-        array.SetName("Influence")
-        for c in influence:
-            array.InsertNextValue(c)
-        poly.GetPointData().AddArray(array)
-    return poly
-
-
-def producer(data):
-    p = vtkTrivialProducer()
-    p.SetOutput(data)
-    return p
 
 
 def flood(mesh, particles, **settings):
@@ -222,135 +201,8 @@ def test_cutoff_and_the_weight_field_of_one_particle(beam):
     assert not errors.messages
 
 
-def selection(mesh, positions, k=8, metric="Geometric", influence=None, **settings):
-    f = mgm.vtkMGMFlood()
-    f.SetInputData(0, mesh)
-    particles = particle_set(positions, influence)
-    f.SetInputData(1, particles)
-    getattr(f, "SetMetricTo" + metric)()
-    f.SetMaximumNumberOfParticles(k)
-    s = mgm.vtkMGMFilter()
-    s.SetInputConnection(f.GetOutputPort())
-    s.SetInputData(1, particles)
-    for name, value in settings.items():
-        if value is None:
-            getattr(s, "Set" + name)()
-        elif isinstance(value, tuple):
-            getattr(s, "Set" + name)(*value)
-        else:
-            getattr(s, "Set" + name)(value)
-    s.Update()
-    return f, s
-
-
-def test_interval_and_at_least_with_influence():
-    grid = mesh_of(VTK_HEXAHEDRON)
-    g = rng(3500)
-    positions = g.uniform([0, 0, 0], [4, 2.4, 1.8], size=(12, 3))
-    influence = g.uniform(0.5, 2.0, size=12)
-    nodes = points_of(grid)
-    scaled = numpy.linalg.norm(nodes[:, None] - positions[None], axis=2) * influence
-    order = numpy.argsort(scaled, axis=1, kind="stable")
-    for mode, keep in (
-            ("Interval", lambda row, best: row - best <= 0.8),
-            ("AtLeast", lambda row, best: (row - best <= 0.8) | (numpy.arange(row.size) < 5))):
-        _, s = selection(grid, positions, k=12, influence=influence, **{"ModeTo" + mode: None},
-                         Interval=(0.0, 0.8), Count=5)
-        got = point_array(s.GetOutput(), "MGM_ParticleIds")
-        for v in range(len(nodes)):
-            row = scaled[v, order[v]]
-            expected = order[v][keep(row, row[0])]
-            kept = got[v][got[v] >= 0]
-            numpy.testing.assert_array_equal(kept, expected, err_msg="%s, node %d" % (mode, v))
-
-
-def test_non_planar_particles():
-    grid = mesh_of(VTK_HEXAHEDRON)
-    g = rng(3600)
-    flat = numpy.column_stack([g.uniform(0, 4, 8), g.uniform(0, 2.4, 8), numpy.full(8, 0.9)])  # coplanar
-    positions = numpy.vstack([flat, g.uniform([0, 0, 0], [4, 2.4, 1.8], size=(3, 3))])
-    _, s = selection(grid, positions, k=11, ModeToNonPlanar=None)
-    got = point_array(s.GetOutput(), "MGM_ParticleIds")
-    nodes = points_of(grid)
-    order = numpy.argsort(numpy.linalg.norm(nodes[:, None] - positions[None], axis=2), axis=1, kind="stable")
-    for v in range(len(nodes)):
-        picked = []  # the greedy rule, with numpy's floating-point determinants
-        for j in order[v]:
-            edges = [positions[i] - positions[picked[0]] for i in picked[1:]] + \
-                [positions[j] - positions[picked[0]]] if picked else []
-            if len(picked) == 0 or (len(picked) == 1 and numpy.any(edges[0] != 0)) or \
-                    (len(picked) == 2 and numpy.linalg.norm(numpy.cross(*edges)) > 1e-9) or \
-                    (len(picked) == 3 and abs(numpy.linalg.det(numpy.array(edges))) > 1e-9):
-                picked.append(j)
-            if len(picked) == 4:
-                break
-        assert sorted(got[v]) == sorted(picked), "node %d" % v
-        assert any(j >= 8 for j in got[v]), "four coplanar particles were kept"
-
-
-def test_inside_volume(beam):
-    mesh = beam.GetOutput()
-    g = rng(3700)
-    positions = inside_beam(g, 30)
-    _, s = selection(mesh, positions, k=30, ModeToInsideVolume=None)
-    got = point_array(s.GetOutput(), "MGM_ParticleIds")
-    locator = vtkCellLocator()
-    locator.SetDataSet(mesh)
-    locator.BuildLocator()
-    expected = [set() for _ in range(mesh.GetNumberOfPoints())]
-    for j, p in enumerate(positions):
-        cell = mesh.GetCell(locator.FindCell(list(p)))
-        for i in range(cell.GetNumberOfPoints()):
-            expected[cell.GetPointId(i)].add(j)
-    for v in range(mesh.GetNumberOfPoints()):
-        assert set(got[v][got[v] >= 0]) == expected[v], "vertex %d" % v
-
-
-def two_beams(beam):
-    moved = vtkTransform()
-    moved.Translate(0, 5, 0)
-    shifted = vtkTransformFilter()
-    shifted.SetTransform(moved)
-    shifted.SetInputConnection(beam.GetOutputPort())
-    both = vtkAppendFilter()
-    both.AddInputConnection(beam.GetOutputPort())
-    both.AddInputConnection(shifted.GetOutputPort())
-    both.Update()
-    return both.GetOutput()
-
-
-def test_unreached_nodes_in_a_component_without_particles(beam):
-    mesh = two_beams(beam)
-    positions = inside_beam(rng(3800), 3)  # all in the first beam
-    n = beam.GetOutput().GetNumberOfPoints()
-    for unreached in ("Static", "NearestParticle", "Error"):
-        f = mgm.vtkMGMFlood()
-        f.SetInputData(0, mesh)
-        f.SetInputData(1, particle_set(positions))
-        f.SetMetricToTopological()
-        s = mgm.vtkMGMFilter()
-        s.SetInputConnection(f.GetOutputPort())
-        getattr(s, "SetUnreachedTo" + unreached)()
-        errors = Errors(f, s)
-        warnings = []
-        f.AddObserver("WarningEvent", lambda *_: warnings.append(1))
-        s.Update()
-        assert warnings, "the flood did not warn about the unreached component"
-        if unreached == "Error":
-            assert "node(s) have no particle" in errors.text(), errors.text()
-            continue
-        ids = point_array(s.GetOutput(), "MGM_ParticleIds").reshape(mesh.GetNumberOfPoints(), -1)[:, 0]
-        assert (ids[:n] >= 0).all()
-        if unreached == "Static":
-            assert (ids[n:] == -1).all()
-        else:
-            far = points_of(mesh)[n:]
-            numpy.testing.assert_array_equal(
-                ids[n:], numpy.linalg.norm(far[:, None] - positions[None], axis=2).argmin(axis=1))
-
-
 def test_the_same_result_on_one_and_two_threads(tmp_path):
-    script = os.path.join(os.path.dirname(__file__), "flood_to_npz.py")
+    script = os.path.join(os.path.dirname(__file__), "..", "Support", "flood_to_npz.py")
     outputs = []
     for threads in ("1", "2"):
         out = tmp_path / ("flood_%s.npz" % threads)
@@ -362,18 +214,9 @@ def test_the_same_result_on_one_and_two_threads(tmp_path):
         numpy.testing.assert_array_equal(outputs[0][name], outputs[1][name], err_msg=name)
 
 
-def test_bad_input_messages(beam, tmp_path):
+def test_bad_flood_input(beam):
     mesh = beam.GetOutput()
     positions = inside_beam(rng(3900), 4)
-    # zero and negative coefficients
-    for bad in (0.0, -2.0):
-        _, s = selection(mesh, positions, influence=[1, 1, bad, 1])
-        assert s.GetOutput().GetNumberOfPoints() == 0
-    f, s = selection(mesh, positions, influence=[1, 1, 0.0, 1])
-    errors = Errors(s)
-    s.Modified()
-    s.Update()
-    assert "particle 2 has influence coefficient 0" in errors.text(), errors.text()
     # K = 0: a warning, and K = 1 is used
     f = mgm.vtkMGMFlood()
     warnings = []

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Filtering and clusters (paper 4.1.2) against references written here.
 #include "MGMError.h"
-#include "MGMSelection.h"
+#include "MGMFilter.h"
 #include "MGMTestUtilities.h"
 
 #include <gtest/gtest.h>
@@ -24,14 +24,14 @@ void SelectBest(const std::int64_t* floodIds,
   std::int64_t* ids,
   double* weights)
 {
-  mgm::SelectionInput input;
+  mgm::FilterInput input;
   input.FloodIds = floodIds;
   input.FloodWeights = floodWeights;
   input.NumberOfNodes = nodes;
   input.FloodWidth = width;
   input.Coefficients = coefficients;
   input.NumberOfParticles = particles;
-  mgm::SelectionParameters parameters;
+  mgm::FilterParameters parameters;
   parameters.Count = count;
   mgm::Select(input, parameters, ids, weights);
 }
@@ -67,7 +67,7 @@ Candidates RandomFlood(std::size_t nodes, int width, std::size_t particles, std:
 }
 } // namespace
 
-TEST(Selection, BestWithCoefficientsMatchesSorting)
+TEST(Filter, BestWithCoefficientsMatchesSorting)
 {
   std::mt19937 rng(mgm::test::Seed(31337));
   const int width = 6;
@@ -115,7 +115,7 @@ TEST(Selection, BestWithCoefficientsMatchesSorting)
   }
 }
 
-TEST(Selection, SameResultOnOneAndTwoThreads)
+TEST(Filter, SameResultOnOneAndTwoThreads)
 {
   std::mt19937 rng(mgm::test::Seed(99));
   const Candidates flood = RandomFlood(60000, 8, 50, rng);
@@ -131,7 +131,7 @@ TEST(Selection, SameResultOnOneAndTwoThreads)
   EXPECT_EQ(w1, w2);
 }
 
-TEST(Selection, RejectsBadCoefficientsAndCount)
+TEST(Filter, RejectsBadCoefficientsAndCount)
 {
   const std::vector<std::int64_t> floodIds{ 0, 1 };
   const std::vector<double> floodWeights{ 1.0, 2.0 };
@@ -164,7 +164,7 @@ TEST(Selection, RejectsBadCoefficientsAndCount)
     mgm::Error);
 }
 
-TEST(Selection, ClustersAreNodesWithTheSameParticleSet)
+TEST(Filter, ClustersAreNodesWithTheSameParticleSet)
 {
   std::mt19937 rng(mgm::test::Seed(2012));
   const int width = 3;
@@ -197,10 +197,10 @@ TEST(Selection, ClustersAreNodesWithTheSameParticleSet)
 
 namespace
 {
-mgm::SelectionInput OneNode(const std::vector<std::int64_t>& ids,
+mgm::FilterInput OneNode(const std::vector<std::int64_t>& ids,
   const std::vector<double>& weights)
 {
-  mgm::SelectionInput input;
+  mgm::FilterInput input;
   input.FloodIds = ids.data();
   input.FloodWeights = weights.data();
   input.NumberOfNodes = 1;
@@ -209,10 +209,10 @@ mgm::SelectionInput OneNode(const std::vector<std::int64_t>& ids,
   return input;
 }
 
-std::vector<std::int64_t> Kept(const mgm::SelectionInput& input,
-  const mgm::SelectionParameters& parameters)
+std::vector<std::int64_t> Kept(const mgm::FilterInput& input,
+  const mgm::FilterParameters& parameters)
 {
-  const int width = mgm::SelectionWidth(input, parameters);
+  const int width = mgm::FilterWidth(input, parameters);
   std::vector<std::int64_t> ids(width);
   std::vector<double> weights(width);
   mgm::Select(input, parameters, ids.data(), weights.data());
@@ -221,13 +221,13 @@ std::vector<std::int64_t> Kept(const mgm::SelectionInput& input,
 }
 } // namespace
 
-TEST(Selection, IntervalRelativeAbsoluteAndAtLeast)
+TEST(Filter, IntervalRelativeAbsoluteAndAtLeast)
 {
   const std::vector<std::int64_t> ids{ 4, 2, 7, 1, -1 };
   const std::vector<double> weights{ 1.0, 1.5, 2.2, 3.0, -1.0 };
   const auto input = OneNode(ids, weights);
-  mgm::SelectionParameters p;
-  p.Mode = mgm::SelectionMode::Interval;
+  mgm::FilterParameters p;
+  p.Mode = mgm::FilterMode::Interval;
   p.Low = 0.0;
   p.High = 0.6; // within 0.6 of the best (1.0)
   EXPECT_EQ(Kept(input, p), (std::vector<std::int64_t>{ 4, 2 }));
@@ -235,7 +235,7 @@ TEST(Selection, IntervalRelativeAbsoluteAndAtLeast)
   p.Low = 1.2;
   p.High = 2.5; // absolute weights in [1.2, 2.5]
   EXPECT_EQ(Kept(input, p), (std::vector<std::int64_t>{ 2, 7 }));
-  p.Mode = mgm::SelectionMode::AtLeast;
+  p.Mode = mgm::FilterMode::AtLeast;
   p.Relative = true;
   p.Low = 0.0;
   p.High = 0.0;
@@ -248,7 +248,7 @@ TEST(Selection, IntervalRelativeAbsoluteAndAtLeast)
   EXPECT_THROW(Kept(input, p), mgm::Error);
 }
 
-TEST(Selection, NonPlanarSkipsCoplanarCandidates)
+TEST(Filter, NonPlanarSkipsCoplanarCandidates)
 {
   // particles 0-3 lie in the plane z = 0, 4 is above it; 5 repeats 0; 6 is on the line 0-1
   const std::vector<double> rest{
@@ -258,8 +258,8 @@ TEST(Selection, NonPlanarSkipsCoplanarCandidates)
   const std::vector<double> weights{ 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7 };
   auto input = OneNode(ids, weights);
   input.NumberOfParticles = 7;
-  mgm::SelectionParameters p;
-  p.Mode = mgm::SelectionMode::NonPlanar;
+  mgm::FilterParameters p;
+  p.Mode = mgm::FilterMode::NonPlanar;
   p.RestParticles = rest.data();
   // 5 coincides with 0, 6 and 1 are collinear with 0 -> 0, 6, 2 ... 3 is coplanar -> 4
   EXPECT_EQ(Kept(input, p), (std::vector<std::int64_t>{ 0, 6, 2, 4 }));
@@ -268,14 +268,14 @@ TEST(Selection, NonPlanarSkipsCoplanarCandidates)
     << "4 coplanar points give 3";
 }
 
-TEST(Selection, InsideVolumeKeepsTheAllowedParticles)
+TEST(Filter, InsideVolumeKeepsTheAllowedParticles)
 {
   const std::vector<std::int64_t> ids{ 3, 8, 1, 5 };
   const std::vector<double> weights{ 0.1, 0.2, 0.3, 0.4 };
   auto input = OneNode(ids, weights);
   const std::vector<std::int64_t> offsets{ 0, 2 }, allowed{ 1, 5 };
-  mgm::SelectionParameters p;
-  p.Mode = mgm::SelectionMode::InsideVolume;
+  mgm::FilterParameters p;
+  p.Mode = mgm::FilterMode::InsideVolume;
   p.AllowedOffsets = offsets.data();
   p.Allowed = allowed.data();
   EXPECT_EQ(Kept(input, p), (std::vector<std::int64_t>{ 1, 5 }));

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 /**
- * @file MGMSelection.h
+ * @file MGMFilter.h
  * @brief Filtering of the weighted (node, particle) pairs, paper section 4.1.2.
  *
  * The weights of the flood are first multiplied by each particle's coefficient (the
@@ -8,8 +8,8 @@
  * kept, by one of the rules of Table 1. Clusters are the sets of nodes that keep the same
  * set of particles (section 5), which Shape-Matching and RBF compute once.
  */
-#ifndef MGMSelection_h
-#define MGMSelection_h
+#ifndef MGMFilter_h
+#define MGMFilter_h
 
 #include <cstddef>
 #include <cstdint>
@@ -18,7 +18,7 @@
 
 namespace mgm
 {
-enum class SelectionMode
+enum class FilterMode
 {
   Count,        ///< the Count best (Count = 1: the nearest, "one particle per vertex")
   Interval,     ///< the weights within [Low, High] (relative: weight - best weight)
@@ -27,7 +27,7 @@ enum class SelectionMode
   InsideVolume, ///< the particles inside the volumes around the node (Müller et al. 2005)
 };
 
-struct SelectionInput
+struct FilterInput
 {
   const std::int64_t* FloodIds = nullptr; ///< FloodWidth particle indices per node, -1 padded
   const double* FloodWeights = nullptr;   ///< aligned with FloodIds
@@ -37,9 +37,9 @@ struct SelectionInput
   std::size_t NumberOfParticles = 0;
 };
 
-struct SelectionParameters
+struct FilterParameters
 {
-  SelectionMode Mode = SelectionMode::Count;
+  FilterMode Mode = FilterMode::Count;
   int Count = 1;
   double Low = 0.0;
   double High = std::numeric_limits<double>::infinity();
@@ -50,16 +50,16 @@ struct SelectionParameters
 };
 
 /// Components per node of the selection's output: Count, 4 (NonPlanar) or FloodWidth.
-int SelectionWidth(const SelectionInput& input, const SelectionParameters& parameters);
+int FilterWidth(const FilterInput& input, const FilterParameters& parameters);
 
 /**
  * Keep, for each node, the particles the rule selects among its candidates, ascending by
- * scaled weight (ties: lower particle index), -1 padded to SelectionWidth. Throws
+ * scaled weight (ties: lower particle index), -1 padded to FilterWidth. Throws
  * mgm::Error on Count < 1, a coefficient <= 0 or not finite, Low > High, or a rule's
  * missing input.
  */
-void Select(const SelectionInput& input,
-  const SelectionParameters& parameters,
+void Select(const FilterInput& input,
+  const FilterParameters& parameters,
   std::int64_t* ids,
   double* weights);
 

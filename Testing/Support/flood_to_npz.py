@@ -4,7 +4,7 @@ elephant with the OMP_NUM_THREADS of the environment, save the arrays to an .npz
 import sys
 
 import numpy
-from conftest import data_file, particle_reader, point_array, read_mesh
+from mgm_testing import data_file, particle_reader, point_array, read_mesh
 
 import mgm
 

@@ -54,7 +54,7 @@ std::vector<double> Map(const Scene& s, Method method)
 }
 } // namespace
 
-TEST(MotionMapping, MeanIsTheMeanDisplacement)
+TEST(MotionMapMean, MeanIsTheMeanDisplacement)
 {
   std::mt19937 rng(mgm::test::Seed(3));
   const Scene s = RandomScene(rng);
@@ -83,7 +83,7 @@ TEST(MotionMapping, MeanIsTheMeanDisplacement)
   }
 }
 
-TEST(MotionMapping, TranslationFollowsTheFirstParticle)
+TEST(MotionMapMean, TranslationFollowsTheFirstParticle)
 {
   std::mt19937 rng(mgm::test::Seed(5));
   const Scene s = RandomScene(rng);
@@ -101,7 +101,7 @@ TEST(MotionMapping, TranslationFollowsTheFirstParticle)
   }
 }
 
-TEST(MotionMapping, RigidTranslationMovesTheMeshRigidly)
+TEST(MotionMapMean, RigidTranslationMovesTheMeshRigidly)
 {
   std::mt19937 rng(mgm::test::Seed(8));
   Scene s = RandomScene(rng);
@@ -129,7 +129,7 @@ TEST(MotionMapping, RigidTranslationMovesTheMeshRigidly)
   }
 }
 
-TEST(MotionMapping, SameResultOnOneAndTwoThreads)
+TEST(MotionMapMean, SameResultOnOneAndTwoThreads)
 {
   std::mt19937 rng(mgm::test::Seed(13));
   const Scene s = RandomScene(rng, 100000, 50);

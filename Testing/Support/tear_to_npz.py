@@ -4,7 +4,7 @@ built-in twist with the OMP_NUM_THREADS of the environment, save the output to a
 import sys
 
 import numpy
-from conftest import Chain, point_array, points_of, read_mesh
+from mgm_testing import Chain, point_array, points_of, read_mesh
 from vtkmodules.util import numpy_support
 
 import mgm

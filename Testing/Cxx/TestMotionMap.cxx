@@ -3,7 +3,7 @@
 // the weighted-mean formula, singular particle sets, thread counts.
 #include "MGMError.h"
 #include "MGMInterpolation.h"
-#include "MGMSelection.h"
+#include "MGMFilter.h"
 #include "MGMShapeMatching.h"
 #include "MGMTestUtilities.h"
 
@@ -133,7 +133,7 @@ const mgm::Kernel Gaussian{ mgm::KernelType::Gaussian, 1.5 };
 const mgm::Kernel ThinPlate{ mgm::KernelType::ThinPlateSpline, 1.0 };
 } // namespace
 
-TEST(MotionMethods, RigidMotionIsReproducedByEveryMethodThatCanRepresentIt)
+TEST(MotionMap, RigidMotionIsReproducedByEveryMethodThatCanRepresentIt)
 {
   std::mt19937 rng(mgm::test::Seed(4201));
   const Scene s = MakeScene(rng, 3000, 60, 10);
@@ -178,7 +178,7 @@ TEST(MotionMethods, RigidMotionIsReproducedByEveryMethodThatCanRepresentIt)
     MoveLinear(s, mgm::MeanMapping(s.Association(), false), shifted), shiftedNodes, 1e-12, "mean");
 }
 
-TEST(MotionMethods, AffineMotionIsReproducedByBarycentricAndAffineRBF)
+TEST(MotionMap, AffineMotionIsReproducedByBarycentricAndAffineRBF)
 {
   std::mt19937 rng(mgm::test::Seed(4202));
   const Scene s = MakeScene(rng, 2000, 50, 8);
@@ -205,7 +205,7 @@ TEST(MotionMethods, AffineMotionIsReproducedByBarycentricAndAffineRBF)
     "rbf with its affine term");
 }
 
-TEST(MotionMethods, RBFInterpolatesTheParticles)
+TEST(MotionMap, RBFInterpolatesTheParticles)
 {
   std::mt19937 rng(mgm::test::Seed(4203));
   Scene s = MakeScene(rng, 500, 30, 6);
@@ -226,7 +226,7 @@ TEST(MotionMethods, RBFInterpolatesTheParticles)
   }
 }
 
-TEST(MotionMethods, WeightedMeanIsTheFormula)
+TEST(MotionMap, WeightedMeanIsTheFormula)
 {
   std::mt19937 rng(mgm::test::Seed(4204));
   const Scene s = MakeScene(rng, 1000, 20, 5);
@@ -257,7 +257,7 @@ TEST(MotionMethods, WeightedMeanIsTheFormula)
     mgm::Error);
 }
 
-TEST(MotionMethods, SingularParticleSetsFallBackAndSaySo)
+TEST(MotionMap, SingularParticleSetsFallBackAndSaySo)
 {
   // four coplanar particles (z = 0), and a node above them
   const std::vector<double> particles{ 0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0 };
@@ -285,7 +285,7 @@ TEST(MotionMethods, SingularParticleSetsFallBackAndSaySo)
     << line.FallbackReason();
 }
 
-TEST(MotionMethods, SameResultOnOneAndTwoThreads)
+TEST(MotionMap, SameResultOnOneAndTwoThreads)
 {
   std::mt19937 rng(mgm::test::Seed(4205));
   const Scene s = MakeScene(rng, 60000, 200, 4);

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 /**
- * @file MGMMotionFunction.h
+ * @file MGMMotionMap.h
  * @brief The motion mapping of paper 4.2 as one object: built on a reference shape (nodes,
  * their particles), applied to the particles of any frame.
  *
@@ -9,8 +9,8 @@
  * built for any subset of the nodes: vtkMGMMotionMap builds it for the whole mesh,
  * vtkMGMTear for the points whose particles a tear changed, with the same parameters.
  */
-#ifndef MGMMotionFunction_h
-#define MGMMotionFunction_h
+#ifndef MGMMotionMap_h
+#define MGMMotionMap_h
 
 #include "MGMInterpolation.h"
 #include "MGMShapeMatching.h"

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "MGMSelection.h"
+#include "MGMFilter.h"
 
 #include "MGMError.h"
 
@@ -13,25 +13,25 @@ namespace mgm
 {
 namespace
 {
-void CheckParameters(const SelectionInput& input, const SelectionParameters& parameters)
+void CheckParameters(const FilterInput& input, const FilterParameters& parameters)
 {
-  const SelectionMode mode = parameters.Mode;
-  if ((mode == SelectionMode::Count || mode == SelectionMode::AtLeast) && parameters.Count < 1)
+  const FilterMode mode = parameters.Mode;
+  if ((mode == FilterMode::Count || mode == FilterMode::AtLeast) && parameters.Count < 1)
   {
     throw Error("Count is " + std::to_string(parameters.Count) +
                 ": each node must keep at least one particle; set it to 1 or more.");
   }
-  if ((mode == SelectionMode::Interval || mode == SelectionMode::AtLeast) &&
+  if ((mode == FilterMode::Interval || mode == FilterMode::AtLeast) &&
       !(parameters.Low <= parameters.High))
   {
     throw Error("the interval [" + std::to_string(parameters.Low) + ", " +
                 std::to_string(parameters.High) + "] is empty; give Low <= High.");
   }
-  if (mode == SelectionMode::NonPlanar && !parameters.RestParticles)
+  if (mode == FilterMode::NonPlanar && !parameters.RestParticles)
   {
     throw Error("internal: NonPlanar needs the particles' rest positions");
   }
-  if (mode == SelectionMode::InsideVolume && (!parameters.AllowedOffsets || !parameters.Allowed))
+  if (mode == FilterMode::InsideVolume && (!parameters.AllowedOffsets || !parameters.Allowed))
   {
     throw Error("internal: InsideVolume needs the particles inside each node's volumes");
   }
@@ -50,27 +50,27 @@ void CheckParameters(const SelectionInput& input, const SelectionParameters& par
 }
 } // namespace
 
-int SelectionWidth(const SelectionInput& input, const SelectionParameters& parameters)
+int FilterWidth(const FilterInput& input, const FilterParameters& parameters)
 {
   switch (parameters.Mode)
   {
-    case SelectionMode::Count:
+    case FilterMode::Count:
       return parameters.Count;
-    case SelectionMode::NonPlanar:
+    case FilterMode::NonPlanar:
       return 4;
     default:
       return std::max(
-        input.FloodWidth, parameters.Mode == SelectionMode::AtLeast ? parameters.Count : 0);
+        input.FloodWidth, parameters.Mode == FilterMode::AtLeast ? parameters.Count : 0);
   }
 }
 
-void Select(const SelectionInput& input,
-  const SelectionParameters& parameters,
+void Select(const FilterInput& input,
+  const FilterParameters& parameters,
   std::int64_t* ids,
   double* weights)
 {
   CheckParameters(input, parameters);
-  const int width = SelectionWidth(input, parameters);
+  const int width = FilterWidth(input, parameters);
   const std::int64_t n = static_cast<std::int64_t>(input.NumberOfNodes);
 #pragma omp parallel if (n > mgm::ParallelThreshold)
   {
@@ -93,12 +93,12 @@ void Select(const SelectionInput& input,
       kept.clear();
       switch (parameters.Mode)
       {
-        case SelectionMode::Count:
+        case FilterMode::Count:
           kept.assign(candidates.begin(),
             candidates.begin() + std::min<std::size_t>(candidates.size(), parameters.Count));
           break;
-        case SelectionMode::Interval:
-        case SelectionMode::AtLeast:
+        case FilterMode::Interval:
+        case FilterMode::AtLeast:
         {
           const double offset =
             parameters.Relative && !candidates.empty() ? candidates[0].first : 0.0;
@@ -106,7 +106,7 @@ void Select(const SelectionInput& input,
           {
             const double w = candidates[k].first - offset;
             const bool inside = w >= parameters.Low && w <= parameters.High;
-            const bool needed = parameters.Mode == SelectionMode::AtLeast &&
+            const bool needed = parameters.Mode == FilterMode::AtLeast &&
                                 k < static_cast<std::size_t>(parameters.Count);
             if (inside || needed)
             {
@@ -115,7 +115,7 @@ void Select(const SelectionInput& input,
           }
           break;
         }
-        case SelectionMode::NonPlanar:
+        case FilterMode::NonPlanar:
         {
           order.clear();
           for (const auto& c : candidates)
@@ -133,7 +133,7 @@ void Select(const SelectionInput& input,
           }
           break;
         }
-        case SelectionMode::InsideVolume:
+        case FilterMode::InsideVolume:
         {
           const std::int64_t* begin = parameters.Allowed + parameters.AllowedOffsets[node];
           const std::int64_t* end = parameters.Allowed + parameters.AllowedOffsets[node + 1];

@@ -6,7 +6,7 @@ import os
 import shutil
 import subprocess
 
-from conftest import SOURCE_DIR
+from mgm_testing import SOURCE_DIR
 
 RENDERER = os.path.join(SOURCE_DIR, "Testing", "Render", "mgm_render.py")
 BASELINES = os.path.join(SOURCE_DIR, "Testing", "Baseline")
