@@ -1,5 +1,13 @@
 paraview_add_plugin(MGMPlugin
   VERSION "${PROJECT_VERSION}"
   MODULES MGM::Filters
-  SERVER_MANAGER_XML MGM.xml
+  SERVER_MANAGER_XML
+    MGMKernels.xml
+    MGMFlood.xml
+    MGMFilter.xml
+    MGMMotionMap.xml
+    MGMTear.xml
+    MGMTetrahedralize.xml
+    MGMMassInteraction.xml
+    MGMParticleReader.xml
   XML_DOCUMENTATION OFF)
