@@ -112,6 +112,196 @@ int vtkMGMMotionMap::RequestUpdateExtent(vtkInformation*,
   return 1;
 }
 
+/// What one execution reads from its inputs, checked once.
+struct vtkMGMMotionMap::Inputs
+{
+  vtkIdTypeArray* Association = nullptr;
+  mgm::vtk::Particles Rest;
+  mgm::vtk::ParticleFrame Frame;
+  std::vector<std::int64_t> Ids; ///< rest particle indices, Width per node
+  int Width = 0;
+  std::vector<double> RestNodes;
+  std::vector<double> Omega; ///< empty: 1 for every particle
+};
+
+namespace
+{
+std::string AtStep(double step)
+{
+  return "at time step " + mgm::Number(step) + ", ";
+}
+} // namespace
+
+void vtkMGMMotionMap::ReadInputs(vtkUnstructuredGrid* input,
+  vtkPointSet* particleSet,
+  double step,
+  Inputs& in) const
+{
+  vtkPointData* pd = input->GetPointData();
+  in.Association = vtkIdTypeArray::SafeDownCast(pd->GetArray(mgm::vtk::ParticleIdsName));
+  if (!in.Association)
+  {
+    in.Association = vtkIdTypeArray::SafeDownCast(pd->GetArray(mgm::vtk::FloodIdsName));
+  }
+  if (!in.Association && input->GetCellData()->GetArray(mgm::vtk::FloodIdsName))
+  {
+    throw mgm::Error("the mapping is on volumes (the flood's NodeDimension is 3); the motion "
+                     "map moves vertices: flood with NodeDimension 0 (vertices).");
+  }
+  if (!in.Association || !mgm::vtk::ReadRestParticles(input->GetFieldData(), in.Rest))
+  {
+    throw mgm::Error(std::string("the input has no ") + mgm::vtk::ParticleIdsName + " (or " +
+                     mgm::vtk::FloodIdsName +
+                     ") array and rest particles: connect the output of MGM Filter (or MGM "
+                     "Flood) to port 0.");
+  }
+  const mgm::vtk::Particles& rest = in.Rest;
+  std::string problem = mgm::vtk::ExtractFrame(particleSet, rest, in.Frame);
+  if (!problem.empty())
+  {
+    throw mgm::Error(AtStep(step) + problem);
+  }
+  if (!in.Frame.Matched)
+  {
+    throw mgm::Error(AtStep(step) + "the particles have no ParticleId array and their number " +
+                     "changed from " + std::to_string(rest.Size()) + " at rest to " +
+                     std::to_string(in.Frame.Current.Size()) +
+                     "; add a ParticleId point array to the motion so particles can be matched "
+                     "across frames.");
+  }
+  in.Width = in.Association->GetNumberOfComponents();
+  problem =
+    mgm::vtk::AssociationIndices(in.Association, nullptr, input->GetNumberOfPoints(), rest, in.Ids);
+  if (!problem.empty())
+  {
+    throw mgm::Error(problem);
+  }
+  for (const std::int64_t id : in.Ids)
+  {
+    if (id >= 0 && !in.Frame.Present[id])
+    {
+      throw mgm::Error(AtStep(step) + "particle " + std::to_string(rest.Ids[id]) +
+                       " drives mesh vertices but is missing from this frame; the motion must "
+                       "give every particle at every time step.");
+    }
+  }
+  problem = mgm::vtk::ExtractPoints(input, in.RestNodes);
+  if (!problem.empty())
+  {
+    throw mgm::Error(problem);
+  }
+  // eq. 1's omega: a particle array, else 1 for every particle
+  const char* omegaName = this->Method == SHAPE_MATCHING && this->ShapeMatchingWeightArrayName &&
+                              *this->ShapeMatchingWeightArrayName
+                            ? this->ShapeMatchingWeightArrayName
+                            : nullptr;
+  if (omegaName)
+  {
+    vtkDataArray* omega = particleSet->GetPointData()->GetArray(omegaName);
+    if (!omega)
+    {
+      throw mgm::Error(std::string("the particles have no point array named '") + omegaName +
+                       "' (ShapeMatchingWeightArrayName); name one of their arrays, or leave it "
+                       "empty for omega = 1.");
+    }
+    problem = mgm::vtk::ReadOmega(omega, omegaName, in.Frame, rest.Size(), in.Omega);
+    if (!problem.empty())
+    {
+      throw mgm::Error(problem);
+    }
+  }
+}
+
+bool vtkMGMMotionMap::MoveNodes(vtkInformation* request,
+  vtkUnstructuredGrid* input,
+  const Inputs& in,
+  const mgm::MotionParameters& parameters,
+  double* movedNodes)
+{
+  // The mapping of a reference shape (paper 4.2): the rest shape, built once; or, with
+  // the previous-frame reference, the frame before, every frame.
+  const auto numberOfNodes = static_cast<std::size_t>(input->GetNumberOfPoints());
+  const mgm::Association nodeParticles{ in.Ids.data(), numberOfNodes, in.Width };
+  const double* omega = in.Omega.empty() ? nullptr : in.Omega.data();
+  const double* aligned = in.Frame.Aligned.data();
+  auto warn = [&](const mgm::MotionFunction& mapping)
+  {
+    if (mapping.Fallbacks() > 0)
+    {
+      vtkWarningMacro("MGM Motion Map: " << mapping.Fallbacks()
+                                         << " vertices or clusters use the fallback; the first: "
+                                         << mapping.FallbackReason() << ".");
+    }
+  };
+  Cache& cache = *this->Mapping;
+  const bool previous =
+    this->Reference == PREVIOUS && !cache.Steps.empty() && cache.TargetIndex > 0;
+  if (!previous)
+  {
+    if (cache.Input != input || cache.InputTime < input->GetMTime() ||
+        cache.ParameterTime < this->GetMTime())
+    {
+      cache.Input = nullptr;
+      cache.Rest.Build(parameters,
+        nodeParticles,
+        in.RestNodes.data(),
+        in.Rest.Points.data(),
+        in.Rest.Size(),
+        omega);
+      warn(cache.Rest);
+      cache.Input = input;
+      cache.InputTime = input->GetMTime();
+      cache.ParameterTime = this->GetMTime();
+    }
+    cache.Rest.Apply(
+      in.RestNodes.data(), numberOfNodes, in.Rest.Points.data(), aligned, movedNodes);
+    return true;
+  }
+  // eq. 2: x^{t+1} = x^t + D(x^t), D from the particles' displacement between t and t+1
+  const bool valid = cache.PreviousIndex >= 0 && cache.PreviousIndex <= cache.TargetIndex &&
+                     cache.PreviousInput == input && cache.PreviousInputTime >= input->GetMTime() &&
+                     cache.PreviousParameterTime >= this->GetMTime();
+  if (!valid)
+  {
+    cache.PreviousIndex = 0;
+    cache.PreviousNodes = in.RestNodes;
+    cache.PreviousParticles = in.Rest.Points;
+    cache.PreviousInput = input;
+    cache.PreviousInputTime = input->GetMTime();
+    cache.PreviousParameterTime = this->GetMTime();
+  }
+  if (cache.RequestedIndex == cache.PreviousIndex + 1)
+  {
+    mgm::MotionFunction step;
+    step.Build(parameters,
+      nodeParticles,
+      cache.PreviousNodes.data(),
+      cache.PreviousParticles.data(),
+      in.Rest.Size(),
+      omega);
+    if (cache.PreviousIndex == 0)
+    {
+      warn(step);
+    }
+    step.Apply(cache.PreviousNodes.data(),
+      numberOfNodes,
+      cache.PreviousParticles.data(),
+      aligned,
+      movedNodes);
+    cache.PreviousNodes.assign(movedNodes, movedNodes + 3 * numberOfNodes);
+    cache.PreviousParticles = in.Frame.Aligned;
+    cache.PreviousIndex = cache.RequestedIndex;
+  }
+  if (cache.PreviousIndex < cache.TargetIndex)
+  {
+    request->Set(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING(), 1);
+    return false; // the next step, on the next pass
+  }
+  request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
+  std::copy(cache.PreviousNodes.begin(), cache.PreviousNodes.end(), movedNodes);
+  return true;
+}
+
 int vtkMGMMotionMap::Execute(vtkInformation* request,
   vtkInformationVector** inputVector,
   vtkInformationVector* outputVector)
@@ -129,28 +319,6 @@ int vtkMGMMotionMap::Execute(vtkInformation* request,
   vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0], 0);
   vtkPointSet* particleSet = vtkPointSet::GetData(inputVector[1], 0);
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
-
-  vtkPointData* pd = input->GetPointData();
-  auto* association = vtkIdTypeArray::SafeDownCast(pd->GetArray(mgm::vtk::ParticleIdsName));
-  if (!association)
-  {
-    association = vtkIdTypeArray::SafeDownCast(pd->GetArray(mgm::vtk::FloodIdsName));
-  }
-  mgm::vtk::Particles rest;
-  if (!association && input->GetCellData()->GetArray(mgm::vtk::FloodIdsName))
-  {
-    vtkErrorMacro("MGM Motion Map: the mapping is on volumes (the flood's NodeDimension is 3); the "
-                  "motion map moves vertices: flood with NodeDimension 0 (vertices).");
-    return 0;
-  }
-  if (!association || !mgm::vtk::ReadRestParticles(input->GetFieldData(), rest))
-  {
-    vtkErrorMacro("MGM Motion Map: the input has no "
-                  << mgm::vtk::ParticleIdsName << " (or " << mgm::vtk::FloodIdsName
-                  << ") array and rest particles: connect the output of MGM Filter "
-                     "(or MGM Flood) to port 0.");
-    return 0;
-  }
   std::string problem = mgm::vtk::CheckRequestedTime(outputVector->GetInformationObject(0));
   if (problem.empty())
   {
@@ -159,117 +327,11 @@ int vtkMGMMotionMap::Execute(vtkInformation* request,
   }
   if (!problem.empty())
   {
-    vtkErrorMacro("MGM Motion Map: " << problem);
-    return 0;
+    throw mgm::Error(problem);
   }
-  mgm::vtk::Particles current;
-  problem = mgm::vtk::ExtractParticles(particleSet, "particles", current);
-  if (!problem.empty())
-  {
-    vtkErrorMacro("MGM Motion Map at time step " << step << ": " << problem);
-    return 0;
-  }
+  Inputs in;
+  this->ReadInputs(input, particleSet, step, in);
 
-  // Current positions in rest order: by ParticleId when the frame has it, else by index.
-  std::vector<std::int64_t> restIndexOf; // of each current particle
-  if (!mgm::vtk::MatchToRest(rest, current, restIndexOf))
-  {
-    vtkErrorMacro(
-      "MGM Motion Map at time step "
-      << step << ": the particles have no ParticleId array and their number changed from "
-      << rest.Size() << " at rest to " << current.Size()
-      << "; add a ParticleId point array to the motion so particles can be matched across frames.");
-    return 0;
-  }
-  std::vector<double> aligned(rest.Points);
-  std::vector<char> present(rest.Size(), 0);
-  for (std::size_t i = 0; i < current.Size(); ++i)
-  {
-    if (restIndexOf[i] >= 0)
-    {
-      std::copy_n(&current.Points[3 * i], 3, &aligned[3 * restIndexOf[i]]);
-      present[restIndexOf[i]] = 1;
-    }
-  }
-
-  const vtkIdType numberOfNodes = input->GetNumberOfPoints();
-  const int width = association->GetNumberOfComponents();
-  std::vector<std::int64_t> ids;
-  problem = mgm::vtk::AssociationIndices(association, nullptr, numberOfNodes, rest, ids);
-  if (!problem.empty())
-  {
-    vtkErrorMacro("MGM Motion Map: " << problem);
-    return 0;
-  }
-  for (std::size_t k = 0; k < ids.size(); ++k)
-  {
-    if (ids[k] >= 0 && !present[ids[k]])
-    {
-      vtkErrorMacro("MGM Motion Map at time step "
-                    << step << ": particle " << rest.Ids[ids[k]]
-                    << " drives mesh vertices but is missing from this frame; the motion must give "
-                       "every particle at every time step.");
-      return 0;
-    }
-  }
-
-  std::vector<double> restNodes;
-  problem = mgm::vtk::ExtractPoints(input, restNodes);
-  if (!problem.empty())
-  {
-    vtkErrorMacro("MGM Motion Map: " << problem);
-    return 0;
-  }
-  // eq. 1's omega: a particle array, else 1 for every particle
-  std::vector<double> omega;
-  vtkDataArray* omegaArray =
-    this->ShapeMatchingWeightArrayName && this->Method == SHAPE_MATCHING
-      ? particleSet->GetPointData()->GetArray(this->ShapeMatchingWeightArrayName)
-      : nullptr;
-  if (this->ShapeMatchingWeightArrayName && *this->ShapeMatchingWeightArrayName &&
-      this->Method == SHAPE_MATCHING && !omegaArray)
-  {
-    vtkErrorMacro("MGM Motion Map: the particles have no point array named '"
-                  << this->ShapeMatchingWeightArrayName
-                  << "' (ShapeMatchingWeightArrayName); name one of their arrays, or leave it "
-                     "empty for omega = 1.");
-    return 0;
-  }
-  if (omegaArray)
-  {
-    problem = mgm::vtk::CheckArrayShape(omegaArray,
-      std::string("the shape matching weight array '") + this->ShapeMatchingWeightArrayName + "'",
-      static_cast<vtkIdType>(current.Size()),
-      1);
-    if (!problem.empty())
-    {
-      vtkErrorMacro("MGM Motion Map: " << problem);
-      return 0;
-    }
-    omega.assign(rest.Size(), 1.0);
-    for (std::size_t i = 0; i < current.Size(); ++i)
-    {
-      const double w = omegaArray->GetComponent(static_cast<vtkIdType>(i), 0);
-      if (!(w > 0.0) || !std::isfinite(w))
-      {
-        vtkErrorMacro("MGM Motion Map: particle "
-                      << current.Ids[i] << " has weight " << w << " in '"
-                      << this->ShapeMatchingWeightArrayName
-                      << "': shape matching's weights must be finite and > 0.");
-        return 0;
-      }
-      if (restIndexOf[i] >= 0)
-      {
-        omega[restIndexOf[i]] = w;
-      }
-    }
-  }
-
-  // The mapping of a reference shape (paper 4.2): the rest shape, built once; or, with
-  // the previous-frame reference, the frame before, every frame.
-  const mgm::Association nodeParticles{
-    ids.data(), static_cast<std::size_t>(numberOfNodes), width
-  };
   mgm::MotionRecord record;
   record.Parameters.Method = static_cast<mgm::MotionMethod>(this->Method);
   record.Parameters.Kernel = mgm::vtk::CoreKernel(this->Kernel);
@@ -277,110 +339,30 @@ int vtkMGMMotionMap::Execute(vtkInformation* request,
   record.Parameters.Mode = static_cast<mgm::ShapeMatchingMode>(this->ShapeMatchingMode);
   record.Parameters.Beta = this->Beta;
   record.PreviousReference = this->Reference == PREVIOUS;
-  if (omegaArray)
+  if (!in.Omega.empty())
   {
     record.WeightArray = this->ShapeMatchingWeightArrayName;
   }
-  const mgm::MotionParameters& parameters = record.Parameters;
-  auto build = [&](const double* nodes, const double* particles, mgm::MotionFunction& mapping)
-  {
-    mapping.Build(parameters,
-      nodeParticles,
-      nodes,
-      particles,
-      rest.Size(),
-      omega.empty() ? nullptr : omega.data());
-  };
-  auto apply = [&](const mgm::MotionFunction& mapping,
-                 const double* nodes,
-                 const double* particles,
-                 const double* current,
-                 double* moved)
-  { mapping.Apply(nodes, static_cast<std::size_t>(numberOfNodes), particles, current, moved); };
-  auto warn = [&](const mgm::MotionFunction& mapping)
-  {
-    if (mapping.Fallbacks() > 0)
-    {
-      vtkWarningMacro("MGM Motion Map: " << mapping.Fallbacks()
-                                         << " vertices or clusters use the fallback; the first: "
-                                         << mapping.FallbackReason() << ".");
-    }
-  };
-
-  Cache& cache = *this->Mapping;
+  const vtkIdType numberOfNodes = input->GetNumberOfPoints();
   vtkNew<vtkDoubleArray> movedArray;
   movedArray->SetNumberOfComponents(3);
   movedArray->SetNumberOfTuples(numberOfNodes);
   double* movedNodes = movedArray->GetPointer(0);
   try
   {
-    const bool previous =
-      this->Reference == PREVIOUS && !cache.Steps.empty() && cache.TargetIndex > 0;
-    if (!previous)
+    if (!this->MoveNodes(request, input, in, record.Parameters, movedNodes))
     {
-      if (cache.Input != input || cache.InputTime < input->GetMTime() ||
-          cache.ParameterTime < this->GetMTime())
-      {
-        cache.Input = nullptr;
-        build(restNodes.data(), rest.Points.data(), cache.Rest);
-        warn(cache.Rest);
-        cache.Input = input;
-        cache.InputTime = input->GetMTime();
-        cache.ParameterTime = this->GetMTime();
-      }
-      apply(cache.Rest, restNodes.data(), rest.Points.data(), aligned.data(), movedNodes);
-    }
-    else
-    {
-      // eq. 2: x^{t+1} = x^t + D(x^t), D from the particles' displacement between t and t+1
-      const bool valid = cache.PreviousIndex >= 0 && cache.PreviousIndex <= cache.TargetIndex &&
-                         cache.PreviousInput == input &&
-                         cache.PreviousInputTime >= input->GetMTime() &&
-                         cache.PreviousParameterTime >= this->GetMTime();
-      if (!valid)
-      {
-        cache.PreviousIndex = 0;
-        cache.PreviousNodes = restNodes;
-        cache.PreviousParticles = rest.Points;
-        cache.PreviousInput = input;
-        cache.PreviousInputTime = input->GetMTime();
-        cache.PreviousParameterTime = this->GetMTime();
-      }
-      if (cache.RequestedIndex == cache.PreviousIndex + 1)
-      {
-        mgm::MotionFunction step;
-        build(cache.PreviousNodes.data(), cache.PreviousParticles.data(), step);
-        if (cache.PreviousIndex == 0)
-        {
-          warn(step);
-        }
-        apply(step,
-          cache.PreviousNodes.data(),
-          cache.PreviousParticles.data(),
-          aligned.data(),
-          movedNodes);
-        cache.PreviousNodes.assign(movedNodes, movedNodes + 3 * numberOfNodes);
-        cache.PreviousParticles = aligned;
-        cache.PreviousIndex = cache.RequestedIndex;
-      }
-      if (cache.PreviousIndex < cache.TargetIndex)
-      {
-        request->Set(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING(), 1);
-        return 1; // the next step, on the next pass
-      }
-      request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
-      std::copy(cache.PreviousNodes.begin(), cache.PreviousNodes.end(), movedNodes);
+      return 1; // the next step of the previous-frame reference, on the next pass
     }
   }
-  catch (const mgm::Error& e)
+  catch (const mgm::Error&)
   {
-    vtkErrorMacro("MGM Motion Map: " << e.what());
-    cache.Input = nullptr;
-    cache.PreviousIndex = -1;
-    request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
-    return 0;
+    this->Mapping->Input = nullptr;
+    this->Mapping->PreviousIndex = -1;
+    throw;
   }
 
+  // the output: the input with the moved points, MGM_Displacement and the motion record
   vtkNew<vtkPoints> moved;
   moved->SetData(movedArray);
   vtkNew<vtkDoubleArray> displacement;
@@ -389,9 +371,8 @@ int vtkMGMMotionMap::Execute(vtkInformation* request,
   displacement->SetNumberOfTuples(numberOfNodes);
   for (vtkIdType i = 0; i < 3 * numberOfNodes; ++i)
   {
-    displacement->GetPointer(0)[i] = movedNodes[i] - restNodes[i];
+    displacement->GetPointer(0)[i] = movedNodes[i] - in.RestNodes[i];
   }
-
   output->ShallowCopy(input);
   output->SetPoints(moved);
   output->GetPointData()->AddArray(displacement);

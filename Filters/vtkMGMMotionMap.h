@@ -42,6 +42,12 @@
 #include <memory> // for std::unique_ptr
 
 class vtkInformationObjectBaseKey;
+class vtkPointSet;
+class vtkUnstructuredGrid;
+namespace mgm
+{
+struct MotionParameters;
+}
 class vtkMGMKernel;
 
 class MGMFILTERS_EXPORT vtkMGMMotionMap : public vtkMGMStage
@@ -157,6 +163,18 @@ protected:
 
 private:
   struct Cache;
+  struct Inputs;
+  /// Read and check the arrays of one execution (throws mgm::Error with the message).
+  void ReadInputs(vtkUnstructuredGrid* input,
+    vtkPointSet* particles,
+    double step,
+    Inputs& in) const;
+  /// The moved nodes; false when another pass is needed (previous-frame reference).
+  bool MoveNodes(vtkInformation* request,
+    vtkUnstructuredGrid* input,
+    const Inputs& in,
+    const mgm::MotionParameters& parameters,
+    double* movedNodes);
   std::unique_ptr<Cache> Mapping;
   double RequestedStep = 0.0;
   vtkMGMMotionMap(const vtkMGMMotionMap&) = delete;

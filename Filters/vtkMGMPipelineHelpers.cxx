@@ -91,6 +91,59 @@ bool MatchToRest(const Particles& rest,
   return true;
 }
 
+std::string ExtractFrame(vtkPointSet* particles, const Particles& rest, ParticleFrame& frame)
+{
+  const std::string problem = ExtractParticles(particles, "particles", frame.Current);
+  if (!problem.empty())
+  {
+    return problem;
+  }
+  frame.Matched = MatchToRest(rest, frame.Current, frame.RestIndexOf);
+  frame.Aligned = rest.Points;
+  frame.Present.assign(rest.Size(), 0);
+  for (std::size_t i = 0; frame.Matched && i < frame.Current.Size(); ++i)
+  {
+    const std::int64_t r = frame.RestIndexOf[i];
+    if (r >= 0)
+    {
+      std::copy_n(&frame.Current.Points[3 * i], 3, &frame.Aligned[3 * r]);
+      frame.Present[r] = 1;
+    }
+  }
+  return std::string();
+}
+
+std::string ReadOmega(vtkDataArray* array,
+  const std::string& name,
+  const ParticleFrame& frame,
+  std::size_t restSize,
+  std::vector<double>& omega)
+{
+  const std::string problem = CheckArrayShape(array,
+    "the shape matching weight array '" + name + "'",
+    static_cast<vtkIdType>(frame.Current.Size()),
+    1);
+  if (!problem.empty())
+  {
+    return problem;
+  }
+  omega.assign(restSize, 1.0);
+  for (std::size_t i = 0; frame.Matched && i < frame.Current.Size(); ++i)
+  {
+    const double w = array->GetComponent(static_cast<vtkIdType>(i), 0);
+    if (!(w > 0.0) || !std::isfinite(w))
+    {
+      return "particle " + std::to_string(frame.Current.Ids[i]) + " has weight " + Number(w) +
+             " in '" + name + "': shape matching's weights must be finite and > 0.";
+    }
+    if (frame.RestIndexOf[i] >= 0)
+    {
+      omega[frame.RestIndexOf[i]] = w;
+    }
+  }
+  return std::string();
+}
+
 std::unordered_map<std::int64_t, std::int64_t> Particles::IndexOfId() const
 {
   std::unordered_map<std::int64_t, std::int64_t> index;

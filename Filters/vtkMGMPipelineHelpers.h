@@ -118,6 +118,30 @@ bool MatchToRest(const Particles& rest,
   const Particles& current,
   std::vector<std::int64_t>& restIndex);
 
+/// One frame's particles matched to the rest particles, extracted once per execution.
+struct ParticleFrame
+{
+  Particles Current;
+  std::vector<std::int64_t> RestIndexOf; ///< the rest index of each current particle, or -1
+  bool Matched = false; ///< false: no ParticleId and another number of particles than at rest
+  std::vector<double> Aligned; ///< xyz per rest particle (when not Matched, or missing: at rest)
+  std::vector<char> Present;   ///< per rest particle: in this frame
+};
+
+/// Extract `particles` and match them to `rest`: empty, or ExtractParticles' message.
+std::string ExtractFrame(vtkPointSet* particles, const Particles& rest, ParticleFrame& frame);
+
+/**
+ * Shape matching's omega (eq. 1) per rest particle from the one-component point array
+ * `array` (called `name`) of the frame's particles, 1 where a rest particle is absent.
+ * Empty, or the message: the array's shape, or a weight that is not finite and > 0.
+ */
+std::string ReadOmega(vtkDataArray* array,
+  const std::string& name,
+  const ParticleFrame& frame,
+  std::size_t restSize,
+  std::vector<double>& omega);
+
 /// Store the rest particles in field data, and read them back (false when absent).
 void WriteRestParticles(const Particles& particles, vtkFieldData* fieldData);
 bool ReadRestParticles(vtkFieldData* fieldData, Particles& particles);

@@ -153,35 +153,20 @@ void AssociationArrays(vtkPointData* pd, vtkIdTypeArray*& ids, vtkDoubleArray*& 
 /// and shape matching's omega, read when the timeline asks for it.
 struct FrameInput
 {
-  mgm::vtk::Particles Current;
-  std::vector<std::int64_t> RestIndexOf; ///< rest index of each current particle, or -1
-  bool Matched = false;
-  std::vector<double> Aligned, BrokenLinks;
+  mgm::vtk::ParticleFrame Frame;
+  std::vector<double> BrokenLinks;
 
   std::string Extract(vtkPointSet* particles,
     const mgm::vtk::Particles& rest,
     bool brokenLinkEvents)
   {
-    std::string problem = mgm::vtk::ExtractParticles(particles, "particles", this->Current);
-    if (!problem.empty())
-    {
-      return problem;
-    }
-    this->Matched = mgm::vtk::MatchToRest(rest, this->Current, this->RestIndexOf);
-    this->Aligned = rest.Points;
-    for (std::size_t i = 0; this->Matched && i < this->Current.Size(); ++i)
-    {
-      if (this->RestIndexOf[i] >= 0)
-      {
-        std::copy_n(&this->Current.Points[3 * i], 3, &this->Aligned[3 * this->RestIndexOf[i]]);
-      }
-    }
+    const std::string problem = mgm::vtk::ExtractFrame(particles, rest, this->Frame);
     vtkAbstractArray* linkArray =
       particles->GetFieldData()->GetAbstractArray(mgm::vtk::BrokenLinksName);
     auto* links = vtkDataArray::SafeDownCast(linkArray);
-    if (!brokenLinkEvents || !linkArray)
+    if (!problem.empty() || !brokenLinkEvents || !linkArray)
     {
-      return std::string();
+      return problem;
     }
     if (!links || links->GetNumberOfComponents() != 3)
     {
@@ -204,7 +189,7 @@ struct FrameInput
   {
     std::vector<mgm::ParticlePair> links;
     auto* poly = vtkPolyData::SafeDownCast(particles);
-    if (!poly || poly->GetNumberOfLines() == 0 || !this->Matched)
+    if (!poly || poly->GetNumberOfLines() == 0 || !this->Frame.Matched)
     {
       return links;
     }
@@ -212,7 +197,8 @@ struct FrameInput
     poly->GetLines()->ExportLegacyFormat(legacy);
     const vtkIdType* c = legacy->GetPointer(0);
     const vtkIdType* end = c + legacy->GetNumberOfValues();
-    const auto size = static_cast<vtkIdType>(this->RestIndexOf.size());
+    const std::vector<std::int64_t>& restIndexOf = this->Frame.RestIndexOf;
+    const auto size = static_cast<vtkIdType>(restIndexOf.size());
     while (c < end)
     {
       const vtkIdType n = *c++;
@@ -222,7 +208,7 @@ struct FrameInput
         {
           continue; // a line to a point that does not exist joins nothing
         }
-        const std::int64_t a = this->RestIndexOf[c[k]], b = this->RestIndexOf[c[k + 1]];
+        const std::int64_t a = restIndexOf[c[k]], b = restIndexOf[c[k + 1]];
         if (a >= 0 && b >= 0 && a != b)
         {
           links.push_back({ std::min(a, b), std::max(a, b), 0.0 });
@@ -233,38 +219,19 @@ struct FrameInput
     return links;
   }
 
-  /// Shape matching's omega in rest order (1 where not given), from the particles' array.
+  /// Shape matching's omega in rest order (empty when the array is absent).
   std::vector<double> Omega(vtkPointSet* particles,
     const std::string& name,
     std::size_t restSize) const
   {
     std::vector<double> omega;
     vtkDataArray* array = particles->GetPointData()->GetArray(name.c_str());
-    if (!array)
+    if (array)
     {
-      return omega;
-    }
-    const std::string problem = mgm::vtk::CheckArrayShape(array,
-      "the shape matching weight array '" + name + "'",
-      static_cast<vtkIdType>(this->Current.Size()),
-      1);
-    if (!problem.empty())
-    {
-      throw mgm::Error(problem);
-    }
-    omega.assign(restSize, 1.0);
-    for (std::size_t i = 0; this->Matched && i < this->Current.Size(); ++i)
-    {
-      const double w = array->GetComponent(static_cast<vtkIdType>(i), 0);
-      if (!(w > 0.0) || !std::isfinite(w))
+      const std::string problem = mgm::vtk::ReadOmega(array, name, this->Frame, restSize, omega);
+      if (!problem.empty())
       {
-        throw mgm::Error("particle " + std::to_string(this->Current.Ids[i]) + " has weight " +
-                         mgm::Number(w) + " in '" + name +
-                         "': shape matching's weights must be finite and > 0.");
-      }
-      if (this->RestIndexOf[i] >= 0)
-      {
-        omega[this->RestIndexOf[i]] = w;
+        throw mgm::Error(problem);
       }
     }
     return omega;
@@ -370,7 +337,7 @@ int vtkMGMTear::Execute(vtkInformation* request,
     {
       mgm::TearFrame now;
       now.Time = step;
-      now.Particles = frame.Aligned.data();
+      now.Particles = frame.Frame.Aligned.data();
       now.MovedMesh = moved.data();
       now.BrokenLinks = frame.BrokenLinks.data();
       now.NumberOfBrokenLinks = frame.BrokenLinks.size() / 3;

@@ -112,7 +112,7 @@ def test_tear_returns_when_the_motion_map_fails_at_a_later_step(failure):
     """ % failure)
     assert "points at 3.0 0" in out and "points at 2.5 0" in out, out
     assert "points at 1.0 0" not in out, out  # the steps before the bad one still work
-    assert "MGM Motion Map at time step 2" in out, out
+    assert "MGM Motion Map: at time step 2," in out, out
 
 
 def test_csv_with_an_infinite_or_nan_time_is_refused(tmp_path):
