@@ -204,24 +204,33 @@ void vtkMGMFlood::SetMaximumNumberOfParticles(int k)
   }
 }
 
-int vtkMGMFlood::Execute(vtkInformation* request,
-  vtkInformationVector** inputVector,
-  vtkInformationVector* outputVector)
+/// What one execution computes, from the inputs to the output arrays.
+struct vtkMGMFlood::Run
 {
-  vtkUnstructuredGrid* mesh = vtkUnstructuredGrid::GetData(inputVector[0], 0);
-  vtkPointSet* particleSet = vtkPointSet::GetData(inputVector[1], 0);
-  vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
+  mgm::vtk::Particles Particles;
+  std::vector<double> Points;
+  mgm::vtk::MeshTopology Topology;
+  bool VertexNodes = true, Topological = false;
+  const std::vector<double>* Nodes = nullptr; ///< the points, or the cells' centroids
+  std::size_t NumberOfNodes = 0;
+  int K = 0;
+  std::vector<std::int64_t> Ids; ///< K particle indices per node, -1 padded
+  std::vector<double> Weights;
+  mgm::Graph Graph;
+  mgm::FloodCosts Costs;
+  std::vector<std::vector<mgm::FloodRoot>> Roots;
+};
 
+void vtkMGMFlood::ReadInputs(vtkUnstructuredGrid* mesh, vtkPointSet* particleSet, Run& run) const
+{
   std::string problem = mgm::vtk::CheckVolumetricMesh(mesh);
-  mgm::vtk::Particles particles;
-  std::vector<double> points;
   if (problem.empty())
   {
-    problem = mgm::vtk::ExtractParticles(particleSet, "particles at rest", particles);
+    problem = mgm::vtk::ExtractParticles(particleSet, "particles at rest", run.Particles);
   }
   if (problem.empty())
   {
-    problem = mgm::vtk::ExtractPoints(mesh, points);
+    problem = mgm::vtk::ExtractPoints(mesh, run.Points);
   }
   if (problem.empty() && this->NodeDimension != 0 && this->NodeDimension != 3)
   {
@@ -234,131 +243,117 @@ int vtkMGMFlood::Execute(vtkInformation* request,
   }
   if (!problem.empty())
   {
-    vtkErrorMacro("MGM Flood: " << problem);
-    return 0;
+    throw mgm::Error(problem);
   }
-
-  const bool vertexNodes = this->NodeDimension == 0;
-  const bool topological = this->Metric != GEOMETRIC;
-  vtkNew<vtkTimerLog> timer;
-  timer->StartTimer();
-  mgm::vtk::MeshTopology topology;
-  try
-  {
-    topology = mgm::vtk::ExtractMeshTopology(mesh, points);
-  }
-  catch (const mgm::Error& e)
-  {
-    vtkErrorMacro("MGM Flood: " << e.what());
-    return 0;
-  }
-  const std::vector<double>& nodes = vertexNodes ? points : topology.Centroids;
-  const std::size_t numberOfNodes = nodes.size() / 3;
+  run.VertexNodes = this->NodeDimension == 0;
+  run.Topological = this->Metric != GEOMETRIC;
+  run.Topology = mgm::vtk::ExtractMeshTopology(mesh, run.Points);
+  run.Nodes = run.VertexNodes ? &run.Points : &run.Topology.Centroids;
+  run.NumberOfNodes = run.Nodes->size() / 3;
   // a node cannot keep more particles than there are: K beyond that only pads with -1
-  const int K = static_cast<int>(std::min<std::size_t>(
-    static_cast<std::size_t>(this->MaximumNumberOfParticles), particles.Size()));
+  run.K = static_cast<int>(std::min<std::size_t>(
+    static_cast<std::size_t>(this->MaximumNumberOfParticles), run.Particles.Size()));
   // ids and weights here and in the output arrays: 4 x 8 bytes per (node, particle)
-  problem = mgm::CheckMemory(32.0 * static_cast<double>(numberOfNodes) * K,
-    "keeping " + std::to_string(K) + " particles for each of the " + std::to_string(numberOfNodes) +
-      " nodes",
+  problem = mgm::CheckMemory(32.0 * static_cast<double>(run.NumberOfNodes) * run.K,
+    "keeping " + std::to_string(run.K) + " particles for each of the " +
+      std::to_string(run.NumberOfNodes) + " nodes",
     "lower MaximumNumberOfParticles");
   if (!problem.empty())
   {
-    vtkErrorMacro("MGM Flood: " << problem);
-    return 0;
+    throw mgm::Error(problem);
   }
-  std::vector<std::int64_t> ids(numberOfNodes * K);
-  std::vector<double> weights(numberOfNodes * K);
+}
+
+void vtkMGMFlood::FloodNodes(vtkUnstructuredGrid* mesh, Run& run)
+{
+  vtkNew<vtkTimerLog> timer;
+  timer->StartTimer();
+  run.Ids.resize(run.NumberOfNodes * run.K);
+  run.Weights.resize(run.NumberOfNodes * run.K);
   mgm::FloodParameters parameters;
-  parameters.MaximumNumberOfParticles = K;
+  parameters.MaximumNumberOfParticles = run.K;
   parameters.Cutoff = this->Cutoff;
-  mgm::Graph graph;
-  mgm::FloodCosts costs;
-  std::vector<std::vector<mgm::FloodRoot>> roots;
-  try
+  if (!run.Topological)
   {
-    if (topological)
+    this->GraphTime = 0.0;
+    mgm::GeometricFlood(run.Nodes->data(),
+      run.NumberOfNodes,
+      run.Particles.Points.data(),
+      run.Particles.Size(),
+      parameters,
+      run.Ids.data(),
+      run.Weights.data());
+    timer->StopTimer();
+    this->FloodTime = timer->GetElapsedTime();
+    return;
+  }
+  run.Graph = mgm::BuildCellGraph(run.Topology.Cells, this->NodeDimension, this->ArcDimension);
+  std::string problem;
+  if (this->Metric == HYBRID)
+  {
+    std::vector<double> values;
+    if (this->ArcWeightArrayName && *this->ArcWeightArrayName)
     {
-      graph = mgm::BuildCellGraph(topology.Cells, this->NodeDimension, this->ArcDimension);
-      if (this->Metric == HYBRID)
-      {
-        std::vector<double> values;
-        if (this->ArcWeightArrayName && *this->ArcWeightArrayName)
-        {
-          problem =
-            ReadNodeArray(mesh, this->ArcWeightArrayName, this->NodeDimension, topology, values);
-          costs.Arcs = problem.empty() ? mgm::ArcMeans(graph, values.data()) : costs.Arcs;
-        }
-        else
-        {
-          costs.Arcs = mgm::ArcLengths(graph, nodes.data());
-        }
-        if (problem.empty() && this->NodeWeightArrayName && *this->NodeWeightArrayName)
-        {
-          problem = ReadNodeArray(
-            mesh, this->NodeWeightArrayName, this->NodeDimension, topology, costs.Nodes);
-        }
-        if (!problem.empty())
-        {
-          throw mgm::Error(problem);
-        }
-      }
-      timer->StopTimer();
-      this->GraphTime = timer->GetElapsedTime();
-      timer->StartTimer();
-      std::vector<std::int64_t> outside;
-      const RootFinder finder{ mesh, topology, nodes, this->NodeDimension, this->Metric == HYBRID };
-      roots = finder.Find(particles, this->RootMode, this->NumberOfRoots, outside);
-      if (!outside.empty())
-      {
-        std::ostringstream names;
-        for (std::size_t i = 0; i < std::min<std::size_t>(outside.size(), 10); ++i)
-        {
-          names << (i ? ", " : "") << particles.Ids[outside[i]];
-        }
-        vtkWarningMacro("MGM Flood: " << outside.size()
-                                      << " particle(s) lie in no volume of the mesh ("
-                                      << names.str() << (outside.size() > 10 ? ", ..." : "")
-                                      << "); their root is their nearest node.");
-      }
-      mgm::TopologicalFlood(graph, costs, roots, parameters, ids.data(), weights.data());
+      problem =
+        ReadNodeArray(mesh, this->ArcWeightArrayName, this->NodeDimension, run.Topology, values);
+      run.Costs.Arcs = problem.empty() ? mgm::ArcMeans(run.Graph, values.data()) : run.Costs.Arcs;
     }
     else
     {
-      this->GraphTime = 0.0;
-      timer->StartTimer();
-      mgm::GeometricFlood(nodes.data(),
-        numberOfNodes,
-        particles.Points.data(),
-        particles.Size(),
-        parameters,
-        ids.data(),
-        weights.data());
+      run.Costs.Arcs = mgm::ArcLengths(run.Graph, run.Nodes->data());
+    }
+    if (problem.empty() && this->NodeWeightArrayName && *this->NodeWeightArrayName)
+    {
+      problem = ReadNodeArray(
+        mesh, this->NodeWeightArrayName, this->NodeDimension, run.Topology, run.Costs.Nodes);
+    }
+    if (!problem.empty())
+    {
+      throw mgm::Error(problem);
     }
   }
-  catch (const mgm::Error& e)
+  timer->StopTimer();
+  this->GraphTime = timer->GetElapsedTime();
+  timer->StartTimer();
+  std::vector<std::int64_t> outside;
+  const RootFinder finder{
+    mesh, run.Topology, *run.Nodes, this->NodeDimension, this->Metric == HYBRID
+  };
+  run.Roots = finder.Find(run.Particles, this->RootMode, this->NumberOfRoots, outside);
+  if (!outside.empty())
   {
-    vtkErrorMacro("MGM Flood: " << e.what());
-    return 0;
+    std::ostringstream names;
+    for (std::size_t i = 0; i < std::min<std::size_t>(outside.size(), 10); ++i)
+    {
+      names << (i ? ", " : "") << run.Particles.Ids[outside[i]];
+    }
+    vtkWarningMacro("MGM Flood: " << outside.size() << " particle(s) lie in no volume of the mesh ("
+                                  << names.str() << (outside.size() > 10 ? ", ..." : "")
+                                  << "); their root is their nearest node.");
   }
+  mgm::TopologicalFlood(
+    run.Graph, run.Costs, run.Roots, parameters, run.Ids.data(), run.Weights.data());
   timer->StopTimer();
   this->FloodTime = timer->GetElapsedTime();
+}
 
+void vtkMGMFlood::ReportUnreached(const Run& run)
+{
   // Nodes no particle reaches: say how many, and in how many components without particles.
   std::size_t unreached = 0;
-  for (std::size_t v = 0; v < numberOfNodes; ++v)
+  for (std::size_t v = 0; v < run.NumberOfNodes; ++v)
   {
-    unreached += ids[v * K] < 0;
+    unreached += run.Ids[v * run.K] < 0;
   }
   if (unreached > 0)
   {
     std::ostringstream where;
-    if (topological)
+    if (run.Topological)
     {
       std::int64_t components = 0;
-      const std::vector<std::int64_t> label = mgm::ConnectedComponents(graph, components);
+      const std::vector<std::int64_t> label = mgm::ConnectedComponents(run.Graph, components);
       std::vector<char> rooted(components, 0);
-      for (const auto& particleRoots : roots)
+      for (const auto& particleRoots : run.Roots)
       {
         for (const mgm::FloodRoot& r : particleRoots)
         {
@@ -369,66 +364,76 @@ int vtkMGMFlood::Execute(vtkInformation* request,
       where << "; " << empty << " of the graph's " << components
             << " connected components hold no particle root";
     }
-    vtkWarningMacro("MGM Flood: " << unreached << " of " << numberOfNodes
+    vtkWarningMacro("MGM Flood: " << unreached << " of " << run.NumberOfNodes
                                   << " nodes are reached by no particle" << where.str()
                                   << (this->Cutoff >= 0 ? " (or lie beyond the cut-off)" : "")
                                   << "; MGM Filter's Unreached setting decides how they move.");
   }
+}
 
+std::vector<double> vtkMGMFlood::WeightField(const Run& run)
+{
   // Figure 3's view: the whole weight field of one particle.
   std::vector<double> field;
   if (this->WeightParticleId >= 0)
   {
     std::size_t p = 0;
-    while (p < particles.Size() && particles.Ids[p] != this->WeightParticleId)
+    while (p < run.Particles.Size() && run.Particles.Ids[p] != this->WeightParticleId)
     {
       ++p;
     }
-    if (p == particles.Size())
+    if (p == run.Particles.Size())
     {
       vtkWarningMacro("MGM Flood: WeightParticleId "
                       << this->WeightParticleId << " is not a particle id; no MGM_ParticleWeight.");
     }
-    else if (topological)
+    else if (run.Topological)
     {
-      field = mgm::SingleParticleFlood(graph, costs, roots[p]);
+      field = mgm::SingleParticleFlood(run.Graph, run.Costs, run.Roots[p]);
     }
     else
     {
-      field.resize(numberOfNodes);
-      for (std::size_t v = 0; v < numberOfNodes; ++v)
+      field.resize(run.NumberOfNodes);
+      for (std::size_t v = 0; v < run.NumberOfNodes; ++v)
       {
-        const double* x = &nodes[3 * v];
-        const double* y = &particles.Points[3 * p];
+        const double* x = &(*run.Nodes)[3 * v];
+        const double* y = &run.Particles.Points[3 * p];
         field[v] = mgm::Distance(x, y);
       }
     }
   }
+  return field;
+}
 
+void vtkMGMFlood::Package(vtkUnstructuredGrid* mesh,
+  const Run& run,
+  const std::vector<double>& field,
+  vtkUnstructuredGrid* output) const
+{
   // Package: ParticleId values, on point data (vertices) or cell data (volumes).
-  const vtkIdType tuples = vertexNodes ? mesh->GetNumberOfPoints() : mesh->GetNumberOfCells();
+  const vtkIdType tuples = run.VertexNodes ? mesh->GetNumberOfPoints() : mesh->GetNumberOfCells();
   vtkNew<vtkIdTypeArray> idArray;
   idArray->SetName(mgm::vtk::FloodIdsName);
-  idArray->SetNumberOfComponents(K);
+  idArray->SetNumberOfComponents(run.K);
   idArray->SetNumberOfTuples(tuples);
   idArray->Fill(-1);
   vtkNew<vtkDoubleArray> weightArray;
   weightArray->SetName(mgm::vtk::FloodWeightsName);
-  weightArray->SetNumberOfComponents(K);
+  weightArray->SetNumberOfComponents(run.K);
   weightArray->SetNumberOfTuples(tuples);
   weightArray->Fill(-1.0);
   vtkNew<vtkDoubleArray> fieldArray;
   fieldArray->SetName(mgm::vtk::ParticleWeightName);
   fieldArray->SetNumberOfTuples(tuples);
   fieldArray->Fill(-1.0);
-  for (std::size_t v = 0; v < numberOfNodes; ++v)
+  for (std::size_t v = 0; v < run.NumberOfNodes; ++v)
   {
-    const vtkIdType tuple = vertexNodes ? static_cast<vtkIdType>(v) : topology.CellIds[v];
-    for (int k = 0; k < K; ++k)
+    const vtkIdType tuple = run.VertexNodes ? static_cast<vtkIdType>(v) : run.Topology.CellIds[v];
+    for (int k = 0; k < run.K; ++k)
     {
-      const std::int64_t j = ids[v * K + k];
-      idArray->SetTypedComponent(tuple, k, j < 0 ? -1 : particles.Ids[j]);
-      weightArray->SetTypedComponent(tuple, k, weights[v * K + k]);
+      const std::int64_t j = run.Ids[v * run.K + k];
+      idArray->SetTypedComponent(tuple, k, j < 0 ? -1 : run.Particles.Ids[j]);
+      weightArray->SetTypedComponent(tuple, k, run.Weights[v * run.K + k]);
     }
     if (!field.empty())
     {
@@ -437,7 +442,7 @@ int vtkMGMFlood::Execute(vtkInformation* request,
   }
 
   output->ShallowCopy(mesh);
-  vtkDataSetAttributes* attributes = vertexNodes
+  vtkDataSetAttributes* attributes = run.VertexNodes
                                        ? static_cast<vtkDataSetAttributes*>(output->GetPointData())
                                        : static_cast<vtkDataSetAttributes*>(output->GetCellData());
   attributes->AddArray(idArray);
@@ -448,9 +453,21 @@ int vtkMGMFlood::Execute(vtkInformation* request,
   }
   vtkNew<vtkFieldData> fieldData;
   fieldData->ShallowCopy(mesh->GetFieldData());
-  mgm::vtk::WriteRestParticles(particles, fieldData);
+  mgm::vtk::WriteRestParticles(run.Particles, fieldData);
   output->SetFieldData(fieldData);
   output->GetInformation()->Remove(vtkDataObject::DATA_TIME_STEP());
+}
+
+int vtkMGMFlood::Execute(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
+{
+  vtkUnstructuredGrid* mesh = vtkUnstructuredGrid::GetData(inputVector[0], 0);
+  Run run;
+  this->ReadInputs(mesh, vtkPointSet::GetData(inputVector[1], 0), run);
+  this->FloodNodes(mesh, run);
+  this->ReportUnreached(run);
+  this->Package(mesh, run, this->WeightField(run), vtkUnstructuredGrid::GetData(outputVector, 0));
   return 1;
 }
 

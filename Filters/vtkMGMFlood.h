@@ -42,6 +42,11 @@
 #include "MGMFiltersModule.h" // for export macro
 #include "vtkMGMStage.h"
 
+#include <vector> // for std::vector
+
+class vtkPointSet;
+class vtkUnstructuredGrid;
+
 class MGMFILTERS_EXPORT vtkMGMFlood : public vtkMGMStage
 {
 public:
@@ -161,6 +166,19 @@ protected:
   double FloodTime = 0.0;
 
 private:
+  struct Run;
+  /// Read and check the inputs of one execution (throws mgm::Error with the message).
+  void ReadInputs(vtkUnstructuredGrid* mesh, vtkPointSet* particles, Run& run) const;
+  /// The K best particles of every node (paper 4.1.1).
+  void FloodNodes(vtkUnstructuredGrid* mesh, Run& run);
+  /// Warn about the nodes no particle reaches.
+  void ReportUnreached(const Run& run);
+  /// Figure 3's view: the weight field of WeightParticleId (empty when none).
+  std::vector<double> WeightField(const Run& run);
+  void Package(vtkUnstructuredGrid* mesh,
+    const Run& run,
+    const std::vector<double>& field,
+    vtkUnstructuredGrid* output) const;
   vtkMGMFlood(const vtkMGMFlood&) = delete;
   void operator=(const vtkMGMFlood&) = delete;
 };
