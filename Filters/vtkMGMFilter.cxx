@@ -125,6 +125,102 @@ void vtkMGMFilter::SetCount(int count)
   }
 }
 
+namespace
+{
+/// The paper's per-particle coefficients (4.1.2) by rest-particle index: the particles'
+/// influence array when given, else 1.
+std::vector<double> Coefficients(vtkPointSet* particleSet,
+  const char* name,
+  const mgm::vtk::Particles& rest)
+{
+  std::vector<double> coefficients(rest.Size(), 1.0);
+  vtkDataArray* influence =
+    particleSet && name ? particleSet->GetPointData()->GetArray(name) : nullptr;
+  if (particleSet && name && *name && !influence && std::string(name) != "Influence")
+  {
+    throw mgm::Error(std::string("the particles have no point array named '") + name +
+                     "' (InfluenceArrayName); name one of their arrays, or leave it empty for a "
+                     "coefficient of 1 everywhere.");
+  }
+  if (!influence)
+  {
+    return coefficients;
+  }
+  mgm::vtk::Particles current;
+  std::string problem = mgm::vtk::ExtractParticles(particleSet, "particles at rest", current);
+  if (problem.empty())
+  {
+    problem = mgm::vtk::CheckArrayShape(influence,
+      std::string("the influence array '") + name + "'",
+      static_cast<vtkIdType>(current.Size()),
+      1);
+  }
+  if (!problem.empty())
+  {
+    throw mgm::Error(problem);
+  }
+  std::vector<std::int64_t> restIndexOf;
+  mgm::vtk::MatchToRest(rest, current, restIndexOf); // unmatched particles keep 1
+  for (std::size_t i = 0; i < current.Size(); ++i)
+  {
+    if (restIndexOf[i] >= 0)
+    {
+      coefficients[restIndexOf[i]] = influence->GetComponent(static_cast<vtkIdType>(i), 0);
+    }
+  }
+  return coefficients;
+}
+} // namespace
+
+void vtkMGMFilter::FillUnreached(vtkUnstructuredGrid* input,
+  bool vertexNodes,
+  const mgm::vtk::Particles& rest,
+  const std::vector<double>& coefficients,
+  int count,
+  std::int64_t* idPointer,
+  double* weightPointer) const
+{
+  const vtkIdType numberOfNodes =
+    vertexNodes ? input->GetNumberOfPoints() : input->GetNumberOfCells();
+  // Nodes left without a particle.
+  std::vector<vtkIdType> empty;
+  for (vtkIdType node = 0; node < numberOfNodes; ++node)
+  {
+    const bool isNode = vertexNodes || vtkCellTypes::GetDimension(input->GetCellType(node)) == 3;
+    if (isNode && idPointer[node * count] < 0)
+    {
+      empty.push_back(node);
+    }
+  }
+  if (!empty.empty() && this->Unreached == ERROR)
+  {
+    throw mgm::Error(std::to_string(empty.size()) + " node(s) have no particle (the first: " +
+                     (vertexNodes ? "point " : "cell ") + std::to_string(empty[0]) +
+                     "); flood further (cut-off, MaximumNumberOfParticles), choose another "
+                     "filter mode, or set Unreached to Static or NearestParticle.");
+  }
+  if (this->Unreached == NEAREST_PARTICLE)
+  {
+    for (vtkIdType node : empty)
+    {
+      double x[3];
+      NodePosition(input, vertexNodes, node, x);
+      double best = std::numeric_limits<double>::infinity();
+      for (std::size_t p = 0; p < rest.Size(); ++p)
+      {
+        const double* y = &rest.Points[3 * p];
+        const double d = mgm::Distance(x, y) * coefficients[p];
+        if (d < best)
+        {
+          best = d;
+          idPointer[node * count] = static_cast<std::int64_t>(p);
+          weightPointer[node * count] = d;
+        }
+      }
+    }
+  }
+}
+
 int vtkMGMFilter::Execute(vtkInformation* request,
   vtkInformationVector** inputVector,
   vtkInformationVector* outputVector)
@@ -165,47 +261,9 @@ int vtkMGMFilter::Execute(vtkInformation* request,
   }
 
   // Coefficients by rest-particle index, from the particles' influence array when given.
-  std::vector<double> coefficients(rest.Size(), 1.0);
   vtkInformation* particlesInfo = inputVector[1]->GetInformationObject(0);
-  vtkPointSet* particleSet = particlesInfo ? vtkPointSet::GetData(particlesInfo) : nullptr;
-  vtkDataArray* influence = particleSet && this->InfluenceArrayName
-                              ? particleSet->GetPointData()->GetArray(this->InfluenceArrayName)
-                              : nullptr;
-  if (particleSet && this->InfluenceArrayName && *this->InfluenceArrayName && !influence &&
-      std::string(this->InfluenceArrayName) != "Influence")
-  {
-    vtkErrorMacro("MGM Filter: the particles have no point array named '"
-                  << this->InfluenceArrayName
-                  << "' (InfluenceArrayName); name one of their arrays, or leave it empty "
-                     "for a coefficient of 1 everywhere.");
-    return 0;
-  }
-  if (influence)
-  {
-    mgm::vtk::Particles current;
-    std::string problem = mgm::vtk::ExtractParticles(particleSet, "particles at rest", current);
-    if (problem.empty())
-    {
-      problem = mgm::vtk::CheckArrayShape(influence,
-        std::string("the influence array '") + this->InfluenceArrayName + "'",
-        static_cast<vtkIdType>(current.Size()),
-        1);
-    }
-    if (!problem.empty())
-    {
-      vtkErrorMacro("MGM Filter: " << problem);
-      return 0;
-    }
-    std::vector<std::int64_t> restIndexOf;
-    mgm::vtk::MatchToRest(rest, current, restIndexOf); // unmatched particles keep 1
-    for (std::size_t i = 0; i < current.Size(); ++i)
-    {
-      if (restIndexOf[i] >= 0)
-      {
-        coefficients[restIndexOf[i]] = influence->GetComponent(static_cast<vtkIdType>(i), 0);
-      }
-    }
-  }
+  const std::vector<double> coefficients = Coefficients(
+    particlesInfo ? vtkPointSet::GetData(particlesInfo) : nullptr, this->InfluenceArrayName, rest);
 
   // ParticleId values -> rest indices for the core, and back.
   const vtkIdType numberOfNodes =
@@ -278,45 +336,7 @@ int vtkMGMFilter::Execute(vtkInformation* request,
     return 0;
   }
 
-  // Nodes left without a particle.
-  std::vector<vtkIdType> empty;
-  for (vtkIdType node = 0; node < numberOfNodes; ++node)
-  {
-    const bool isNode = vertexNodes || vtkCellTypes::GetDimension(input->GetCellType(node)) == 3;
-    if (isNode && idPointer[node * count] < 0)
-    {
-      empty.push_back(node);
-    }
-  }
-  if (!empty.empty() && this->Unreached == ERROR)
-  {
-    vtkErrorMacro(
-      "MGM Filter: " << empty.size() << " node(s) have no particle (the first: "
-                     << (vertexNodes ? "point " : "cell ") << empty[0]
-                     << "); flood further (cut-off, MaximumNumberOfParticles), choose "
-                        "another filter mode, or set Unreached to Static or NearestParticle.");
-    return 0;
-  }
-  if (this->Unreached == NEAREST_PARTICLE)
-  {
-    for (vtkIdType node : empty)
-    {
-      double x[3];
-      NodePosition(input, vertexNodes, node, x);
-      double best = std::numeric_limits<double>::infinity();
-      for (std::size_t p = 0; p < rest.Size(); ++p)
-      {
-        const double* y = &rest.Points[3 * p];
-        const double d = mgm::Distance(x, y) * coefficients[p];
-        if (d < best)
-        {
-          best = d;
-          idPointer[node * count] = static_cast<std::int64_t>(p);
-          weightPointer[node * count] = d;
-        }
-      }
-    }
-  }
+  this->FillUnreached(input, vertexNodes, rest, coefficients, count, idPointer, weightPointer);
 
   mgm::LabelClusters(idPointer,
     static_cast<std::size_t>(numberOfNodes),

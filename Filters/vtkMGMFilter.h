@@ -36,6 +36,18 @@
 #include "MGMFiltersModule.h" // for export macro
 #include "vtkMGMStage.h"
 
+#include <cstdint> // for std::int64_t
+#include <vector>  // for std::vector
+
+class vtkUnstructuredGrid;
+namespace mgm
+{
+namespace vtk
+{
+struct Particles;
+}
+}
+
 class MGMFILTERS_EXPORT vtkMGMFilter : public vtkMGMStage
 {
 public:
@@ -123,6 +135,14 @@ protected:
   char* InfluenceArrayName = nullptr;
 
 private:
+  /// Nodes left without a particle: an error, static, or their nearest particle (Unreached).
+  void FillUnreached(vtkUnstructuredGrid* input,
+    bool vertexNodes,
+    const mgm::vtk::Particles& rest,
+    const std::vector<double>& coefficients,
+    int count,
+    std::int64_t* ids,
+    double* weights) const;
   vtkMGMFilter(const vtkMGMFilter&) = delete;
   void operator=(const vtkMGMFilter&) = delete;
 };
