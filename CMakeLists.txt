@@ -25,7 +25,7 @@ set(MGM_SANITIZER_PRELOAD "" CACHE STRING
 set(MGM_PROCESS_ENVIRONMENT)
 if (MGM_SANITIZER_PRELOAD)
   list(APPEND MGM_PROCESS_ENVIRONMENT "LD_PRELOAD=${MGM_SANITIZER_PRELOAD}" "PYTHONMALLOC=malloc"
-    "ASAN_OPTIONS=detect_leaks=0:verify_asan_link_order=0" "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+    "ASAN_OPTIONS=detect_leaks=0:verify_asan_link_order=0:quarantine_size_mb=8" "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
 endif ()
 
 include(GNUInstallDirs)
