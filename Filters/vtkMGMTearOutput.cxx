@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "vtkMGMTearOutput.h"
 
-#include "MGMGeometry.h"
 #include "MGMFilter.h"
+#include "MGMGeometry.h"
 #include "vtkMGMPipelineHelpers.h"
 
 #include "vtkCellArray.h"
@@ -160,7 +160,21 @@ void TearOutput::Write(const TearTimeline& timeline,
   {
     output->SetCells(this->Types, this->CellArray);
   }
+  this->WritePointData(timeline, input, association, associationWeights, output);
+  this->WriteCellData(timeline, topology, input, output);
+  this->WriteEvents(timeline, topology, input, output);
+  this->WriteSurface(timeline, output, surface);
+}
 
+void TearOutput::WritePointData(const TearTimeline& timeline,
+  vtkUnstructuredGrid* input,
+  vtkIdTypeArray* association,
+  vtkDoubleArray* associationWeights,
+  vtkUnstructuredGrid* output) const
+{
+  const mgm::TearingMesh& mesh = timeline.Torn();
+  const auto n = static_cast<vtkIdType>(mesh.NumberOfPoints());
+  const std::vector<double>& positions = timeline.Positions();
   // point data: the input's, from the point each point copies (an edge's point: its end)
   vtkNew<vtkIdList> from, to;
   from->SetNumberOfIds(n);
@@ -226,7 +240,14 @@ void TearOutput::Write(const TearTimeline& timeline,
   sourcePoint->SetNumberOfTuples(n);
   std::copy(mesh.SourcePoint.begin(), mesh.SourcePoint.end(), sourcePoint->GetPointer(0));
   outPD->AddArray(sourcePoint);
+}
 
+void TearOutput::WriteCellData(const TearTimeline& timeline,
+  const MeshTopology& topology,
+  vtkUnstructuredGrid* input,
+  vtkUnstructuredGrid* output) const
+{
+  const mgm::TearingMesh& mesh = timeline.Torn();
   // cell data: the input's, from the cell each cell comes from
   const vtkIdType numberOfCells = this->Types->GetNumberOfValues();
   vtkNew<vtkIdList> fromCells, toCells;
@@ -249,7 +270,13 @@ void TearOutput::Write(const TearTimeline& timeline,
   outCD->CopyData(input->GetCellData(), fromCells, toCells);
   outCD->AddArray(sourceCell);
   outCD->AddArray(fragment);
+}
 
+void TearOutput::WriteEvents(const TearTimeline& timeline,
+  const MeshTopology& topology,
+  vtkUnstructuredGrid* input,
+  vtkUnstructuredGrid* output) const
+{
   // field data: the input's and the event log
   output->GetFieldData()->ShallowCopy(input->GetFieldData());
   vtkNew<vtkDoubleArray> events;
@@ -305,11 +332,17 @@ void TearOutput::Write(const TearTimeline& timeline,
     *pair++ = topology.CellIds[rc.second];
   }
   output->GetFieldData()->AddArray(eventCells);
+}
 
+void TearOutput::WriteSurface(const TearTimeline& timeline,
+  vtkUnstructuredGrid* output,
+  vtkPolyData* surface) const
+{
+  const mgm::TearingMesh& mesh = timeline.Torn();
   // output 1: the fragments' surfaces
-  surface->SetPoints(points);
+  surface->SetPoints(output->GetPoints());
   surface->SetPolys(this->Surface);
-  surface->GetPointData()->ShallowCopy(outPD);
+  surface->GetPointData()->ShallowCopy(output->GetPointData());
   vtkNew<vtkIdTypeArray> faceFragment;
   faceFragment->SetName(mgm::vtk::FragmentName);
   vtkNew<vtkUnsignedCharArray> crack;

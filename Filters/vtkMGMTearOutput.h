@@ -45,6 +45,24 @@ public:
   void Clear() { this->CellsVersion = -1; }
 
 private:
+  void WritePointData(const TearTimeline& timeline,
+    vtkUnstructuredGrid* input,
+    vtkIdTypeArray* association,
+    vtkDoubleArray* weights,
+    vtkUnstructuredGrid* output) const;
+  void WriteCellData(const TearTimeline& timeline,
+    const MeshTopology& topology,
+    vtkUnstructuredGrid* input,
+    vtkUnstructuredGrid* output) const;
+  /// The input's field data and the event log (MGM_TearEvents, MGM_TearEventCells).
+  void WriteEvents(const TearTimeline& timeline,
+    const MeshTopology& topology,
+    vtkUnstructuredGrid* input,
+    vtkUnstructuredGrid* output) const;
+  /// Output 1: the fragments' surfaces, crack faces included.
+  void WriteSurface(const TearTimeline& timeline,
+    vtkUnstructuredGrid* output,
+    vtkPolyData* surface) const;
   void BuildCells(const TearTimeline& timeline,
     const MeshTopology& topology,
     vtkUnstructuredGrid* input);
