@@ -167,123 +167,103 @@ std::vector<std::vector<std::int64_t>> NearestMasses(const std::vector<double>& 
 }
 } // namespace
 
-int vtkMGMMassInteractionSource::RequestData(vtkInformation*,
-  vtkInformationVector** inputVector,
-  vtkInformationVector* outputVector)
+void vtkMGMMassInteractionSource::Simulate(vtkDataSet* mesh)
 {
-  vtkDataSet* mesh = vtkDataSet::GetData(inputVector[0], 0);
   Cache& cache = *this->Simulation;
-  const vtkMTimeType meshTime = mesh ? mesh->GetMTime() : 0;
-  if (!cache.Valid || cache.BuildTime < this->GetMTime() || cache.Mesh != mesh ||
-      cache.MeshTime != meshTime)
+  const std::string problem = mgm::CheckFinite({ { "Bounds[0]", this->Bounds[0] },
+    { "Bounds[1]", this->Bounds[1] },
+    { "Bounds[2]", this->Bounds[2] },
+    { "Bounds[3]", this->Bounds[3] },
+    { "Bounds[4]", this->Bounds[4] },
+    { "Bounds[5]", this->Bounds[5] },
+    { "LatticeSpacing", this->LatticeSpacing },
+    { "Mass", this->Mass },
+    { "Stiffness", this->Stiffness },
+    { "Damping", this->Damping },
+    { "BreakingElongation", this->BreakingElongation },
+    { "PlasticYield", this->PlasticYield },
+    { "Gravity[0]", this->Gravity[0] },
+    { "Gravity[1]", this->Gravity[1] },
+    { "Gravity[2]", this->Gravity[2] },
+    { "Drag", this->Drag },
+    { "FloorHeight", this->FloorHeight },
+    { "TimeStep", this->TimeStep } });
+  if (!problem.empty())
   {
-    cache.Valid = false;
-    try
-    {
-      const std::string problem = mgm::CheckFinite({ { "Bounds[0]", this->Bounds[0] },
-        { "Bounds[1]", this->Bounds[1] },
-        { "Bounds[2]", this->Bounds[2] },
-        { "Bounds[3]", this->Bounds[3] },
-        { "Bounds[4]", this->Bounds[4] },
-        { "Bounds[5]", this->Bounds[5] },
-        { "LatticeSpacing", this->LatticeSpacing },
-        { "Mass", this->Mass },
-        { "Stiffness", this->Stiffness },
-        { "Damping", this->Damping },
-        { "BreakingElongation", this->BreakingElongation },
-        { "PlasticYield", this->PlasticYield },
-        { "Gravity[0]", this->Gravity[0] },
-        { "Gravity[1]", this->Gravity[1] },
-        { "Gravity[2]", this->Gravity[2] },
-        { "Drag", this->Drag },
-        { "FloorHeight", this->FloorHeight },
-        { "TimeStep", this->TimeStep } });
-      if (!problem.empty())
-      {
-        throw mgm::Error(problem);
-      }
-      mgm::MassNetwork network;
-      if (this->NetworkFileName && *this->NetworkFileName)
-      {
-        std::ifstream file(this->NetworkFileName);
-        if (!file || vtksys::SystemTools::FileIsDirectory(this->NetworkFileName))
-        {
-          throw mgm::Error(std::string("cannot open the network file '") + this->NetworkFileName +
-                           (file ? "' (it is a directory)" : "'") +
-                           "; check the path: it names a text file of mass and link lines.");
-        }
-        network = mgm::ReadMassNetwork(file, this->NetworkFileName);
-      }
-      else
-      {
-        mgm::MassLink prototype;
-        prototype.Stiffness = this->Stiffness;
-        prototype.Damping = this->Damping;
-        prototype.BreakingElongation = this->BreakingElongation;
-        prototype.PlasticYield = this->PlasticYield;
-        double box[6];
-        std::copy(this->Bounds, this->Bounds + 6, box);
-        if (mesh)
-        {
-          mesh->GetBounds(box);
-        }
-        Inside inside(mesh);
-        const mgm::InsideTest isInside = [&inside](const double* x) { return inside(x); };
-        if (this->Network == LATTICE)
-        {
-          mgm::BuildLatticeNetwork(
-            box, this->LatticeSpacing, isInside, prototype, this->Mass, network);
-        }
-        else
-        {
-          mgm::BuildSampledNetwork(box,
-            this->NumberOfSamples,
-            this->NumberOfNeighbors,
-            this->Seed,
-            isInside,
-            NearestMasses,
-            prototype,
-            this->Mass,
-            network);
-        }
-        std::copy(this->Gravity, this->Gravity + 3, network.Gravity);
-        network.Drag = this->Drag;
-        network.Floor = this->Floor;
-        network.FloorHeight = this->FloorHeight;
-      }
-      mgm::SimulationParameters parameters;
-      parameters.TimeStep = this->TimeStep;
-      parameters.StepsPerOutput = this->StepsPerOutput;
-      parameters.NumberOfOutputs = this->NumberOfOutputs;
-      parameters.Progress = [this](double done)
-      {
-        this->UpdateProgress(done);
-        return !this->GetAbortExecute();
-      };
-      const double duration = std::max(1e-12,
-        static_cast<double>(this->NumberOfOutputs - 1) * this->StepsPerOutput * this->TimeStep);
-      mgm::ApplyScenario(static_cast<mgm::MassScenario>(this->Scenario),
-        0.5 * this->LatticeSpacing,
-        duration,
-        network);
-      if (network.Size() > 0)
-      {
-        this->StableTimeStep = mgm::StabilityBound(network);
-      }
-      cache.Motion = mgm::Simulate(network, parameters);
-      cache.Network = std::move(network);
-    }
-    catch (const mgm::Error& e)
-    {
-      vtkErrorMacro("MGM Mass Interaction: " << e.what());
-      return 0;
-    }
-    cache.Valid = true;
-    cache.BuildTime = this->GetMTime();
-    cache.Mesh = mesh;
-    cache.MeshTime = meshTime;
+    throw mgm::Error(problem);
   }
+  mgm::MassNetwork network;
+  if (this->NetworkFileName && *this->NetworkFileName)
+  {
+    std::ifstream file(this->NetworkFileName);
+    if (!file || vtksys::SystemTools::FileIsDirectory(this->NetworkFileName))
+    {
+      throw mgm::Error(std::string("cannot open the network file '") + this->NetworkFileName +
+                       (file ? "' (it is a directory)" : "'") +
+                       "; check the path: it names a text file of mass and link lines.");
+    }
+    network = mgm::ReadMassNetwork(file, this->NetworkFileName);
+  }
+  else
+  {
+    mgm::MassLink prototype;
+    prototype.Stiffness = this->Stiffness;
+    prototype.Damping = this->Damping;
+    prototype.BreakingElongation = this->BreakingElongation;
+    prototype.PlasticYield = this->PlasticYield;
+    double box[6];
+    std::copy(this->Bounds, this->Bounds + 6, box);
+    if (mesh)
+    {
+      mesh->GetBounds(box);
+    }
+    Inside inside(mesh);
+    const mgm::InsideTest isInside = [&inside](const double* x) { return inside(x); };
+    if (this->Network == LATTICE)
+    {
+      mgm::BuildLatticeNetwork(box, this->LatticeSpacing, isInside, prototype, this->Mass, network);
+    }
+    else
+    {
+      mgm::BuildSampledNetwork(box,
+        this->NumberOfSamples,
+        this->NumberOfNeighbors,
+        this->Seed,
+        isInside,
+        NearestMasses,
+        prototype,
+        this->Mass,
+        network);
+    }
+    std::copy(this->Gravity, this->Gravity + 3, network.Gravity);
+    network.Drag = this->Drag;
+    network.Floor = this->Floor;
+    network.FloorHeight = this->FloorHeight;
+  }
+  mgm::SimulationParameters parameters;
+  parameters.TimeStep = this->TimeStep;
+  parameters.StepsPerOutput = this->StepsPerOutput;
+  parameters.NumberOfOutputs = this->NumberOfOutputs;
+  parameters.Progress = [this](double done)
+  {
+    this->UpdateProgress(done);
+    return !this->GetAbortExecute();
+  };
+  const double duration = std::max(
+    1e-12, static_cast<double>(this->NumberOfOutputs - 1) * this->StepsPerOutput * this->TimeStep);
+  mgm::ApplyScenario(
+    static_cast<mgm::MassScenario>(this->Scenario), 0.5 * this->LatticeSpacing, duration, network);
+  if (network.Size() > 0)
+  {
+    this->StableTimeStep = mgm::StabilityBound(network);
+  }
+  cache.Motion = mgm::Simulate(network, parameters);
+  cache.Network = std::move(network);
+}
 
+void vtkMGMMassInteractionSource::WriteFrame(vtkInformationVector* outputVector) const
+{
+  const Cache& cache = *this->Simulation;
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   double t = 0.0;
   if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
@@ -348,6 +328,34 @@ int vtkMGMMassInteractionSource::RequestData(vtkInformation*,
   output->GetPointData()->AddArray(velocity);
   output->GetFieldData()->AddArray(broken);
   output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), times[frame]);
+}
+
+int vtkMGMMassInteractionSource::RequestData(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
+{
+  vtkDataSet* mesh = vtkDataSet::GetData(inputVector[0], 0);
+  Cache& cache = *this->Simulation;
+  const vtkMTimeType meshTime = mesh ? mesh->GetMTime() : 0;
+  if (!cache.Valid || cache.BuildTime < this->GetMTime() || cache.Mesh != mesh ||
+      cache.MeshTime != meshTime)
+  {
+    cache.Valid = false;
+    try
+    {
+      this->Simulate(mesh);
+    }
+    catch (const mgm::Error& e)
+    {
+      vtkErrorMacro("MGM Mass Interaction: " << e.what());
+      return 0;
+    }
+    cache.Valid = true;
+    cache.BuildTime = this->GetMTime();
+    cache.Mesh = mesh;
+    cache.MeshTime = meshTime;
+  }
+  this->WriteFrame(outputVector);
   return 1;
 }
 

@@ -43,6 +43,8 @@
 
 #include <memory> // for std::unique_ptr
 
+class vtkDataSet;
+
 class MGMFILTERS_EXPORT vtkMGMMassInteractionSource : public vtkPolyDataAlgorithm
 {
 public:
@@ -182,6 +184,10 @@ protected:
   double StableTimeStep = 0.0;
 
 private:
+  /// Build the network of the properties and integrate the whole run (throws mgm::Error).
+  void Simulate(vtkDataSet* mesh);
+  /// The output at the requested time: the frame at or before it.
+  void WriteFrame(vtkInformationVector* outputVector) const;
   struct Cache;
   std::unique_ptr<Cache> Simulation;
   vtkMGMMassInteractionSource(const vtkMGMMassInteractionSource&) = delete;
