@@ -7,6 +7,7 @@ add_library(MGMCore STATIC
   Core/MGMGeometricFlood.cxx
   Core/MGMInterpolation.cxx
   Core/MGMMassInteraction.cxx
+  Core/MGMMassNetworkFile.cxx
   Core/MGMMassNetworks.cxx
   Core/MGMMotionMap.cxx
   Core/MGMMotionCSV.cxx
@@ -50,7 +51,7 @@ vtk_module_add_module(MGM::Filters
     vtkMGMTear
     vtkMGMTetrahedralize
     vtkMGMThinPlateSplineKernel
-  SOURCES vtkMGMMeshTopology.cxx vtkMGMPipelineHelpers.cxx vtkMGMTearOutput.cxx
+  SOURCES vtkMGMMeshTopology.cxx vtkMGMPipelineHelpers.cxx vtkMGMTearOutput.cxx vtkMGMTimeSteps.cxx
   PRIVATE_HEADERS vtkMGMMeshTopology.h vtkMGMPipelineHelpers.h vtkMGMTearOutput.h)
 vtk_module_include(MGM::Filters PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Core")
 vtk_module_link(MGM::Filters PRIVATE MGM::Core)

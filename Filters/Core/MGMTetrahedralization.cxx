@@ -98,21 +98,19 @@ std::string CheckTetrahedralizationParameters(const std::vector<double>& points,
   {
     // the enclosed volume (divergence theorem), and about two tetrahedra per MaximumVolume
     double volume = 0.0;
+    const double origin[3] = { 0.0, 0.0, 0.0 };
     for (std::size_t t = 0; 3 * t + 2 < triangles.size(); ++t)
     {
-      const double* a = &points[3 * triangles[3 * t]];
-      const double* b = &points[3 * triangles[3 * t + 1]];
-      const double* c = &points[3 * triangles[3 * t + 2]];
-      volume += (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
-                  a[2] * (b[0] * c[1] - b[1] * c[0])) /
-                6.0;
+      volume += TetrahedronVolume(origin,
+        &points[3 * triangles[3 * t]],
+        &points[3 * triangles[3 * t + 1]],
+        &points[3 * triangles[3 * t + 2]]);
     }
     const double tetrahedra = 2.0 * std::fabs(volume) / parameters.MaximumVolume;
     // TetGen keeps about 300 bytes per tetrahedron (its mesh, the points, the output)
     problem = CheckMemory(300.0 * tetrahedra,
       "MaximumVolume " + Number(parameters.MaximumVolume) + " in a volume of " +
-        Number(std::fabs(volume)) + " (about " + Number(std::round(tetrahedra)) +
-        " tetrahedra)",
+        Number(std::fabs(volume)) + " (about " + Number(std::round(tetrahedra)) + " tetrahedra)",
       "raise MaximumVolume");
   }
   return problem;

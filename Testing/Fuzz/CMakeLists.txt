@@ -6,6 +6,7 @@ set(MGM_FUZZ_RUNS 1000000 CACHE STRING "inputs each fuzz test runs")
 set(mgm_fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 add_library(MGMFuzzCore STATIC
   ../../Filters/Core/MGMMassInteraction.cxx
+  ../../Filters/Core/MGMMassNetworkFile.cxx
   ../../Filters/Core/MGMMotionCSV.cxx
   ../../Filters/Core/MGMValidation.cxx)
 target_include_directories(MGMFuzzCore PUBLIC ../../Filters/Core)
