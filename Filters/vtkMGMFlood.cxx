@@ -164,8 +164,21 @@ std::string ReadNodeArray(vtkUnstructuredGrid* mesh,
 }
 } // namespace
 
+/// What depends on the mesh alone, kept while the mesh is the same and unchanged (its
+/// MTime): changing the particles or any other setting floods again without them.
+struct vtkMGMFlood::MeshCache
+{
+  vtkUnstructuredGrid* Mesh = nullptr;
+  vtkMTimeType MeshTime = 0;
+  std::vector<double> Points;
+  mgm::vtk::MeshTopology Topology;
+  int GraphNodeDimension = -1, GraphArcDimension = -1; ///< of Graph; -1: none
+  mgm::Graph Graph;
+};
+
 vtkMGMFlood::vtkMGMFlood()
   : vtkMGMStage("MGM Flood", REST)
+  , Meshes(new MeshCache)
 {
 }
 
@@ -208,30 +221,46 @@ void vtkMGMFlood::SetMaximumNumberOfParticles(int k)
 struct vtkMGMFlood::Run
 {
   mgm::vtk::Particles Particles;
-  std::vector<double> Points;
-  mgm::vtk::MeshTopology Topology;
+  const std::vector<double>* Points = nullptr;      ///< the mesh's, in the cache
+  const mgm::vtk::MeshTopology* Topology = nullptr; ///< in the cache
   bool VertexNodes = true, Topological = false;
   const std::vector<double>* Nodes = nullptr; ///< the points, or the cells' centroids
   std::size_t NumberOfNodes = 0;
   int K = 0;
   std::vector<std::int64_t> Ids; ///< K particle indices per node, -1 padded
   std::vector<double> Weights;
-  mgm::Graph Graph;
+  const mgm::Graph* Graph = nullptr; ///< in the cache; topological only
   mgm::FloodCosts Costs;
   std::vector<std::vector<mgm::FloodRoot>> Roots;
 };
 
-void vtkMGMFlood::ReadInputs(vtkUnstructuredGrid* mesh, vtkPointSet* particleSet, Run& run) const
+void vtkMGMFlood::PrepareMesh(vtkUnstructuredGrid* mesh)
 {
+  MeshCache& cache = *this->Meshes;
+  if (cache.Mesh == mesh && mesh && cache.MeshTime == mesh->GetMTime())
+  {
+    return;
+  }
+  cache = MeshCache();
   std::string problem = mgm::vtk::CheckVolumetricMesh(mesh);
   if (problem.empty())
   {
-    problem = mgm::vtk::ExtractParticles(particleSet, "particles at rest", run.Particles);
+    problem = mgm::vtk::ExtractPoints(mesh, cache.Points);
   }
-  if (problem.empty())
+  if (!problem.empty())
   {
-    problem = mgm::vtk::ExtractPoints(mesh, run.Points);
+    throw mgm::Error(problem);
   }
+  cache.Topology = mgm::vtk::ExtractMeshTopology(mesh, cache.Points);
+  cache.Mesh = mesh;
+  cache.MeshTime = mesh->GetMTime();
+}
+
+void vtkMGMFlood::ReadInputs(vtkPointSet* particleSet, Run& run) const
+{
+  run.Points = &this->Meshes->Points;
+  run.Topology = &this->Meshes->Topology;
+  std::string problem = mgm::vtk::ExtractParticles(particleSet, "particles at rest", run.Particles);
   if (problem.empty() && this->NodeDimension != 0 && this->NodeDimension != 3)
   {
     problem = "NodeDimension is " + std::to_string(this->NodeDimension) +
@@ -247,8 +276,7 @@ void vtkMGMFlood::ReadInputs(vtkUnstructuredGrid* mesh, vtkPointSet* particleSet
   }
   run.VertexNodes = this->NodeDimension == 0;
   run.Topological = this->Metric != GEOMETRIC;
-  run.Topology = mgm::vtk::ExtractMeshTopology(mesh, run.Points);
-  run.Nodes = run.VertexNodes ? &run.Points : &run.Topology.Centroids;
+  run.Nodes = run.VertexNodes ? run.Points : &run.Topology->Centroids;
   run.NumberOfNodes = run.Nodes->size() / 3;
   // a node cannot keep more particles than there are: K beyond that only pads with -1
   run.K = static_cast<int>(std::min<std::size_t>(
@@ -287,7 +315,21 @@ void vtkMGMFlood::FloodNodes(vtkUnstructuredGrid* mesh, Run& run)
     this->FloodTime = timer->GetElapsedTime();
     return;
   }
-  run.Graph = mgm::BuildCellGraph(run.Topology.Cells, this->NodeDimension, this->ArcDimension);
+  MeshCache& cache = *this->Meshes;
+  this->GraphTime = 0.0; // the graph of the cache, when it holds the one asked for
+  if (cache.GraphNodeDimension != this->NodeDimension ||
+      cache.GraphArcDimension != this->ArcDimension)
+  {
+    timer->StartTimer();
+    cache.GraphNodeDimension = cache.GraphArcDimension = -1;
+    cache.Graph =
+      mgm::BuildCellGraph(cache.Topology.Cells, this->NodeDimension, this->ArcDimension);
+    cache.GraphNodeDimension = this->NodeDimension;
+    cache.GraphArcDimension = this->ArcDimension;
+    timer->StopTimer();
+    this->GraphTime = timer->GetElapsedTime();
+  }
+  run.Graph = &cache.Graph;
   std::string problem;
   if (this->Metric == HYBRID)
   {
@@ -295,29 +337,27 @@ void vtkMGMFlood::FloodNodes(vtkUnstructuredGrid* mesh, Run& run)
     if (this->ArcWeightArrayName && *this->ArcWeightArrayName)
     {
       problem =
-        ReadNodeArray(mesh, this->ArcWeightArrayName, this->NodeDimension, run.Topology, values);
-      run.Costs.Arcs = problem.empty() ? mgm::ArcMeans(run.Graph, values.data()) : run.Costs.Arcs;
+        ReadNodeArray(mesh, this->ArcWeightArrayName, this->NodeDimension, *run.Topology, values);
+      run.Costs.Arcs = problem.empty() ? mgm::ArcMeans(*run.Graph, values.data()) : run.Costs.Arcs;
     }
     else
     {
-      run.Costs.Arcs = mgm::ArcLengths(run.Graph, run.Nodes->data());
+      run.Costs.Arcs = mgm::ArcLengths(*run.Graph, run.Nodes->data());
     }
     if (problem.empty() && this->NodeWeightArrayName && *this->NodeWeightArrayName)
     {
       problem = ReadNodeArray(
-        mesh, this->NodeWeightArrayName, this->NodeDimension, run.Topology, run.Costs.Nodes);
+        mesh, this->NodeWeightArrayName, this->NodeDimension, *run.Topology, run.Costs.Nodes);
     }
     if (!problem.empty())
     {
       throw mgm::Error(problem);
     }
   }
-  timer->StopTimer();
-  this->GraphTime = timer->GetElapsedTime();
   timer->StartTimer();
   std::vector<std::int64_t> outside;
   const RootFinder finder{
-    mesh, run.Topology, *run.Nodes, this->NodeDimension, this->Metric == HYBRID
+    mesh, *run.Topology, *run.Nodes, this->NodeDimension, this->Metric == HYBRID
   };
   run.Roots = finder.Find(run.Particles, this->RootMode, this->NumberOfRoots, outside);
   if (!outside.empty())
@@ -332,7 +372,7 @@ void vtkMGMFlood::FloodNodes(vtkUnstructuredGrid* mesh, Run& run)
                                   << "); their root is their nearest node.");
   }
   mgm::TopologicalFlood(
-    run.Graph, run.Costs, run.Roots, parameters, run.Ids.data(), run.Weights.data());
+    *run.Graph, run.Costs, run.Roots, parameters, run.Ids.data(), run.Weights.data());
   timer->StopTimer();
   this->FloodTime = timer->GetElapsedTime();
 }
@@ -351,7 +391,7 @@ void vtkMGMFlood::ReportUnreached(const Run& run)
     if (run.Topological)
     {
       std::int64_t components = 0;
-      const std::vector<std::int64_t> label = mgm::ConnectedComponents(run.Graph, components);
+      const std::vector<std::int64_t> label = mgm::ConnectedComponents(*run.Graph, components);
       std::vector<char> rooted(components, 0);
       for (const auto& particleRoots : run.Roots)
       {
@@ -389,7 +429,7 @@ std::vector<double> vtkMGMFlood::WeightField(const Run& run)
     }
     else if (run.Topological)
     {
-      field = mgm::SingleParticleFlood(run.Graph, run.Costs, run.Roots[p]);
+      field = mgm::SingleParticleFlood(*run.Graph, run.Costs, run.Roots[p]);
     }
     else
     {
@@ -428,7 +468,7 @@ void vtkMGMFlood::Package(vtkUnstructuredGrid* mesh,
   fieldArray->Fill(-1.0);
   for (std::size_t v = 0; v < run.NumberOfNodes; ++v)
   {
-    const vtkIdType tuple = run.VertexNodes ? static_cast<vtkIdType>(v) : run.Topology.CellIds[v];
+    const vtkIdType tuple = run.VertexNodes ? static_cast<vtkIdType>(v) : run.Topology->CellIds[v];
     for (int k = 0; k < run.K; ++k)
     {
       const std::int64_t j = run.Ids[v * run.K + k];
@@ -463,8 +503,9 @@ int vtkMGMFlood::Execute(vtkInformation*,
   vtkInformationVector* outputVector)
 {
   vtkUnstructuredGrid* mesh = vtkUnstructuredGrid::GetData(inputVector[0], 0);
+  this->PrepareMesh(mesh);
   Run run;
-  this->ReadInputs(mesh, vtkPointSet::GetData(inputVector[1], 0), run);
+  this->ReadInputs(vtkPointSet::GetData(inputVector[1], 0), run);
   this->FloodNodes(mesh, run);
   this->ReportUnreached(run);
   this->Package(mesh, run, this->WeightField(run), vtkUnstructuredGrid::GetData(outputVector, 0));

@@ -42,6 +42,7 @@
 #include "MGMFiltersModule.h" // for export macro
 #include "vtkMGMStage.h"
 
+#include <memory> // for std::unique_ptr
 #include <vector> // for std::vector
 
 class vtkPointSet;
@@ -142,7 +143,9 @@ public:
   vtkGetMacro(WeightParticleId, vtkIdType);
   ///@}
 
-  /// Seconds the last execution spent building the graph (adjacencies), and flooding.
+  /// Seconds the last execution spent building the graph (adjacencies; 0 when the graph of
+  /// the unchanged mesh was kept: it is rebuilt only when the mesh or the graph's
+  /// dimensions change), and flooding.
   vtkGetMacro(GraphTime, double);
   vtkGetMacro(FloodTime, double);
 
@@ -166,9 +169,13 @@ protected:
   double FloodTime = 0.0;
 
 private:
+  struct MeshCache;
   struct Run;
-  /// Read and check the inputs of one execution (throws mgm::Error with the message).
-  void ReadInputs(vtkUnstructuredGrid* mesh, vtkPointSet* particles, Run& run) const;
+  std::unique_ptr<MeshCache> Meshes;
+  /// Check the mesh and extract its points and cells, unless the cache holds them.
+  void PrepareMesh(vtkUnstructuredGrid* mesh);
+  /// Read and check the particles and settings of one execution (throws mgm::Error).
+  void ReadInputs(vtkPointSet* particles, Run& run) const;
   /// The K best particles of every node (paper 4.1.1).
   void FloodNodes(vtkUnstructuredGrid* mesh, Run& run);
   /// Warn about the nodes no particle reaches.

@@ -259,3 +259,47 @@ def test_bad_flood_input(beam):
     errors = Errors(f)
     f.Update()
     assert "not a graph of the paper" in errors.text(), errors.text()
+
+
+def test_the_graph_is_kept_while_the_mesh_is_unchanged():
+    """Changing the particles, K, the roots or the cut-off floods again on the kept graph
+    (GraphTime 0) with the output of a fresh flood; a new graph or a changed mesh rebuilds."""
+    grid = mesh_of(VTK_TETRA, (6, 4, 3))
+    g = rng(3300)
+    mesh = producer(grid)
+    source = producer(particle_set(g.uniform([0, 0, 0], [6, 3.2, 2.7], size=(7, 3))))
+    kept = mgm.vtkMGMFlood()
+    kept.SetInputConnection(mesh.GetOutputPort())
+    kept.SetSourceConnection(source.GetOutputPort())
+    kept.SetMetricToTopological()
+    kept.Update()
+    assert kept.GetGraphTime() > 0
+
+    def same_as_fresh(settings):
+        fresh = flood(grid, source.GetOutputDataObject(0), Metric=mgm.vtkMGMFlood.TOPOLOGICAL, **settings)
+        for name in ("MGM_FloodIds", "MGM_FloodWeights"):
+            numpy.testing.assert_array_equal(point_array(kept.GetOutput(), name), point_array(fresh.GetOutput(), name))
+
+    changes = [("particles", {}), ("MaximumNumberOfParticles", {"MaximumNumberOfParticles": 3}),
+               ("RootMode", {"MaximumNumberOfParticles": 3, "RootMode": mgm.vtkMGMFlood.NEAREST_VERTICES}),
+               ("Cutoff", {"MaximumNumberOfParticles": 3, "RootMode": mgm.vtkMGMFlood.NEAREST_VERTICES, "Cutoff": 2.5})]
+    for what, settings in changes:
+        if what == "particles":
+            source.SetOutput(particle_set(g.uniform([0, 0, 0], [6, 3.2, 2.7], size=(7, 3))))
+        for name, value in settings.items():
+            getattr(kept, "Set" + name)(value)
+        kept.Update()
+        assert kept.GetGraphTime() == 0, what + " rebuilt the graph"
+        same_as_fresh(settings)
+    settings = dict(changes[-1][1], ArcDimension=2)
+    kept.SetArcDimension(2)
+    kept.Update()
+    assert kept.GetGraphTime() > 0, "another graph was not built"
+    same_as_fresh(settings)
+    # the mesh moved in place: points and graph again
+    points = points_of(grid)
+    grid.GetPoints().SetData(numpy_support.numpy_to_vtk(points * [1.0, 2.0, 0.5], deep=1))
+    grid.Modified()
+    kept.Update()
+    assert kept.GetGraphTime() > 0, "a changed mesh kept the old graph"
+    same_as_fresh(settings)
