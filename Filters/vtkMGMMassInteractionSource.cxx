@@ -343,6 +343,7 @@ int vtkMGMMassInteractionSource::RequestData(vtkInformation*,
     cache.Valid = false;
     try
     {
+      const mgm::vtk::ThreadScope threads(this->NumberOfThreads);
       this->Simulate(mesh);
     }
     catch (const mgm::Error& e)
@@ -364,6 +365,7 @@ void vtkMGMMassInteractionSource::PrintSelf(ostream& os, vtkIndent indent)
   static const char* scenarios[] = { "Custom", "PullApart", "Drop", "Twist", "PlasticBend" };
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Scenario: " << scenarios[this->Scenario] << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "Network: " << (this->Network == LATTICE ? "Lattice" : "Sampled") << "\n";
   os << indent << "NetworkFileName: " << (this->NetworkFileName ? this->NetworkFileName : "(none)")
      << "\n";

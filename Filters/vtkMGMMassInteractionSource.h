@@ -149,6 +149,13 @@ public:
   vtkGetMacro(NumberOfOutputs, int);
   ///@}
 
+  ///@{
+  /// The threads of the simulation's parallel loops (OpenMP): 0 (default) as many as the
+  /// process allows, else at most n. The motion does not depend on it.
+  vtkSetClampMacro(NumberOfThreads, int, 0, VTK_INT_MAX);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
   /// The largest stable time step of the network the last execution built (s).
   vtkGetMacro(StableTimeStep, double);
 
@@ -179,6 +186,7 @@ protected:
   bool Floor = false;
   double FloorHeight = -2.0;
   double TimeStep = 0.002;
+  int NumberOfThreads = 0;
   int StepsPerOutput = 10;
   int NumberOfOutputs = 60;
   double StableTimeStep = 0.0;

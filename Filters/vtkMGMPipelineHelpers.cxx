@@ -29,6 +29,8 @@
 
 #include "MGMValidation.h"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <climits>
 #include <cmath>
@@ -330,6 +332,23 @@ void WriteRestParticles(const Particles& particles, vtkFieldData* fieldData)
   std::copy(particles.Ids.begin(), particles.Ids.end(), ids->GetPointer(0));
   fieldData->AddArray(points);
   fieldData->AddArray(ids);
+}
+
+ThreadScope::ThreadScope(int threads)
+{
+  if (threads > 0)
+  {
+    this->Previous = omp_get_max_threads();
+    omp_set_num_threads(threads);
+  }
+}
+
+ThreadScope::~ThreadScope()
+{
+  if (this->Previous > 0)
+  {
+    omp_set_num_threads(this->Previous);
+  }
 }
 
 Kernel CoreKernel(vtkMGMKernel* kernel)

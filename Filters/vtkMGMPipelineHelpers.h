@@ -63,6 +63,20 @@ constexpr const char* BrokenLinksName = "BrokenLinks";
 void WriteMotionRecord(const MotionRecord& record, vtkFieldData* fieldData);
 bool ReadMotionRecord(vtkFieldData* fieldData, MotionRecord& record);
 
+/// The OpenMP threads of the current execution: at most `threads` (0: unchanged) until
+/// the scope ends, then what they were.
+class ThreadScope
+{
+public:
+  explicit ThreadScope(int threads);
+  ~ThreadScope();
+  ThreadScope(const ThreadScope&) = delete;
+  ThreadScope& operator=(const ThreadScope&) = delete;
+
+private:
+  int Previous = 0;
+};
+
 /// The core's kernel for a vtkMGMKernel (null: the default gaussian): a built-in one by
 /// its type and shape; a custom one through its EvaluateFunction, the kernel kept alive
 /// by the returned function.

@@ -112,6 +112,7 @@ int vtkMGMStage::RequestData(vtkInformation* request,
       return result;
     }
   }
+  const mgm::vtk::ThreadScope threads(this->NumberOfThreads);
   try
   {
     return this->Execute(request, inputVector, outputVector);
@@ -137,4 +138,5 @@ void vtkMGMStage::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "StageName: " << this->StageName << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
 }

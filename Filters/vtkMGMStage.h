@@ -40,6 +40,14 @@ public:
   /// Connect the particles (port 1). Same as SetInputConnection(1, output).
   void SetSourceConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
 
+  ///@{
+  /// The threads of the stage's parallel loops (OpenMP): 0 (default) as many as the
+  /// process allows (OMP_NUM_THREADS, else all cores), else at most n. Results do not
+  /// depend on it.
+  vtkSetClampMacro(NumberOfThreads, int, 0, VTK_INT_MAX);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
   /// The stage's name in messages ("MGM Flood", ...).
   const char* GetStageName() const { return this->StageName; }
 
@@ -83,6 +91,8 @@ protected:
 
   /// Report `message` as this stage's error ("<StageName>: message").
   void ReportError(const std::string& message);
+
+  int NumberOfThreads = 0;
 
 private:
   const char* StageName;

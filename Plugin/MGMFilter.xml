@@ -82,6 +82,12 @@
         default_values="Influence" panel_visibility="advanced">
         <Documentation>Particle point array of coefficients multiplying the weights. Default Influence (missing: 1).</Documentation>
       </StringVectorProperty>
+      <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads" number_of_elements="1"
+        default_values="0" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0"/>
+        <Documentation>The threads of the parallel loops: 0 (default) as many as the process allows (all
+          cores), else at most this many. The result does not depend on it.</Documentation>
+      </IntVectorProperty>
       <Hints><ShowInMenu category="MGM"/></Hints>
     </SourceProxy>
   </ProxyGroup>

@@ -70,6 +70,12 @@
       <DoubleVectorProperty name="TimestepValues" information_only="1">
         <TimeStepsInformationHelper/>
       </DoubleVectorProperty>
+      <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads" number_of_elements="1"
+        default_values="0" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0"/>
+        <Documentation>The threads of the parallel loops: 0 (default) as many as the process allows (all
+          cores), else at most this many. The result does not depend on it.</Documentation>
+      </IntVectorProperty>
       <Hints><ShowInMenu category="MGM"/></Hints>
     </SourceProxy>
   </ProxyGroup>

@@ -12,6 +12,7 @@ behaviour, record again and say why in the commit:
 import hashlib
 import json
 import os
+import sys
 
 import numpy
 import pytest
@@ -26,6 +27,7 @@ import mgm
 DIGESTS = os.path.join(os.path.dirname(__file__), "scene_digests.json")
 SEED = 20261215
 TIMES = (0.0, 1.0, 2.0)
+THREADS = 0  # every stage's NumberOfThreads (0: the default)
 
 
 def _array_bytes(array):
@@ -100,6 +102,7 @@ class Scene:
         return self._stage(mgm.vtkMGMTear(), upstream, settings)
 
     def _stage(self, algorithm, upstream, settings):
+        algorithm.SetNumberOfThreads(THREADS)
         algorithm.SetInputConnection(upstream.GetOutputPort())
         algorithm.SetSourceConnection(self.motion.GetOutputPort())
         for name, value in settings.items():
@@ -218,6 +221,7 @@ def tear_scene(cell_type=VTK_TETRA, method="MethodToMean", stretch_rate=0.45, **
 def mass_scene(scenario, **settings):
     def run():
         source = mgm.vtkMGMMassInteractionSource()
+        source.SetNumberOfThreads(THREADS)
         getattr(source, "SetScenarioTo" + scenario)()
         _set(source, **settings)
         times = mgm.time_steps(source)
@@ -337,6 +341,16 @@ def test_scene(recorded, name):
 
 def test_particle_reader_scene(recorded, tmp_path):
     _check(recorded, "reader-csv", csv_scene(str(tmp_path)))
+
+
+@pytest.mark.parametrize("threads", [1, 2, 4])
+def test_every_scene_is_the_same_with_1_2_and_4_threads(recorded, monkeypatch, threads):
+    """SetNumberOfThreads on every stage and the source: the recorded outputs, bit for bit."""
+    if os.environ.get("MGM_RECORD_DIGESTS"):
+        pytest.skip("recording")
+    monkeypatch.setattr(sys.modules[__name__], "THREADS", threads)
+    for name in sorted(SCENES):
+        _check(recorded, name, SCENES[name]())
 
 
 def test_outputs_do_not_depend_on_the_thread_count():
