@@ -59,9 +59,27 @@ int IndexOf(const std::vector<double>& steps, double t)
 }
 } // namespace
 
+/// What the motion map reads from its inputs: the rest shape's part (the association as
+/// rest indices, the rest nodes and particles) is read and checked once and kept while the
+/// input is unchanged (its MTime); a frame reads only the particles.
+struct vtkMGMMotionMap::Inputs
+{
+  vtkDataObject* Source = nullptr; ///< the input the rest part was read from
+  vtkMTimeType SourceTime = 0;
+  mgm::vtk::Particles Rest;
+  std::vector<std::int64_t> Ids; ///< rest particle indices, Width per node
+  int Width = 0;
+  std::vector<double> RestNodes;
+  std::vector<std::int64_t> Driving; ///< the rest particles that drive a node
+  // the frame
+  mgm::vtk::ParticleFrame Frame;
+  std::vector<double> Omega; ///< empty: 1 for every particle
+};
+
 vtkMGMMotionMap::vtkMGMMotionMap()
   : vtkMGMStage("MGM Motion Map", TEMPORAL)
   , Mapping(new Cache)
+  , Known(new Inputs)
 {
   this->Kernel = vtkMGMGaussianKernel::New();
 }
@@ -112,18 +130,6 @@ int vtkMGMMotionMap::RequestUpdateExtent(vtkInformation*,
   return 1;
 }
 
-/// What one execution reads from its inputs, checked once.
-struct vtkMGMMotionMap::Inputs
-{
-  vtkIdTypeArray* Association = nullptr;
-  mgm::vtk::Particles Rest;
-  mgm::vtk::ParticleFrame Frame;
-  std::vector<std::int64_t> Ids; ///< rest particle indices, Width per node
-  int Width = 0;
-  std::vector<double> RestNodes;
-  std::vector<double> Omega; ///< empty: 1 for every particle
-};
-
 namespace
 {
 std::string AtStep(double step)
@@ -132,29 +138,64 @@ std::string AtStep(double step)
 }
 } // namespace
 
-void vtkMGMMotionMap::ReadInputs(vtkUnstructuredGrid* input,
-  vtkPointSet* particleSet,
-  double step,
-  Inputs& in) const
+void vtkMGMMotionMap::ReadRest(vtkUnstructuredGrid* input, Inputs& in) const
 {
-  vtkPointData* pd = input->GetPointData();
-  in.Association = vtkIdTypeArray::SafeDownCast(pd->GetArray(mgm::vtk::ParticleIdsName));
-  if (!in.Association)
+  if (in.Source == input && in.SourceTime == input->GetMTime())
   {
-    in.Association = vtkIdTypeArray::SafeDownCast(pd->GetArray(mgm::vtk::FloodIdsName));
+    return;
   }
-  if (!in.Association && input->GetCellData()->GetArray(mgm::vtk::FloodIdsName))
+  in.Source = nullptr;
+  vtkPointData* pd = input->GetPointData();
+  auto* association = vtkIdTypeArray::SafeDownCast(pd->GetArray(mgm::vtk::ParticleIdsName));
+  if (!association)
+  {
+    association = vtkIdTypeArray::SafeDownCast(pd->GetArray(mgm::vtk::FloodIdsName));
+  }
+  if (!association && input->GetCellData()->GetArray(mgm::vtk::FloodIdsName))
   {
     throw mgm::Error("the mapping is on volumes (the flood's NodeDimension is 3); the motion "
                      "map moves vertices: flood with NodeDimension 0 (vertices).");
   }
-  if (!in.Association || !mgm::vtk::ReadRestParticles(input->GetFieldData(), in.Rest))
+  if (!association || !mgm::vtk::ReadRestParticles(input->GetFieldData(), in.Rest))
   {
     throw mgm::Error(std::string("the input has no ") + mgm::vtk::ParticleIdsName + " (or " +
                      mgm::vtk::FloodIdsName +
                      ") array and rest particles: connect the output of MGM Filter (or MGM "
                      "Flood) to port 0.");
   }
+  in.Width = association->GetNumberOfComponents();
+  std::string problem =
+    mgm::vtk::AssociationIndices(association, nullptr, input->GetNumberOfPoints(), in.Rest, in.Ids);
+  if (problem.empty())
+  {
+    problem = mgm::vtk::ExtractPoints(input, in.RestNodes);
+  }
+  if (!problem.empty())
+  {
+    throw mgm::Error(problem);
+  }
+  std::vector<char> drives(in.Rest.Size(), 0);
+  for (const std::int64_t id : in.Ids)
+  {
+    if (id >= 0)
+    {
+      drives[id] = 1;
+    }
+  }
+  in.Driving.clear();
+  for (std::size_t p = 0; p < drives.size(); ++p)
+  {
+    if (drives[p])
+    {
+      in.Driving.push_back(static_cast<std::int64_t>(p));
+    }
+  }
+  in.Source = input;
+  in.SourceTime = input->GetMTime();
+}
+
+void vtkMGMMotionMap::ReadFrame(vtkPointSet* particleSet, double step, Inputs& in) const
+{
   const mgm::vtk::Particles& rest = in.Rest;
   std::string problem = mgm::vtk::ExtractFrame(particleSet, rest, in.Frame);
   if (!problem.empty())
@@ -169,28 +210,17 @@ void vtkMGMMotionMap::ReadInputs(vtkUnstructuredGrid* input,
                      "; add a ParticleId point array to the motion so particles can be matched "
                      "across frames.");
   }
-  in.Width = in.Association->GetNumberOfComponents();
-  problem =
-    mgm::vtk::AssociationIndices(in.Association, nullptr, input->GetNumberOfPoints(), rest, in.Ids);
-  if (!problem.empty())
+  for (const std::int64_t id : in.Driving)
   {
-    throw mgm::Error(problem);
-  }
-  for (const std::int64_t id : in.Ids)
-  {
-    if (id >= 0 && !in.Frame.Present[id])
+    if (!in.Frame.Present[id])
     {
       throw mgm::Error(AtStep(step) + "particle " + std::to_string(rest.Ids[id]) +
                        " drives mesh vertices but is missing from this frame; the motion must "
                        "give every particle at every time step.");
     }
   }
-  problem = mgm::vtk::ExtractPoints(input, in.RestNodes);
-  if (!problem.empty())
-  {
-    throw mgm::Error(problem);
-  }
   // eq. 1's omega: a particle array, else 1 for every particle
+  in.Omega.clear();
   const char* omegaName = this->Method == SHAPE_MATCHING && this->ShapeMatchingWeightArrayName &&
                               *this->ShapeMatchingWeightArrayName
                             ? this->ShapeMatchingWeightArrayName
@@ -329,8 +359,9 @@ int vtkMGMMotionMap::Execute(vtkInformation* request,
   {
     throw mgm::Error(problem);
   }
-  Inputs in;
-  this->ReadInputs(input, particleSet, step, in);
+  Inputs& in = *this->Known;
+  this->ReadRest(input, in);
+  this->ReadFrame(particleSet, step, in);
 
   mgm::MotionRecord record;
   record.Parameters.Method = static_cast<mgm::MotionMethod>(this->Method);
@@ -369,10 +400,10 @@ int vtkMGMMotionMap::Execute(vtkInformation* request,
   displacement->SetName(mgm::vtk::DisplacementName);
   displacement->SetNumberOfComponents(3);
   displacement->SetNumberOfTuples(numberOfNodes);
-  for (vtkIdType i = 0; i < 3 * numberOfNodes; ++i)
-  {
-    displacement->GetPointer(0)[i] = movedNodes[i] - in.RestNodes[i];
-  }
+  mgm::Difference(movedNodes,
+    in.RestNodes.data(),
+    3 * static_cast<std::size_t>(numberOfNodes),
+    displacement->GetPointer(0));
   output->ShallowCopy(input);
   output->SetPoints(moved);
   output->GetPointData()->AddArray(displacement);

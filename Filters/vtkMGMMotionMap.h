@@ -164,11 +164,10 @@ protected:
 private:
   struct Cache;
   struct Inputs;
-  /// Read and check the arrays of one execution (throws mgm::Error with the message).
-  void ReadInputs(vtkUnstructuredGrid* input,
-    vtkPointSet* particles,
-    double step,
-    Inputs& in) const;
+  /// Read and check the rest shape's arrays, unless kept from an unchanged input, and the
+  /// particles of a frame (both throw mgm::Error with the message).
+  void ReadRest(vtkUnstructuredGrid* input, Inputs& in) const;
+  void ReadFrame(vtkPointSet* particles, double step, Inputs& in) const;
   /// The moved nodes; false when another pass is needed (previous-frame reference).
   bool MoveNodes(vtkInformation* request,
     vtkUnstructuredGrid* input,
@@ -176,6 +175,7 @@ private:
     const mgm::MotionParameters& parameters,
     double* movedNodes);
   std::unique_ptr<Cache> Mapping;
+  std::unique_ptr<Inputs> Known;
   double RequestedStep = 0.0;
   vtkMGMMotionMap(const vtkMGMMotionMap&) = delete;
   void operator=(const vtkMGMMotionMap&) = delete;

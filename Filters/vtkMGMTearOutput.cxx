@@ -3,6 +3,7 @@
 
 #include "MGMFilter.h"
 #include "MGMGeometry.h"
+#include "MGMInterpolation.h"
 #include "vtkMGMPipelineHelpers.h"
 
 #include "vtkCellArray.h"
@@ -198,9 +199,10 @@ void TearOutput::WritePointData(const TearTimeline& timeline,
   ids->SetName(association->GetName());
   ids->SetNumberOfComponents(w);
   ids->SetNumberOfTuples(n);
+  vtkIdType* idValues = ids->GetPointer(0);
   for (vtkIdType i = 0; i < n * w; ++i)
   {
-    ids->GetPointer(0)[i] = mesh.Ids[i] < 0 ? -1 : timeline.IdOf(mesh.Ids[i]);
+    idValues[i] = mesh.Ids[i] < 0 ? -1 : timeline.IdOf(mesh.Ids[i]);
   }
   outPD->AddArray(ids);
   if (associationWeights)
@@ -209,9 +211,10 @@ void TearOutput::WritePointData(const TearTimeline& timeline,
     weights->SetName(associationWeights->GetName());
     weights->SetNumberOfComponents(w);
     weights->SetNumberOfTuples(n);
+    double* weightValues = weights->GetPointer(0);
     for (vtkIdType i = 0; i < n * w; ++i)
     {
-      weights->GetPointer(0)[i] = mesh.Ids[i] < 0 ? -1.0 : mesh.Weights[i];
+      weightValues[i] = mesh.Ids[i] < 0 ? -1.0 : mesh.Weights[i];
     }
     outPD->AddArray(weights);
   }
@@ -230,10 +233,10 @@ void TearOutput::WritePointData(const TearTimeline& timeline,
   displacement->SetName(mgm::vtk::DisplacementName);
   displacement->SetNumberOfComponents(3);
   displacement->SetNumberOfTuples(n);
-  for (vtkIdType i = 0; i < 3 * n; ++i)
-  {
-    displacement->GetPointer(0)[i] = positions[i] - mesh.Rest[i];
-  }
+  mgm::Difference(positions.data(),
+    mesh.Rest.data(),
+    3 * static_cast<std::size_t>(n),
+    displacement->GetPointer(0));
   outPD->AddArray(displacement);
   vtkNew<vtkIdTypeArray> sourcePoint;
   sourcePoint->SetName(mgm::vtk::SourcePointIdName);

@@ -348,4 +348,13 @@ void ApplyLinearMapping(const LinearMapping& mapping,
     }
   }
 }
+void Difference(const double* a, const double* b, std::size_t n, double* out)
+{
+  const auto count = static_cast<std::int64_t>(n);
+#pragma omp parallel for schedule(static) if (count > 3 * ParallelThreshold)
+  for (std::int64_t i = 0; i < count; ++i)
+  {
+    out[i] = a[i] - b[i];
+  }
+}
 } // namespace mgm

@@ -105,6 +105,8 @@ void ApplyLinearMapping(const LinearMapping& mapping,
   const double* currentParticles,
   double* movedNodes,
   double* displacements);
+/// out[i] = a[i] - b[i] for n values (OpenMP): the displacements of moved nodes.
+void Difference(const double* a, const double* b, std::size_t n, double* out);
 } // namespace mgm
 
 #endif
