@@ -110,6 +110,11 @@ target_link_libraries(MGMBenchmarkTear PRIVATE MGM::Core OpenMP::OpenMP_CXX)
 add_executable(MGMBenchmarkMotionMap Benchmark/MGMBenchmarkMotionMap.cxx)
 target_link_libraries(MGMBenchmarkMotionMap PRIVATE MGM::Core OpenMP::OpenMP_CXX
   VTK::CommonCore VTK::CommonDataModel VTK::CommonTransforms VTK::FiltersPoints)
+# The benchmark table runs (small sizes; no timing is checked: the figures are for the README).
+add_test(NAME benchmark.table_runs
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Benchmark/mgm_benchmarks.py" --build "${CMAKE_BINARY_DIR}" --quick)
+set_tests_properties(benchmark.table_runs PROPERTIES LABELS benchmark ENVIRONMENT "${MGM_TEST_ENVIRONMENT}"
+  PASS_REGULAR_EXPRESSION "flood topological, graph kept.*mass interaction")
 foreach (benchmark IN ITEMS MGMBenchmarkFlood MGMBenchmarkMassInteraction MGMBenchmarkTear MGMBenchmarkMotionMap)
   target_include_directories(${benchmark} PRIVATE Support)
 endforeach ()
