@@ -38,41 +38,47 @@ vtkStandardNewMacro(vtkMGMFlood);
 namespace
 {
 /// Roots of every particle's flood (paper 4.1.1, "initial relationship").
-struct RootFinder
+/// The roots of each particle's flood (nearest node, nearest nodes, or the nodes of the
+/// enclosing volume), with the locators built once per mesh and node dimension.
+class RootFinder
 {
-  vtkUnstructuredGrid* Mesh;
-  const mgm::vtk::MeshTopology& Topology;
-  const std::vector<double>& Nodes; ///< node positions
-  int NodeDimension;
-  bool Hybrid;
-
-  std::vector<std::vector<mgm::FloodRoot>> Find(const mgm::vtk::Particles& particles,
-    int mode,
-    int numberOfRoots,
-    std::vector<std::int64_t>& outside) const
+public:
+  RootFinder(vtkUnstructuredGrid* mesh,
+    const mgm::vtk::MeshTopology& topology,
+    const std::vector<double>& nodes,
+    int nodeDimension)
+    : Mesh(mesh)
+    , Topology(topology)
+    , Nodes(nodes)
+    , NodeDimension(nodeDimension)
   {
-    const vtkIdType n = static_cast<vtkIdType>(this->Nodes.size() / 3);
     vtkNew<vtkDoubleArray> coordinates;
     coordinates->SetNumberOfComponents(3);
-    coordinates->SetNumberOfTuples(n);
-    std::copy(this->Nodes.begin(), this->Nodes.end(), coordinates->GetPointer(0));
+    coordinates->SetNumberOfTuples(static_cast<vtkIdType>(nodes.size() / 3));
+    std::copy(nodes.begin(), nodes.end(), coordinates->GetPointer(0));
     vtkNew<vtkPoints> nodePoints;
     nodePoints->SetData(coordinates);
     vtkNew<vtkPolyData> nodeSet;
     nodeSet->SetPoints(nodePoints);
-    vtkNew<vtkStaticPointLocator> nodeLocator;
-    nodeLocator->SetDataSet(nodeSet);
-    nodeLocator->BuildLocator();
-    vtkNew<vtkStaticCellLocator> cellLocator;
-    std::vector<std::int64_t> volumeOfCell;
-    if (mode == vtkMGMFlood::ENCLOSING_CELL)
+    this->NodeLocator->SetDataSet(nodeSet);
+    this->NodeLocator->BuildLocator();
+  }
+
+  std::vector<std::vector<mgm::FloodRoot>> Find(const mgm::vtk::Particles& particles,
+    int mode,
+    int numberOfRoots,
+    bool hybrid,
+    std::vector<std::int64_t>& outside)
+  {
+    const vtkIdType n = static_cast<vtkIdType>(this->Nodes.size() / 3);
+    if (mode == vtkMGMFlood::ENCLOSING_CELL && this->VolumeOfCell.empty())
     {
-      cellLocator->SetDataSet(this->Mesh);
-      cellLocator->BuildLocator();
-      volumeOfCell.assign(this->Mesh->GetNumberOfCells(), -1);
+      this->CellLocator->SetDataSet(this->Mesh);
+      this->CellLocator->BuildLocator();
+      this->VolumeOfCell.assign(this->Mesh->GetNumberOfCells(), -1);
       for (std::size_t v = 0; v < this->Topology.CellIds.size(); ++v)
       {
-        volumeOfCell[this->Topology.CellIds[v]] = static_cast<std::int64_t>(v);
+        this->VolumeOfCell[this->Topology.CellIds[v]] = static_cast<std::int64_t>(v);
       }
     }
     vtkNew<vtkIdList> found;
@@ -85,8 +91,8 @@ struct RootFinder
       found->Reset();
       if (mode == vtkMGMFlood::ENCLOSING_CELL)
       {
-        const vtkIdType cell = cellLocator->FindCell(x);
-        const std::int64_t volume = cell >= 0 ? volumeOfCell[cell] : -1;
+        const vtkIdType cell = this->CellLocator->FindCell(x);
+        const std::int64_t volume = cell >= 0 ? this->VolumeOfCell[cell] : -1;
         if (volume < 0)
         {
           outside.push_back(static_cast<std::int64_t>(p));
@@ -106,18 +112,27 @@ struct RootFinder
       if (found->GetNumberOfIds() == 0)
       {
         const int k = mode == vtkMGMFlood::NEAREST_VERTICES ? numberOfRoots : 1;
-        nodeLocator->FindClosestNPoints(std::min<vtkIdType>(k, n), x, found);
+        this->NodeLocator->FindClosestNPoints(std::min<vtkIdType>(k, n), x, found);
       }
       for (vtkIdType i = 0; i < found->GetNumberOfIds(); ++i)
       {
         const std::int64_t node = found->GetId(i);
         const double* y = &this->Nodes[3 * node];
         const double d = mgm::Distance(x, y);
-        roots[p].push_back({ node, this->Hybrid ? d : 0.0 });
+        roots[p].push_back({ node, hybrid ? d : 0.0 });
       }
     }
     return roots;
   }
+
+private:
+  vtkUnstructuredGrid* Mesh;
+  const mgm::vtk::MeshTopology& Topology;
+  const std::vector<double>& Nodes; ///< node positions
+  int NodeDimension;
+  vtkNew<vtkStaticPointLocator> NodeLocator;
+  vtkNew<vtkStaticCellLocator> CellLocator;
+  std::vector<std::int64_t> VolumeOfCell; ///< empty until an enclosing cell is asked for
 };
 
 /// A one-component node array: point data for vertex nodes, cell data (volumes) for volume nodes.
@@ -174,6 +189,7 @@ struct vtkMGMFlood::MeshCache
   mgm::vtk::MeshTopology Topology;
   int GraphNodeDimension = -1, GraphArcDimension = -1; ///< of Graph; -1: none
   mgm::Graph Graph;
+  std::unique_ptr<RootFinder> Roots[2]; ///< for vertex nodes, for volume nodes
 };
 
 vtkMGMFlood::vtkMGMFlood()
@@ -356,10 +372,13 @@ void vtkMGMFlood::FloodNodes(vtkUnstructuredGrid* mesh, Run& run)
   }
   timer->StartTimer();
   std::vector<std::int64_t> outside;
-  const RootFinder finder{
-    mesh, *run.Topology, *run.Nodes, this->NodeDimension, this->Metric == HYBRID
-  };
-  run.Roots = finder.Find(run.Particles, this->RootMode, this->NumberOfRoots, outside);
+  std::unique_ptr<RootFinder>& finder = cache.Roots[run.VertexNodes ? 0 : 1];
+  if (!finder)
+  {
+    finder.reset(new RootFinder(mesh, *run.Topology, *run.Nodes, this->NodeDimension));
+  }
+  run.Roots = finder->Find(
+    run.Particles, this->RootMode, this->NumberOfRoots, this->Metric == HYBRID, outside);
   if (!outside.empty())
   {
     std::ostringstream names;
@@ -466,18 +485,23 @@ void vtkMGMFlood::Package(vtkUnstructuredGrid* mesh,
   fieldArray->SetName(mgm::vtk::ParticleWeightName);
   fieldArray->SetNumberOfTuples(tuples);
   fieldArray->Fill(-1.0);
+  vtkIdType* idValues = idArray->GetPointer(0);
+  double* weightValues = weightArray->GetPointer(0);
+  double* fieldValues = fieldArray->GetPointer(0);
+  const std::size_t K = static_cast<std::size_t>(run.K);
   for (std::size_t v = 0; v < run.NumberOfNodes; ++v)
   {
-    const vtkIdType tuple = run.VertexNodes ? static_cast<vtkIdType>(v) : run.Topology->CellIds[v];
-    for (int k = 0; k < run.K; ++k)
+    const auto tuple = static_cast<std::size_t>(
+      run.VertexNodes ? static_cast<vtkIdType>(v) : run.Topology->CellIds[v]);
+    for (std::size_t k = 0; k < K; ++k)
     {
-      const std::int64_t j = run.Ids[v * run.K + k];
-      idArray->SetTypedComponent(tuple, k, j < 0 ? -1 : run.Particles.Ids[j]);
-      weightArray->SetTypedComponent(tuple, k, run.Weights[v * run.K + k]);
+      const std::int64_t j = run.Ids[v * K + k];
+      idValues[tuple * K + k] = j < 0 ? -1 : run.Particles.Ids[j];
+      weightValues[tuple * K + k] = run.Weights[v * K + k];
     }
     if (!field.empty())
     {
-      fieldArray->SetValue(tuple, std::isfinite(field[v]) ? field[v] : -1.0);
+      fieldValues[tuple] = std::isfinite(field[v]) ? field[v] : -1.0;
     }
   }
 
