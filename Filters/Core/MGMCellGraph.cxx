@@ -15,44 +15,68 @@ namespace
 {
 using Pair = std::pair<std::int64_t, std::int64_t>;
 
-/// Compressed rows from undirected pairs (each listed once or more, either way round).
-Graph FromPairs(std::size_t numberOfNodes, const std::vector<Pair>& pairs)
+/// Compressed rows from undirected pairs, counted then placed (a counting sort, no list
+/// of pairs needed): emit(visit) calls visit(a, b) for every pair, listed once or more,
+/// either way round; it is called twice. Rows come out sorted, without repeats.
+template<typename Emit>
+Graph CompressedRows(std::size_t numberOfNodes, Emit emit)
 {
   Graph graph;
-  graph.Offsets.assign(numberOfNodes + 1, 0);
-  for (const Pair& p : pairs)
-  {
-    ++graph.Offsets[p.first + 1];
-    ++graph.Offsets[p.second + 1];
-  }
+  std::vector<std::int64_t>& offsets = graph.Offsets;
+  offsets.assign(numberOfNodes + 1, 0);
+  emit(
+    [&](std::int64_t a, std::int64_t b)
+    {
+      ++offsets[a + 1];
+      ++offsets[b + 1];
+    });
   for (std::size_t n = 0; n < numberOfNodes; ++n)
   {
-    graph.Offsets[n + 1] += graph.Offsets[n];
+    offsets[n + 1] += offsets[n];
   }
-  std::vector<std::int64_t> fill(graph.Offsets.begin(), graph.Offsets.end() - 1);
-  std::vector<std::int64_t> targets(graph.Offsets.back());
-  for (const Pair& p : pairs)
-  {
-    targets[fill[p.first]++] = p.second;
-    targets[fill[p.second]++] = p.first;
-  }
-  // Sort and deduplicate each row, compacting in place.
+  std::vector<std::int64_t> fill(offsets.begin(), offsets.end() - 1);
+  std::vector<std::int64_t> targets(offsets.back());
+  emit(
+    [&](std::int64_t a, std::int64_t b)
+    {
+      targets[fill[a]++] = b;
+      targets[fill[b]++] = a;
+    });
+  // each row without its repeats (the last row that saw a target), compacted in place, sorted
+  std::vector<std::int64_t> seenBy(numberOfNodes, -1);
   std::int64_t write = 0;
   for (std::size_t n = 0; n < numberOfNodes; ++n)
   {
-    auto begin = targets.begin() + graph.Offsets[n], end = targets.begin() + graph.Offsets[n + 1];
-    std::sort(begin, end);
-    end = std::unique(begin, end);
-    graph.Offsets[n] = write;
-    for (auto it = begin; it != end; ++it)
+    const std::int64_t begin = offsets[n], end = offsets[n + 1], row = write;
+    offsets[n] = write;
+    for (std::int64_t i = begin; i < end; ++i)
     {
-      targets[write++] = *it;
+      const std::int64_t t = targets[i];
+      if (seenBy[t] != static_cast<std::int64_t>(n))
+      {
+        seenBy[t] = static_cast<std::int64_t>(n);
+        targets[write++] = t;
+      }
     }
+    std::sort(targets.begin() + row, targets.begin() + write);
   }
-  graph.Offsets[numberOfNodes] = write;
+  offsets[numberOfNodes] = write;
   targets.resize(write);
+  targets.shrink_to_fit();
   graph.Targets = std::move(targets);
   return graph;
+}
+
+Graph FromPairs(std::size_t numberOfNodes, const std::vector<Pair>& pairs)
+{
+  return CompressedRows(numberOfNodes,
+    [&](auto visit)
+    {
+      for (const Pair& p : pairs)
+      {
+        visit(p.first, p.second);
+      }
+    });
 }
 
 void AllPairs(const std::vector<std::int64_t>& items, std::vector<Pair>& pairs)
@@ -153,11 +177,15 @@ Graph BuildCellGraph(const VolumeCells& cells, int nodeDimension, int arcDimensi
   std::vector<Pair> pairs;
   if (nodeDimension == 0 && arcDimension == 1)
   {
-    for (std::size_t c = 0; c < cells.NumberOfCells(); ++c)
-    {
-      ForEachEdge(cells, c, [&](std::int64_t a, std::int64_t b) { pairs.emplace_back(a, b); });
-    }
-    return FromPairs(cells.NumberOfPoints, pairs);
+    // the sides of every face, straight into compressed rows
+    return CompressedRows(cells.NumberOfPoints,
+      [&](auto visit)
+      {
+        for (std::size_t c = 0; c < cells.NumberOfCells(); ++c)
+        {
+          ForEachEdge(cells, c, visit);
+        }
+      });
   }
   if (nodeDimension == 0 && (arcDimension == 2 || arcDimension == 3))
   {
