@@ -51,7 +51,7 @@ vtk_module_add_module(MGM::Filters
     vtkMGMTear
     vtkMGMTetrahedralize
     vtkMGMThinPlateSplineKernel
-  SOURCES vtkMGMMeshTopology.cxx vtkMGMPipelineHelpers.cxx vtkMGMTearOutput.cxx vtkMGMTimeSteps.cxx
-  PRIVATE_HEADERS vtkMGMMeshTopology.h vtkMGMPipelineHelpers.h vtkMGMTearOutput.h)
+  SOURCES vtkMGMMeshTopology.cxx vtkMGMPipelineHelpers.cxx vtkMGMTearInput.cxx vtkMGMTearOutput.cxx vtkMGMTimeSteps.cxx
+  PRIVATE_HEADERS vtkMGMMeshTopology.h vtkMGMPipelineHelpers.h vtkMGMTearInput.h vtkMGMTearOutput.h)
 vtk_module_include(MGM::Filters PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Core")
 vtk_module_link(MGM::Filters PRIVATE MGM::Core)

@@ -8,16 +8,15 @@
 #include "vtkMGMMeshTopology.h"
 #include "vtkMGMMotionMap.h"
 #include "vtkMGMPipelineHelpers.h"
+#include "vtkMGMTearInput.h"
 #include "vtkMGMTearOutput.h"
 
-#include "vtkCellArray.h"
 #include "vtkDemandDrivenPipeline.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
-#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPointSet.h"
@@ -148,95 +147,6 @@ void AssociationArrays(vtkPointData* pd, vtkIdTypeArray*& ids, vtkDoubleArray*& 
   }
 }
 
-/// A time step's particles for the timeline, extracted once: their positions in rest order
-/// (missing ones stay at rest), the motion model's intact links (lines) and broken links,
-/// and shape matching's omega, read when the timeline asks for it.
-struct FrameInput
-{
-  mgm::vtk::ParticleFrame Frame;
-  std::vector<double> BrokenLinks;
-
-  std::string Extract(vtkPointSet* particles,
-    const mgm::vtk::Particles& rest,
-    bool brokenLinkEvents)
-  {
-    const std::string problem = mgm::vtk::ExtractFrame(particles, rest, this->Frame);
-    vtkAbstractArray* linkArray =
-      particles->GetFieldData()->GetAbstractArray(mgm::vtk::BrokenLinksName);
-    auto* links = vtkDataArray::SafeDownCast(linkArray);
-    if (!problem.empty() || !brokenLinkEvents || !linkArray)
-    {
-      return problem;
-    }
-    if (!links || links->GetNumberOfComponents() != 3)
-    {
-      return std::string("the particles' field array ") + mgm::vtk::BrokenLinksName + " has " +
-             std::to_string(linkArray->GetNumberOfComponents()) + " components of type " +
-             linkArray->GetDataTypeAsString() +
-             "; it needs 3 numbers per link (particle A, particle B, time), or turn "
-             "BrokenLinkEvents off.";
-    }
-    this->BrokenLinks.resize(3 * static_cast<std::size_t>(links->GetNumberOfTuples()));
-    for (vtkIdType k = 0; k < links->GetNumberOfTuples(); ++k)
-    {
-      links->GetTuple(k, &this->BrokenLinks[3 * k]);
-    }
-    return std::string();
-  }
-
-  /// The lines of a polydata's particles as links between rest indices.
-  std::vector<mgm::ParticlePair> IntactLinks(vtkPointSet* particles) const
-  {
-    std::vector<mgm::ParticlePair> links;
-    auto* poly = vtkPolyData::SafeDownCast(particles);
-    if (!poly || poly->GetNumberOfLines() == 0 || !this->Frame.Matched)
-    {
-      return links;
-    }
-    vtkNew<vtkIdTypeArray> legacy;
-    poly->GetLines()->ExportLegacyFormat(legacy);
-    const vtkIdType* c = legacy->GetPointer(0);
-    const vtkIdType* end = c + legacy->GetNumberOfValues();
-    const std::vector<std::int64_t>& restIndexOf = this->Frame.RestIndexOf;
-    const auto size = static_cast<vtkIdType>(restIndexOf.size());
-    while (c < end)
-    {
-      const vtkIdType n = *c++;
-      for (vtkIdType k = 0; k + 1 < n; ++k)
-      {
-        if (c[k] < 0 || c[k + 1] < 0 || c[k] >= size || c[k + 1] >= size)
-        {
-          continue; // a line to a point that does not exist joins nothing
-        }
-        const std::int64_t a = restIndexOf[c[k]], b = restIndexOf[c[k + 1]];
-        if (a >= 0 && b >= 0 && a != b)
-        {
-          links.push_back({ std::min(a, b), std::max(a, b), 0.0 });
-        }
-      }
-      c += n;
-    }
-    return links;
-  }
-
-  /// Shape matching's omega in rest order (empty when the array is absent).
-  std::vector<double> Omega(vtkPointSet* particles,
-    const std::string& name,
-    std::size_t restSize) const
-  {
-    std::vector<double> omega;
-    vtkDataArray* array = particles->GetPointData()->GetArray(name.c_str());
-    if (array)
-    {
-      const std::string problem = mgm::vtk::ReadOmega(array, name, this->Frame, restSize, omega);
-      if (!problem.empty())
-      {
-        throw mgm::Error(problem);
-      }
-    }
-    return omega;
-  }
-};
 } // namespace
 
 int vtkMGMTear::Execute(vtkInformation* request,
@@ -312,7 +222,7 @@ int vtkMGMTear::Execute(vtkInformation* request,
   {
     problem = mgm::vtk::CheckRequestedTime(outputVector->GetInformationObject(0));
   }
-  FrameInput frame;
+  mgm::vtk::TearInput frame;
   if (problem.empty())
   {
     problem = frame.Extract(particleSet, rest, this->BrokenLinkEvents);
