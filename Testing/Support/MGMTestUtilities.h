@@ -42,7 +42,10 @@ inline mgm::VolumeCells Box(int nx, int ny, int nz, bool tetrahedra)
   { return static_cast<std::int64_t>(i + (nx + 1) * (j + (ny + 1) * k)); };
   auto addFace = [&](std::initializer_list<std::int64_t> f)
   {
-    cells.FacePoints.insert(cells.FacePoints.end(), f);
+    for (const std::int64_t point : f) // (one by one: GCC 12 warns falsely on insert here)
+    {
+      cells.FacePoints.push_back(point);
+    }
     cells.FaceOffsets.push_back(static_cast<std::int64_t>(cells.FacePoints.size()));
   };
   for (int k = 0; k < nz; ++k)
