@@ -233,3 +233,22 @@ def test_shape_matching_weights_omega(beam):
     v = numpy.argmin(numpy.linalg.norm(nodes - rest[3], axis=1))
     assert numpy.linalg.norm((weighted[v] - nodes[v]) - (moved[3] - rest[3])) < \
         numpy.linalg.norm((plain[v] - nodes[v]) - (moved[3] - rest[3]))
+
+
+def test_global_thin_plate_rbf_is_scipys_interpolant(beam, tmp_path):
+    """Every vertex driven by all 30 particles (one cluster): the thin-plate RBF with its
+    affine term is scipy's RBFInterpolator(kernel="thin_plate_spline", degree=1) of the
+    particles' displacements, within 1e-9 relative."""
+    from scipy.interpolate import RBFInterpolator
+    g = rng(4305)
+    rest = inside_beam(g, 30)
+    moved = rest + g.normal(scale=0.3, size=rest.shape)
+    chain = chain_for(beam, tmp_path, [rest, moved], "RBF", count=30, k=30,
+                      Kernel=mgm.vtkMGMThinPlateSplineKernel())
+    out = chain.at(1)
+    nodes = points_of(beam.GetOutput())
+    assert len(numpy.unique(point_array(out, "MGM_Cluster"))) == 1, "one cluster of all the particles"
+    expected = RBFInterpolator(rest, moved - rest, kernel="thin_plate_spline", degree=1)(nodes)
+    got = point_array(out, "MGM_Displacement")
+    scale = numpy.abs(expected).max()
+    assert numpy.abs(got - expected).max() <= 1e-9 * scale, numpy.abs(got - expected).max() / scale
