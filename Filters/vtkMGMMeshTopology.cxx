@@ -11,7 +11,6 @@
 #include "MGMError.h"
 
 #include <algorithm>
-#include <map>
 #include <string>
 
 namespace mgm
@@ -64,8 +63,8 @@ std::size_t RequiredPoints(const FaceTable& table)
 
 std::string CellName(vtkIdType c, int type)
 {
-  return "the mesh's cell " + std::to_string(c) + " (" + vtkCellTypes::GetClassNameFromTypeId(type) +
-         ")";
+  return "the mesh's cell " + std::to_string(c) + " (" +
+         vtkCellTypes::GetClassNameFromTypeId(type) + ")";
 }
 } // namespace
 
@@ -74,9 +73,15 @@ MeshTopology ExtractMeshTopology(vtkUnstructuredGrid* mesh, const std::vector<do
   MeshTopology topology;
   VolumeCells& cells = topology.Cells;
   cells.NumberOfPoints = static_cast<std::size_t>(mesh->GetNumberOfPoints());
-  std::map<int, FaceTable> tables;
+  // the face table and point count of each cell type, read once (types are below 256)
+  std::vector<FaceTable> tables(256);
+  std::vector<std::size_t> required(256, 0);
   vtkNew<vtkGenericCell> cell;
   const vtkIdType numberOfCells = mesh->GetNumberOfCells();
+  topology.CellIds.reserve(static_cast<std::size_t>(numberOfCells));
+  topology.Centroids.reserve(3 * static_cast<std::size_t>(numberOfCells));
+  cells.CellFaceOffsets.reserve(static_cast<std::size_t>(numberOfCells) + 1);
+  std::vector<std::int64_t> ids;
   for (vtkIdType c = 0; c < numberOfCells; ++c)
   {
     const int type = mesh->GetCellType(c);
@@ -85,8 +90,8 @@ MeshTopology ExtractMeshTopology(vtkUnstructuredGrid* mesh, const std::vector<do
       continue;
     }
     topology.CellIds.push_back(c);
-    vtkIdType npts;
-    const vtkIdType* pts;
+    vtkIdType npts = 0;
+    const vtkIdType* pts = nullptr;
     if (type == VTK_POLYHEDRON)
     {
       vtkIdType numberOfFaces;
@@ -116,19 +121,22 @@ MeshTopology ExtractMeshTopology(vtkUnstructuredGrid* mesh, const std::vector<do
     }
     else
     {
-      auto found = tables.find(type);
-      if (found == tables.end())
+      FaceTable& table = tables[type];
+      if (table.empty())
       {
-        found = tables.emplace(type, ReadFaceTable(type, cell)).first;
+        table = ReadFaceTable(type, cell);
+        required[type] = RequiredPoints(table);
+        const std::size_t faces = table.size() * static_cast<std::size_t>(numberOfCells);
+        cells.FaceOffsets.reserve(std::max(cells.FaceOffsets.capacity(), faces + 1));
+        cells.FacePoints.reserve(std::max(cells.FacePoints.capacity(), faces * table[0].size()));
       }
       mesh->GetCellPoints(c, npts, pts);
-      const std::size_t required = RequiredPoints(found->second);
-      if (static_cast<std::size_t>(npts) != required || found->second.empty())
+      if (static_cast<std::size_t>(npts) != required[type] || table.empty())
       {
         throw Error(CellName(c, type) + " has " + std::to_string(npts) + " points; its type has " +
-                    std::to_string(required) + ". Fix the cell.");
+                    std::to_string(required[type]) + ". Fix the cell.");
       }
-      for (const std::vector<int>& face : found->second)
+      for (const std::vector<int>& face : table)
       {
         for (int local : face)
         {
@@ -138,8 +146,17 @@ MeshTopology ExtractMeshTopology(vtkUnstructuredGrid* mesh, const std::vector<do
       }
     }
     cells.CellFaceOffsets.push_back(static_cast<std::int64_t>(cells.FaceOffsets.size() - 1));
-    // centroid of the cell's distinct points
-    const std::vector<std::int64_t> ids = cells.CellPoints(cells.NumberOfCells() - 1);
+    // centroid of the cell's distinct points, summed in ascending id order
+    if (type == VTK_POLYHEDRON)
+    {
+      ids = cells.CellPoints(cells.NumberOfCells() - 1);
+    }
+    else
+    {
+      ids.assign(pts, pts + npts);
+      std::sort(ids.begin(), ids.end());
+      ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+    }
     double centroid[3] = { 0, 0, 0 };
     for (std::int64_t id : ids)
     {

@@ -18,6 +18,7 @@
 #include "vtkPointData.h"
 #include "vtkPointSet.h"
 #include "vtkPoints.h"
+#include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkUnstructuredGrid.h"
 
@@ -43,6 +44,10 @@ struct vtkMGMMotionMap::Cache
   vtkMTimeType PreviousInputTime = 0;
   vtkMTimeType PreviousParameterTime = 0;
   std::vector<double> PreviousNodes, PreviousParticles;
+  // The output's arrays of the last frame, written again in place when nothing but the
+  // output holds them (no page faults of fresh memory each frame); else new ones.
+  vtkSmartPointer<vtkPoints> Moved;
+  vtkSmartPointer<vtkDoubleArray> Displacement;
   // The time steps of the particles and the one asked for downstream.
   std::vector<double> Steps;
   int TargetIndex = 0;
@@ -375,10 +380,28 @@ int vtkMGMMotionMap::Execute(vtkInformation* request,
     record.WeightArray = this->ShapeMatchingWeightArrayName;
   }
   const vtkIdType numberOfNodes = input->GetNumberOfPoints();
-  vtkNew<vtkDoubleArray> movedArray;
-  movedArray->SetNumberOfComponents(3);
-  movedArray->SetNumberOfTuples(numberOfNodes);
-  double* movedNodes = movedArray->GetPointer(0);
+  Cache& cache = *this->Mapping;
+  const bool reuse = cache.Moved && cache.Displacement &&
+                     cache.Moved->GetNumberOfPoints() == numberOfNodes &&
+                     cache.Moved->GetReferenceCount() <= 2 && // the cache's and the output's
+                     cache.Moved->GetData()->GetReferenceCount() == 1 &&
+                     cache.Displacement->GetReferenceCount() <= 2 &&
+                     cache.Displacement->GetNumberOfTuples() == numberOfNodes;
+  if (!reuse)
+  {
+    vtkNew<vtkDoubleArray> xyz;
+    xyz->SetNumberOfComponents(3);
+    xyz->SetNumberOfTuples(numberOfNodes);
+    cache.Moved = vtkSmartPointer<vtkPoints>::New();
+    cache.Moved->SetData(xyz);
+    cache.Displacement = vtkSmartPointer<vtkDoubleArray>::New();
+    cache.Displacement->SetName(mgm::vtk::DisplacementName);
+    cache.Displacement->SetNumberOfComponents(3);
+    cache.Displacement->SetNumberOfTuples(numberOfNodes);
+  }
+  vtkPoints* moved = cache.Moved;
+  vtkDoubleArray* displacement = cache.Displacement;
+  double* movedNodes = vtkDoubleArray::SafeDownCast(moved->GetData())->GetPointer(0);
   try
   {
     if (!this->MoveNodes(request, input, in, record.Parameters, movedNodes))
@@ -394,16 +417,13 @@ int vtkMGMMotionMap::Execute(vtkInformation* request,
   }
 
   // the output: the input with the moved points, MGM_Displacement and the motion record
-  vtkNew<vtkPoints> moved;
-  moved->SetData(movedArray);
-  vtkNew<vtkDoubleArray> displacement;
-  displacement->SetName(mgm::vtk::DisplacementName);
-  displacement->SetNumberOfComponents(3);
-  displacement->SetNumberOfTuples(numberOfNodes);
   mgm::Difference(movedNodes,
     in.RestNodes.data(),
     3 * static_cast<std::size_t>(numberOfNodes),
     displacement->GetPointer(0));
+  moved->GetData()->Modified();
+  moved->Modified();
+  displacement->Modified();
   output->ShallowCopy(input);
   output->SetPoints(moved);
   output->GetPointData()->AddArray(displacement);
