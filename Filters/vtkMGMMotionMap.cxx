@@ -44,8 +44,8 @@ struct vtkMGMMotionMap::Cache
   vtkMTimeType PreviousInputTime = 0;
   vtkMTimeType PreviousParameterTime = 0;
   std::vector<double> PreviousNodes, PreviousParticles;
-  // The output's arrays of the last frame, written again in place when nothing but the
-  // output holds them (no page faults of fresh memory each frame); else new ones.
+  // The output's arrays of the last frame, written again in place when nothing else holds
+  // them (no page faults of fresh memory each frame); else new ones.
   vtkSmartPointer<vtkPoints> Moved;
   vtkSmartPointer<vtkDoubleArray> Displacement;
   // The time steps of the particles and the one asked for downstream.
@@ -381,12 +381,12 @@ int vtkMGMMotionMap::Execute(vtkInformation* request,
   }
   const vtkIdType numberOfNodes = input->GetNumberOfPoints();
   Cache& cache = *this->Mapping;
-  const bool reuse = cache.Moved && cache.Displacement &&
-                     cache.Moved->GetNumberOfPoints() == numberOfNodes &&
-                     cache.Moved->GetReferenceCount() <= 2 && // the cache's and the output's
-                     cache.Moved->GetData()->GetReferenceCount() == 1 &&
-                     cache.Displacement->GetReferenceCount() <= 2 &&
-                     cache.Displacement->GetNumberOfTuples() == numberOfNodes;
+  const bool reuse =
+    cache.Moved && cache.Displacement && cache.Moved->GetNumberOfPoints() == numberOfNodes &&
+    // the executive emptied the output: the cache holds them alone
+    cache.Moved->GetReferenceCount() == 1 && cache.Moved->GetData()->GetReferenceCount() == 1 &&
+    cache.Displacement->GetReferenceCount() == 1 &&
+    cache.Displacement->GetNumberOfTuples() == numberOfNodes;
   if (!reuse)
   {
     vtkNew<vtkDoubleArray> xyz;

@@ -4,6 +4,7 @@ the weighted-mean formula in numpy, kernels as objects, singular sets reported."
 import numpy
 import pytest
 from mgm_testing import Chain, Errors, inside_beam, particle_reader, point_array, points_of, rng, write_motion_csv
+from vtkmodules.util import numpy_support
 from vtkmodules.util.misc import calldata_type
 from vtkmodules.util.vtkConstants import VTK_STRING
 
@@ -252,3 +253,24 @@ def test_global_thin_plate_rbf_is_scipys_interpolant(beam, tmp_path):
     got = point_array(out, "MGM_Displacement")
     scale = numpy.abs(expected).max()
     assert numpy.abs(got - expected).max() <= 1e-9 * scale, numpy.abs(got - expected).max() / scale
+
+
+def test_a_frame_kept_by_the_user_is_not_overwritten(beam, tmp_path):
+    """The motion map writes the next frame into the last one's arrays only when nothing
+    but its output holds them: points and displacements kept from frame 1 stay frame 1."""
+    g = rng(4306)
+    rest = inside_beam(g, 10)
+    frames = [rest + 0.2 * t * g.normal(size=rest.shape) for t in range(4)]
+    chain = chain_for(beam, tmp_path, frames, "Mean", count=2, k=2)
+    first = chain.at(1)
+    kept_points, kept_displacement = first.GetPoints(), first.GetPointData().GetArray("MGM_Displacement")
+    values = points_of(first).copy(), numpy_support.vtk_to_numpy(kept_displacement).copy()
+    for t in (2, 3):
+        out = chain.at(t)
+        assert not numpy.allclose(points_of(out), values[0]), "frame %d did not move" % t
+        numpy.testing.assert_array_equal(numpy_support.vtk_to_numpy(kept_points.GetData()), values[0])
+        numpy.testing.assert_array_equal(numpy_support.vtk_to_numpy(kept_displacement), values[1])
+    # and frames nobody keeps are the frames of a fresh chain
+    (tmp_path / "fresh").mkdir()
+    fresh = chain_for(beam, tmp_path / "fresh", frames, "Mean", count=2, k=2)
+    numpy.testing.assert_array_equal(points_of(chain.at(2)), points_of(fresh.at(2)))
