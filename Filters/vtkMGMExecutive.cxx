@@ -4,16 +4,28 @@
 #include "vtkAlgorithm.h"
 #include "vtkDataObject.h"
 #include "vtkInformation.h"
+#include "vtkInformationIntegerKey.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
 
 vtkStandardNewMacro(vtkMGMExecutive);
+vtkInformationKeyMacro(vtkMGMExecutive, ABORTED, Integer);
 
 vtkTypeBool vtkMGMExecutive::ProcessRequest(vtkInformation* request,
   vtkInformationVector** inInfo,
   vtkInformationVector* outInfo)
 {
   const vtkTypeBool result = this->Superclass::ProcessRequest(request, inInfo, outInfo);
+  if (request->Has(REQUEST_DATA()) && request->Has(ABORTED()))
+  {
+    // the outputs of an aborted execution are recorded as up to date: make them stale
+    request->Remove(ABORTED());
+    this->ContinueExecuting = 0;
+    if (vtkAlgorithm* algorithm = this->GetAlgorithm())
+    {
+      algorithm->Modified();
+    }
+  }
   if (!result && request->Has(REQUEST_DATA()))
   {
     // the request failed (here or upstream): end the walk through time steps and leave
@@ -21,7 +33,8 @@ vtkTypeBool vtkMGMExecutive::ProcessRequest(vtkInformation* request,
     this->ContinueExecuting = 0;
     for (int port = 0; port < outInfo->GetNumberOfInformationObjects(); ++port)
     {
-      if (vtkDataObject* data = outInfo->GetInformationObject(port)->Get(vtkDataObject::DATA_OBJECT()))
+      if (vtkDataObject* data =
+            outInfo->GetInformationObject(port)->Get(vtkDataObject::DATA_OBJECT()))
       {
         data->Initialize();
       }

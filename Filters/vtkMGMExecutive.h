@@ -12,7 +12,11 @@
  * request fails and empties the outputs, so the update returns with the upstream error
  * and an empty output, whatever the stage and however time moves.
  *
- * Every vtkMGM stage creates it by default; the ParaView proxies name it in their XML
+ * A stage that the user aborted (ReportProgress) marks the request with ABORTED(): the
+ * executive then marks the algorithm modified once its outputs are recorded, so that the
+ * next update computes again instead of keeping the empty output.
+ *
+ * Every vtkMGM stage and source creates it by default; the ParaView proxies name it in their XML
  * (`executive="vtkMGMExecutive"`), as ParaView otherwise sets its own.
  */
 #ifndef vtkMGMExecutive_h
@@ -20,6 +24,8 @@
 
 #include "MGMFiltersModule.h" // for export macro
 #include "vtkCompositeDataPipeline.h"
+
+class vtkInformationIntegerKey;
 
 class MGMFILTERS_EXPORT vtkMGMExecutive : public vtkCompositeDataPipeline
 {
@@ -31,6 +37,9 @@ public:
   vtkTypeBool ProcessRequest(vtkInformation* request,
     vtkInformationVector** inInfo,
     vtkInformationVector* outInfo) override;
+
+  /// Set on a data request by an algorithm that stopped because the user aborted it.
+  static vtkInformationIntegerKey* ABORTED();
 
 protected:
   vtkMGMExecutive() = default;

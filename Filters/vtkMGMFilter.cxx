@@ -326,6 +326,7 @@ int vtkMGMFilter::Execute(vtkInformation* request,
   clusters->SetNumberOfTuples(numberOfNodes);
   auto* idPointer = reinterpret_cast<std::int64_t*>(ids->GetPointer(0));
   double* weightPointer = weights->GetPointer(0);
+  this->ReportProgress(0.2);
   try
   {
     mgm::Select(selection, parameters, idPointer, weightPointer);

@@ -346,6 +346,7 @@ void vtkMGMFlood::FloodNodes(vtkUnstructuredGrid* mesh, Run& run)
     this->GraphTime = timer->GetElapsedTime();
   }
   run.Graph = &cache.Graph;
+  this->ReportProgress(0.6);
   std::string problem;
   if (this->Metric == HYBRID)
   {
@@ -527,10 +528,13 @@ int vtkMGMFlood::Execute(vtkInformation*,
   vtkInformationVector* outputVector)
 {
   vtkUnstructuredGrid* mesh = vtkUnstructuredGrid::GetData(inputVector[0], 0);
+  this->ReportProgress(0.0);
   this->PrepareMesh(mesh);
+  this->ReportProgress(0.3);
   Run run;
   this->ReadInputs(vtkPointSet::GetData(inputVector[1], 0), run);
   this->FloodNodes(mesh, run);
+  this->ReportProgress(0.9);
   this->ReportUnreached(run);
   this->Package(mesh, run, this->WeightField(run), vtkUnstructuredGrid::GetData(outputVector, 0));
   return 1;

@@ -5,6 +5,7 @@
 #include "MGMMassInteraction.h"
 #include "MGMMassNetworks.h"
 #include "MGMValidation.h"
+#include "vtkMGMExecutive.h"
 #include "vtkMGMPipelineHelpers.h"
 
 #include "vtkCellArray.h"
@@ -32,6 +33,11 @@
 #include <fstream>
 
 vtkStandardNewMacro(vtkMGMMassInteractionSource);
+
+vtkExecutive* vtkMGMMassInteractionSource::CreateDefaultExecutive()
+{
+  return vtkMGMExecutive::New();
+}
 
 static_assert(
   static_cast<int>(mgm::MassScenario::PlasticBend) == vtkMGMMassInteractionSource::PLASTIC_BEND,
@@ -330,7 +336,7 @@ void vtkMGMMassInteractionSource::WriteFrame(vtkInformationVector* outputVector)
   output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), times[frame]);
 }
 
-int vtkMGMMassInteractionSource::RequestData(vtkInformation*,
+int vtkMGMMassInteractionSource::RequestData(vtkInformation* request,
   vtkInformationVector** inputVector,
   vtkInformationVector* outputVector)
 {
@@ -348,6 +354,13 @@ int vtkMGMMassInteractionSource::RequestData(vtkInformation*,
     }
     catch (const mgm::Error& e)
     {
+      if (this->GetAbortExecute())
+      {
+        // stopped by the user: an empty output, the run done again next time
+        this->SetAbortExecute(0);
+        request->Set(vtkMGMExecutive::ABORTED(), 1);
+        return 1;
+      }
       vtkErrorMacro("MGM Mass Interaction: " << e.what());
       return 0;
     }

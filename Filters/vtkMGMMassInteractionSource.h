@@ -160,6 +160,8 @@ public:
   vtkGetMacro(StableTimeStep, double);
 
 protected:
+  /// vtkMGMExecutive: an aborted run is computed again on the next update.
+  vtkExecutive* CreateDefaultExecutive() override;
   vtkMGMMassInteractionSource();
   ~vtkMGMMassInteractionSource() override;
 

@@ -277,6 +277,7 @@ bool vtkMGMMotionMap::MoveNodes(vtkInformation* request,
         cache.ParameterTime < this->GetMTime())
     {
       cache.Input = nullptr;
+      this->ReportProgress(0.1);
       cache.Rest.Build(parameters,
         nodeParticles,
         in.RestNodes.data(),
@@ -307,6 +308,8 @@ bool vtkMGMMotionMap::MoveNodes(vtkInformation* request,
   }
   if (cache.RequestedIndex == cache.PreviousIndex + 1)
   {
+    this->ReportProgress(
+      static_cast<double>(cache.RequestedIndex) / static_cast<double>(cache.TargetIndex + 1));
     mgm::MotionFunction step;
     step.Build(parameters,
       nodeParticles,
@@ -443,6 +446,12 @@ int vtkMGMMotionMap::Execute(vtkInformation* request,
       outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()));
   }
   return 1;
+}
+
+void vtkMGMMotionMap::ForgetPartialWork()
+{
+  this->Mapping->Input = nullptr;
+  this->Mapping->PreviousIndex = -1;
 }
 
 void vtkMGMMotionMap::PrintSelf(ostream& os, vtkIndent indent)

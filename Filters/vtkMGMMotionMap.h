@@ -152,6 +152,7 @@ protected:
 
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int Execute(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  void ForgetPartialWork() override;
 
   int Method = MEAN;
   int Reference = INITIAL;

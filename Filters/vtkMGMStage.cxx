@@ -5,6 +5,7 @@
 #include "vtkMGMExecutive.h"
 #include "vtkMGMPipelineHelpers.h"
 
+#include "vtkDataObject.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkPointSet.h"
@@ -12,6 +13,14 @@
 
 #include <exception>
 #include <new>
+
+namespace
+{
+/// Thrown by ReportProgress when the user asked to abort: not an error.
+struct Aborted
+{
+};
+} // namespace
 
 vtkMGMStage::vtkMGMStage(const char* stageName, TimeRole role, bool particlesOptional)
   : StageName(stageName)
@@ -94,6 +103,15 @@ bool vtkMGMStage::InputsArrived(vtkInformation* request,
   return true;
 }
 
+void vtkMGMStage::ReportProgress(double fraction)
+{
+  this->UpdateProgress(fraction);
+  if (this->GetAbortExecute())
+  {
+    throw Aborted();
+  }
+}
+
 void vtkMGMStage::ReportError(const std::string& message)
 {
   vtkErrorMacro(<< this->StageName << ": " << message);
@@ -116,6 +134,24 @@ int vtkMGMStage::RequestData(vtkInformation* request,
   try
   {
     return this->Execute(request, inputVector, outputVector);
+  }
+  catch (const Aborted&)
+  {
+    // the user stopped it: empty outputs, nothing half done kept, no error; the flag is
+    // cleared and the executive makes the outputs stale, so the next update computes again
+    this->ForgetPartialWork();
+    this->SetAbortExecute(0);
+    request->Set(vtkMGMExecutive::ABORTED(), 1);
+    request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
+    for (int port = 0; port < outputVector->GetNumberOfInformationObjects(); ++port)
+    {
+      if (vtkDataObject* data =
+            outputVector->GetInformationObject(port)->Get(vtkDataObject::DATA_OBJECT()))
+      {
+        data->Initialize();
+      }
+    }
+    return 1;
   }
   catch (const mgm::Error& e)
   {

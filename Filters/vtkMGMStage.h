@@ -18,7 +18,11 @@
  *   of another stage's time; it then asks for one more pass (InputsArrived);
  * - one error path: an exception from the stage's work (mgm::Error with its message, or
  *   any std::exception such as std::bad_alloc) becomes an error message naming the stage
- *   and an empty output; nothing leaves RequestData.
+ *   and an empty output; nothing leaves RequestData;
+ * - progress and abort: a stage reports its progress with ReportProgress from its outer
+ *   loops; when the user sets the abort flag (ParaView's cancel button, AbortExecuteOn()
+ *   from an observer), the next ReportProgress stops the work: the outputs are left
+ *   empty, ForgetPartialWork drops what was half done, and the next update recomputes.
  * A subclass implements Execute (and, when temporal, RequestUpdateExtent).
  *
  * @sa vtkMGMFlood vtkMGMFilter vtkMGMMotionMap vtkMGMTear vtkMGMExecutive
@@ -91,6 +95,12 @@ protected:
 
   /// Report `message` as this stage's error ("<StageName>: message").
   void ReportError(const std::string& message);
+
+  /// UpdateProgress(fraction) of this execution, then stop it when the user asked to abort.
+  void ReportProgress(double fraction);
+
+  /// After an abort: forget what the stopped execution left half done. Default nothing.
+  virtual void ForgetPartialWork() {}
 
   int NumberOfThreads = 0;
 

@@ -239,6 +239,9 @@ int vtkMGMTear::Execute(vtkInformation* request,
 
   try
   {
+    // one step a pass: the progress of the walk to the time asked for
+    this->ReportProgress(
+      static_cast<double>(state.RequestedIndex) / static_cast<double>(state.TargetIndex + 1));
     if (state.Timeline.LastIndex() < 0 || state.RequestedIndex == 0)
     {
       state.Reset(input, association, associationWeights, displacement, rest, motion, moved);
@@ -286,6 +289,11 @@ int vtkMGMTear::Execute(vtkInformation* request,
     surface->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), t);
   }
   return 1;
+}
+
+void vtkMGMTear::ForgetPartialWork()
+{
+  this->Torn->Timeline.Forget();
 }
 
 mgm::TearParameters vtkMGMTear::Parameters() const

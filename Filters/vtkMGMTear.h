@@ -112,6 +112,7 @@ protected:
   int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int Execute(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  void ForgetPartialWork() override;
 
   bool ParticleEvents = true;
   bool EdgeEvents = false;

@@ -4,6 +4,7 @@
 #include "MGMError.h"
 #include "MGMTetrahedralization.h"
 #include "MGMValidation.h"
+#include "vtkMGMExecutive.h"
 #include "vtkMGMPipelineHelpers.h"
 
 #include "vtkCellArray.h"
@@ -21,13 +22,18 @@
 
 vtkStandardNewMacro(vtkMGMTetrahedralize);
 
+vtkExecutive* vtkMGMTetrahedralize::CreateDefaultExecutive()
+{
+  return vtkMGMExecutive::New();
+}
+
 int vtkMGMTetrahedralize::FillInputPortInformation(int, vtkInformation* info)
 {
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
   return 1;
 }
 
-int vtkMGMTetrahedralize::RequestData(vtkInformation*,
+int vtkMGMTetrahedralize::RequestData(vtkInformation* request,
   vtkInformationVector** inputVector,
   vtkInformationVector* outputVector)
 {
@@ -89,19 +95,44 @@ int vtkMGMTetrahedralize::RequestData(vtkInformation*,
   }
 
   mgm::TetrahedralMesh mesh;
+  // progress between the phases (CGAL's repair and TetGen's meshing are single calls); an
+  // abort asked for before a phase stops there with an empty output
+  auto aborted = [this, request](double fraction)
+  {
+    this->UpdateProgress(fraction);
+    if (!this->GetAbortExecute())
+    {
+      return false;
+    }
+    this->SetAbortExecute(0); // and computed again on the next update
+    request->Set(vtkMGMExecutive::ABORTED(), 1);
+    return true;
+  };
   try
   {
     this->NumberOfRepairedIntersections = 0;
+    if (aborted(0.05))
+    {
+      return 1;
+    }
     if (this->RepairSelfIntersections)
     {
       this->NumberOfRepairedIntersections =
         static_cast<vtkIdType>(mgm::RepairSelfIntersections(points, triangles));
+    }
+    if (aborted(0.3))
+    {
+      return 1;
     }
     mgm::TetrahedralizationParameters parameters;
     parameters.RadiusEdgeRatio = this->RadiusEdgeRatio;
     parameters.MaximumVolume = this->MaximumVolume > 0.0 ? this->MaximumVolume : -1.0;
     parameters.PreserveSurface = this->PreserveSurface;
     mesh = mgm::Tetrahedralize(points, triangles, parameters);
+    if (aborted(0.9))
+    {
+      return 1;
+    }
   }
   catch (const mgm::Error& e)
   {

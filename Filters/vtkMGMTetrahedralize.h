@@ -57,6 +57,8 @@ public:
   vtkGetMacro(NumberOfRepairedIntersections, vtkIdType);
 
 protected:
+  /// vtkMGMExecutive: an aborted run is computed again on the next update.
+  vtkExecutive* CreateDefaultExecutive() override;
   vtkMGMTetrahedralize() = default;
   ~vtkMGMTetrahedralize() override = default;
 

@@ -1,7 +1,7 @@
 <ServerManagerConfiguration>
   <!-- SPDX-License-Identifier: GPL-3.0-or-later. Labels are pvpython names: keep them. -->
   <ProxyGroup name="sources">
-    <SourceProxy name="MGMMassInteraction" class="vtkMGMMassInteractionSource" label="MGM Mass Interaction">
+    <SourceProxy name="MGMMassInteraction" class="vtkMGMMassInteractionSource" executive="vtkMGMExecutive" label="MGM Mass Interaction">
       <Documentation
         short_help="A particle motion from a small mass-interaction network (CORDIS-ANIMA style)."
         long_help="Point masses, damped springs that break and yield, gravity, drag, a floor, driven points.">
@@ -134,7 +134,7 @@
     </SourceProxy>
   </ProxyGroup>
   <ProxyGroup name="filters">
-    <SourceProxy name="MGMMassInteractionInMesh" class="vtkMGMMassInteractionSource" label="MGM Mass Interaction In Mesh"
+    <SourceProxy name="MGMMassInteractionInMesh" class="vtkMGMMassInteractionSource" executive="vtkMGMExecutive" label="MGM Mass Interaction In Mesh"
       base_proxygroup="sources" base_proxyname="MGMMassInteraction">
       <Documentation
         short_help="A mass-interaction motion whose network fills the input mesh."

@@ -1,7 +1,7 @@
 <ServerManagerConfiguration>
   <!-- SPDX-License-Identifier: GPL-3.0-or-later. Labels are pvpython names: keep them. -->
   <ProxyGroup name="filters">
-    <SourceProxy name="MGMTetrahedralize" class="vtkMGMTetrahedralize" label="MGM Tetrahedralize">
+    <SourceProxy name="MGMTetrahedralize" class="vtkMGMTetrahedralize" executive="vtkMGMExecutive" label="MGM Tetrahedralize">
       <Documentation
         short_help="Fill a closed triangle surface with tetrahedra (TetGen)."
         long_help="Turns a closed surface into the volumetric mesh the MGM maps (paper 3.2).">

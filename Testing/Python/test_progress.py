@@ -1,0 +1,86 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Progress and abort: the stages report their progress from their outer loops, and an abort
+asked for from a progress observer (as ParaView's cancel button does) stops the work with
+an empty output, no error, and nothing half done: the next update gives what a fresh
+pipeline gives."""
+import numpy
+from mgm_testing import Chain, Errors, Motion, inside_beam, point_array, points_of, read_mesh, rng, tear_of
+
+import mgm
+
+
+class Stopper:
+    """Records an algorithm's progress and asks it, once, to abort past `at`."""
+
+    def __init__(self, algorithm, at):
+        self.algorithm, self.at, self.armed, self.seen = algorithm, at, True, []
+        algorithm.AddObserver("ProgressEvent", self.on_progress)
+
+    def on_progress(self, algorithm, _event):
+        self.seen.append(algorithm.GetProgress())
+        if self.armed and algorithm.GetProgress() >= self.at:
+            self.armed = False
+            algorithm.AbortExecuteOn()
+
+
+def pulled_beam(frames):
+    g = rng(5101)
+    rest = inside_beam(g, 16)
+    positions = [rest + numpy.outer(rest[:, 0] > 5, [0.06 * t, 0, 0]) for t in range(frames)]
+    motion = Motion(range(frames), positions)
+    chain = Chain(read_mesh("beam.vtu"), motion, k=4, count=2)
+    return chain, tear_of(chain, motion, ElongationThreshold=1.3)
+
+
+def test_an_aborted_tear_walk_leaves_nothing_half_done():
+    chain, tear = pulled_beam(40)
+    stopper = Stopper(tear, 0.5)
+    errors = Errors(tear, chain.motion)
+    tear.UpdateTimeStep(39)
+    assert tear.GetOutput().GetNumberOfPoints() == 0, "the aborted tear left an output"
+    assert not errors.messages, errors.text()
+    steps = [p for p in stopper.seen if 0 < p < 1]
+    assert len(set(steps)) >= 15, "progress reported at %d steps only" % len(set(steps))
+    assert steps == sorted(steps), "progress went back"
+    assert not tear.GetAbortExecute(), "the abort flag stayed set"
+    tear.UpdateTimeStep(39)
+    _, fresh = pulled_beam(40)
+    fresh.UpdateTimeStep(39)
+    done, expected = tear.GetOutput(), fresh.GetOutput()
+    assert done.GetNumberOfPoints() == expected.GetNumberOfPoints() > 0
+    numpy.testing.assert_array_equal(points_of(done), points_of(expected))
+    numpy.testing.assert_array_equal(numpy.asarray(point_array(done, "MGM_SourcePointId")),
+                                     numpy.asarray(point_array(expected, "MGM_SourcePointId")))
+    assert expected.GetFieldData().GetArray("MGM_TearEvents").GetNumberOfTuples() > 0, "the beam should tear"
+
+
+def test_an_aborted_flood_and_an_aborted_simulation():
+    source = mgm.vtkMGMMassInteractionSource()
+    source.SetScenarioToPullApart()
+    source.SetLatticeSpacing(0.5)
+    stopper = Stopper(source, 0.3)
+    errors = Errors(source)
+    source.Update()
+    assert source.GetOutput().GetNumberOfPoints() == 0 and not errors.messages, errors.text()
+    assert any(0.2 < p < 0.4 for p in stopper.seen), stopper.seen
+    source.UpdateTimeStep(1.0)
+    fresh = mgm.vtkMGMMassInteractionSource()
+    fresh.SetScenarioToPullApart()
+    fresh.SetLatticeSpacing(0.5)
+    fresh.UpdateTimeStep(1.0)
+    numpy.testing.assert_array_equal(points_of(source.GetOutput()), points_of(fresh.GetOutput()))
+
+    beam = read_mesh("beam.vtu")  # kept: a port does not keep its algorithm alive
+    flood = mgm.vtkMGMFlood()
+    flood.SetInputConnection(beam.GetOutputPort())
+    flood.SetSourceConnection(fresh.GetOutputPort())
+    flood.SetMetricToTopological()
+    stopper = Stopper(flood, 0.5)
+    errors = Errors(flood)
+    flood.Update()
+    assert flood.GetOutput().GetNumberOfPoints() == 0 and not errors.messages, errors.text()
+    stopper.seen.clear()
+    flood.Update()
+    assert flood.GetOutput().GetNumberOfPoints() > 0 and not errors.messages, errors.text()
+    inner = [p for p in stopper.seen if 0 < p < 1]
+    assert len(inner) >= 3 and inner == sorted(inner), stopper.seen
