@@ -29,6 +29,9 @@ if (MGM_SANITIZER_PRELOAD)
 endif ()
 
 include(GNUInstallDirs)
+# installed, the Python module (lib/pythonX.Y/site-packages/mgm) and the plugin
+# (lib/paraview-plugins/MGMPlugin) find libMGMFilters.so in lib/
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../../..;$ORIGIN/../..")
 set(BUILD_SHARED_LIBS ON) # one libMGMFilters.so for Python and the plugin
 include(CTest) # before CGAL: its config turns BUILD_TESTING off
 

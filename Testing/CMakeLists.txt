@@ -91,6 +91,11 @@ set_tests_properties(plugin.test_plugin PROPERTIES LABELS plugin TIMEOUT 300 ENV
 add_test(NAME plugin.test_kernel_plugin COMMAND "${MGM_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/test_kernel_plugin.py")
 set_tests_properties(plugin.test_kernel_plugin PROPERTIES LABELS plugin TIMEOUT 300 ENVIRONMENT "${MGM_TEST_ENVIRONMENT}")
 
+# Installed to a fresh prefix: import mgm and LoadPlugin from there.
+add_test(NAME install.prefix
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Install/test_install.py" "${CMAKE_BINARY_DIR}" "${CMAKE_CURRENT_BINARY_DIR}")
+set_tests_properties(install.prefix PROPERTIES LABELS install ENVIRONMENT "${MGM_TEST_ENVIRONMENT}")
+
 # The examples run as a user runs them (the demo, shortened).
 add_test(NAME example.elephant_demo
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/Examples/Python/elephant_demo.py"
