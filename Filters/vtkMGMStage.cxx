@@ -39,8 +39,10 @@ vtkExecutive* vtkMGMStage::CreateDefaultExecutive()
 
 int vtkMGMStage::FillInputPortInformation(int port, vtkInformation* info)
 {
+  // the particles: any data object here, so that another type (a vtkTable from a CSV
+  // reader) gets a message that says what to use instead of the pipeline's type error
   info->Set(
-    vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), port == 0 ? "vtkUnstructuredGrid" : "vtkPointSet");
+    vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), port == 0 ? "vtkUnstructuredGrid" : "vtkDataObject");
   if (port == 1 && this->ParticlesOptional)
   {
     info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
@@ -131,6 +133,20 @@ int vtkMGMStage::RequestData(vtkInformation* request,
     }
   }
   const mgm::vtk::ThreadScope threads(this->NumberOfThreads);
+  vtkDataObject* particles = vtkDataObject::GetData(inputVector[1], 0);
+  if (particles && !vtkPointSet::SafeDownCast(particles))
+  {
+    this->ReportError(std::string("the particles on port 1 are a ") + particles->GetClassName() +
+                      ", not a point set" +
+                      (particles->IsA("vtkTable")
+                          ? " (ParaView's CSV reader gives a table): open a motion CSV with the "
+                            "MGM Particle Reader (vtkMGMParticleReader), which gives the "
+                            "particles at each time step."
+                          : ": connect particles (vtkPolyData or another vtkPointSet, e.g. the "
+                            "MGM Particle Reader or MGM Mass Interaction)."));
+    request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
+    return 0;
+  }
   try
   {
     return this->Execute(request, inputVector, outputVector);

@@ -166,3 +166,54 @@ def test_times_outside_the_motion_show_its_first_and_last_frames(beam, tmp_path)
     numpy.testing.assert_allclose(points_of(chain.at(99.0)), points_of(beam.GetOutput()) + 0.1, atol=1e-12)
     chain.motion.SetReferenceToPrevious()
     numpy.testing.assert_allclose(points_of(chain.at(99.0)), points_of(beam.GetOutput()) + 0.1, atol=1e-12)
+
+
+def test_a_table_on_the_particle_port_names_the_particle_reader(beam):
+    """ParaView's CSV reader gives a vtkTable: the stage says to use the MGM Particle Reader."""
+    from vtkmodules.vtkCommonCore import vtkDoubleArray
+    from vtkmodules.vtkCommonDataModel import vtkTable
+    table = vtkTable()
+    column = vtkDoubleArray()
+    column.SetName("x")
+    column.InsertNextValue(1.0)
+    table.AddColumn(column)
+    particles = producer(table)
+    flood = mgm.vtkMGMFlood()
+    flood.SetInputConnection(beam.GetOutputPort())
+    flood.SetSourceConnection(particles.GetOutputPort())
+    errors = Errors(flood)
+    flood.Update()
+    assert "are a vtkTable" in errors.text() and "MGM Particle Reader" in errors.text(), errors.text()
+    assert flood.GetOutput().GetNumberOfPoints() == 0
+
+
+def test_particles_far_outside_the_mesh_are_reported(beam):
+    from vtkmodules.util.misc import calldata_type
+    from vtkmodules.util.vtkConstants import VTK_STRING
+    g = rng(12)
+    positions = numpy.vstack([inside_beam(g, 5), [[40.0, 0.0, 0.0]]])
+    points = vtkPoints()
+    for p in positions:
+        points.InsertNextPoint(*p)
+    cloud = vtkPolyData()
+    cloud.SetPoints(points)
+    particles = producer(cloud)
+    flood = mgm.vtkMGMFlood()
+    flood.SetInputConnection(beam.GetOutputPort())
+    flood.SetSourceConnection(particles.GetOutputPort())
+    warnings = []
+
+    @calldata_type(VTK_STRING)
+    def on_warning(_o, _e, message):
+        warnings.append(message)
+
+    flood.AddObserver("WarningEvent", on_warning)
+    flood.Update()
+    text = "".join(warnings)
+    assert "1 of 6 particles lie outside the mesh's bounds" in text and "id 5 at (40" in text, text
+    assert flood.GetOutput().GetNumberOfPoints() > 0
+    warnings.clear()
+    points.SetPoint(5, 5.0, 0.0, 0.0)
+    points.Modified()
+    flood.Update()
+    assert "outside the mesh" not in "".join(warnings)
