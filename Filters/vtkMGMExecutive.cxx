@@ -16,9 +16,9 @@ vtkTypeBool vtkMGMExecutive::ProcessRequest(vtkInformation* request,
   vtkInformationVector* outInfo)
 {
   const vtkTypeBool result = this->Superclass::ProcessRequest(request, inInfo, outInfo);
-  if (request->Has(REQUEST_DATA()) && request->Has(ABORTED()))
+  if (request->Has(ABORTED()))
   {
-    // the outputs of an aborted execution are recorded as up to date: make them stale
+    // what an aborted request gave is recorded as up to date: make it stale
     request->Remove(ABORTED());
     this->ContinueExecuting = 0;
     if (vtkAlgorithm* algorithm = this->GetAlgorithm())

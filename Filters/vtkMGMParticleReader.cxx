@@ -3,6 +3,7 @@
 
 #include "MGMError.h"
 #include "MGMMotionCSV.h"
+#include "vtkMGMExecutive.h"
 #include "vtkMGMPipelineHelpers.h"
 
 #include "vtkCellArray.h"
@@ -24,6 +25,11 @@
 #include <vector>
 
 vtkStandardNewMacro(vtkMGMParticleReader);
+
+vtkExecutive* vtkMGMParticleReader::CreateDefaultExecutive()
+{
+  return vtkMGMExecutive::New();
+}
 
 struct vtkMGMParticleReader::Frames
 {
@@ -65,7 +71,7 @@ int vtkMGMParticleReader::CanReadFile(const char* fileName)
   return 0;
 }
 
-int vtkMGMParticleReader::RequestInformation(vtkInformation*,
+int vtkMGMParticleReader::RequestInformation(vtkInformation* request,
   vtkInformationVector**,
   vtkInformationVector* outputVector)
 {
@@ -90,10 +96,25 @@ int vtkMGMParticleReader::RequestInformation(vtkInformation*,
     this->Motion->FileName.clear();
     try
     {
-      this->Motion->Frames = mgm::ReadMotionCSV(file, this->FileName);
+      // progress every 1 % of the rows; an abort stops the reading (read again next time)
+      this->Motion->Frames = mgm::ReadMotionCSV(file,
+        this->FileName,
+        [this](double done)
+        {
+          this->UpdateProgress(done);
+          return !this->GetAbortExecute();
+        });
     }
     catch (const mgm::Error& e)
     {
+      if (this->GetAbortExecute())
+      {
+        // no frames, no time steps: nothing is kept of the stopped reading, and the next
+        // update reads again
+        this->SetAbortExecute(0);
+        request->Set(vtkMGMExecutive::ABORTED(), 1);
+        return 0;
+      }
       vtkErrorMacro("MGM Particle Reader: " << e.what());
       return 0;
     }

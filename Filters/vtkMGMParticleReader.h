@@ -37,6 +37,8 @@ public:
   int CanReadFile(const char* fileName);
 
 protected:
+  /// vtkMGMExecutive: a stopped reading is read again on the next update.
+  vtkExecutive* CreateDefaultExecutive() override;
   vtkMGMParticleReader();
   ~vtkMGMParticleReader() override;
 

@@ -1,7 +1,7 @@
 <ServerManagerConfiguration>
   <!-- SPDX-License-Identifier: GPL-3.0-or-later. Labels are pvpython names: keep them. -->
   <ProxyGroup name="sources">
-    <SourceProxy name="MGMParticleReader" class="vtkMGMParticleReader" label="MGM Particle Reader">
+    <SourceProxy name="MGMParticleReader" class="vtkMGMParticleReader" executive="vtkMGMExecutive" label="MGM Particle Reader">
       <Documentation
         short_help="Read a particle motion from CSV (time, id, x, y, z)."
         long_help="A temporal particle source for the MGM stages.">

@@ -11,8 +11,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <map>
 #include <iterator>
+#include <map>
 #include <numeric>
 
 namespace mgm
@@ -178,7 +178,9 @@ std::array<int, 5> HeaderColumns(const std::vector<std::string>& names, const st
 }
 } // namespace
 
-std::vector<MotionFrame> ReadMotionCSV(std::istream& input, const std::string& sourceName)
+std::vector<MotionFrame> ReadMotionCSV(std::istream& input,
+  const std::string& sourceName,
+  const std::function<bool(double)>& progress)
 {
   std::array<int, 5> columns{ 0, 1, 2, 3, 4 };
   bool firstRow = true;
@@ -186,8 +188,14 @@ std::vector<MotionFrame> ReadMotionCSV(std::istream& input, const std::string& s
   // time -> (id -> xyz, line of first appearance)
   std::map<double, std::map<std::int64_t, std::pair<std::array<double, 3>, std::size_t>>> rows;
   const std::vector<std::string> lines = SplitLines(input);
+  const std::size_t every = std::max<std::size_t>(1, lines.size() / 100); // 1 % of the rows
   for (std::size_t lineNumber = 1; lineNumber <= lines.size(); ++lineNumber)
   {
+    if (progress && lineNumber % every == 0 &&
+        !progress(static_cast<double>(lineNumber) / static_cast<double>(lines.size())))
+    {
+      throw Error(sourceName + ": reading was stopped at line " + std::to_string(lineNumber) + ".");
+    }
     const std::string trimmed = Trim(lines[lineNumber - 1]);
     if (trimmed.empty() || trimmed[0] == '#')
     {
@@ -248,7 +256,8 @@ std::vector<MotionFrame> ReadMotionCSV(std::istream& input, const std::string& s
     {
       throw Error(where + "the particle id " + std::to_string(id) +
                   " is negative; particle ids are integers from 0 (-1 marks no particle in "
-                  "the MGM arrays): renumber the particles" + row);
+                  "the MGM arrays): renumber the particles" +
+                  row);
     }
     auto& frame = rows[values[0]];
     auto inserted = frame.emplace(

@@ -16,6 +16,7 @@
 #define MGMMotionCSV_h
 
 #include <cstdint>
+#include <functional>
 #include <istream>
 #include <ostream>
 #include <string>
@@ -36,7 +37,9 @@ struct MotionFrame
  * not an integer >= 0, or a particle id given twice in one frame; quoted input is cut to
  * 80 characters.
  */
-std::vector<MotionFrame> ReadMotionCSV(std::istream& input, const std::string& sourceName);
+std::vector<MotionFrame> ReadMotionCSV(std::istream& input,
+  const std::string& sourceName,
+  const std::function<bool(double)>& progress = {});
 
 /**
  * Write frames as CSV with a `time,id,x,y,z` header, every number with 17 significant

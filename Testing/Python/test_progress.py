@@ -84,3 +84,20 @@ def test_an_aborted_flood_and_an_aborted_simulation():
     assert flood.GetOutput().GetNumberOfPoints() > 0 and not errors.messages, errors.text()
     inner = [p for p in stopper.seen if 0 < p < 1]
     assert len(inner) >= 3 and inner == sorted(inner), stopper.seen
+
+
+def test_an_aborted_csv_reading_keeps_nothing(tmp_path):
+    from mgm_testing import particle_reader, write_motion_csv
+    g = rng(5102)
+    rest = g.uniform(0, 1, (200, 3))
+    path = write_motion_csv(tmp_path / "long.csv", range(60), range(200), [rest + 0.01 * t for t in range(60)])
+    reader = particle_reader(path)
+    stopper = Stopper(reader, 0.3)
+    reader.UpdateInformation()
+    from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline
+    info = reader.GetOutputInformation(0)
+    assert not info.Has(vtkStreamingDemandDrivenPipeline.TIME_STEPS()), "a stopped reading gave time steps"
+    assert len(set(p for p in stopper.seen if 0 < p < 1)) >= 20, "progress every 1 % of the rows"
+    reader.UpdateTimeStep(59)
+    assert len(mgm.time_steps(reader)) == 60
+    numpy.testing.assert_allclose(points_of(reader.GetOutput()), rest + 0.59, atol=1e-12)
