@@ -12,7 +12,7 @@
         ParticleId and Velocity, the intact links as lines, and the field array BrokenLinks
         (the two ParticleIds and the time of each broken link) for MGM Tear.
       </Documentation>
-      <IntVectorProperty name="Scenario" command="SetScenario" number_of_elements="1" default_values="0">
+      <IntVectorProperty name="Scenario" command="SetScenario" number_of_elements="1" default_values="1">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Custom"/>
           <Entry value="1" text="Pull Apart"/>
@@ -21,7 +21,9 @@
           <Entry value="4" text="Plastic Bend"/>
         </EnumerationDomain>
         <Documentation>A ready-made motion on the network's bounding box (its long axis is its largest extent).
-          Custom (default): the properties as they are.</Documentation>
+          Pull Apart (the default here, so that the source moves as it is added; the C++ class's default is
+          Custom): the two end layers pulled apart, tearing in the middle. Custom: the properties as they
+          are.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="Network" command="SetNetwork" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">

@@ -91,6 +91,12 @@ def main():
     scene.UpdateAnimationUsingDataTimeSteps()
     check(math.isclose(scene.EndTime, 2.0), "animation end time %g" % scene.EndTime)
 
+    # the built-in motion model, added with its defaults, moves (Pull Apart)
+    default = MGMMassInteraction()  # noqa: F821
+    UpdatePipeline(time=default.TimestepValues[-1], proxy=default)
+    check(default.Scenario == "Pull Apart" and default.GetDataInformation().GetBounds()[0] < -1.0,
+          "MGM Mass Interaction with its defaults does not move: %s" % (default.GetDataInformation().GetBounds(),))
+
     # the built-in motion model drives the same chain
     model = MGMMassInteraction(Scenario="Pull Apart", LatticeSpacing=0.5)  # noqa: F821
     pulled = MGMMotionMap(Input=MGMFilter(Input=MGMFlood(Input=mesh, Particles=model), Particles=model),  # noqa: F821
