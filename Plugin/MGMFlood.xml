@@ -95,11 +95,12 @@
         <Documentation>Pairs weighing more are dropped and the flood stops there (weight units). Default -1: no
           cut-off.</Documentation>
       </DoubleVectorProperty>
-      <IdTypeVectorProperty name="WeightParticleId" command="SetWeightParticleId" number_of_elements="1"
+      <IntVectorProperty name="WeightParticleId" command="SetWeightParticleId" number_of_elements="1"
         default_values="-1">
+        <IntRangeDomain name="range" min="-1"/>
         <Documentation>A ParticleId whose whole weight field is written as MGM_ParticleWeight, to look at how its
           influence spreads (the paper's Figure 3). Default -1: none.</Documentation>
-      </IdTypeVectorProperty>
+      </IntVectorProperty>
       <PropertyGroup label="Graph">
         <Property name="NodeDimension"/>
         <Property name="ArcDimension"/>

@@ -39,10 +39,6 @@
     </Proxy>
     <Proxy name="ThinPlateSpline" class="vtkMGMThinPlateSplineKernel" label="Thin Plate Spline">
       <Documentation short_help="phi(r) = r^2 log r, the thin-plate spline: increasing, for RBF only; no shape parameter.">phi(r) = r^2 log r, the thin-plate spline: increasing, for RBF only; no shape parameter.</Documentation>
-      <DoubleVectorProperty name="ShapeParameter" command="SetShapeParameter" number_of_elements="1" default_values="1">
-        <DoubleRangeDomain name="range" min="1e-12"/>
-        <Documentation>e in phi(e r) (1 / length units). Default 1.</Documentation>
-      </DoubleVectorProperty>
     </Proxy>
   </ProxyGroup>
 </ServerManagerConfiguration>
