@@ -7,9 +7,16 @@
 Every vtkMGM* class of the VTK module MGM::Filters is here. Import it beside the
 `vtkmodules` of the VTK it was built with (ParaView 5.11's VTK 9.2).
 """
-import vtkmodules.vtkCommonCore  # noqa: F401  (the wrapped classes derive from these)
-import vtkmodules.vtkCommonDataModel  # noqa: F401
-import vtkmodules.vtkCommonExecutionModel  # noqa: F401
+import os
 
-from .MGMFilters import *  # noqa: F401,F403
+# OpenMP threads that wait at a barrier sleep instead of spinning, so that the parallel
+# loops keep their speed when another process shares the cores (libgomp reads this when it
+# is first loaded: here, unless the process loaded it before; set OMP_WAIT_POLICY to choose)
+os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
+
+import vtkmodules.vtkCommonCore  # noqa: E402,F401  (the wrapped classes derive from these)
+import vtkmodules.vtkCommonDataModel  # noqa: E402,F401
+import vtkmodules.vtkCommonExecutionModel  # noqa: E402,F401
+
+from .MGMFilters import *  # noqa: E402,F401,F403
 from .series import time_steps, write_pvd, write_time_series  # noqa: F401,E402

@@ -8,9 +8,14 @@
 
 #include <omp.h>
 
+#include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <thread>
+
+#include <sys/wait.h>
+#include <unistd.h>
 
 int main(int argc, char* argv[])
 {
@@ -55,5 +60,25 @@ int main(int argc, char* argv[])
     "  %zu links broke; peak memory %.1f MiB (11 frames of positions and velocities kept)\n",
     motion.Broken.size(),
     mgm::benchmark::PeakMemoryMiB());
+  // the same while another process keeps one core busy (OMP_WAIT_POLICY decides whether
+  // the waiting threads spin or sleep; mgm's Python package makes them sleep)
+  const pid_t busy = fork();
+  if (busy == 0)
+  {
+    for (volatile unsigned long spin = 0;; ++spin)
+    {
+    }
+  }
+  const double loaded = mgm::benchmark::MedianSeconds(
+    quick ? 1 : 3, [&] { motion = mgm::Simulate(network, parameters); });
+  kill(busy, SIGKILL);
+  waitpid(busy, nullptr, 0);
+  const char* policy = std::getenv("OMP_WAIT_POLICY");
+  std::printf("  with another process busy on one core: %.2f ms per step, %.1f M link updates per "
+              "second, %.2fx the time alone (OMP_WAIT_POLICY=%s)\n",
+    1e3 * loaded / steps,
+    network.Links.size() * double(steps) / loaded / 1e6,
+    loaded / seconds,
+    policy ? policy : "unset");
   return 0;
 }

@@ -218,9 +218,12 @@ def mass_interaction(build, quick):
         "BrokenLinks").GetNumberOfTuples()
     rate = links * steps / seconds / 1e6
     core = core_figures(build, "MGMBenchmarkMassInteraction", ["--quick"] if quick else [],
-                        {"rate": r"([\d.]+) M link updates per second"})
+                        {"rate": r"([\d.]+) M link updates per second", "busy": r"([\d.]+)x the time alone"})
     row("mass interaction, %dk masses, %dk links (M link updates/s)" % (side ** 3 // 1000, links // 1000),
         rate, core["rate"], None, ">= 120 M/s", rate >= 120)
+    if core["busy"]:
+        row("mass interaction, another process busy (x the time alone)", None, core["busy"], None,
+            "<= 2x (core)", core["busy"] <= 2)
 
 
 def tear(build, quick):
