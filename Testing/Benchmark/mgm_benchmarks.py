@@ -112,13 +112,20 @@ def flood(build, quick, repeats):
     scipy_ms = median_ms(lambda: dijkstra(graph, directed=True, indices=roots), repeats)
     core = core_figures(build, "MGMBenchmarkFlood", ["--quick"] if quick else [],
                         {"flood": r"topological full flood\s+([\d.]+) ms", "graph": r"graph build \(adjacency\)\s+([\d.]+)",
-                         "geometric": r"geometric flood\s+([\d.]+) ms"})
+                         "geometric": r"geometric flood\s+([\d.]+) ms",
+                         "large_graph": r"(?s)1000 particles.*?graph build \(adjacency\)\s+([\d.]+)",
+                         "large_flood": r"(?s)1000 particles.*?topological flood\s+([\d.]+) ms",
+                         "large_memory": r"(?s)1000 particles.*?peak memory ([\d.]+) MiB"})
     cells_text = "%dk tets x 8" % (grid.GetNumberOfCells() // 1000)
     row("flood topological, graph kept, " + cells_text, kept, core["flood"], scipy_ms,
         "<= 10 ms, >= 5x scipy", kept <= 10 and scipy_ms / kept >= 5)
     row("flood topological, new mesh, " + cells_text, fresh,
         (core["flood"] or 0) + (core["graph"] or 0) or None, None, "<= 25 ms", fresh <= 25)
     row("flood geometric, " + cells_text, geometric, core["geometric"], None, "<= 2 ms", geometric <= 2)
+    if core["large_graph"] and core["large_flood"]:
+        total = core["large_graph"] + core["large_flood"]
+        row("flood topological, 1M tets x 1000, graph included (peak %.0f MiB)" % core["large_memory"], None, total,
+            None, "<= 1000 ms, <= 400 MiB (core)", total <= 1000 and core["large_memory"] <= 400)
 
 
 def motion_chain(n_vertices, n_particles, frames, seed):
