@@ -43,6 +43,12 @@ vtkTypeBool vtkMGMExecutive::ProcessRequest(vtkInformation* request,
   return result;
 }
 
+void vtkMGMExecutive::AcknowledgeAbort(vtkAlgorithm* algorithm, vtkInformation* request)
+{
+  algorithm->SetAbortExecute(0);
+  request->Set(ABORTED(), 1);
+}
+
 void vtkMGMExecutive::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);

@@ -25,6 +25,7 @@
 #include "MGMFiltersModule.h" // for export macro
 #include "vtkCompositeDataPipeline.h"
 
+class vtkAlgorithm;
 class vtkInformationIntegerKey;
 
 class MGMFILTERS_EXPORT vtkMGMExecutive : public vtkCompositeDataPipeline
@@ -38,8 +39,12 @@ public:
     vtkInformationVector** inInfo,
     vtkInformationVector* outInfo) override;
 
-  /// Set on a data request by an algorithm that stopped because the user aborted it.
+  /// Set on a request by an algorithm that stopped because the user aborted it.
   static vtkInformationIntegerKey* ABORTED();
+
+  /// What an algorithm does when it stops for an abort: clear the flag and mark `request`
+  /// ABORTED, so that the next update computes again.
+  static void AcknowledgeAbort(vtkAlgorithm* algorithm, vtkInformation* request);
 
 protected:
   vtkMGMExecutive() = default;

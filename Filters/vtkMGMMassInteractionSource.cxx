@@ -357,8 +357,7 @@ int vtkMGMMassInteractionSource::RequestData(vtkInformation* request,
       if (this->GetAbortExecute())
       {
         // stopped by the user: an empty output, the run done again next time
-        this->SetAbortExecute(0);
-        request->Set(vtkMGMExecutive::ABORTED(), 1);
+        vtkMGMExecutive::AcknowledgeAbort(this, request);
         return 1;
       }
       vtkErrorMacro("MGM Mass Interaction: " << e.what());

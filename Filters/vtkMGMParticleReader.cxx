@@ -111,8 +111,7 @@ int vtkMGMParticleReader::RequestInformation(vtkInformation* request,
       {
         // no frames, no time steps: nothing is kept of the stopped reading, and the next
         // update reads again
-        this->SetAbortExecute(0);
-        request->Set(vtkMGMExecutive::ABORTED(), 1);
+        vtkMGMExecutive::AcknowledgeAbort(this, request);
         return 0;
       }
       vtkErrorMacro("MGM Particle Reader: " << e.what());

@@ -216,15 +216,6 @@ void RemoveTimeSteps(vtkInformationVector* outputVector);
 /// ...they ask the mesh (port 0) for no time, the particles (port 1) for their first step.
 void RequestRestParticles(vtkInformationVector** inputVector);
 
-/// ...and check that the particles arrived at it: true to go on; false to return `result`
-/// from RequestData at once (1: one more pass was asked for; 0: failed, the error reported
-/// on `self` under `stage`).
-bool RestParticlesReady(vtkAlgorithm* self,
-  const char* stage,
-  vtkInformation* request,
-  vtkInformationVector** inputVector,
-  int& passes,
-  int& result);
 } // namespace vtk
 } // namespace mgm
 

@@ -123,14 +123,14 @@ int vtkMGMStage::RequestData(vtkInformation* request,
   vtkInformationVector** inputVector,
   vtkInformationVector* outputVector)
 {
-  if (this->Role == REST)
+  // the shared-source check: a rest stage at the particles' first time step
+  vtkInformation* particlesInfo = inputVector[1]->GetInformationObject(0);
+  double first = 0.0;
+  int result = 0;
+  if (this->Role == REST && particlesInfo && mgm::vtk::FirstTimeStep(particlesInfo, first) &&
+      !this->InputsArrived(request, inputVector, first, false, result))
   {
-    int result = 0;
-    if (!mgm::vtk::RestParticlesReady(
-          this, this->StageName, request, inputVector, this->Passes[1], result))
-    {
-      return result;
-    }
+    return result;
   }
   const mgm::vtk::ThreadScope threads(this->NumberOfThreads);
   vtkDataObject* particles = vtkDataObject::GetData(inputVector[1], 0);
@@ -156,8 +156,7 @@ int vtkMGMStage::RequestData(vtkInformation* request,
     // the user stopped it: empty outputs, nothing half done kept, no error; the flag is
     // cleared and the executive makes the outputs stale, so the next update computes again
     this->ForgetPartialWork();
-    this->SetAbortExecute(0);
-    request->Set(vtkMGMExecutive::ABORTED(), 1);
+    vtkMGMExecutive::AcknowledgeAbort(this, request);
     request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
     for (int port = 0; port < outputVector->GetNumberOfInformationObjects(); ++port)
     {

@@ -104,8 +104,7 @@ int vtkMGMTetrahedralize::RequestData(vtkInformation* request,
     {
       return false;
     }
-    this->SetAbortExecute(0); // and computed again on the next update
-    request->Set(vtkMGMExecutive::ABORTED(), 1);
+    vtkMGMExecutive::AcknowledgeAbort(this, request); // and computed again on the next update
     return true;
   };
   try

@@ -134,34 +134,5 @@ void RequestRestParticles(vtkInformationVector** inputVector)
   }
 }
 
-bool RestParticlesReady(vtkAlgorithm* self,
-  const char* stage,
-  vtkInformation* request,
-  vtkInformationVector** inputVector,
-  int& passes,
-  int& result)
-{
-  vtkInformation* particlesInfo = inputVector[1]->GetInformationObject(0);
-  double first = 0.0;
-  if (!particlesInfo || !FirstTimeStep(particlesInfo, first))
-  {
-    return true;
-  }
-  switch (CheckReceivedTime(request, particlesInfo, first, passes))
-  {
-    case TimeCheck::AskAgain:
-      result = 1; // one more pass: another stage had the particles at its own time
-      return false;
-    case TimeCheck::Failed:
-      vtkErrorWithObjectMacro(self,
-        << stage << ": the particles on port 1 did not arrive at their first time step " << first
-        << "; the particle source ignores time requests.");
-      result = 0;
-      return false;
-    case TimeCheck::Ready:
-      break;
-  }
-  return true;
-}
 } // namespace vtk
 } // namespace mgm
