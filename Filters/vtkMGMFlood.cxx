@@ -397,20 +397,12 @@ void vtkMGMFlood::FloodNodes(vtkUnstructuredGrid* mesh, Run& run)
   this->FloodTime = timer->GetElapsedTime();
 }
 
-void vtkMGMFlood::ReportOutside(const Run& run)
+void vtkMGMFlood::ReportOutside(vtkUnstructuredGrid* mesh, const Run& run)
 {
   // particles well outside the mesh's bounding box (5 % of its diagonal) are most often a
   // motion in other units or another place: say so once per execution
-  const std::vector<double>& x = *run.Points;
-  double box[6] = { x[0], x[0], x[1], x[1], x[2], x[2] };
-  for (std::size_t i = 0; i < x.size() / 3; ++i)
-  {
-    for (int a = 0; a < 3; ++a)
-    {
-      box[2 * a] = std::min(box[2 * a], x[3 * i + a]);
-      box[2 * a + 1] = std::max(box[2 * a + 1], x[3 * i + a]);
-    }
-  }
+  double box[6];
+  mesh->GetBounds(box);
   const double margin =
     0.05 * std::sqrt((box[1] - box[0]) * (box[1] - box[0]) + (box[3] - box[2]) * (box[3] - box[2]) +
                      (box[5] - box[4]) * (box[5] - box[4]));
@@ -577,7 +569,7 @@ int vtkMGMFlood::Execute(vtkInformation*,
   this->ReadInputs(vtkPointSet::GetData(inputVector[1], 0), run);
   this->FloodNodes(mesh, run);
   this->ReportProgress(0.9);
-  this->ReportOutside(run);
+  this->ReportOutside(mesh, run);
   this->ReportUnreached(run);
   this->Package(mesh, run, this->WeightField(run), vtkUnstructuredGrid::GetData(outputVector, 0));
   return 1;

@@ -179,7 +179,7 @@ private:
   /// The K best particles of every node (paper 4.1.1).
   void FloodNodes(vtkUnstructuredGrid* mesh, Run& run);
   /// Warn about the particles far outside the mesh.
-  void ReportOutside(const Run& run);
+  void ReportOutside(vtkUnstructuredGrid* mesh, const Run& run);
   /// Warn about the nodes no particle reaches.
   void ReportUnreached(const Run& run);
   /// Figure 3's view: the weight field of WeightParticleId (empty when none).

@@ -23,13 +23,12 @@ from scipy.sparse.csgraph import dijkstra
 from vtkmodules.util import numpy_support
 from vtkmodules.vtkCommonCore import vtkPoints
 from vtkmodules.vtkCommonDataModel import VTK_TETRA, vtkCellArray, vtkPolyData, vtkUnstructuredGrid
-from vtkmodules.vtkCommonExecutionModel import vtkTrivialProducer
 
 import mgm
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "Support"))
 from meshes import mesh_of  # noqa: E402
-from mgm_testing import Motion  # noqa: E402
+from mgm_testing import Motion, producer  # noqa: E402
 
 ROWS = []
 
@@ -46,12 +45,6 @@ def median_ms(run, repeats):
 def row(work, filter_ms, core_ms, peer_ms, goal, holds):
     ratio = peer_ms / filter_ms if peer_ms and filter_ms else None
     ROWS.append((work, filter_ms, core_ms, peer_ms, ratio, goal, holds))
-
-
-def producer(data):
-    p = vtkTrivialProducer()
-    p.SetOutput(data)
-    return p
 
 
 def cloud(points):
