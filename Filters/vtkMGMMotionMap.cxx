@@ -14,6 +14,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationObjectBaseKey.h"
 #include "vtkInformationVector.h"
+#include "vtkLogger.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPointSet.h"
@@ -259,13 +260,18 @@ bool vtkMGMMotionMap::MoveNodes(vtkInformation* request,
   const mgm::Association nodeParticles{ in.Ids.data(), numberOfNodes, in.Width };
   const double* omega = in.Omega.empty() ? nullptr : in.Omega.data();
   const double* aligned = in.Frame.Aligned.data();
+  // the fallbacks follow from the setting and the particles at rest: said once, when the
+  // mapping is built, as information (kept for GetNumberOfFallbacks / GetFallbackReason)
   auto warn = [&](const mgm::MotionFunction& mapping)
   {
+    this->NumberOfFallbacks = static_cast<vtkIdType>(mapping.Fallbacks());
+    this->FallbackReason = mapping.FallbackReason();
     if (mapping.Fallbacks() > 0)
     {
-      vtkWarningMacro("MGM Motion Map: " << mapping.Fallbacks()
-                                         << " vertices or clusters use the fallback; the first: "
-                                         << mapping.FallbackReason() << ".");
+      vtkLogF(INFO,
+        "MGM Motion Map: %zu vertices or clusters use the fallback; the first: %s.",
+        mapping.Fallbacks(),
+        mapping.FallbackReason().c_str());
     }
   };
   Cache& cache = *this->Mapping;

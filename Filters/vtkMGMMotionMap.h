@@ -40,6 +40,7 @@
 #include "vtkMGMStage.h"
 
 #include <memory> // for std::unique_ptr
+#include <string> // for std::string
 
 class vtkInformationObjectBaseKey;
 class vtkPointSet;
@@ -95,6 +96,16 @@ public:
   /// (shape parameter 1).
   void SetKernel(vtkMGMKernel* kernel);
   vtkGetObjectMacro(Kernel, vtkMGMKernel);
+  ///@}
+
+  ///@{
+  /// The vertices (or clusters) of the mapping last built whose particles cannot carry the
+  /// method, and use its fallback (barycentric and RBF: the mean; shape matching: the
+  /// highest mode the particles carry), and the first one's reason. They follow from the
+  /// setting and the rest shape and are said once, as information (vtkLogger INFO), when
+  /// the mapping is built.
+  vtkGetMacro(NumberOfFallbacks, vtkIdType);
+  const char* GetFallbackReason() const { return this->FallbackReason.c_str(); }
   ///@}
 
   /// The kernel a custom-kernel mapping used, on the output data object's information,
@@ -178,6 +189,8 @@ private:
   std::unique_ptr<Cache> Mapping;
   std::unique_ptr<Inputs> Known;
   double RequestedStep = 0.0;
+  vtkIdType NumberOfFallbacks = 0;
+  std::string FallbackReason;
   vtkMGMMotionMap(const vtkMGMMotionMap&) = delete;
   void operator=(const vtkMGMMotionMap&) = delete;
 };

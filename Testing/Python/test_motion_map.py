@@ -109,7 +109,9 @@ def test_coplanar_particles_are_reported_with_the_fallback(beam, tmp_path):
 
     chain.motion.AddObserver("WarningEvent", on_warning)
     out = chain.at(1)
-    assert "coplanar" in "".join(warnings) and "use the fallback" in "".join(warnings), warnings
+    # expected from the setting: said once as information, counted, no warning
+    assert not warnings, warnings
+    assert chain.motion.GetNumberOfFallbacks() > 0 and "coplanar" in chain.motion.GetFallbackReason()
     # the fallback (the mean) still carries the translation exactly
     numpy.testing.assert_allclose(points_of(out), points_of(beam.GetOutput()) + [0.2, 0.1, 0.0], atol=1e-12)
 
