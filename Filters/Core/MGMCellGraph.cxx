@@ -42,23 +42,39 @@ Graph CompressedRows(std::size_t numberOfNodes, Emit emit)
       targets[fill[a]++] = b;
       targets[fill[b]++] = a;
     });
-  // each row without its repeats (the last row that saw a target), compacted in place, sorted
-  std::vector<std::int64_t> seenBy(numberOfNodes, -1);
+  // each row without its repeats (a mark of the last row that saw a target), sorted, in
+  // place: rows in parallel (each thread its own marks), then compacted
+  const auto rows = static_cast<std::int64_t>(numberOfNodes);
+  std::vector<std::int64_t> kept(numberOfNodes + 1, 0);
+#pragma omp parallel if (rows > 4096)
+  {
+    std::vector<std::int64_t> seenBy(numberOfNodes, -1);
+#pragma omp for schedule(static)
+    for (std::int64_t n = 0; n < rows; ++n)
+    {
+      const std::int64_t begin = offsets[n], end = offsets[n + 1];
+      std::int64_t write = begin;
+      for (std::int64_t i = begin; i < end; ++i)
+      {
+        const std::int64_t t = targets[i];
+        if (seenBy[t] != n)
+        {
+          seenBy[t] = n;
+          targets[write++] = t;
+        }
+      }
+      std::sort(targets.begin() + begin, targets.begin() + write);
+      kept[n + 1] = write - begin;
+    }
+  }
   std::int64_t write = 0;
   for (std::size_t n = 0; n < numberOfNodes; ++n)
   {
-    const std::int64_t begin = offsets[n], end = offsets[n + 1], row = write;
+    const std::int64_t begin = offsets[n];
     offsets[n] = write;
-    for (std::int64_t i = begin; i < end; ++i)
-    {
-      const std::int64_t t = targets[i];
-      if (seenBy[t] != static_cast<std::int64_t>(n))
-      {
-        seenBy[t] = static_cast<std::int64_t>(n);
-        targets[write++] = t;
-      }
-    }
-    std::sort(targets.begin() + row, targets.begin() + write);
+    std::copy(
+      targets.begin() + begin, targets.begin() + begin + kept[n + 1], targets.begin() + write);
+    write += kept[n + 1];
   }
   offsets[numberOfNodes] = write;
   targets.resize(write);
