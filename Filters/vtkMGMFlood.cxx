@@ -51,17 +51,8 @@ public:
     , Topology(topology)
     , Nodes(nodes)
     , NodeDimension(nodeDimension)
+    , NodeLocator(mgm::vtk::PointLocator(nodes))
   {
-    vtkNew<vtkDoubleArray> coordinates;
-    coordinates->SetNumberOfComponents(3);
-    coordinates->SetNumberOfTuples(static_cast<vtkIdType>(nodes.size() / 3));
-    std::copy(nodes.begin(), nodes.end(), coordinates->GetPointer(0));
-    vtkNew<vtkPoints> nodePoints;
-    nodePoints->SetData(coordinates);
-    vtkNew<vtkPolyData> nodeSet;
-    nodeSet->SetPoints(nodePoints);
-    this->NodeLocator->SetDataSet(nodeSet);
-    this->NodeLocator->BuildLocator();
   }
 
   std::vector<std::vector<mgm::FloodRoot>> Find(const mgm::vtk::Particles& particles,
@@ -130,7 +121,7 @@ private:
   const mgm::vtk::MeshTopology& Topology;
   const std::vector<double>& Nodes; ///< node positions
   int NodeDimension;
-  vtkNew<vtkStaticPointLocator> NodeLocator;
+  vtkSmartPointer<vtkStaticPointLocator> NodeLocator;
   vtkNew<vtkStaticCellLocator> CellLocator;
   std::vector<std::int64_t> VolumeOfCell; ///< empty until an enclosing cell is asked for
 };

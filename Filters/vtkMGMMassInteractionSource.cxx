@@ -150,17 +150,7 @@ namespace
 std::vector<std::vector<std::int64_t>> NearestMasses(const std::vector<double>& positions,
   int count)
 {
-  vtkNew<vtkDoubleArray> coordinates;
-  coordinates->SetNumberOfComponents(3);
-  coordinates->SetNumberOfTuples(static_cast<vtkIdType>(positions.size() / 3));
-  std::copy(positions.begin(), positions.end(), coordinates->GetPointer(0));
-  vtkNew<vtkPoints> points;
-  points->SetData(coordinates);
-  vtkNew<vtkPolyData> cloud;
-  cloud->SetPoints(points);
-  vtkNew<vtkStaticPointLocator> locator;
-  locator->SetDataSet(cloud);
-  locator->BuildLocator();
+  const auto locator = mgm::vtk::PointLocator(positions);
   vtkNew<vtkIdList> nearest;
   std::vector<std::vector<std::int64_t>> result(positions.size() / 3);
   for (std::size_t a = 0; a < result.size(); ++a)

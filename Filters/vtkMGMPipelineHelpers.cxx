@@ -18,8 +18,10 @@
 #include "vtkPointData.h"
 #include "vtkPointSet.h"
 #include "vtkPoints.h"
+#include "vtkPolyData.h"
 #include "vtkSetGet.h"
 #include "vtkSmartPointer.h"
+#include "vtkStaticPointLocator.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
 #include "vtkTypeInt32Array.h"
@@ -430,6 +432,22 @@ bool ReadRestParticles(vtkFieldData* fieldData, Particles& particles)
     particles.HasIdArray = particles.Ids[i] != i;
   }
   return true;
+}
+
+vtkSmartPointer<vtkStaticPointLocator> PointLocator(const std::vector<double>& xyz)
+{
+  vtkNew<vtkDoubleArray> coordinates;
+  coordinates->SetNumberOfComponents(3);
+  coordinates->SetNumberOfTuples(static_cast<vtkIdType>(xyz.size() / 3));
+  std::copy(xyz.begin(), xyz.end(), coordinates->GetPointer(0));
+  vtkNew<vtkPoints> points;
+  points->SetData(coordinates);
+  vtkNew<vtkPolyData> cloud;
+  cloud->SetPoints(points);
+  auto locator = vtkSmartPointer<vtkStaticPointLocator>::New();
+  locator->SetDataSet(cloud);
+  locator->BuildLocator();
+  return locator;
 }
 
 std::string ExtractPoints(vtkPointSet* mesh, std::vector<double>& points)

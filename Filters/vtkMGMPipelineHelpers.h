@@ -11,6 +11,7 @@
 #define vtkMGMPipelineHelpers_h
 
 #include "MGMStageRecord.h"
+#include "vtkSmartPointer.h" // for the locator
 #include "vtkType.h"
 
 #include <cstdint>
@@ -30,6 +31,7 @@ class vtkInformation;
 class vtkInformationVector;
 class vtkPointSet;
 class vtkPoints;
+class vtkStaticPointLocator;
 class vtkUnstructuredGrid;
 
 namespace mgm
@@ -159,6 +161,9 @@ std::string ReadOmega(vtkDataArray* array,
 /// Store the rest particles in field data, and read them back (false when absent).
 void WriteRestParticles(const Particles& particles, vtkFieldData* fieldData);
 bool ReadRestParticles(vtkFieldData* fieldData, Particles& particles);
+
+/// A point locator over `xyz` (interleaved), built (it keeps its point set alive).
+vtkSmartPointer<vtkStaticPointLocator> PointLocator(const std::vector<double>& xyz);
 
 /// Points as doubles, xyz interleaved (double and float arrays copied at once).
 void CopyPoints(vtkPoints* points, std::vector<double>& xyz);

@@ -136,6 +136,17 @@ def motion_chain(n_vertices, n_particles, frames, seed):
     return producer(grid), motion
 
 
+def frame_median(motion_map, frames, quick):
+    """The median time of UpdateTimeStep over the frames after the rest one (twice over)."""
+    motion_map.UpdateTimeStep(0)
+    times = []
+    for step in list(range(1, frames)) * (1 if quick else 2):
+        start = time.perf_counter()
+        motion_map.UpdateTimeStep(step)
+        times.append(1e3 * (time.perf_counter() - start))
+    return sorted(times)[len(times) // 2]
+
+
 def motion_map(build, quick, repeats):
     frames = 4 if quick else 12
     mesh, motion = motion_chain(100000 if quick else 1000000, 1000, frames, 21)
@@ -155,13 +166,7 @@ def motion_map(build, quick, repeats):
     kernel = mgm.vtkMGMGaussianKernel()
     kernel.SetShapeParameter(0.5)
     m.SetKernel(kernel)
-    m.UpdateTimeStep(0)
-    times = []
-    for step in list(range(1, frames)) * (1 if quick else 2):
-        start = time.perf_counter()
-        m.UpdateTimeStep(step)
-        times.append(1e3 * (time.perf_counter() - start))
-    per_frame = sorted(times)[len(times) // 2]
+    per_frame = frame_median(m, frames, quick)
     core = {} if quick else core_figures(build, "MGMBenchmarkMotionMap", [], {
         "mgm": r"MGM\s+([\d.]+) ms per frame \(target", "interpolator": r"vtkPointInterpolator\s+([\d.]+) ms",
         "bandwidth": r"copy bandwidth \(([\d.]+) GB/s\)", "rbf": r"MGM\s+([\d.]+) ms per frame \(\d+ ms once",
@@ -182,13 +187,7 @@ def motion_map(build, quick, repeats):
     s.SetCount(30)
     m.SetMethodToRBF()
     m.SetKernel(mgm.vtkMGMThinPlateSplineKernel())
-    m.UpdateTimeStep(0)
-    times = []
-    for step in list(range(1, frames)) * (1 if quick else 2):
-        start = time.perf_counter()
-        m.UpdateTimeStep(step)
-        times.append(1e3 * (time.perf_counter() - start))
-    rbf = sorted(times)[len(times) // 2]
+    rbf = frame_median(m, frames, quick)
     row("RBF thin plate, global, %s vertices x 30" % ("20k" if quick else "100k"), rbf, core.get("rbf"),
         core.get("tps"), "<= 5 ms, >= 25x TPS transform",
         rbf <= 5 and (not core.get("tps") or core["tps"] / rbf >= 25))
