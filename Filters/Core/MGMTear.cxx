@@ -177,6 +177,31 @@ void TearingMesh::SetParticles(std::int64_t point, const std::int64_t* ids, cons
   std::copy_n(weights, this->Width, &this->Weights[point * this->Width]);
 }
 
+void TearingMesh::AppendPoint(const std::array<double, 3>& rest,
+  std::int64_t source,
+  std::int64_t from)
+{
+  const auto id = static_cast<std::int64_t>(this->Rest.size() / 3);
+  const std::size_t w = static_cast<std::size_t>(this->Width);
+  // copied first: a vector's own elements must not be inserted into it
+  const std::vector<std::int64_t> ids(
+    this->Ids.begin() + from * w, this->Ids.begin() + (from + 1) * w);
+  const std::vector<double> weights(
+    this->Weights.begin() + from * w, this->Weights.begin() + (from + 1) * w);
+  this->Rest.insert(this->Rest.end(), rest.begin(), rest.end());
+  this->SourcePoint.push_back(source);
+  this->Ids.insert(this->Ids.end(), ids.begin(), ids.end());
+  this->Weights.insert(this->Weights.end(), weights.begin(), weights.end());
+  this->Changed.push_back(1);
+  for (const std::int64_t p : ids)
+  {
+    if (p >= 0)
+    {
+      this->Areas[p].push_back(id);
+    }
+  }
+}
+
 TearResult TearingMesh::Tear(std::int64_t pi, std::int64_t pj, const double* restParticles)
 {
   return this->Tear(

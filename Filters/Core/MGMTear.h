@@ -31,6 +31,7 @@
 #include "MGMCellGraph.h"
 #include "MGMUnsew.h"
 
+#include <array>
 #include <cstdint>
 #include <map>
 #include <set>
@@ -119,6 +120,10 @@ private:
   const std::vector<std::int64_t>& Neighbours(std::int64_t v);
   void ForgetNeighbours(std::int64_t cell);
   void SetParticles(std::int64_t point, const std::int64_t* ids, const double* weights);
+  /// The data of a new point (its id is the next one): its rest position, the original
+  /// point it comes from (-1: inserted on an edge), the particles of point `from`; it
+  /// counts as changed.
+  void AppendPoint(const std::array<double, 3>& rest, std::int64_t source, std::int64_t from);
   /// Keep particle p only on the part of its area connected to it; list changed points.
   void Reflood(std::int64_t p, const double* restParticles, std::vector<std::int64_t>& changed);
 };

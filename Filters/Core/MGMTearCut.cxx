@@ -244,25 +244,9 @@ void TearSession::SplitCellsAcross()
       continue;
     }
     const std::int64_t a = e.first.first, b = e.first.second, id = this->Mesh.NumberOfPoints();
-    const std::array<double, 3> x = this->CrossingPoint(a, b);
-    this->Mesh.Rest.insert(this->Mesh.Rest.end(), x.begin(), x.end());
+    this->Mesh.AppendPoint(this->CrossingPoint(a, b), -1, a);
     this->Mesh.Cells.NumberOfPoints++;
-    this->Mesh.SourcePoint.push_back(-1);
-    this->Mesh.Ids.insert(this->Mesh.Ids.end(),
-      this->Mesh.Ids.begin() + a * this->Mesh.Width,
-      this->Mesh.Ids.begin() + (a + 1) * this->Mesh.Width);
-    this->Mesh.Weights.insert(this->Mesh.Weights.end(),
-      this->Mesh.Weights.begin() + a * this->Mesh.Width,
-      this->Mesh.Weights.begin() + (a + 1) * this->Mesh.Width);
-    this->Mesh.Changed.push_back(1);
     this->Mesh.Stars.emplace_back();
-    for (int k = 0; k < this->Mesh.Width; ++k)
-    {
-      if (this->Mesh.Ids[id * this->Mesh.Width + k] >= 0)
-      {
-        this->Mesh.Areas[this->Mesh.Ids[id * this->Mesh.Width + k]].push_back(id);
-      }
-    }
     realId[temporary] = id;
     this->Ends[id] = { a, b };
     this->Mesh.Inserted[id] = { a, b, this->CrossingParameter(a, b, true) };

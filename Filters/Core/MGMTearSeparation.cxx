@@ -86,25 +86,10 @@ bool TearSession::Unsew()
   for (const auto& copy : copies)
   {
     const std::int64_t v = copy.second;
-    for (int k = 0; k < 3; ++k)
-    {
-      this->Mesh.Rest.push_back(this->Mesh.Rest[3 * v + k]);
-    }
-    this->Mesh.SourcePoint.push_back(this->Mesh.SourcePoint[v]);
-    this->Mesh.Ids.insert(this->Mesh.Ids.end(),
-      this->Mesh.Ids.begin() + v * this->Mesh.Width,
-      this->Mesh.Ids.begin() + (v + 1) * this->Mesh.Width);
-    this->Mesh.Weights.insert(this->Mesh.Weights.end(),
-      this->Mesh.Weights.begin() + v * this->Mesh.Width,
-      this->Mesh.Weights.begin() + (v + 1) * this->Mesh.Width);
-    this->Mesh.Changed.push_back(1);
-    for (int k = 0; k < this->Mesh.Width; ++k)
-    {
-      if (this->Mesh.Ids[copy.first * this->Mesh.Width + k] >= 0)
-      {
-        this->Mesh.Areas[this->Mesh.Ids[copy.first * this->Mesh.Width + k]].push_back(copy.first);
-      }
-    }
+    this->Mesh.AppendPoint(
+      { this->Mesh.Rest[3 * v], this->Mesh.Rest[3 * v + 1], this->Mesh.Rest[3 * v + 2] },
+      this->Mesh.SourcePoint[v],
+      v);
     if (this->Ends.count(v))
     {
       this->Ends[copy.first] = this->Ends[v];
