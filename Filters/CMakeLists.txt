@@ -25,7 +25,8 @@ add_library(MGMCore STATIC
   Core/MGMTetrahedralization.cxx
   Core/MGMTopologicalFlood.cxx
   Core/MGMUnsew.cxx
-  Core/MGMValidation.cxx)
+  Core/MGMValidation.cxx
+  Core/MGMVolumeCells.cxx)
 add_library(MGM::Core ALIAS MGMCore)
 set_target_properties(MGMCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(MGMCore PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Core>")

@@ -248,7 +248,13 @@ void vtkMGMFlood::PrepareMesh(vtkUnstructuredGrid* mesh)
   {
     return;
   }
-  cache = MeshCache();
+  // the points' and cells' storage is kept and refilled: a new mesh of the same size
+  // (an upstream change) allocates nothing
+  cache.Mesh = nullptr;
+  cache.GraphNodeDimension = cache.GraphArcDimension = -1;
+  cache.Graph = mgm::Graph();
+  cache.Roots[0].reset();
+  cache.Roots[1].reset();
   std::string problem = mgm::vtk::CheckVolumetricMesh(mesh);
   if (problem.empty())
   {
@@ -258,7 +264,7 @@ void vtkMGMFlood::PrepareMesh(vtkUnstructuredGrid* mesh)
   {
     throw mgm::Error(problem);
   }
-  cache.Topology = mgm::vtk::ExtractMeshTopology(mesh, cache.Points);
+  mgm::vtk::ExtractMeshTopology(mesh, cache.Points, cache.Topology);
   cache.Mesh = mesh;
   cache.MeshTime = mesh->GetMTime();
 }

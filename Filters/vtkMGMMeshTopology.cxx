@@ -2,13 +2,16 @@
 #include "vtkMGMMeshTopology.h"
 
 #include "vtkCell.h"
+#include "vtkCellArray.h"
 #include "vtkCellTypes.h"
 #include "vtkGenericCell.h"
 #include "vtkIdList.h"
 #include "vtkNew.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 
 #include "MGMError.h"
+#include "MGMVolumeCells.h"
 
 #include <algorithm>
 #include <string>
@@ -66,11 +69,77 @@ std::string CellName(vtkIdType c, int type)
   return "the mesh's cell " + std::to_string(c) + " (" +
          vtkCellTypes::GetClassNameFromTypeId(type) + ")";
 }
+
+/// Cells of fixed-size types only: the face table of each type present, then the core
+/// fills the cells in parallel. False when the mesh has a polyhedron.
+bool ExtractFixedSizeCells(vtkUnstructuredGrid* mesh,
+  const std::vector<double>& points,
+  MeshTopology& topology)
+{
+  const vtkIdType numberOfCells = mesh->GetNumberOfCells();
+  const unsigned char* types = mesh->GetCellTypesArray()->GetPointer(0);
+  std::vector<char> present(256, 0);
+  for (vtkIdType c = 0; c < numberOfCells; ++c)
+  {
+    present[types[c]] = 1;
+  }
+  if (present[VTK_POLYHEDRON])
+  {
+    return false;
+  }
+  std::vector<CellTypeFaces> tables(256);
+  vtkNew<vtkGenericCell> cell;
+  for (int type = 0; type < 256; ++type)
+  {
+    if (present[type] && vtkCellTypes::GetDimension(type) == 3)
+    {
+      FaceTable faces = ReadFaceTable(type, cell);
+      tables[type].Points = RequiredPoints(faces);
+      tables[type].Faces = std::move(faces);
+    }
+  }
+  vtkCellArray* array = mesh->GetCells();
+  VolumeCells& cells = topology.Cells;
+  cells.NumberOfPoints = static_cast<std::size_t>(mesh->GetNumberOfPoints());
+  const std::int64_t bad =
+    array->IsStorage64Bit()
+      ? FixedSizeVolumeCells(types,
+          reinterpret_cast<const std::int64_t*>(array->GetOffsetsArray64()->GetPointer(0)),
+          reinterpret_cast<const std::int64_t*>(array->GetConnectivityArray64()->GetPointer(0)),
+          static_cast<std::size_t>(numberOfCells),
+          tables,
+          points.data(),
+          cells,
+          topology.CellIds,
+          topology.Centroids)
+      : FixedSizeVolumeCells(types,
+          static_cast<const std::int32_t*>(array->GetOffsetsArray32()->GetPointer(0)),
+          static_cast<const std::int32_t*>(array->GetConnectivityArray32()->GetPointer(0)),
+          static_cast<std::size_t>(numberOfCells),
+          tables,
+          points.data(),
+          cells,
+          topology.CellIds,
+          topology.Centroids);
+  if (bad >= 0)
+  {
+    const int type = types[bad];
+    throw Error(CellName(bad, type) + " has " + std::to_string(mesh->GetCells()->GetCellSize(bad)) +
+                " points; its type has " + std::to_string(tables[type].Points) + ". Fix the cell.");
+  }
+  return true;
+}
 } // namespace
 
-MeshTopology ExtractMeshTopology(vtkUnstructuredGrid* mesh, const std::vector<double>& points)
+void ExtractMeshTopology(vtkUnstructuredGrid* mesh,
+  const std::vector<double>& points,
+  MeshTopology& topology)
 {
-  MeshTopology topology;
+  if (ExtractFixedSizeCells(mesh, points, topology))
+  {
+    return;
+  }
+  topology = MeshTopology();
   VolumeCells& cells = topology.Cells;
   cells.NumberOfPoints = static_cast<std::size_t>(mesh->GetNumberOfPoints());
   // the face table and point count of each cell type, read once (types are below 256)
@@ -170,7 +239,6 @@ MeshTopology ExtractMeshTopology(vtkUnstructuredGrid* mesh, const std::vector<do
       topology.Centroids.push_back(centroid[k] / static_cast<double>(ids.size()));
     }
   }
-  return topology;
 }
 } // namespace vtk
 } // namespace mgm

@@ -29,10 +29,13 @@ struct MeshTopology
   std::vector<double> Centroids;     ///< xyz per volumetric cell: mean of its points
 };
 
-/// The volumetric cells of `mesh` (cells of another dimension are left out). Throws
+/// The volumetric cells of `mesh` (cells of another dimension are left out), into
+/// `topology` (its storage reused: a new mesh of the same size allocates nothing). Throws
 /// mgm::Error naming a cell whose number of points does not match its type, or a
 /// polyhedron whose face stream is broken; point ids are checked by CheckVolumetricMesh.
-MeshTopology ExtractMeshTopology(vtkUnstructuredGrid* mesh, const std::vector<double>& points);
+void ExtractMeshTopology(vtkUnstructuredGrid* mesh,
+  const std::vector<double>& points,
+  MeshTopology& topology);
 } // namespace vtk
 } // namespace mgm
 

@@ -493,13 +493,16 @@ std::string CheckVolumetricMesh(vtkUnstructuredGrid* mesh)
   {
     return problem;
   }
-  vtkUnsignedCharArray* types = mesh->GetDistinctCellTypesArray();
-  for (vtkIdType i = 0; i < types->GetNumberOfValues(); ++i)
+  // the types array itself: GetDistinctCellTypesArray costs more than the whole check
+  const unsigned char* types = mesh->GetCellTypesArray()->GetPointer(0);
+  std::vector<char> seen(256, 0);
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
   {
-    if (vtkCellTypes::GetDimension(types->GetValue(i)) == 3)
+    if (!seen[types[c]] && vtkCellTypes::GetDimension(types[c]) == 3)
     {
       return std::string();
     }
+    seen[types[c]] = 1;
   }
   return "the mesh has " + std::to_string(mesh->GetNumberOfCells()) +
          " cells and none is volumetric: the MGM maps volumetric meshes; fill a closed surface "

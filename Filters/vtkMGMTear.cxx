@@ -324,7 +324,7 @@ void vtkMGMTear::State::Reset(vtkUnstructuredGrid* input,
   {
     restPoints[i] -= d[i];
   }
-  this->Topology = mgm::vtk::ExtractMeshTopology(input, restPoints);
+  mgm::vtk::ExtractMeshTopology(input, restPoints, this->Topology);
   if (this->Topology.Cells.NumberOfCells() == 0)
   {
     throw mgm::Error("the mesh has no volumetric cell to tear.");

@@ -7,4 +7,5 @@ set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
 mgm_build
 cd "$MGM_ROOT"
+export PYTHONPATH="$MGM_ROOT/build/lib/python3.11/site-packages${PYTHONPATH:+:$PYTHONPATH}"
 /usr/bin/python3 Testing/Benchmark/mgm_benchmarks.py --build "$MGM_ROOT/build" "$@"

@@ -193,13 +193,28 @@ Graph BuildCellGraph(const VolumeCells& cells, int nodeDimension, int arcDimensi
   std::vector<Pair> pairs;
   if (nodeDimension == 0 && arcDimension == 1)
   {
-    // the sides of every face, straight into compressed rows
+    // the sides of every face, each edge once per cell (two faces share it), straight
+    // into compressed rows
+    std::vector<Pair> edges;
     return CompressedRows(cells.NumberOfPoints,
       [&](auto visit)
       {
         for (std::size_t c = 0; c < cells.NumberOfCells(); ++c)
         {
-          ForEachEdge(cells, c, visit);
+          edges.clear();
+          ForEachEdge(cells,
+            c,
+            [&](std::int64_t a, std::int64_t b)
+            {
+              if (std::find(edges.begin(), edges.end(), Pair(a, b)) == edges.end())
+              {
+                edges.emplace_back(a, b);
+              }
+            });
+          for (const Pair& e : edges)
+          {
+            visit(e.first, e.second);
+          }
         }
       });
   }

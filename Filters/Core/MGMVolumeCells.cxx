@@ -1,0 +1,111 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "MGMVolumeCells.h"
+
+#include <algorithm>
+
+namespace mgm
+{
+template<typename Id>
+std::int64_t FixedSizeVolumeCells(const unsigned char* types,
+  const Id* offsets,
+  const Id* connectivity,
+  std::size_t numberOfCells,
+  const std::vector<CellTypeFaces>& tables,
+  const double* points,
+  VolumeCells& cells,
+  std::vector<std::int64_t>& cellIds,
+  std::vector<double>& centroids)
+{
+  // the kept cells and where their faces and face points start: prefix sums by type
+  std::vector<std::int64_t> faceCount(tables.size(), 0), pointCount(tables.size(), 0);
+  for (std::size_t t = 0; t < tables.size(); ++t)
+  {
+    faceCount[t] = static_cast<std::int64_t>(tables[t].Faces.size());
+    for (const auto& face : tables[t].Faces)
+    {
+      pointCount[t] += static_cast<std::int64_t>(face.size());
+    }
+  }
+  cellIds.clear();
+  for (std::size_t c = 0; c < numberOfCells; ++c)
+  {
+    const unsigned char type = types[c];
+    if (faceCount[type] == 0)
+    {
+      continue;
+    }
+    if (static_cast<std::size_t>(offsets[c + 1] - offsets[c]) != tables[type].Points)
+    {
+      return static_cast<std::int64_t>(c);
+    }
+    cellIds.push_back(static_cast<std::int64_t>(c));
+  }
+  const auto kept = static_cast<std::int64_t>(cellIds.size());
+  cells.CellFaceOffsets.assign(cellIds.size() + 1, 0);
+  std::vector<std::int64_t> pointStart(cellIds.size() + 1, 0);
+  for (std::int64_t k = 0; k < kept; ++k)
+  {
+    const unsigned char type = types[cellIds[k]];
+    cells.CellFaceOffsets[k + 1] = cells.CellFaceOffsets[k] + faceCount[type];
+    pointStart[k + 1] = pointStart[k] + pointCount[type];
+  }
+  cells.FaceOffsets.assign(static_cast<std::size_t>(cells.CellFaceOffsets.back()) + 1, 0);
+  cells.FacePoints.resize(static_cast<std::size_t>(pointStart.back()));
+  centroids.resize(3 * cellIds.size());
+#pragma omp parallel if (kept > 4096)
+  {
+    std::vector<std::int64_t> ids;
+#pragma omp for schedule(static)
+    for (std::int64_t k = 0; k < kept; ++k)
+    {
+      const std::int64_t c = cellIds[k];
+      const Id* pts = connectivity + offsets[c];
+      const std::size_t n = static_cast<std::size_t>(offsets[c + 1] - offsets[c]);
+      std::int64_t face = cells.CellFaceOffsets[k], at = pointStart[k];
+      for (const auto& local : tables[types[c]].Faces)
+      {
+        for (int i : local)
+        {
+          cells.FacePoints[at++] = static_cast<std::int64_t>(pts[i]);
+        }
+        cells.FaceOffsets[++face] = at;
+      }
+      ids.assign(pts, pts + n);
+      std::sort(ids.begin(), ids.end());
+      ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+      double centroid[3] = { 0, 0, 0 };
+      for (std::int64_t id : ids)
+      {
+        for (int j = 0; j < 3; ++j)
+        {
+          centroid[j] += points[3 * id + j];
+        }
+      }
+      for (int j = 0; j < 3; ++j)
+      {
+        centroids[3 * k + j] = centroid[j] / static_cast<double>(ids.size());
+      }
+    }
+  }
+  return -1;
+}
+
+template std::int64_t FixedSizeVolumeCells<std::int32_t>(const unsigned char*,
+  const std::int32_t*,
+  const std::int32_t*,
+  std::size_t,
+  const std::vector<CellTypeFaces>&,
+  const double*,
+  VolumeCells&,
+  std::vector<std::int64_t>&,
+  std::vector<double>&);
+template std::int64_t FixedSizeVolumeCells<std::int64_t>(const unsigned char*,
+  const std::int64_t*,
+  const std::int64_t*,
+  std::size_t,
+  const std::vector<CellTypeFaces>&,
+  const double*,
+  VolumeCells&,
+  std::vector<std::int64_t>&,
+  std::vector<double>&);
+} // namespace mgm
