@@ -181,11 +181,17 @@ std::array<std::int64_t, 3> FaceKey(const VolumeCells& cells, std::int64_t f)
 
 std::vector<std::int64_t> VolumeCells::CellPoints(std::size_t c) const
 {
-  std::vector<std::int64_t> ids(FacePoints.begin() + FaceOffsets[CellFaceOffsets[c]],
+  std::vector<std::int64_t> ids;
+  this->CellPoints(c, ids);
+  return ids;
+}
+
+void VolumeCells::CellPoints(std::size_t c, std::vector<std::int64_t>& ids) const
+{
+  ids.assign(FacePoints.begin() + FaceOffsets[CellFaceOffsets[c]],
     FacePoints.begin() + FaceOffsets[CellFaceOffsets[c + 1]]);
   std::sort(ids.begin(), ids.end());
   ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
-  return ids;
 }
 
 Graph BuildCellGraph(const VolumeCells& cells, int nodeDimension, int arcDimension)

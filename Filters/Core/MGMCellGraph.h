@@ -31,6 +31,8 @@ struct VolumeCells
   std::size_t NumberOfCells() const { return CellFaceOffsets.size() - 1; }
   /// The distinct points of cell c, ascending.
   std::vector<std::int64_t> CellPoints(std::size_t c) const;
+  /// The same into `ids` (its storage reused: no allocation in a loop over cells).
+  void CellPoints(std::size_t c, std::vector<std::int64_t>& ids) const;
 };
 
 /// An undirected graph in compressed rows: the neighbours of node n are

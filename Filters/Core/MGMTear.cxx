@@ -19,17 +19,20 @@ namespace mgm
 std::vector<std::int64_t> CellsWithAll(const PointStars& stars,
   const std::vector<std::int64_t>& points)
 {
-  std::vector<std::int64_t> common = stars[points[0]];
-  std::vector<std::int64_t> next;
-  for (std::size_t k = 1; k < points.size() && !common.empty(); ++k)
+  // stars are short (tens of cells): a search in each beats sorted copies
+  std::vector<std::int64_t> common;
+  for (std::int64_t c : stars[points[0]])
   {
-    std::vector<std::int64_t> other = stars[points[k]];
-    std::sort(other.begin(), other.end());
-    std::sort(common.begin(), common.end());
-    next.clear();
-    std::set_intersection(
-      common.begin(), common.end(), other.begin(), other.end(), std::back_inserter(next));
-    common.swap(next);
+    bool inAll = true;
+    for (std::size_t k = 1; k < points.size() && inAll; ++k)
+    {
+      const auto& star = stars[points[k]];
+      inAll = std::find(star.begin(), star.end(), c) != star.end();
+    }
+    if (inAll)
+    {
+      common.push_back(c);
+    }
   }
   std::sort(common.begin(), common.end());
   return common;
@@ -107,6 +110,7 @@ TearingMesh::TearingMesh(const VolumeCells& cells,
 std::vector<std::int64_t> TearingMesh::EdgeNeighbours(std::int64_t v) const
 {
   std::vector<std::int64_t> result;
+  result.reserve(64);
   for (std::int64_t c : this->Stars[v])
   {
     for (std::int64_t f = this->Cells.CellFaceOffsets[c]; f < this->Cells.CellFaceOffsets[c + 1];
@@ -146,7 +150,8 @@ const std::vector<std::int64_t>& TearingMesh::Neighbours(std::int64_t v)
 
 void TearingMesh::ForgetNeighbours(std::int64_t cell)
 {
-  for (std::int64_t v : this->Cells.CellPoints(static_cast<std::size_t>(cell)))
+  this->Cells.CellPoints(static_cast<std::size_t>(cell), this->CellPointBuffer);
+  for (std::int64_t v : this->CellPointBuffer)
   {
     if (static_cast<std::size_t>(v) < this->NeighboursKnown.size())
     {

@@ -117,6 +117,7 @@ private:
   /// EdgeNeighbours of the points asked so far, forgotten where the cells change.
   std::vector<std::vector<std::int64_t>> KnownNeighbours;
   std::vector<char> NeighboursKnown;
+  std::vector<std::int64_t> CellPointBuffer; ///< ForgetNeighbours': no allocation per cell
   const std::vector<std::int64_t>& Neighbours(std::int64_t v);
   void ForgetNeighbours(std::int64_t cell);
   void SetParticles(std::int64_t point, const std::int64_t* ids, const double* weights);

@@ -51,10 +51,12 @@ void TearSession::SideCellsAround()
   this->CellSide.clear();
   this->Across.clear();
   this->CrossingIndex.clear();
+  std::vector<std::int64_t> points;
   for (std::int64_t c : candidates)
   {
     int negative = 0, positive = 0, all = 0, bothParticles = 0;
-    for (std::int64_t v : this->Mesh.Cells.CellPoints(c))
+    this->Mesh.Cells.CellPoints(c, points);
+    for (std::int64_t v : points)
     {
       const int s = this->SideOf(v);
       negative += s < 0;
@@ -75,14 +77,14 @@ void TearSession::SideCellsAround()
     {
       // a cell all on the frontier goes to the side of its centroid
       double centroid[3] = { 0, 0, 0 };
-      for (std::int64_t v : this->Mesh.Cells.CellPoints(c))
+      for (std::int64_t v : points)
       {
         for (int k = 0; k < 3; ++k)
         {
           centroid[k] += this->Mesh.Rest[3 * v + k] / all;
         }
       }
-      const std::int64_t v = this->Mesh.Cells.CellPoints(c)[0];
+      const std::int64_t v = points[0];
       this->CellSide[c] =
         this->Bisector(centroid, this->FirstOf(v, this->InI), this->FirstOf(v, this->InJ)) <= 0.0
           ? -1

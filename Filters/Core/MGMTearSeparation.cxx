@@ -44,12 +44,14 @@ bool TearSession::Unsew()
          f < this->Mesh.Cells.CellFaceOffsets[c + 1];
          ++f)
     {
-      const std::vector<std::int64_t> face = FacePoints(this->Mesh.Cells, f);
-      if (std::any_of(
-            face.begin(), face.end(), [&](std::int64_t v) { return this->SideOf(v) != 0; }))
+      const auto* begin = &this->Mesh.Cells.FacePoints[this->Mesh.Cells.FaceOffsets[f]];
+      const auto* end =
+        begin + (this->Mesh.Cells.FaceOffsets[f + 1] - this->Mesh.Cells.FaceOffsets[f]);
+      if (std::any_of(begin, end, [&](std::int64_t v) { return this->SideOf(v) != 0; }))
       {
         continue;
       }
+      const std::vector<std::int64_t> face(begin, end);
       const auto key = FaceKey(this->Mesh.Cells, f);
       for (std::int64_t d : CellsWithAll(this->Mesh.Stars, face))
       {

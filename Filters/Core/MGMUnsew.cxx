@@ -20,11 +20,13 @@ bool FaceHasPoint(const VolumeCells& cells, std::int64_t f, std::int64_t v)
 PointStars BuildPointStars(const VolumeCells& cells, const std::vector<char>& alive)
 {
   PointStars stars(cells.NumberOfPoints);
+  std::vector<std::int64_t> ids;
   for (std::size_t c = 0; c < cells.NumberOfCells(); ++c)
   {
     if (alive.empty() || alive[c])
     {
-      for (std::int64_t id : cells.CellPoints(c))
+      cells.CellPoints(c, ids);
+      for (std::int64_t id : ids)
       {
         stars[id].push_back(static_cast<std::int64_t>(c));
       }
