@@ -79,10 +79,11 @@ vtk_module_wrap_python(
   INSTALL_EXPORT MGMPython
   BUILD_STATIC OFF
   INSTALL_HEADERS OFF)
-foreach (python_file IN ITEMS __init__.py series.py)
+set(mgm_python_files __init__.py presets.py series.py)
+foreach (python_file IN LISTS mgm_python_files)
   configure_file("Filters/Python/${python_file}" "${CMAKE_BINARY_DIR}/${MGM_PYTHON_SITE}/mgm/${python_file}" COPYONLY)
+  install(FILES "Filters/Python/${python_file}" DESTINATION "${MGM_PYTHON_SITE}/mgm")
 endforeach ()
-install(FILES Filters/Python/__init__.py Filters/Python/series.py DESTINATION "${MGM_PYTHON_SITE}/mgm")
 
 # The ParaView plugin MGMPlugin over the same module.
 paraview_plugin_scan(

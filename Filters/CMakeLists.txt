@@ -47,6 +47,7 @@ vtk_module_add_module(MGM::Filters
     vtkMGMMultiquadricKernel
     vtkMGMParticleReader
     vtkMGMParticleWriter
+    vtkMGMPresets
     vtkMGMShiftedLogKernel
     vtkMGMStage
     vtkMGMTear

@@ -19,4 +19,5 @@ import vtkmodules.vtkCommonDataModel  # noqa: E402,F401
 import vtkmodules.vtkCommonExecutionModel  # noqa: E402,F401
 
 from .MGMFilters import *  # noqa: E402,F401,F403
+from .presets import Preset, apply_preset, particle_spacing, presets  # noqa: F401,E402
 from .series import time_steps, write_pvd, write_time_series  # noqa: F401,E402
