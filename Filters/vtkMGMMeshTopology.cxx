@@ -101,26 +101,24 @@ bool ExtractFixedSizeCells(vtkUnstructuredGrid* mesh,
   vtkCellArray* array = mesh->GetCells();
   VolumeCells& cells = topology.Cells;
   cells.NumberOfPoints = static_cast<std::size_t>(mesh->GetNumberOfPoints());
+  auto fill = [&](const auto* offsets, const auto* connectivity)
+  {
+    return FixedSizeVolumeCells(types,
+      offsets,
+      connectivity,
+      static_cast<std::size_t>(numberOfCells),
+      tables,
+      points.data(),
+      cells,
+      topology.CellIds,
+      topology.Centroids);
+  };
   const std::int64_t bad =
     array->IsStorage64Bit()
-      ? FixedSizeVolumeCells(types,
-          reinterpret_cast<const std::int64_t*>(array->GetOffsetsArray64()->GetPointer(0)),
-          reinterpret_cast<const std::int64_t*>(array->GetConnectivityArray64()->GetPointer(0)),
-          static_cast<std::size_t>(numberOfCells),
-          tables,
-          points.data(),
-          cells,
-          topology.CellIds,
-          topology.Centroids)
-      : FixedSizeVolumeCells(types,
-          static_cast<const std::int32_t*>(array->GetOffsetsArray32()->GetPointer(0)),
-          static_cast<const std::int32_t*>(array->GetConnectivityArray32()->GetPointer(0)),
-          static_cast<std::size_t>(numberOfCells),
-          tables,
-          points.data(),
-          cells,
-          topology.CellIds,
-          topology.Centroids);
+      ? fill(reinterpret_cast<const std::int64_t*>(array->GetOffsetsArray64()->GetPointer(0)),
+          reinterpret_cast<const std::int64_t*>(array->GetConnectivityArray64()->GetPointer(0)))
+      : fill(static_cast<const std::int32_t*>(array->GetOffsetsArray32()->GetPointer(0)),
+          static_cast<const std::int32_t*>(array->GetConnectivityArray32()->GetPointer(0)));
   if (bad >= 0)
   {
     const int type = types[bad];
@@ -215,29 +213,18 @@ void ExtractMeshTopology(vtkUnstructuredGrid* mesh,
       }
     }
     cells.CellFaceOffsets.push_back(static_cast<std::int64_t>(cells.FaceOffsets.size() - 1));
-    // centroid of the cell's distinct points, summed in ascending id order
+    // centroid of the cell's distinct points
     if (type == VTK_POLYHEDRON)
     {
-      ids = cells.CellPoints(cells.NumberOfCells() - 1);
+      cells.CellPoints(cells.NumberOfCells() - 1, ids);
     }
     else
     {
       ids.assign(pts, pts + npts);
-      std::sort(ids.begin(), ids.end());
-      ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
     }
-    double centroid[3] = { 0, 0, 0 };
-    for (std::int64_t id : ids)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        centroid[k] += points[3 * id + k];
-      }
-    }
-    for (int k = 0; k < 3; ++k)
-    {
-      topology.Centroids.push_back(centroid[k] / static_cast<double>(ids.size()));
-    }
+    double centroid[3];
+    DistinctPointsCentroid(ids, points.data(), centroid);
+    topology.Centroids.insert(topology.Centroids.end(), centroid, centroid + 3);
   }
 }
 } // namespace vtk

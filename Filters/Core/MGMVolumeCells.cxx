@@ -5,6 +5,24 @@
 
 namespace mgm
 {
+void DistinctPointsCentroid(std::vector<std::int64_t>& ids, const double* points, double* centroid)
+{
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  double sum[3] = { 0, 0, 0 };
+  for (std::int64_t id : ids)
+  {
+    for (int j = 0; j < 3; ++j)
+    {
+      sum[j] += points[3 * id + j];
+    }
+  }
+  for (int j = 0; j < 3; ++j)
+  {
+    centroid[j] = sum[j] / static_cast<double>(ids.size());
+  }
+}
+
 template<typename Id>
 std::int64_t FixedSizeVolumeCells(const unsigned char* types,
   const Id* offsets,
@@ -71,41 +89,23 @@ std::int64_t FixedSizeVolumeCells(const unsigned char* types,
         cells.FaceOffsets[++face] = at;
       }
       ids.assign(pts, pts + n);
-      std::sort(ids.begin(), ids.end());
-      ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
-      double centroid[3] = { 0, 0, 0 };
-      for (std::int64_t id : ids)
-      {
-        for (int j = 0; j < 3; ++j)
-        {
-          centroid[j] += points[3 * id + j];
-        }
-      }
-      for (int j = 0; j < 3; ++j)
-      {
-        centroids[3 * k + j] = centroid[j] / static_cast<double>(ids.size());
-      }
+      DistinctPointsCentroid(ids, points, &centroids[3 * k]);
     }
   }
   return -1;
 }
 
-template std::int64_t FixedSizeVolumeCells<std::int32_t>(const unsigned char*,
-  const std::int32_t*,
-  const std::int32_t*,
-  std::size_t,
-  const std::vector<CellTypeFaces>&,
-  const double*,
-  VolumeCells&,
-  std::vector<std::int64_t>&,
-  std::vector<double>&);
-template std::int64_t FixedSizeVolumeCells<std::int64_t>(const unsigned char*,
-  const std::int64_t*,
-  const std::int64_t*,
-  std::size_t,
-  const std::vector<CellTypeFaces>&,
-  const double*,
-  VolumeCells&,
-  std::vector<std::int64_t>&,
-  std::vector<double>&);
+#define MGM_FIXED_SIZE_VOLUME_CELLS(Id)                                                            \
+  template std::int64_t FixedSizeVolumeCells<Id>(const unsigned char*,                             \
+    const Id*,                                                                                     \
+    const Id*,                                                                                     \
+    std::size_t,                                                                                   \
+    const std::vector<CellTypeFaces>&,                                                             \
+    const double*,                                                                                 \
+    VolumeCells&,                                                                                  \
+    std::vector<std::int64_t>&,                                                                    \
+    std::vector<double>&);
+MGM_FIXED_SIZE_VOLUME_CELLS(std::int32_t)
+MGM_FIXED_SIZE_VOLUME_CELLS(std::int64_t)
+#undef MGM_FIXED_SIZE_VOLUME_CELLS
 } // namespace mgm

@@ -27,6 +27,10 @@ struct CellTypeFaces
   std::size_t Points = 0;
 };
 
+/// The mean of the distinct points among `ids` (sorted and made unique here), summed in
+/// ascending id order: a cell's centroid, the same whichever way its points are listed.
+void DistinctPointsCentroid(std::vector<std::int64_t>& ids, const double* points, double* centroid);
+
 /**
  * The volumetric cells among `numberOfCells` cells of fixed-size types: cell c has type
  * types[c] (an index into `tables`) and the points connectivity[offsets[c] ..
