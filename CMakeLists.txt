@@ -79,10 +79,15 @@ vtk_module_wrap_python(
   INSTALL_EXPORT MGMPython
   BUILD_STATIC OFF
   INSTALL_HEADERS OFF)
-set(mgm_python_files __init__.py presets.py series.py)
+# the package's Python files, and the headless renderer that mgm.contact_sheet runs (in the
+# render venv, never imported by the package)
+set(mgm_python_files
+  Filters/Python/__init__.py Filters/Python/presets.py Filters/Python/series.py
+  Filters/Python/sheets.py Testing/Render/mgm_render.py)
 foreach (python_file IN LISTS mgm_python_files)
-  configure_file("Filters/Python/${python_file}" "${CMAKE_BINARY_DIR}/${MGM_PYTHON_SITE}/mgm/${python_file}" COPYONLY)
-  install(FILES "Filters/Python/${python_file}" DESTINATION "${MGM_PYTHON_SITE}/mgm")
+  get_filename_component(python_name "${python_file}" NAME)
+  configure_file("${python_file}" "${CMAKE_BINARY_DIR}/${MGM_PYTHON_SITE}/mgm/${python_name}" COPYONLY)
+  install(FILES "${python_file}" DESTINATION "${MGM_PYTHON_SITE}/mgm")
 endforeach ()
 
 # The ParaView plugin MGMPlugin over the same module.

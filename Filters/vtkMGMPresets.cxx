@@ -263,6 +263,7 @@ double vtkMGMPresets::ParticleSpacing(vtkPointSet* particles)
 
 std::string vtkMGMPresets::Apply(const char* name,
   double spacing,
+  int numberOfParticles,
   vtkMGMFlood* flood,
   vtkMGMFilter* filter,
   vtkMGMMotionMap* motion,
@@ -283,12 +284,14 @@ std::string vtkMGMPresets::Apply(const char* name,
            ": give the particles' spacing at rest (vtkMGMPresets::ParticleSpacing), from "
            "at least two distinct particles.";
   }
+  auto most = [numberOfParticles](int count)
+  { return numberOfParticles > 0 ? std::min(count, numberOfParticles) : count; };
   if (flood)
   {
     flood->SetMetric(p->Metric);
     flood->SetNodeDimension(0);
     flood->SetArcDimension(1);
-    flood->SetMaximumNumberOfParticles(p->K);
+    flood->SetMaximumNumberOfParticles(most(p->K));
     flood->SetCutoff(-1.0); // no cut-off: every vertex gets its K best
   }
   if (filter)
@@ -296,7 +299,7 @@ std::string vtkMGMPresets::Apply(const char* name,
     filter->SetMode(p->Mode);
     if (p->Count > 0)
     {
-      filter->SetCount(p->Count);
+      filter->SetCount(most(p->Count));
     }
     // a vertex the rule leaves without a particle (none within the radius, none inside
     // its volumes) takes its nearest one: every vertex moves

@@ -64,12 +64,15 @@ public:
 
   /**
    * Set the parameters the preset defines on the stages (any may be null: it is left
-   * out). `spacing` is the particles' spacing at rest (ParticleSpacing). Returns an empty
-   * string, or what is wrong (an unknown name, with the list of names; a spacing that is
-   * not positive for a preset that measures distances); nothing is changed then.
+   * out). `spacing` is the particles' spacing at rest (ParticleSpacing); counts of
+   * particles are kept to `numberOfParticles` when it is positive (a row's "16 best" on 10
+   * particles keeps the 10). Returns an empty string, or what is wrong (an unknown name,
+   * with the list of names; a spacing that is not positive for a preset that measures
+   * distances); nothing is changed then.
    */
   static std::string Apply(const char* name,
     double spacing,
+    int numberOfParticles,
     vtkMGMFlood* flood,
     vtkMGMFilter* filter,
     vtkMGMMotionMap* motion,

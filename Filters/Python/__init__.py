@@ -21,3 +21,11 @@ import vtkmodules.vtkCommonExecutionModel  # noqa: E402,F401
 from .MGMFilters import *  # noqa: E402,F401,F403
 from .presets import Preset, apply_preset, particle_spacing, presets  # noqa: F401,E402
 from .series import time_steps, write_pvd, write_time_series  # noqa: F401,E402
+
+
+def contact_sheet(mesh, particles, settings, output, **options):
+    """One motion under several settings as one labelled image or movie (mgm.sheets, which
+    is also the command line: python3 -m mgm.sheets --help)."""
+    from . import sheets  # on demand: `python3 -m mgm.sheets` then runs it once
+
+    return sheets.contact_sheet(mesh, particles, settings, output, **options)

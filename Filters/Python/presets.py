@@ -40,15 +40,19 @@ def apply_preset(name, flood=None, filter=None, motion=None, tear=None, particle
     """Set the stages (any may be None) as the preset `name` says. Distances are measured in
     the spacing of `particles` (a vtkPointSet or an algorithm; default: what is connected to
     the flood's port 1, read at its first time step) unless `spacing` is given. Raises
-    ValueError for an unknown name (with the list of names) or a spacing it cannot find."""
+    ValueError for an unknown name (with the list of names) or a spacing it cannot find.
+    Counts of particles ("the 16 best") are kept to the number of particles there are."""
     if vtkMGMPresets.FindPreset(name) < 0:
         raise ValueError("there is no preset named %r; the presets are: %s" % (name, vtkMGMPresets.GetNames()))
+    if particles is None and flood is not None and flood.GetNumberOfInputConnections(1):
+        connection = flood.GetInputConnection(1, 0)
+        particles = _rest_output(connection.GetProducer(), connection.GetIndex())
+    elif hasattr(particles, "GetOutputDataObject"):
+        particles = _rest_output(particles, 0)
     if spacing is None:
-        if particles is None and flood is not None and flood.GetNumberOfInputConnections(1):
-            connection = flood.GetInputConnection(1, 0)
-            particles = _rest_output(connection.GetProducer(), connection.GetIndex())
         spacing = particle_spacing(particles)
-    problem = vtkMGMPresets.Apply(name, spacing, flood, filter, motion, tear)
+    count = particles.GetNumberOfPoints() if particles is not None else 0
+    problem = vtkMGMPresets.Apply(name, spacing, count, flood, filter, motion, tear)
     if problem:
         raise ValueError(problem)
 

@@ -11,6 +11,8 @@ wrote. Use it from your own tests:
     mgm-render render out/elephant.pvd --all-frames --outdir out/png --array MGM_Displacement
     mgm-render compare frame.png Baseline/frame.png --threshold 0.002 --diff diff.png
     mgm-render render a.vtu b.vtu c.vtu d.vtu --grid 2x2 -o panels.png   # one camera, one colour range
+    mgm-render render a.pvd b.pvd --grid 2x1 --labels A B --title "One motion" --colorbar \
+        --array MGM_Displacement --all-frames --movie sheet.mp4            # a labelled movie
 
 Images are deterministic: fixed size, multisampling off, a camera fixed from the bounds
 of the first frame (so motion shows as motion), a fixed colour map and range.
@@ -30,9 +32,11 @@ from vtkmodules.vtkFiltersSources import vtkSphereSource  # noqa: E402
 from vtkmodules.vtkFiltersCore import vtkGlyph3D, vtkThreshold  # noqa: E402
 from vtkmodules.vtkIOImage import vtkPNGReader, vtkPNGWriter  # noqa: E402
 from vtkmodules.vtkIOXML import vtkXMLGenericDataObjectReader  # noqa: E402
+from vtkmodules.vtkRenderingAnnotation import vtkScalarBarActor  # noqa: E402
 from vtkmodules.vtkRenderingCore import (  # noqa: E402
-    vtkActor, vtkColorTransferFunction, vtkDataSetMapper, vtkPolyDataMapper, vtkRenderer,
-    vtkRenderWindow, vtkWindowToImageFilter)
+    vtkActor, vtkColorTransferFunction, vtkPolyDataMapper, vtkRenderer, vtkRenderWindow,
+    vtkTextActor, vtkWindowToImageFilter)
+import vtkmodules.vtkRenderingFreeType  # noqa: E402,F401  (text)
 import vtkmodules.vtkRenderingOpenGL2  # noqa: E402,F401  (registers the OpenGL classes)
 
 BACKGROUND = (0.32, 0.34, 0.43)
@@ -60,6 +64,14 @@ def frame_files(path):
         raise UsageError(path + " lists no DataSet")
     entries.sort(key=lambda e: e[0])
     return [os.path.join(os.path.dirname(path), f) for _, f in entries]
+
+
+def frame_times(path):
+    """The time of each frame of a .pvd series (None for a single file)."""
+    if not path.endswith(".pvd"):
+        return [None]
+    root = ElementTree.parse(path).getroot()
+    return sorted(float(d.get("timestep", "0")) for d in root.iter("DataSet"))
 
 
 def read(path):
@@ -93,7 +105,10 @@ def array_range(datasets, name):
 
 
 class Scene:
-    """One render window reused for every frame, with a camera fixed from `bounds`."""
+    """One render window reused for every frame, with a camera fixed from `bounds`; panels
+    left to right, top to bottom, under an optional title and above an optional colour bar."""
+
+    TITLE, BAR = 0.13, 0.2  # strips over and under the panels, in panel heights
 
     def __init__(self, args, bounds, panels=(1, 1)):
         self.args = args
@@ -101,18 +116,86 @@ class Scene:
         self.window.SetOffScreenRendering(1)
         self.window.SetMultiSamples(0)
         columns, rows = panels
-        self.window.SetSize(args.size[0] * columns, args.size[1] * rows)
-        self.renderers = []
+        self.unit = args.size[1]  # text and strips scale with a panel's height
+        title = int(round(self.TITLE * self.unit)) if args.title else 0
+        bar = int(round(self.BAR * self.unit)) if args.colorbar else 0
+        height = args.size[1] * rows + title + bar
+        top, bottom = 1 - title / height, bar / height
+        self.bar_height = bottom
+        self.window.SetSize(args.size[0] * columns, height)
+        self.window.SetNumberOfLayers(2)
+        self.renderers, self.labels = [], []
         for index in range(columns * rows):  # left to right, top to bottom
             c, r = index % columns, index // columns
             renderer = vtkRenderer()
             renderer.SetBackground(*BACKGROUND)
-            renderer.SetViewport(c / columns, 1 - (r + 1) / rows, (c + 1) / columns, 1 - r / rows)
+            span = top - bottom
+            renderer.SetViewport(c / columns, bottom + span * (1 - (r + 1) / rows),
+                                 (c + 1) / columns, bottom + span * (1 - r / rows))
+            if args.fxaa:
+                renderer.UseFXAAOn()
             self.window.AddRenderer(renderer)
             self.renderers.append(renderer)
         self.renderer = self.renderers[0]
         self.bounds = bounds
         self.lut = colour_map()
+        self.overlay = vtkRenderer()  # title, labels, time and colour bar over the panels
+        self.overlay.SetLayer(1)
+        self.overlay.InteractiveOff()
+        self.window.AddRenderer(self.overlay)
+        self.bar = None
+        self.annotate(columns, rows, top, bottom)
+
+    def text(self, value, x, y, size, justify="left", bold=False):
+        actor = vtkTextActor()
+        actor.SetInput(value)
+        actor.GetPositionCoordinate().SetCoordinateSystemToNormalizedViewport()
+        actor.SetPosition(x, y)
+        style = actor.GetTextProperty()
+        style.SetFontSize(max(8, int(size)))
+        style.SetColor(1.0, 1.0, 1.0)
+        style.SetBold(bold)
+        style.SetJustification({"left": 0, "centre": 1, "right": 2}[justify])
+        style.SetVerticalJustificationToTop()
+        self.overlay.AddActor2D(actor)
+        return actor
+
+    def annotate(self, columns, rows, top, bottom):
+        unit, height = self.unit, self.window.GetSize()[1]
+        if self.args.title:
+            self.text(self.args.title, 0.5, 1 - 0.015 * unit / height, 0.085 * unit, "centre", bold=True)
+        for index, label in enumerate(self.args.labels or []):
+            c, r = index % columns, index // columns
+            x = c / columns + 0.012 / columns
+            y = bottom + (top - bottom) * (1 - r / rows) - 0.02 * unit / height
+            self.text(label, x, y, 0.06 * unit)
+        self.time_text = None
+        if self.args.show_time:
+            self.time_text = self.text("", 0.99, bottom + 0.09 * unit / height, 0.055 * unit, "right")
+        if self.args.colorbar and self.args.array:
+            bar = vtkScalarBarActor()
+            bar.SetLookupTable(self.lut)
+            bar.SetOrientationToHorizontal()
+            bar.SetTitle("")
+            bar.SetNumberOfLabels(5)
+            bar.SetLabelFormat("%-#6.3g")
+            bar.GetPositionCoordinate().SetCoordinateSystemToNormalizedViewport()
+            bar.SetPosition(0.3, 0.05 * bottom)
+            bar.SetWidth(0.45)
+            bar.SetHeight(0.9 * bottom)
+            bar.SetUnconstrainedFontSize(True)
+            for style in (bar.GetTitleTextProperty(), bar.GetLabelTextProperty()):
+                style.SetFontSize(max(8, int(0.045 * unit)))
+                style.SetColor(1.0, 1.0, 1.0)
+                style.ShadowOff()
+                style.ItalicOff()
+            self.overlay.AddActor2D(bar)
+            self.bar = bar
+            self.bar_title = self.text(self.args.array, 0.285, 0.45 * bottom, 0.05 * unit, "right")
+
+    def show_time(self, time):
+        if self.time_text is not None and time is not None:
+            self.time_text.SetInput("t = %.2f" % time)
 
     def place_camera(self, renderer=None):
         b = self.bounds
@@ -129,20 +212,41 @@ class Scene:
         camera.OrthogonalizeViewUp()
         camera.SetViewAngle(30.0)
         distance = self.args.zoom * radius / 0.2588  # sin(15 deg): the sphere fills the view
+        if self.args.fit == "all":
+            distance = self.args.zoom * self.framing_distance(camera, renderer or self.renderer, centre)
         camera.SetPosition(*[c - distance * d for c, d in zip(centre, camera.GetDirectionOfProjection())])
         camera.SetClippingRange(distance - 4 * radius, distance + 4 * radius)
         if camera.GetClippingRange()[0] <= 0:
             camera.SetClippingRange(distance * 1e-3, distance + 4 * radius)
 
-    def draw(self, data, particles, scalar_range, out_png):
+    def framing_distance(self, camera, renderer, centre):
+        """The distance at which the bounding box's corners just fit the viewport (with a
+        5 % margin): the box seen along the camera's direction, in its right and up axes."""
+        b = self.bounds
+        direction = numpy.array(camera.GetDirectionOfProjection())
+        up = numpy.array(camera.GetViewUp())
+        right = numpy.cross(direction, up)
+        corners = numpy.array([(x, y, z) for x in b[0:2] for y in b[2:4] for z in b[4:6]]) - centre
+        half_width = numpy.abs(corners @ right).max()
+        half_height = numpy.abs(corners @ up).max()
+        depth = numpy.abs(corners @ direction).max()
+        x0, y0, x1, y1 = renderer.GetViewport()
+        width, height = self.window.GetSize()
+        aspect = (x1 - x0) * width / max(1e-9, (y1 - y0) * height)
+        tangent = numpy.tan(numpy.radians(15.0))  # half of the 30 degree view angle
+        return 1.05 * max(half_height, half_width / aspect) / tangent + depth
+
+    def draw(self, data, particles, scalar_range, out_png, time=None):
         self.add(self.renderer, data, particles, scalar_range)
         self.place_camera()
+        self.show_time(time)
         self.save(out_png)
 
-    def draw_panels(self, datasets, scalar_range, out_png):
+    def draw_panels(self, datasets, scalar_range, out_png, time=None):
         for renderer, data in zip(self.renderers, datasets):
             self.add(renderer, data, None, scalar_range)
             self.place_camera(renderer)
+        self.show_time(time)
         self.save(out_png)
 
     def add(self, renderer, data, particles, scalar_range):
@@ -166,6 +270,8 @@ class Scene:
             array = (data.GetPointData() if point_array else data.GetCellData()).GetArray(self.args.array)
             if array.GetNumberOfComponents() > 1:
                 self.lut.SetVectorModeToMagnitude()
+                if self.bar is not None:
+                    self.bar_title.SetInput("|%s|" % self.args.array)
             lo, hi = scalar_range
             self.lut.RemoveAllPoints()
             self.lut.AddRGBPoint(lo, 0.230, 0.299, 0.754)
@@ -238,11 +344,11 @@ def render(args):
         if not -len(files) <= args.frame < len(files):
             raise UsageError("frame %d is out of range: %s has %d frames" % (args.frame, args.input, len(files)))
         indices = [args.frame % len(files)]
-    first = read(files[0])
     frames = {i: read(files[i]) for i in indices}
+    times = frame_times(args.input)
     scalar_range = tuple(args.range) if args.range else (
         array_range(frames.values(), args.array) if args.array else None)
-    scene = Scene(args, first.GetBounds())
+    scene = Scene(args, camera_bounds(args, files, indices, frames))
     written = []
     for i in indices:
         particles = read(particle_files[min(i, len(particle_files) - 1)]) if particle_files else None
@@ -251,26 +357,75 @@ def render(args):
             out_png = os.path.join(args.outdir, "%s_%04d.png" % (args.prefix, i))
         else:
             out_png = args.output
-        scene.draw(frames[i], particles, scalar_range, out_png)
+        scene.draw(frames[i], particles, scalar_range, out_png, times[i] if i < len(times) else None)
         written.append(out_png)
     print("rendered %d frame(s): %s%s" % (len(written), written[0], " ... " + written[-1] if len(written) > 1 else ""))
+    return write_movie(args, written)
+
+
+def union_bounds(datasets):
+    b = [float("inf"), float("-inf")] * 3
+    for data in datasets:
+        d = data.GetBounds()
+        b = [min(b[k], d[k]) if k % 2 == 0 else max(b[k], d[k]) for k in range(6)]
+    return b
+
+
+def camera_bounds(args, files, indices, frames):
+    """--fit first: the camera of the first frame (motion shows as motion); all: of every
+    frame shown, so that nothing leaves the image."""
+    if args.fit == "all":
+        return union_bounds(frames.values())
+    return (frames[0] if 0 in frames else read(files[0])).GetBounds()
+
+
+def write_movie(args, pngs):
+    """--movie out.mp4 / out.gif: the frames rendered, in order (imageio; ffmpeg from
+    imageio-ffmpeg, GIF through Pillow)."""
+    if not args.movie:
+        return 0
+    import imageio.v2 as imageio
+    images = [imageio.imread(png) for png in pngs]
+    if args.movie.endswith(".gif"):
+        imageio.mimsave(args.movie, images, duration=1.0 / args.fps, loop=0)
+    else:
+        # H.264 needs even sizes; the frames are padded by one pixel where they are odd
+        images = [numpy.pad(i, ((0, i.shape[0] % 2), (0, i.shape[1] % 2), (0, 0)), mode="edge") for i in images]
+        imageio.mimsave(args.movie, images, fps=args.fps, macro_block_size=1)
+    print("movie of %d frames: %s" % (len(images), args.movie))
     return 0
 
 
 def render_panels(args):
-    """Several files side by side (--grid COLUMNSxROWS): one camera, one colour range."""
+    """Several files side by side (--grid COLUMNSxROWS): one camera, one colour range; with
+    --all-frames, every frame of the series (the last one repeated where a series is short)."""
     try:
         columns, rows = (int(v) for v in (args.grid or "%dx1" % len(args.input)).lower().split("x"))
     except ValueError:
         raise UsageError("--grid is COLUMNSxROWS, e.g. 2x3")
     if columns * rows < len(args.input):
         raise UsageError("--grid %s has %d panels for %d inputs" % (args.grid, columns * rows, len(args.input)))
-    datasets = [read(frame_files(path)[args.frame]) for path in args.input]
-    scalar_range = tuple(args.range) if args.range else (array_range(datasets, args.array) if args.array else None)
-    scene = Scene(args, datasets[0].GetBounds(), (columns, rows))
-    scene.draw_panels(datasets, scalar_range, args.output)
-    print("rendered %d panels: %s" % (len(datasets), args.output))
-    return 0
+    if args.labels and len(args.labels) != len(args.input):
+        raise UsageError("%d --labels for %d inputs" % (len(args.labels), len(args.input)))
+    series = [frame_files(path) for path in args.input]
+    count = max(len(files) for files in series)
+    indices = list(range(count)) if args.all_frames else [args.frame % count]
+    frames = {i: [read(files[min(i, len(files) - 1)]) for files in series] for i in indices}
+    shown = [data for datasets in frames.values() for data in datasets]
+    scalar_range = tuple(args.range) if args.range else (array_range(shown, args.array) if args.array else None)
+    bounds = union_bounds(shown) if args.fit == "all" else read(series[0][0]).GetBounds()
+    scene = Scene(args, bounds, (columns, rows))
+    times = frame_times(args.input[0])
+    written = []
+    for i in indices:
+        out_png = args.output
+        if args.all_frames:
+            os.makedirs(args.outdir, exist_ok=True)
+            out_png = os.path.join(args.outdir, "%s_%04d.png" % (args.prefix, i))
+        scene.draw_panels(frames[i], scalar_range, out_png, times[min(i, len(times) - 1)])
+        written.append(out_png)
+    print("rendered %d panels x %d frame(s): %s" % (len(args.input), len(written), written[-1]))
+    return write_movie(args, written)
 
 
 def load_png(path):
@@ -339,6 +494,15 @@ def main(argv=None):
     r.add_argument("--elevation", type=float, default=0.0)
     r.add_argument("--zoom", type=float, default=1.0, help="> 1 moves the camera away")
     r.add_argument("--edges", action="store_true", help="draw the surface's cell edges")
+    r.add_argument("--title", help="a title over the image")
+    r.add_argument("--labels", nargs="+", help="a title per panel (as many as inputs)")
+    r.add_argument("--colorbar", action="store_true", help="a colour bar of --array under the panels")
+    r.add_argument("--show-time", action="store_true", help="the frame's time (of a .pvd series)")
+    r.add_argument("--fxaa", action="store_true", help="anti-aliased edges (FXAA)")
+    r.add_argument("--fit", choices=("first", "all"), default="first",
+                   help="the camera from the first frame (default) or from every frame shown")
+    r.add_argument("--movie", help="with --all-frames: also write the frames as a movie (.mp4 or .gif)")
+    r.add_argument("--fps", type=float, default=12.0, help="frames per second of --movie")
     c = commands.add_parser("compare", help="compare an image with a baseline")
     c.add_argument("image")
     c.add_argument("baseline")
