@@ -21,11 +21,12 @@ files first.
 """
 import argparse
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
 
-from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader, vtkXMLUnstructuredGridWriter
+from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter, vtkXMLUnstructuredGridReader, vtkXMLUnstructuredGridWriter
 
 from . import MGMFilters
 from .presets import apply_preset, presets
@@ -54,9 +55,9 @@ def _source(item, reader):
     return item
 
 
-def _chain(mesh, particles, setting):
+def _chain(mesh, particles, configure):
     """flood -> filter -> motion map -> tear on the same inputs, set by a preset name or a
-    function(flood, filter, motion, tear); returns (label, tear, stages)."""
+    function(flood, filter, motion, tear); returns the tear (its output is the panel)."""
     stages = [MGMFilters.vtkMGMFlood(), MGMFilters.vtkMGMFilter(), MGMFilters.vtkMGMMotionMap(),
               MGMFilters.vtkMGMTear()]
     stages[0].SetInputConnection(mesh.GetOutputPort())
@@ -64,12 +65,37 @@ def _chain(mesh, particles, setting):
         stage.SetInputConnection(previous.GetOutputPort())
     for stage in stages:
         stage.SetSourceConnection(particles.GetOutputPort())
-    if isinstance(setting, str):
-        apply_preset(setting, *stages)
-        return setting, stages
-    label, configure = setting
-    configure(*stages)
-    return label, stages
+    if isinstance(configure, str):
+        apply_preset(configure, *stages)
+    else:
+        configure(*stages)
+    stages[-1].stages = stages  # the ports do not keep their algorithms alive
+    return stages[-1]
+
+
+def _write(data, stem):
+    writer = vtkXMLPolyDataWriter() if data.IsA("vtkPolyData") else vtkXMLUnstructuredGridWriter()
+    path = "%s.%s" % (stem, writer.GetDefaultFileExtension())
+    writer.SetFileName(path)
+    writer.SetInputData(data)
+    if not writer.Write():
+        raise RuntimeError("could not write " + path)
+    return path
+
+
+def _panel(mesh, particles, setting, time, movie, stem):
+    """Write one panel's data (a frame, or the series with movie) and return (label, path).
+    A setting is a preset name; (label, function(flood, filter, motion, tear)); or
+    (label, algorithm or data set) shown as it is (e.g. the particles, the rest mesh)."""
+    label, what = (setting, setting) if isinstance(setting, str) else setting
+    if hasattr(what, "IsA") and what.IsA("vtkDataSet"):  # the same in every frame
+        return label, _write(what, stem)
+    algorithm = what if hasattr(what, "IsA") and what.IsA("vtkAlgorithm") else _chain(mesh, particles, what)
+    if movie and time_steps(algorithm):
+        return label, write_time_series(algorithm, stem + ".pvd")[-1]
+    if not algorithm.UpdateTimeStep(time):  # a source without time steps ignores the time
+        raise RuntimeError("the setting %s failed at t = %g (its message is above)" % (label, time))
+    return label, _write(algorithm.GetOutputDataObject(0), stem)
 
 
 def contact_sheet(mesh, particles, settings, output, time=None, movie=False, title=None, columns=None,
@@ -78,7 +104,8 @@ def contact_sheet(mesh, particles, settings, output, time=None, movie=False, tit
 
     mesh: a vtkUnstructuredGrid algorithm or a .vtu file; particles: a temporal particle
     algorithm or a motion file (.csv, .pvd, .vtp: vtkMGMParticleReader); settings: preset
-    names (mgm.presets()) or (label, function(flood, filter, motion, tear)) pairs; output:
+    names (mgm.presets()), (label, function(flood, filter, motion, tear)) pairs, or (label,
+    algorithm or data set) pairs shown as they are (the particles, the rest mesh); output:
     the .png (or, with movie=True, the .mp4 / .gif). time: the frame shown (default the
     last); columns: panels per row (default: as square as it gets); render_options: more
     options of the renderer (e.g. ["--view", "side", "--up", "y"]). Returns the output path.
@@ -94,23 +121,9 @@ def contact_sheet(mesh, particles, settings, output, time=None, movie=False, tit
         time = steps[-1] if steps else 0.0
     own = workdir is None
     workdir = tempfile.mkdtemp(prefix="mgm-sheet-") if own else str(workdir)
-    files, labels = [], []
-    for k, setting in enumerate(settings):
-        label, stages = _chain(mesh, particles, setting)
-        tear = stages[-1]
-        if movie:
-            path = os.path.join(workdir, "panel_%02d.pvd" % k)
-            write_time_series(tear, path)
-        else:
-            if not tear.UpdateTimeStep(time):
-                raise RuntimeError("the setting %s failed at t = %g (its message is above)" % (label, time))
-            path = os.path.join(workdir, "panel_%02d.vtu" % k)
-            writer = vtkXMLUnstructuredGridWriter()
-            writer.SetFileName(path)
-            writer.SetInputData(tear.GetOutput())
-            writer.Write()
-        files.append(path)
-        labels.append(label)
+    panels = [_panel(mesh, particles, setting, time, movie, os.path.join(workdir, "panel_%02d" % k))
+              for k, setting in enumerate(settings)]
+    labels, files = [label for label, _ in panels], [path for _, path in panels]
     columns = columns or next(c for c in range(1, len(files) + 1) if c * c >= len(files))
     rows = -(-len(files) // columns)
     command = [render_python(), RENDERER, "render"] + files + [
@@ -124,6 +137,8 @@ def contact_sheet(mesh, particles, settings, output, time=None, movie=False, tit
         command += ["--frame", "0", "-o", str(output)]
     command += list(render_options)
     result = subprocess.run(command, capture_output=True, text=True)
+    if own:
+        shutil.rmtree(workdir, ignore_errors=True)
     if result.returncode != 0:
         raise RuntimeError("the renderer failed: %s%s" % (result.stdout, result.stderr))
     return str(output)

@@ -77,11 +77,9 @@ def test_weight_field_of_one_particle(tmp_path):
     assert_matches_baseline(png, "particle_weight_field", tmp_path)
 
 
-def test_figure_7_six_mappings_of_one_motion(tmp_path):
-    """Figure 7: one frame of one 40-particle motion on the dragon, topological flood keeping
-    at least 10 (left) or 24 (right) particles; rows: RBF gaussian, RBF thin-plate spline,
-    mean. The motion is the built-in mass-interaction model (40 samples inside the dragon,
-    twisted)."""
+def twisted_dragon():
+    """The dragon and a 40-particle motion of the built-in model (40 samples inside the
+    dragon, twisted): the motion of Figures 7 and 8."""
     import mgm
     dragon = read_mesh("dragon.vtu")
     model = mgm.vtkMGMMassInteractionSource()
@@ -90,22 +88,22 @@ def test_figure_7_six_mappings_of_one_motion(tmp_path):
     model.SetNumberOfSamples(40)
     model.SetNumberOfNeighbors(6)
     model.SetScenarioToTwist()
-    frame = mgm.time_steps(model)[40]
-    panels = []
-    for method, kernel in (("RBF", mgm.vtkMGMGaussianKernel), ("RBF", mgm.vtkMGMThinPlateSplineKernel), ("Mean", None)):
-        for at_least in (10, 24):
-            chain = Chain(dragon, model, k=24, method=method)
-            chain.flood.SetMetricToTopological()
-            chain.filter.SetModeToAtLeast()
-            chain.filter.SetCount(at_least)
-            if kernel:
-                k = kernel()
-                k.SetShapeParameter(0.03)  # about 1 / the dragon's size / 4
-                chain.motion.SetKernel(k)
-            name = "%s_%s_%d.vtu" % (method, kernel.__name__ if kernel else "mean", at_least)
-            panels.append(write(chain.at(frame), tmp_path / name))
-    png = render(panels, tmp_path / "figure_7.png", "--grid", "2x3", "--array", "MGM_Displacement",
-                 "--range", "0", "25", "--size", "300", "240", "--up", "y", "--view", "side", "--zoom", "0.8")
+    return dragon, model, mgm.time_steps(model)[40]
+
+
+def test_figure_7_six_mappings_of_one_motion(tmp_path):
+    """Figure 7 as a contact sheet: the physical model (the particles), the geometrical
+    model (the rest mesh), then one frame of one motion under the six settings of the
+    figure (presets Fig7-*): topological flood keeping at least 10 (left) or 24 (right)
+    particles; rows: RBF Gaussian, RBF thin-plate spline, mean. Labelled, one camera,
+    one colour bar."""
+    import mgm
+    dragon, model, frame = twisted_dragon()
+    settings = [("physical model (40 particles)", model), ("geometrical model", dragon)] + [
+        p.name for p in mgm.presets() if p.name.startswith("Fig7")]
+    png = mgm.contact_sheet(dragon, model, settings, str(tmp_path / "figure_7.png"), time=frame, columns=2,
+                            title="Figure 7: one motion, six mappings", size=(360, 270),
+                            render_options=["--up", "y", "--view", "side"])
     assert_matches_baseline(png, "figure_7", tmp_path)
 
 

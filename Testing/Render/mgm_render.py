@@ -93,14 +93,28 @@ def colour_map():
     return lut
 
 
+def has_array(data, name):
+    return data.GetPointData().GetArray(name) is not None or data.GetCellData().GetArray(name) is not None
+
+
+def is_cloud(data):
+    """A point set without surface or volume cells (particles): drawn as spheres."""
+    return data.IsA("vtkPolyData") and data.GetNumberOfPolys() + data.GetNumberOfStrips() == 0
+
+
 def array_range(datasets, name):
+    """The range of an array over the data sets (those without it, such as particles, left out)."""
     low, high = float("inf"), float("-inf")
     for data in datasets:
         array = data.GetPointData().GetArray(name) or data.GetCellData().GetArray(name)
         if array is None:
+            if is_cloud(data) or len(datasets) > 1:
+                continue
             raise UsageError("no point or cell array named %s" % name)
         r = array.GetRange(-1 if array.GetNumberOfComponents() > 1 else 0)
         low, high = min(low, r[0]), max(high, r[1])
+    if low > high:
+        raise UsageError("no data set has an array named %s" % name)
     return (low, high if high > low else low + 1.0)
 
 
@@ -180,7 +194,7 @@ class Scene:
             bar.SetNumberOfLabels(5)
             bar.SetLabelFormat("%-#6.3g")
             bar.GetPositionCoordinate().SetCoordinateSystemToNormalizedViewport()
-            bar.SetPosition(0.3, 0.05 * bottom)
+            bar.SetPosition(0.32, 0.05 * bottom)
             bar.SetWidth(0.45)
             bar.SetHeight(0.9 * bottom)
             bar.SetUnconstrainedFontSize(True)
@@ -191,7 +205,7 @@ class Scene:
                 style.ItalicOff()
             self.overlay.AddActor2D(bar)
             self.bar = bar
-            self.bar_title = self.text(self.args.array, 0.285, 0.45 * bottom, 0.05 * unit, "right")
+            self.bar_title = self.text(self.args.array, 0.26, 0.45 * bottom, 0.05 * unit, "right")
 
     def show_time(self, time):
         if self.time_text is not None and time is not None:
@@ -251,13 +265,17 @@ class Scene:
 
     def add(self, renderer, data, particles, scalar_range):
         renderer.RemoveAllViewProps()
+        if is_cloud(data):  # a panel of particles alone
+            particles, data = data, None
+            self.add_particles(renderer, particles, None)
+            return
         surface = vtkDataSetSurfaceFilter()
         surface.SetInputData(data)
         mapper = vtkPolyDataMapper()
         mapper.SetInputConnection(surface.GetOutputPort())
         actor = vtkActor()
         actor.SetMapper(mapper)
-        if self.args.array:
+        if self.args.array and has_array(data, self.args.array):
             mapper.ScalarVisibilityOn()
             mapper.SetLookupTable(self.lut)
             mapper.SetColorModeToMapScalars()
@@ -303,21 +321,26 @@ class Scene:
             renderer.AddActor(crack_actor)
             actor.GetProperty().SetOpacity(self.args.opacity)
         if particles is not None:
-            sphere = vtkSphereSource()
-            b = self.bounds
-            sphere.SetRadius(0.012 * max(b[1] - b[0], b[3] - b[2], b[5] - b[4]))
-            glyphs = vtkGlyph3D()
-            glyphs.SetInputData(particles)
-            glyphs.SetSourceConnection(sphere.GetOutputPort())
-            glyphs.ScalingOff()
-            glyph_mapper = vtkPolyDataMapper()
-            glyph_mapper.SetInputConnection(glyphs.GetOutputPort())
-            glyph_mapper.ScalarVisibilityOff()
-            glyph_actor = vtkActor()
-            glyph_actor.SetMapper(glyph_mapper)
-            glyph_actor.GetProperty().SetColor(0.9, 0.1, 0.1)
-            renderer.AddActor(glyph_actor)
-            actor.GetProperty().SetOpacity(self.args.opacity)
+            self.add_particles(renderer, particles, actor)
+
+    def add_particles(self, renderer, particles, mesh_actor):
+        """Particles as spheres (1.2 % of the scene), the mesh made translucent around them."""
+        sphere = vtkSphereSource()
+        b = self.bounds
+        sphere.SetRadius(0.012 * max(b[1] - b[0], b[3] - b[2], b[5] - b[4]))
+        glyphs = vtkGlyph3D()
+        glyphs.SetInputData(particles)
+        glyphs.SetSourceConnection(sphere.GetOutputPort())
+        glyphs.ScalingOff()
+        glyph_mapper = vtkPolyDataMapper()
+        glyph_mapper.SetInputConnection(glyphs.GetOutputPort())
+        glyph_mapper.ScalarVisibilityOff()
+        glyph_actor = vtkActor()
+        glyph_actor.SetMapper(glyph_mapper)
+        glyph_actor.GetProperty().SetColor(0.98, 0.82, 0.15)  # apart from the colour map
+        renderer.AddActor(glyph_actor)
+        if mesh_actor is not None:
+            mesh_actor.GetProperty().SetOpacity(self.args.opacity)
 
     def save(self, out_png):
         self.window.Render()
