@@ -7,10 +7,12 @@ in two where the model's links break (vtkMGMTear).
     scripts/demo.sh                      # installs, builds, then runs this
     python3 Examples/Python/elephant_demo.py --out out   # with mgm importable
 
-Both use the direct mapping of the paper's Table 1: geometric flood, each vertex keeps
-its nearest particle, and moves by that particle's displacement from the rest shape.
+The elephant uses a smooth mapping (geometric flood, the 4 nearest particles, their
+kernel-weighted mean, eq. 4-5); the beam the direct mapping of the paper's Table 1 (each
+vertex keeps its nearest particle), so that its torn pieces follow their particles.
 Writes to --out: elephant.pvd and beam.pvd (+ .vtu frames), their particles (.pvd +
-.vtp frames), and PNG frames rendered headlessly through OSMesa in png/.
+.vtp frames), PNG frames rendered headlessly through OSMesa in png/ (1280 x 720, titled,
+timed, with a colour bar) and a movie of each (elephant.mp4, beam.mp4).
 """
 import argparse
 import os
@@ -36,16 +38,23 @@ def build_pipeline(mesh_file, particles, tear=False):
     flood.SetMetricToGeometric()
     flood.SetMaximumNumberOfParticles(4)
 
-    selection = mgm.vtkMGMFilter()  # 4.1.2: keep the nearest particle
+    selection = mgm.vtkMGMFilter()  # 4.1.2: the nearest particle (torn beam) or the 4 nearest
     selection.SetInputConnection(flood.GetOutputPort())
     selection.SetSourceConnection(particles.GetOutputPort())
-    selection.SetModeToNearest()
-
-    motion = mgm.vtkMGMMotionMap()  # 4.2: direct mapping
+    motion = mgm.vtkMGMMotionMap()  # 4.2
     motion.SetInputConnection(selection.GetOutputPort())
     motion.SetSourceConnection(particles.GetOutputPort())
-    motion.SetMethodToMean()
     motion.SetReferenceToInitial()
+    if tear:  # the direct mapping of Table 1: pieces that follow their particle
+        selection.SetModeToNearest()
+        motion.SetMethodToMean()
+    else:  # a smooth mapping: the weighted mean of the 4 nearest (eq. 4-5)
+        selection.SetModeToCount()
+        selection.SetCount(4)
+        motion.SetMethodToWeightedMean()
+        kernel = mgm.vtkMGMGaussianKernel()
+        kernel.SetShapeParameter(1.0 / mgm.particle_spacing(particles))  # one spacing wide
+        motion.SetKernel(kernel)
     if not tear:
         return mesh, motion, None  # keep the reader alive: a port does not
     torn = mgm.vtkMGMTear()  # 4.3: the mesh tears where the model's links break
@@ -78,12 +87,13 @@ def main():
     scenes = []
     motion_csv = mgm.vtkMGMParticleReader()  # the elephant: a motion from a CSV file
     motion_csv.SetFileName(args.motion)
-    scenes.append(("elephant", args.mesh, motion_csv, False, ["--up", "y"]))
+    scenes.append(("elephant", args.mesh, motion_csv, False, ["--up", "y", "--view", "side", "--azimuth", "35",
+                                                              "--elevation", "10"]))
     pull = mgm.vtkMGMMassInteractionSource()  # the beam: the built-in model, pulled apart
     pull.SetScenarioToPullApart()
     pull.SetLatticeSpacing(0.5)
     scenes.append(("beam", os.path.join(SOURCE_DIR, "Data", "beam.vtu"), pull, True,
-                   ["--view", "front", "--elevation", "15"]))
+                   ["--view", "front", "--elevation", "20", "--azimuth", "15"]))
     renderer = os.path.join(SOURCE_DIR, "Testing", "Render", "mgm_render.py")
     for name, mesh_file, particles, tear, view in scenes:
         start = time.perf_counter()
@@ -104,9 +114,13 @@ def main():
         print("  wrote %s and %s (%d frames each)" % (meshes[-1], points[-1], len(meshes) - 1))
         if args.no_render:
             continue
+        titles = {"elephant": "MGM: the elephant follows 47 particles (weighted mean of the 4 nearest)",
+                  "beam": "MGM: the beam follows the mass-interaction model and tears where its links break"}
         command = [render_python(), renderer, "render", meshes[-1], "--all-frames", "--outdir",
                    os.path.join(args.out, "png"), "--prefix", name, "--array", "MGM_Displacement",
-                   "--particles", points[-1], "--size", "640", "480"] + view
+                   "--particles", points[-1], "--size", "1280", "720", "--title", titles[name], "--show-time",
+                   "--colorbar", "--fxaa", "--fit", "all", "--opacity", "0.85",
+                   "--movie", os.path.join(args.out, name + ".mp4")] + view
         subprocess.run(command, check=True)
     if args.no_render:
         return

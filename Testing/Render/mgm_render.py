@@ -130,7 +130,8 @@ class Scene:
         self.window.SetOffScreenRendering(1)
         self.window.SetMultiSamples(0)
         columns, rows = panels
-        self.unit = args.size[1]  # text and strips scale with a panel's height
+        # text and strips scale with a panel's height, up to that of a 360-pixel panel
+        self.unit = min(args.size[1], 360)
         title = int(round(self.TITLE * self.unit)) if args.title else 0
         bar = int(round(self.BAR * self.unit)) if args.colorbar else 0
         height = args.size[1] * rows + title + bar
@@ -171,7 +172,7 @@ class Scene:
         style.SetBold(bold)
         style.SetJustification({"left": 0, "centre": 1, "right": 2}[justify])
         style.SetVerticalJustificationToTop()
-        self.overlay.AddActor2D(actor)
+        self.overlay.AddViewProp(actor)
         return actor
 
     def annotate(self, columns, rows, top, bottom):
@@ -203,7 +204,7 @@ class Scene:
                 style.SetColor(1.0, 1.0, 1.0)
                 style.ShadowOff()
                 style.ItalicOff()
-            self.overlay.AddActor2D(bar)
+            self.overlay.AddViewProp(bar)
             self.bar = bar
             self.bar_title = self.text(self.args.array, 0.26, 0.45 * bottom, 0.05 * unit, "right")
 
@@ -324,10 +325,19 @@ class Scene:
             self.add_particles(renderer, particles, actor)
 
     def add_particles(self, renderer, particles, mesh_actor):
-        """Particles as spheres (1.2 % of the scene), the mesh made translucent around them."""
+        """Particles as spheres (1.2 % of the scene, at most a sixth of their spacing), the
+        mesh made translucent around them."""
         sphere = vtkSphereSource()
         b = self.bounds
-        sphere.SetRadius(0.012 * max(b[1] - b[0], b[3] - b[2], b[5] - b[4]))
+        radius = 0.012 * max(b[1] - b[0], b[3] - b[2], b[5] - b[4])
+        points = numpy_support.vtk_to_numpy(particles.GetPoints().GetData()).astype(float)[:2000]
+        if len(points) > 1:
+            d = numpy.linalg.norm(points[:, None] - points[None], axis=2)
+            numpy.fill_diagonal(d, numpy.inf)
+            nearest = numpy.median(d.min(axis=1))
+            if nearest > 0:
+                radius = min(radius, nearest / 6)
+        sphere.SetRadius(radius)
         glyphs = vtkGlyph3D()
         glyphs.SetInputData(particles)
         glyphs.SetSourceConnection(sphere.GetOutputPort())
