@@ -42,6 +42,7 @@ vtk_module_add_module(MGM::Filters
     vtkMGMInverseMultiquadricKernel
     vtkMGMInverseQuadraticKernel
     vtkMGMKernel
+    vtkMGMMapping
     vtkMGMMassInteractionSource
     vtkMGMMotionMap
     vtkMGMMultiquadricKernel

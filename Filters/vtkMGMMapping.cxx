@@ -1,0 +1,322 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "vtkMGMMapping.h"
+
+#include "MGMError.h"
+#include "vtkMGMFilter.h"
+#include "vtkMGMFlood.h"
+#include "vtkMGMKernel.h"
+#include "vtkMGMMotionMap.h"
+#include "vtkMGMPipelineHelpers.h"
+#include "vtkMGMPresets.h"
+#include "vtkMGMTear.h"
+
+#include "vtkAlgorithmOutput.h"
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointSet.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <algorithm>
+#include <cstring>
+
+vtkStandardNewMacro(vtkMGMMapping);
+
+namespace
+{
+/// Keeps the text of the last error a stage inside reports.
+void KeepError(vtkObject*, unsigned long, void* clientData, void* callData)
+{
+  if (callData)
+  {
+    *static_cast<std::string*>(clientData) = static_cast<const char*>(callData);
+  }
+}
+} // namespace
+
+void vtkMGMMapping::ForwardProgress(vtkObject* caller, unsigned long, void* clientData, void*)
+{
+  // a stage inside is alive: so is this filter (the flood and the filter share the first
+  // 40 %, the motion map and the tear the rest; never backwards); a stop asked of this
+  // filter stops the stage
+  auto* self = static_cast<vtkMGMMapping*>(clientData);
+  auto* stage = static_cast<vtkAlgorithm*>(caller);
+  if (self->GetAbortExecute())
+  {
+    stage->SetAbortExecute(1);
+  }
+  const bool rest = stage == self->Flood.Get() || stage == self->Selection.Get();
+  const double fraction = (rest ? 0.0 : 0.4) + (rest ? 0.4 : 0.6) * stage->GetProgress();
+  if (fraction > self->Progress)
+  {
+    self->Progress = fraction;
+    self->UpdateProgress(fraction);
+  }
+}
+
+vtkMGMMapping::vtkMGMMapping()
+  : vtkMGMStage("MGM Mapping", TEMPORAL)
+{
+  this->SetPreset("Custom");
+  this->Selection->SetInputConnection(this->Flood->GetOutputPort());
+  this->Motion->SetInputConnection(this->Selection->GetOutputPort());
+  this->Tearing->SetInputConnection(this->Motion->GetOutputPort());
+  vtkNew<vtkCallbackCommand> errors;
+  errors->SetCallback(KeepError);
+  errors->SetClientData(&this->StageError);
+  vtkNew<vtkCallbackCommand> progress;
+  progress->SetCallback(vtkMGMMapping::ForwardProgress);
+  progress->SetClientData(this);
+  for (vtkMGMStage* stage : { static_cast<vtkMGMStage*>(this->Flood.Get()),
+         static_cast<vtkMGMStage*>(this->Selection.Get()),
+         static_cast<vtkMGMStage*>(this->Motion.Get()),
+         static_cast<vtkMGMStage*>(this->Tearing.Get()) })
+  {
+    stage->AddObserver(vtkCommand::ErrorEvent, errors);
+    stage->AddObserver(vtkCommand::ProgressEvent, progress);
+  }
+}
+
+vtkMGMMapping::~vtkMGMMapping()
+{
+  this->SetPreset(nullptr);
+  this->SetKernel(nullptr);
+}
+
+vtkMGMFlood* vtkMGMMapping::GetFloodStage()
+{
+  return this->Flood;
+}
+vtkMGMFilter* vtkMGMMapping::GetFilterStage()
+{
+  return this->Selection;
+}
+vtkMGMMotionMap* vtkMGMMapping::GetMotionMapStage()
+{
+  return this->Motion;
+}
+vtkMGMTear* vtkMGMMapping::GetTearStage()
+{
+  return this->Tearing;
+}
+
+void vtkMGMMapping::SetKernel(vtkMGMKernel* kernel)
+{
+  vtkSetObjectBodyMacro(Kernel, vtkMGMKernel, kernel);
+}
+
+vtkMTimeType vtkMGMMapping::GetMTime()
+{
+  vtkMTimeType time = this->Superclass::GetMTime();
+  for (vtkObject* stage : { static_cast<vtkObject*>(this->Flood.Get()),
+         static_cast<vtkObject*>(this->Selection.Get()),
+         static_cast<vtkObject*>(this->Motion.Get()),
+         static_cast<vtkObject*>(this->Tearing.Get()) })
+  {
+    time = std::max(time, stage->GetMTime());
+  }
+  return time;
+}
+
+int vtkMGMMapping::RequestUpdateExtent(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
+{
+  // the stages inside ask their own times; here the particles at the time shown
+  inputVector[0]->GetInformationObject(0)->Remove(
+    vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
+  vtkInformation* particlesInfo = inputVector[1]->GetInformationObject(0);
+  double step;
+  if (mgm::vtk::SnapToTimeStep(particlesInfo,
+        mgm::vtk::RequestedTime(outputVector->GetInformationObject(0), particlesInfo),
+        step))
+  {
+    particlesInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP(), step);
+  }
+  return 1;
+}
+
+bool vtkMGMMapping::UpdateStage(vtkMGMStage* stage, double t, const char* what)
+{
+  this->StageError.clear();
+  if (stage->UpdateTimeStep(t))
+  {
+    return true;
+  }
+  if (!this->GetAbortExecute())
+  {
+    this->ReportError(std::string("the ") + what + " inside failed" +
+                      (this->StageError.empty() ? "." : ": " + this->StageError));
+  }
+  return false;
+}
+
+vtkPointSet* vtkMGMMapping::RestParticles()
+{
+  vtkAlgorithmOutput* connection = this->GetInputConnection(1, 0);
+  vtkAlgorithm* producer = connection->GetProducer();
+  const int port = connection->GetIndex();
+  producer->UpdateInformation();
+  vtkInformation* info = producer->GetOutputInformation(port);
+  double first = 0.0;
+  if (mgm::vtk::FirstTimeStep(info, first))
+  {
+    info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP(), first);
+  }
+  producer->Update(port);
+  return vtkPointSet::SafeDownCast(producer->GetOutputDataObject(port));
+}
+
+void vtkMGMMapping::ConfigureStages()
+{
+  // 1. the stages' own defaults, for every parameter a preset or an override sets
+  vtkNew<vtkMGMFlood> flood;
+  vtkNew<vtkMGMFilter> filter;
+  vtkNew<vtkMGMMotionMap> motion;
+  vtkNew<vtkMGMTear> tear;
+  this->Flood->SetMetric(flood->GetMetric());
+  this->Flood->SetNodeDimension(flood->GetNodeDimension());
+  this->Flood->SetArcDimension(flood->GetArcDimension());
+  this->Flood->SetMaximumNumberOfParticles(flood->GetMaximumNumberOfParticles());
+  this->Flood->SetCutoff(flood->GetCutoff());
+  this->Selection->SetMode(filter->GetMode());
+  this->Selection->SetCount(filter->GetCount());
+  this->Selection->SetInterval(filter->GetInterval());
+  this->Selection->SetRelativeInterval(filter->GetRelativeInterval());
+  this->Selection->SetUnreached(filter->GetUnreached());
+  this->Motion->SetMethod(motion->GetMethod());
+  this->Motion->SetPolynomialTerm(motion->GetPolynomialTerm());
+  this->Motion->SetShapeMatchingMode(motion->GetShapeMatchingMode());
+  this->Motion->SetBeta(motion->GetBeta());
+  this->Motion->SetReference(motion->GetReference());
+  this->Tearing->SetParticleEvents(tear->GetParticleEvents());
+  this->Tearing->SetBrokenLinkEvents(tear->GetBrokenLinkEvents());
+  this->Tearing->SetEdgeEvents(tear->GetEdgeEvents());
+  this->Tearing->SetElongationThreshold(tear->GetElongationThreshold());
+  this->Tearing->SetCompressionThreshold(tear->GetCompressionThreshold());
+  this->Tearing->SetMaximumTearsPerStep(tear->GetMaximumTearsPerStep());
+  // 2. the preset, its distances in the spacing of the rest particles
+  const std::string preset = this->Preset && *this->Preset ? this->Preset : "Custom";
+  if (preset != "Custom")
+  {
+    if (vtkMGMPresets::FindPreset(preset.c_str()) < 0)
+    {
+      throw mgm::Error("there is no preset named '" + preset + "'; the presets are: Custom, " +
+                       vtkMGMPresets::GetNames() + ".");
+    }
+    vtkPointSet* rest = this->RestParticles();
+    const std::string problem = vtkMGMPresets::Apply(preset.c_str(),
+      vtkMGMPresets::ParticleSpacing(rest),
+      rest ? static_cast<int>(rest->GetNumberOfPoints()) : 0,
+      this->Flood,
+      this->Selection,
+      this->Motion,
+      this->Tearing);
+    if (!problem.empty())
+    {
+      throw mgm::Error(problem);
+    }
+  }
+  // 3. the overrides
+  auto over = [](auto value, auto set)
+  {
+    if (value >= 0)
+    {
+      set(value);
+    }
+  };
+  over(this->Metric, [&](int v) { this->Flood->SetMetric(v); });
+  over(this->MaximumNumberOfParticles, [&](int v) { this->Flood->SetMaximumNumberOfParticles(v); });
+  over(this->FilterMode, [&](int v) { this->Selection->SetMode(v); });
+  over(this->Count, [&](int v) { this->Selection->SetCount(v); });
+  if (this->Interval[0] >= 0 && this->Interval[1] >= 0)
+  {
+    this->Selection->SetInterval(this->Interval);
+  }
+  over(this->RelativeInterval, [&](int v) { this->Selection->SetRelativeInterval(v != 0); });
+  over(this->Unreached, [&](int v) { this->Selection->SetUnreached(v); });
+  over(this->Method, [&](int v) { this->Motion->SetMethod(v); });
+  if (this->Kernel)
+  {
+    this->Motion->SetKernel(this->Kernel);
+  }
+  over(this->PolynomialTerm, [&](int v) { this->Motion->SetPolynomialTerm(v != 0); });
+  over(this->ShapeMatchingMode, [&](int v) { this->Motion->SetShapeMatchingMode(v); });
+  over(this->Beta, [&](double v) { this->Motion->SetBeta(v); });
+  over(this->Reference, [&](int v) { this->Motion->SetReference(v); });
+  over(this->ParticleEvents, [&](int v) { this->Tearing->SetParticleEvents(v != 0); });
+  over(this->BrokenLinkEvents, [&](int v) { this->Tearing->SetBrokenLinkEvents(v != 0); });
+  over(this->EdgeEvents, [&](int v) { this->Tearing->SetEdgeEvents(v != 0); });
+  over(this->ElongationThreshold, [&](double v) { this->Tearing->SetElongationThreshold(v); });
+  over(this->CompressionThreshold, [&](double v) { this->Tearing->SetCompressionThreshold(v); });
+  over(this->MaximumTearsPerStep, [&](int v) { this->Tearing->SetMaximumTearsPerStep(v); });
+}
+
+int vtkMGMMapping::Execute(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
+{
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  const double t = mgm::vtk::RequestedTime(outInfo, inputVector[1]->GetInformationObject(0));
+  // the stages inside read this filter's own producers: a chain on the same inputs
+  vtkAlgorithmOutput* mesh = this->GetInputConnection(0, 0);
+  vtkAlgorithmOutput* particles = this->GetInputConnection(1, 0);
+  if (this->Flood->GetInputConnection(0, 0) != mesh)
+  {
+    this->Flood->SetInputConnection(0, mesh);
+  }
+  for (vtkMGMStage* stage : { static_cast<vtkMGMStage*>(this->Flood.Get()),
+         static_cast<vtkMGMStage*>(this->Selection.Get()),
+         static_cast<vtkMGMStage*>(this->Motion.Get()),
+         static_cast<vtkMGMStage*>(this->Tearing.Get()) })
+  {
+    stage->SetNumberOfThreads(this->NumberOfThreads);
+    if (stage->GetNumberOfInputConnections(1) == 0 || stage->GetInputConnection(1, 0) != particles)
+    {
+      stage->SetInputConnection(1, particles);
+    }
+  }
+  // set the stages again when this filter or the particles' pipeline changed (a preset's
+  // distances follow the rest spacing); a change of time alone leaves them as they are
+  const vtkMTimeType changed =
+    std::max(this->vtkObject::GetMTime(), particles->GetProducer()->GetMTime());
+  if (changed != this->Configured)
+  {
+    this->ConfigureStages();
+    this->Configured = changed;
+  }
+  this->Progress = 0.0;
+  this->ReportProgress(0.0);
+  vtkMGMStage* last = this->Tear ? static_cast<vtkMGMStage*>(this->Tearing.Get())
+                                 : static_cast<vtkMGMStage*>(this->Motion.Get());
+  if (!this->UpdateStage(this->Selection, t, "filter"))
+  {
+    return 0;
+  }
+  this->ReportProgress(std::max(this->Progress, 0.4));
+  if (!this->UpdateStage(last, t, this->Tear ? "tear" : "motion map"))
+  {
+    return 0;
+  }
+  this->ReportProgress(1.0);
+  vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
+  output->ShallowCopy(vtkUnstructuredGrid::SafeDownCast(last->GetOutputDataObject(0)));
+  output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), t);
+  return 1;
+}
+
+void vtkMGMMapping::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Preset: " << (this->Preset ? this->Preset : "(none)") << "\n";
+  os << indent << "Tear: " << this->Tear << "\n";
+  this->Flood->PrintSelf(os, indent.GetNextIndent());
+  this->Selection->PrintSelf(os, indent.GetNextIndent());
+  this->Motion->PrintSelf(os, indent.GetNextIndent());
+  this->Tearing->PrintSelf(os, indent.GetNextIndent());
+}
