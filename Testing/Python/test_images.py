@@ -107,6 +107,19 @@ def test_figure_7_six_mappings_of_one_motion(tmp_path):
     assert_matches_baseline(png, "figure_7", tmp_path)
 
 
+def test_figure_8_three_motion_mappings_of_one_frame(tmp_path):
+    """Figure 8 as a contact sheet: one frame of the motion of Figure 7 under the presets
+    Fig8-*: a narrow Gaussian RBF makes wrinkles where the particles are sparse, localised
+    shape matching (the 4 nearest) makes clusters, a thin-plate spline makes it smooth."""
+    import mgm
+    dragon, model, frame = twisted_dragon()
+    settings = [("physical model (40 particles)", model)] + [p.name for p in mgm.presets() if p.name.startswith("Fig8")]
+    png = mgm.contact_sheet(dragon, model, settings, str(tmp_path / "figure_8.png"), time=frame, columns=2,
+                            title="Figure 8: one frame, three motion mappings", size=(360, 270),
+                            render_options=["--up", "y", "--view", "side"])
+    assert_matches_baseline(png, "figure_8", tmp_path)
+
+
 def lattice_inside(mesh, divisions):
     """Particles on a lattice inside a mesh, `divisions` across its largest side."""
     import mgm
@@ -124,24 +137,29 @@ def fragments_of(out):
 
 
 def test_figure_9_three_thresholds_on_one_tearing_motion(tmp_path):
-    """Figure 9: the hexahedral beam pulled apart (the built-in model), torn where pairs of
-    particles stretch past 1.05, 1.1 and 1.3 times their rest distance: shredded, torn in a
-    few pieces, broken once. Colour = MGM_Fragment."""
+    """Figure 9 as a contact sheet: the hexahedral beam pulled apart (the built-in model),
+    torn where pairs of particles stretch past 1.05, 1.1 and 1.3 times their rest distance:
+    shredded, torn in a few pieces, broken once. Colour = MGM_Fragment."""
     import mgm
-    panels, pieces = [], []
-    for threshold in (1.05, 1.1, 1.3):
-        beam = read_mesh("beam.vtu")
-        model = mgm.vtkMGMMassInteractionSource()
-        model.SetScenarioToPullApart()
-        model.SetLatticeSpacing(1.0)
-        chain = Chain(beam, model, k=4)
-        out, _ = at(tear_of(chain, model, BrokenLinkEvents=False, ElongationThreshold=threshold),
-                    mgm.time_steps(model)[-1])
-        pieces.append(len(fragments_of(out)))
-        panels.append(write(out, tmp_path / ("beam_%g.vtu" % threshold)))
+    beam = read_mesh("beam.vtu")
+    model = mgm.vtkMGMMassInteractionSource()
+    model.SetScenarioToPullApart()
+    model.SetLatticeSpacing(1.0)
+
+    def threshold(value):
+        def configure(flood, filter, motion, tear):
+            flood.SetMaximumNumberOfParticles(4)
+            tear.SetBrokenLinkEvents(False)
+            tear.SetElongationThreshold(value)
+        return "elongation > %g" % value, configure
+
+    png = mgm.contact_sheet(beam, model, [threshold(1.05), threshold(1.1), threshold(1.3)],
+                            str(tmp_path / "figure_9.png"), columns=3, array="MGM_Fragment", workdir=tmp_path,
+                            title="Figure 9: three tearing thresholds, one motion", size=(400, 300),
+                            render_options=["--range", "0", "12", "--edges", "--view", "front", "--elevation", "25",
+                                            "--azimuth", "20"])
+    pieces = [len(fragments_of(read_mesh(str(tmp_path / ("panel_%02d.vtu" % k))).GetOutput())) for k in range(3)]
     assert pieces[0] > pieces[1] > pieces[2] >= 2, pieces
-    png = render(panels, tmp_path / "figure_9.png", "--grid", "3x1", "--array", "MGM_Fragment", "--range", "0", "12",
-                 "--edges", "--view", "front", "--elevation", "25", "--azimuth", "20", "--size", "400", "300")
     assert_matches_baseline(png, "figure_9", tmp_path)
 
 
