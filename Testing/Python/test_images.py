@@ -91,6 +91,64 @@ def twisted_dragon():
     return dragon, model, mgm.time_steps(model)[40]
 
 
+def test_figure_3_coefficients_and_weight_fields(tmp_path):
+    """Figure 3 as two contact sheets on the tetrahedral elephant with seven particles
+    (spread over it), topological flood, at least one particle per vertex (Nearest): the
+    association for two sets of coefficients (Influence: all 1; then 0.35 on particle 2,
+    whose area grows, and 2 on particle 6, whose area shrinks), and the weight fields of
+    two particles before filtering (MGM_ParticleWeight: edges from the particle's root)."""
+    import mgm
+    from mgm_testing import particle_set, points_of, producer
+    mesh = read_mesh("elephant.vtu")
+    points = points_of(mesh.GetOutput())
+    chosen = [0]  # farthest-point sampling of the mesh's points: spread, deterministic
+    for _ in range(6):
+        d = numpy.min(numpy.linalg.norm(points[:, None] - points[chosen][None], axis=2), axis=1)
+        chosen.append(int(numpy.argmax(d)))
+    particles = particle_set(points[chosen], influence=[1.0] * 7)
+    other = numpy_support.numpy_to_vtk(numpy.array([1, 1, 0.35, 1, 1, 1, 2.0]), deep=1)
+    other.SetName("InfluenceB")
+    particles.GetPointData().AddArray(other)
+    source = producer(particles)
+    view = ["--up", "y", "--view", "side", "--azimuth", "35"]
+
+    def association(name, label):
+        def configure(flood, filter, motion, tear):
+            flood.SetMetricToTopological()
+            flood.SetMaximumNumberOfParticles(7)
+            filter.SetModeToNearest()
+            filter.SetInfluenceArrayName(name)
+        return label, configure
+
+    png = mgm.contact_sheet(mesh, source, [association("Influence", "coefficients all 1"),
+                                           association("InfluenceB", "0.35 on particle 2, 2 on particle 6")],
+                            str(tmp_path / "figure_3_association.png"), columns=2, array="MGM_ParticleIds",
+                            title="Figure 3: the association for two sets of coefficients", size=(400, 300),
+                            workdir=tmp_path, render_options=view + ["--categorical"])
+    areas = [numpy.bincount(numpy_support.vtk_to_numpy(read_mesh(str(tmp_path / ("panel_%02d.vtu" % k))).GetOutput()
+                                                       .GetPointData().GetArray("MGM_ParticleIds")), minlength=7)
+             for k in range(2)]
+    assert areas[1][2] > areas[0][2] and areas[1][6] < areas[0][6], areas
+    assert_matches_baseline(png, "figure_3_association", tmp_path)
+
+    def weights(particle):
+        def configure(flood, filter, motion, tear):
+            flood.SetMetricToTopological()
+            flood.SetMaximumNumberOfParticles(7)
+            flood.SetWeightParticleId(particle)
+        return "weight field of particle %d" % particle, configure
+
+    png = mgm.contact_sheet(mesh, source, [weights(1), weights(4)], str(tmp_path / "figure_3_weights.png"),
+                            columns=2, array="MGM_ParticleWeight", size=(400, 300), workdir=tmp_path,
+                            title="Figure 3: the weight fields of two particles, before filtering",
+                            render_options=view)
+    for k in range(2):
+        field = numpy_support.vtk_to_numpy(read_mesh(str(tmp_path / ("panel_%02d.vtu" % k))).GetOutput()
+                                           .GetPointData().GetArray("MGM_ParticleWeight"))
+        assert field.min() == 0 and numpy.all(field == numpy.round(field))  # unit arcs from the root
+    assert_matches_baseline(png, "figure_3_weights", tmp_path)
+
+
 def test_figure_7_six_mappings_of_one_motion(tmp_path):
     """Figure 7 as a contact sheet: the physical model (the particles), the geometrical
     model (the rest mesh), then one frame of one motion under the six settings of the

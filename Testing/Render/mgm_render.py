@@ -40,6 +40,9 @@ import vtkmodules.vtkRenderingFreeType  # noqa: E402,F401  (text)
 import vtkmodules.vtkRenderingOpenGL2  # noqa: E402,F401  (registers the OpenGL classes)
 
 BACKGROUND = (0.32, 0.34, 0.43)
+PALETTE = [(0.12, 0.47, 0.71), (1.0, 0.50, 0.05), (0.17, 0.63, 0.17), (0.84, 0.15, 0.16), (0.58, 0.40, 0.74),
+           (0.55, 0.34, 0.29), (0.89, 0.47, 0.76), (0.50, 0.50, 0.50), (0.74, 0.74, 0.13), (0.09, 0.75, 0.81)]
+# Tableau's ten categorical colours, for --categorical
 UP_AXES = {  # view-up vector, and the side the front view looks from
     "x": ((1.0, 0.0, 0.0), (0.0, 0.0, 1.0)),
     "y": ((0.0, 1.0, 0.0), (0.0, 0.0, 1.0)),
@@ -158,7 +161,7 @@ class Scene:
         self.overlay.SetLayer(1)
         self.overlay.InteractiveOff()
         self.window.AddRenderer(self.overlay)
-        self.bar = None
+        self.bar, self.chips = None, []
         self.annotate(columns, rows, top, bottom)
 
     def text(self, value, x, y, size, justify="left", bold=False):
@@ -293,8 +296,24 @@ class Scene:
                     self.bar_title.SetInput("|%s|" % self.args.array)
             lo, hi = scalar_range
             self.lut.RemoveAllPoints()
-            self.lut.AddRGBPoint(lo, 0.230, 0.299, 0.754)
-            self.lut.AddRGBPoint(hi, 0.706, 0.016, 0.150)
+            if self.args.categorical:  # one colour per integer value: ids, labels
+                lo, hi = round(lo) - 0.5, round(hi) + 0.5
+                values = list(range(round(lo + 0.5), round(hi + 0.5)))
+                for k, v in enumerate(values):
+                    colour = PALETTE[k % len(PALETTE)]
+                    self.lut.AddRGBPoint(v - 0.5, *colour)
+                    self.lut.AddRGBPoint(v + 0.499, *colour)
+                if self.bar is not None and not self.chips:
+                    # each colour named over its chip of the bar
+                    self.bar.SetNumberOfLabels(0)
+                    x, width = self.bar.GetPosition()[0], self.bar.GetWidth()
+                    y = self.bar.GetPosition()[1] + self.bar.GetHeight()
+                    for k, v in enumerate(values):
+                        self.chips.append(self.text(str(v), x + width * (k + 0.5) / len(values), y,
+                                                    0.045 * self.unit, "centre"))
+            else:
+                self.lut.AddRGBPoint(lo, 0.230, 0.299, 0.754)
+                self.lut.AddRGBPoint(hi, 0.706, 0.016, 0.150)
             mapper.SetScalarRange(lo, hi)
         else:
             mapper.ScalarVisibilityOff()
@@ -530,6 +549,7 @@ def main(argv=None):
     r.add_argument("--title", help="a title over the image")
     r.add_argument("--labels", nargs="+", help="a title per panel (as many as inputs)")
     r.add_argument("--colorbar", action="store_true", help="a colour bar of --array under the panels")
+    r.add_argument("--categorical", action="store_true", help="one colour per integer value of --array (ids)")
     r.add_argument("--show-time", action="store_true", help="the frame's time (of a .pvd series)")
     r.add_argument("--fxaa", action="store_true", help="anti-aliased edges (FXAA)")
     r.add_argument("--fit", choices=("first", "all"), default="first",
