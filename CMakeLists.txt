@@ -95,11 +95,24 @@ paraview_plugin_scan(
   PLUGIN_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"
   PROVIDES_PLUGINS mgm_plugins
   ENABLE_BY_DEFAULT ON)
+# lib/paraview-plugins/MGM.plugins.xml lists it, auto-loaded (PV_PLUGIN_CONFIG_FILE);
+# PV_PLUGIN_PATH=<prefix>/lib/paraview-plugins/MGMPlugin loads it at start-up too
 paraview_plugin_build(
   PLUGINS ${mgm_plugins}
   RUNTIME_DESTINATION "${CMAKE_INSTALL_BINDIR}"
   LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
-  LIBRARY_SUBDIRECTORY "paraview-plugins")
+  LIBRARY_SUBDIRECTORY "paraview-plugins"
+  PLUGINS_FILE_NAME "MGM.plugins.xml"
+  AUTOLOAD MGMPlugin)
+
+# The CMake package: find_package(MGM) gives MGM::Filters (and the paths below).
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/MGMConfig.cmake.in "${CMAKE_BINARY_DIR}/MGMConfig.cmake"
+  INSTALL_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/MGM"
+  PATH_VARS MGM_PYTHON_SITE CMAKE_INSTALL_LIBDIR)
+write_basic_package_version_file("${CMAKE_BINARY_DIR}/MGMConfigVersion.cmake" COMPATIBILITY SameMinorVersion)
+install(FILES "${CMAKE_BINARY_DIR}/MGMConfig.cmake" "${CMAKE_BINARY_DIR}/MGMConfigVersion.cmake"
+  DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/MGM")
 
 add_subdirectory(Data)
 if (BUILD_TESTING)

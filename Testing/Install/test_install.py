@@ -1,7 +1,9 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """`cmake --install` to a fresh prefix, then what a user does with it: `import mgm` in
-/usr/bin/python3 with only the prefix on PYTHONPATH, and LoadPlugin in pvpython from the
-prefix.   python3 test_install.py <build directory> <scratch directory>"""
+/usr/bin/python3 with only the prefix on PYTHONPATH; LoadPlugin in pvpython from the
+prefix, and the plugin loaded at start-up through PV_PLUGIN_PATH; a project of its own
+built against the install with find_package(MGM) (Testing/Install/consumer).
+    python3 test_install.py <build directory> <scratch directory>"""
 import os
 import shutil
 import subprocess
@@ -26,4 +28,24 @@ with open(script, "w") as f:
             % plugin)
 out = subprocess.run(["pvpython", script], env=env, cwd=scratch, capture_output=True, text=True)
 assert out.returncode == 0 and "proxies True" in out.stdout, out.stdout + out.stderr
-print("installed to %s: import mgm and LoadPlugin work from there" % prefix)
+
+# PV_PLUGIN_PATH: the plugin loads at start-up, no LoadPlugin; and the configuration file lists it
+with open(script, "w") as f:
+    f.write("from paraview.simple import *\nflood = MGMFlood()\nprint('started with', flood.GetXMLLabel())\n")
+started = dict(env, PV_PLUGIN_PATH=os.path.dirname(plugin))
+out = subprocess.run(["pvpython", script], env=started, cwd=scratch, capture_output=True, text=True)
+assert out.returncode == 0 and "started with MGM Flood" in out.stdout, out.stdout + out.stderr
+config = open(os.path.join(prefix, "lib", "paraview-plugins", "MGM.plugins.xml")).read()
+assert 'name="MGMPlugin" auto_load="1"' in config, config
+
+# find_package(MGM) from another project
+consumer = os.path.join(scratch, "consumer-build")
+shutil.rmtree(consumer, ignore_errors=True)
+source = os.path.join(os.path.dirname(os.path.abspath(__file__)), "consumer")
+for command in (["cmake", "-S", source, "-B", consumer, "-G", "Ninja", "-DCMAKE_PREFIX_PATH=" + prefix,
+                 "-DCMAKE_BUILD_TYPE=Release"], ["cmake", "--build", consumer]):
+    out = subprocess.run(command, capture_output=True, text=True)
+    assert out.returncode == 0, " ".join(command) + "\n" + out.stdout + out.stderr
+out = subprocess.run([os.path.join(consumer, "mgm_consumer")], capture_output=True, text=True, env=env)
+assert out.returncode == 0 and "consumer: flooded 4 vertices" in out.stdout, out.stdout + out.stderr
+print("installed to %s: import mgm, LoadPlugin, PV_PLUGIN_PATH and find_package(MGM) work from there" % prefix)
