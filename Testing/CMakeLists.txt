@@ -93,6 +93,19 @@ set_tests_properties(plugin.test_kernel_plugin PROPERTIES LABELS plugin TIMEOUT 
 add_test(NAME plugin.test_mapping_plugin COMMAND "${MGM_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/test_mapping_plugin.py")
 set_tests_properties(plugin.test_mapping_plugin PROPERTIES LABELS plugin TIMEOUT 300 ENVIRONMENT "${MGM_TEST_ENVIRONMENT}")
 
+# The ParaView GUI under Xvfb: the demo's state file, written by pvpython, loaded as a user
+# opens it (PV_PLUGIN_PATH loads the plugin at start-up).
+find_program(MGM_XVFB_RUN xvfb-run REQUIRED)
+find_program(MGM_PARAVIEW paraview REQUIRED)
+set(mgm_gui_environment ${MGM_TEST_ENVIRONMENT}
+  "PV_PLUGIN_PATH=$<TARGET_FILE_DIR:MGMPlugin>"
+  "MGM_STATE=${CMAKE_CURRENT_BINARY_DIR}/gui/demo.pvsm" "MGM_GUI_PNG=${CMAKE_CURRENT_BINARY_DIR}/gui/demo.png")
+add_test(NAME gui.demo_state
+  COMMAND sh -c "\"${MGM_XVFB_RUN}\" -a \"${MGM_PVPYTHON}\" \"${CMAKE_SOURCE_DIR}/Examples/ParaView/make_demo_state.py\" \"$MGM_STATE\" && \"${MGM_XVFB_RUN}\" -a -s '-screen 0 1600x1000x24' \"${MGM_PARAVIEW}\" --dr --script=\"${CMAKE_CURRENT_SOURCE_DIR}/Plugin/test_gui_state.py\" --exit"
+  WORKING_DIRECTORY "${CMAKE_SOURCE_DIR}")
+set_tests_properties(gui.demo_state PROPERTIES LABELS gui TIMEOUT 300 ENVIRONMENT "${mgm_gui_environment}"
+  PASS_REGULAR_EXPRESSION "GUI: the state loads, the beam tears into [0-9]+ pieces")
+
 # Installed to a fresh prefix: import mgm and LoadPlugin from there.
 add_test(NAME install.prefix
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Install/test_install.py" "${CMAKE_BINARY_DIR}" "${CMAKE_CURRENT_BINARY_DIR}")
