@@ -361,6 +361,11 @@ int vtkMGMFilter::Execute(vtkInformation* request,
   return 1;
 }
 
+void vtkMGMFilter::SetInfluenceArrayName(const char* name)
+{
+  vtkSetStringBodyMacro(InfluenceArrayName, mgm::vtk::ArrayName(name));
+}
+
 void vtkMGMFilter::PrintSelf(ostream& os, vtkIndent indent)
 {
   static const char* modes[] = {

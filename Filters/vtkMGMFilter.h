@@ -117,7 +117,7 @@ public:
   /// Name of the particles' point array of coefficients (finite, > 0). Default
   /// "Influence"; when the particles have no array of the default name (or the name is
   /// empty) every coefficient is 1. Any other name must exist: a typo is an error.
-  vtkSetStringMacro(InfluenceArrayName);
+  void SetInfluenceArrayName(const char* name); ///< "(none)", ParaView's empty choice, is empty
   vtkGetStringMacro(InfluenceArrayName);
   ///@}
 

@@ -572,6 +572,16 @@ int vtkMGMFlood::Execute(vtkInformation*,
   return 1;
 }
 
+void vtkMGMFlood::SetArcWeightArrayName(const char* name)
+{
+  vtkSetStringBodyMacro(ArcWeightArrayName, mgm::vtk::ArrayName(name));
+}
+
+void vtkMGMFlood::SetNodeWeightArrayName(const char* name)
+{
+  vtkSetStringBodyMacro(NodeWeightArrayName, mgm::vtk::ArrayName(name));
+}
+
 void vtkMGMFlood::PrintSelf(ostream& os, vtkIndent indent)
 {
   static const char* metrics[] = { "Geometric", "Topological", "Hybrid" };

@@ -95,13 +95,13 @@ public:
   /// HYBRID: name of a node array (point data for vertex nodes, cell data for volume
   /// nodes) whose mean over an arc's two nodes is the arc's weight. Default none: the
   /// arc's length.
-  vtkSetStringMacro(ArcWeightArrayName);
+  void SetArcWeightArrayName(const char* name); ///< "(none)", ParaView's empty choice, is empty
   vtkGetStringMacro(ArcWeightArrayName);
   ///@}
 
   ///@{
   /// HYBRID: name of a node array added to every path that enters the node. Default none.
-  vtkSetStringMacro(NodeWeightArrayName);
+  void SetNodeWeightArrayName(const char* name); ///< "(none)", ParaView's empty choice, is empty
   vtkGetStringMacro(NodeWeightArrayName);
   ///@}
 

@@ -460,6 +460,11 @@ void vtkMGMMotionMap::ForgetPartialWork()
   this->Mapping->PreviousIndex = -1;
 }
 
+void vtkMGMMotionMap::SetShapeMatchingWeightArrayName(const char* name)
+{
+  vtkSetStringBodyMacro(ShapeMatchingWeightArrayName, mgm::vtk::ArrayName(name));
+}
+
 void vtkMGMMotionMap::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);

@@ -139,7 +139,7 @@ public:
   ///@{
   /// SHAPE_MATCHING: the particles' point array of eq. 1's weights omega (> 0), read with
   /// the frame that builds the mapping. Default none: 1 for every particle.
-  vtkSetStringMacro(ShapeMatchingWeightArrayName);
+  void SetShapeMatchingWeightArrayName(const char* name); ///< "(none)", ParaView's empty choice, is empty
   vtkGetStringMacro(ShapeMatchingWeightArrayName);
   ///@}
 

@@ -15,6 +15,7 @@
 #include "vtkType.h"
 
 #include <cstdint>
+#include <cstring>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -173,6 +174,13 @@ std::string ExtractPoints(vtkPointSet* mesh, std::vector<double>& points);
 
 /// Empty string when the mesh has at least one volumetric cell, else what is wrong.
 std::string CheckVolumetricMesh(vtkUnstructuredGrid* mesh);
+
+/// An array name as a setter takes it: ParaView's "(none)" choice (the none_string of
+/// the array lists of the plugin's XML) means no array, as the empty name does.
+inline const char* ArrayName(const char* name)
+{
+  return name && std::strcmp(name, "(none)") == 0 ? "" : name;
+}
 
 /// Copy TIME_STEPS and TIME_RANGE from an input's information to an output's (or remove
 /// them there when the input has none).

@@ -17,6 +17,7 @@
       <InputProperty name="Particles" port_index="1" command="SetInputConnection">
         <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
         <DataTypeDomain name="input_type"><DataType value="vtkPointSet"/></DataTypeDomain>
+        <InputArrayDomain name="particle_arrays" attribute_type="point" number_of_components="1" optional="1"/>
         <Hints><Optional/></Hints>
         <Documentation>Optional: the particles, for their Influence coefficients (first time step).</Documentation>
       </InputProperty>
@@ -80,7 +81,11 @@
       </IntVectorProperty>
       <StringVectorProperty name="InfluenceArrayName" command="SetInfluenceArrayName" number_of_elements="1"
         default_values="Influence" panel_visibility="advanced">
-        <Documentation>Particle point array of coefficients multiplying the weights. Default Influence (missing: 1).</Documentation>
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="particle_arrays" none_string="(none)">
+          <RequiredProperties><Property name="Particles" function="Input"/></RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>The particles' point array of coefficients multiplying the weights (a list of their
+          arrays). Default Influence when they have one, else (none): every coefficient 1.</Documentation>
       </StringVectorProperty>
       <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads" number_of_elements="1"
         default_values="0" panel_visibility="advanced">

@@ -14,6 +14,7 @@
       <InputProperty name="Input" port_index="0" command="SetInputConnection">
         <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
         <DataTypeDomain name="input_type"><DataType value="vtkUnstructuredGrid"/></DataTypeDomain>
+        <InputArrayDomain name="node_arrays" attribute_type="any" number_of_components="1" optional="1"/>
         <Documentation>The volumetric mesh (tetrahedra, hexahedra, wedges, pyramids, polyhedra).</Documentation>
       </InputProperty>
       <InputProperty name="Particles" port_index="1" command="SetInputConnection">
@@ -71,19 +72,27 @@
         <Documentation>k, the roots per particle in Nearest Vertices mode. Default 4.</Documentation>
       </IntVectorProperty>
       <StringVectorProperty name="ArcWeightArrayName" command="SetArcWeightArrayName" number_of_elements="1"
-        default_values="" panel_visibility="advanced">
+        default_values="(none)" panel_visibility="advanced">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="node_arrays" none_string="(none)">
+          <RequiredProperties><Property name="Input" function="Input"/></RequiredProperties>
+        </ArrayListDomain>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Metric" value="2"/>
         </Hints>
         <Documentation>Hybrid: a node array (point data for vertex nodes, cell data for volume nodes) whose mean
-          over an arc's two nodes weighs the arc, e.g. cell volumes. Empty (default): the arc's length.</Documentation>
+          over an arc's two nodes weighs the arc, e.g. cell volumes (a list of the mesh's arrays). (none)
+          (default): the arc's length.</Documentation>
       </StringVectorProperty>
       <StringVectorProperty name="NodeWeightArrayName" command="SetNodeWeightArrayName" number_of_elements="1"
-        default_values="" panel_visibility="advanced">
+        default_values="(none)" panel_visibility="advanced">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="node_arrays" none_string="(none)">
+          <RequiredProperties><Property name="Input" function="Input"/></RequiredProperties>
+        </ArrayListDomain>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Metric" value="2"/>
         </Hints>
-        <Documentation>Hybrid: a node array added to every path entering the node. Empty (default): none.</Documentation>
+        <Documentation>Hybrid: a node array added to every path entering the node (a list of the mesh's arrays).
+          (none) (default): none.</Documentation>
       </StringVectorProperty>
       <IntVectorProperty name="MaximumNumberOfParticles" command="SetMaximumNumberOfParticles"
         number_of_elements="1" default_values="8">

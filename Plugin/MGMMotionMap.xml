@@ -22,6 +22,7 @@
       <InputProperty name="Particles" port_index="1" command="SetInputConnection">
         <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
         <DataTypeDomain name="input_type"><DataType value="vtkPointSet"/></DataTypeDomain>
+        <InputArrayDomain name="particle_arrays" attribute_type="point" number_of_components="1" optional="1"/>
         <Documentation>The particles in motion (a temporal point set).</Documentation>
       </InputProperty>
       <IntVectorProperty name="Method" command="SetMethod" number_of_elements="1" default_values="1">
@@ -71,9 +72,13 @@
         <Documentation>Shape Matching linear / quadratic: beta A + (1 - beta) R; 0 is rigid. Default 0.5.</Documentation>
       </DoubleVectorProperty>
       <StringVectorProperty name="ShapeMatchingWeightArrayName" command="SetShapeMatchingWeightArrayName"
-        number_of_elements="1" default_values="" panel_visibility="advanced">
+        number_of_elements="1" default_values="(none)" panel_visibility="advanced">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="particle_arrays" none_string="(none)">
+          <RequiredProperties><Property name="Particles" function="Input"/></RequiredProperties>
+        </ArrayListDomain>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" value="5"/></Hints>
-        <Documentation>Shape Matching: a particle array of eq. 1's weights omega (> 0). Empty (default): 1 each.</Documentation>
+        <Documentation>Shape Matching: a particle array of eq. 1's weights omega (> 0; a list of the particles'
+          arrays). (none) (default): 1 each.</Documentation>
       </StringVectorProperty>
       <IntVectorProperty name="Reference" command="SetReference" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">

@@ -90,6 +90,9 @@ add_test(NAME plugin.test_plugin COMMAND "${MGM_PVPYTHON}" "${CMAKE_CURRENT_SOUR
 set_tests_properties(plugin.test_plugin PROPERTIES LABELS plugin TIMEOUT 300 ENVIRONMENT "${MGM_TEST_ENVIRONMENT}")
 add_test(NAME plugin.test_kernel_plugin COMMAND "${MGM_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/test_kernel_plugin.py")
 set_tests_properties(plugin.test_kernel_plugin PROPERTIES LABELS plugin TIMEOUT 300 ENVIRONMENT "${MGM_TEST_ENVIRONMENT}")
+add_test(NAME plugin.test_array_lists_plugin COMMAND "${MGM_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/test_array_lists_plugin.py")
+set_tests_properties(plugin.test_array_lists_plugin PROPERTIES LABELS plugin TIMEOUT 300 ENVIRONMENT "${MGM_TEST_ENVIRONMENT}"
+  PASS_REGULAR_EXPRESSION "array lists: ok")
 add_test(NAME plugin.test_mapping_plugin COMMAND "${MGM_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/test_mapping_plugin.py")
 set_tests_properties(plugin.test_mapping_plugin PROPERTIES LABELS plugin TIMEOUT 300 ENVIRONMENT "${MGM_TEST_ENVIRONMENT}")
 

@@ -217,3 +217,15 @@ def test_particles_far_outside_the_mesh_are_reported(beam):
     points.Modified()
     flood.Update()
     assert "outside the mesh" not in "".join(warnings)
+
+
+def test_the_none_choice_of_paraview_array_lists_is_no_array():
+    """ParaView's array lists offer "(none)": the setters take it as the empty name."""
+    import mgm
+    stages = [(mgm.vtkMGMFilter(), "InfluenceArrayName"), (mgm.vtkMGMFlood(), "ArcWeightArrayName"),
+              (mgm.vtkMGMFlood(), "NodeWeightArrayName"), (mgm.vtkMGMMotionMap(), "ShapeMatchingWeightArrayName")]
+    for stage, name in stages:
+        getattr(stage, "Set" + name)("(none)")
+        assert getattr(stage, "Get" + name)() == "", name
+        getattr(stage, "Set" + name)("omega")
+        assert getattr(stage, "Get" + name)() == "omega", name
