@@ -4,6 +4,8 @@
 #include "MGMError.h"
 #include "MGMUnsew.h" // FaceKey
 
+#include <omp.h>
+
 #include <algorithm>
 #include <array>
 #include <string>
@@ -16,32 +18,68 @@ namespace
 using Pair = std::pair<std::int64_t, std::int64_t>;
 
 /// Compressed rows from undirected pairs, counted then placed (a counting sort, no list
-/// of pairs needed): emit(visit) calls visit(a, b) for every pair, listed once or more,
-/// either way round; it is called twice. Rows come out sorted, without repeats.
+/// of pairs needed): emit(begin, end, visit) calls visit(a, b) for every pair of items
+/// [begin, end), listed once or more, either way round; it is called twice per item range.
+/// Threads take contiguous ranges of items, each with its own counts, and place their
+/// pairs after those of the threads before them; rows come out sorted, without repeats,
+/// the same for any number of threads.
 template<typename Emit>
-Graph CompressedRows(std::size_t numberOfNodes, Emit emit)
+Graph CompressedRows(std::size_t numberOfNodes, std::size_t numberOfItems, Emit emit)
 {
   Graph graph;
   std::vector<std::int64_t>& offsets = graph.Offsets;
   offsets.assign(numberOfNodes + 1, 0);
-  emit(
-    [&](std::int64_t a, std::int64_t b)
+  const int threads = numberOfItems > 16384 ? std::max(1, omp_get_max_threads()) : 1;
+  auto range = [numberOfItems](int t, int count)
+  { return std::make_pair(numberOfItems * t / count, numberOfItems * (t + 1) / count); };
+  std::vector<std::vector<std::int64_t>> counts(threads);
+  int parts = 1; // the item ranges: as many as the first region had threads
+#pragma omp parallel num_threads(threads)
+  {
+#pragma omp single
+    parts = omp_get_num_threads();
+    // (the implicit barrier of single: every thread knows parts)
+    for (int t = omp_get_thread_num(); t < parts; t += omp_get_num_threads())
     {
-      ++offsets[a + 1];
-      ++offsets[b + 1];
-    });
+      std::vector<std::int64_t>& mine = counts[t];
+      mine.assign(numberOfNodes, 0);
+      const auto items = range(t, parts);
+      emit(items.first,
+        items.second,
+        [&](std::int64_t a, std::int64_t b)
+        {
+          ++mine[a];
+          ++mine[b];
+        });
+    }
+  }
+  // the rows' starts; each range's counts become its cursors in every row
   for (std::size_t n = 0; n < numberOfNodes; ++n)
   {
-    offsets[n + 1] += offsets[n];
-  }
-  std::vector<std::int64_t> fill(offsets.begin(), offsets.end() - 1);
-  std::vector<std::int64_t> targets(offsets.back());
-  emit(
-    [&](std::int64_t a, std::int64_t b)
+    std::int64_t at = offsets[n];
+    for (int t = 0; t < parts; ++t)
     {
-      targets[fill[a]++] = b;
-      targets[fill[b]++] = a;
-    });
+      const std::int64_t c = counts[t][n];
+      counts[t][n] = at;
+      at += c;
+    }
+    offsets[n + 1] = at;
+  }
+  std::vector<std::int64_t> targets(offsets.back());
+#pragma omp parallel num_threads(parts)
+  for (int t = omp_get_thread_num(); t < parts; t += omp_get_num_threads())
+  {
+    std::vector<std::int64_t>& cursor = counts[t];
+    const auto items = range(t, parts);
+    emit(items.first,
+      items.second,
+      [&](std::int64_t a, std::int64_t b)
+      {
+        targets[cursor[a]++] = b;
+        targets[cursor[b]++] = a;
+      });
+  }
+  counts.clear();
   // each row without its repeats (a mark of the last row that saw a target), sorted, in
   // place: rows in parallel (each thread its own marks), then compacted
   const auto rows = static_cast<std::int64_t>(numberOfNodes);
@@ -86,11 +124,12 @@ Graph CompressedRows(std::size_t numberOfNodes, Emit emit)
 Graph FromPairs(std::size_t numberOfNodes, const std::vector<Pair>& pairs)
 {
   return CompressedRows(numberOfNodes,
-    [&](auto visit)
+    pairs.size(),
+    [&](std::size_t begin, std::size_t end, auto visit)
     {
-      for (const Pair& p : pairs)
+      for (std::size_t p = begin; p < end; ++p)
       {
-        visit(p.first, p.second);
+        visit(pairs[p].first, pairs[p].second);
       }
     });
 }
@@ -201,11 +240,12 @@ Graph BuildCellGraph(const VolumeCells& cells, int nodeDimension, int arcDimensi
   {
     // the sides of every face, each edge once per cell (two faces share it), straight
     // into compressed rows
-    std::vector<Pair> edges;
     return CompressedRows(cells.NumberOfPoints,
-      [&](auto visit)
+      cells.NumberOfCells(),
+      [&](std::size_t begin, std::size_t end, auto visit)
       {
-        for (std::size_t c = 0; c < cells.NumberOfCells(); ++c)
+        std::vector<Pair> edges;
+        for (std::size_t c = begin; c < end; ++c)
         {
           edges.clear();
           ForEachEdge(cells,
