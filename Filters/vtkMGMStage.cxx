@@ -6,6 +6,7 @@
 #include "vtkMGMPipelineHelpers.h"
 
 #include "vtkDataObject.h"
+#include "vtkDataSet.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkPointSet.h"
@@ -131,6 +132,26 @@ int vtkMGMStage::RequestData(vtkInformation* request,
       !this->InputsArrived(request, inputVector, first, false, result))
   {
     return result;
+  }
+  // a piece of a distributed mesh may hold no cell (a single-file mesh read on N ranks gives
+  // them all to rank 0): that rank's outputs are empty, without an error, so that the ranks
+  // meet at their next collective step instead of one waiting for the one that failed
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkDataSet* mesh = vtkDataSet::GetData(inputVector[0], 0);
+  if (mesh && mesh->GetNumberOfCells() == 0 &&
+      outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()) &&
+      outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()) > 1)
+  {
+    request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
+    for (int port = 0; port < outputVector->GetNumberOfInformationObjects(); ++port)
+    {
+      if (vtkDataObject* data =
+            outputVector->GetInformationObject(port)->Get(vtkDataObject::DATA_OBJECT()))
+      {
+        data->Initialize();
+      }
+    }
+    return 1;
   }
   const mgm::vtk::ThreadScope threads(this->NumberOfThreads);
   vtkDataObject* particles = vtkDataObject::GetData(inputVector[1], 0);

@@ -109,6 +109,18 @@ add_test(NAME gui.demo_state
 set_tests_properties(gui.demo_state PROPERTIES LABELS gui TIMEOUT 300 ENVIRONMENT "${mgm_gui_environment}"
   PASS_REGULAR_EXPRESSION "GUI: the state loads, the beam tears into [0-9]+ pieces")
 
+# Under MPI: 2 and 3 ranks of pvbatch (oversubscribed on fewer cores), empty pieces on all
+# but rank 0; a rank left waiting fails by the timeout.
+find_program(MGM_MPIRUN mpirun REQUIRED)
+find_program(MGM_PVBATCH pvbatch REQUIRED)
+foreach (ranks IN ITEMS 2 3)
+  add_test(NAME mpi.empty_pieces_${ranks}
+    COMMAND "${MGM_MPIRUN}" --allow-run-as-root --oversubscribe -np ${ranks} "${MGM_PVBATCH}" --mpi
+      "${CMAKE_CURRENT_SOURCE_DIR}/MPI/test_empty_pieces.py")
+  set_tests_properties(mpi.empty_pieces_${ranks} PROPERTIES LABELS mpi TIMEOUT 120 ENVIRONMENT "${MGM_TEST_ENVIRONMENT}"
+    PASS_REGULAR_EXPRESSION "MPI, ${ranks} ranks: every stage on empty pieces, gathered = one process")
+endforeach ()
+
 # Installed to a fresh prefix: import mgm and LoadPlugin from there.
 add_test(NAME install.prefix
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Install/test_install.py" "${CMAKE_BINARY_DIR}" "${CMAKE_CURRENT_BINARY_DIR}")
