@@ -2,7 +2,7 @@
 """Writes the demo as a ParaView state file (default out/demo.pvsm): the hexahedral beam
 pulled apart by the built-in model (MGM Mass Interaction, Pull Apart) through MGM Mapping
 with its default preset (ACF07-SOFA: SOFA's barycentric mapping, tearing), coloured by
-fragment, beside the model's particles.
+fragment, beside the model's particles, the time in a corner.
 
     cd <repository>
     PV_PLUGIN_PATH=build/lib/paraview-plugins/MGMPlugin xvfb-run -a pvpython Examples/ParaView/make_demo_state.py [out/demo.pvsm]
@@ -17,7 +17,7 @@ The mesh's path in it, Data/beam.vtu, is relative to the directory ParaView star
 import os
 import sys
 
-from paraview.simple import (ColorBy, GetActiveViewOrCreate, GetAnimationScene, GetColorTransferFunction, GetScalarBar,
+from paraview.simple import (AnnotateTimeFilter, ColorBy, GetActiveViewOrCreate, GetAnimationScene, GetColorTransferFunction, GetScalarBar,
                              GetDisplayProperties, MGMMapping, MGMMassInteraction, RenameSource, SaveState, Show,
                              XMLUnstructuredGridReader)
 
@@ -41,6 +41,11 @@ particles.SetRepresentationType("Points")
 particles.PointSize = 6
 particles.RenderPointsAsSpheres = 1
 particles.AmbientColor = particles.DiffuseColor = [1.0, 0.82, 0.15]
+clock = AnnotateTimeFilter(Input=model, Format="t = {time:.2f} s")
+RenameSource("time", clock)
+label = Show(clock, view)
+label.WindowLocation = "Upper Left Corner"
+label.FontSize = 24
 scene = GetAnimationScene()
 scene.UpdateAnimationUsingDataTimeSteps()
 # the colours of the fragments there are at the end, one each; the state opens at the start
@@ -53,7 +58,7 @@ fragments.AutomaticRescaleRangeMode = "Never"
 bar = GetScalarBar(fragments, view)
 bar.Title = "fragment"
 bar.AutomaticLabelFormat = 0
-bar.LabelFormat = bar.RangeLabelFormat = "%-#.0f"
+bar.LabelFormat = bar.RangeLabelFormat = "%.0f"
 scene.AnimationTime = model.TimestepValues[0]
 view.CameraPosition = [5.0, -26.0, 14.0]
 view.CameraFocalPoint = [5.0, 0.0, 0.0]

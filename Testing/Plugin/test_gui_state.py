@@ -13,7 +13,7 @@ LoadState(os.environ["MGM_STATE"])
 mapping = FindSource("MGM Mapping (ACF07-SOFA)")
 assert mapping is not None, "the state has no MGM Mapping"
 scene = GetAnimationScene()
-scene.AnimationTime = mapping.TimestepValues[-1]
+scene.AnimationTime = mapping.TimestepValues[int(0.8 * (len(mapping.TimestepValues) - 1))]
 torn = servermanager.Fetch(mapping)
 fragments = torn.GetCellData().GetArray("MGM_Fragment")
 assert fragments is not None and fragments.GetRange()[1] >= 1, "the beam is not torn"
