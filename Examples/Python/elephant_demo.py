@@ -12,7 +12,7 @@ kernel-weighted mean, eq. 4-5); the beam the direct mapping of the paper's Table
 vertex keeps its nearest particle), so that its torn pieces follow their particles.
 Writes to --out: elephant.pvd and beam.pvd (+ .vtu frames), their particles (.pvd +
 .vtp frames), PNG frames rendered headlessly through OSMesa in png/ (1280 x 720, titled,
-timed, with a colour bar) and a movie of each (elephant.mp4, beam.mp4).
+timed, with a colour bar) and movies of each (elephant.mp4 / .gif, beam.mp4 / .gif).
 """
 import argparse
 import os
@@ -120,7 +120,7 @@ def main():
                    os.path.join(args.out, "png"), "--prefix", name, "--array", "MGM_Displacement",
                    "--particles", points[-1], "--size", "1280", "720", "--title", titles[name], "--show-time",
                    "--colorbar", "--fxaa", "--fit", "all", "--opacity", "0.85",
-                   "--movie", os.path.join(args.out, name + ".mp4")] + view
+                   "--movie", os.path.join(args.out, name + ".mp4"), os.path.join(args.out, name + ".gif")] + view
         subprocess.run(command, check=True)
     if args.no_render:
         return

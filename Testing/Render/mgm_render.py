@@ -432,19 +432,18 @@ def camera_bounds(args, files, indices, frames):
 
 
 def write_movie(args, pngs):
-    """--movie out.mp4 / out.gif: the frames rendered, in order (imageio; ffmpeg from
-    imageio-ffmpeg, GIF through Pillow)."""
-    if not args.movie:
-        return 0
+    """--movie out.mp4 [out.gif]: the frames rendered, in order (imageio; H.264 through
+    imageio-ffmpeg's ffmpeg, GIF through Pillow)."""
     import imageio.v2 as imageio
-    images = [imageio.imread(png) for png in pngs]
-    if args.movie.endswith(".gif"):
-        imageio.mimsave(args.movie, images, duration=1.0 / args.fps, loop=0)
-    else:
-        # H.264 needs even sizes; the frames are padded by one pixel where they are odd
-        images = [numpy.pad(i, ((0, i.shape[0] % 2), (0, i.shape[1] % 2), (0, 0)), mode="edge") for i in images]
-        imageio.mimsave(args.movie, images, fps=args.fps, macro_block_size=1)
-    print("movie of %d frames: %s" % (len(images), args.movie))
+    images = [imageio.imread(png) for png in pngs] if args.movie else []
+    for movie in args.movie or []:
+        if movie.endswith(".gif"):
+            imageio.mimsave(movie, images, duration=1000.0 / args.fps, loop=0)  # ms per frame
+        else:
+            # H.264 needs even sizes; the frames are padded by one pixel where they are odd
+            even = [numpy.pad(i, ((0, i.shape[0] % 2), (0, i.shape[1] % 2), (0, 0)), mode="edge") for i in images]
+            imageio.mimsave(movie, even, fps=args.fps, macro_block_size=1)
+        print("movie of %d frames: %s" % (len(images), movie))
     return 0
 
 
@@ -554,7 +553,7 @@ def main(argv=None):
     r.add_argument("--fxaa", action="store_true", help="anti-aliased edges (FXAA)")
     r.add_argument("--fit", choices=("first", "all"), default="first",
                    help="the camera from the first frame (default) or from every frame shown")
-    r.add_argument("--movie", help="with --all-frames: also write the frames as a movie (.mp4 or .gif)")
+    r.add_argument("--movie", nargs="+", help="with --all-frames: also write the frames as movies (.mp4, .gif)")
     r.add_argument("--fps", type=float, default=12.0, help="frames per second of --movie")
     c = commands.add_parser("compare", help="compare an image with a baseline")
     c.add_argument("image")
