@@ -130,8 +130,7 @@ public:
       }
     }
     ApplyDrives(t + dt);
-    UpdateLinks(broken);
-    ComputeAccelerations(V);
+    ComputeAccelerations(V, &broken);
 #pragma omp parallel for schedule(static) if (n > ParallelThreshold)
     for (std::int64_t i = 0; i < n; ++i)
     {
@@ -178,46 +177,19 @@ private:
     }
   }
 
-  /// Breaking (the link is removed for good) and plastic yield (the rest length follows).
-  void UpdateLinks(std::vector<std::int64_t>& broken)
+  /// The accelerations, from the links' forces. After a step (`broken` given) each link
+  /// first breaks (removed for good, listed in `broken` in link order) or yields (its rest
+  /// length follows) from its own length: one pass over the links does both.
+  void ComputeAccelerations(const std::vector<double>& velocities,
+    std::vector<std::int64_t>* broken = nullptr)
   {
     const std::int64_t links = static_cast<std::int64_t>(Network.Links.size());
-    BrokeNow.assign(Network.Links.size(), 0);
+    if (broken)
+    {
+      BrokeNow.assign(Network.Links.size(), 0);
+    }
     bool any = false;
 #pragma omp parallel for schedule(static) reduction(|| : any) if (links > ParallelThreshold)
-    for (std::int64_t k = 0; k < links; ++k)
-    {
-      const MassLink& l = Network.Links[k];
-      if (!Intact[k] || Rest[k] <= 0.0 || (l.BreakingElongation <= 0.0 && l.PlasticYield <= 0.0))
-      {
-        continue;
-      }
-      const double length = Length(X, l.A, l.B);
-      const double elongation = length / Rest[k] - 1.0;
-      if (l.BreakingElongation > 0.0 && std::abs(elongation) > l.BreakingElongation)
-      {
-        Intact[k] = 0;
-        BrokeNow[k] = 1;
-        any = true;
-      }
-      else if (l.PlasticYield > 0.0 && std::abs(elongation) > l.PlasticYield)
-      {
-        Rest[k] = length / (1.0 + std::copysign(l.PlasticYield, elongation));
-      }
-    }
-    for (std::int64_t k = 0; any && k < links; ++k) // in link order: the same for any thread count
-    {
-      if (BrokeNow[k])
-      {
-        broken.push_back(k);
-      }
-    }
-  }
-
-  void ComputeAccelerations(const std::vector<double>& velocities)
-  {
-    const std::int64_t links = static_cast<std::int64_t>(Network.Links.size());
-#pragma omp parallel for schedule(static) if (links > ParallelThreshold)
     for (std::int64_t k = 0; k < links; ++k)
     {
       const MassLink& l = Network.Links[k];
@@ -231,6 +203,21 @@ private:
         X[3 * l.B] - X[3 * l.A], X[3 * l.B + 1] - X[3 * l.A + 1], X[3 * l.B + 2] - X[3 * l.A + 2]
       };
       const double length = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+      if (broken && Rest[k] > 0.0 && (l.BreakingElongation > 0.0 || l.PlasticYield > 0.0))
+      {
+        const double elongation = length / Rest[k] - 1.0;
+        if (l.BreakingElongation > 0.0 && std::abs(elongation) > l.BreakingElongation)
+        {
+          Intact[k] = 0;
+          BrokeNow[k] = 1;
+          any = true;
+          continue;
+        }
+        if (l.PlasticYield > 0.0 && std::abs(elongation) > l.PlasticYield)
+        {
+          Rest[k] = length / (1.0 + std::copysign(l.PlasticYield, elongation));
+        }
+      }
       if (length == 0.0)
       {
         continue;
@@ -244,6 +231,13 @@ private:
       for (int c = 0; c < 3; ++c)
       {
         f[c] = magnitude * d[c] / length; // on A, towards B when stretched
+      }
+    }
+    for (std::int64_t k = 0; any && k < links; ++k) // in link order: the same for any thread count
+    {
+      if (BrokeNow[k])
+      {
+        broken->push_back(k);
       }
     }
     const std::int64_t n = static_cast<std::int64_t>(Network.Size());
