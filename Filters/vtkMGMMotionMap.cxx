@@ -252,10 +252,13 @@ bool vtkMGMMotionMap::MoveNodes(vtkInformation* request,
   vtkUnstructuredGrid* input,
   const Inputs& in,
   const mgm::MotionParameters& parameters,
-  double* movedNodes)
+  double* movedNodes,
+  double* displacements,
+  bool& displaced)
 {
   // The mapping of a reference shape (paper 4.2): the rest shape, built once; or, with
   // the previous-frame reference, the frame before, every frame.
+  displaced = false;
   const auto numberOfNodes = static_cast<std::size_t>(input->GetNumberOfPoints());
   const mgm::Association nodeParticles{ in.Ids.data(), numberOfNodes, in.Width };
   const double* omega = in.Omega.empty() ? nullptr : in.Omega.data();
@@ -295,8 +298,14 @@ bool vtkMGMMotionMap::MoveNodes(vtkInformation* request,
       cache.InputTime = input->GetMTime();
       cache.ParameterTime = this->GetMTime();
     }
-    cache.Rest.Apply(
-      in.RestNodes.data(), numberOfNodes, in.Rest.Points.data(), aligned, movedNodes);
+    // from the rest nodes: the displacements come in the same pass
+    cache.Rest.Apply(in.RestNodes.data(),
+      numberOfNodes,
+      in.Rest.Points.data(),
+      aligned,
+      movedNodes,
+      displacements);
+    displaced = true;
     return true;
   }
   // eq. 2: x^{t+1} = x^t + D(x^t), D from the particles' displacement between t and t+1
@@ -411,9 +420,16 @@ int vtkMGMMotionMap::Execute(vtkInformation* request,
   vtkPoints* moved = cache.Moved;
   vtkDoubleArray* displacement = cache.Displacement;
   double* movedNodes = vtkDoubleArray::SafeDownCast(moved->GetData())->GetPointer(0);
+  bool displaced = false; // MGM_Displacement written with the moved nodes
   try
   {
-    if (!this->MoveNodes(request, input, in, record.Parameters, movedNodes))
+    if (!this->MoveNodes(request,
+          input,
+          in,
+          record.Parameters,
+          movedNodes,
+          displacement->GetPointer(0),
+          displaced))
     {
       return 1; // the next step of the previous-frame reference, on the next pass
     }
@@ -426,10 +442,13 @@ int vtkMGMMotionMap::Execute(vtkInformation* request,
   }
 
   // the output: the input with the moved points, MGM_Displacement and the motion record
-  mgm::Difference(movedNodes,
-    in.RestNodes.data(),
-    3 * static_cast<std::size_t>(numberOfNodes),
-    displacement->GetPointer(0));
+  if (!displaced)
+  {
+    mgm::Difference(movedNodes,
+      in.RestNodes.data(),
+      3 * static_cast<std::size_t>(numberOfNodes),
+      displacement->GetPointer(0));
+  }
   moved->GetData()->Modified();
   moved->Modified();
   displacement->Modified();

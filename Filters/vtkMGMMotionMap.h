@@ -181,11 +181,15 @@ private:
   void ReadRest(vtkUnstructuredGrid* input, Inputs& in) const;
   void ReadFrame(vtkPointSet* particles, double step, Inputs& in) const;
   /// The moved nodes; false when another pass is needed (previous-frame reference).
+  /// Moves the nodes; `displaced` says whether `displacements` (moved - rest) were
+  /// written in the same pass (the rest reference) or are left to the caller.
   bool MoveNodes(vtkInformation* request,
     vtkUnstructuredGrid* input,
     const Inputs& in,
     const mgm::MotionParameters& parameters,
-    double* movedNodes);
+    double* movedNodes,
+    double* displacements,
+    bool& displaced);
   std::unique_ptr<Cache> Mapping;
   std::unique_ptr<Inputs> Known;
   double RequestedStep = 0.0;

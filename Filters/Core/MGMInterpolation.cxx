@@ -339,11 +339,11 @@ void ApplyLinearMapping(const LinearMapping& mapping,
     {
       movedNodes[3 * node + a] = referenceNodes[3 * node + a] + d[a];
     }
-    if (displacements)
+    if (displacements) // as Difference(moved, reference) gives them, in the same pass
     {
       for (int a = 0; a < 3; ++a)
       {
-        displacements[3 * node + a] = d[a];
+        displacements[3 * node + a] = movedNodes[3 * node + a] - referenceNodes[3 * node + a];
       }
     }
   }

@@ -97,7 +97,8 @@ LinearMapping RBFMapping(const Association& association,
   const Kernel& kernel,
   bool affineTerm);
 
-/// x = x_ref + sum_j c_j (current_j - reference_j), for every node (OpenMP).
+/// x = x_ref + sum_j c_j (current_j - reference_j), for every node (OpenMP); with
+/// `displacements`, also x - x_ref (as Difference gives it) in the same pass.
 void ApplyLinearMapping(const LinearMapping& mapping,
   const double* referenceNodes,
   std::size_t numberOfNodes,

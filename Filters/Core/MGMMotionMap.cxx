@@ -55,15 +55,17 @@ void MotionFunction::Apply(const double* nodes,
   std::size_t numberOfNodes,
   const double* particles,
   const double* current,
-  double* moved) const
+  double* moved,
+  double* displacements) const
 {
   if (this->Shape)
   {
-    this->Shape->Apply(nodes, current, moved, nullptr);
+    this->Shape->Apply(nodes, current, moved, displacements);
   }
   else
   {
-    ApplyLinearMapping(this->Linear, nodes, numberOfNodes, particles, current, moved, nullptr);
+    ApplyLinearMapping(
+      this->Linear, nodes, numberOfNodes, particles, current, moved, displacements);
   }
 }
 

@@ -52,12 +52,14 @@ public:
     std::size_t numberOfParticles,
     const double* omega);
 
-  /// Moved nodes for the particles at `current`; `nodes` and `particles` as in Build.
+  /// Moved nodes for the particles at `current`; `nodes` and `particles` as in Build;
+  /// with `displacements`, also moved - nodes, in the same pass.
   void Apply(const double* nodes,
     std::size_t numberOfNodes,
     const double* particles,
     const double* current,
-    double* moved) const;
+    double* moved,
+    double* displacements = nullptr) const;
 
   std::size_t Fallbacks() const;
   std::string FallbackReason() const;

@@ -272,4 +272,5 @@ def main():
     print_table()
 
 
-main()
+if __name__ == "__main__":
+    main()
