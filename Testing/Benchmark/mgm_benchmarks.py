@@ -203,7 +203,7 @@ def motion_map(build, quick, repeats):
 
 def mass_interaction(build, quick):
     side = 12 if quick else 37
-    steps = 50 if quick else 200
+    steps = 50 if quick else 1000  # as the core benchmark: the network is built once per run
     source = mgm.vtkMGMMassInteractionSource()
     source.SetScenarioToPullApart()
     source.SetBounds(0, side - 1, 0, side - 1, 0, side - 1)
