@@ -21,6 +21,20 @@ namespace
 struct Aborted
 {
 };
+
+/// This request ends here, every output empty.
+void EndWithEmptyOutputs(vtkInformation* request, vtkInformationVector* outputVector)
+{
+  request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
+  for (int port = 0; port < outputVector->GetNumberOfInformationObjects(); ++port)
+  {
+    if (vtkDataObject* data =
+          outputVector->GetInformationObject(port)->Get(vtkDataObject::DATA_OBJECT()))
+    {
+      data->Initialize();
+    }
+  }
+}
 } // namespace
 
 vtkMGMStage::vtkMGMStage(const char* stageName, TimeRole role, bool particlesOptional)
@@ -142,15 +156,7 @@ int vtkMGMStage::RequestData(vtkInformation* request,
       outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()) &&
       outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()) > 1)
   {
-    request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
-    for (int port = 0; port < outputVector->GetNumberOfInformationObjects(); ++port)
-    {
-      if (vtkDataObject* data =
-            outputVector->GetInformationObject(port)->Get(vtkDataObject::DATA_OBJECT()))
-      {
-        data->Initialize();
-      }
-    }
+    EndWithEmptyOutputs(request, outputVector);
     return 1;
   }
   const mgm::vtk::ThreadScope threads(this->NumberOfThreads);
@@ -178,15 +184,7 @@ int vtkMGMStage::RequestData(vtkInformation* request,
     // cleared and the executive makes the outputs stale, so the next update computes again
     this->ForgetPartialWork();
     vtkMGMExecutive::AcknowledgeAbort(this, request);
-    request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
-    for (int port = 0; port < outputVector->GetNumberOfInformationObjects(); ++port)
-    {
-      if (vtkDataObject* data =
-            outputVector->GetInformationObject(port)->Get(vtkDataObject::DATA_OBJECT()))
-      {
-        data->Initialize();
-      }
-    }
+    EndWithEmptyOutputs(request, outputVector);
     return 1;
   }
   catch (const mgm::Error& e)

@@ -11,15 +11,10 @@ import sys
 
 from paraview import servermanager
 from paraview.simple import LoadPlugin, UpdatePipeline, XMLUnstructuredGridReader
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Plugin"))
+from pv_testing import SOURCE, check  # noqa: E402
 
-SOURCE = os.environ.get("MGM_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
 BEAM, MOTION = os.path.join(SOURCE, "Data", "beam.vtu"), os.path.join(SOURCE, "Data", "beam-motion.csv")
-
-
-def check(condition, message):
-    if not condition:
-        print("FAIL: " + message)
-        sys.exit(1)
 
 
 def points(data):

@@ -7,17 +7,10 @@ particles have it, else (none), which runs as "no array".
     MGM_PLUGIN=... MGM_SOURCE_DIR=. pvpython Testing/Plugin/test_array_lists_plugin.py
 """
 import os
-import sys
 
 from paraview.simple import Calculator, LoadPlugin, UpdatePipeline, XMLUnstructuredGridReader
+from pv_testing import SOURCE, check  # noqa: E402
 
-SOURCE = os.environ.get("MGM_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
-
-
-def check(condition, message):
-    if not condition:
-        print("FAIL: " + message)
-        sys.exit(1)
 
 
 def main():

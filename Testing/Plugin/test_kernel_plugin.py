@@ -9,18 +9,11 @@ association and the particles, and compared with the motion map's output.
 """
 import math
 import os
-import sys
 
 from paraview import servermanager
 from paraview.simple import LoadPlugin, UpdatePipeline, XMLUnstructuredGridReader
+from pv_testing import SOURCE, check  # noqa: E402
 
-SOURCE = os.environ.get("MGM_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
-
-
-def check(condition, message):
-    if not condition:
-        print("FAIL: " + message)
-        sys.exit(1)
 
 
 def wendland(r, e):

@@ -6,18 +6,11 @@ same mesh as the four stage proxies set alike (the time rules: Testing/Python/te
     MGM_PLUGIN=... MGM_SOURCE_DIR=. pvpython Testing/Plugin/test_mapping_plugin.py
 """
 import os
-import sys
 
 from paraview import servermanager
 from paraview.simple import LoadPlugin, UpdatePipeline, XMLUnstructuredGridReader
+from pv_testing import SOURCE, check  # noqa: E402
 
-SOURCE = os.environ.get("MGM_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
-
-
-def check(condition, message):
-    if not condition:
-        print("FAIL: " + message)
-        sys.exit(1)
 
 
 def points(data):

@@ -5,19 +5,12 @@
 """
 import math
 import os
-import sys
 import tempfile
 
 from paraview.simple import GetAnimationScene, LoadPlugin, Sphere, UpdatePipeline, XMLUnstructuredGridReader
 from paraview import servermanager
+from pv_testing import SOURCE, check  # noqa: E402
 
-SOURCE = os.environ.get("MGM_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
-
-
-def check(condition, message):
-    if not condition:
-        print("FAIL: " + message)
-        sys.exit(1)
 
 
 def main():
