@@ -116,8 +116,9 @@ def main():
             continue
         titles = {"elephant": "MGM: the elephant follows 47 particles (weighted mean of the 4 nearest)",
                   "beam": "MGM: the beam follows the mass-interaction model and tears where its links break"}
+        colours = ["--array", "MGM_Fragment", "--categorical"] if tear else ["--array", "MGM_Displacement"]
         command = [render_python(), renderer, "render", meshes[-1], "--all-frames", "--outdir",
-                   os.path.join(args.out, "png"), "--prefix", name, "--array", "MGM_Displacement",
+                   os.path.join(args.out, "png"), "--prefix", name] + colours + [
                    "--particles", points[-1], "--size", "1280", "720", "--title", titles[name], "--show-time",
                    "--colorbar", "--fxaa", "--fit", "all", "--opacity", "0.85",
                    "--movie", os.path.join(args.out, name + ".mp4"), os.path.join(args.out, name + ".gif")] + view

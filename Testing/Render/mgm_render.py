@@ -366,7 +366,7 @@ class Scene:
         glyph_mapper.ScalarVisibilityOff()
         glyph_actor = vtkActor()
         glyph_actor.SetMapper(glyph_mapper)
-        glyph_actor.GetProperty().SetColor(0.98, 0.82, 0.15)  # apart from the colour map
+        glyph_actor.GetProperty().SetColor(0.6, 1.0, 0.3)  # lime: in neither colour map
         renderer.AddActor(glyph_actor)
         if mesh_actor is not None:
             mesh_actor.GetProperty().SetOpacity(self.args.opacity)
