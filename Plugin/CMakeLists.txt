@@ -11,4 +11,4 @@ paraview_add_plugin(MGMPlugin
     MGMTetrahedralize.xml
     MGMMassInteraction.xml
     MGMParticleReader.xml
-  XML_DOCUMENTATION OFF)
+  XML_DOCUMENTATION ON)

@@ -10,14 +10,16 @@ MGM_RENDER_VENV="${HOME}/.cache/mgm/render-venv"
 
 # Debian packages: ParaView 5.11 (its VTK 9.2) for the module, the plugin and pvpython;
 # CGAL, TetGen, Eigen, OpenMP (libgomp comes with g++); test tools; Mesa's OSMesa for
-# the headless renderer; Xvfb for the ParaView GUI test and the demo's state file; CGAL's
-# data (libcgal-demo) for the meshes the build makes.
+# the headless renderer; Xvfb for the ParaView GUI test and the demo's state file; Qt's
+# help and XML tools for the plugin's help pages; CGAL's data (libcgal-demo) for the
+# meshes the build makes.
 MGM_APT_PACKAGES=(
   cmake ninja-build g++ pkg-config
   paraview paraview-dev python3-paraview libopenmpi-dev
   libcgal-dev libcgal-demo libtet1.5-dev libeigen3-dev
   libgtest-dev googletest python3-pytest python3-numpy python3-scipy python3-venv
   libosmesa6 xvfb xauth
+  qtbase5-dev qttools5-dev qtxmlpatterns5-dev-tools
 )
 
 mgm_as_root() {
