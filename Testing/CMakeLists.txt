@@ -98,14 +98,15 @@ set_tests_properties(plugin.test_mapping_plugin PROPERTIES LABELS plugin TIMEOUT
 
 # The ParaView GUI under Xvfb: the demo's state file, written by pvpython, loaded as a user
 # opens it (PV_PLUGIN_PATH loads the plugin at start-up); its view at 80 % of the run
-# against a baseline.
-find_program(MGM_XVFB_RUN xvfb-run REQUIRED)
+# against a baseline. One X server of its own for both (Plugin/with_xvfb.sh: xvfb-run's
+# start raced under load).
+find_program(MGM_XVFB Xvfb REQUIRED)
 find_program(MGM_PARAVIEW paraview REQUIRED)
 set(mgm_gui_environment ${MGM_TEST_ENVIRONMENT}
   "PV_PLUGIN_PATH=$<TARGET_FILE_DIR:MGMPlugin>"
   "MGM_STATE=${CMAKE_CURRENT_BINARY_DIR}/gui/demo.pvsm" "MGM_GUI_PNG=${CMAKE_CURRENT_BINARY_DIR}/gui/demo.png")
 add_test(NAME gui.demo_state
-  COMMAND sh -c "\"${MGM_XVFB_RUN}\" -a \"${MGM_PVPYTHON}\" \"${CMAKE_SOURCE_DIR}/Examples/ParaView/make_demo_state.py\" \"$MGM_STATE\" && \"${MGM_XVFB_RUN}\" -a -s '-screen 0 1600x1000x24' \"${MGM_PARAVIEW}\" --dr --script=\"${CMAKE_CURRENT_SOURCE_DIR}/Plugin/test_gui_state.py\" --exit && \"${MGM_RENDER_PYTHON}\" \"${CMAKE_CURRENT_SOURCE_DIR}/Render/mgm_render.py\" compare \"$MGM_GUI_PNG\" \"${CMAKE_CURRENT_SOURCE_DIR}/Baseline/gui_demo_state.png\" --threshold 0.002 --diff \"$MGM_GUI_PNG.diff.png\""
+  COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/with_xvfb.sh" sh -c "\"${MGM_PVPYTHON}\" \"${CMAKE_SOURCE_DIR}/Examples/ParaView/make_demo_state.py\" \"$MGM_STATE\" && \"${MGM_PARAVIEW}\" --dr --script=\"${CMAKE_CURRENT_SOURCE_DIR}/Plugin/test_gui_state.py\" --exit && \"${MGM_RENDER_PYTHON}\" \"${CMAKE_CURRENT_SOURCE_DIR}/Render/mgm_render.py\" compare \"$MGM_GUI_PNG\" \"${CMAKE_CURRENT_SOURCE_DIR}/Baseline/gui_demo_state.png\" --threshold 0.002 --diff \"$MGM_GUI_PNG.diff.png\""
   WORKING_DIRECTORY "${CMAKE_SOURCE_DIR}")
 set_tests_properties(gui.demo_state PROPERTIES LABELS gui TIMEOUT 300 ENVIRONMENT "${mgm_gui_environment}"
   PASS_REGULAR_EXPRESSION "GUI: the state loads, the beam tears into [0-9]+ pieces.*compare: .*: pass")
