@@ -72,10 +72,7 @@ vtkMGMMapping::vtkMGMMapping()
   vtkNew<vtkCallbackCommand> progress;
   progress->SetCallback(vtkMGMMapping::ForwardProgress);
   progress->SetClientData(this);
-  for (vtkMGMStage* stage : { static_cast<vtkMGMStage*>(this->Flood.Get()),
-         static_cast<vtkMGMStage*>(this->Selection.Get()),
-         static_cast<vtkMGMStage*>(this->Motion.Get()),
-         static_cast<vtkMGMStage*>(this->Tearing.Get()) })
+  for (vtkMGMStage* stage : this->Stages())
   {
     stage->AddObserver(vtkCommand::ErrorEvent, errors);
     stage->AddObserver(vtkCommand::ProgressEvent, progress);
@@ -110,13 +107,15 @@ void vtkMGMMapping::SetKernel(vtkMGMKernel* kernel)
   vtkSetObjectBodyMacro(Kernel, vtkMGMKernel, kernel);
 }
 
+std::array<vtkMGMStage*, 4> vtkMGMMapping::Stages() const
+{
+  return { this->Flood.Get(), this->Selection.Get(), this->Motion.Get(), this->Tearing.Get() };
+}
+
 vtkMTimeType vtkMGMMapping::GetMTime()
 {
   vtkMTimeType time = this->Superclass::GetMTime();
-  for (vtkObject* stage : { static_cast<vtkObject*>(this->Flood.Get()),
-         static_cast<vtkObject*>(this->Selection.Get()),
-         static_cast<vtkObject*>(this->Motion.Get()),
-         static_cast<vtkObject*>(this->Tearing.Get()) })
+  for (vtkMGMStage* stage : this->Stages())
   {
     time = std::max(time, stage->GetMTime());
   }
@@ -270,10 +269,7 @@ int vtkMGMMapping::Execute(vtkInformation*,
   {
     this->Flood->SetInputConnection(0, mesh);
   }
-  for (vtkMGMStage* stage : { static_cast<vtkMGMStage*>(this->Flood.Get()),
-         static_cast<vtkMGMStage*>(this->Selection.Get()),
-         static_cast<vtkMGMStage*>(this->Motion.Get()),
-         static_cast<vtkMGMStage*>(this->Tearing.Get()) })
+  for (vtkMGMStage* stage : this->Stages())
   {
     stage->SetNumberOfThreads(this->NumberOfThreads);
     if (stage->GetNumberOfInputConnections(1) == 0 || stage->GetInputConnection(1, 0) != particles)
@@ -292,8 +288,7 @@ int vtkMGMMapping::Execute(vtkInformation*,
   }
   this->Progress = 0.0;
   this->ReportProgress(0.0);
-  vtkMGMStage* last = this->Tear ? static_cast<vtkMGMStage*>(this->Tearing.Get())
-                                 : static_cast<vtkMGMStage*>(this->Motion.Get());
+  vtkMGMStage* last = this->Stages()[this->Tear ? 3 : 2];
   if (!this->UpdateStage(this->Selection, t, "filter"))
   {
     return 0;

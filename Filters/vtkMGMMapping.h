@@ -24,6 +24,7 @@
 #include "vtkMGMStage.h"
 #include "vtkNew.h" // for vtkNew
 
+#include <array>  // for std::array
 #include <string> // for std::string
 
 class vtkMGMFilter;
@@ -150,6 +151,8 @@ private:
   vtkPointSet* RestParticles();
   /// Update `stage` at time t; false (the error reported) when it fails.
   bool UpdateStage(vtkMGMStage* stage, double t, const char* what);
+  /// Flood, Selection, Motion, Tearing: the chain in order.
+  std::array<vtkMGMStage*, 4> Stages() const;
 
   vtkMGMMapping(const vtkMGMMapping&) = delete;
   void operator=(const vtkMGMMapping&) = delete;

@@ -25,6 +25,7 @@ BUILD_DIR = os.environ.get("MGM_BUILD_DIR", os.path.join(SOURCE_DIR, "build"))
 sys.path.insert(0, os.path.join(BUILD_DIR, "lib", "python%d.%d" % sys.version_info[:2], "site-packages"))
 
 import mgm  # noqa: E402
+import mgm.sheets  # noqa: E402
 from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader  # noqa: E402
 
 
@@ -66,10 +67,10 @@ def build_pipeline(mesh_file, particles, tear=False):
 
 
 def render_python():
-    python = os.environ.get("MGM_RENDER_PYTHON", os.path.expanduser("~/.cache/mgm/render-venv/bin/python"))
-    if not os.path.exists(python):
-        sys.exit("the render venv is missing (%s): run scripts/setup.sh, or pass --no-render" % python)
-    return python
+    try:
+        return mgm.sheets.render_python()
+    except RuntimeError as missing:
+        sys.exit("%s; or pass --no-render" % missing)
 
 
 def main():

@@ -6,17 +6,12 @@ import os
 import shutil
 import subprocess
 
+from mgm.sheets import render_python  # the render venv's interpreter
 from mgm_testing import SOURCE_DIR
 
 RENDERER = os.path.join(SOURCE_DIR, "Testing", "Render", "mgm_render.py")
 BASELINES = os.path.join(SOURCE_DIR, "Testing", "Baseline")
 THRESHOLD = 0.002  # largest fraction of pixels that may differ by more than 24/255
-
-
-def render_python():
-    python = os.environ.get("MGM_RENDER_PYTHON", os.path.expanduser("~/.cache/mgm/render-venv/bin/python"))
-    assert os.path.exists(python), "the render venv is missing (%s): run scripts/setup.sh" % python
-    return python
 
 
 def render(data_files, png, *options):
