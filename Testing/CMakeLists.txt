@@ -96,20 +96,35 @@ set_tests_properties(plugin.test_array_lists_plugin PROPERTIES LABELS plugin TIM
 add_test(NAME plugin.test_mapping_plugin COMMAND "${MGM_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/test_mapping_plugin.py")
 set_tests_properties(plugin.test_mapping_plugin PROPERTIES LABELS plugin TIMEOUT 300 ENVIRONMENT "${MGM_TEST_ENVIRONMENT}")
 
-# The ParaView GUI under Xvfb: the demo's state file, written by pvpython, loaded as a user
-# opens it (PV_PLUGIN_PATH loads the plugin at start-up); its view at 80 % of the run
-# against a baseline. One X server of its own for both (Plugin/with_xvfb.sh: xvfb-run's
-# start raced under load).
+# The ParaView GUI under Xvfb: the shipped state (Examples/ParaView/demo.pvsm, checked to
+# be what make_demo_state.py writes) loaded as a user opens it, from a directory that holds
+# Data/ and build/ (its paths are relative), the plugin loaded at start-up (PV_PLUGIN_PATH);
+# its views at 80 % of the run against a baseline. One X server of its own for all
+# (Plugin/with_xvfb.sh).
 find_program(MGM_XVFB Xvfb REQUIRED)
 find_program(MGM_PARAVIEW paraview REQUIRED)
+set(mgm_gui_root "${CMAKE_CURRENT_BINARY_DIR}/gui/root")
+file(MAKE_DIRECTORY "${mgm_gui_root}")
+foreach (link IN ITEMS "Data;${CMAKE_SOURCE_DIR}/Data" "build;${CMAKE_BINARY_DIR}")
+  list(GET link 0 name)
+  list(GET link 1 target)
+  file(REMOVE "${mgm_gui_root}/${name}")
+  file(CREATE_LINK "${target}" "${mgm_gui_root}/${name}" SYMBOLIC)
+endforeach ()
+set(mgm_shipped_state "${CMAKE_SOURCE_DIR}/Examples/ParaView/demo.pvsm")
 set(mgm_gui_environment ${MGM_TEST_ENVIRONMENT}
-  "PV_PLUGIN_PATH=$<TARGET_FILE_DIR:MGMPlugin>"
-  "MGM_STATE=${CMAKE_CURRENT_BINARY_DIR}/gui/demo.pvsm" "MGM_GUI_PNG=${CMAKE_CURRENT_BINARY_DIR}/gui/demo.png")
+  "PV_PLUGIN_PATH=$<TARGET_FILE_DIR:MGMPlugin>" "MGM_STATE=${mgm_shipped_state}"
+  "MGM_STATE_WRITTEN=${CMAKE_CURRENT_BINARY_DIR}/gui/demo.pvsm" "MGM_GUI_PNG=${CMAKE_CURRENT_BINARY_DIR}/gui/demo.png")
 add_test(NAME gui.demo_state
-  COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/with_xvfb.sh" sh -c "\"${MGM_PVPYTHON}\" \"${CMAKE_SOURCE_DIR}/Examples/ParaView/make_demo_state.py\" \"$MGM_STATE\" && \"${MGM_PARAVIEW}\" --dr --script=\"${CMAKE_CURRENT_SOURCE_DIR}/Plugin/test_gui_state.py\" --exit && \"${MGM_RENDER_PYTHON}\" \"${CMAKE_CURRENT_SOURCE_DIR}/Render/mgm_render.py\" compare \"$MGM_GUI_PNG\" \"${CMAKE_CURRENT_SOURCE_DIR}/Baseline/gui_demo_state.png\" --threshold 0.002 --diff \"$MGM_GUI_PNG.diff.png\""
-  WORKING_DIRECTORY "${CMAKE_SOURCE_DIR}")
+  COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/with_xvfb.sh" sh -c "\"${MGM_PVPYTHON}\" \"${CMAKE_SOURCE_DIR}/Examples/ParaView/make_demo_state.py\" \"$MGM_STATE_WRITTEN\" && { cmp -s \"$MGM_STATE_WRITTEN\" \"$MGM_STATE\" || { echo \"Examples/ParaView/demo.pvsm differs from what make_demo_state.py writes now: copy $MGM_STATE_WRITTEN over it\"; exit 1; }; } && \"${MGM_PARAVIEW}\" --dr --script=\"${CMAKE_CURRENT_SOURCE_DIR}/Plugin/test_gui_state.py\" --exit && \"${MGM_RENDER_PYTHON}\" \"${CMAKE_CURRENT_SOURCE_DIR}/Render/mgm_render.py\" compare \"$MGM_GUI_PNG\" \"${CMAKE_CURRENT_SOURCE_DIR}/Baseline/gui_demo_state.png\" --threshold 0.002 --diff \"$MGM_GUI_PNG.diff.png\""
+  WORKING_DIRECTORY "${mgm_gui_root}")
 set_tests_properties(gui.demo_state PROPERTIES LABELS gui TIMEOUT 300 ENVIRONMENT "${mgm_gui_environment}"
-  PASS_REGULAR_EXPRESSION "GUI: the state loads, the beam tears into [0-9]+ pieces.*compare: .*: pass")
+  PASS_REGULAR_EXPRESSION "GUI: the state loads, the elephant moves by [0-9.]+, the beam tears into [0-9]+ pieces.*compare: .*: pass")
+# the same state where its data files are missing: each named, the rest runs
+add_test(NAME gui.state_missing_data
+  COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/with_xvfb.sh" "${MGM_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/test_state_missing_data.py")
+set_tests_properties(gui.state_missing_data PROPERTIES LABELS gui TIMEOUT 300 ENVIRONMENT "${mgm_gui_environment}"
+  PASS_REGULAR_EXPRESSION "state with missing data: every missing file named, the rest runs")
 
 # Under MPI: 2 and 3 ranks of pvbatch (oversubscribed on fewer cores), empty pieces on all
 # but rank 0; a rank left waiting fails by the timeout.

@@ -1,68 +1,127 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""Writes the demo as a ParaView state file (default out/demo.pvsm): the hexahedral beam
-pulled apart by the built-in model (MGM Mass Interaction, Pull Apart) through MGM Mapping
-with its default preset (ACF07-SOFA: SOFA's barycentric mapping, tearing), coloured by
-fragment, beside the model's particles, the time in a corner.
+"""Writes the demo as a ParaView state file (default Examples/ParaView/demo.pvsm, the one
+that ships), two views side by side:
+
+- the tetrahedral elephant following the 47 particles of Data/elephant-motion.csv, as the
+  explicit chain of the four stages (MGM Flood, MGM Filter, MGM Motion Map: a smooth
+  mapping, the Gaussian-weighted mean of the 4 nearest particles, eq. 4-5), coloured by
+  the displacement;
+- the hexahedral beam pulled apart by the built-in model (MGM Mass Interaction, Pull
+  Apart) through MGM Mapping with its default preset (ACF07-SOFA: SOFA's barycentric
+  mapping, tearing), coloured by fragment;
+
+each beside its particles, with a colour bar and the time in a corner.
 
     cd <repository>
-    PV_PLUGIN_PATH=build/lib/paraview-plugins/MGMPlugin xvfb-run -a pvpython Examples/ParaView/make_demo_state.py [out/demo.pvsm]
+    PV_PLUGIN_PATH=build/lib/paraview-plugins/MGMPlugin Testing/Plugin/with_xvfb.sh pvpython Examples/ParaView/make_demo_state.py [out.pvsm]
 
-(scripts/demo.sh runs it.) Open it from the repository's root, the plugin loaded at
-start-up, and press play:
+Open it from the repository's root after the quick start (the elephant's mesh,
+build/Data/elephant.vtu, is made by the build), the plugin loaded at start-up, and press
+play:
 
-    PV_PLUGIN_PATH=build/lib/paraview-plugins/MGMPlugin paraview --state=out/demo.pvsm
+    PV_PLUGIN_PATH=build/lib/paraview-plugins/MGMPlugin paraview --state=Examples/ParaView/demo.pvsm
 
-The mesh's path in it, Data/beam.vtu, is relative to the directory ParaView starts in.
+Its data paths (build/Data/elephant.vtu, Data/elephant-motion.csv, Data/beam.vtu) are
+relative to the directory ParaView starts in.
 """
 import os
 import sys
 
-from paraview.simple import (AnnotateTimeFilter, ColorBy, GetActiveViewOrCreate, GetAnimationScene, GetColorTransferFunction, GetScalarBar,
-                             GetDisplayProperties, MGMMapping, MGMMassInteraction, RenameSource, SaveState, Show,
+from paraview.simple import (AnnotateTimeFilter, AssignViewToLayout, ColorBy, CreateLayout, CreateView, GetAnimationScene,
+                             GetColorTransferFunction, GetScalarBar, MGMFilter, MGMFlood, MGMMapping, MGMMassInteraction,
+                             MGMMotionMap, MGMParticleReader, RenameSource, SaveState, SetActiveView, Show,
                              XMLUnstructuredGridReader)
 
-OUT = sys.argv[1] if len(sys.argv) > 1 else os.path.join("out", "demo.pvsm")
-mesh = XMLUnstructuredGridReader(FileName=["Data/beam.vtu"])
-RenameSource("beam.vtu", mesh)
+OUT = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(os.path.abspath(__file__)), "demo.pvsm")
+LIME = [0.55, 1.0, 0.2]  # the particles: a colour in neither colour map
+PIECE_COLOURS = [[0.12, 0.47, 0.71], [0.84, 0.15, 0.16], [1.0, 0.5, 0.05], [0.58, 0.4, 0.74], [0.55, 0.34, 0.29],
+                 [0.89, 0.47, 0.76], [0.09, 0.75, 0.81], [0.5, 0.5, 0.5]]  # the fragments: distinct, lime-free
+
+
+def new_view(layout, cell, camera):
+    view = CreateView("RenderView")
+    AssignViewToLayout(view=view, layout=layout, hint=cell)
+    view.OrientationAxesVisibility = 1
+    view.CameraPosition, view.CameraFocalPoint, view.CameraViewUp = camera
+    SetActiveView(view)
+    return view
+
+
+def show_particles(particles, view):
+    shown = Show(particles, view)
+    shown.SetRepresentationType("Points")
+    shown.PointSize = 6
+    shown.RenderPointsAsSpheres = 1
+    shown.AmbientColor = shown.DiffuseColor = LIME
+    shown.ColorArrayName = ["POINTS", ""]
+
+
+def show_time(source, view, name):
+    clock = AnnotateTimeFilter(Input=source, Format="t = {time:.2f} s")
+    RenameSource(name, clock)
+    label = Show(clock, view)
+    label.WindowLocation = "Upper Left Corner"
+    label.FontSize = 22
+
+
+def colour_bar(shown, view, array, association, title):
+    ColorBy(shown, (association, array) if array != "MGM_Displacement" else (association, array, "Magnitude"))
+    shown.SetScalarBarVisibility(view, True)
+    table = GetColorTransferFunction(array)
+    bar = GetScalarBar(table, view)
+    bar.Title = title
+    bar.ComponentTitle = ""
+    bar.AutomaticLabelFormat = 0
+    bar.LabelFormat = bar.RangeLabelFormat = "%.2f"
+    return table, bar
+
+
+layout = CreateLayout("MGM demo")
+layout.SplitHorizontal(0, 0.5)
+layout.SetSize(1280, 720)
+
+# the elephant: the four stages' explicit chain, a smooth mapping
+elephant = XMLUnstructuredGridReader(FileName=["build/Data/elephant.vtu"])
+RenameSource("elephant.vtu", elephant)
+markers = MGMParticleReader(FileName="Data/elephant-motion.csv")
+RenameSource("elephant-motion.csv", markers)
+flood = MGMFlood(Input=elephant, Particles=markers, Metric="Geometric", MaximumNumberOfParticles=4)
+selection = MGMFilter(Input=flood, Particles=markers, Mode="Count", Count=4)
+motion = MGMMotionMap(Input=selection, Particles=markers, Method="Weighted Mean", Kernel="Gaussian")
+motion.Kernel.ShapeParameter = 10.0  # 1 / the particles' spacing (0.1): one spacing wide
+RenameSource("MGM Motion Map (weighted mean)", motion)
+left = new_view(layout, 1, ([1.5, 0.5, 2.1], [0.0, 0.08, 0.0], [0.0, 1.0, 0.0]))  # every frame in view
+shown = Show(motion, left)
+displacement, _ = colour_bar(shown, left, "MGM_Displacement", "POINTS", "displacement")
+displacement.ApplyPreset("Viridis (matplotlib)", True)
+displacement.RescaleTransferFunction(0.0, 0.45)  # the largest of the run
+displacement.AutomaticRescaleRangeMode = "Never"
+show_particles(markers, left)
+show_time(markers, left, "time (elephant)")
+
+# the beam: MGM Mapping, one filter with a preset, torn where the model's links break
+beam = XMLUnstructuredGridReader(FileName=["Data/beam.vtu"])
+RenameSource("beam.vtu", beam)
 model = MGMMassInteraction(Scenario="Pull Apart", LatticeSpacing=1.0)
 RenameSource("the beam pulled apart", model)
-mapping = MGMMapping(Input=mesh, Particles=model)
+mapping = MGMMapping(Input=beam, Particles=model)
 RenameSource("MGM Mapping (ACF07-SOFA)", mapping)
-view = GetActiveViewOrCreate("RenderView")
-view.ViewSize = [1280, 720]
-view.OrientationAxesVisibility = 1
-shown = Show(mapping, view)
-ColorBy(shown, ("CELLS", "MGM_Fragment"))
-fragments = GetColorTransferFunction("MGM_Fragment")
-fragments.ApplyPreset("Rainbow Uniform", True)
-shown.SetScalarBarVisibility(view, True)
-particles = Show(model, view)
-particles.SetRepresentationType("Points")
-particles.PointSize = 6
-particles.RenderPointsAsSpheres = 1
-particles.AmbientColor = particles.DiffuseColor = [1.0, 0.82, 0.15]
-clock = AnnotateTimeFilter(Input=model, Format="t = {time:.2f} s")
-RenameSource("time", clock)
-label = Show(clock, view)
-label.WindowLocation = "Upper Left Corner"
-label.FontSize = 24
+right = new_view(layout, 2, ([5.0, -26.0, 14.0], [5.0, 0.0, 0.0], [0.0, 0.35, 0.94]))
+shown = Show(mapping, right)
+fragments, _ = colour_bar(shown, right, "MGM_Fragment", "CELLS", "fragment")
+show_particles(model, right)
+show_time(model, right, "time (beam)")
+
 scene = GetAnimationScene()
 scene.UpdateAnimationUsingDataTimeSteps()
-# the colours of the fragments there are at the end, one each; the state opens at the start
+# one colour per fragment there is at the end, as categories; the state opens at the start
 scene.AnimationTime = model.TimestepValues[-1]
 pieces = int(mapping.CellData["MGM_Fragment"].GetRange()[1]) + 1
-fragments.RescaleTransferFunction(0.0, max(1.0, pieces - 1.0))
-fragments.Discretize = 1
-fragments.NumberOfTableValues = max(2, pieces)
-fragments.AutomaticRescaleRangeMode = "Never"
-bar = GetScalarBar(fragments, view)
-bar.Title = "fragment"
-bar.AutomaticLabelFormat = 0
-bar.LabelFormat = bar.RangeLabelFormat = "%.0f"
+fragments.InterpretValuesAsCategories = 1
+fragments.AnnotationsInitialized = 1
+fragments.Annotations = [str(value) for piece in range(pieces) for value in (piece, piece)]
+fragments.IndexedColors = [c for piece in range(pieces) for c in PIECE_COLOURS[piece % len(PIECE_COLOURS)]]
 scene.AnimationTime = model.TimestepValues[0]
-view.CameraPosition = [5.0, -26.0, 14.0]
-view.CameraFocalPoint = [5.0, 0.0, 0.0]
-view.CameraViewUp = [0.0, 0.35, 0.94]
 os.makedirs(os.path.dirname(os.path.abspath(OUT)), exist_ok=True)
 SaveState(OUT)
 print("wrote", OUT)
