@@ -55,7 +55,7 @@
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Network" value="1"/></Hints>
         <Documentation>Sampled: the nearest masses each mass links to. Default 6.</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="Seed" command="SetSeed" number_of_elements="1" default_values="2012" panel_visibility="advanced">
+      <IntVectorProperty name="Seed" command="SetSeed" number_of_elements="1" default_values="2012" panel_visibility="never">
         <Documentation>Seed of the sampling. Default 2012.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="Mass" command="SetMass" number_of_elements="1" default_values="1">
@@ -76,7 +76,7 @@
       <DoubleVectorProperty name="Gravity" command="SetGravity" number_of_elements="3" default_values="0 0 0">
         <Documentation>Gravity (m/s^2). Default none.</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="Drag" command="SetDrag" number_of_elements="1" default_values="0" panel_visibility="advanced">
+      <DoubleVectorProperty name="Drag" command="SetDrag" number_of_elements="1" default_values="0" panel_visibility="never">
         <Documentation>Viscous friction of every mass against the still air (N s/m). Default 0.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="Floor" command="SetFloor" number_of_elements="1" default_values="0">
@@ -127,7 +127,7 @@
         <Property name="NumberOfOutputs"/>
       </PropertyGroup>
       <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads" number_of_elements="1"
-        default_values="0" panel_visibility="advanced">
+        default_values="0" panel_visibility="never">
         <IntRangeDomain name="range" min="0"/>
         <Documentation>The threads of the parallel loops: 0 (default) as many as the process allows (all
           cores), else at most this many. The result does not depend on it.</Documentation>
@@ -148,6 +148,9 @@
         <DataTypeDomain name="input_type"><DataType value="vtkDataSet"/></DataTypeDomain>
         <Documentation>A volumetric mesh whose inside the network fills.</Documentation>
       </InputProperty>
+      <!-- Bounds are not used here: the network fills the input mesh (hidden) -->
+      <DoubleVectorProperty name="Bounds" command="SetBounds" number_of_elements="6" default_values="0 10 -1 1 -1 1"
+        panel_visibility="never" override="1"/>
       <Hints><ShowInMenu category="MGM"/></Hints>
     </SourceProxy>
   </ProxyGroup>

@@ -143,6 +143,9 @@ def main():
     inside = MGMMassInteractionInMesh(Input=mesh, LatticeSpacing=0.5)  # noqa: F821
     UpdatePipeline(time=0.5, proxy=inside)
     check(inside.GetDataInformation().GetNumberOfPoints() == 525, "the lattice inside the beam")
+    check(inside.GetProperty("Bounds").GetPanelVisibility() == "never" and
+          MGMMassInteraction().GetProperty("Bounds").GetPanelVisibility() == "default",  # noqa: F821
+          "In Mesh shows Bounds, which it ignores (or the plain source hides them)")
 
     tetrahedralize = MGMTetrahedralize(Input=Sphere())  # noqa: F821
     UpdatePipeline(proxy=tetrahedralize)
