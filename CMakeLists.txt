@@ -29,6 +29,9 @@ if (MGM_SANITIZER_PRELOAD)
 endif ()
 
 include(GNUInstallDirs)
+# the first install step: a prefix that cannot be written gets one clear message, before
+# any file is copied (cmake/MGMInstallCheck.cmake)
+install(SCRIPT "${CMAKE_CURRENT_SOURCE_DIR}/cmake/MGMInstallCheck.cmake" ALL_COMPONENTS)
 # installed, the Python module (lib/pythonX.Y/site-packages/mgm) and the plugin
 # (lib/paraview-plugins/MGMPlugin) find libMGMFilters.so in lib/
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../../..;$ORIGIN/../..")

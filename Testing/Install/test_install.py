@@ -48,4 +48,21 @@ for command in (["cmake", "-S", source, "-B", consumer, "-G", "Ninja", "-DCMAKE_
     assert out.returncode == 0, " ".join(command) + "\n" + out.stdout + out.stderr
 out = subprocess.run([os.path.join(consumer, "mgm_consumer")], capture_output=True, text=True, env=env)
 assert out.returncode == 0 and "consumer: flooded 4 vertices" in out.stdout, out.stdout + out.stderr
+# a prefix that cannot be written: one message naming it, what to do, and nothing installed
+not_a_directory = os.path.join(scratch, "a-file")
+open(not_a_directory, "w").close()
+read_only = os.path.join(scratch, "read-only")
+shutil.rmtree(read_only, ignore_errors=True)
+os.makedirs(read_only)
+os.chmod(read_only, 0o555)
+# as root a mode protects nothing: the install runs as the user nobody, like any other user
+as_user = ["runuser", "-u", "nobody", "--"] if os.geteuid() == 0 else []
+for denied, command_prefix in ((os.path.join(not_a_directory, "prefix"), []), (os.path.join(read_only, "prefix"), as_user)):
+    out = subprocess.run(command_prefix + ["cmake", "--install", build, "--prefix", denied], capture_output=True,
+                         text=True, cwd=scratch)
+    message = " ".join((out.stdout + out.stderr).split())
+    assert out.returncode != 0 and "MGM: cannot install to '%s'" % denied in message and "Nothing was installed" in message \
+        and "--prefix $HOME/.local" in message, message
+    assert not os.path.exists(denied), "something was installed to " + denied
+print("an unwritable prefix: refused with a message, nothing installed")
 print("installed to %s: import mgm, LoadPlugin, PV_PLUGIN_PATH and find_package(MGM) work from there" % prefix)
