@@ -18,7 +18,7 @@ MGM_APT_PACKAGES=(
   paraview paraview-dev python3-paraview libopenmpi-dev
   libcgal-dev libcgal-demo libtet1.5-dev libeigen3-dev
   libgtest-dev googletest python3-pytest python3-numpy python3-scipy python3-venv
-  libosmesa6 xvfb xauth x11-utils
+  libosmesa6 xvfb xauth x11-utils ffmpeg
   qtbase5-dev qttools5-dev qtxmlpatterns5-dev-tools
 )
 

@@ -3,6 +3,7 @@
 settings -> one labelled image or a movie of every frame."""
 import os
 import struct
+import re
 import subprocess
 import sys
 
@@ -59,6 +60,25 @@ def test_a_movie_has_every_frame(tmp_path):
     frames = subprocess.run([render_python(), "-c", "import imageio.v2 as i, sys; print(len(i.mimread(sys.argv[1])))",
                              out], capture_output=True, text=True, check=True).stdout
     assert int(frames) == len(mgm.time_steps(reader))
+
+
+def test_an_mp4_is_h264_with_every_frame(tmp_path):
+    """The MP4, made through Debian's ffmpeg, probed by its ffprobe: H.264, every frame."""
+    out = mgm.contact_sheet(BEAM, MOTION, ["MHHR07"], tmp_path / "sheet.mp4", movie=True, size=(161, 121))
+    probe = subprocess.run(["ffprobe", "-v", "error", "-select_streams", "v:0", "-count_frames", "-show_entries",
+                            "stream=codec_name,nb_read_frames,width,height", "-of", "csv=p=0", str(out)],
+                           capture_output=True, text=True, check=True).stdout.strip().split(",")
+    reader = mgm.vtkMGMParticleReader()
+    reader.SetFileName(MOTION)
+    codec, width, height, frames = probe[0], int(probe[1]), int(probe[2]), int(probe[3])
+    assert codec == "h264" and width % 2 == 0 and height % 2 == 0, probe
+    assert frames == len(mgm.time_steps(reader)), probe
+    # written by the system's ffmpeg (its libavformat's version tags the file)
+    encoder = subprocess.run(["ffprobe", "-v", "error", "-show_entries", "format_tags=encoder", "-of", "csv=p=0",
+                              str(out)], capture_output=True, text=True, check=True).stdout.strip()
+    libavformat = re.search(r"libavformat\s+(\d+)\.\s*(\d+)\.\s*(\d+)",
+                            subprocess.run(["ffmpeg", "-version"], capture_output=True, text=True).stdout)
+    assert encoder == "Lavf%s.%s.%s" % libavformat.groups(), (encoder, libavformat.group(0))
 
 
 def test_bad_settings_are_told():

@@ -20,6 +20,7 @@ Exit status: 0 success (or images match), 1 images differ, 2 bad usage or input.
 """
 import argparse
 import os
+import shutil
 import sys
 import xml.etree.ElementTree as ElementTree
 
@@ -433,7 +434,9 @@ def camera_bounds(args, files, indices, frames):
 
 def write_movie(args, pngs):
     """--movie out.mp4 [out.gif]: the frames rendered, in order (imageio; H.264 through
-    imageio-ffmpeg's ffmpeg, GIF through Pillow)."""
+    Debian's ffmpeg where it is installed, else imageio-ffmpeg's own; GIF through Pillow)."""
+    if shutil.which("ffmpeg"):
+        os.environ.setdefault("IMAGEIO_FFMPEG_EXE", shutil.which("ffmpeg"))
     import imageio.v2 as imageio
     images = [imageio.imread(png) for png in pngs] if args.movie else []
     for movie in args.movie or []:
