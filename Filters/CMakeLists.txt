@@ -13,6 +13,7 @@ add_library(MGMCore STATIC
   Core/MGMMotionCSV.cxx
   Core/MGMNonPlanar.cxx
   Core/MGMFilter.cxx
+  Core/MGMFloodAcrossPieces.cxx
   Core/MGMShapeMatching.cxx
   Core/MGMStageRecord.cxx
   Core/MGMSurfaceRepair.cxx
@@ -54,7 +55,7 @@ vtk_module_add_module(MGM::Filters
     vtkMGMTear
     vtkMGMTetrahedralize
     vtkMGMThinPlateSplineKernel
-  SOURCES vtkMGMMeshTopology.cxx vtkMGMPipelineHelpers.cxx vtkMGMTearInput.cxx vtkMGMTearOutput.cxx vtkMGMTimeSteps.cxx
-  PRIVATE_HEADERS vtkMGMMeshTopology.h vtkMGMPipelineHelpers.h vtkMGMTearInput.h vtkMGMTearOutput.h)
+  SOURCES vtkMGMFloodPieces.cxx vtkMGMMeshTopology.cxx vtkMGMPipelineHelpers.cxx vtkMGMTearInput.cxx vtkMGMTearOutput.cxx vtkMGMTimeSteps.cxx
+  PRIVATE_HEADERS vtkMGMFloodPieces.h vtkMGMMeshTopology.h vtkMGMPipelineHelpers.h vtkMGMTearInput.h vtkMGMTearOutput.h)
 vtk_module_include(MGM::Filters PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Core")
 vtk_module_link(MGM::Filters PRIVATE MGM::Core)

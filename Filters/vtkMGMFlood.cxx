@@ -8,6 +8,7 @@
 #include "MGMGeometricFlood.h"
 #include "MGMTopologicalFlood.h"
 #include "MGMValidation.h"
+#include "vtkMGMFloodPieces.h"
 #include "vtkMGMMeshTopology.h"
 #include "vtkMGMPipelineHelpers.h"
 
@@ -15,10 +16,12 @@
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkGenericCell.h"
 #include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPointSet.h"
@@ -31,6 +34,7 @@
 #include "vtkUnstructuredGrid.h"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 vtkStandardNewMacro(vtkMGMFlood);
@@ -59,9 +63,14 @@ public:
     int mode,
     int numberOfRoots,
     bool hybrid,
-    std::vector<std::int64_t>& outside)
+    std::vector<std::int64_t>& outside,
+    std::vector<double>* enclosingKeys = nullptr)
   {
     const vtkIdType n = static_cast<vtkIdType>(this->Nodes.size() / 3);
+    if (enclosingKeys)
+    {
+      enclosingKeys->assign(3 * particles.Size(), std::numeric_limits<double>::infinity());
+    }
     if (mode == vtkMGMFlood::ENCLOSING_CELL && this->VolumeOfCell.empty())
     {
       this->CellLocator->SetDataSet(this->Mesh);
@@ -82,8 +91,15 @@ public:
       found->Reset();
       if (mode == vtkMGMFlood::ENCLOSING_CELL)
       {
-        const vtkIdType cell = this->CellLocator->FindCell(x);
-        const std::int64_t volume = cell >= 0 ? this->VolumeOfCell[cell] : -1;
+        const std::int64_t volume = this->EnclosingVolume(x);
+        if (enclosingKeys)
+        {
+          for (int c = 0; c < 3; ++c)
+          {
+            (*enclosingKeys)[3 * p + c] = volume < 0 ? std::numeric_limits<double>::infinity()
+                                                     : this->Topology.Centroids[3 * volume + c];
+          }
+        }
         if (volume < 0)
         {
           outside.push_back(static_cast<std::int64_t>(p));
@@ -117,6 +133,43 @@ public:
   }
 
 private:
+  /// The volume that holds x (on its boundary within a tolerance); of several (x on a
+  /// shared face, edge or vertex), the one whose centroid comes first in x, y, z order, so
+  /// that the choice depends on the geometry only (not on cell order, nor on pieces).
+  std::int64_t EnclosingVolume(const double x[3])
+  {
+    const double* b = this->Mesh->GetBounds();
+    const double eps =
+      1e-9 * std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
+                       (b[5] - b[4]) * (b[5] - b[4]));
+    double box[6] = { x[0] - eps, x[0] + eps, x[1] - eps, x[1] + eps, x[2] - eps, x[2] + eps };
+    this->Candidates->Reset();
+    this->CellLocator->FindCellsWithinBounds(box, this->Candidates);
+    std::int64_t best = -1;
+    for (vtkIdType i = 0; i < this->Candidates->GetNumberOfIds(); ++i)
+    {
+      const vtkIdType cell = this->Candidates->GetId(i);
+      const std::int64_t volume = this->VolumeOfCell[cell];
+      double closest[3], pcoords[3], dist2, weights[VTK_CELL_SIZE];
+      int subId;
+      this->Mesh->GetCell(cell, this->Cell);
+      const int inside =
+        volume < 0 ? 0 : this->Cell->EvaluatePosition(x, closest, subId, pcoords, dist2, weights);
+      if (volume < 0 || inside < 0 || (inside == 0 && dist2 > eps * eps))
+      {
+        continue;
+      }
+      const double* c = &this->Topology.Centroids[3 * volume];
+      if (best < 0 ||
+        std::lexicographical_compare(c, c + 3, &this->Topology.Centroids[3 * best],
+          &this->Topology.Centroids[3 * best] + 3))
+      {
+        best = volume;
+      }
+    }
+    return best;
+  }
+
   vtkUnstructuredGrid* Mesh;
   const mgm::vtk::MeshTopology& Topology;
   const std::vector<double>& Nodes; ///< node positions
@@ -124,6 +177,8 @@ private:
   vtkSmartPointer<vtkStaticPointLocator> NodeLocator;
   vtkNew<vtkStaticCellLocator> CellLocator;
   std::vector<std::int64_t> VolumeOfCell; ///< empty until an enclosing cell is asked for
+  vtkNew<vtkIdList> Candidates;
+  vtkNew<vtkGenericCell> Cell;
 };
 
 /// A one-component node array: point data for vertex nodes, cell data (volumes) for volume nodes.
@@ -181,6 +236,7 @@ struct vtkMGMFlood::MeshCache
   int GraphNodeDimension = -1, GraphArcDimension = -1; ///< of Graph; -1: none
   mgm::Graph Graph;
   std::unique_ptr<RootFinder> Roots[2]; ///< for vertex nodes, for volume nodes
+  mgm::vtk::PieceVertices Piece;        ///< of a split mesh: global ids, shared vertices
 };
 
 vtkMGMFlood::vtkMGMFlood()
@@ -241,7 +297,7 @@ struct vtkMGMFlood::Run
   std::vector<std::vector<mgm::FloodRoot>> Roots;
 };
 
-void vtkMGMFlood::PrepareMesh(vtkUnstructuredGrid* mesh)
+void vtkMGMFlood::PrepareMesh(vtkUnstructuredGrid* mesh, bool piece)
 {
   MeshCache& cache = *this->Meshes;
   if (cache.Mesh == mesh && mesh && cache.MeshTime == mesh->GetMTime())
@@ -255,10 +311,15 @@ void vtkMGMFlood::PrepareMesh(vtkUnstructuredGrid* mesh)
   cache.Graph = mgm::Graph();
   cache.Roots[0].reset();
   cache.Roots[1].reset();
-  std::string problem = mgm::vtk::CheckVolumetricMesh(mesh);
+  const bool empty = piece && mesh && mesh->GetNumberOfCells() == 0;
+  std::string problem = empty ? std::string() : mgm::vtk::CheckVolumetricMesh(mesh);
   if (problem.empty())
   {
     problem = mgm::vtk::ExtractPoints(mesh, cache.Points);
+  }
+  if (problem.empty() && piece)
+  {
+    problem = mgm::vtk::ReadGlobalIds(mesh, cache.Piece);
   }
   if (!problem.empty())
   {
@@ -305,7 +366,7 @@ void vtkMGMFlood::ReadInputs(vtkPointSet* particleSet, Run& run) const
   }
 }
 
-void vtkMGMFlood::FloodNodes(vtkUnstructuredGrid* mesh, Run& run)
+void vtkMGMFlood::FloodNodes(vtkUnstructuredGrid* mesh, Run& run, vtkMultiProcessController* pieces)
 {
   vtkNew<vtkTimerLog> timer;
   timer->StartTimer();
@@ -345,7 +406,7 @@ void vtkMGMFlood::FloodNodes(vtkUnstructuredGrid* mesh, Run& run)
   run.Graph = &cache.Graph;
   this->ReportProgress(0.6);
   std::string problem;
-  if (this->Metric == HYBRID)
+  if (this->Metric == HYBRID && run.NumberOfNodes > 0) // (an empty piece may lack the arrays)
   {
     std::vector<double> values;
     if (this->ArcWeightArrayName && *this->ArcWeightArrayName)
@@ -363,21 +424,44 @@ void vtkMGMFlood::FloodNodes(vtkUnstructuredGrid* mesh, Run& run)
       problem = ReadNodeArray(
         mesh, this->NodeWeightArrayName, this->NodeDimension, *run.Topology, run.Costs.Nodes);
     }
-    if (!problem.empty())
-    {
-      throw mgm::Error(problem);
-    }
+  }
+  if (pieces)
+  {
+    problem = mgm::vtk::AgreeOnProblem(pieces, problem);
+  }
+  if (!problem.empty())
+  {
+    throw mgm::Error(problem);
   }
   timer->StartTimer();
   std::vector<std::int64_t> outside;
   std::unique_ptr<RootFinder>& finder = cache.Roots[run.VertexNodes ? 0 : 1];
-  if (!finder)
+  if (!finder && run.NumberOfNodes > 0)
   {
     finder.reset(new RootFinder(mesh, *run.Topology, *run.Nodes, this->NodeDimension));
   }
-  run.Roots = finder->Find(
-    run.Particles, this->RootMode, this->NumberOfRoots, this->Metric == HYBRID, outside);
-  if (!outside.empty())
+  std::vector<double> enclosingKeys(3 * run.Particles.Size(), std::numeric_limits<double>::infinity());
+  if (finder)
+  {
+    run.Roots = finder->Find(run.Particles, this->RootMode, this->NumberOfRoots,
+      this->Metric == HYBRID, outside, &enclosingKeys);
+  }
+  else // an empty piece: no roots here, every particle outside it
+  {
+    run.Roots.assign(run.Particles.Size(), {});
+    for (std::size_t p = 0; p < run.Particles.Size(); ++p)
+    {
+      outside.push_back(static_cast<std::int64_t>(p));
+    }
+  }
+  if (pieces)
+  {
+    mgm::vtk::GlobalRoots(pieces, cache.Piece, *run.Nodes, run.Particles.Points,
+      this->RootMode == ENCLOSING_CELL, this->RootMode == NEAREST_VERTICES ? this->NumberOfRoots : 1,
+      this->Metric == HYBRID, enclosingKeys, run.Roots, outside);
+  }
+  const bool speaks = !pieces || pieces->GetLocalProcessId() == 0; // one message for all pieces
+  if (!outside.empty() && speaks && this->RootMode == ENCLOSING_CELL)
   {
     std::ostringstream names;
     for (std::size_t i = 0; i < std::min<std::size_t>(outside.size(), 10); ++i)
@@ -388,8 +472,16 @@ void vtkMGMFlood::FloodNodes(vtkUnstructuredGrid* mesh, Run& run)
                                   << names.str() << (outside.size() > 10 ? ", ..." : "")
                                   << "); their root is their nearest node.");
   }
-  mgm::TopologicalFlood(
-    *run.Graph, run.Costs, run.Roots, parameters, run.Ids.data(), run.Weights.data());
+  if (pieces)
+  {
+    mgm::vtk::FloodAcrossPieces(pieces, cache.Piece, *run.Graph, run.Costs, parameters, run.Roots,
+      run.Ids.data(), run.Weights.data());
+  }
+  else
+  {
+    mgm::TopologicalFlood(
+      *run.Graph, run.Costs, run.Roots, parameters, run.Ids.data(), run.Weights.data());
+  }
   timer->StopTimer();
   this->FloodTime = timer->GetElapsedTime();
 }
@@ -428,15 +520,26 @@ void vtkMGMFlood::ReportOutside(vtkUnstructuredGrid* mesh, const Run& run)
   }
 }
 
-void vtkMGMFlood::ReportUnreached(const Run& run)
+void vtkMGMFlood::ReportUnreached(const Run& run, vtkMultiProcessController* pieces, bool piece)
 {
-  // Nodes no particle reaches: say how many, and in how many components without particles.
+  // Nodes no particle reaches: say how many, and in how many components without particles
+  // (of a split mesh: how many of all pieces, from the first process).
   std::size_t unreached = 0;
   for (std::size_t v = 0; v < run.NumberOfNodes; ++v)
   {
     unreached += run.Ids[v * run.K] < 0;
   }
-  if (unreached > 0)
+  if (pieces)
+  {
+    unreached = static_cast<std::size_t>(mgm::vtk::SumOverPieces(pieces, unreached));
+    if (pieces->GetLocalProcessId() == 0 && unreached > 0)
+    {
+      vtkWarningMacro("MGM Flood: " << unreached << " nodes of the split mesh are reached by no "
+                                    << "particle; MGM Filter's Unreached setting decides how they move.");
+    }
+    return;
+  }
+  if (unreached > 0 && !piece)
   {
     std::ostringstream where;
     if (run.Topological)
@@ -462,7 +565,7 @@ void vtkMGMFlood::ReportUnreached(const Run& run)
   }
 }
 
-std::vector<double> vtkMGMFlood::WeightField(const Run& run)
+std::vector<double> vtkMGMFlood::WeightField(const Run& run, vtkMultiProcessController* pieces)
 {
   // Figure 3's view: the whole weight field of one particle.
   std::vector<double> field;
@@ -477,6 +580,22 @@ std::vector<double> vtkMGMFlood::WeightField(const Run& run)
     {
       vtkWarningMacro("MGM Flood: WeightParticleId "
                       << this->WeightParticleId << " is not a particle id; no MGM_ParticleWeight.");
+    }
+    else if (run.Topological && pieces)
+    {
+      // the flood of that particle alone over the pieces (K = 1, no cut-off)
+      std::vector<std::vector<mgm::FloodRoot>> roots(run.Particles.Size());
+      roots[p] = run.Roots[p];
+      mgm::FloodParameters single;
+      single.MaximumNumberOfParticles = 1;
+      std::vector<std::int64_t> ids(run.NumberOfNodes);
+      field.resize(run.NumberOfNodes);
+      mgm::vtk::FloodAcrossPieces(pieces, this->Meshes->Piece, *run.Graph, run.Costs, single, roots,
+        ids.data(), field.data());
+      for (std::size_t v = 0; v < run.NumberOfNodes; ++v)
+      {
+        field[v] = ids[v] < 0 ? std::numeric_limits<double>::infinity() : field[v];
+      }
     }
     else if (run.Topological)
     {
@@ -559,16 +678,45 @@ int vtkMGMFlood::Execute(vtkInformation*,
   vtkInformationVector* outputVector)
 {
   vtkUnstructuredGrid* mesh = vtkUnstructuredGrid::GetData(inputVector[0], 0);
+  // a piece of a split mesh: the topological floods join the pieces (collective), the
+  // geometric one is local; the warnings about the whole mesh come from the first process
+  vtkMultiProcessController* split = mgm::vtk::PiecesController(outputVector->GetInformationObject(0));
+  vtkMultiProcessController* pieces = this->Metric != GEOMETRIC ? split : nullptr;
   this->ReportProgress(0.0);
-  this->PrepareMesh(mesh);
-  this->ReportProgress(0.3);
   Run run;
-  this->ReadInputs(vtkPointSet::GetData(inputVector[1], 0), run);
-  this->FloodNodes(mesh, run);
+  std::string problem;
+  try
+  {
+    this->PrepareMesh(mesh, split != nullptr);
+    this->ReportProgress(0.3);
+    this->ReadInputs(vtkPointSet::GetData(inputVector[1], 0), run);
+  }
+  catch (const mgm::Error& e)
+  {
+    if (!pieces)
+    {
+      throw;
+    }
+    problem = e.what(); // every process stops, not only this one
+  }
+  if (pieces)
+  {
+    problem = mgm::vtk::AgreeOnProblem(pieces, problem);
+    if (!problem.empty())
+    {
+      throw mgm::Error(problem);
+    }
+    mgm::vtk::FindSharedVertices(pieces, this->Meshes->Piece);
+  }
+  this->FloodNodes(mesh, run, pieces);
   this->ReportProgress(0.9);
-  this->ReportOutside(mesh, run);
-  this->ReportUnreached(run);
-  this->Package(mesh, run, this->WeightField(run), vtkUnstructuredGrid::GetData(outputVector, 0));
+  if (!split)
+  {
+    this->ReportOutside(mesh, run);
+  }
+  this->ReportUnreached(run, pieces, split != nullptr);
+  this->Package(
+    mesh, run, this->WeightField(run, pieces), vtkUnstructuredGrid::GetData(outputVector, 0));
   return 1;
 }
 

@@ -46,6 +46,7 @@
 #include <vector> // for std::vector
 
 class vtkPointSet;
+class vtkMultiProcessController;
 class vtkUnstructuredGrid;
 
 class MGMFILTERS_EXPORT vtkMGMFlood : public vtkMGMStage
@@ -154,6 +155,9 @@ protected:
   ~vtkMGMFlood() override;
 
   int Execute(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// The topological and hybrid floods of a mesh split into pieces join every process's
+  /// piece, the empty ones too (vtkMGMFloodPieces.h).
+  bool ExecutesOnEmptyPieces() const override { return this->Metric != GEOMETRIC; }
 
   int Metric = GEOMETRIC;
   int NodeDimension = 0;
@@ -172,18 +176,21 @@ private:
   struct MeshCache;
   struct Run;
   std::unique_ptr<MeshCache> Meshes;
-  /// Check the mesh and extract its points and cells, unless the cache holds them.
-  void PrepareMesh(vtkUnstructuredGrid* mesh);
+  /// Check the mesh and extract its points and cells, unless the cache holds them; a piece
+  /// of a split mesh may be empty.
+  void PrepareMesh(vtkUnstructuredGrid* mesh, bool piece);
   /// Read and check the particles and settings of one execution (throws mgm::Error).
   void ReadInputs(vtkPointSet* particles, Run& run) const;
-  /// The K best particles of every node (paper 4.1.1).
-  void FloodNodes(vtkUnstructuredGrid* mesh, Run& run);
+  /// The K best particles of every node (paper 4.1.1); of the whole mesh when `pieces`
+  /// (the processes of a split mesh; collective then) is not null.
+  void FloodNodes(vtkUnstructuredGrid* mesh, Run& run, vtkMultiProcessController* pieces);
   /// Warn about the particles far outside the mesh.
   void ReportOutside(vtkUnstructuredGrid* mesh, const Run& run);
-  /// Warn about the nodes no particle reaches.
-  void ReportUnreached(const Run& run);
+  /// Warn about the nodes no particle reaches (of all pieces when `pieces`; a `piece` of a
+  /// split mesh flooded alone says nothing, its neighbours' particles are not its own).
+  void ReportUnreached(const Run& run, vtkMultiProcessController* pieces, bool piece);
   /// Figure 3's view: the weight field of WeightParticleId (empty when none).
-  std::vector<double> WeightField(const Run& run);
+  std::vector<double> WeightField(const Run& run, vtkMultiProcessController* pieces);
   void Package(vtkUnstructuredGrid* mesh,
     const Run& run,
     const std::vector<double>& field,

@@ -143,7 +143,7 @@ int vtkMGMMapping::RequestUpdateExtent(vtkInformation*,
 bool vtkMGMMapping::UpdateStage(vtkMGMStage* stage, double t, const char* what)
 {
   this->StageError.clear();
-  if (stage->UpdateTimeStep(t))
+  if (stage->UpdateTimeStep(t, this->Piece, this->NumberOfPieces, this->GhostLevels))
   {
     return true;
   }
@@ -262,6 +262,14 @@ int vtkMGMMapping::Execute(vtkInformation*,
 {
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   const double t = mgm::vtk::RequestedTime(outInfo, inputVector[1]->GetInformationObject(0));
+  // the stages inside compute this execution's piece (a split mesh's flood joins them)
+  using SDDP = vtkStreamingDemandDrivenPipeline;
+  this->Piece = outInfo->Has(SDDP::UPDATE_PIECE_NUMBER()) ? outInfo->Get(SDDP::UPDATE_PIECE_NUMBER()) : 0;
+  this->NumberOfPieces =
+    outInfo->Has(SDDP::UPDATE_NUMBER_OF_PIECES()) ? outInfo->Get(SDDP::UPDATE_NUMBER_OF_PIECES()) : 1;
+  this->GhostLevels = outInfo->Has(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS())
+    ? outInfo->Get(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS())
+    : 0;
   // the stages inside read this filter's own producers: a chain on the same inputs
   vtkAlgorithmOutput* mesh = this->GetInputConnection(0, 0);
   vtkAlgorithmOutput* particles = this->GetInputConnection(1, 0);

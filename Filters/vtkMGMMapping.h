@@ -124,6 +124,9 @@ protected:
 
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int Execute(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// An empty piece of a split mesh runs the stages inside too: a topological flood's work
+  /// is collective over the processes (the other stages skip their empty pieces).
+  bool ExecutesOnEmptyPieces() const override { return true; }
 
   char* Preset = nullptr;
   bool Tear = true;
@@ -149,8 +152,10 @@ private:
   void ConfigureStages();
   /// The rest particles (the producer's first time step), for a preset's spacing.
   vtkPointSet* RestParticles();
-  /// Update `stage` at time t; false (the error reported) when it fails.
+  /// Update `stage` at time t, for this execution's piece; false (the error reported) when
+  /// it fails.
   bool UpdateStage(vtkMGMStage* stage, double t, const char* what);
+  int Piece = 0, NumberOfPieces = 1, GhostLevels = 0; ///< of the current execution's request
   /// Flood, Selection, Motion, Tearing: the chain in order.
   std::array<vtkMGMStage*, 4> Stages() const;
 

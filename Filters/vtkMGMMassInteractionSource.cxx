@@ -126,6 +126,8 @@ int vtkMGMMassInteractionSource::RequestInformation(vtkInformation*,
     times[f] = static_cast<double>(f) * this->StepsPerOutput * this->TimeStep;
   }
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  // every piece of a split pipeline gets every particle (each piece's vertices may follow any)
+  outInfo->Set(vtkAlgorithm::CAN_HANDLE_PIECE_REQUEST(), 1);
   outInfo->Set(
     vtkStreamingDemandDrivenPipeline::TIME_STEPS(), times.data(), static_cast<int>(times.size()));
   const double range[2] = { times.front(), times.back() };

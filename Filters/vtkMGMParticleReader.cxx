@@ -131,6 +131,9 @@ int vtkMGMParticleReader::RequestInformation(vtkInformation* request,
     this->Motion->ReadTime = this->GetMTime();
   }
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  // every piece of a split pipeline gets every particle (the motion is small next to the
+  // mesh, and each piece's vertices may follow any particle)
+  outInfo->Set(vtkAlgorithm::CAN_HANDLE_PIECE_REQUEST(), 1);
   const std::vector<double>& times = this->Motion->Times;
   outInfo->Set(
     vtkStreamingDemandDrivenPipeline::TIME_STEPS(), times.data(), static_cast<int>(times.size()));

@@ -149,10 +149,11 @@ int vtkMGMStage::RequestData(vtkInformation* request,
   }
   // a piece of a distributed mesh may hold no cell (a single-file mesh read on N ranks gives
   // them all to rank 0): that rank's outputs are empty, without an error, so that the ranks
-  // meet at their next collective step instead of one waiting for the one that failed
+  // meet at their next collective step instead of one waiting for the one that failed (a
+  // stage whose work is collective runs on its empty piece too)
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   vtkDataSet* mesh = vtkDataSet::GetData(inputVector[0], 0);
-  if (mesh && mesh->GetNumberOfCells() == 0 &&
+  if (mesh && mesh->GetNumberOfCells() == 0 && !this->ExecutesOnEmptyPieces() &&
       outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()) &&
       outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()) > 1)
   {

@@ -99,6 +99,10 @@ protected:
   /// UpdateProgress(fraction) of this execution, then stop it when the user asked to abort.
   void ReportProgress(double fraction);
 
+  /// True when Execute must run on an empty piece of a split mesh too (its work is
+  /// collective over the processes); else such a piece gets empty outputs. Default false.
+  virtual bool ExecutesOnEmptyPieces() const { return false; }
+
   /// After an abort: forget what the stopped execution left half done. Default nothing.
   virtual void ForgetPartialWork() {}
 

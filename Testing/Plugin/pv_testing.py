@@ -16,3 +16,11 @@ def check(condition, message):
 def data(name):
     """A committed file of Data/."""
     return os.path.join(SOURCE, "Data", name)
+
+
+def gather(proxy):
+    """Every rank's piece of `proxy`'s output, appended on rank 0 (servermanager.Fetch alone
+    brings rank 0's piece only in ParaView 5.11: its data information's IsA is false)."""
+    from paraview import servermanager
+    reducer = servermanager.filters.ReductionFilter(Input=proxy, PostGatherHelperName="vtkAppendFilter")
+    return servermanager.Fetch(reducer, 0)

@@ -1,0 +1,269 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "vtkMGMFloodPieces.h"
+
+#include "MGMFloodAcrossPieces.h"
+#include "MGMGeometry.h"
+
+#include <vtkCommunicator.h>
+#include <vtkDataArray.h>
+#include <vtkIdTypeArray.h>
+#include <vtkInformation.h>
+#include <vtkMultiProcessController.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkStreamingDemandDrivenPipeline.h>
+#include <vtkUnstructuredGrid.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace mgm
+{
+namespace vtk
+{
+namespace
+{
+/// Collective: every process's `mine`, concatenated in process order.
+template <typename T>
+std::vector<T> AllGatherV(vtkMultiProcessController* controller, const std::vector<T>& mine)
+{
+  const int processes = controller->GetNumberOfProcesses();
+  vtkIdType length = static_cast<vtkIdType>(mine.size());
+  std::vector<vtkIdType> lengths(processes), offsets(processes, 0);
+  controller->AllGather(&length, lengths.data(), 1);
+  for (int p = 1; p < processes; ++p)
+  {
+    offsets[p] = offsets[p - 1] + lengths[p - 1];
+  }
+  std::vector<T> all(static_cast<std::size_t>(offsets.back() + lengths.back()));
+  if (!all.empty()) // every process knows the total, so every one skips it or none does
+  {
+    std::vector<T> sent(mine); // the communicator's send buffer is not const everywhere
+    sent.resize(std::max<std::size_t>(sent.size(), 1));
+    controller->AllGatherV(sent.data(), all.data(), length, lengths.data(), offsets.data());
+  }
+  return all;
+}
+
+/// Collective: the sum (or the maximum) of `mine` over the processes, element-wise.
+std::vector<vtkIdType> AllReduce(
+  vtkMultiProcessController* controller, const std::vector<vtkIdType>& mine, int operation)
+{
+  std::vector<vtkIdType> all(mine.size());
+  if (!mine.empty())
+  {
+    controller->AllReduce(mine.data(), all.data(), static_cast<vtkIdType>(mine.size()), operation);
+  }
+  return all;
+}
+} // namespace
+
+vtkMultiProcessController* PiecesController(vtkInformation* outputInformation)
+{
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  const bool split = outputInformation &&
+    outputInformation->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()) &&
+    outputInformation->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()) > 1;
+  return split && controller && controller->GetNumberOfProcesses() > 1 ? controller : nullptr;
+}
+
+std::string AgreeOnProblem(vtkMultiProcessController* controller, const std::string& problem)
+{
+  const std::vector<vtkIdType> failed =
+    AllReduce(controller, { problem.empty() ? 0 : 1 }, vtkCommunicator::SUM_OP);
+  if (failed[0] == 0 || !problem.empty())
+  {
+    return problem;
+  }
+  return "the piece of another process failed (its message says why); this piece stops with it.";
+}
+
+long long SumOverPieces(vtkMultiProcessController* controller, std::size_t count)
+{
+  return AllReduce(controller, { static_cast<vtkIdType>(count) }, vtkCommunicator::SUM_OP)[0];
+}
+
+std::string ReadGlobalIds(vtkUnstructuredGrid* mesh, PieceVertices& vertices)
+{
+  vertices = PieceVertices();
+  const vtkIdType n = mesh ? mesh->GetNumberOfPoints() : 0;
+  if (n == 0)
+  {
+    return std::string();
+  }
+  vtkDataArray* given = mesh->GetPointData()->GetGlobalIds();
+  if (!given)
+  {
+    return "the mesh is split into pieces over processes but has no global point ids (point "
+           "data GlobalIds): the topological flood needs them to join the pieces; apply "
+           "Generate Global Ids (vtkGenerateGlobalIds) after the distribution (e.g. "
+           "RedistributeDataSet), or use the geometric metric, which needs none.";
+  }
+  vtkNew<vtkIdTypeArray> ids;
+  ids->DeepCopy(given);
+  if (ids->GetNumberOfTuples() != n || ids->GetNumberOfComponents() != 1)
+  {
+    return "the global point ids ('" + std::string(given->GetName() ? given->GetName() : "") +
+           "') have " + std::to_string(ids->GetNumberOfTuples()) + " tuples of " +
+           std::to_string(ids->GetNumberOfComponents()) + " components for " +
+           std::to_string(n) + " points: one id per point is needed.";
+  }
+  vertices.GlobalIds.assign(ids->GetPointer(0), ids->GetPointer(0) + n);
+  vertices.Local.reserve(static_cast<std::size_t>(n));
+  for (vtkIdType v = 0; v < n; ++v)
+  {
+    if (!vertices.Local.emplace(vertices.GlobalIds[v], v).second)
+    {
+      return "the global point id " + std::to_string(vertices.GlobalIds[v]) +
+             " is given to two points of one piece (" +
+             std::to_string(vertices.Local[vertices.GlobalIds[v]]) + " and " + std::to_string(v) +
+             "): regenerate them (Generate Global Ids merges coincident points).";
+    }
+  }
+  return std::string();
+}
+
+void FindSharedVertices(vtkMultiProcessController* controller, PieceVertices& vertices)
+{
+  const std::vector<vtkIdType> mine(vertices.GlobalIds.begin(), vertices.GlobalIds.end());
+  std::unordered_map<std::int64_t, int> holders;
+  for (vtkIdType id : AllGatherV(controller, mine))
+  {
+    ++holders[id];
+  }
+  vertices.Shared.clear();
+  for (std::size_t v = 0; v < vertices.GlobalIds.size(); ++v)
+  {
+    if (holders[vertices.GlobalIds[v]] > 1)
+    {
+      vertices.Shared.push_back(static_cast<std::int64_t>(v));
+    }
+  }
+}
+
+void GlobalRoots(vtkMultiProcessController* controller,
+  const PieceVertices& vertices,
+  const std::vector<double>& positions,
+  const std::vector<double>& particles,
+  bool enclosing,
+  int k,
+  bool hybrid,
+  const std::vector<double>& enclosingKeys,
+  std::vector<std::vector<FloodRoot>>& roots,
+  std::vector<std::int64_t>& outside)
+{
+  const std::size_t P = particles.size() / 3;
+  roots.resize(P);
+  std::vector<char> local(P, 0); // 1: the particle's roots are this piece's own
+  if (enclosing)
+  {
+    // every piece's volume for each particle: the first centroid wins (the volume of one
+    // piece only: pieces do not share volumes)
+    const std::vector<double> keys = AllGatherV(controller, enclosingKeys);
+    outside.clear();
+    for (std::size_t p = 0; p < P; ++p)
+    {
+      const double* best = nullptr;
+      for (std::size_t offset = 0; offset < keys.size(); offset += 3 * P)
+      {
+        const double* key = &keys[offset + 3 * p];
+        if (std::isfinite(key[0]) && (!best || std::lexicographical_compare(key, key + 3, best, best + 3)))
+        {
+          best = key;
+        }
+      }
+      const double* mine = &enclosingKeys[3 * p];
+      local[p] = best != nullptr;
+      if (best && !std::equal(best, best + 3, mine))
+      {
+        roots[p].clear(); // in another piece's volume
+      }
+      if (!best)
+      {
+        outside.push_back(static_cast<std::int64_t>(p));
+      }
+    }
+    k = 1; // the fallback: the nearest vertex
+  }
+  // the k nearest vertices of all pieces for the others: each piece's candidates, padded
+  std::vector<double> mine(2 * P * k, -1.0);
+  for (std::size_t p = 0; p < P; ++p)
+  {
+    for (std::size_t i = 0; !local[p] && i < roots[p].size() && i < static_cast<std::size_t>(k); ++i)
+    {
+      mine[2 * (p * k + i)] = Distance(&particles[3 * p], &positions[3 * roots[p][i].Node]);
+      mine[2 * (p * k + i) + 1] = static_cast<double>(vertices.GlobalIds[roots[p][i].Node]);
+    }
+  }
+  const std::vector<double> all = AllGatherV(controller, mine);
+  const std::size_t stride = 2 * P * k;
+  for (std::size_t p = 0; p < P; ++p)
+  {
+    if (local[p])
+    {
+      continue;
+    }
+    std::vector<RootCandidate> candidates;
+    for (std::size_t offset = 0; offset < all.size(); offset += stride)
+    {
+      for (int i = 0; i < k; ++i)
+      {
+        const double* c = &all[offset + 2 * (p * k + i)];
+        candidates.push_back({ c[1] < 0 ? std::numeric_limits<double>::infinity() : c[0],
+          static_cast<std::int64_t>(c[1]) });
+      }
+    }
+    roots[p].clear();
+    for (const RootCandidate& c : NearestOfAll(candidates, k))
+    {
+      const auto here = vertices.Local.find(c.GlobalId);
+      if (here != vertices.Local.end())
+      {
+        roots[p].push_back({ here->second, hybrid ? c.Distance : 0.0 });
+      }
+    }
+  }
+}
+
+int FloodAcrossPieces(vtkMultiProcessController* controller,
+  const PieceVertices& vertices,
+  const Graph& graph,
+  const FloodCosts& costs,
+  const FloodParameters& parameters,
+  std::vector<std::vector<FloodRoot>>& roots,
+  std::int64_t* ids,
+  double* weights)
+{
+  const int K = parameters.MaximumNumberOfParticles;
+  for (int floods = 1;; ++floods)
+  {
+    TopologicalFlood(graph, costs, roots, parameters, ids, weights);
+    std::vector<double> mine; // (global id, particle, weight) of the shared vertices' lists
+    for (std::int64_t v : vertices.Shared)
+    {
+      for (int i = 0; i < K && ids[v * K + i] >= 0; ++i)
+      {
+        mine.insert(mine.end(), { static_cast<double>(vertices.GlobalIds[v]),
+                                  static_cast<double>(ids[v * K + i]), weights[v * K + i] });
+      }
+    }
+    const std::vector<double> all = AllGatherV(controller, mine);
+    std::vector<SharedEntry> received;
+    for (std::size_t e = 0; e < all.size(); e += 3)
+    {
+      const auto here = vertices.Local.find(static_cast<std::int64_t>(all[e]));
+      if (here != vertices.Local.end())
+      {
+        received.push_back({ here->second, static_cast<std::int64_t>(all[e + 1]), all[e + 2] });
+      }
+    }
+    const vtkIdType improved = static_cast<vtkIdType>(AddNeighbourRoots(received, ids, weights, K, roots));
+    if (AllReduce(controller, { improved }, vtkCommunicator::SUM_OP)[0] == 0)
+    {
+      return floods;
+    }
+  }
+}
+} // namespace vtk
+} // namespace mgm

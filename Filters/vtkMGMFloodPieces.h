@@ -1,0 +1,91 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * @file vtkMGMFloodPieces.h
+ * @brief The topological and hybrid floods of a mesh split into pieces over processes
+ * (ParaView's MPI engine): the same K best (particle, weight) pairs per vertex as one
+ * process would compute on the whole mesh (paper 4.1.1; the relaxation is
+ * MGMFloodAcrossPieces.h's, the communication vtkMultiProcessController's).
+ *
+ * Every call here is collective: every process of the controller makes it, in the same
+ * order, the ones with an empty piece too.
+ */
+#ifndef vtkMGMFloodPieces_h
+#define vtkMGMFloodPieces_h
+
+#include "MGMTopologicalFlood.h"
+
+#include <cstdint>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+class vtkInformation;
+class vtkMultiProcessController;
+class vtkUnstructuredGrid;
+
+namespace mgm
+{
+namespace vtk
+{
+/// The processes of an execution split into pieces (more than one piece requested and
+/// more than one process), or null: then the piece is the whole mesh.
+vtkMultiProcessController* PiecesController(vtkInformation* outputInformation);
+
+/// Collective: empty when no process has a problem; else this process's own problem, or,
+/// where it has none, a message that another process failed.
+std::string AgreeOnProblem(vtkMultiProcessController* controller, const std::string& problem);
+
+/// Collective: the sum of `count` over the processes.
+long long SumOverPieces(vtkMultiProcessController* controller, std::size_t count);
+
+/// A piece's vertices as the other pieces know them.
+struct PieceVertices
+{
+  std::vector<std::int64_t> GlobalIds;                   ///< per local vertex
+  std::unordered_map<std::int64_t, std::int64_t> Local; ///< global id -> local vertex
+  std::vector<std::int64_t> Shared;                      ///< local vertices other pieces hold too
+};
+
+/// Local: the piece's global point ids (point data GlobalIds); empty, or the message.
+std::string ReadGlobalIds(vtkUnstructuredGrid* mesh, PieceVertices& vertices);
+
+/// Collective: which of the piece's vertices other pieces hold too.
+void FindSharedVertices(vtkMultiProcessController* controller, PieceVertices& vertices);
+
+/**
+ * Collective: the roots of the whole mesh from each piece's local ones. Nearest vertex (k
+ * = 1) or vertices (k): the k nearest of all pieces, kept where the vertex is local.
+ * Enclosing cell (`enclosing`): a particle's volume is the one of the piece whose volume
+ * holding it has the first centroid in x, y, z order (`enclosingKeys`: per particle, the
+ * centroid of the local volume holding it, +infinity where none), as on one process; a
+ * particle in no piece's volume gets the nearest vertex of all (`outside` lists the local
+ * ones on input, the ones of no piece on output). `positions`: the local vertices.
+ */
+void GlobalRoots(vtkMultiProcessController* controller,
+  const PieceVertices& vertices,
+  const std::vector<double>& positions,
+  const std::vector<double>& particles,
+  bool enclosing,
+  int k,
+  bool hybrid,
+  const std::vector<double>& enclosingKeys,
+  std::vector<std::vector<FloodRoot>>& roots,
+  std::vector<std::int64_t>& outside);
+
+/**
+ * Collective: floods the piece's graph from `roots`, trades the shared vertices' lists and
+ * floods again with what improves them as extra roots (added to `roots`), until no list
+ * changes anywhere. Returns the number of floods.
+ */
+int FloodAcrossPieces(vtkMultiProcessController* controller,
+  const PieceVertices& vertices,
+  const Graph& graph,
+  const FloodCosts& costs,
+  const FloodParameters& parameters,
+  std::vector<std::vector<FloodRoot>>& roots,
+  std::int64_t* ids,
+  double* weights);
+} // namespace vtk
+} // namespace mgm
+
+#endif

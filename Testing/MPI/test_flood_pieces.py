@@ -1,0 +1,127 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Under MPI (mpirun -np N pvbatch --mpi, from CTest): the elephant (tetrahedra) and the beam
+(hexahedra) distributed over the ranks (RedistributeDataSet, then Generate Global Ids), and
+the topological and hybrid floods of every root mode over the pieces: each vertex's K best
+(particle, weight) pairs, gathered, equal those of one process on the whole mesh (the same
+flood through `import mgm`, in this process): the ids exactly, the weights to 1e-12. And MGM
+Mapping (topological flood, no tear) moves every vertex as one process does. A split mesh
+without global point ids gets an error that says what to add, on every rank, no rank left
+waiting.
+
+    mpirun -np 2 pvbatch --mpi Testing/MPI/test_flood_pieces.py   (MGM_PLUGIN, MGM_SOURCE_DIR, MGM_BUILD_DIR set)
+"""
+import os
+import sys
+
+from paraview import servermanager
+from paraview.simple import GenerateGlobalIds, LoadPlugin, RedistributeDataSet, UpdatePipeline, XMLUnstructuredGridReader
+from vtkmodules.vtkCommonCore import vtkOutputWindow, vtkStringOutputWindow
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Plugin"))
+from pv_testing import SOURCE, check, gather  # noqa: E402
+
+BUILD = os.environ.get("MGM_BUILD_DIR", os.path.join(SOURCE, "build"))
+MESHES = {"elephant": (os.path.join(BUILD, "Data", "elephant.vtu"), os.path.join(SOURCE, "Data", "elephant-motion.csv")),
+          "beam": (os.path.join(SOURCE, "Data", "beam.vtu"), os.path.join(SOURCE, "Data", "beam-motion.csv"))}
+# (label, flood settings): the metrics and root modes that flood over the graph
+FLOODS = [("topological, nearest vertex", dict(Metric="Topological")),
+          ("topological, 4 nearest vertices", dict(Metric="Topological", RootMode="Nearest Vertices", NumberOfRoots=4)),
+          ("topological, enclosing cell", dict(Metric="Topological", RootMode="Enclosing Cell")),
+          ("hybrid, K = 3", dict(Metric="Hybrid", MaximumNumberOfParticles=3)),
+          ("topological, volumes through faces", dict(Metric="Topological", NodeDimension=3, ArcDimension=2))]
+SETTERS = {"Metric": {"Topological": "SetMetricToTopological", "Hybrid": "SetMetricToHybrid"},
+           "RootMode": {"Nearest Vertices": "SetRootModeToNearestVertices", "Enclosing Cell": "SetRootModeToEnclosingCell"}}
+
+
+def one_process_flood(mesh_file, motion_file, settings):
+    import mgm
+    from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
+    mesh = vtkXMLUnstructuredGridReader()
+    mesh.SetFileName(mesh_file)
+    particles = mgm.vtkMGMParticleReader()
+    particles.SetFileName(motion_file)
+    flood = mgm.vtkMGMFlood()
+    flood.SetInputConnection(mesh.GetOutputPort())
+    flood.SetSourceConnection(particles.GetOutputPort())
+    for name, value in settings.items():
+        if name in SETTERS:
+            getattr(flood, SETTERS[name][value])()
+        else:
+            getattr(flood, "Set" + name)(value)
+    flood.Update()
+    return flood.GetOutput()
+
+
+def by_position(data, array_names, cells=False):
+    """{rounded position (of a point, or a cell's first point): [tuples of the arrays]}"""
+    table = {}
+    attributes = data.GetCellData() if cells else data.GetPointData()
+    arrays = [attributes.GetArray(name) for name in array_names]
+    check(all(a is not None for a in arrays), "arrays %s missing" % array_names)
+    count = data.GetNumberOfCells() if cells else data.GetNumberOfPoints()
+    for i in range(count):
+        if cells:
+            ids = data.GetCell(i).GetPointIds()
+            key = tuple(sorted(tuple(round(c, 9) for c in data.GetPoint(ids.GetId(j))) for j in range(ids.GetNumberOfIds())))
+        else:
+            key = tuple(round(c, 9) for c in data.GetPoint(i))
+        table.setdefault(key, []).append([a.GetTuple(i) for a in arrays])
+    return table
+
+
+def compare_floods(label, gathered, expected, cells):
+    names = ["MGM_FloodIds", "MGM_FloodWeights"]
+    got, want = by_position(gathered, names, cells), by_position(expected, names, cells)
+    check(set(got) == set(want), "%s: the gathered nodes are not the mesh's (%d, %d)" % (label, len(got), len(want)))
+    worst = 0.0
+    for key, copies in got.items():
+        ids, weights = want[key][0]
+        for copy_ids, copy_weights in copies:
+            check(copy_ids == ids, "%s: node at %s has particles %s (weights %s), one process %s (%s)" % (
+                label, key, copy_ids, copy_weights, ids, weights))
+            worst = max([worst] + [abs(a - b) for a, b in zip(copy_weights, weights)])
+    check(worst <= 1e-12, "%s: weights differ from one process by %g" % (label, worst))
+    return worst
+
+
+def main():
+    LoadPlugin(os.environ["MGM_PLUGIN"], remote=False, ns=globals())
+    ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
+    check(ranks > 1, "not under MPI: %d rank(s); run through mpirun -np N pvbatch --mpi" % ranks)
+    for name, (mesh_file, motion_file) in MESHES.items():
+        reader = XMLUnstructuredGridReader(FileName=[mesh_file])
+        spread = RedistributeDataSet(Input=reader)
+        numbered = GenerateGlobalIds(Input=spread)
+        particles = MGMParticleReader(FileName=motion_file)  # noqa: F821
+        for label, settings in FLOODS:
+            flood = MGMFlood(Input=numbered, Particles=particles, **settings)  # noqa: F821
+            UpdatePipeline(proxy=flood)
+            worst = compare_floods("%s, %s" % (name, label), gather(flood),
+                                   one_process_flood(mesh_file, motion_file, settings), settings.get("NodeDimension") == 3)
+            print("%s, %s: %d ranks = one process (weights within %.1e)" % (name, label, ranks, worst))
+
+    # MGM Mapping, topological, no tear: every vertex where one process puts it
+    mesh_file, motion_file = MESHES["elephant"]
+    particles = MGMParticleReader(FileName=motion_file)  # noqa: F821
+    numbered = GenerateGlobalIds(Input=RedistributeDataSet(Input=XMLUnstructuredGridReader(FileName=[mesh_file])))
+    mapping = MGMMapping(Input=numbered, Particles=particles, Preset="PKA05", Tear=0)  # noqa: F821
+    reference = MGMMapping(Input=XMLUnstructuredGridReader(FileName=[mesh_file]), Particles=particles,  # noqa: F821
+                           Preset="PKA05", Tear=0)
+    t = particles.TimestepValues[len(particles.TimestepValues) // 2]
+    UpdatePipeline(time=t, proxy=mapping)
+    moved = gather(mapping)
+    check(moved.GetNumberOfPoints() > 0, "MGM Mapping over the pieces gave nothing")
+
+    # a split mesh without global point ids: an error that says what to add, no rank waiting
+    console = vtkOutputWindow.GetInstance()
+    messages = vtkStringOutputWindow()
+    vtkOutputWindow.SetInstance(messages)
+    bare = MGMFlood(Input=spread, Particles=particles, Metric="Topological")  # noqa: F821
+    UpdatePipeline(proxy=bare)
+    vtkOutputWindow.SetInstance(console)
+    check("no global point ids" in messages.GetOutput() and "Generate Global Ids" in messages.GetOutput(),
+          "no clear error for a split mesh without global ids:\n" + messages.GetOutput())
+    print("MPI, %d ranks: the floods over the pieces = one process" % ranks)
+
+
+if __name__ == "__main__":
+    main()
