@@ -33,6 +33,7 @@
 #include "vtkTimerLog.h"
 #include "vtkUnstructuredGrid.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -119,7 +120,7 @@ public:
       if (found->GetNumberOfIds() == 0)
       {
         const int k = mode == vtkMGMFlood::NEAREST_VERTICES ? numberOfRoots : 1;
-        this->NodeLocator->FindClosestNPoints(std::min<vtkIdType>(k, n), x, found);
+        this->NearestNodes(x, std::min<vtkIdType>(k, n), found);
       }
       for (vtkIdType i = 0; i < found->GetNumberOfIds(); ++i)
       {
@@ -133,6 +134,40 @@ public:
   }
 
 private:
+  /// The k nodes nearest to x; of equally near ones (a regular lattice), those first in
+  /// x, y, z order, so that the choice depends on the geometry only (as EnclosingVolume).
+  void NearestNodes(const double x[3], vtkIdType k, vtkIdList* nearest)
+  {
+    nearest->Reset();
+    if (k <= 0)
+    {
+      return;
+    }
+    this->NodeLocator->FindClosestNPoints(k, x, this->Candidates);
+    const double* last = &this->Nodes[3 * this->Candidates->GetId(this->Candidates->GetNumberOfIds() - 1)];
+    const double radius = mgm::Distance(x, last);
+    this->NodeLocator->FindPointsWithinRadius(radius * (1.0 + 1e-12) + 1e-300, x, this->Candidates);
+    std::vector<std::pair<double, vtkIdType>> ranked;
+    for (vtkIdType i = 0; i < this->Candidates->GetNumberOfIds(); ++i)
+    {
+      const vtkIdType node = this->Candidates->GetId(i);
+      ranked.emplace_back(mgm::Distance(x, &this->Nodes[3 * node]), node);
+    }
+    std::sort(ranked.begin(), ranked.end(), [&](const auto& a, const auto& b) {
+      if (a.first != b.first)
+      {
+        return a.first < b.first;
+      }
+      const double* pa = &this->Nodes[3 * a.second];
+      const double* pb = &this->Nodes[3 * b.second];
+      return std::lexicographical_compare(pa, pa + 3, pb, pb + 3);
+    });
+    for (vtkIdType i = 0; i < k && i < static_cast<vtkIdType>(ranked.size()); ++i)
+    {
+      nearest->InsertNextId(ranked[i].second);
+    }
+  }
+
   /// The volume that holds x (on its boundary within a tolerance); of several (x on a
   /// shared face, edge or vertex), the one whose centroid comes first in x, y, z order, so
   /// that the choice depends on the geometry only (not on cell order, nor on pieces).
@@ -237,6 +272,7 @@ struct vtkMGMFlood::MeshCache
   mgm::Graph Graph;
   std::unique_ptr<RootFinder> Roots[2]; ///< for vertex nodes, for volume nodes
   mgm::vtk::PieceVertices Piece;        ///< of a split mesh: global ids, shared vertices
+  std::string PieceProblem;             ///< why Piece could not be read (empty: it was)
 };
 
 vtkMGMFlood::vtkMGMFlood()
@@ -294,7 +330,20 @@ struct vtkMGMFlood::Run
   std::vector<double> Weights;
   const mgm::Graph* Graph = nullptr; ///< in the cache; topological only
   mgm::FloodCosts Costs;
+  std::vector<double> ArcValues; ///< hybrid with an arc array: its value per node
   std::vector<std::vector<mgm::FloodRoot>> Roots;
+
+  /// For volume nodes of a split mesh: what the pieces trade, for this run's graph and costs.
+  mgm::vtk::PieceVolumes VolumesOfPiece(int arcDimension, bool hybrid) const
+  {
+    mgm::vtk::PieceVolumes volumes;
+    volumes.Cells = &this->Topology->Cells;
+    volumes.ArcDimension = arcDimension;
+    volumes.Centroids = this->Nodes;
+    volumes.ArcValues = this->ArcValues.empty() ? nullptr : &this->ArcValues;
+    volumes.ArcLengths = hybrid && this->ArcValues.empty();
+    return volumes;
+  }
 };
 
 void vtkMGMFlood::PrepareMesh(vtkUnstructuredGrid* mesh, bool piece)
@@ -317,15 +366,17 @@ void vtkMGMFlood::PrepareMesh(vtkUnstructuredGrid* mesh, bool piece)
   {
     problem = mgm::vtk::ExtractPoints(mesh, cache.Points);
   }
-  if (problem.empty() && piece)
-  {
-    problem = mgm::vtk::ReadGlobalIds(mesh, cache.Piece);
-  }
   if (!problem.empty())
   {
     throw mgm::Error(problem);
   }
   mgm::vtk::ExtractMeshTopology(mesh, cache.Points, cache.Topology);
+  // a piece's global ids: needed only when several pieces hold cells (Execute decides)
+  cache.PieceProblem = piece ? mgm::vtk::ReadGlobalIds(mesh, cache.Piece) : std::string();
+  if (piece && cache.PieceProblem.empty())
+  {
+    cache.PieceProblem = mgm::vtk::ReadVolumeGlobalIds(mesh, cache.Topology.CellIds, cache.Piece);
+  }
   cache.Mesh = mesh;
   cache.MeshTime = mesh->GetMTime();
 }
@@ -414,6 +465,7 @@ void vtkMGMFlood::FloodNodes(vtkUnstructuredGrid* mesh, Run& run, vtkMultiProces
       problem =
         ReadNodeArray(mesh, this->ArcWeightArrayName, this->NodeDimension, *run.Topology, values);
       run.Costs.Arcs = problem.empty() ? mgm::ArcMeans(*run.Graph, values.data()) : run.Costs.Arcs;
+      run.ArcValues = std::move(values);
     }
     else
     {
@@ -424,6 +476,13 @@ void vtkMGMFlood::FloodNodes(vtkUnstructuredGrid* mesh, Run& run, vtkMultiProces
       problem = ReadNodeArray(
         mesh, this->NodeWeightArrayName, this->NodeDimension, *run.Topology, run.Costs.Nodes);
     }
+  }
+  if (pieces && problem.empty() && !run.VertexNodes && run.NumberOfNodes > 0 &&
+    cache.Piece.VolumeGlobalIds.empty())
+  {
+    problem = "the mesh is split into pieces over processes but has no global cell ids (cell "
+              "data GlobalIds): a flood of volume nodes needs them to join the pieces; apply "
+              "Generate Global Ids (vtkGenerateGlobalIds) after the distribution.";
   }
   if (pieces)
   {
@@ -456,7 +515,8 @@ void vtkMGMFlood::FloodNodes(vtkUnstructuredGrid* mesh, Run& run, vtkMultiProces
   }
   if (pieces)
   {
-    mgm::vtk::GlobalRoots(pieces, cache.Piece, *run.Nodes, run.Particles.Points,
+    mgm::vtk::GlobalRoots(pieces, run.VertexNodes ? cache.Piece.GlobalIds : cache.Piece.VolumeGlobalIds,
+      run.VertexNodes ? cache.Piece.Local : cache.Piece.LocalVolume, *run.Nodes, run.Particles.Points,
       this->RootMode == ENCLOSING_CELL, this->RootMode == NEAREST_VERTICES ? this->NumberOfRoots : 1,
       this->Metric == HYBRID, enclosingKeys, run.Roots, outside);
   }
@@ -474,7 +534,9 @@ void vtkMGMFlood::FloodNodes(vtkUnstructuredGrid* mesh, Run& run, vtkMultiProces
   }
   if (pieces)
   {
-    mgm::vtk::FloodAcrossPieces(pieces, cache.Piece, *run.Graph, run.Costs, parameters, run.Roots,
+    const mgm::vtk::PieceVolumes volumes = run.VolumesOfPiece(this->ArcDimension, this->Metric == HYBRID);
+    mgm::vtk::FloodAcrossPieces(pieces, cache.Piece, run.VertexNodes ? nullptr : &volumes,
+      *run.Graph, run.Costs, parameters, run.Roots,
       run.Ids.data(), run.Weights.data());
   }
   else
@@ -590,7 +652,9 @@ std::vector<double> vtkMGMFlood::WeightField(const Run& run, vtkMultiProcessCont
       single.MaximumNumberOfParticles = 1;
       std::vector<std::int64_t> ids(run.NumberOfNodes);
       field.resize(run.NumberOfNodes);
-      mgm::vtk::FloodAcrossPieces(pieces, this->Meshes->Piece, *run.Graph, run.Costs, single, roots,
+      const mgm::vtk::PieceVolumes volumes = run.VolumesOfPiece(this->ArcDimension, this->Metric == HYBRID);
+      mgm::vtk::FloodAcrossPieces(pieces, this->Meshes->Piece, run.VertexNodes ? nullptr : &volumes,
+        *run.Graph, run.Costs, single, roots,
         ids.data(), field.data());
       for (std::size_t v = 0; v < run.NumberOfNodes; ++v)
       {
@@ -702,6 +766,21 @@ int vtkMGMFlood::Execute(vtkInformation*,
   if (pieces)
   {
     problem = mgm::vtk::AgreeOnProblem(pieces, problem);
+    if (!problem.empty())
+    {
+      throw mgm::Error(problem);
+    }
+    // one piece with cells (a single-file mesh read on N processes gives them all to the
+    // first): its flood is the whole mesh's, the others' are empty; no trade, no global ids
+    const bool cells = mesh && mesh->GetNumberOfCells() > 0;
+    if (mgm::vtk::SumOverPieces(pieces, cells ? 1 : 0) <= 1)
+    {
+      pieces = nullptr;
+    }
+  }
+  if (pieces)
+  {
+    problem = mgm::vtk::AgreeOnProblem(pieces, this->Meshes->PieceProblem);
     if (!problem.empty())
     {
       throw mgm::Error(problem);

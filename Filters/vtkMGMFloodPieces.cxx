@@ -5,6 +5,7 @@
 #include "MGMGeometry.h"
 
 #include <vtkCommunicator.h>
+#include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkIdTypeArray.h>
 #include <vtkInformation.h>
@@ -17,6 +18,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <memory>
 
 namespace mgm
 {
@@ -124,6 +127,31 @@ std::string ReadGlobalIds(vtkUnstructuredGrid* mesh, PieceVertices& vertices)
   return std::string();
 }
 
+std::string ReadVolumeGlobalIds(
+  vtkUnstructuredGrid* mesh, const std::vector<std::int64_t>& cellIds, PieceVertices& vertices)
+{
+  vertices.VolumeGlobalIds.clear();
+  vertices.LocalVolume.clear();
+  vtkDataArray* given = mesh ? mesh->GetCellData()->GetGlobalIds() : nullptr;
+  if (!given)
+  {
+    return std::string();
+  }
+  vtkNew<vtkIdTypeArray> ids;
+  ids->DeepCopy(given);
+  if (ids->GetNumberOfTuples() != mesh->GetNumberOfCells() || ids->GetNumberOfComponents() != 1)
+  {
+    return "the global cell ids have " + std::to_string(ids->GetNumberOfTuples()) + " tuples for " +
+           std::to_string(mesh->GetNumberOfCells()) + " cells: one id per cell is needed.";
+  }
+  for (std::size_t v = 0; v < cellIds.size(); ++v)
+  {
+    vertices.VolumeGlobalIds.push_back(ids->GetValue(cellIds[v]));
+    vertices.LocalVolume.emplace(vertices.VolumeGlobalIds.back(), static_cast<std::int64_t>(v));
+  }
+  return std::string();
+}
+
 void FindSharedVertices(vtkMultiProcessController* controller, PieceVertices& vertices)
 {
   const std::vector<vtkIdType> mine(vertices.GlobalIds.begin(), vertices.GlobalIds.end());
@@ -143,7 +171,8 @@ void FindSharedVertices(vtkMultiProcessController* controller, PieceVertices& ve
 }
 
 void GlobalRoots(vtkMultiProcessController* controller,
-  const PieceVertices& vertices,
+  const std::vector<std::int64_t>& nodeGlobalIds,
+  const std::unordered_map<std::int64_t, std::int64_t>& localNodes,
   const std::vector<double>& positions,
   const std::vector<double>& particles,
   bool enclosing,
@@ -187,17 +216,21 @@ void GlobalRoots(vtkMultiProcessController* controller,
     k = 1; // the fallback: the nearest vertex
   }
   // the k nearest vertices of all pieces for the others: each piece's candidates, padded
-  std::vector<double> mine(2 * P * k, -1.0);
+  // (distance, position, global id) per candidate
+  std::vector<double> mine(5 * P * k, -1.0);
   for (std::size_t p = 0; p < P; ++p)
   {
     for (std::size_t i = 0; !local[p] && i < roots[p].size() && i < static_cast<std::size_t>(k); ++i)
     {
-      mine[2 * (p * k + i)] = Distance(&particles[3 * p], &positions[3 * roots[p][i].Node]);
-      mine[2 * (p * k + i) + 1] = static_cast<double>(vertices.GlobalIds[roots[p][i].Node]);
+      double* c = &mine[5 * (p * k + i)];
+      const double* y = &positions[3 * roots[p][i].Node];
+      c[0] = Distance(&particles[3 * p], y);
+      std::copy(y, y + 3, c + 1);
+      c[4] = static_cast<double>(nodeGlobalIds[roots[p][i].Node]);
     }
   }
   const std::vector<double> all = AllGatherV(controller, mine);
-  const std::size_t stride = 2 * P * k;
+  const std::size_t stride = 5 * P * k;
   for (std::size_t p = 0; p < P; ++p)
   {
     if (local[p])
@@ -209,16 +242,16 @@ void GlobalRoots(vtkMultiProcessController* controller,
     {
       for (int i = 0; i < k; ++i)
       {
-        const double* c = &all[offset + 2 * (p * k + i)];
-        candidates.push_back({ c[1] < 0 ? std::numeric_limits<double>::infinity() : c[0],
-          static_cast<std::int64_t>(c[1]) });
+        const double* c = &all[offset + 5 * (p * k + i)];
+        candidates.push_back({ c[4] < 0 ? std::numeric_limits<double>::infinity() : c[0],
+          { c[1], c[2], c[3] }, static_cast<std::int64_t>(c[4]) });
       }
     }
     roots[p].clear();
     for (const RootCandidate& c : NearestOfAll(candidates, k))
     {
-      const auto here = vertices.Local.find(c.GlobalId);
-      if (here != vertices.Local.end())
+      const auto here = localNodes.find(c.GlobalId);
+      if (here != localNodes.end())
       {
         roots[p].push_back({ here->second, hybrid ? c.Distance : 0.0 });
       }
@@ -226,8 +259,95 @@ void GlobalRoots(vtkMultiProcessController* controller,
   }
 }
 
+namespace
+{
+/// The records a piece sends of its border volumes: [n, n global ids of the contact's
+/// points, particle, weight, centroid xyz, arc value] per (contact, list entry); and what
+/// it makes of the others' (a list entry of each local volume touching the contact).
+class VolumeTrade
+{
+public:
+  VolumeTrade(const PieceVertices& vertices, const PieceVolumes& volumes, const FloodCosts& costs)
+    : Volumes(volumes)
+    , Costs(costs)
+  {
+    std::vector<char> shared(vertices.GlobalIds.size(), 0);
+    for (std::int64_t v : vertices.Shared)
+    {
+      shared[v] = 1;
+    }
+    for (VolumeContact& contact : BoundaryContacts(*volumes.Cells, volumes.ArcDimension, shared))
+    {
+      std::vector<std::int64_t> key;
+      for (std::int64_t point : contact.Points)
+      {
+        key.push_back(vertices.GlobalIds[point]);
+      }
+      std::sort(key.begin(), key.end());
+      this->Touching[key].push_back(contact.Volume);
+      this->Contacts.emplace_back(contact.Volume, std::move(key));
+    }
+  }
+
+  std::vector<double> Records(const std::int64_t* ids, const double* weights, int K) const
+  {
+    std::vector<double> records;
+    for (const auto& contact : this->Contacts)
+    {
+      const std::int64_t v = contact.first;
+      const double* c = &(*this->Volumes.Centroids)[3 * v];
+      const double value = this->Volumes.ArcValues ? (*this->Volumes.ArcValues)[v] : 0.0;
+      for (int i = 0; i < K && ids[v * K + i] >= 0; ++i)
+      {
+        records.push_back(static_cast<double>(contact.second.size()));
+        records.insert(records.end(), contact.second.begin(), contact.second.end());
+        records.insert(records.end(), { static_cast<double>(ids[v * K + i]), weights[v * K + i], c[0],
+                                        c[1], c[2], value });
+      }
+    }
+    return records;
+  }
+
+  std::vector<SharedEntry> Entries(const std::vector<double>& records) const
+  {
+    std::vector<SharedEntry> entries;
+    std::vector<std::int64_t> key;
+    for (std::size_t r = 0; r < records.size();)
+    {
+      const auto n = static_cast<std::size_t>(records[r]);
+      key.assign(records.begin() + r + 1, records.begin() + r + 1 + n);
+      const double* rest = &records[r + 1 + n];
+      r += 1 + n + 6;
+      const auto touching = this->Touching.find(key);
+      if (touching == this->Touching.end())
+      {
+        continue;
+      }
+      for (std::int64_t u : touching->second)
+      {
+        // the arc from the other piece's volume into u, as the graph of one piece weighs it
+        const double* c = &(*this->Volumes.Centroids)[3 * u];
+        const double arc = this->Volumes.ArcValues ? 0.5 * (rest[5] + (*this->Volumes.ArcValues)[u])
+          : this->Volumes.ArcLengths                ? Distance(rest + 2, c)
+                                                    : 1.0;
+        const double node = this->Costs.Nodes.empty() ? 0.0 : this->Costs.Nodes[u];
+        entries.push_back({ u, static_cast<std::int64_t>(rest[0]), rest[1] + (arc + node) });
+      }
+    }
+    return entries;
+  }
+
+private:
+  const PieceVolumes& Volumes;
+  const FloodCosts& Costs;
+  std::vector<std::pair<std::int64_t, std::vector<std::int64_t>>> Contacts; ///< (volume, key)
+  std::map<std::vector<std::int64_t>, std::vector<std::int64_t>> Touching;  ///< key -> volumes
+};
+} // namespace
+
 int FloodAcrossPieces(vtkMultiProcessController* controller,
   const PieceVertices& vertices,
+  const PieceVolumes* volumes,
   const Graph& graph,
   const FloodCosts& costs,
   const FloodParameters& parameters,
@@ -236,26 +356,34 @@ int FloodAcrossPieces(vtkMultiProcessController* controller,
   double* weights)
 {
   const int K = parameters.MaximumNumberOfParticles;
+  std::unique_ptr<VolumeTrade> trade(volumes ? new VolumeTrade(vertices, *volumes, costs) : nullptr);
   for (int floods = 1;; ++floods)
   {
     TopologicalFlood(graph, costs, roots, parameters, ids, weights);
-    std::vector<double> mine; // (global id, particle, weight) of the shared vertices' lists
-    for (std::int64_t v : vertices.Shared)
-    {
-      for (int i = 0; i < K && ids[v * K + i] >= 0; ++i)
-      {
-        mine.insert(mine.end(), { static_cast<double>(vertices.GlobalIds[v]),
-                                  static_cast<double>(ids[v * K + i]), weights[v * K + i] });
-      }
-    }
-    const std::vector<double> all = AllGatherV(controller, mine);
     std::vector<SharedEntry> received;
-    for (std::size_t e = 0; e < all.size(); e += 3)
+    if (trade)
     {
-      const auto here = vertices.Local.find(static_cast<std::int64_t>(all[e]));
-      if (here != vertices.Local.end())
+      received = trade->Entries(AllGatherV(controller, trade->Records(ids, weights, K)));
+    }
+    else
+    {
+      std::vector<double> mine; // (global id, particle, weight) of the shared vertices' lists
+      for (std::int64_t v : vertices.Shared)
       {
-        received.push_back({ here->second, static_cast<std::int64_t>(all[e + 1]), all[e + 2] });
+        for (int i = 0; i < K && ids[v * K + i] >= 0; ++i)
+        {
+          mine.insert(mine.end(), { static_cast<double>(vertices.GlobalIds[v]),
+                                    static_cast<double>(ids[v * K + i]), weights[v * K + i] });
+        }
+      }
+      const std::vector<double> all = AllGatherV(controller, mine);
+      for (std::size_t e = 0; e < all.size(); e += 3)
+      {
+        const auto here = vertices.Local.find(static_cast<std::int64_t>(all[e]));
+        if (here != vertices.Local.end())
+        {
+          received.push_back({ here->second, static_cast<std::int64_t>(all[e + 1]), all[e + 2] });
+        }
       }
     }
     const vtkIdType improved = static_cast<vtkIdType>(AddNeighbourRoots(received, ids, weights, K, roots));

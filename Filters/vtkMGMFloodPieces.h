@@ -44,10 +44,17 @@ struct PieceVertices
   std::vector<std::int64_t> GlobalIds;                   ///< per local vertex
   std::unordered_map<std::int64_t, std::int64_t> Local; ///< global id -> local vertex
   std::vector<std::int64_t> Shared;                      ///< local vertices other pieces hold too
+  std::vector<std::int64_t> VolumeGlobalIds;             ///< per volume (cell data GlobalIds), if any
+  std::unordered_map<std::int64_t, std::int64_t> LocalVolume; ///< global cell id -> local volume
 };
 
 /// Local: the piece's global point ids (point data GlobalIds); empty, or the message.
 std::string ReadGlobalIds(vtkUnstructuredGrid* mesh, PieceVertices& vertices);
+
+/// Local: the global cell ids of the piece's volumes (`cellIds`: the cell of each volume),
+/// when the mesh has them (cell data GlobalIds); empty, or the message.
+std::string ReadVolumeGlobalIds(
+  vtkUnstructuredGrid* mesh, const std::vector<std::int64_t>& cellIds, PieceVertices& vertices);
 
 /// Collective: which of the piece's vertices other pieces hold too.
 void FindSharedVertices(vtkMultiProcessController* controller, PieceVertices& vertices);
@@ -59,10 +66,12 @@ void FindSharedVertices(vtkMultiProcessController* controller, PieceVertices& ve
  * holding it has the first centroid in x, y, z order (`enclosingKeys`: per particle, the
  * centroid of the local volume holding it, +infinity where none), as on one process; a
  * particle in no piece's volume gets the nearest vertex of all (`outside` lists the local
- * ones on input, the ones of no piece on output). `positions`: the local vertices.
+ * ones on input, the ones of no piece on output). `positions`: the local nodes (vertices
+ * or volumes), `nodeGlobalIds` their global ids, `localNodes` the inverse.
  */
 void GlobalRoots(vtkMultiProcessController* controller,
-  const PieceVertices& vertices,
+  const std::vector<std::int64_t>& nodeGlobalIds,
+  const std::unordered_map<std::int64_t, std::int64_t>& localNodes,
   const std::vector<double>& positions,
   const std::vector<double>& particles,
   bool enclosing,
@@ -72,13 +81,25 @@ void GlobalRoots(vtkMultiProcessController* controller,
   std::vector<std::vector<FloodRoot>>& roots,
   std::vector<std::int64_t>& outside);
 
+/// For volume nodes: what the trade needs of the piece's volumes (null: vertex nodes).
+struct PieceVolumes
+{
+  const VolumeCells* Cells = nullptr;
+  int ArcDimension = 2;                           ///< volumes adjacent through (0, 1, 2)
+  const std::vector<double>* Centroids = nullptr; ///< the volumes' positions
+  bool ArcLengths = false; ///< hybrid, arcs are the centroids' distances (else 1, or means)
+  const std::vector<double>* ArcValues = nullptr; ///< per volume: arcs are their means
+};
+
 /**
- * Collective: floods the piece's graph from `roots`, trades the shared vertices' lists and
- * floods again with what improves them as extra roots (added to `roots`), until no list
- * changes anywhere. Returns the number of floods.
+ * Collective: floods the piece's graph from `roots`, trades the lists of the nodes other
+ * pieces touch (shared vertices; for `volumes`, the volumes on the piece's border, by the
+ * sub-cells they touch) and floods again with what improves a list as extra roots (added
+ * to `roots`), until no list changes anywhere. Returns the number of floods.
  */
 int FloodAcrossPieces(vtkMultiProcessController* controller,
   const PieceVertices& vertices,
+  const PieceVolumes* volumes,
   const Graph& graph,
   const FloodCosts& costs,
   const FloodParameters& parameters,

@@ -136,6 +136,12 @@ foreach (ranks IN ITEMS 2 3)
       "${CMAKE_CURRENT_SOURCE_DIR}/MPI/test_empty_pieces.py")
   set_tests_properties(mpi.empty_pieces_${ranks} PROPERTIES LABELS mpi TIMEOUT 120 ENVIRONMENT "${MGM_TEST_ENVIRONMENT}"
     PASS_REGULAR_EXPRESSION "MPI, ${ranks} ranks: every stage on empty pieces, gathered = one process")
+  # the elephant and the beam distributed over the ranks: the floods and MGM Mapping = one process
+  add_test(NAME mpi.flood_pieces_${ranks}
+    COMMAND "${MGM_MPIRUN}" --allow-run-as-root --oversubscribe -np ${ranks} "${MGM_PVBATCH}" --mpi
+      "${CMAKE_CURRENT_SOURCE_DIR}/MPI/test_flood_pieces.py")
+  set_tests_properties(mpi.flood_pieces_${ranks} PROPERTIES LABELS mpi TIMEOUT 300 ENVIRONMENT "${MGM_TEST_ENVIRONMENT}"
+    PASS_REGULAR_EXPRESSION "MPI, ${ranks} ranks: the floods over the pieces = one process")
 endforeach ()
 
 # Installed to a fresh prefix: import mgm and LoadPlugin from there.

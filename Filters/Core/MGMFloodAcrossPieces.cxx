@@ -72,7 +72,15 @@ std::vector<RootCandidate> NearestOfAll(const std::vector<RootCandidate>& candid
     }
   }
   std::sort(sorted.begin(), sorted.end(), [](const RootCandidate& a, const RootCandidate& b) {
-    return a.Distance < b.Distance || (a.Distance == b.Distance && a.GlobalId < b.GlobalId);
+    if (a.Distance != b.Distance)
+    {
+      return a.Distance < b.Distance;
+    }
+    if (!std::equal(a.Position, a.Position + 3, b.Position))
+    {
+      return std::lexicographical_compare(a.Position, a.Position + 3, b.Position, b.Position + 3);
+    }
+    return a.GlobalId < b.GlobalId;
   });
   sorted.erase(std::unique(sorted.begin(), sorted.end(),
                  [](const RootCandidate& a, const RootCandidate& b) { return a.GlobalId == b.GlobalId; }),
@@ -82,5 +90,49 @@ std::vector<RootCandidate> NearestOfAll(const std::vector<RootCandidate>& candid
     sorted.resize(static_cast<std::size_t>(k));
   }
   return sorted;
+}
+std::vector<VolumeContact> BoundaryContacts(
+  const VolumeCells& cells, int arcDimension, const std::vector<char>& shared)
+{
+  std::vector<VolumeContact> contacts;
+  std::vector<std::vector<std::int64_t>> own; // the sub-cells of one volume
+  for (std::size_t c = 0; c < cells.NumberOfCells(); ++c)
+  {
+    own.clear();
+    for (std::int64_t f = cells.CellFaceOffsets[c]; f < cells.CellFaceOffsets[c + 1]; ++f)
+    {
+      const std::int64_t* face = cells.FacePoints.data() + cells.FaceOffsets[f];
+      const std::int64_t n = cells.FaceOffsets[f + 1] - cells.FaceOffsets[f];
+      if (arcDimension == 2)
+      {
+        own.emplace_back(face, face + n);
+      }
+      for (std::int64_t i = 0; arcDimension < 2 && i < n; ++i)
+      {
+        if (arcDimension == 0)
+        {
+          own.push_back({ face[i] });
+        }
+        else
+        {
+          own.push_back({ face[i], face[(i + 1) % n] });
+        }
+      }
+    }
+    for (auto& points : own)
+    {
+      std::sort(points.begin(), points.end());
+    }
+    std::sort(own.begin(), own.end());
+    own.erase(std::unique(own.begin(), own.end()), own.end());
+    for (auto& points : own)
+    {
+      if (std::all_of(points.begin(), points.end(), [&](std::int64_t p) { return shared[p] != 0; }))
+      {
+        contacts.push_back({ static_cast<std::int64_t>(c), std::move(points) });
+      }
+    }
+  }
+  return contacts;
 }
 } // namespace mgm

@@ -51,6 +51,25 @@ def one_process_flood(mesh_file, motion_file, settings):
     return flood.GetOutput()
 
 
+def one_process_mapping(mesh_file, motion_file, t):
+    """{rounded rest position: moved position} of MGM Mapping (PKA05, no tear) on one process."""
+    import mgm
+    from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
+    mesh = vtkXMLUnstructuredGridReader()
+    mesh.SetFileName(mesh_file)
+    mesh.Update()
+    particles = mgm.vtkMGMParticleReader()
+    particles.SetFileName(motion_file)
+    mapping = mgm.vtkMGMMapping()
+    mapping.SetInputConnection(mesh.GetOutputPort())
+    mapping.SetSourceConnection(particles.GetOutputPort())
+    mapping.SetPreset("PKA05")
+    mapping.SetTear(0)
+    check(mapping.UpdateTimeStep(t), "the one-process MGM Mapping failed")
+    rest, moved = mesh.GetOutput(), mapping.GetOutput()
+    return {tuple(round(c, 9) for c in rest.GetPoint(i)): moved.GetPoint(i) for i in range(rest.GetNumberOfPoints())}
+
+
 def by_position(data, array_names, cells=False):
     """{rounded position (of a point, or a cell's first point): [tuples of the arrays]}"""
     table = {}
@@ -99,17 +118,29 @@ def main():
                                    one_process_flood(mesh_file, motion_file, settings), settings.get("NodeDimension") == 3)
             print("%s, %s: %d ranks = one process (weights within %.1e)" % (name, label, ranks, worst))
 
-    # MGM Mapping, topological, no tear: every vertex where one process puts it
+    # MGM Mapping (PKA05: topological flood, shape matching), no tear: every vertex where one
+    # process puts it (the pieces' points found by their global ids' rest positions)
     mesh_file, motion_file = MESHES["elephant"]
     particles = MGMParticleReader(FileName=motion_file)  # noqa: F821
     numbered = GenerateGlobalIds(Input=RedistributeDataSet(Input=XMLUnstructuredGridReader(FileName=[mesh_file])))
     mapping = MGMMapping(Input=numbered, Particles=particles, Preset="PKA05", Tear=0)  # noqa: F821
-    reference = MGMMapping(Input=XMLUnstructuredGridReader(FileName=[mesh_file]), Particles=particles,  # noqa: F821
-                           Preset="PKA05", Tear=0)
     t = particles.TimestepValues[len(particles.TimestepValues) // 2]
     UpdatePipeline(time=t, proxy=mapping)
+    rest = gather(numbered)
+    rest_of = {}
+    gids = rest.GetPointData().GetArray("GlobalPointIds")
+    for i in range(rest.GetNumberOfPoints()):
+        rest_of[int(gids.GetValue(i))] = tuple(round(c, 9) for c in rest.GetPoint(i))
     moved = gather(mapping)
-    check(moved.GetNumberOfPoints() > 0, "MGM Mapping over the pieces gave nothing")
+    expected = one_process_mapping(mesh_file, motion_file, t)
+    check(moved.GetNumberOfPoints() == rest.GetNumberOfPoints(), "MGM Mapping over the pieces lost points")
+    moved_gids = moved.GetPointData().GetArray("GlobalPointIds")
+    worst = 0.0
+    for i in range(moved.GetNumberOfPoints()):
+        want = expected[rest_of[int(moved_gids.GetValue(i))]]
+        worst = max([worst] + [abs(a - b) for a, b in zip(moved.GetPoint(i), want)])
+    check(worst <= 1e-12, "MGM Mapping over the pieces: a vertex %g from one process's" % worst)
+    print("elephant, MGM Mapping PKA05 at t = %g: %d ranks = one process (within %.1e)" % (t, ranks, worst))
 
     # a split mesh without global point ids: an error that says what to add, no rank waiting
     console = vtkOutputWindow.GetInstance()
