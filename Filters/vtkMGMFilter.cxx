@@ -5,6 +5,8 @@
 
 #include "MGMError.h"
 #include "MGMFilter.h"
+#include "vtkMGMEnclosingVolume.h"
+#include "vtkMGMPieces.h"
 #include "vtkMGMPipelineHelpers.h"
 
 #include "vtkCellData.h"
@@ -18,7 +20,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPointSet.h"
-#include "vtkStaticCellLocator.h"
+#include "vtkMultiProcessController.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkUnstructuredGrid.h"
 
@@ -54,49 +56,6 @@ void NodePosition(vtkUnstructuredGrid* mesh, bool vertexNodes, vtkIdType node, d
   }
 }
 
-/// INSIDE_VOLUME: for every node, the rest particles inside a volume around it (compressed rows).
-void ParticlesInsideVolumes(vtkUnstructuredGrid* mesh,
-  bool vertexNodes,
-  const mgm::vtk::Particles& rest,
-  std::vector<std::int64_t>& offsets,
-  std::vector<std::int64_t>& allowed)
-{
-  vtkNew<vtkStaticCellLocator> locator;
-  locator->SetDataSet(mesh);
-  locator->BuildLocator();
-  const vtkIdType nodes = vertexNodes ? mesh->GetNumberOfPoints() : mesh->GetNumberOfCells();
-  std::vector<std::vector<std::int64_t>> lists(nodes);
-  for (std::size_t p = 0; p < rest.Size(); ++p)
-  {
-    double x[3] = { rest.Points[3 * p], rest.Points[3 * p + 1], rest.Points[3 * p + 2] };
-    const vtkIdType cell = locator->FindCell(x);
-    if (cell < 0 || vtkCellTypes::GetDimension(mesh->GetCellType(cell)) != 3)
-    {
-      continue;
-    }
-    if (!vertexNodes)
-    {
-      lists[cell].push_back(static_cast<std::int64_t>(p));
-      continue;
-    }
-    vtkIdType npts;
-    const vtkIdType* pts;
-    mesh->GetCellPoints(cell, npts, pts);
-    for (vtkIdType i = 0; i < npts; ++i)
-    {
-      lists[pts[i]].push_back(static_cast<std::int64_t>(p));
-    }
-  }
-  offsets.assign(1, 0);
-  allowed.clear();
-  for (auto& list : lists)
-  {
-    std::sort(list.begin(), list.end());
-    list.erase(std::unique(list.begin(), list.end()), list.end());
-    allowed.insert(allowed.end(), list.begin(), list.end());
-    offsets.push_back(static_cast<std::int64_t>(allowed.size()));
-  }
-}
 } // namespace
 
 vtkMGMFilter::vtkMGMFilter()
@@ -221,12 +180,141 @@ void vtkMGMFilter::FillUnreached(vtkUnstructuredGrid* input,
   }
 }
 
+bool vtkMGMFilter::ParticlesInsideVolumes(vtkMultiProcessController* pieces,
+  vtkUnstructuredGrid* input,
+  bool vertexNodes,
+  const mgm::vtk::Particles& rest,
+  std::vector<std::int64_t>& offsets,
+  std::vector<std::int64_t>& allowed)
+{
+  // each particle's volume (of several holding it, the one EnclosingVolume chooses; over
+  // pieces, the piece whose volume wins keeps it), then its vertices' or its own list
+  mgm::vtk::EnclosingVolume enclosing(input);
+  std::vector<vtkIdType> cells(rest.Size());
+  std::vector<double> keys(3 * rest.Size());
+  for (std::size_t p = 0; p < rest.Size(); ++p)
+  {
+    cells[p] = enclosing.Find(&rest.Points[3 * p], &keys[3 * p]);
+  }
+  mgm::vtk::PieceVertices vertices;
+  if (pieces)
+  {
+    const std::string problem = mgm::vtk::AgreeOnProblem(
+      pieces, vertexNodes ? mgm::vtk::ReadGlobalIds(input, vertices) : std::string());
+    if (!problem.empty())
+    {
+      vtkErrorMacro("MGM Filter: Inside Volume over pieces: " << problem);
+      return false;
+    }
+    mgm::vtk::FindSharedVertices(pieces, vertices);
+    const std::vector<int> owners = mgm::vtk::FirstVolumeOwners(pieces, keys);
+    for (std::size_t p = 0; p < rest.Size(); ++p)
+    {
+      cells[p] = owners[p] == 1 ? cells[p] : -1;
+    }
+  }
+  const vtkIdType nodes = vertexNodes ? input->GetNumberOfPoints() : input->GetNumberOfCells();
+  std::vector<std::vector<std::int64_t>> lists(nodes);
+  for (std::size_t p = 0; p < rest.Size(); ++p)
+  {
+    if (cells[p] < 0)
+    {
+      continue;
+    }
+    if (!vertexNodes)
+    {
+      lists[cells[p]].push_back(static_cast<std::int64_t>(p));
+      continue;
+    }
+    vtkIdType npts;
+    const vtkIdType* pts;
+    input->GetCellPoints(cells[p], npts, pts);
+    for (vtkIdType i = 0; i < npts; ++i)
+    {
+      lists[pts[i]].push_back(static_cast<std::int64_t>(p));
+    }
+  }
+  for (auto& list : lists)
+  {
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+  }
+  if (pieces)
+  {
+    mgm::vtk::UniteSharedLists(pieces, vertices, lists);
+  }
+  offsets.assign(1, 0);
+  allowed.clear();
+  for (const auto& list : lists)
+  {
+    allowed.insert(allowed.end(), list.begin(), list.end());
+    offsets.push_back(static_cast<std::int64_t>(allowed.size()));
+  }
+  const long long kept = pieces ? mgm::vtk::SumOverPieces(pieces, allowed.size())
+                                : static_cast<long long>(allowed.size());
+  if (kept == 0)
+  {
+    vtkErrorMacro("MGM Filter: Inside Volume keeps the particles inside the volumes around "
+                  "each node, but none of the "
+                  << rest.Size()
+                  << " particles lies inside a volume of the mesh at rest; move the "
+                     "particles into the mesh or choose another mode (Count, Nearest).");
+    return false;
+  }
+  return true;
+}
+
+int vtkMGMFilter::Fail(vtkMultiProcessController* pieces, const std::string& problem)
+{
+  // over pieces, every process learns that one failed (none is left waiting for it)
+  const std::string told = pieces ? mgm::vtk::AgreeOnProblem(pieces, problem) : problem;
+  vtkErrorMacro("MGM Filter: " << told);
+  return 0;
+}
+
+int vtkMGMFilter::JoinPieces(vtkMultiProcessController* pieces, vtkUnstructuredGrid* input)
+{
+  // the collective steps of Execute, in its order, with nothing of this empty piece
+  std::string failure = mgm::vtk::AgreeOnProblem(pieces, "");
+  if (failure.empty() && this->Mode == INSIDE_VOLUME)
+  {
+    std::vector<std::int64_t> offsets, allowed;
+    if (!this->ParticlesInsideVolumes(pieces, input, true, mgm::vtk::Particles(), offsets, allowed))
+    {
+      return 0;
+    }
+  }
+  if (failure.empty())
+  {
+    failure = mgm::vtk::AgreeOnProblem(pieces, "");
+  }
+  if (failure.empty())
+  {
+    mgm::vtk::LabelClustersOfAllPieces(pieces, nullptr, 0, 1, nullptr);
+  }
+  if (!failure.empty())
+  {
+    vtkErrorMacro("MGM Filter: " << failure);
+    return 0;
+  }
+  return 1;
+}
+
 int vtkMGMFilter::Execute(vtkInformation* request,
   vtkInformationVector** inputVector,
   vtkInformationVector* outputVector)
 {
   vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0], 0);
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
+  // a piece of a split mesh: the modes that look beyond a node and the cluster ids are
+  // the whole mesh's (collective steps, which an empty piece joins with nothing)
+  vtkMultiProcessController* pieces =
+    mgm::vtk::PiecesController(outputVector->GetInformationObject(0));
+  if (input->GetNumberOfCells() == 0 && mgm::vtk::RequestsPieces(outputVector->GetInformationObject(0)))
+  {
+    output->Initialize();
+    return pieces ? this->JoinPieces(pieces, input) : 1; // alone, an empty piece is done
+  }
   const bool vertexNodes = input->GetPointData()->GetArray(mgm::vtk::FloodIdsName) != nullptr;
   vtkDataSetAttributes* attributes = vertexNodes
                                        ? static_cast<vtkDataSetAttributes*>(input->GetPointData())
@@ -237,27 +325,27 @@ int vtkMGMFilter::Execute(vtkInformation* request,
   mgm::vtk::Particles rest;
   if (!floodIds || !floodWeights || !mgm::vtk::ReadRestParticles(input->GetFieldData(), rest))
   {
-    vtkErrorMacro("MGM Filter: the input has no "
-                  << mgm::vtk::FloodIdsName << " / " << mgm::vtk::FloodWeightsName
-                  << " arrays and rest particles: connect the output of MGM Flood to port 0.");
-    return 0;
+    return this->Fail(pieces,
+      std::string("the input has no ") + mgm::vtk::FloodIdsName + " / " +
+        mgm::vtk::FloodWeightsName +
+        " arrays and rest particles: connect the output of MGM Flood to port 0.");
   }
   const int width = floodIds->GetNumberOfComponents();
   const bool counted = this->Mode == COUNT || this->Mode == AT_LEAST;
   if (counted && static_cast<std::size_t>(this->Count) > rest.Size())
   {
-    vtkErrorMacro("MGM Filter: Count is " << this->Count << " but there are only " << rest.Size()
-                                          << " particles; lower Count to at most " << rest.Size()
-                                          << ".");
-    return 0;
+    return this->Fail(pieces,
+      "Count is " + std::to_string(this->Count) + " but there are only " +
+        std::to_string(rest.Size()) + " particles; lower Count to at most " +
+        std::to_string(rest.Size()) + ".");
   }
   if (counted && this->Count > width)
   {
-    vtkErrorMacro("MGM Filter: Count is "
-                  << this->Count << " but the flood kept only " << width
-                  << " particles per node; raise the flood's MaximumNumberOfParticles to at least "
-                  << this->Count << ".");
-    return 0;
+    return this->Fail(pieces,
+      "Count is " + std::to_string(this->Count) + " but the flood kept only " +
+        std::to_string(width) +
+        " particles per node; raise the flood's MaximumNumberOfParticles to at least " +
+        std::to_string(this->Count) + ".");
   }
 
   // Coefficients by rest-particle index, from the particles' influence array when given.
@@ -273,7 +361,11 @@ int vtkMGMFilter::Execute(vtkInformation* request,
     mgm::vtk::AssociationIndices(floodIds, floodWeights, numberOfNodes, rest, candidates);
   if (!problem.empty())
   {
-    vtkErrorMacro("MGM Filter: " << problem);
+    return this->Fail(pieces, problem);
+  }
+  if (pieces && !mgm::vtk::AgreeOnProblem(pieces, "").empty())
+  {
+    vtkErrorMacro("MGM Filter: the piece of another process failed (its message says why).");
     return 0;
   }
   mgm::FilterInput selection;
@@ -299,14 +391,8 @@ int vtkMGMFilter::Execute(vtkInformation* request,
   std::vector<std::int64_t> allowedOffsets, allowed;
   if (this->Mode == INSIDE_VOLUME)
   {
-    ParticlesInsideVolumes(input, vertexNodes, rest, allowedOffsets, allowed);
-    if (allowed.empty())
+    if (!this->ParticlesInsideVolumes(pieces, input, vertexNodes, rest, allowedOffsets, allowed))
     {
-      vtkErrorMacro("MGM Filter: Inside Volume keeps the particles inside the volumes around "
-                    "each node, but none of the "
-                    << rest.Size()
-                    << " particles lies inside a volume of the mesh at rest; move the "
-                       "particles into the mesh or choose another mode (Count, Nearest).");
       return 0;
     }
     parameters.AllowedOffsets = allowedOffsets.data();
@@ -327,22 +413,36 @@ int vtkMGMFilter::Execute(vtkInformation* request,
   auto* idPointer = reinterpret_cast<std::int64_t*>(ids->GetPointer(0));
   double* weightPointer = weights->GetPointer(0);
   this->ReportProgress(0.2);
+  std::string failure;
   try
   {
     mgm::Select(selection, parameters, idPointer, weightPointer);
+    this->FillUnreached(input, vertexNodes, rest, coefficients, count, idPointer, weightPointer);
   }
   catch (const mgm::Error& e)
   {
-    vtkErrorMacro("MGM Filter: " << e.what());
+    failure = e.what();
+  }
+  if (pieces)
+  {
+    failure = mgm::vtk::AgreeOnProblem(pieces, failure);
+  }
+  if (!failure.empty())
+  {
+    vtkErrorMacro("MGM Filter: " << failure);
     return 0;
   }
 
-  this->FillUnreached(input, vertexNodes, rest, coefficients, count, idPointer, weightPointer);
-
-  mgm::LabelClusters(idPointer,
-    static_cast<std::size_t>(numberOfNodes),
-    count,
-    reinterpret_cast<std::int64_t*>(clusters->GetPointer(0)));
+  auto* clusterIds = reinterpret_cast<std::int64_t*>(clusters->GetPointer(0));
+  if (pieces)
+  {
+    mgm::vtk::LabelClustersOfAllPieces(
+      pieces, idPointer, static_cast<std::size_t>(numberOfNodes), count, clusterIds);
+  }
+  else
+  {
+    mgm::LabelClusters(idPointer, static_cast<std::size_t>(numberOfNodes), count, clusterIds);
+  }
   if (rest.HasIdArray)
   {
     for (vtkIdType i = 0; i < numberOfNodes * count; ++i)

@@ -25,8 +25,9 @@
  *
  * Output: the input plus `MGM_ParticleIds` (ParticleId values ascending by scaled
  * weight, -1 padded), `MGM_Weights` (scaled weights, -1 padded) and `MGM_Cluster` (nodes
- * with the same particle set share an id, numbered in order of first appearance), on the
- * flood's attributes (point data for vertex nodes, cell data for volume nodes).
+ * with the same particle set share an id; the sets numbered in ascending order of their
+ * particle indices, the same on every piece of a split mesh), on the flood's attributes
+ * (point data for vertex nodes, cell data for volume nodes).
  *
  * @sa vtkMGMFlood vtkMGMMotionMap
  */
@@ -37,8 +38,10 @@
 #include "vtkMGMStage.h"
 
 #include <cstdint> // for std::int64_t
+#include <string>  // for std::string
 #include <vector>  // for std::vector
 
+class vtkMultiProcessController;
 class vtkUnstructuredGrid;
 namespace mgm
 {
@@ -134,7 +137,22 @@ protected:
   int Unreached = STATIC;
   char* InfluenceArrayName = nullptr;
 
+  /// Over pieces the filter's steps are collective: an empty piece joins them too.
+  bool ExecutesOnEmptyPieces() const override { return true; }
+
 private:
+  /// Report `problem` (over `pieces`: after every process learnt that one failed); 0.
+  int Fail(vtkMultiProcessController* pieces, const std::string& problem);
+  /// An empty piece of a split mesh: Execute's collective steps, with nothing of its own.
+  int JoinPieces(vtkMultiProcessController* pieces, vtkUnstructuredGrid* input);
+  /// INSIDE_VOLUME: for every node, the rest particles inside a volume around it
+  /// (compressed rows), of the whole mesh when `pieces`; false (reported) when none is.
+  bool ParticlesInsideVolumes(vtkMultiProcessController* pieces,
+    vtkUnstructuredGrid* input,
+    bool vertexNodes,
+    const mgm::vtk::Particles& rest,
+    std::vector<std::int64_t>& offsets,
+    std::vector<std::int64_t>& allowed);
   /// Nodes left without a particle: an error, static, or their nearest particle (Unreached).
   void FillUnreached(vtkUnstructuredGrid* input,
     bool vertexNodes,

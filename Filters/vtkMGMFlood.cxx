@@ -8,7 +8,8 @@
 #include "MGMGeometricFlood.h"
 #include "MGMTopologicalFlood.h"
 #include "MGMValidation.h"
-#include "vtkMGMFloodPieces.h"
+#include "vtkMGMEnclosingVolume.h"
+#include "vtkMGMPieces.h"
 #include "vtkMGMMeshTopology.h"
 #include "vtkMGMPipelineHelpers.h"
 
@@ -16,7 +17,6 @@
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
-#include "vtkGenericCell.h"
 #include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
@@ -27,7 +27,6 @@
 #include "vtkPointSet.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkStaticCellLocator.h"
 #include "vtkStaticPointLocator.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkTimerLog.h"
@@ -74,8 +73,7 @@ public:
     }
     if (mode == vtkMGMFlood::ENCLOSING_CELL && this->VolumeOfCell.empty())
     {
-      this->CellLocator->SetDataSet(this->Mesh);
-      this->CellLocator->BuildLocator();
+      this->Enclosing.reset(new mgm::vtk::EnclosingVolume(this->Mesh));
       this->VolumeOfCell.assign(this->Mesh->GetNumberOfCells(), -1);
       for (std::size_t v = 0; v < this->Topology.CellIds.size(); ++v)
       {
@@ -92,14 +90,12 @@ public:
       found->Reset();
       if (mode == vtkMGMFlood::ENCLOSING_CELL)
       {
-        const std::int64_t volume = this->EnclosingVolume(x);
+        double key[3];
+        const vtkIdType cell = this->Enclosing->Find(x, key);
+        const std::int64_t volume = cell >= 0 ? this->VolumeOfCell[cell] : -1;
         if (enclosingKeys)
         {
-          for (int c = 0; c < 3; ++c)
-          {
-            (*enclosingKeys)[3 * p + c] = volume < 0 ? std::numeric_limits<double>::infinity()
-                                                     : this->Topology.Centroids[3 * volume + c];
-          }
+          std::copy(key, key + 3, enclosingKeys->begin() + 3 * p);
         }
         if (volume < 0)
         {
@@ -168,52 +164,14 @@ private:
     }
   }
 
-  /// The volume that holds x (on its boundary within a tolerance); of several (x on a
-  /// shared face, edge or vertex), the one whose centroid comes first in x, y, z order, so
-  /// that the choice depends on the geometry only (not on cell order, nor on pieces).
-  std::int64_t EnclosingVolume(const double x[3])
-  {
-    const double* b = this->Mesh->GetBounds();
-    const double eps =
-      1e-9 * std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
-                       (b[5] - b[4]) * (b[5] - b[4]));
-    double box[6] = { x[0] - eps, x[0] + eps, x[1] - eps, x[1] + eps, x[2] - eps, x[2] + eps };
-    this->Candidates->Reset();
-    this->CellLocator->FindCellsWithinBounds(box, this->Candidates);
-    std::int64_t best = -1;
-    for (vtkIdType i = 0; i < this->Candidates->GetNumberOfIds(); ++i)
-    {
-      const vtkIdType cell = this->Candidates->GetId(i);
-      const std::int64_t volume = this->VolumeOfCell[cell];
-      double closest[3], pcoords[3], dist2, weights[VTK_CELL_SIZE];
-      int subId;
-      this->Mesh->GetCell(cell, this->Cell);
-      const int inside =
-        volume < 0 ? 0 : this->Cell->EvaluatePosition(x, closest, subId, pcoords, dist2, weights);
-      if (volume < 0 || inside < 0 || (inside == 0 && dist2 > eps * eps))
-      {
-        continue;
-      }
-      const double* c = &this->Topology.Centroids[3 * volume];
-      if (best < 0 ||
-        std::lexicographical_compare(c, c + 3, &this->Topology.Centroids[3 * best],
-          &this->Topology.Centroids[3 * best] + 3))
-      {
-        best = volume;
-      }
-    }
-    return best;
-  }
-
   vtkUnstructuredGrid* Mesh;
   const mgm::vtk::MeshTopology& Topology;
   const std::vector<double>& Nodes; ///< node positions
   int NodeDimension;
   vtkSmartPointer<vtkStaticPointLocator> NodeLocator;
-  vtkNew<vtkStaticCellLocator> CellLocator;
   std::vector<std::int64_t> VolumeOfCell; ///< empty until an enclosing cell is asked for
+  std::unique_ptr<mgm::vtk::EnclosingVolume> Enclosing;
   vtkNew<vtkIdList> Candidates;
-  vtkNew<vtkGenericCell> Cell;
 };
 
 /// A one-component node array: point data for vertex nodes, cell data (volumes) for volume nodes.
@@ -535,7 +493,7 @@ void vtkMGMFlood::FloodNodes(vtkUnstructuredGrid* mesh, Run& run, vtkMultiProces
   if (pieces)
   {
     const mgm::vtk::PieceVolumes volumes = run.VolumesOfPiece(this->ArcDimension, this->Metric == HYBRID);
-    mgm::vtk::FloodAcrossPieces(pieces, cache.Piece, run.VertexNodes ? nullptr : &volumes,
+    this->NumberOfFloods = mgm::vtk::FloodAcrossPieces(pieces, cache.Piece, run.VertexNodes ? nullptr : &volumes,
       *run.Graph, run.Costs, parameters, run.Roots,
       run.Ids.data(), run.Weights.data());
   }
@@ -746,7 +704,15 @@ int vtkMGMFlood::Execute(vtkInformation*,
   // geometric one is local; the warnings about the whole mesh come from the first process
   vtkMultiProcessController* split = mgm::vtk::PiecesController(outputVector->GetInformationObject(0));
   vtkMultiProcessController* pieces = this->Metric != GEOMETRIC ? split : nullptr;
+  if (!pieces && (!mesh || mesh->GetNumberOfCells() == 0) &&
+    mgm::vtk::RequestsPieces(outputVector->GetInformationObject(0)))
+  {
+    vtkUnstructuredGrid::GetData(outputVector, 0)->Initialize();
+    return 1; // an empty piece, and no other process to join: nothing to flood
+  }
   this->ReportProgress(0.0);
+  const long long received = mgm::vtk::BytesReceived();
+  this->NumberOfFloods = 1;
   Run run;
   std::string problem;
   try
@@ -796,6 +762,7 @@ int vtkMGMFlood::Execute(vtkInformation*,
   this->ReportUnreached(run, pieces, split != nullptr);
   this->Package(
     mesh, run, this->WeightField(run, pieces), vtkUnstructuredGrid::GetData(outputVector, 0));
+  this->BytesExchanged = static_cast<double>(mgm::vtk::BytesReceived() - received);
   return 1;
 }
 

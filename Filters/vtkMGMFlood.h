@@ -150,13 +150,19 @@ public:
   vtkGetMacro(GraphTime, double);
   vtkGetMacro(FloodTime, double);
 
+  /// Of the last execution on a piece of a mesh split over processes: the bytes this
+  /// process received from the others, and the floods it ran (1 + the rounds of the
+  /// pieces' trade). 0 and 1 on one process.
+  vtkGetMacro(BytesExchanged, double);
+  vtkGetMacro(NumberOfFloods, int);
+
 protected:
   vtkMGMFlood();
   ~vtkMGMFlood() override;
 
   int Execute(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   /// The topological and hybrid floods of a mesh split into pieces join every process's
-  /// piece, the empty ones too (vtkMGMFloodPieces.h).
+  /// piece, the empty ones too (vtkMGMPieces.h).
   bool ExecutesOnEmptyPieces() const override { return this->Metric != GEOMETRIC; }
 
   int Metric = GEOMETRIC;
@@ -171,6 +177,8 @@ protected:
   vtkIdType WeightParticleId = -1;
   double GraphTime = 0.0;
   double FloodTime = 0.0;
+  double BytesExchanged = 0.0;
+  int NumberOfFloods = 1;
 
 private:
   struct MeshCache;

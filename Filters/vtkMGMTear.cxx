@@ -7,6 +7,7 @@
 #include "vtkMGMKernel.h"
 #include "vtkMGMMeshTopology.h"
 #include "vtkMGMMotionMap.h"
+#include "vtkMGMPieces.h"
 #include "vtkMGMPipelineHelpers.h"
 #include "vtkMGMTearInput.h"
 #include "vtkMGMTearOutput.h"
@@ -177,6 +178,16 @@ int vtkMGMTear::Execute(vtkInformation* request,
     return 0;
   };
 
+  if (mgm::vtk::RequestsPieces(outputVector->GetInformationObject(0)) &&
+    input->GetPointData()->GetGlobalIds() && !this->WarnedOfPieces)
+  {
+    // a piece of a mesh split over processes (its points numbered across them)
+    vtkWarningMacro("MGM Tear: this is one piece of a mesh split over processes, and the "
+                    "tear cuts each piece alone: a cut across a piece's border is made on each "
+                    "side separately. Tear a mesh whose cells are all on one process (read it "
+                    "without RedistributeDataSet) for the one-process result.");
+    this->WarnedOfPieces = true;
+  }
   vtkIdTypeArray* association;
   vtkDoubleArray* associationWeights;
   AssociationArrays(input->GetPointData(), association, associationWeights);

@@ -122,6 +122,7 @@ protected:
   int MaximumTearsPerStep = 100;
 
 private:
+  bool WarnedOfPieces = false; ///< the warning that a split mesh tears piece by piece, once
   mgm::TearParameters Parameters() const;
   struct State;
   std::unique_ptr<State> Torn;

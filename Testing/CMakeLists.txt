@@ -143,6 +143,19 @@ foreach (ranks IN ITEMS 2 3)
   set_tests_properties(mpi.flood_pieces_${ranks} PROPERTIES LABELS mpi TIMEOUT 300 ENVIRONMENT "${MGM_TEST_ENVIRONMENT}"
     PASS_REGULAR_EXPRESSION "MPI, ${ranks} ranks: the floods over the pieces = one process")
 endforeach ()
+# a client connected to 2 ranks of pvserver on the loopback address (X for both: the server
+# reports its rendering capabilities when the client connects)
+add_test(NAME mpi.pvserver
+  COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/with_xvfb.sh" "${MGM_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/MPI/test_pvserver.py")
+set_tests_properties(mpi.pvserver PROPERTIES LABELS mpi TIMEOUT 180 ENVIRONMENT "${MGM_TEST_ENVIRONMENT}"
+  PASS_REGULAR_EXPRESSION "pvserver, 2 ranks: MGM Mapping from a connected client = one process")
+add_test(NAME example.split_mesh
+  COMMAND "${MGM_MPIRUN}" --allow-run-as-root --oversubscribe -np 2 "${MGM_PVBATCH}" --mpi
+    "${CMAKE_SOURCE_DIR}/Examples/ParaView/split_mesh.py" --mesh "${CMAKE_BINARY_DIR}/Data/elephant.vtu"
+    --out "${CMAKE_CURRENT_BINARY_DIR}/example-out")
+set_tests_properties(example.split_mesh PROPERTIES LABELS "example;mpi" TIMEOUT 120
+  ENVIRONMENT "${MGM_TEST_ENVIRONMENT};PV_PLUGIN_PATH=$<TARGET_FILE_DIR:MGMPlugin>"
+  PASS_REGULAR_EXPRESSION "split over 2 ranks: 11248 cells mapped")
 
 # Installed to a fresh prefix: import mgm and LoadPlugin from there.
 add_test(NAME install.prefix

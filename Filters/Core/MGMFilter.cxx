@@ -162,15 +162,31 @@ std::int64_t LabelClusters(const std::int64_t* ids,
   int width,
   std::int64_t* clusters)
 {
+  // the distinct sets, then their ids in ascending order of the sets (a numbering that does
+  // not depend on the nodes' order, so that the pieces of a split mesh can share it)
   std::map<std::vector<std::int64_t>, std::int64_t> labels;
   std::vector<std::int64_t> key;
-  for (std::size_t node = 0; node < numberOfNodes; ++node)
+  for (int pass = 0; pass < 2; ++pass)
   {
-    key.assign(ids + node * width, ids + (node + 1) * width);
-    key.erase(std::remove(key.begin(), key.end(), -1), key.end());
-    std::sort(key.begin(), key.end());
-    auto inserted = labels.emplace(key, static_cast<std::int64_t>(labels.size()));
-    clusters[node] = inserted.first->second;
+    for (std::size_t node = 0; node < numberOfNodes; ++node)
+    {
+      key.assign(ids + node * width, ids + (node + 1) * width);
+      key.erase(std::remove(key.begin(), key.end(), -1), key.end());
+      std::sort(key.begin(), key.end());
+      if (pass == 0)
+      {
+        labels.emplace(key, 0);
+      }
+      else
+      {
+        clusters[node] = labels.find(key)->second;
+      }
+    }
+    std::int64_t label = 0;
+    for (auto& entry : labels)
+    {
+      entry.second = pass == 0 ? label++ : entry.second;
+    }
   }
   return static_cast<std::int64_t>(labels.size());
 }

@@ -75,7 +75,8 @@ int PickNonPlanar(const double* restParticles,
 
 /**
  * Cluster id of each node: nodes whose kept particle sets are equal (as sets) share an id.
- * Ids are numbered in order of first appearance, so they are deterministic.
+ * Ids number the distinct sets in ascending (lexicographic) order of their sorted
+ * particle indices: deterministic, and independent of the nodes' order.
  * Returns the number of clusters.
  */
 std::int64_t LabelClusters(const std::int64_t* ids,

@@ -172,24 +172,29 @@ TEST(Filter, ClustersAreNodesWithTheSameParticleSet)
   const Candidates flood = RandomFlood(nodes, width, 5, rng); // few particles: many equal sets
   std::vector<std::int64_t> clusters(nodes);
   const std::int64_t count = mgm::LabelClusters(flood.Ids.data(), nodes, width, clusters.data());
-  // Reference: the set of each node, labelled by first appearance.
-  std::vector<std::set<std::int64_t>> seen;
+  // Reference: the set of each node, labelled by the sets' ascending order.
+  std::vector<std::set<std::int64_t>> sets(nodes);
   for (std::size_t i = 0; i < nodes; ++i)
   {
-    std::set<std::int64_t> s;
     for (int k = 0; k < width; ++k)
     {
       if (flood.Ids[i * width + k] >= 0)
       {
-        s.insert(flood.Ids[i * width + k]);
+        sets[i].insert(flood.Ids[i * width + k]);
       }
     }
-    auto found = std::find(seen.begin(), seen.end(), s);
-    const std::int64_t label = found - seen.begin();
-    if (found == seen.end())
-    {
-      seen.push_back(s);
-    }
+  }
+  std::vector<std::vector<std::int64_t>> seen;
+  for (const auto& s : sets)
+  {
+    seen.emplace_back(s.begin(), s.end());
+  }
+  std::sort(seen.begin(), seen.end());
+  seen.erase(std::unique(seen.begin(), seen.end()), seen.end());
+  for (std::size_t i = 0; i < nodes; ++i)
+  {
+    const std::vector<std::int64_t> s(sets[i].begin(), sets[i].end());
+    const std::int64_t label = std::lower_bound(seen.begin(), seen.end(), s) - seen.begin();
     ASSERT_EQ(clusters[i], label) << "node " << i;
   }
   EXPECT_EQ(count, static_cast<std::int64_t>(seen.size()));

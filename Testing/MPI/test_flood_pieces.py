@@ -1,10 +1,12 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Under MPI (mpirun -np N pvbatch --mpi, from CTest): the elephant (tetrahedra) and the beam
 (hexahedra) distributed over the ranks (RedistributeDataSet, then Generate Global Ids), and
-the topological and hybrid floods of every root mode over the pieces: each vertex's K best
+the topological and hybrid floods of every root mode over the pieces: each node's K best
 (particle, weight) pairs, gathered, equal those of one process on the whole mesh (the same
-flood through `import mgm`, in this process): the ids exactly, the weights to 1e-12. And MGM
-Mapping (topological flood, no tear) moves every vertex as one process does. A split mesh
+flood through `import mgm`, in this process): the ids exactly, the weights to 1e-12. Then
+chains of flood, filter (Inside Volume, Count, At Least) and motion map (weighted mean,
+global RBF, shape matching, mean): the association and the cluster ids equal, every vertex
+moved where one process moves it; and MGM Mapping (PKA05, no tear) likewise. A split mesh
 without global point ids gets an error that says what to add, on every rank, no rank left
 waiting.
 
@@ -28,8 +30,25 @@ FLOODS = [("topological, nearest vertex", dict(Metric="Topological")),
           ("topological, enclosing cell", dict(Metric="Topological", RootMode="Enclosing Cell")),
           ("hybrid, K = 3", dict(Metric="Hybrid", MaximumNumberOfParticles=3)),
           ("topological, volumes through faces", dict(Metric="Topological", NodeDimension=3, ArcDimension=2))]
-SETTERS = {"Metric": {"Topological": "SetMetricToTopological", "Hybrid": "SetMetricToHybrid"},
-           "RootMode": {"Nearest Vertices": "SetRootModeToNearestVertices", "Enclosing Cell": "SetRootModeToEnclosingCell"}}
+# (label, flood, filter, motion map settings): the chains through the stages over pieces
+CHAINS = [("inside volume, weighted mean", dict(Metric="Topological"), dict(Mode="Inside Volume"),
+           dict(Method="Weighted Mean")),
+          ("4 nearest, global RBF", dict(Metric="Topological"), dict(Mode="Count", Count=4), dict(Method="RBF")),
+          ("at least 4, shape matching clusters", dict(Metric="Hybrid"), dict(Mode="At Least", Count=4, Interval=[0, 0.05]),
+           dict(Method="Shape Matching")),
+          ("volumes inside volume", dict(Metric="Topological", NodeDimension=3, ArcDimension=2),
+           dict(Mode="Inside Volume", Unreached="Nearest Particle"), None)]  # the motion map moves vertices only
+
+
+def configure(algorithm, settings):
+    """The pvpython settings on a VTK stage: "Inside Volume" -> SetModeToInsideVolume()."""
+    for name, value in settings.items():
+        if isinstance(value, str):
+            getattr(algorithm, "Set%sTo%s" % (name, value.replace(" ", "")))()
+        elif isinstance(value, list):
+            getattr(algorithm, "Set" + name)(*value)
+        else:
+            getattr(algorithm, "Set" + name)(value)
 
 
 def one_process_flood(mesh_file, motion_file, settings):
@@ -42,13 +61,52 @@ def one_process_flood(mesh_file, motion_file, settings):
     flood = mgm.vtkMGMFlood()
     flood.SetInputConnection(mesh.GetOutputPort())
     flood.SetSourceConnection(particles.GetOutputPort())
-    for name, value in settings.items():
-        if name in SETTERS:
-            getattr(flood, SETTERS[name][value])()
-        else:
-            getattr(flood, "Set" + name)(value)
+    configure(flood, settings)
     flood.Update()
     return flood.GetOutput()
+
+
+def one_process_chain(mesh_file, motion_file, settings, t):
+    """(the filter's output, the motion map's output at t) of the chain on one process."""
+    import mgm
+    from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
+    mesh = vtkXMLUnstructuredGridReader()
+    mesh.SetFileName(mesh_file)
+    particles = mgm.vtkMGMParticleReader()
+    particles.SetFileName(motion_file)
+    stages = [mgm.vtkMGMFlood(), mgm.vtkMGMFilter(), mgm.vtkMGMMotionMap()][:3 if settings[2] else 2]
+    stages[0].SetInputConnection(mesh.GetOutputPort())
+    for previous, stage, own in zip([None] + stages, stages, settings):
+        if previous:
+            stage.SetInputConnection(previous.GetOutputPort())
+        stage.SetSourceConnection(particles.GetOutputPort())
+        configure(stage, own)
+    check(stages[-1].UpdateTimeStep(t), "the one-process chain failed")
+    return stages[1].GetOutput(), stages[-1].GetOutput() if settings[2] else None, mesh.GetOutput()
+
+
+def compare_chain(label, selection, moved, rest_of, expected, cells):
+    """The filter's arrays (by node position) and the moved points (by rest position)."""
+    names = ["MGM_ParticleIds", "MGM_Weights", "MGM_Cluster"]
+    chosen, expected_filter, expected_motion, expected_rest = by_position(selection, names, cells), *expected
+    want = by_position(expected_filter, names, cells)
+    check(set(chosen) == set(want), "%s: the gathered nodes are not the mesh's" % label)
+    for key, copies in chosen.items():
+        for copy in copies:
+            check(copy[0] == want[key][0][0] and copy[2] == want[key][0][2],
+                  "%s: node at %s keeps %s in cluster %s, one process %s in %s" % (
+                      label, key, copy[0], copy[2], want[key][0][0], want[key][0][2]))
+            check(max(abs(a - b) for a, b in zip(copy[1], want[key][0][1])) <= 1e-12, "%s: weights differ" % label)
+    if moved is None:
+        return 0.0
+    target = {tuple(round(c, 9) for c in expected_rest.GetPoint(i)): expected_motion.GetPoint(i)
+              for i in range(expected_rest.GetNumberOfPoints())}
+    gids = moved.GetPointData().GetArray("GlobalPointIds")
+    worst = 0.0
+    for i in range(moved.GetNumberOfPoints()):
+        worst = max([worst] + [abs(a - b) for a, b in zip(moved.GetPoint(i), target[rest_of[int(gids.GetValue(i))]])])
+    check(worst <= 1e-12, "%s: a vertex %g from one process's" % (label, worst))
+    return worst
 
 
 def one_process_mapping(mesh_file, motion_file, t):
@@ -118,19 +176,28 @@ def main():
                                    one_process_flood(mesh_file, motion_file, settings), settings.get("NodeDimension") == 3)
             print("%s, %s: %d ranks = one process (weights within %.1e)" % (name, label, ranks, worst))
 
-    # MGM Mapping (PKA05: topological flood, shape matching), no tear: every vertex where one
-    # process puts it (the pieces' points found by their global ids' rest positions)
+    # flood -> filter -> motion map over pieces: the association, the clusters and the motion
     mesh_file, motion_file = MESHES["elephant"]
     particles = MGMParticleReader(FileName=motion_file)  # noqa: F821
     numbered = GenerateGlobalIds(Input=RedistributeDataSet(Input=XMLUnstructuredGridReader(FileName=[mesh_file])))
-    mapping = MGMMapping(Input=numbered, Particles=particles, Preset="PKA05", Tear=0)  # noqa: F821
-    t = particles.TimestepValues[len(particles.TimestepValues) // 2]
-    UpdatePipeline(time=t, proxy=mapping)
     rest = gather(numbered)
-    rest_of = {}
     gids = rest.GetPointData().GetArray("GlobalPointIds")
-    for i in range(rest.GetNumberOfPoints()):
-        rest_of[int(gids.GetValue(i))] = tuple(round(c, 9) for c in rest.GetPoint(i))
+    rest_of = {int(gids.GetValue(i)): tuple(round(c, 9) for c in rest.GetPoint(i)) for i in range(rest.GetNumberOfPoints())}
+    t = particles.TimestepValues[len(particles.TimestepValues) // 2]
+    for label, flood_settings, filter_settings, motion_settings in CHAINS:
+        flood = MGMFlood(Input=numbered, Particles=particles, **flood_settings)  # noqa: F821
+        selection = MGMFilter(Input=flood, Particles=particles, **filter_settings)  # noqa: F821
+        motion = MGMMotionMap(Input=selection, Particles=particles, **motion_settings) if motion_settings else None  # noqa: F821
+        UpdatePipeline(time=t, proxy=motion or selection)
+        worst = compare_chain("elephant, " + label, gather(selection), gather(motion) if motion else None, rest_of,
+                              one_process_chain(mesh_file, motion_file, (flood_settings, filter_settings, motion_settings), t),
+                              flood_settings.get("NodeDimension") == 3)
+        print("elephant, %s at t = %g: %d ranks = one process (within %.1e)" % (label, t, ranks, worst))
+
+    # MGM Mapping (PKA05: topological flood, shape matching), no tear: every vertex where one
+    # process puts it (the pieces' points found by their global ids' rest positions)
+    mapping = MGMMapping(Input=numbered, Particles=particles, Preset="PKA05", Tear=0)  # noqa: F821
+    UpdatePipeline(time=t, proxy=mapping)
     moved = gather(mapping)
     expected = one_process_mapping(mesh_file, motion_file, t)
     check(moved.GetNumberOfPoints() == rest.GetNumberOfPoints(), "MGM Mapping over the pieces lost points")

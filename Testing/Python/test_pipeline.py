@@ -33,11 +33,10 @@ def test_direct_mapping_matches_numpy(beam, tmp_path):
     numpy.testing.assert_array_equal(point_array(out, "MGM_FloodIds"), id_of[order])
     numpy.testing.assert_allclose(point_array(out, "MGM_FloodWeights"), distances, atol=1e-12)
     numpy.testing.assert_array_equal(point_array(out, "MGM_ParticleIds"), id_of[order[:, 0]])
-    # clusters: vertices with the same nearest particle, numbered by first appearance
+    # clusters: vertices with the same nearest particle, numbered in the particles' order
     clusters = point_array(out, "MGM_Cluster")
-    _, first, inverse = numpy.unique(order[:, 0], return_index=True, return_inverse=True)
-    rank = numpy.argsort(numpy.argsort(first))
-    numpy.testing.assert_array_equal(clusters, rank[inverse])
+    _, inverse = numpy.unique(order[:, 0], return_inverse=True)
+    numpy.testing.assert_array_equal(clusters, inverse)
 
 
 def test_count_and_mean_matches_numpy(beam, tmp_path):

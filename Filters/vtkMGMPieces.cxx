@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "vtkMGMFloodPieces.h"
+#include "vtkMGMPieces.h"
 
 #include "MGMFloodAcrossPieces.h"
 #include "MGMGeometry.h"
@@ -27,6 +27,8 @@ namespace vtk
 {
 namespace
 {
+long long Received = 0; ///< bytes this process received from the others (BytesReceived)
+
 /// Collective: every process's `mine`, concatenated in process order.
 template <typename T>
 std::vector<T> AllGatherV(vtkMultiProcessController* controller, const std::vector<T>& mine)
@@ -46,6 +48,8 @@ std::vector<T> AllGatherV(vtkMultiProcessController* controller, const std::vect
     sent.resize(std::max<std::size_t>(sent.size(), 1));
     controller->AllGatherV(sent.data(), all.data(), length, lengths.data(), offsets.data());
   }
+  Received += static_cast<long long>(sizeof(vtkIdType)) * processes +
+    static_cast<long long>(sizeof(T)) * (static_cast<long long>(all.size()) - length);
   return all;
 }
 
@@ -57,18 +61,31 @@ std::vector<vtkIdType> AllReduce(
   if (!mine.empty())
   {
     controller->AllReduce(mine.data(), all.data(), static_cast<vtkIdType>(mine.size()), operation);
+    Received += static_cast<long long>(sizeof(vtkIdType) * mine.size()) *
+      (controller->GetNumberOfProcesses() - 1);
   }
   return all;
 }
 } // namespace
 
+long long BytesReceived()
+{
+  return Received;
+}
+
+bool RequestsPieces(vtkInformation* outputInformation)
+{
+  return outputInformation &&
+    outputInformation->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()) &&
+    outputInformation->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()) > 1;
+}
+
 vtkMultiProcessController* PiecesController(vtkInformation* outputInformation)
 {
   vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
-  const bool split = outputInformation &&
-    outputInformation->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()) &&
-    outputInformation->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()) > 1;
-  return split && controller && controller->GetNumberOfProcesses() > 1 ? controller : nullptr;
+  return RequestsPieces(outputInformation) && controller && controller->GetNumberOfProcesses() > 1
+    ? controller
+    : nullptr;
 }
 
 std::string AgreeOnProblem(vtkMultiProcessController* controller, const std::string& problem)
@@ -170,6 +187,99 @@ void FindSharedVertices(vtkMultiProcessController* controller, PieceVertices& ve
   }
 }
 
+std::vector<int> FirstVolumeOwners(vtkMultiProcessController* controller, const std::vector<double>& keys)
+{
+  const std::size_t P = keys.size() / 3;
+  const std::vector<double> all = AllGatherV(controller, keys);
+  std::vector<int> owners(P, -1);
+  for (std::size_t p = 0; p < P; ++p)
+  {
+    const double* best = nullptr;
+    for (std::size_t offset = 0; offset < all.size(); offset += 3 * P)
+    {
+      const double* key = &all[offset + 3 * p];
+      if (std::isfinite(key[0]) && (!best || std::lexicographical_compare(key, key + 3, best, best + 3)))
+      {
+        best = key;
+      }
+    }
+    // pieces share no volume: a key equal to the best is this piece's own volume
+    owners[p] = !best ? -1 : std::equal(best, best + 3, &keys[3 * p]) ? 1 : 0;
+  }
+  return owners;
+}
+
+void UniteSharedLists(vtkMultiProcessController* controller,
+  const PieceVertices& vertices,
+  std::vector<std::vector<std::int64_t>>& lists)
+{
+  std::vector<vtkIdType> mine; // (global id, particle) of the shared vertices' lists
+  for (std::int64_t v : vertices.Shared)
+  {
+    for (std::int64_t p : lists[v])
+    {
+      mine.insert(mine.end(), { static_cast<vtkIdType>(vertices.GlobalIds[v]), static_cast<vtkIdType>(p) });
+    }
+  }
+  const std::vector<vtkIdType> all = AllGatherV(controller, mine);
+  for (std::size_t e = 0; e < all.size(); e += 2)
+  {
+    const auto here = vertices.Local.find(all[e]);
+    if (here != vertices.Local.end())
+    {
+      lists[here->second].push_back(all[e + 1]);
+    }
+  }
+  for (std::int64_t v : vertices.Shared)
+  {
+    std::sort(lists[v].begin(), lists[v].end());
+    lists[v].erase(std::unique(lists[v].begin(), lists[v].end()), lists[v].end());
+  }
+}
+
+std::int64_t LabelClustersOfAllPieces(vtkMultiProcessController* controller,
+  const std::int64_t* ids,
+  std::size_t numberOfNodes,
+  int width,
+  std::int64_t* clusters)
+{
+  // this piece's distinct sets, sent as [size, particle indices...]
+  std::map<std::vector<std::int64_t>, std::int64_t> sets;
+  std::vector<std::int64_t> key;
+  for (std::size_t node = 0; node < numberOfNodes; ++node)
+  {
+    key.assign(ids + node * width, ids + (node + 1) * width);
+    key.erase(std::remove(key.begin(), key.end(), -1), key.end());
+    std::sort(key.begin(), key.end());
+    sets.emplace(key, 0);
+  }
+  std::vector<vtkIdType> mine;
+  for (const auto& set : sets)
+  {
+    mine.push_back(static_cast<vtkIdType>(set.first.size()));
+    mine.insert(mine.end(), set.first.begin(), set.first.end());
+  }
+  const std::vector<vtkIdType> all = AllGatherV(controller, mine);
+  std::map<std::vector<std::int64_t>, std::int64_t> everyone; // ordered: the ids' order
+  for (std::size_t r = 0; r < all.size(); r += 1 + static_cast<std::size_t>(all[r]))
+  {
+    everyone.emplace(std::vector<std::int64_t>(all.begin() + r + 1, all.begin() + r + 1 + all[r]), 0);
+  }
+  std::int64_t label = 0;
+  for (auto& set : everyone)
+  {
+    set.second = label++;
+  }
+  for (std::size_t node = 0; node < numberOfNodes; ++node)
+  {
+    key.assign(ids + node * width, ids + (node + 1) * width);
+    key.erase(std::remove(key.begin(), key.end(), -1), key.end());
+    std::sort(key.begin(), key.end());
+    clusters[node] = everyone[key];
+  }
+  return label;
+}
+
 void GlobalRoots(vtkMultiProcessController* controller,
   const std::vector<std::int64_t>& nodeGlobalIds,
   const std::unordered_map<std::int64_t, std::int64_t>& localNodes,
@@ -187,28 +297,17 @@ void GlobalRoots(vtkMultiProcessController* controller,
   std::vector<char> local(P, 0); // 1: the particle's roots are this piece's own
   if (enclosing)
   {
-    // every piece's volume for each particle: the first centroid wins (the volume of one
-    // piece only: pieces do not share volumes)
-    const std::vector<double> keys = AllGatherV(controller, enclosingKeys);
+    // every piece's volume for each particle: the first centroid wins
+    const std::vector<int> owners = FirstVolumeOwners(controller, enclosingKeys);
     outside.clear();
     for (std::size_t p = 0; p < P; ++p)
     {
-      const double* best = nullptr;
-      for (std::size_t offset = 0; offset < keys.size(); offset += 3 * P)
-      {
-        const double* key = &keys[offset + 3 * p];
-        if (std::isfinite(key[0]) && (!best || std::lexicographical_compare(key, key + 3, best, best + 3)))
-        {
-          best = key;
-        }
-      }
-      const double* mine = &enclosingKeys[3 * p];
-      local[p] = best != nullptr;
-      if (best && !std::equal(best, best + 3, mine))
+      local[p] = owners[p] >= 0;
+      if (owners[p] == 0)
       {
         roots[p].clear(); // in another piece's volume
       }
-      if (!best)
+      if (owners[p] < 0)
       {
         outside.push_back(static_cast<std::int64_t>(p));
       }

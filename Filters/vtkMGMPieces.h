@@ -1,16 +1,17 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 /**
- * @file vtkMGMFloodPieces.h
- * @brief The topological and hybrid floods of a mesh split into pieces over processes
- * (ParaView's MPI engine): the same K best (particle, weight) pairs per vertex as one
- * process would compute on the whole mesh (paper 4.1.1; the relaxation is
- * MGMFloodAcrossPieces.h's, the communication vtkMultiProcessController's).
+ * @file vtkMGMPieces.h
+ * @brief A mesh split into pieces over processes (ParaView's MPI engine): what the stages
+ * trade so that each piece's result is the whole mesh's, as one process computes it. The
+ * topological and hybrid floods: the same K best (particle, weight) pairs per node (paper
+ * 4.1.1; the relaxation is MGMFloodAcrossPieces.h's); the filter: the particles inside the
+ * volumes around a node, the output's width and the cluster ids (4.1.2) of all pieces.
  *
  * Every call here is collective: every process of the controller makes it, in the same
  * order, the ones with an empty piece too.
  */
-#ifndef vtkMGMFloodPieces_h
-#define vtkMGMFloodPieces_h
+#ifndef vtkMGMPieces_h
+#define vtkMGMPieces_h
 
 #include "MGMTopologicalFlood.h"
 
@@ -30,6 +31,13 @@ namespace vtk
 /// The processes of an execution split into pieces (more than one piece requested and
 /// more than one process), or null: then the piece is the whole mesh.
 vtkMultiProcessController* PiecesController(vtkInformation* outputInformation);
+
+/// The bytes this process has received from the others through these functions (as if
+/// each collective sent every process's part to every other), since it started.
+long long BytesReceived();
+
+/// True when the request asks for one of several pieces (with or without processes).
+bool RequestsPieces(vtkInformation* outputInformation);
 
 /// Collective: empty when no process has a problem; else this process's own problem, or,
 /// where it has none, a message that another process failed.
@@ -80,6 +88,31 @@ void GlobalRoots(vtkMultiProcessController* controller,
   const std::vector<double>& enclosingKeys,
   std::vector<std::vector<FloodRoot>>& roots,
   std::vector<std::int64_t>& outside);
+
+/**
+ * Collective: for every particle, which piece's enclosing volume wins (`keys`: 3 per
+ * particle, the centroid of the local volume holding it, +infinity where none, as
+ * EnclosingVolume gives them): 1 where this piece's key comes first in x, y, z order, 0
+ * where another's, -1 where no piece has a volume holding the particle.
+ */
+std::vector<int> FirstVolumeOwners(vtkMultiProcessController* controller, const std::vector<double>& keys);
+
+/// Collective: each shared vertex's list (particle indices, per local vertex) becomes the
+/// union of the lists of every piece that holds the vertex.
+void UniteSharedLists(vtkMultiProcessController* controller,
+  const PieceVertices& vertices,
+  std::vector<std::vector<std::int64_t>>& lists);
+
+/**
+ * Collective: cluster ids over all pieces (MGM Filter, 4.1.2): nodes whose kept particle
+ * sets are equal share an id; the distinct sets of every piece, in ascending order, are
+ * numbered from 0, as mgm::LabelClusters numbers those of one piece. Returns the count.
+ */
+std::int64_t LabelClustersOfAllPieces(vtkMultiProcessController* controller,
+  const std::int64_t* ids,
+  std::size_t numberOfNodes,
+  int width,
+  std::int64_t* clusters);
 
 /// For volume nodes: what the trade needs of the piece's volumes (null: vertex nodes).
 struct PieceVolumes
