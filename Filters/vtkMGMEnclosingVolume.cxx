@@ -27,9 +27,8 @@ EnclosingVolume::EnclosingVolume(vtkUnstructuredGrid* mesh)
     this->Locator->BuildLocator();
   }
   const double* b = mesh->GetBounds();
-  this->Tolerance = 1e-9 *
-    std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
-      (b[5] - b[4]) * (b[5] - b[4]));
+  this->Tolerance = 1e-9 * std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
+                                     (b[5] - b[4]) * (b[5] - b[4]));
 }
 
 EnclosingVolume::~EnclosingVolume() = default;

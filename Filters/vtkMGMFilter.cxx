@@ -17,10 +17,10 @@
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPointSet.h"
-#include "vtkMultiProcessController.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkUnstructuredGrid.h"
 
@@ -310,7 +310,8 @@ int vtkMGMFilter::Execute(vtkInformation* request,
   // the whole mesh's (collective steps, which an empty piece joins with nothing)
   vtkMultiProcessController* pieces =
     mgm::vtk::PiecesController(outputVector->GetInformationObject(0));
-  if (input->GetNumberOfCells() == 0 && mgm::vtk::RequestsPieces(outputVector->GetInformationObject(0)))
+  if (input->GetNumberOfCells() == 0 &&
+      mgm::vtk::RequestsPieces(outputVector->GetInformationObject(0)))
   {
     output->Initialize();
     return pieces ? this->JoinPieces(pieces, input) : 1; // alone, an empty piece is done

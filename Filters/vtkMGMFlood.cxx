@@ -9,8 +9,8 @@
 #include "MGMTopologicalFlood.h"
 #include "MGMValidation.h"
 #include "vtkMGMEnclosingVolume.h"
-#include "vtkMGMPieces.h"
 #include "vtkMGMMeshTopology.h"
+#include "vtkMGMPieces.h"
 #include "vtkMGMPipelineHelpers.h"
 
 #include "vtkCellData.h"
@@ -140,7 +140,8 @@ private:
       return;
     }
     this->NodeLocator->FindClosestNPoints(k, x, this->Candidates);
-    const double* last = &this->Nodes[3 * this->Candidates->GetId(this->Candidates->GetNumberOfIds() - 1)];
+    const double* last =
+      &this->Nodes[3 * this->Candidates->GetId(this->Candidates->GetNumberOfIds() - 1)];
     const double radius = mgm::Distance(x, last);
     this->NodeLocator->FindPointsWithinRadius(radius * (1.0 + 1e-12) + 1e-300, x, this->Candidates);
     std::vector<std::pair<double, vtkIdType>> ranked;
@@ -149,15 +150,18 @@ private:
       const vtkIdType node = this->Candidates->GetId(i);
       ranked.emplace_back(mgm::Distance(x, &this->Nodes[3 * node]), node);
     }
-    std::sort(ranked.begin(), ranked.end(), [&](const auto& a, const auto& b) {
-      if (a.first != b.first)
+    std::sort(ranked.begin(),
+      ranked.end(),
+      [&](const auto& a, const auto& b)
       {
-        return a.first < b.first;
-      }
-      const double* pa = &this->Nodes[3 * a.second];
-      const double* pb = &this->Nodes[3 * b.second];
-      return std::lexicographical_compare(pa, pa + 3, pb, pb + 3);
-    });
+        if (a.first != b.first)
+        {
+          return a.first < b.first;
+        }
+        const double* pa = &this->Nodes[3 * a.second];
+        const double* pb = &this->Nodes[3 * b.second];
+        return std::lexicographical_compare(pa, pa + 3, pb, pb + 3);
+      });
     for (vtkIdType i = 0; i < k && i < static_cast<vtkIdType>(ranked.size()); ++i)
     {
       nearest->InsertNextId(ranked[i].second);
@@ -436,7 +440,7 @@ void vtkMGMFlood::FloodNodes(vtkUnstructuredGrid* mesh, Run& run, vtkMultiProces
     }
   }
   if (pieces && problem.empty() && !run.VertexNodes && run.NumberOfNodes > 0 &&
-    cache.Piece.VolumeGlobalIds.empty())
+      cache.Piece.VolumeGlobalIds.empty())
   {
     problem = "the mesh is split into pieces over processes but has no global cell ids (cell "
               "data GlobalIds): a flood of volume nodes needs them to join the pieces; apply "
@@ -457,11 +461,16 @@ void vtkMGMFlood::FloodNodes(vtkUnstructuredGrid* mesh, Run& run, vtkMultiProces
   {
     finder.reset(new RootFinder(mesh, *run.Topology, *run.Nodes, this->NodeDimension));
   }
-  std::vector<double> enclosingKeys(3 * run.Particles.Size(), std::numeric_limits<double>::infinity());
+  std::vector<double> enclosingKeys(
+    3 * run.Particles.Size(), std::numeric_limits<double>::infinity());
   if (finder)
   {
-    run.Roots = finder->Find(run.Particles, this->RootMode, this->NumberOfRoots,
-      this->Metric == HYBRID, outside, &enclosingKeys);
+    run.Roots = finder->Find(run.Particles,
+      this->RootMode,
+      this->NumberOfRoots,
+      this->Metric == HYBRID,
+      outside,
+      &enclosingKeys);
   }
   else // an empty piece: no roots here, every particle outside it
   {
@@ -473,10 +482,17 @@ void vtkMGMFlood::FloodNodes(vtkUnstructuredGrid* mesh, Run& run, vtkMultiProces
   }
   if (pieces)
   {
-    mgm::vtk::GlobalRoots(pieces, run.VertexNodes ? cache.Piece.GlobalIds : cache.Piece.VolumeGlobalIds,
-      run.VertexNodes ? cache.Piece.Local : cache.Piece.LocalVolume, *run.Nodes, run.Particles.Points,
-      this->RootMode == ENCLOSING_CELL, this->RootMode == NEAREST_VERTICES ? this->NumberOfRoots : 1,
-      this->Metric == HYBRID, enclosingKeys, run.Roots, outside);
+    mgm::vtk::GlobalRoots(pieces,
+      run.VertexNodes ? cache.Piece.GlobalIds : cache.Piece.VolumeGlobalIds,
+      run.VertexNodes ? cache.Piece.Local : cache.Piece.LocalVolume,
+      *run.Nodes,
+      run.Particles.Points,
+      this->RootMode == ENCLOSING_CELL,
+      this->RootMode == NEAREST_VERTICES ? this->NumberOfRoots : 1,
+      this->Metric == HYBRID,
+      enclosingKeys,
+      run.Roots,
+      outside);
   }
   const bool speaks = !pieces || pieces->GetLocalProcessId() == 0; // one message for all pieces
   if (!outside.empty() && speaks && this->RootMode == ENCLOSING_CELL)
@@ -492,10 +508,17 @@ void vtkMGMFlood::FloodNodes(vtkUnstructuredGrid* mesh, Run& run, vtkMultiProces
   }
   if (pieces)
   {
-    const mgm::vtk::PieceVolumes volumes = run.VolumesOfPiece(this->ArcDimension, this->Metric == HYBRID);
-    this->NumberOfFloods = mgm::vtk::FloodAcrossPieces(pieces, cache.Piece, run.VertexNodes ? nullptr : &volumes,
-      *run.Graph, run.Costs, parameters, run.Roots,
-      run.Ids.data(), run.Weights.data());
+    const mgm::vtk::PieceVolumes volumes =
+      run.VolumesOfPiece(this->ArcDimension, this->Metric == HYBRID);
+    this->NumberOfFloods = mgm::vtk::FloodAcrossPieces(pieces,
+      cache.Piece,
+      run.VertexNodes ? nullptr : &volumes,
+      *run.Graph,
+      run.Costs,
+      parameters,
+      run.Roots,
+      run.Ids.data(),
+      run.Weights.data());
   }
   else
   {
@@ -554,8 +577,9 @@ void vtkMGMFlood::ReportUnreached(const Run& run, vtkMultiProcessController* pie
     unreached = static_cast<std::size_t>(mgm::vtk::SumOverPieces(pieces, unreached));
     if (pieces->GetLocalProcessId() == 0 && unreached > 0)
     {
-      vtkWarningMacro("MGM Flood: " << unreached << " nodes of the split mesh are reached by no "
-                                    << "particle; MGM Filter's Unreached setting decides how they move.");
+      vtkWarningMacro(
+        "MGM Flood: " << unreached << " nodes of the split mesh are reached by no "
+                      << "particle; MGM Filter's Unreached setting decides how they move.");
     }
     return;
   }
@@ -610,10 +634,17 @@ std::vector<double> vtkMGMFlood::WeightField(const Run& run, vtkMultiProcessCont
       single.MaximumNumberOfParticles = 1;
       std::vector<std::int64_t> ids(run.NumberOfNodes);
       field.resize(run.NumberOfNodes);
-      const mgm::vtk::PieceVolumes volumes = run.VolumesOfPiece(this->ArcDimension, this->Metric == HYBRID);
-      mgm::vtk::FloodAcrossPieces(pieces, this->Meshes->Piece, run.VertexNodes ? nullptr : &volumes,
-        *run.Graph, run.Costs, single, roots,
-        ids.data(), field.data());
+      const mgm::vtk::PieceVolumes volumes =
+        run.VolumesOfPiece(this->ArcDimension, this->Metric == HYBRID);
+      mgm::vtk::FloodAcrossPieces(pieces,
+        this->Meshes->Piece,
+        run.VertexNodes ? nullptr : &volumes,
+        *run.Graph,
+        run.Costs,
+        single,
+        roots,
+        ids.data(),
+        field.data());
       for (std::size_t v = 0; v < run.NumberOfNodes; ++v)
       {
         field[v] = ids[v] < 0 ? std::numeric_limits<double>::infinity() : field[v];
@@ -702,10 +733,11 @@ int vtkMGMFlood::Execute(vtkInformation*,
   vtkUnstructuredGrid* mesh = vtkUnstructuredGrid::GetData(inputVector[0], 0);
   // a piece of a split mesh: the topological floods join the pieces (collective), the
   // geometric one is local; the warnings about the whole mesh come from the first process
-  vtkMultiProcessController* split = mgm::vtk::PiecesController(outputVector->GetInformationObject(0));
+  vtkMultiProcessController* split =
+    mgm::vtk::PiecesController(outputVector->GetInformationObject(0));
   vtkMultiProcessController* pieces = this->Metric != GEOMETRIC ? split : nullptr;
   if (!pieces && (!mesh || mesh->GetNumberOfCells() == 0) &&
-    mgm::vtk::RequestsPieces(outputVector->GetInformationObject(0)))
+      mgm::vtk::RequestsPieces(outputVector->GetInformationObject(0)))
   {
     vtkUnstructuredGrid::GetData(outputVector, 0)->Initialize();
     return 1; // an empty piece, and no other process to join: nothing to flood

@@ -264,12 +264,14 @@ int vtkMGMMapping::Execute(vtkInformation*,
   const double t = mgm::vtk::RequestedTime(outInfo, inputVector[1]->GetInformationObject(0));
   // the stages inside compute this execution's piece (a split mesh's flood joins them)
   using SDDP = vtkStreamingDemandDrivenPipeline;
-  this->Piece = outInfo->Has(SDDP::UPDATE_PIECE_NUMBER()) ? outInfo->Get(SDDP::UPDATE_PIECE_NUMBER()) : 0;
-  this->NumberOfPieces =
-    outInfo->Has(SDDP::UPDATE_NUMBER_OF_PIECES()) ? outInfo->Get(SDDP::UPDATE_NUMBER_OF_PIECES()) : 1;
+  this->Piece =
+    outInfo->Has(SDDP::UPDATE_PIECE_NUMBER()) ? outInfo->Get(SDDP::UPDATE_PIECE_NUMBER()) : 0;
+  this->NumberOfPieces = outInfo->Has(SDDP::UPDATE_NUMBER_OF_PIECES())
+                           ? outInfo->Get(SDDP::UPDATE_NUMBER_OF_PIECES())
+                           : 1;
   this->GhostLevels = outInfo->Has(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS())
-    ? outInfo->Get(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS())
-    : 0;
+                        ? outInfo->Get(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS())
+                        : 0;
   // the stages inside read this filter's own producers: a chain on the same inputs
   vtkAlgorithmOutput* mesh = this->GetInputConnection(0, 0);
   vtkAlgorithmOutput* particles = this->GetInputConnection(1, 0);

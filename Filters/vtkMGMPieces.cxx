@@ -4,8 +4,8 @@
 #include "MGMFloodAcrossPieces.h"
 #include "MGMGeometry.h"
 
-#include <vtkCommunicator.h>
 #include <vtkCellData.h>
+#include <vtkCommunicator.h>
 #include <vtkDataArray.h>
 #include <vtkIdTypeArray.h>
 #include <vtkInformation.h>
@@ -30,7 +30,7 @@ namespace
 long long Received = 0; ///< bytes this process received from the others (BytesReceived)
 
 /// Collective: every process's `mine`, concatenated in process order.
-template <typename T>
+template<typename T>
 std::vector<T> AllGatherV(vtkMultiProcessController* controller, const std::vector<T>& mine)
 {
   const int processes = controller->GetNumberOfProcesses();
@@ -49,20 +49,21 @@ std::vector<T> AllGatherV(vtkMultiProcessController* controller, const std::vect
     controller->AllGatherV(sent.data(), all.data(), length, lengths.data(), offsets.data());
   }
   Received += static_cast<long long>(sizeof(vtkIdType)) * processes +
-    static_cast<long long>(sizeof(T)) * (static_cast<long long>(all.size()) - length);
+              static_cast<long long>(sizeof(T)) * (static_cast<long long>(all.size()) - length);
   return all;
 }
 
 /// Collective: the sum (or the maximum) of `mine` over the processes, element-wise.
-std::vector<vtkIdType> AllReduce(
-  vtkMultiProcessController* controller, const std::vector<vtkIdType>& mine, int operation)
+std::vector<vtkIdType> AllReduce(vtkMultiProcessController* controller,
+  const std::vector<vtkIdType>& mine,
+  int operation)
 {
   std::vector<vtkIdType> all(mine.size());
   if (!mine.empty())
   {
     controller->AllReduce(mine.data(), all.data(), static_cast<vtkIdType>(mine.size()), operation);
     Received += static_cast<long long>(sizeof(vtkIdType) * mine.size()) *
-      (controller->GetNumberOfProcesses() - 1);
+                (controller->GetNumberOfProcesses() - 1);
   }
   return all;
 }
@@ -76,16 +77,16 @@ long long BytesReceived()
 bool RequestsPieces(vtkInformation* outputInformation)
 {
   return outputInformation &&
-    outputInformation->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()) &&
-    outputInformation->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()) > 1;
+         outputInformation->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()) &&
+         outputInformation->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()) > 1;
 }
 
 vtkMultiProcessController* PiecesController(vtkInformation* outputInformation)
 {
   vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
   return RequestsPieces(outputInformation) && controller && controller->GetNumberOfProcesses() > 1
-    ? controller
-    : nullptr;
+           ? controller
+           : nullptr;
 }
 
 std::string AgreeOnProblem(vtkMultiProcessController* controller, const std::string& problem)
@@ -126,8 +127,8 @@ std::string ReadGlobalIds(vtkUnstructuredGrid* mesh, PieceVertices& vertices)
   {
     return "the global point ids ('" + std::string(given->GetName() ? given->GetName() : "") +
            "') have " + std::to_string(ids->GetNumberOfTuples()) + " tuples of " +
-           std::to_string(ids->GetNumberOfComponents()) + " components for " +
-           std::to_string(n) + " points: one id per point is needed.";
+           std::to_string(ids->GetNumberOfComponents()) + " components for " + std::to_string(n) +
+           " points: one id per point is needed.";
   }
   vertices.GlobalIds.assign(ids->GetPointer(0), ids->GetPointer(0) + n);
   vertices.Local.reserve(static_cast<std::size_t>(n));
@@ -144,8 +145,9 @@ std::string ReadGlobalIds(vtkUnstructuredGrid* mesh, PieceVertices& vertices)
   return std::string();
 }
 
-std::string ReadVolumeGlobalIds(
-  vtkUnstructuredGrid* mesh, const std::vector<std::int64_t>& cellIds, PieceVertices& vertices)
+std::string ReadVolumeGlobalIds(vtkUnstructuredGrid* mesh,
+  const std::vector<std::int64_t>& cellIds,
+  PieceVertices& vertices)
 {
   vertices.VolumeGlobalIds.clear();
   vertices.LocalVolume.clear();
@@ -187,7 +189,8 @@ void FindSharedVertices(vtkMultiProcessController* controller, PieceVertices& ve
   }
 }
 
-std::vector<int> FirstVolumeOwners(vtkMultiProcessController* controller, const std::vector<double>& keys)
+std::vector<int> FirstVolumeOwners(vtkMultiProcessController* controller,
+  const std::vector<double>& keys)
 {
   const std::size_t P = keys.size() / 3;
   const std::vector<double> all = AllGatherV(controller, keys);
@@ -198,7 +201,8 @@ std::vector<int> FirstVolumeOwners(vtkMultiProcessController* controller, const 
     for (std::size_t offset = 0; offset < all.size(); offset += 3 * P)
     {
       const double* key = &all[offset + 3 * p];
-      if (std::isfinite(key[0]) && (!best || std::lexicographical_compare(key, key + 3, best, best + 3)))
+      if (std::isfinite(key[0]) &&
+          (!best || std::lexicographical_compare(key, key + 3, best, best + 3)))
       {
         best = key;
       }
@@ -218,7 +222,8 @@ void UniteSharedLists(vtkMultiProcessController* controller,
   {
     for (std::int64_t p : lists[v])
     {
-      mine.insert(mine.end(), { static_cast<vtkIdType>(vertices.GlobalIds[v]), static_cast<vtkIdType>(p) });
+      mine.insert(
+        mine.end(), { static_cast<vtkIdType>(vertices.GlobalIds[v]), static_cast<vtkIdType>(p) });
     }
   }
   const std::vector<vtkIdType> all = AllGatherV(controller, mine);
@@ -263,7 +268,8 @@ std::int64_t LabelClustersOfAllPieces(vtkMultiProcessController* controller,
   std::map<std::vector<std::int64_t>, std::int64_t> everyone; // ordered: the ids' order
   for (std::size_t r = 0; r < all.size(); r += 1 + static_cast<std::size_t>(all[r]))
   {
-    everyone.emplace(std::vector<std::int64_t>(all.begin() + r + 1, all.begin() + r + 1 + all[r]), 0);
+    everyone.emplace(
+      std::vector<std::int64_t>(all.begin() + r + 1, all.begin() + r + 1 + all[r]), 0);
   }
   std::int64_t label = 0;
   for (auto& set : everyone)
@@ -319,7 +325,8 @@ void GlobalRoots(vtkMultiProcessController* controller,
   std::vector<double> mine(5 * P * k, -1.0);
   for (std::size_t p = 0; p < P; ++p)
   {
-    for (std::size_t i = 0; !local[p] && i < roots[p].size() && i < static_cast<std::size_t>(k); ++i)
+    for (std::size_t i = 0; !local[p] && i < roots[p].size() && i < static_cast<std::size_t>(k);
+         ++i)
     {
       double* c = &mine[5 * (p * k + i)];
       const double* y = &positions[3 * roots[p][i].Node];
@@ -343,7 +350,8 @@ void GlobalRoots(vtkMultiProcessController* controller,
       {
         const double* c = &all[offset + 5 * (p * k + i)];
         candidates.push_back({ c[4] < 0 ? std::numeric_limits<double>::infinity() : c[0],
-          { c[1], c[2], c[3] }, static_cast<std::int64_t>(c[4]) });
+          { c[1], c[2], c[3] },
+          static_cast<std::int64_t>(c[4]) });
       }
     }
     roots[p].clear();
@@ -400,8 +408,8 @@ public:
       {
         records.push_back(static_cast<double>(contact.second.size()));
         records.insert(records.end(), contact.second.begin(), contact.second.end());
-        records.insert(records.end(), { static_cast<double>(ids[v * K + i]), weights[v * K + i], c[0],
-                                        c[1], c[2], value });
+        records.insert(records.end(),
+          { static_cast<double>(ids[v * K + i]), weights[v * K + i], c[0], c[1], c[2], value });
       }
     }
     return records;
@@ -427,8 +435,8 @@ public:
         // the arc from the other piece's volume into u, as the graph of one piece weighs it
         const double* c = &(*this->Volumes.Centroids)[3 * u];
         const double arc = this->Volumes.ArcValues ? 0.5 * (rest[5] + (*this->Volumes.ArcValues)[u])
-          : this->Volumes.ArcLengths                ? Distance(rest + 2, c)
-                                                    : 1.0;
+                           : this->Volumes.ArcLengths ? Distance(rest + 2, c)
+                                                      : 1.0;
         const double node = this->Costs.Nodes.empty() ? 0.0 : this->Costs.Nodes[u];
         entries.push_back({ u, static_cast<std::int64_t>(rest[0]), rest[1] + (arc + node) });
       }
@@ -455,7 +463,8 @@ int FloodAcrossPieces(vtkMultiProcessController* controller,
   double* weights)
 {
   const int K = parameters.MaximumNumberOfParticles;
-  std::unique_ptr<VolumeTrade> trade(volumes ? new VolumeTrade(vertices, *volumes, costs) : nullptr);
+  std::unique_ptr<VolumeTrade> trade(
+    volumes ? new VolumeTrade(vertices, *volumes, costs) : nullptr);
   for (int floods = 1;; ++floods)
   {
     TopologicalFlood(graph, costs, roots, parameters, ids, weights);
@@ -471,8 +480,10 @@ int FloodAcrossPieces(vtkMultiProcessController* controller,
       {
         for (int i = 0; i < K && ids[v * K + i] >= 0; ++i)
         {
-          mine.insert(mine.end(), { static_cast<double>(vertices.GlobalIds[v]),
-                                    static_cast<double>(ids[v * K + i]), weights[v * K + i] });
+          mine.insert(mine.end(),
+            { static_cast<double>(vertices.GlobalIds[v]),
+              static_cast<double>(ids[v * K + i]),
+              weights[v * K + i] });
         }
       }
       const std::vector<double> all = AllGatherV(controller, mine);
@@ -485,7 +496,8 @@ int FloodAcrossPieces(vtkMultiProcessController* controller,
         }
       }
     }
-    const vtkIdType improved = static_cast<vtkIdType>(AddNeighbourRoots(received, ids, weights, K, roots));
+    const vtkIdType improved =
+      static_cast<vtkIdType>(AddNeighbourRoots(received, ids, weights, K, roots));
     if (AllReduce(controller, { improved }, vtkCommunicator::SUM_OP)[0] == 0)
     {
       return floods;

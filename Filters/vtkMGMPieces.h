@@ -49,10 +49,10 @@ long long SumOverPieces(vtkMultiProcessController* controller, std::size_t count
 /// A piece's vertices as the other pieces know them.
 struct PieceVertices
 {
-  std::vector<std::int64_t> GlobalIds;                   ///< per local vertex
+  std::vector<std::int64_t> GlobalIds;                  ///< per local vertex
   std::unordered_map<std::int64_t, std::int64_t> Local; ///< global id -> local vertex
-  std::vector<std::int64_t> Shared;                      ///< local vertices other pieces hold too
-  std::vector<std::int64_t> VolumeGlobalIds;             ///< per volume (cell data GlobalIds), if any
+  std::vector<std::int64_t> Shared;                     ///< local vertices other pieces hold too
+  std::vector<std::int64_t> VolumeGlobalIds; ///< per volume (cell data GlobalIds), if any
   std::unordered_map<std::int64_t, std::int64_t> LocalVolume; ///< global cell id -> local volume
 };
 
@@ -61,8 +61,9 @@ std::string ReadGlobalIds(vtkUnstructuredGrid* mesh, PieceVertices& vertices);
 
 /// Local: the global cell ids of the piece's volumes (`cellIds`: the cell of each volume),
 /// when the mesh has them (cell data GlobalIds); empty, or the message.
-std::string ReadVolumeGlobalIds(
-  vtkUnstructuredGrid* mesh, const std::vector<std::int64_t>& cellIds, PieceVertices& vertices);
+std::string ReadVolumeGlobalIds(vtkUnstructuredGrid* mesh,
+  const std::vector<std::int64_t>& cellIds,
+  PieceVertices& vertices);
 
 /// Collective: which of the piece's vertices other pieces hold too.
 void FindSharedVertices(vtkMultiProcessController* controller, PieceVertices& vertices);
@@ -95,7 +96,8 @@ void GlobalRoots(vtkMultiProcessController* controller,
  * EnclosingVolume gives them): 1 where this piece's key comes first in x, y, z order, 0
  * where another's, -1 where no piece has a volume holding the particle.
  */
-std::vector<int> FirstVolumeOwners(vtkMultiProcessController* controller, const std::vector<double>& keys);
+std::vector<int> FirstVolumeOwners(vtkMultiProcessController* controller,
+  const std::vector<double>& keys);
 
 /// Collective: each shared vertex's list (particle indices, per local vertex) becomes the
 /// union of the lists of every piece that holds the vertex.

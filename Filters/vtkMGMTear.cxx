@@ -179,7 +179,7 @@ int vtkMGMTear::Execute(vtkInformation* request,
   };
 
   if (mgm::vtk::RequestsPieces(outputVector->GetInformationObject(0)) &&
-    input->GetPointData()->GetGlobalIds() && !this->WarnedOfPieces)
+      input->GetPointData()->GetGlobalIds() && !this->WarnedOfPieces)
   {
     // a piece of a mesh split over processes (its points numbered across them)
     vtkWarningMacro("MGM Tear: this is one piece of a mesh split over processes, and the "

@@ -37,15 +37,16 @@ std::size_t AddNeighbourRoots(const std::vector<SharedEntry>& received,
     }
     if (better && filled == K && std::find(list, list + K, e.Particle) == list + K)
     {
-      better = Better(e.Weight, e.Particle, listWeights[K - 1], list[K - 1]); // beats the worst kept
+      better =
+        Better(e.Weight, e.Particle, listWeights[K - 1], list[K - 1]); // beats the worst kept
     }
     if (!better)
     {
       continue;
     }
     std::vector<FloodRoot>& own = roots[e.Particle];
-    auto root = std::find_if(
-      own.begin(), own.end(), [&](const FloodRoot& r) { return r.Node == e.Vertex; });
+    auto root =
+      std::find_if(own.begin(), own.end(), [&](const FloodRoot& r) { return r.Node == e.Vertex; });
     if (root == own.end())
     {
       own.push_back({ e.Vertex, e.Weight });
@@ -71,19 +72,24 @@ std::vector<RootCandidate> NearestOfAll(const std::vector<RootCandidate>& candid
       sorted.push_back(c);
     }
   }
-  std::sort(sorted.begin(), sorted.end(), [](const RootCandidate& a, const RootCandidate& b) {
-    if (a.Distance != b.Distance)
+  std::sort(sorted.begin(),
+    sorted.end(),
+    [](const RootCandidate& a, const RootCandidate& b)
     {
-      return a.Distance < b.Distance;
-    }
-    if (!std::equal(a.Position, a.Position + 3, b.Position))
-    {
-      return std::lexicographical_compare(a.Position, a.Position + 3, b.Position, b.Position + 3);
-    }
-    return a.GlobalId < b.GlobalId;
-  });
-  sorted.erase(std::unique(sorted.begin(), sorted.end(),
-                 [](const RootCandidate& a, const RootCandidate& b) { return a.GlobalId == b.GlobalId; }),
+      if (a.Distance != b.Distance)
+      {
+        return a.Distance < b.Distance;
+      }
+      if (!std::equal(a.Position, a.Position + 3, b.Position))
+      {
+        return std::lexicographical_compare(a.Position, a.Position + 3, b.Position, b.Position + 3);
+      }
+      return a.GlobalId < b.GlobalId;
+    });
+  sorted.erase(
+    std::unique(sorted.begin(),
+      sorted.end(),
+      [](const RootCandidate& a, const RootCandidate& b) { return a.GlobalId == b.GlobalId; }),
     sorted.end());
   if (sorted.size() > static_cast<std::size_t>(k))
   {
@@ -91,8 +97,9 @@ std::vector<RootCandidate> NearestOfAll(const std::vector<RootCandidate>& candid
   }
   return sorted;
 }
-std::vector<VolumeContact> BoundaryContacts(
-  const VolumeCells& cells, int arcDimension, const std::vector<char>& shared)
+std::vector<VolumeContact> BoundaryContacts(const VolumeCells& cells,
+  int arcDimension,
+  const std::vector<char>& shared)
 {
   std::vector<VolumeContact> contacts;
   std::vector<std::vector<std::int64_t>> own; // the sub-cells of one volume

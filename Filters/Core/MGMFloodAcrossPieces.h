@@ -7,10 +7,10 @@
  * Every piece floods its own cells; a path that leaves a piece goes through a vertex that
  * the neighbouring piece shares (vertex nodes) or from a volume to one of the other piece
  * through a vertex, edge or face both touch (volume nodes: then a received list, plus
- * the arc's and the entered volume's weights, is a list of the local volume). So the pieces trade the K-best lists of their shared
- * vertices, and each one re-floods with what it received as extra roots (a received
- * (vertex, particle, weight) is a root of that particle at that weight), until no list of
- * a shared vertex improves anywhere. The lists only improve, so it ends; at the end each
+ * the arc's and the entered volume's weights, is a list of the local volume). So the pieces trade
+ * the K-best lists of their shared vertices, and each one re-floods with what it received as extra
+ * roots (a received (vertex, particle, weight) is a root of that particle at that weight), until no
+ * list of a shared vertex improves anywhere. The lists only improve, so it ends; at the end each
  * piece's lists are the whole mesh's (a shortest path is cut, at the shared vertices it
  * crosses, into paths inside pieces). Ties keep the lower particle index, as in one piece.
  * The communication is the caller's; these functions are local and thread-free.
@@ -73,8 +73,9 @@ struct VolumeContact
  * points are all `shared` with other pieces (only those can be another piece's too), each
  * once per volume. Across pieces a path from volume to volume goes through one of them.
  */
-std::vector<VolumeContact> BoundaryContacts(
-  const VolumeCells& cells, int arcDimension, const std::vector<char>& shared);
+std::vector<VolumeContact> BoundaryContacts(const VolumeCells& cells,
+  int arcDimension,
+  const std::vector<char>& shared);
 } // namespace mgm
 
 #endif

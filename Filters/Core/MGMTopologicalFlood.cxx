@@ -59,23 +59,19 @@ void CheckCosts(const Graph& graph, const FloodCosts& costs)
 }
 } // namespace
 
-void TopologicalFlood(const Graph& graph,
+namespace
+{
+/// Few particles (K or fewer: each reaches every node it can): one flood after the other.
+void FloodOneByOne(const Graph& graph,
   const FloodCosts& costs,
   const std::vector<std::vector<FloodRoot>>& roots,
-  const FloodParameters& parameters,
+  int K,
+  double cutoff,
+  std::vector<int>& count,
   std::int64_t* ids,
   double* weights)
 {
-  CheckFloodParameters(parameters);
-  const int K = parameters.MaximumNumberOfParticles;
-  CheckCosts(graph, costs);
-  const double cutoff =
-    parameters.Cutoff >= 0.0 ? parameters.Cutoff : std::numeric_limits<double>::infinity();
   const std::size_t n = graph.NumberOfNodes();
-  std::vector<int> count(n, 0);
-  std::fill(ids, ids + n * K, -1);
-  std::fill(weights, weights + n * K, -1.0);
-
   // One Dijkstra per particle, in index order, over shared K-best lists. Particle p stops
   // at a node whose list is full with weights <= its own: by the triangle inequality those
   // K particles are at least as good as p everywhere beyond, and rank first on ties (their
@@ -190,6 +186,148 @@ void TopologicalFlood(const Graph& graph,
       distance[v] = infinity;
     }
     touched.clear();
+  }
+}
+
+} // namespace
+
+void TopologicalFlood(const Graph& graph,
+  const FloodCosts& costs,
+  const std::vector<std::vector<FloodRoot>>& roots,
+  const FloodParameters& parameters,
+  std::int64_t* ids,
+  double* weights)
+{
+  CheckFloodParameters(parameters);
+  const int K = parameters.MaximumNumberOfParticles;
+  CheckCosts(graph, costs);
+  const double cutoff =
+    parameters.Cutoff >= 0.0 ? parameters.Cutoff : std::numeric_limits<double>::infinity();
+  const std::size_t n = graph.NumberOfNodes();
+  std::vector<int> count(n, 0);
+  std::fill(ids, ids + n * K, -1);
+  std::fill(weights, weights + n * K, -1.0);
+
+  if (roots.size() <= static_cast<std::size_t>(K))
+  {
+    FloodOneByOne(graph, costs, roots, K, cutoff, count, ids, weights);
+    return;
+  }
+  // More particles than K: all flood at once, labels (weight, particle, node) taken in
+  // that order (one by one, a motion numbered along the mesh would let each new particle
+  // win, and flood, much of it). A node keeps the first K distinct particles that reach
+  // it, which are its K best (ties: lower index), and passes on only those (a particle not
+  // among a node's K best is not among them beyond it either: the K better ones reach
+  // beyond by the same arcs). So each node is entered at most K times, whatever the
+  // particles' number or order.
+  auto holds = [&](std::int64_t v, std::int64_t p)
+  {
+    const std::int64_t* list = ids + v * K;
+    return std::find(list, list + count[v], p) != list + count[v];
+  };
+  auto keep = [&](std::int64_t v, std::int64_t p, double w)
+  {
+    if (count[v] == K || holds(v, p))
+    {
+      return false;
+    }
+    ids[v * K + count[v]] = p;
+    weights[v * K + count[v]] = w;
+    ++count[v];
+    return true;
+  };
+  // Unit arcs and whole root weights (the topological metric): the weights are whole
+  // numbers, and buckets of equal weight, each in particle order, replace the heap.
+  bool unit = costs.Arcs.empty() && costs.Nodes.empty();
+  for (const auto& particleRoots : roots)
+  {
+    for (const FloodRoot& r : particleRoots)
+    {
+      unit = unit && r.Weight >= 0.0 && r.Weight == std::floor(r.Weight) && r.Weight < 1e9;
+    }
+  }
+  if (unit)
+  {
+    using Entry = std::pair<std::int64_t, std::int64_t>; // (particle, node)
+    std::vector<std::vector<Entry>> buckets;
+    for (std::size_t p = 0; p < roots.size(); ++p)
+    {
+      for (const FloodRoot& r : roots[p])
+      {
+        if (r.Weight <= cutoff)
+        {
+          const auto b = static_cast<std::size_t>(r.Weight);
+          buckets.resize(std::max(buckets.size(), b + 1));
+          buckets[b].emplace_back(static_cast<std::int64_t>(p), r.Node);
+        }
+      }
+    }
+    std::vector<Entry> bucket;
+    // (particle, bucket) that last queued each node: a particle queues a node once per weight
+    std::vector<std::pair<std::int64_t, std::size_t>> queued(n, { -1, 0 });
+    auto byParticle = [](const Entry& x, const Entry& y) { return x.first < y.first; };
+    for (std::size_t b = 0; b < buckets.size(); ++b)
+    {
+      bucket.swap(buckets[b]);
+      // the arrivals come in particle order (the bucket before was); roots of this weight
+      // may not: then sort, keeping each particle's entries in their order
+      if (!std::is_sorted(bucket.begin(), bucket.end(), byParticle))
+      {
+        std::stable_sort(bucket.begin(), bucket.end(), byParticle);
+      }
+      const double w = static_cast<double>(b);
+      const bool onward = w + 1.0 <= cutoff;
+      for (const auto& [p, v] : bucket)
+      {
+        if (!keep(v, p, w) || !onward)
+        {
+          continue;
+        }
+        for (std::int64_t a = graph.Offsets[v]; a < graph.Offsets[v + 1]; ++a)
+        {
+          const std::int64_t t = graph.Targets[a];
+          if (count[t] < K && queued[t] != std::make_pair(p, b + 1) && !holds(t, p))
+          {
+            queued[t] = { p, b + 1 };
+            buckets.resize(std::max(buckets.size(), b + 2));
+            buckets[b + 1].emplace_back(p, t);
+          }
+        }
+      }
+      bucket.clear();
+      std::vector<Entry>().swap(buckets[b]);
+    }
+    return;
+  }
+  using Label = std::tuple<double, std::int64_t, std::int64_t>; // (weight, particle, node)
+  std::priority_queue<Label, std::vector<Label>, std::greater<Label>> queue;
+  for (std::size_t p = 0; p < roots.size(); ++p)
+  {
+    for (const FloodRoot& r : roots[p])
+    {
+      if (r.Weight <= cutoff)
+      {
+        queue.emplace(r.Weight, static_cast<std::int64_t>(p), r.Node);
+      }
+    }
+  }
+  while (!queue.empty())
+  {
+    const auto [w, p, v] = queue.top();
+    queue.pop();
+    if (!keep(v, p, w))
+    {
+      continue;
+    }
+    for (std::int64_t a = graph.Offsets[v]; a < graph.Offsets[v + 1]; ++a)
+    {
+      const std::int64_t t = graph.Targets[a];
+      const double weight = w + ArcCost(costs, a, t);
+      if (weight <= cutoff && count[t] < K && !holds(t, p))
+      {
+        queue.emplace(weight, p, t);
+      }
+    }
   }
 }
 

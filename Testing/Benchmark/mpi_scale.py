@@ -3,7 +3,8 @@
 tetrahedralized, split over the ranks by the source itself, numbered by Generate Global
 Ids) flooded topologically from 1,000 particles (K = 8), then 100 frames of the weighted-mean
 motion map (K = 4). Per rank count: the flood with its graph, the re-flood (graph kept,
-median of 5), the trade's rounds and the bytes each rank received, and the time per frame.
+median of 5), the trade's rounds and the bytes the first rank received, and the time per
+frame.
 
     python3 Testing/Benchmark/mpi_scale.py [--ranks 1 2 4] [--cells 1000000] [--frames 100]
 
@@ -23,36 +24,33 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 
 
 def worker(args):
+    sys.path.insert(0, os.path.join(args.build, "lib", "python%d.%d" % sys.version_info[:2], "site-packages"))
+    import mgm  # noqa: F401  (the flood's own getters on its client-side object)
     from paraview.modules.vtkRemotingCore import vtkProcessModule
     from paraview.simple import (GenerateGlobalIds, MGMFilter, MGMFlood, MGMMotionMap, MGMParticleReader, Tetrahedralize,
                                  UpdatePipeline, Wavelet)
-    controller = vtkProcessModule.GetProcessModule().GetGlobalController()
-    rank, ranks = controller.GetLocalProcessId(), controller.GetNumberOfProcesses()
+    # pvbatch runs this script on the first rank; the proxies drive every rank
+    ranks = vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
     n = max(2, round((args.cells / 5.0) ** (1.0 / 3.0)))  # 5 tetrahedra per voxel
-    if rank == 0:  # the motion: particles on a jittered lattice, swaying (all ranks read it)
+    if True:  # the motion: particles on a jittered lattice, swaying (every rank reads it)
         import random
         random.seed(2012)
         side = round(args.particles ** (1.0 / 3.0))
-        rest = [(-10 + 20.0 * (i + 0.5 + 0.3 * random.uniform(-1, 1)) / side,
-                 -10 + 20.0 * (j + 0.5 + 0.3 * random.uniform(-1, 1)) / side,
-                 -10 + 20.0 * (k + 0.5 + 0.3 * random.uniform(-1, 1)) / side)
+        rest = [tuple(n * (c + 0.5 + 0.3 * random.uniform(-1, 1)) / side for c in (i, j, k))  # in the box
                 for i in range(side) for j in range(side) for k in range(side)]
         with open(args.motion, "w") as out:
             out.write("time,id,x,y,z\n")
             for f in range(args.frames):
                 for p, (x, y, z) in enumerate(rest):
-                    out.write("%g,%d,%.9g,%.9g,%.9g\n" % (0.04 * f, p, x + 0.02 * f * z / 10.0, y, z))
-    controller.Barrier()
+                    out.write("%g,%d,%.9g,%.9g,%.9g\n" % (0.04 * f, p, x + 0.002 * f * z, y, z))
     mesh = GenerateGlobalIds(Input=Tetrahedralize(Input=Wavelet(WholeExtent=[0, n, 0, n, 0, n])))
     mesh.UpdatePipeline()
     particles = MGMParticleReader(FileName=args.motion)
     flood = MGMFlood(Input=mesh, Particles=particles, Metric="Topological", MaximumNumberOfParticles=8)
 
-    def timed(update):
-        controller.Barrier()
+    def timed(update):  # an update returns when every rank has done its part
         start = time.perf_counter()
         update()
-        controller.Barrier()
         return time.perf_counter() - start
 
     first = timed(lambda: UpdatePipeline(proxy=flood))
@@ -66,7 +64,7 @@ def worker(args):
     times = particles.TimestepValues
     UpdatePipeline(time=times[0], proxy=motion)
     frames = timed(lambda: [UpdatePipeline(time=t, proxy=motion) for t in times[1:]]) / max(1, len(times) - 1)
-    figures = {"ranks": ranks, "rank": rank, "cells": mesh.GetDataInformation().GetNumberOfCells(),
+    figures = {"ranks": ranks, "cells": mesh.GetDataInformation().GetNumberOfCells(),
                "flood_s": first, "reflood_s": statistics.median(refloods), "floods": local.GetNumberOfFloods(),
                "bytes": local.GetBytesExchanged(), "frame_ms": 1e3 * frames}
     print("MGM-SCALE " + json.dumps(figures), flush=True)
@@ -79,21 +77,20 @@ def driver(args):
     for ranks in args.ranks:
         command = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(ranks), "pvbatch", "--mpi",
                    os.path.abspath(__file__), "--worker", "--cells", str(args.cells), "--particles",
-                   str(args.particles), "--frames", str(args.frames), "--motion", args.motion]
+                   str(args.particles), "--frames", str(args.frames), "--motion", args.motion, "--build", args.build]
         out = subprocess.run(command, env=env, capture_output=True, text=True)
         found = [json.loads(line.split(" ", 1)[1]) for line in out.stdout.splitlines() if line.startswith("MGM-SCALE ")]
-        if out.returncode != 0 or len(found) != ranks:
+        if out.returncode != 0 or len(found) != 1:
             sys.exit("mpirun -np %d failed:\n%s%s" % (ranks, out.stdout[-3000:], out.stderr[-3000:]))
         rows.append(found)
     print("%d tetrahedra, %d particles, K = 8 (flood), K = 4 weighted mean over %d frames; %d cores" % (
         rows[0][0]["cells"], args.particles, args.frames, os.cpu_count()))
-    print("%5s  %9s  %10s  %6s  %16s  %9s" % ("ranks", "flood s", "re-flood s", "floods", "received MiB/rank",
+    print("%5s  %9s  %10s  %6s  %18s  %9s" % ("ranks", "flood s", "re-flood s", "floods", "rank 0 received MiB",
                                              "frame ms"))
     for found in rows:
         r = found[0]
-        mib = max(f["bytes"] for f in found) / 2.0 ** 20
-        print("%5d  %9.3f  %10.3f  %6d  %16.2f  %9.2f" % (r["ranks"], r["flood_s"], r["reflood_s"],
-                                                          max(f["floods"] for f in found), mib, r["frame_ms"]))
+        print("%5d  %9.3f  %10.3f  %6d  %18.2f  %9.2f" % (r["ranks"], r["flood_s"], r["reflood_s"], r["floods"],
+                                                          r["bytes"] / 2.0 ** 20, r["frame_ms"]))
 
 
 def main():
@@ -104,7 +101,7 @@ def main():
     parser.add_argument("--particles", type=int, default=1000)
     parser.add_argument("--frames", type=int, default=100)
     parser.add_argument("--motion", default=os.path.join("/tmp", "mgm-scale-motion.csv"))
-    parser.add_argument("--build", default=os.path.join(HERE, "..", "..", "build"))
+    parser.add_argument("--build", default=os.path.abspath(os.path.join(HERE, "..", "..", "build")))
     args = parser.parse_args()
     worker(args) if args.worker else driver(args)
 
