@@ -8,7 +8,7 @@
 #include "MGMGeometricFlood.h"
 #include "MGMTopologicalFlood.h"
 #include "MGMValidation.h"
-#include "vtkMGMEnclosingVolume.h"
+#include "vtkMGMRootFinder.h"
 #include "vtkMGMMeshTopology.h"
 #include "vtkMGMPieces.h"
 #include "vtkMGMPipelineHelpers.h"
@@ -41,142 +41,6 @@ vtkStandardNewMacro(vtkMGMFlood);
 
 namespace
 {
-/// Roots of every particle's flood (paper 4.1.1, "initial relationship").
-/// The roots of each particle's flood (nearest node, nearest nodes, or the nodes of the
-/// enclosing volume), with the locators built once per mesh and node dimension.
-class RootFinder
-{
-public:
-  RootFinder(vtkUnstructuredGrid* mesh,
-    const mgm::vtk::MeshTopology& topology,
-    const std::vector<double>& nodes,
-    int nodeDimension)
-    : Mesh(mesh)
-    , Topology(topology)
-    , Nodes(nodes)
-    , NodeDimension(nodeDimension)
-    , NodeLocator(mgm::vtk::PointLocator(nodes))
-  {
-  }
-
-  std::vector<std::vector<mgm::FloodRoot>> Find(const mgm::vtk::Particles& particles,
-    int mode,
-    int numberOfRoots,
-    bool hybrid,
-    std::vector<std::int64_t>& outside,
-    std::vector<double>* enclosingKeys = nullptr)
-  {
-    const vtkIdType n = static_cast<vtkIdType>(this->Nodes.size() / 3);
-    if (enclosingKeys)
-    {
-      enclosingKeys->assign(3 * particles.Size(), std::numeric_limits<double>::infinity());
-    }
-    if (mode == vtkMGMFlood::ENCLOSING_CELL && this->VolumeOfCell.empty())
-    {
-      this->Enclosing.reset(new mgm::vtk::EnclosingVolume(this->Mesh));
-      this->VolumeOfCell.assign(this->Mesh->GetNumberOfCells(), -1);
-      for (std::size_t v = 0; v < this->Topology.CellIds.size(); ++v)
-      {
-        this->VolumeOfCell[this->Topology.CellIds[v]] = static_cast<std::int64_t>(v);
-      }
-    }
-    vtkNew<vtkIdList> found;
-    std::vector<std::vector<mgm::FloodRoot>> roots(particles.Size());
-    for (std::size_t p = 0; p < particles.Size(); ++p)
-    {
-      double x[3] = {
-        particles.Points[3 * p], particles.Points[3 * p + 1], particles.Points[3 * p + 2]
-      };
-      found->Reset();
-      if (mode == vtkMGMFlood::ENCLOSING_CELL)
-      {
-        double key[3];
-        const vtkIdType cell = this->Enclosing->Find(x, key);
-        const std::int64_t volume = cell >= 0 ? this->VolumeOfCell[cell] : -1;
-        if (enclosingKeys)
-        {
-          std::copy(key, key + 3, enclosingKeys->begin() + 3 * p);
-        }
-        if (volume < 0)
-        {
-          outside.push_back(static_cast<std::int64_t>(p));
-        }
-        else if (this->NodeDimension == 3)
-        {
-          found->InsertNextId(volume);
-        }
-        else
-        {
-          for (std::int64_t id : this->Topology.Cells.CellPoints(volume))
-          {
-            found->InsertNextId(id);
-          }
-        }
-      }
-      if (found->GetNumberOfIds() == 0)
-      {
-        const int k = mode == vtkMGMFlood::NEAREST_VERTICES ? numberOfRoots : 1;
-        this->NearestNodes(x, std::min<vtkIdType>(k, n), found);
-      }
-      for (vtkIdType i = 0; i < found->GetNumberOfIds(); ++i)
-      {
-        const std::int64_t node = found->GetId(i);
-        const double* y = &this->Nodes[3 * node];
-        const double d = mgm::Distance(x, y);
-        roots[p].push_back({ node, hybrid ? d : 0.0 });
-      }
-    }
-    return roots;
-  }
-
-private:
-  /// The k nodes nearest to x; of equally near ones (a regular lattice), those first in
-  /// x, y, z order, so that the choice depends on the geometry only (as EnclosingVolume).
-  void NearestNodes(const double x[3], vtkIdType k, vtkIdList* nearest)
-  {
-    nearest->Reset();
-    if (k <= 0)
-    {
-      return;
-    }
-    this->NodeLocator->FindClosestNPoints(k, x, this->Candidates);
-    const double* last =
-      &this->Nodes[3 * this->Candidates->GetId(this->Candidates->GetNumberOfIds() - 1)];
-    const double radius = mgm::Distance(x, last);
-    this->NodeLocator->FindPointsWithinRadius(radius * (1.0 + 1e-12) + 1e-300, x, this->Candidates);
-    std::vector<std::pair<double, vtkIdType>> ranked;
-    for (vtkIdType i = 0; i < this->Candidates->GetNumberOfIds(); ++i)
-    {
-      const vtkIdType node = this->Candidates->GetId(i);
-      ranked.emplace_back(mgm::Distance(x, &this->Nodes[3 * node]), node);
-    }
-    std::sort(ranked.begin(),
-      ranked.end(),
-      [&](const auto& a, const auto& b)
-      {
-        if (a.first != b.first)
-        {
-          return a.first < b.first;
-        }
-        const double* pa = &this->Nodes[3 * a.second];
-        const double* pb = &this->Nodes[3 * b.second];
-        return std::lexicographical_compare(pa, pa + 3, pb, pb + 3);
-      });
-    for (vtkIdType i = 0; i < k && i < static_cast<vtkIdType>(ranked.size()); ++i)
-    {
-      nearest->InsertNextId(ranked[i].second);
-    }
-  }
-
-  vtkUnstructuredGrid* Mesh;
-  const mgm::vtk::MeshTopology& Topology;
-  const std::vector<double>& Nodes; ///< node positions
-  int NodeDimension;
-  vtkSmartPointer<vtkStaticPointLocator> NodeLocator;
-  std::vector<std::int64_t> VolumeOfCell; ///< empty until an enclosing cell is asked for
-  std::unique_ptr<mgm::vtk::EnclosingVolume> Enclosing;
-  vtkNew<vtkIdList> Candidates;
-};
 
 /// A one-component node array: point data for vertex nodes, cell data (volumes) for volume nodes.
 std::string ReadNodeArray(vtkUnstructuredGrid* mesh,
@@ -232,7 +96,7 @@ struct vtkMGMFlood::MeshCache
   mgm::vtk::MeshTopology Topology;
   int GraphNodeDimension = -1, GraphArcDimension = -1; ///< of Graph; -1: none
   mgm::Graph Graph;
-  std::unique_ptr<RootFinder> Roots[2]; ///< for vertex nodes, for volume nodes
+  std::unique_ptr<mgm::vtk::RootFinder> Roots[2]; ///< for vertex nodes, for volume nodes
   mgm::vtk::PieceVertices Piece;        ///< of a split mesh: global ids, shared vertices
   std::string PieceProblem;             ///< why Piece could not be read (empty: it was)
 };
@@ -456,10 +320,10 @@ void vtkMGMFlood::FloodNodes(vtkUnstructuredGrid* mesh, Run& run, vtkMultiProces
   }
   timer->StartTimer();
   std::vector<std::int64_t> outside;
-  std::unique_ptr<RootFinder>& finder = cache.Roots[run.VertexNodes ? 0 : 1];
+  std::unique_ptr<mgm::vtk::RootFinder>& finder = cache.Roots[run.VertexNodes ? 0 : 1];
   if (!finder && run.NumberOfNodes > 0)
   {
-    finder.reset(new RootFinder(mesh, *run.Topology, *run.Nodes, this->NodeDimension));
+    finder.reset(new mgm::vtk::RootFinder(mesh, *run.Topology, *run.Nodes, this->NodeDimension));
   }
   std::vector<double> enclosingKeys(
     3 * run.Particles.Size(), std::numeric_limits<double>::infinity());

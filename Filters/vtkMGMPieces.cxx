@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "vtkMGMPieces.h"
 
+#include "MGMFilter.h" // NodeParticleSet
 #include "MGMFloodAcrossPieces.h"
 #include "MGMGeometry.h"
 
@@ -253,9 +254,7 @@ std::int64_t LabelClustersOfAllPieces(vtkMultiProcessController* controller,
   std::vector<std::int64_t> key;
   for (std::size_t node = 0; node < numberOfNodes; ++node)
   {
-    key.assign(ids + node * width, ids + (node + 1) * width);
-    key.erase(std::remove(key.begin(), key.end(), -1), key.end());
-    std::sort(key.begin(), key.end());
+    NodeParticleSet(ids, node, width, key);
     sets.emplace(key, 0);
   }
   std::vector<vtkIdType> mine;
@@ -278,9 +277,7 @@ std::int64_t LabelClustersOfAllPieces(vtkMultiProcessController* controller,
   }
   for (std::size_t node = 0; node < numberOfNodes; ++node)
   {
-    key.assign(ids + node * width, ids + (node + 1) * width);
-    key.erase(std::remove(key.begin(), key.end(), -1), key.end());
-    std::sort(key.begin(), key.end());
+    NodeParticleSet(ids, node, width, key);
     clusters[node] = everyone[key];
   }
   return label;

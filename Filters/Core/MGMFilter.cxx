@@ -157,6 +157,14 @@ void Select(const FilterInput& input,
   }
 }
 
+void NodeParticleSet(
+  const std::int64_t* ids, std::size_t node, int width, std::vector<std::int64_t>& set)
+{
+  set.assign(ids + node * width, ids + (node + 1) * width);
+  set.erase(std::remove(set.begin(), set.end(), -1), set.end());
+  std::sort(set.begin(), set.end());
+}
+
 std::int64_t LabelClusters(const std::int64_t* ids,
   std::size_t numberOfNodes,
   int width,
@@ -170,9 +178,7 @@ std::int64_t LabelClusters(const std::int64_t* ids,
   {
     for (std::size_t node = 0; node < numberOfNodes; ++node)
     {
-      key.assign(ids + node * width, ids + (node + 1) * width);
-      key.erase(std::remove(key.begin(), key.end(), -1), key.end());
-      std::sort(key.begin(), key.end());
+      NodeParticleSet(ids, node, width, key);
       if (pass == 0)
       {
         labels.emplace(key, 0);

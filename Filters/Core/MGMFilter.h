@@ -73,6 +73,10 @@ int PickNonPlanar(const double* restParticles,
   const std::vector<std::int64_t>& candidates,
   std::int64_t picked[4]);
 
+/// The particle set a node keeps: its `width` ids without the -1 padding, ascending.
+void NodeParticleSet(
+  const std::int64_t* ids, std::size_t node, int width, std::vector<std::int64_t>& set);
+
 /**
  * Cluster id of each node: nodes whose kept particle sets are equal (as sets) share an id.
  * Ids number the distinct sets in ascending (lexicographic) order of their sorted
