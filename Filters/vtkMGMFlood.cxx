@@ -99,6 +99,7 @@ struct vtkMGMFlood::MeshCache
   std::unique_ptr<mgm::vtk::RootFinder> Roots[2]; ///< for vertex nodes, for volume nodes
   mgm::vtk::PieceVertices Piece;        ///< of a split mesh: global ids, shared vertices
   std::string PieceProblem;             ///< why Piece could not be read (empty: it was)
+  bool SharedKnown = false;             ///< Piece.Shared found for this mesh
 };
 
 vtkMGMFlood::vtkMGMFlood()
@@ -198,6 +199,7 @@ void vtkMGMFlood::PrepareMesh(vtkUnstructuredGrid* mesh, bool piece)
   }
   mgm::vtk::ExtractMeshTopology(mesh, cache.Points, cache.Topology);
   // a piece's global ids: needed only when several pieces hold cells (Execute decides)
+  cache.SharedKnown = false;
   cache.PieceProblem = piece ? mgm::vtk::ReadGlobalIds(mesh, cache.Piece) : std::string();
   if (piece && cache.PieceProblem.empty())
   {
@@ -647,7 +649,14 @@ int vtkMGMFlood::Execute(vtkInformation*,
     {
       throw mgm::Error(problem);
     }
-    mgm::vtk::FindSharedVertices(pieces, this->Meshes->Piece);
+    // which vertices other pieces share: found again only when a piece's mesh changed (a
+    // change of particles or settings floods again without it)
+    MeshCache& cache = *this->Meshes;
+    if (mgm::vtk::SumOverPieces(pieces, cache.SharedKnown ? 0 : 1) > 0)
+    {
+      mgm::vtk::FindSharedVertices(pieces, cache.Piece);
+      cache.SharedKnown = true;
+    }
   }
   this->FloodNodes(mesh, run, pieces);
   this->ReportProgress(0.9);

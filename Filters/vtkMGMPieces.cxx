@@ -45,9 +45,9 @@ std::vector<T> AllGatherV(vtkMultiProcessController* controller, const std::vect
   std::vector<T> all(static_cast<std::size_t>(offsets.back() + lengths.back()));
   if (!all.empty()) // every process knows the total, so every one skips it or none does
   {
-    std::vector<T> sent(mine); // the communicator's send buffer is not const everywhere
-    sent.resize(std::max<std::size_t>(sent.size(), 1));
-    controller->AllGatherV(sent.data(), all.data(), length, lengths.data(), offsets.data());
+    const T none{}; // a valid address for a process that sends nothing
+    controller->AllGatherV(
+      mine.empty() ? &none : mine.data(), all.data(), length, lengths.data(), offsets.data());
   }
   Received += static_cast<long long>(sizeof(vtkIdType)) * processes +
               static_cast<long long>(sizeof(T)) * (static_cast<long long>(all.size()) - length);

@@ -175,6 +175,12 @@ def main():
             worst = compare_floods("%s, %s" % (name, label), gather(flood),
                                    one_process_flood(mesh_file, motion_file, settings), settings.get("NodeDimension") == 3)
             print("%s, %s: %d ranks = one process (weights within %.1e)" % (name, label, ranks, worst))
+            if label == FLOODS[0][0]:  # again on the same mesh: the shared vertices kept
+                flood.MaximumNumberOfParticles = 5
+                UpdatePipeline(proxy=flood)
+                compare_floods("%s, %s, K = 5 after K = 8" % (name, label), gather(flood),
+                               one_process_flood(mesh_file, motion_file, dict(settings, MaximumNumberOfParticles=5)),
+                               False)
 
     # flood -> filter -> motion map over pieces: the association, the clusters and the motion
     mesh_file, motion_file = MESHES["elephant"]
