@@ -206,14 +206,22 @@ void ForEachEdge(const VolumeCells& cells, std::size_t c, Visit visit)
 /// A face's key: its three smallest point ids (enough to tell faces of a conforming mesh apart).
 std::array<std::int64_t, 3> FaceKey(const VolumeCells& cells, std::int64_t f)
 {
-  std::vector<std::int64_t> ids(cells.FacePoints.begin() + cells.FaceOffsets[f],
-    cells.FacePoints.begin() + cells.FaceOffsets[f + 1]);
-  std::sort(ids.begin(), ids.end());
-  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  // the three smallest distinct ids, ascending, -1 padded (no allocation: called per face)
   std::array<std::int64_t, 3> key{ -1, -1, -1 };
-  for (std::size_t i = 0; i < std::min<std::size_t>(3, ids.size()); ++i)
+  int n = 0;
+  for (std::int64_t k = cells.FaceOffsets[f]; k < cells.FaceOffsets[f + 1]; ++k)
   {
-    key[i] = ids[i];
+    const std::int64_t id = cells.FacePoints[k];
+    if (std::find(key.begin(), key.begin() + n, id) != key.begin() + n || (n == 3 && id > key[2]))
+    {
+      continue;
+    }
+    int at = n < 3 ? n++ : 2;
+    for (; at > 0 && key[at - 1] > id; --at)
+    {
+      key[at] = key[at - 1];
+    }
+    key[at] = id;
   }
   return key;
 }

@@ -21,8 +21,13 @@ bool SplitFace(const Polygon& face,
 {
   negative.clear();
   positive.clear();
-  Polygon points;
-  std::vector<int> sides;
+  // the face with its cut points, and their sides (kept from face to face: no allocation)
+  thread_local Polygon points;
+  thread_local std::vector<int> sides;
+  thread_local std::vector<std::size_t> nonzero;
+  points.clear();
+  sides.clear();
+  nonzero.clear();
   const std::size_t n = face.size();
   for (std::size_t k = 0; k < n; ++k)
   {
@@ -49,7 +54,6 @@ bool SplitFace(const Polygon& face,
   }
   // the chords' ends: the single 0 between a run of one side and a run of the other
   const std::size_t m = points.size();
-  std::vector<std::size_t> nonzero;
   for (std::size_t k = 0; k < m; ++k)
   {
     if (sides[k] != 0)
@@ -171,11 +175,11 @@ bool SplitCell(const VolumeCells& cells,
   CellPieces& pieces)
 {
   pieces = CellPieces();
-  Polygon negative, positive;
+  thread_local Polygon negative, positive, face;
   const std::int64_t first = cells.CellFaceOffsets[c];
   for (std::int64_t f = first; f < cells.CellFaceOffsets[c + 1]; ++f)
   {
-    const Polygon face(cells.FacePoints.begin() + cells.FaceOffsets[f],
+    face.assign(cells.FacePoints.begin() + cells.FaceOffsets[f],
       cells.FacePoints.begin() + cells.FaceOffsets[f + 1]);
     if (!SplitFace(face, side, crossing, negative, positive))
     {

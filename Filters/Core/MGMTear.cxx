@@ -40,12 +40,20 @@ std::vector<std::int64_t> CellsWithAll(const PointStars& stars,
 
 double CellVolume(const VolumeCells& cells, std::size_t c, const double* points)
 {
-  std::vector<std::vector<std::int64_t>> faces;
+  // PolyhedronVolume's sum, in its order, on the cell's faces in place
+  const std::int64_t* ids = cells.FacePoints.data();
+  const double* apex = points + 3 * ids[cells.FaceOffsets[cells.CellFaceOffsets[c]]];
+  double total = 0.0;
   for (std::int64_t f = cells.CellFaceOffsets[c]; f < cells.CellFaceOffsets[c + 1]; ++f)
   {
-    faces.push_back(FacePoints(cells, f));
+    const std::int64_t b = cells.FaceOffsets[f], e = cells.FaceOffsets[f + 1];
+    const double* p0 = points + 3 * ids[b];
+    for (std::int64_t k = b + 1; k + 1 < e; ++k)
+    {
+      total += TetrahedronDeterminant(apex, p0, points + 3 * ids[k], points + 3 * ids[k + 1]);
+    }
   }
-  return PolyhedronVolume(faces, [&](std::int64_t id) { return points + 3 * id; });
+  return total / 6.0;
 }
 
 const char* FrontierName(Frontier frontier)
@@ -66,24 +74,63 @@ const char* FrontierName(Frontier frontier)
   return "";
 }
 
+namespace
+{
+/// Room to grow: the points and cells that tears add do not make the first tear copy the
+/// whole mesh (a vector full to capacity reallocates on its first append).
+std::size_t WithRoom(std::size_t size)
+{
+  return size + size / 16 + 256;
+}
+
+template<typename T>
+std::vector<T> WithRoom(std::vector<T> v)
+{
+  v.reserve(WithRoom(v.size()));
+  return v;
+}
+
+template<typename T>
+void CopyWithRoom(const std::vector<T>& from, std::vector<T>& to)
+{
+  to.reserve(WithRoom(from.size()));
+  to.assign(from.begin(), from.end());
+}
+
+VolumeCells WithRoom(const VolumeCells& cells)
+{
+  VolumeCells copy;
+  copy.NumberOfPoints = cells.NumberOfPoints;
+  CopyWithRoom(cells.CellFaceOffsets, copy.CellFaceOffsets);
+  CopyWithRoom(cells.FaceOffsets, copy.FaceOffsets);
+  CopyWithRoom(cells.FacePoints, copy.FacePoints);
+  return copy;
+}
+} // namespace
+
 TearingMesh::TearingMesh(const VolumeCells& cells,
   const double* restPoints,
   const std::int64_t* ids,
   const double* weights,
   int width,
   std::size_t numberOfParticles)
-  : Cells(cells)
-  , Alive(cells.NumberOfCells(), 1)
-  , SourceCell(cells.NumberOfCells())
-  , SourcePoint(cells.NumberOfPoints)
-  , Rest(restPoints, restPoints + 3 * cells.NumberOfPoints)
-  , Ids(ids, ids + cells.NumberOfPoints * width)
-  , Weights(cells.NumberOfPoints * width)
+  : Cells(WithRoom(cells))
+  , Alive(WithRoom(std::vector<char>(cells.NumberOfCells(), 1)))
+  , SourceCell(WithRoom(std::vector<std::int64_t>(cells.NumberOfCells())))
+  , SourcePoint(WithRoom(std::vector<std::int64_t>(cells.NumberOfPoints)))
+  , Rest(WithRoom(std::vector<double>(restPoints, restPoints + 3 * cells.NumberOfPoints)))
+  , Ids(WithRoom(std::vector<std::int64_t>(ids, ids + cells.NumberOfPoints * width)))
+  , Weights(WithRoom(std::vector<double>(cells.NumberOfPoints * width)))
   , Width(width)
-  , Changed(cells.NumberOfPoints, 0)
-  , FaceCrack(cells.FaceOffsets.size() - 1, 0)
-  , Stars(BuildPointStars(cells))
+  , Changed(WithRoom(std::vector<char>(cells.NumberOfPoints, 0)))
+  , FaceCrack(WithRoom(std::vector<char>(cells.FaceOffsets.size() - 1, 0)))
+  , Stars(WithRoom(BuildPointStars(cells)))
   , Areas(numberOfParticles)
+  , MemberTable(cells.NumberOfPoints, IndexMap::Absent)
+  , SideTable(cells.NumberOfPoints, IndexMap::Absent)
+  , CellSideTable(cells.NumberOfCells(), IndexMap::Absent)
+  , Marks(cells.NumberOfPoints, 0)
+  , CellMarks(cells.NumberOfCells(), 0)
 {
   if (width < 1)
   {
@@ -109,32 +156,56 @@ TearingMesh::TearingMesh(const VolumeCells& cells,
 
 std::vector<std::int64_t> TearingMesh::EdgeNeighbours(std::int64_t v) const
 {
+  // each neighbour once (a stamp per point, new for each call: an edge is in several
+  // faces and cells)
+  if (this->NeighbourStamp.size() < this->NumberOfPoints())
+  {
+    this->NeighbourStamp.resize(this->NumberOfPoints(), 0);
+  }
+  const std::uint64_t stamp = ++this->NeighbourCalls;
   std::vector<std::int64_t> result;
-  result.reserve(64);
+  result.reserve(32); // a point of a tetrahedral mesh has about 14
+  auto add = [&](std::int64_t n)
+  {
+    if (this->NeighbourStamp[n] != stamp)
+    {
+      this->NeighbourStamp[n] = stamp;
+      result.push_back(n);
+    }
+  };
+  const auto& cells = this->Cells;
   for (std::int64_t c : this->Stars[v])
   {
-    for (std::int64_t f = this->Cells.CellFaceOffsets[c]; f < this->Cells.CellFaceOffsets[c + 1];
-         ++f)
+    const std::int64_t f0 = cells.CellFaceOffsets[c], f1 = cells.CellFaceOffsets[c + 1];
+    const bool tetrahedron = f1 - f0 == 4 && cells.FaceOffsets[f1] - cells.FaceOffsets[f0] == 12;
+    for (std::int64_t f = f0; f < f1; ++f)
     {
-      const std::int64_t b = this->Cells.FaceOffsets[f], n = this->Cells.FaceOffsets[f + 1] - b;
+      const std::int64_t b = cells.FaceOffsets[f], n = cells.FaceOffsets[f + 1] - b;
       for (std::int64_t k = 0; k < n; ++k)
       {
-        if (this->Cells.FacePoints[b + k] == v)
+        if (tetrahedron)
         {
-          result.push_back(this->Cells.FacePoints[b + (k + 1) % n]);
-          result.push_back(this->Cells.FacePoints[b + (k + n - 1) % n]);
+          // every other point of a tetrahedron shares an edge with v
+          if (cells.FacePoints[b + k] != v)
+          {
+            add(cells.FacePoints[b + k]);
+          }
+        }
+        else if (cells.FacePoints[b + k] == v)
+        {
+          add(cells.FacePoints[b + (k + 1) % n]);
+          add(cells.FacePoints[b + (k + n - 1) % n]);
         }
       }
     }
   }
   std::sort(result.begin(), result.end());
-  result.erase(std::unique(result.begin(), result.end()), result.end());
   return result;
 }
 
-const std::vector<std::int64_t>& TearingMesh::Neighbours(std::int64_t v)
+TearingMesh::PointList TearingMesh::Neighbours(std::int64_t v)
 {
-  // grows only when points were added, never inside a loop over a list it returned
+  // grows only when points were added; the lists keep their storage when it grows
   if (this->NeighboursKnown.size() < this->NumberOfPoints())
   {
     this->NeighboursKnown.resize(this->NumberOfPoints(), 0);
@@ -145,14 +216,19 @@ const std::vector<std::int64_t>& TearingMesh::Neighbours(std::int64_t v)
     this->KnownNeighbours[v] = this->EdgeNeighbours(v);
     this->NeighboursKnown[v] = 1;
   }
-  return this->KnownNeighbours[v];
+  const auto& known = this->KnownNeighbours[v];
+  return { known.data(), known.data() + known.size() };
 }
 
 void TearingMesh::ForgetNeighbours(std::int64_t cell)
 {
-  this->Cells.CellPoints(static_cast<std::size_t>(cell), this->CellPointBuffer);
-  for (std::int64_t v : this->CellPointBuffer)
+  // the cell's face points as they are (a point named by several faces: forgotten again)
+  const auto& cells = this->Cells;
+  const std::int64_t first = cells.FaceOffsets[cells.CellFaceOffsets[cell]];
+  const std::int64_t last = cells.FaceOffsets[cells.CellFaceOffsets[cell + 1]];
+  for (std::int64_t k = first; k < last; ++k)
   {
+    const std::int64_t v = cells.FacePoints[k];
     if (static_cast<std::size_t>(v) < this->NeighboursKnown.size())
     {
       this->NeighboursKnown[v] = 0;

@@ -117,8 +117,21 @@ private:
   /// EdgeNeighbours of the points asked so far, forgotten where the cells change.
   std::vector<std::vector<std::int64_t>> KnownNeighbours;
   std::vector<char> NeighboursKnown;
-  std::vector<std::int64_t> CellPointBuffer; ///< ForgetNeighbours': no allocation per cell
-  const std::vector<std::int64_t>& Neighbours(std::int64_t v);
+  /// The dense tables of a tear's maps (MGMIndexMap.h) and of the re-flood's marks: kept
+  /// between tears, so that a tear costs its region, not the mesh.
+  std::vector<int> MemberTable, SideTable, CellSideTable;
+  std::vector<char> Marks, CellMarks;
+  /// EdgeNeighbours' stamps: the call that last listed each point (not thread-safe)
+  mutable std::vector<std::uint64_t> NeighbourStamp;
+  mutable std::uint64_t NeighbourCalls = 0;
+  /// A view of points (valid until the next change of the cells).
+  struct PointList
+  {
+    const std::int64_t *First, *Last;
+    const std::int64_t* begin() const { return First; }
+    const std::int64_t* end() const { return Last; }
+  };
+  PointList Neighbours(std::int64_t v);
   void ForgetNeighbours(std::int64_t cell);
   void SetParticles(std::int64_t point, const std::int64_t* ids, const double* weights);
   /// The data of a new point (its id is the next one): its rest position, the original

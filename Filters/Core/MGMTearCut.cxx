@@ -17,14 +17,10 @@ template<typename Position>
 bool PiecesKeepOrientation(const VolumeCells& cells,
   std::int64_t c,
   const CellPieces& pieces,
+  const double* rest,
   Position position)
 {
-  std::vector<std::vector<std::int64_t>> faces;
-  for (std::int64_t f = cells.CellFaceOffsets[c]; f < cells.CellFaceOffsets[c + 1]; ++f)
-  {
-    faces.push_back(FacePoints(cells, f));
-  }
-  const double whole = PolyhedronVolume(faces, position);
+  const double whole = CellVolume(cells, static_cast<std::size_t>(c), rest);
   for (const auto* piece : { &pieces.Negative, &pieces.Positive })
   {
     if (piece->size() < 4 || !(PolyhedronVolume(*piece, position) / whole > 1e-6))
@@ -39,16 +35,8 @@ bool PiecesKeepOrientation(const VolumeCells& cells,
 void TearSession::SideCellsAround()
 {
   // the cells of the region's points: across (0) or on one side
-  std::vector<std::int64_t> candidates;
-  candidates.clear();
-  for (const auto& s : this->Side)
-  {
-    candidates.insert(
-      candidates.end(), this->Mesh.Stars[s.first].begin(), this->Mesh.Stars[s.first].end());
-  }
-  std::sort(candidates.begin(), candidates.end());
-  candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
-  this->CellSide.clear();
+  const std::vector<std::int64_t> candidates = this->CellsAround();
+  this->CellSide.Clear();
   this->Across.clear();
   this->CrossingIndex.clear();
   std::vector<std::int64_t> points;
@@ -67,11 +55,11 @@ void TearSession::SideCellsAround()
     if (negative && positive)
     {
       this->Across.push_back(c);
-      this->CellSide[c] = 0;
+      this->CellSide.Set(c, 0);
     }
     else if (negative || positive)
     {
-      this->CellSide[c] = negative ? -1 : 1;
+      this->CellSide.Set(c, negative ? -1 : 1);
     }
     else if (bothParticles == all)
     {
@@ -85,42 +73,45 @@ void TearSession::SideCellsAround()
         }
       }
       const std::int64_t v = points[0];
-      this->CellSide[c] =
+      this->CellSide.Set(c,
         this->Bisector(centroid, this->FirstOf(v, this->InI), this->FirstOf(v, this->InJ)) <= 0.0
           ? -1
-          : 1;
+          : 1);
     }
   }
 }
 
-std::vector<std::int64_t> TearSession::SplitCandidates(
-  std::map<std::int64_t, std::size_t>& indexAcross)
+std::int64_t TearSession::IndexAcross(std::int64_t c) const
+{
+  const auto at = std::lower_bound(this->Across.begin(), this->Across.end(), c);
+  return at != this->Across.end() && *at == c ? at - this->Across.begin() : -1;
+}
+
+std::vector<std::int64_t> TearSession::SplitCandidates()
 {
   // the split of every cell across; crossings get temporary ids (-2, -3, ...)
-  std::map<std::int64_t, std::array<double, 3>> temporaryPoint;
+  std::vector<std::array<double, 3>> temporaryPoint; // of id -2 - k at k
   auto temporaryCrossing = [&](std::int64_t a, std::int64_t b)
   {
     const auto found = this->CrossingIndex.emplace(
       std::make_pair(a, b), static_cast<std::int64_t>(this->CrossingIndex.size()));
-    const std::int64_t id = -2 - found.first->second;
     if (found.second)
     {
-      temporaryPoint[id] = this->CrossingPoint(a, b);
+      temporaryPoint.push_back(this->CrossingPoint(a, b));
     }
-    return id;
+    return -2 - found.first->second;
   };
   auto position = [&](std::int64_t id)
-  { return id < 0 ? temporaryPoint.at(id).data() : &this->Mesh.Rest[3 * id]; };
+  { return id < 0 ? temporaryPoint[-2 - id].data() : &this->Mesh.Rest[3 * id]; };
   auto temporarySide = [&](std::int64_t v) { return v < 0 ? 0 : this->SideOf(v); };
   this->Pieces.assign(this->Across.size(), CellPieces());
   std::vector<std::int64_t> invalid;
-  indexAcross.clear();
   for (std::size_t k = 0; k < this->Across.size(); ++k)
   {
-    indexAcross[this->Across[k]] = k;
     if (!SplitCell(
           this->Mesh.Cells, this->Across[k], temporarySide, temporaryCrossing, this->Pieces[k]) ||
-        !PiecesKeepOrientation(this->Mesh.Cells, this->Across[k], this->Pieces[k], position))
+        !PiecesKeepOrientation(
+          this->Mesh.Cells, this->Across[k], this->Pieces[k], this->Mesh.Rest.data(), position))
     {
       invalid.push_back(this->Across[k]);
     }
@@ -128,15 +119,14 @@ std::vector<std::int64_t> TearSession::SplitCandidates(
   return invalid;
 }
 
-void TearSession::KeepWholeAround(std::vector<std::int64_t> invalid,
-  const std::map<std::int64_t, std::size_t>& indexAcross)
+void TearSession::KeepWholeAround(std::vector<std::int64_t> invalid)
 {
   // A cell that cannot be split keeps its faces and edges whole: so must the cells that
   // share a face or an edge of it from one side to the other.
   this->Valid.assign(this->Across.size(), 1);
   for (std::int64_t c : invalid)
   {
-    this->Valid[indexAcross.at(c)] = 0;
+    this->Valid[this->IndexAcross(c)] = 0;
   }
   while (!invalid.empty())
   {
@@ -167,10 +157,10 @@ void TearSession::KeepWholeAround(std::vector<std::int64_t> invalid,
       {
         for (std::int64_t d : CellsWithAll(this->Mesh.Stars, points))
         {
-          const auto found = indexAcross.find(d);
-          if (found != indexAcross.end() && this->Valid[found->second])
+          const std::int64_t k = this->IndexAcross(d);
+          if (k >= 0 && this->Valid[k])
           {
-            this->Valid[found->second] = 0;
+            this->Valid[k] = 0;
             invalid.push_back(d);
           }
         }
@@ -183,25 +173,24 @@ void TearSession::FindCellsAcross()
 {
   // The cells across the frontier and their split (Figure 6). Where a cell cannot be
   // split, the points of P_i's side next to P_j's move onto the frontier, once.
-  std::map<std::int64_t, std::size_t> indexAcross;
   for (int attempt = 0;; ++attempt)
   {
     this->SideCellsAround();
-    this->KeepWholeAround(this->SplitCandidates(indexAcross), indexAcross);
+    this->KeepWholeAround(this->SplitCandidates());
     if (attempt == 1 || std::count(this->Valid.begin(), this->Valid.end(), 0) == 0)
     {
       break;
     }
     std::vector<std::int64_t> snapped; // points of P_i's side moved onto the frontier
-    for (const auto& s : this->Side)
+    for (std::int64_t v : this->Side.Keys())
     {
-      if (s.second < 0)
+      if (this->Side.Get(v) < 0)
       {
-        for (std::int64_t n : this->Mesh.Neighbours(s.first))
+        for (std::int64_t n : this->Mesh.Neighbours(v))
         {
           if (this->SideOf(n) > 0)
           {
-            snapped.push_back(s.first);
+            snapped.push_back(v);
             break;
           }
         }
@@ -209,7 +198,7 @@ void TearSession::FindCellsAcross()
     }
     for (std::int64_t v : snapped)
     {
-      this->Side[v] = 0;
+      this->Side.Set(v, 0);
     }
   }
 }
@@ -252,7 +241,7 @@ void TearSession::SplitCellsAcross()
     realId[temporary] = id;
     this->Ends[id] = { a, b };
     this->Mesh.Inserted[id] = { a, b, this->CrossingParameter(a, b, true) };
-    this->Side[id] = 0;
+    this->Side.Set(id, 0);
     ++this->Result.Inserted;
   }
 
@@ -268,7 +257,7 @@ void TearSession::SplitCellsAcross()
     this->Result.SourceCells.push_back(this->Mesh.SourceCell[c]);
     this->Mesh.Alive[c] = 0;
     this->Mesh.ForgetNeighbours(c);
-    this->CellSide.erase(c);
+    this->CellSide.Set(c, 0); // split: on neither side
     for (std::int64_t v : this->Mesh.Cells.CellPoints(c))
     {
       auto& star = this->Mesh.Stars[v];
@@ -303,14 +292,14 @@ void TearSession::SplitCellsAcross()
         this->Mesh.Stars[v].push_back(piece);
       }
       this->Mesh.ForgetNeighbours(piece);
-      this->CellSide[piece] = s == 0 ? -1 : 1;
+      this->CellSide.Set(piece, s == 0 ? -1 : 1);
     }
   }
   for (std::size_t k = 0; k < this->Across.size(); ++k)
   {
     if (!this->Valid[k])
     {
-      this->CellSide[this->Across[k]] = 0; // the tip of the tear: not cut
+      this->CellSide.Set(this->Across[k], 0); // the tip of the tear: not cut
     }
   }
 }

@@ -18,6 +18,9 @@ TearSession::TearSession(TearingMesh& mesh,
   , InI(groupI.begin(), groupI.end())
   , InJ(groupJ.begin(), groupJ.end())
   , FirstNew(static_cast<std::int64_t>(mesh.NumberOfPoints()))
+  , Member(mesh.MemberTable)
+  , Side(mesh.SideTable)
+  , CellSide(mesh.CellSideTable)
 {
 }
 
@@ -68,11 +71,11 @@ std::array<double, 3> TearSession::CrossingPoint(std::int64_t a, std::int64_t b)
 
 bool TearSession::Touching()
 {
-  for (const auto& s : this->Side)
+  for (std::int64_t v : this->Side.Keys())
   {
-    if (s.second == -1)
+    if (this->Side.Get(v) == -1)
     {
-      for (std::int64_t n : this->Mesh.Neighbours(s.first))
+      for (std::int64_t n : this->Mesh.Neighbours(v))
       {
         if (this->Side.Get(n) == 1)
         {
@@ -103,7 +106,7 @@ bool TearSession::FindAreas(const std::vector<std::int64_t>& groupI,
     }
   }
   // The two influence areas: bit 1 for G_i, bit 2 for G_j.
-  std::vector<PointMap::Entry> bits;
+  std::vector<IndexMap::Entry> bits;
   for (int g = 0; g < 2; ++g)
   {
     for (std::int64_t p : g == 0 ? groupI : groupJ)
@@ -114,12 +117,12 @@ bool TearSession::FindAreas(const std::vector<std::int64_t>& groupI,
       }
     }
   }
-  this->Member = PointMap::OrOf(std::move(bits));
+  this->Member.Merge(OrById(std::move(bits)));
   bool hasI = false, hasJ = false;
-  for (const auto& m : this->Member)
+  for (std::int64_t v : this->Member.Keys())
   {
-    hasI = hasI || (m.second & 1);
-    hasJ = hasJ || (m.second & 2);
+    hasI = hasI || (this->Member.Get(v) & 1);
+    hasJ = hasJ || (this->Member.Get(v) & 2);
   }
   return hasI && hasJ;
 }
@@ -128,20 +131,22 @@ bool TearSession::FindSides()
 {
   // Classify the frontier (paper 4.3).
   bool shared = false, onlyI = false, onlyJ = false;
-  for (const auto& m : this->Member)
+  for (std::int64_t v : this->Member.Keys())
   {
-    shared = shared || m.second == 3;
-    onlyI = onlyI || m.second == 1;
-    onlyJ = onlyJ || m.second == 2;
+    const int m = this->Member.Get(v);
+    shared = shared || m == 3;
+    onlyI = onlyI || m == 1;
+    onlyJ = onlyJ || m == 2;
   }
   bool wellDefined = onlyI && onlyJ;
-  for (auto m = this->Member.begin(); wellDefined && m != this->Member.end(); ++m)
+  const auto& members = this->Member.Keys();
+  for (auto v = members.begin(); wellDefined && v != members.end(); ++v)
   {
-    if (shared && m->second == 3)
+    if (shared && this->Member.Get(*v) == 3)
     {
       // thin: every shared point is next to both exclusive parts (a single path, 4.1.a)
       int next = 0;
-      for (std::int64_t n : this->Mesh.Neighbours(m->first))
+      for (std::int64_t n : this->Mesh.Neighbours(*v))
       {
         const int b = this->MemberOf(n);
         next |= b == 1 ? 1 : b == 2 ? 2 : 0;
@@ -149,9 +154,10 @@ bool TearSession::FindSides()
       wellDefined = next == 3;
     }
   }
-  for (const auto& m : this->Member)
+  for (std::int64_t v : this->Member.Keys())
   {
-    this->Side[m.first] = m.second == 1 ? -1 : m.second == 2 ? 1 : 0;
+    const int m = this->Member.Get(v);
+    this->Side.Set(v, m == 1 ? -1 : m == 2 ? 1 : 0);
   }
   this->Result.Type = shared ? Frontier::Shared : Frontier::Touching;
   if (wellDefined && !shared && !this->Touching())
@@ -163,30 +169,26 @@ bool TearSession::FindSides()
     return true;
   }
   // the local remap (Figure 5): each point of G_i n G_j to the nearer of its particles
-  for (auto& s : this->Side)
+  for (std::int64_t v : this->Side.Keys())
   {
-    const int m = this->MemberOf(s.first);
-    s.second = m == 1   ? -1
-               : m == 2 ? 1
-               : this->Bisector(&this->Mesh.Rest[3 * s.first],
-                   this->FirstOf(s.first, this->InI),
-                   this->FirstOf(s.first, this->InJ)) <= 0.0
-                 ? -1
-                 : 1;
+    const int m = this->MemberOf(v);
+    this->Side.Set(v,
+      m == 1   ? -1
+      : m == 2 ? 1
+      : this->Bisector(
+          &this->Mesh.Rest[3 * v], this->FirstOf(v, this->InI), this->FirstOf(v, this->InJ)) <= 0.0
+        ? -1
+        : 1);
   }
   // Areas that do not meet (Figure 5.2: other particles' points between them) grow by
   // a local flood, ring by ring through the mesh edges, until the two fronts meet; a
   // point takes the side it is reached from, the nearer particle's when both reach it
   // in one ring. No meeting within as many points as the areas hold: refused.
-  std::vector<std::int64_t> front;
-  for (const auto& s : this->Side)
-  {
-    front.push_back(s.first);
-  }
+  std::vector<std::int64_t> front = this->Side.Keys();
   const std::size_t limit = front.size();
   std::size_t grown = 0;
   bool met = this->Touching();
-  std::vector<PointMap::Entry> reached, ring;
+  std::vector<IndexMap::Entry> reached, ring;
   while (!met && !front.empty() && grown <= limit)
   {
     reached.clear();
@@ -200,8 +202,7 @@ bool TearSession::FindSides()
         }
       }
     }
-    const PointMap next = PointMap::OrOf(std::move(reached));
-    ring.assign(next.begin(), next.end());
+    ring = OrById(std::move(reached));
     reached.clear();
     front.clear();
     for (auto& r : ring)
@@ -226,34 +227,82 @@ bool TearSession::FindSides()
   return met;
 }
 
+std::vector<std::int64_t> TearSession::CellsAround()
+{
+  // each once: a mark per cell, reset after
+  std::vector<std::int64_t> cells;
+  auto& marks = this->Mesh.CellMarks;
+  marks.resize(this->Mesh.Cells.NumberOfCells(), 0);
+  for (std::int64_t v : this->Side.Keys())
+  {
+    for (std::int64_t c : this->Mesh.Stars[v])
+    {
+      if (!marks[c])
+      {
+        marks[c] = 1;
+        cells.push_back(c);
+      }
+    }
+  }
+  for (std::int64_t c : cells)
+  {
+    marks[c] = 0;
+  }
+  std::sort(cells.begin(), cells.end());
+  return cells;
+}
+
 void TearSession::MovePointsOnThePlane()
 {
   // A point that the plane between the particles passes (almost) through is on the
   // frontier: the separation goes through it (Figure 6.2), not through a sliver beside it.
+  // The edges from P_i's side to P_j's, found in the cells that hold both sides.
+  const VolumeCells& cells = this->Mesh.Cells;
   std::vector<std::int64_t> onPlane;
-  for (const auto& s : this->Side)
+  for (std::int64_t c : this->CellsAround())
   {
-    if (s.second == 0)
+    const std::int64_t* ids = cells.FacePoints.data();
+    const std::int64_t first = cells.FaceOffsets[cells.CellFaceOffsets[c]];
+    const std::int64_t last = cells.FaceOffsets[cells.CellFaceOffsets[c + 1]];
+    bool negative = false, positive = false;
+    for (std::int64_t k = first; k < last; ++k)
+    {
+      negative = negative || this->SideOf(ids[k]) < 0;
+      positive = positive || this->SideOf(ids[k]) > 0;
+    }
+    if (!negative || !positive)
     {
       continue;
     }
-    for (std::int64_t n : this->Mesh.Neighbours(s.first))
+    for (std::int64_t f = cells.CellFaceOffsets[c]; f < cells.CellFaceOffsets[c + 1]; ++f)
     {
-      if (this->SideOf(n) == -s.second)
+      const std::int64_t b = cells.FaceOffsets[f], n = cells.FaceOffsets[f + 1] - b;
+      for (std::int64_t k = 0; k < n; ++k)
       {
-        const std::int64_t a = s.second < 0 ? s.first : n, b = s.second < 0 ? n : s.first;
-        const double t = this->CrossingParameter(a, b, false);
-        if (s.second < 0 ? t < 0.1 : t > 0.9)
+        std::int64_t a = ids[b + k], z = ids[b + (k + 1) % n];
+        if (this->SideOf(a) * this->SideOf(z) != -1)
         {
-          onPlane.push_back(s.first);
-          break;
+          continue;
+        }
+        if (this->SideOf(a) > 0)
+        {
+          std::swap(a, z);
+        }
+        const double t = this->CrossingParameter(a, z, false);
+        if (t < 0.1)
+        {
+          onPlane.push_back(a);
+        }
+        if (t > 0.9)
+        {
+          onPlane.push_back(z);
         }
       }
     }
   }
   for (std::int64_t v : onPlane)
   {
-    this->Side[v] = 0;
+    this->Side.Set(v, 0);
   }
 }
 } // namespace mgm

@@ -33,10 +33,10 @@ std::int64_t FaceOfCell(const VolumeCells& cells,
 bool TearSession::Unsew()
 {
   // The faces between the two sides, all of whose points are on the frontier (Figure 4.1).
-  for (const auto& cs : this->CellSide)
+  for (std::int64_t c : this->CellSide.Keys())
   {
-    const std::int64_t c = cs.first;
-    if (cs.second == 0)
+    const int side = this->CellSide.Get(c);
+    if (side == 0)
     {
       continue;
     }
@@ -55,8 +55,7 @@ bool TearSession::Unsew()
       const auto key = FaceKey(this->Mesh.Cells, f);
       for (std::int64_t d : CellsWithAll(this->Mesh.Stars, face))
       {
-        const auto found = this->CellSide.find(d);
-        if (d == c || found == this->CellSide.end() || found->second != -cs.second)
+        if (d == c || this->CellSide.Get(d) != -side)
         {
           continue;
         }
@@ -101,7 +100,7 @@ bool TearSession::Unsew()
     {
       this->Mesh.Inserted[copy.first] = inserted->second;
     }
-    this->Side[copy.first] = 0;
+    this->Side.Set(copy.first, 0);
   }
   this->Result.Duplicated = copies.size();
   this->Result.Copies = copies;
@@ -124,24 +123,23 @@ void TearSession::SeparateParticles()
         this->Mesh.Weights.begin() + v * width, this->Mesh.Weights.begin() + (v + 1) * width);
     }
   }
-  for (const auto& s : this->Side)
+  std::vector<std::int64_t> ids;
+  std::vector<double> weights; // a point's, reused from point to point
+  for (std::int64_t v : this->Side.Keys())
   {
-    const std::int64_t v = s.first;
-    int where = s.second;
+    int where = this->Side.Get(v);
     if (where == 0)
     {
       bool negative = false, positive = false;
       for (std::int64_t c : this->Mesh.Stars[v])
       {
-        const auto found = this->CellSide.find(c);
-        negative = negative || (found != this->CellSide.end() && found->second < 0);
-        positive = positive || (found != this->CellSide.end() && found->second > 0);
+        negative = negative || this->CellSide.Get(c) < 0;
+        positive = positive || this->CellSide.Get(c) > 0;
       }
       where = negative == positive ? 0 : negative ? -1 : 1;
     }
-    std::vector<std::int64_t> ids(
-      this->Mesh.Ids.begin() + v * width, this->Mesh.Ids.begin() + (v + 1) * width);
-    std::vector<double> weights(
+    ids.assign(this->Mesh.Ids.begin() + v * width, this->Mesh.Ids.begin() + (v + 1) * width);
+    weights.assign(
       this->Mesh.Weights.begin() + v * width, this->Mesh.Weights.begin() + (v + 1) * width);
     const auto end = this->Ends.find(v);
     if (end != this->Ends.end() && where > 0)
@@ -187,13 +185,13 @@ void TearSession::SeparateParticles()
   // one from a neighbour on their side.
   std::set<std::int64_t> involved(this->InI);
   involved.insert(this->InJ.begin(), this->InJ.end());
-  for (const auto& s : this->Side)
+  for (std::int64_t v : this->Side.Keys())
   {
     for (std::size_t k = 0; k < width; ++k)
     {
-      if (this->Mesh.Ids[s.first * width + k] >= 0)
+      if (this->Mesh.Ids[v * width + k] >= 0)
       {
-        involved.insert(this->Mesh.Ids[s.first * width + k]);
+        involved.insert(this->Mesh.Ids[v * width + k]);
       }
     }
   }
@@ -230,7 +228,14 @@ void TearingMesh::Reflood(std::int64_t p,
       seed = v;
     }
   }
-  std::set<std::int64_t> inArea(area.begin(), area.end()), reached{ seed };
+  // marks: 1 in the area, 2 reached (reset before leaving)
+  this->Marks.resize(this->NumberOfPoints(), 0);
+  for (std::int64_t v : area)
+  {
+    this->Marks[v] = 1;
+  }
+  this->Marks[seed] = 2;
+  std::size_t reached = 1;
   std::vector<std::int64_t> front{ seed };
   while (!front.empty())
   {
@@ -238,24 +243,31 @@ void TearingMesh::Reflood(std::int64_t p,
     front.pop_back();
     for (std::int64_t n : this->Neighbours(v))
     {
-      if (inArea.count(n) && reached.insert(n).second)
+      if (this->Marks[n] == 1)
       {
+        this->Marks[n] = 2;
+        ++reached;
         front.push_back(n);
       }
     }
   }
-  if (reached.size() == area.size())
+  std::vector<std::int64_t> cutOff;
+  for (std::int64_t v : area)
+  {
+    if (this->Marks[v] != 2)
+    {
+      cutOff.push_back(v);
+    }
+    this->Marks[v] = 0;
+  }
+  if (reached == area.size())
   {
     return;
   }
   const auto w = static_cast<std::size_t>(this->Width);
   std::vector<std::int64_t> orphans;
-  for (std::int64_t v : area)
+  for (std::int64_t v : cutOff)
   {
-    if (reached.count(v))
-    {
-      continue;
-    }
     std::vector<std::int64_t> ids(this->Ids.begin() + v * w, this->Ids.begin() + (v + 1) * w);
     std::vector<double> weights(this->Weights.begin() + v * w, this->Weights.begin() + (v + 1) * w);
     const auto k = std::find(ids.begin(), ids.end(), p) - ids.begin();

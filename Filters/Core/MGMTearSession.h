@@ -17,7 +17,7 @@
 
 #include "MGMCellSplit.h"
 #include "MGMGeometry.h"
-#include "MGMPointMap.h"
+#include "MGMIndexMap.h"
 #include "MGMTear.h"
 
 #include <array>
@@ -79,6 +79,8 @@ struct TearSession
   bool FindSides();
   /// Points that the plane between the particles passes (almost) through: on the frontier.
   void MovePointsOnThePlane();
+  /// The cells around the points that have a side, ascending.
+  std::vector<std::int64_t> CellsAround();
 
   // MGMTearCut.cxx
   /// The cells across the frontier and their split; cells that cannot be split move the
@@ -86,10 +88,11 @@ struct TearSession
   void FindCellsAcross();
   void SideCellsAround();
   /// The cells across that cannot be split (indexAcross: their index in Across).
-  std::vector<std::int64_t> SplitCandidates(std::map<std::int64_t, std::size_t>& indexAcross);
+  std::vector<std::int64_t> SplitCandidates();
   /// Mark them and, through shared faces and edges, their neighbours across, not valid.
-  void KeepWholeAround(std::vector<std::int64_t> invalid,
-    const std::map<std::int64_t, std::size_t>& indexAcross);
+  void KeepWholeAround(std::vector<std::int64_t> invalid);
+  /// The index of cell c in Across (ascending), or -1.
+  std::int64_t IndexAcross(std::int64_t c) const;
   /// Insert the points of the cut edges and replace the split cells by their pieces.
   void SplitCellsAcross();
 
@@ -117,10 +120,10 @@ struct TearSession
   std::set<std::int64_t> InI, InJ;
   std::int64_t FirstNew;
   TearResult Result;
-  PointMap Member; ///< bit 1: in G_i, bit 2: in G_j
-  PointMap Side;   ///< -1: P_i's, +1: P_j's, 0: both (the frontier)
+  IndexMap Member; ///< bit 1: in G_i, bit 2: in G_j
+  IndexMap Side;   ///< -1: P_i's, +1: P_j's, 0: both (the frontier)
   // the cut
-  std::map<std::int64_t, int> CellSide; ///< cells of the region and their side
+  IndexMap CellSide; ///< cells of the region and their side (0: across, or split)
   std::vector<std::int64_t> Across;
   std::map<std::pair<std::int64_t, std::int64_t>, std::int64_t> CrossingIndex;
   std::vector<CellPieces> Pieces;

@@ -41,12 +41,13 @@ std::vector<std::pair<std::int64_t, std::int64_t>> UnsewAround(VolumeCells& cell
   const std::vector<std::int64_t>& points)
 {
   std::vector<std::pair<std::int64_t, std::int64_t>> copies;
-  std::vector<std::int64_t> parent;
+  std::vector<std::int64_t> parent, around, idOfGroup, kept; // reused from point to point
   // (key, position in the star, cut) of the faces at v
   std::vector<std::pair<std::array<std::int64_t, 3>, std::pair<std::int64_t, char>>> faces;
   for (std::int64_t v : points)
   {
-    const std::vector<std::int64_t> around = stars[v];
+    around.swap(stars[v]); // v's star is rebuilt below
+    stars[v].clear();
     faces.clear();
     for (std::size_t s = 0; s < around.size(); ++s)
     {
@@ -79,8 +80,8 @@ std::vector<std::pair<std::int64_t, std::int64_t>> UnsewAround(VolumeCells& cell
       a = b;
     }
     // the group of the first cell keeps v; every other group gets a copy
-    std::vector<std::int64_t> idOfGroup(around.size(), -1);
-    std::vector<std::int64_t> kept;
+    idOfGroup.assign(around.size(), -1);
+    kept.clear();
     for (std::size_t s = 0; s < around.size(); ++s)
     {
       const std::int64_t group = FindRoot(parent, static_cast<std::int64_t>(s));
@@ -105,7 +106,7 @@ std::vector<std::pair<std::int64_t, std::int64_t>> UnsewAround(VolumeCells& cell
       const auto end = cells.FacePoints.begin() + cells.FaceOffsets[cells.CellFaceOffsets[c + 1]];
       std::replace(begin, end, v, id);
     }
-    stars[v] = kept;
+    stars[v].swap(kept);
   }
   return copies;
 }

@@ -5,7 +5,7 @@
 // an inner frontier leaves an inner crack; ill-defined frontiers are remapped or refused.
 #include "MGMCellSplit.h"
 #include "MGMGeometry.h"
-#include "MGMPointMap.h"
+#include "MGMIndexMap.h"
 #include "MGMTear.h"
 #include "MGMTestUtilities.h"
 
@@ -412,12 +412,12 @@ TEST(CellSplit, ACutOnlyMeetsAFaceAlongAChord)
   EXPECT_EQ(pieces.Positive.size(), 5u + 2u);
 }
 
-TEST(PointMap, AgreesWithAStandardMap)
+TEST(IndexMap, AgreesWithAStandardMap)
 {
   std::mt19937 rng(mgm::test::Seed(31));
   std::uniform_int_distribution<std::int64_t> key(0, 200);
   std::uniform_int_distribution<int> bit(0, 3);
-  std::vector<mgm::PointMap::Entry> pairs;
+  std::vector<mgm::IndexMap::Entry> pairs;
   std::map<std::int64_t, int> reference;
   for (int k = 0; k < 300; ++k)
   {
@@ -426,14 +426,35 @@ TEST(PointMap, AgreesWithAStandardMap)
     pairs.emplace_back(v, b);
     reference[v] |= b;
   }
-  mgm::PointMap map = mgm::PointMap::OrOf(pairs);
-  for (int k = 0; k < 300; ++k) // changes, new keys in the middle and past the end
+  std::vector<int> table(150, mgm::IndexMap::Absent); // grown on demand
   {
-    const std::int64_t v = key(rng) + (k % 3 == 0 ? 200 : 0);
-    map[v] = reference[v] = bit(rng) - 1;
+    mgm::IndexMap map(table);
+    map.Merge(mgm::OrById(pairs));
+    for (int k = 0; k < 300; ++k) // changes, new ids in the middle and past the end
+    {
+      const std::int64_t v = key(rng) + (k % 3 == 0 ? 200 : 0);
+      map.Set(v, reference[v] = bit(rng) - 1);
+    }
+    std::vector<mgm::IndexMap::Entry> ring; // ids not in the map yet, merged in one pass
+    for (std::int64_t v = 0; v < 600; v += 7)
+    {
+      if (!reference.count(v))
+      {
+        ring.emplace_back(v, reference[v] = 2);
+      }
+    }
+    map.Merge(ring);
+    std::vector<mgm::IndexMap::Entry> entries;
+    for (std::int64_t v : map.Keys())
+      entries.emplace_back(v, map.Get(v));
+    EXPECT_EQ(entries, std::vector<mgm::IndexMap::Entry>(reference.begin(), reference.end()));
+    for (std::int64_t v = -1; v < 700; ++v)
+    {
+      EXPECT_EQ(map.Get(v), reference.count(v) ? reference[v] : 0) << "point " << v;
+      EXPECT_EQ(map.Has(v), reference.count(v) > 0) << "point " << v;
+    }
   }
-  EXPECT_EQ(std::vector<mgm::PointMap::Entry>(map.begin(), map.end()),
-    std::vector<mgm::PointMap::Entry>(reference.begin(), reference.end()));
-  for (std::int64_t v = -1; v < 500; ++v)
-    EXPECT_EQ(map.Get(v), reference.count(v) ? reference[v] : 0) << "point " << v;
+  // gone: the table is as it was, for the next tear
+  EXPECT_EQ(std::count(table.begin(), table.end(), mgm::IndexMap::Absent),
+    static_cast<std::ptrdiff_t>(table.size()));
 }
