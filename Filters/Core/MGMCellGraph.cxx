@@ -255,6 +255,32 @@ Graph BuildCellGraph(const VolumeCells& cells, int nodeDimension, int arcDimensi
         std::vector<Pair> edges;
         for (std::size_t c = begin; c < end; ++c)
         {
+          const std::int64_t f0 = cells.CellFaceOffsets[c], f1 = cells.CellFaceOffsets[c + 1];
+          const std::int64_t p0 = cells.FaceOffsets[f0];
+          if (f1 - f0 == 4 && cells.FaceOffsets[f1] - p0 == 12)
+          {
+            // a tetrahedron: its edges are the six pairs of the points of its first face
+            // and the one point the second face adds
+            const std::int64_t* face = &cells.FacePoints[p0];
+            std::int64_t apex = -1;
+            for (int k = 3; k < 6; ++k)
+            {
+              const std::int64_t v = cells.FacePoints[p0 + k];
+              apex = v != face[0] && v != face[1] && v != face[2] ? v : apex;
+            }
+            const std::int64_t q[4] = { face[0], face[1], face[2], apex };
+            if (apex >= 0 && q[0] != q[1] && q[1] != q[2] && q[0] != q[2])
+            {
+              for (int i = 0; i < 4; ++i)
+              {
+                for (int j = i + 1; j < 4; ++j)
+                {
+                  visit(std::min(q[i], q[j]), std::max(q[i], q[j]));
+                }
+              }
+              continue;
+            }
+          }
           edges.clear();
           ForEachEdge(cells,
             c,
