@@ -6,6 +6,7 @@
 #include "MGMMassNetworks.h"
 #include "MGMValidation.h"
 #include "vtkMGMExecutive.h"
+#include "vtkMGMPieces.h"
 #include "vtkMGMPipelineHelpers.h"
 
 #include "vtkCellArray.h"
@@ -18,6 +19,7 @@
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -25,6 +27,7 @@
 #include "vtkStaticCellLocator.h"
 #include "vtkStaticPointLocator.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkUnstructuredGrid.h"
 
 #include <vtksys/SystemTools.hxx>
 
@@ -335,24 +338,56 @@ int vtkMGMMassInteractionSource::RequestData(vtkInformation* request,
   vtkDataSet* mesh = vtkDataSet::GetData(inputVector[0], 0);
   Cache& cache = *this->Simulation;
   const vtkMTimeType meshTime = mesh ? mesh->GetMTime() : 0;
-  if (!cache.Valid || cache.BuildTime < this->GetMTime() || cache.Mesh != mesh ||
-      cache.MeshTime != meshTime)
+  // split into pieces over processes: the first one simulates, from the whole mesh, and
+  // every process gets its motion (the same particles on every piece, simulated once)
+  vtkMultiProcessController* controller =
+    mgm::vtk::PiecesController(outputVector->GetInformationObject(0));
+  bool stale = !cache.Valid || cache.BuildTime < this->GetMTime() || cache.Mesh != mesh ||
+               cache.MeshTime != meshTime;
+  if (controller)
+  {
+    stale = mgm::vtk::SumOverPieces(controller, stale ? 1 : 0) > 0;
+  }
+  if (stale)
   {
     cache.Valid = false;
-    try
+    std::string problem;
+    bool aborted = false;
+    vtkSmartPointer<vtkDataSet> whole = mesh;
+    if (controller && inputVector[0]->GetNumberOfInformationObjects() > 0)
     {
-      const mgm::vtk::ThreadScope threads(this->NumberOfThreads);
-      this->Simulate(mesh);
+      whole = mgm::vtk::GatherOnFirst(controller, mesh);
     }
-    catch (const mgm::Error& e)
+    if (!controller || controller->GetLocalProcessId() == 0)
     {
-      if (this->GetAbortExecute())
+      try
       {
-        // stopped by the user: an empty output, the run done again next time
-        vtkMGMExecutive::AcknowledgeAbort(this, request);
-        return 1;
+        const mgm::vtk::ThreadScope threads(this->NumberOfThreads);
+        this->Simulate(whole);
       }
-      vtkErrorMacro("MGM Mass Interaction: " << e.what());
+      catch (const mgm::Error& e)
+      {
+        problem = e.what();
+        aborted = this->GetAbortExecute() != 0;
+      }
+    }
+    if (controller)
+    {
+      mgm::vtk::BroadcastFromFirst(controller, problem);
+      if (problem.empty())
+      {
+        this->ShareSimulation(controller);
+      }
+    }
+    if (aborted)
+    {
+      // stopped by the user: an empty output, the run done again next time
+      vtkMGMExecutive::AcknowledgeAbort(this, request);
+      return 1;
+    }
+    if (!problem.empty())
+    {
+      vtkErrorMacro("MGM Mass Interaction: " << problem);
       return 0;
     }
     cache.Valid = true;
@@ -362,6 +397,59 @@ int vtkMGMMassInteractionSource::RequestData(vtkInformation* request,
   }
   this->WriteFrame(outputVector);
   return 1;
+}
+
+void vtkMGMMassInteractionSource::ShareSimulation(vtkMultiProcessController* controller)
+{
+  // the first process's network (its links' ends) and motion, sent to the others
+  Cache& cache = *this->Simulation;
+  mgm::MassNetwork& network = cache.Network;
+  mgm::Motion& motion = cache.Motion;
+  std::vector<std::int64_t> ends, broken;
+  std::vector<double> numbers{ this->StableTimeStep, static_cast<double>(network.Size()) };
+  for (const mgm::MassLink& l : network.Links)
+  {
+    ends.insert(ends.end(), { l.A, l.B });
+  }
+  std::vector<double> brokenTimes;
+  for (const mgm::BrokenLink& b : motion.Broken)
+  {
+    broken.insert(broken.end(), { b.A, b.B });
+    brokenTimes.push_back(b.Time);
+  }
+  mgm::vtk::BroadcastFromFirst(controller, numbers);
+  mgm::vtk::BroadcastFromFirst(controller, ends);
+  mgm::vtk::BroadcastFromFirst(controller, broken);
+  mgm::vtk::BroadcastFromFirst(controller, brokenTimes);
+  mgm::vtk::BroadcastFromFirst(controller, motion.Times);
+  const std::size_t frames = motion.Times.size();
+  motion.Positions.resize(frames);
+  motion.Velocities.resize(frames);
+  motion.Intact.resize(frames);
+  for (std::size_t f = 0; f < frames; ++f)
+  {
+    mgm::vtk::BroadcastFromFirst(controller, motion.Positions[f]);
+    mgm::vtk::BroadcastFromFirst(controller, motion.Velocities[f]);
+    mgm::vtk::BroadcastFromFirst(controller, motion.Intact[f]);
+  }
+  if (controller->GetLocalProcessId() == 0)
+  {
+    return;
+  }
+  this->StableTimeStep = numbers[0];
+  network = mgm::MassNetwork();
+  network.Masses.assign(static_cast<std::size_t>(numbers[1]), 0.0);
+  network.Links.resize(ends.size() / 2);
+  for (std::size_t k = 0; k < network.Links.size(); ++k)
+  {
+    network.Links[k].A = ends[2 * k];
+    network.Links[k].B = ends[2 * k + 1];
+  }
+  motion.Broken.clear();
+  for (std::size_t k = 0; k < brokenTimes.size(); ++k)
+  {
+    motion.Broken.push_back({ broken[2 * k], broken[2 * k + 1], brokenTimes[k] });
+  }
 }
 
 void vtkMGMMassInteractionSource::PrintSelf(ostream& os, vtkIndent indent)

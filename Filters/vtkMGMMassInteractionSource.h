@@ -44,6 +44,7 @@
 #include <memory> // for std::unique_ptr
 
 class vtkDataSet;
+class vtkMultiProcessController;
 
 class MGMFILTERS_EXPORT vtkMGMMassInteractionSource : public vtkPolyDataAlgorithm
 {
@@ -198,6 +199,8 @@ private:
   void Simulate(vtkDataSet* mesh);
   /// The output at the requested time: the frame at or before it.
   void WriteFrame(vtkInformationVector* outputVector) const;
+  /// Collective: the first process's network and motion, on every process.
+  void ShareSimulation(vtkMultiProcessController* controller);
   struct Cache;
   std::unique_ptr<Cache> Simulation;
   vtkMGMMassInteractionSource(const vtkMGMMassInteractionSource&) = delete;

@@ -5,6 +5,7 @@
 #include "MGMFloodAcrossPieces.h"
 #include "MGMGeometry.h"
 
+#include <vtkAppendFilter.h>
 #include <vtkCellData.h>
 #include <vtkCommunicator.h>
 #include <vtkDataArray.h>
@@ -104,6 +105,71 @@ std::string AgreeOnProblem(vtkMultiProcessController* controller, const std::str
 long long SumOverPieces(vtkMultiProcessController* controller, std::size_t count)
 {
   return AllReduce(controller, { static_cast<vtkIdType>(count) }, vtkCommunicator::SUM_OP)[0];
+}
+
+namespace
+{
+template<typename T, typename Wire>
+void BroadcastVector(vtkMultiProcessController* controller, std::vector<T>& data)
+{
+  static_assert(sizeof(T) == sizeof(Wire), "sent as it is");
+  vtkIdType length = static_cast<vtkIdType>(data.size());
+  controller->Broadcast(&length, 1, 0);
+  data.resize(static_cast<std::size_t>(length));
+  if (length > 0)
+  {
+    controller->Broadcast(reinterpret_cast<Wire*>(data.data()), length, 0);
+  }
+  if (controller->GetLocalProcessId() != 0)
+  {
+    Received += static_cast<long long>(sizeof(vtkIdType) + sizeof(T) * data.size());
+  }
+}
+} // namespace
+
+void BroadcastFromFirst(vtkMultiProcessController* controller, std::vector<double>& data)
+{
+  BroadcastVector<double, double>(controller, data);
+}
+
+void BroadcastFromFirst(vtkMultiProcessController* controller, std::vector<std::int64_t>& data)
+{
+  BroadcastVector<std::int64_t, vtkTypeInt64>(controller, data);
+}
+
+void BroadcastFromFirst(vtkMultiProcessController* controller, std::vector<char>& data)
+{
+  BroadcastVector<char, char>(controller, data);
+}
+
+void BroadcastFromFirst(vtkMultiProcessController* controller, std::string& text)
+{
+  std::vector<char> letters(text.begin(), text.end());
+  BroadcastFromFirst(controller, letters);
+  text.assign(letters.begin(), letters.end());
+}
+
+vtkSmartPointer<vtkUnstructuredGrid> GatherOnFirst(vtkMultiProcessController* controller,
+  vtkDataSet* piece)
+{
+  vtkNew<vtkUnstructuredGrid> empty;
+  std::vector<vtkSmartPointer<vtkDataObject>> pieces;
+  controller->Gather(piece ? static_cast<vtkDataObject*>(piece) : empty.Get(), pieces, 0);
+  if (controller->GetLocalProcessId() != 0)
+  {
+    return nullptr;
+  }
+  vtkNew<vtkAppendFilter> append;
+  for (const auto& p : pieces)
+  {
+    if (vtkDataSet* data = vtkDataSet::SafeDownCast(p))
+    {
+      Received += data->GetActualMemorySize() * 1024LL;
+      append->AddInputData(data);
+    }
+  }
+  append->Update();
+  return append->GetOutput();
 }
 
 std::string ReadGlobalIds(vtkUnstructuredGrid* mesh, PieceVertices& vertices)

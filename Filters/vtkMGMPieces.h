@@ -20,6 +20,9 @@
 #include <unordered_map>
 #include <vector>
 
+#include <vtkSmartPointer.h>
+
+class vtkDataSet;
 class vtkInformation;
 class vtkMultiProcessController;
 class vtkUnstructuredGrid;
@@ -45,6 +48,17 @@ std::string AgreeOnProblem(vtkMultiProcessController* controller, const std::str
 
 /// Collective: the sum of `count` over the processes.
 long long SumOverPieces(vtkMultiProcessController* controller, std::size_t count);
+///@{
+/// Collective: every process gets the first process's data (what a source reads or
+/// simulates once for all: the particles every piece needs).
+void BroadcastFromFirst(vtkMultiProcessController* controller, std::vector<double>& data);
+void BroadcastFromFirst(vtkMultiProcessController* controller, std::vector<std::int64_t>& data);
+void BroadcastFromFirst(vtkMultiProcessController* controller, std::vector<char>& data);
+void BroadcastFromFirst(vtkMultiProcessController* controller, std::string& text);
+///@}
+/// Collective: the pieces (null: none) appended on the first process (null elsewhere).
+vtkSmartPointer<vtkUnstructuredGrid> GatherOnFirst(vtkMultiProcessController* controller,
+  vtkDataSet* piece);
 
 /// A piece's vertices as the other pieces know them.
 struct PieceVertices

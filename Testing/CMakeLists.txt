@@ -142,6 +142,12 @@ foreach (ranks IN ITEMS 2 3)
       "${CMAKE_CURRENT_SOURCE_DIR}/MPI/test_flood_pieces.py")
   set_tests_properties(mpi.flood_pieces_${ranks} PROPERTIES LABELS mpi TIMEOUT 300 ENVIRONMENT "${MGM_TEST_ENVIRONMENT}"
     PASS_REGULAR_EXPRESSION "MPI, ${ranks} ranks: the floods over the pieces = one process")
+  # the built-in model shaped by a distributed mesh: simulated once, the same on every rank
+  add_test(NAME mpi.model_pieces_${ranks}
+    COMMAND "${MGM_MPIRUN}" --allow-run-as-root --oversubscribe -np ${ranks} "${MGM_PVBATCH}" --mpi
+      "${CMAKE_CURRENT_SOURCE_DIR}/MPI/test_model_pieces.py")
+  set_tests_properties(mpi.model_pieces_${ranks} PROPERTIES LABELS mpi TIMEOUT 180 ENVIRONMENT "${MGM_TEST_ENVIRONMENT}"
+    PASS_REGULAR_EXPRESSION "MPI, ${ranks} ranks: the model simulated once for all ranks = one process")
 endforeach ()
 # a client connected to 2 ranks of pvserver on the loopback address (X for both: the server
 # reports its rendering capabilities when the client connects)
