@@ -26,8 +26,8 @@ MODEL = dict(Network=1, NumberOfSamples=60, NumberOfNeighbors=6, Scenario=2, Bre
              StepsPerOutput=40)
 
 
-def one_process(time):
-    """The model on the whole mesh, in this process only (no pieces), at a time."""
+def one_process_model():
+    """(the whole mesh's reader, the model on it), in this process only (no pieces)."""
     import mgm
     from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
     mesh = vtkXMLUnstructuredGridReader()
@@ -36,6 +36,12 @@ def one_process(time):
     model.SetInputConnection(mesh.GetOutputPort())
     for name, value in MODEL.items():
         getattr(model, "Set" + name)(value)
+    return mesh, model
+
+
+def one_process(time):
+    """The model's particles at a time, in this process only."""
+    _, model = one_process_model()
     check(model.UpdateTimeStep(time), "the one-process model failed")
     return model.GetOutput()
 
@@ -89,13 +95,7 @@ def main():
     UpdatePipeline(time=times[-1], proxy=motion)
     moved, rest = gather(motion), gather(numbered)
     import mgm
-    from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
-    mesh = vtkXMLUnstructuredGridReader()
-    mesh.SetFileName(ELEPHANT)
-    source = mgm.vtkMGMMassInteractionSource()
-    source.SetInputConnection(mesh.GetOutputPort())
-    for name, value in MODEL.items():
-        getattr(source, "Set" + name)(value)
+    mesh, source = one_process_model()
     stages = [mgm.vtkMGMFlood(), mgm.vtkMGMFilter(), mgm.vtkMGMMotionMap()]
     stages[0].SetInputConnection(mesh.GetOutputPort())
     for previous, stage in zip(stages, stages[1:]):
