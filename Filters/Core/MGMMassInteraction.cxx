@@ -16,14 +16,23 @@ namespace mgm
 {
 namespace
 {
-/// For every mass, its links and the sign of the link's force on it (+1 as A, -1 as B).
+/// For every mass, its links (ascending) and the sign of the link's force on it: entry
+/// 2 k + 0 for link k's end A (+1), 2 k + 1 for its end B (-1). 32-bit entries: the loop
+/// over the masses reads 4 bytes per end, not 16.
 struct Incidence
 {
-  std::vector<std::int64_t> Offsets, Links;
-  std::vector<double> Signs;
+  std::vector<std::int64_t> Offsets;
+  std::vector<std::uint32_t> Ends;
 
   explicit Incidence(const MassNetwork& network)
   {
+    if (2 * network.Links.size() > std::numeric_limits<std::uint32_t>::max() ||
+        network.Size() > std::numeric_limits<std::uint32_t>::max())
+    {
+      throw Error("the network has " + std::to_string(network.Size()) + " masses and " +
+                  std::to_string(network.Links.size()) +
+                  " links; at most 2^31 links and 2^32 masses can be simulated");
+    }
     const std::size_t n = network.Size();
     Offsets.assign(n + 1, 0);
     for (const MassLink& l : network.Links)
@@ -35,18 +44,22 @@ struct Incidence
     {
       Offsets[i + 1] += Offsets[i];
     }
-    Links.resize(Offsets[n]);
-    Signs.resize(Offsets[n]);
+    Ends.resize(Offsets[n]);
     std::vector<std::int64_t> fill(Offsets.begin(), Offsets.end() - 1);
     for (std::size_t k = 0; k < network.Links.size(); ++k)
     {
       const MassLink& l = network.Links[k];
-      Links[fill[l.A]] = static_cast<std::int64_t>(k);
-      Signs[fill[l.A]++] = 1.0;
-      Links[fill[l.B]] = static_cast<std::int64_t>(k);
-      Signs[fill[l.B]++] = -1.0;
+      Ends[fill[l.A]++] = static_cast<std::uint32_t>(2 * k);
+      Ends[fill[l.B]++] = static_cast<std::uint32_t>(2 * k + 1);
     }
   }
+};
+
+/// What the loop over the links reads of a link (40 bytes, not MassLink's 56).
+struct HotLink
+{
+  std::uint32_t A, B;
+  double Stiffness, Damping, BreakingElongation, PlasticYield;
 };
 
 /// Rodrigues' rotation of v about the unit axis by angle.
@@ -98,6 +111,7 @@ public:
     : Network(network)
     , Parameters(parameters)
     , Links(network)
+    , Hot(network.Links.size())
     , Rest(network.Links.size())
     , Intact(network.Links.size(), 1)
     , LinkForces(3 * network.Links.size())
@@ -109,6 +123,12 @@ public:
     {
       const MassLink& l = network.Links[k];
       Rest[k] = l.RestLength >= 0 ? l.RestLength : Length(X, l.A, l.B);
+      Hot[k] = { static_cast<std::uint32_t>(l.A),
+        static_cast<std::uint32_t>(l.B),
+        l.Stiffness,
+        l.Damping,
+        l.BreakingElongation,
+        l.PlasticYield };
     }
     ApplyDrives(0.0);
     ComputeAccelerations(V);
@@ -192,7 +212,7 @@ private:
 #pragma omp parallel for schedule(static) reduction(|| : any) if (links > ParallelThreshold)
     for (std::int64_t k = 0; k < links; ++k)
     {
-      const MassLink& l = Network.Links[k];
+      const HotLink& l = Hot[k];
       double* f = &LinkForces[3 * k];
       f[0] = f[1] = f[2] = 0.0;
       if (!Intact[k])
@@ -253,9 +273,12 @@ private:
       double f[3] = { 0, 0, 0 };
       for (std::int64_t e = Links.Offsets[i]; e < Links.Offsets[i + 1]; ++e)
       {
+        // + on end A, - on end B: (-1) * F is -F exactly
+        const std::uint32_t end = Links.Ends[e];
+        const double* force = &LinkForces[3 * static_cast<std::size_t>(end >> 1)];
         for (int c = 0; c < 3; ++c)
         {
-          f[c] += Links.Signs[e] * LinkForces[3 * Links.Links[e] + c];
+          f[c] += (end & 1) ? -force[c] : force[c];
         }
       }
       const double m = Network.Masses[i];
@@ -276,6 +299,7 @@ private:
   double Time = 0.0;
   std::vector<char> Released, BrokeNow;
   Incidence Links;
+  std::vector<HotLink> Hot;
   std::vector<double> Rest;
   std::vector<double> LinkForces, Accelerations;
 };
