@@ -4,6 +4,7 @@
 #include "MGMError.h"
 #include "MGMMotionCSV.h"
 #include "vtkMGMExecutive.h"
+#include "vtkMGMPieces.h"
 #include "vtkMGMPipelineHelpers.h"
 
 #include "vtkCellArray.h"
@@ -11,6 +12,7 @@
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -81,49 +83,48 @@ int vtkMGMParticleReader::RequestInformation(vtkInformation* request,
       "MGM Particle Reader: no FileName; set it to a CSV file of time, id, x, y, z rows.");
     return 0;
   }
-  if (this->Motion->FileName != this->FileName || this->Motion->ReadTime < this->GetMTime())
+  // under MPI with ReadOnce: the first process reads, the others receive (all agree first
+  // on whether to read again)
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  if (!this->ReadOnce || !controller || controller->GetNumberOfProcesses() < 2)
   {
-    std::ifstream file(this->FileName);
-    if (!file || vtksys::SystemTools::FileIsDirectory(this->FileName))
+    controller = nullptr;
+  }
+  bool stale =
+    this->Motion->FileName != this->FileName || this->Motion->ReadTime < this->GetMTime();
+  if (controller)
+  {
+    stale = mgm::vtk::SumOverPieces(controller, stale ? 1 : 0) > 0;
+  }
+  if (stale)
+  {
+    std::string problem;
+    bool aborted = false;
+    if (!controller || controller->GetLocalProcessId() == 0)
     {
-      // a relative path (a state file's) is resolved from the working directory: name it
-      const std::string where =
-        vtksys::SystemTools::FileIsFullPath(this->FileName)
-          ? std::string()
-          : " (relative to the working directory " +
-              vtksys::SystemTools::GetCurrentWorkingDirectory() +
-              "; a state file's relative paths are resolved from the directory ParaView starts in)";
-      vtkErrorMacro("MGM Particle Reader: cannot open '"
-                    << this->FileName << "'" << where << (file ? ": it is a directory" : "")
-                    << "; check the path: it names a CSV file of time, id, x, y, z rows.");
-      return 0;
+      problem = this->Read(aborted);
     }
-    this->Motion->Frames.clear();
-    this->Motion->Times.clear();
-    this->Motion->FileName.clear();
-    try
+    if (controller)
     {
-      // progress every 1 % of the rows; an abort stops the reading (read again next time)
-      this->Motion->Frames = mgm::ReadMotionCSV(file,
-        this->FileName,
-        [this](double done)
-        {
-          this->UpdateProgress(done);
-          return !this->GetAbortExecute();
-        });
-    }
-    catch (const mgm::Error& e)
-    {
-      if (this->GetAbortExecute())
+      mgm::vtk::BroadcastFromFirst(controller, problem);
+      if (problem.empty())
       {
-        // no frames, no time steps: nothing is kept of the stopped reading, and the next
-        // update reads again
-        vtkMGMExecutive::AcknowledgeAbort(this, request);
-        return 0;
+        this->ShareFrames(controller);
       }
-      vtkErrorMacro("MGM Particle Reader: " << e.what());
+    }
+    if (aborted)
+    {
+      // no frames, no time steps: nothing is kept of the stopped reading, and the next
+      // update reads again
+      vtkMGMExecutive::AcknowledgeAbort(this, request);
       return 0;
     }
+    if (!problem.empty())
+    {
+      vtkErrorMacro("MGM Particle Reader: " << problem);
+      return 0;
+    }
+    this->Motion->Times.clear();
     for (const auto& frame : this->Motion->Frames)
     {
       this->Motion->Times.push_back(frame.Time);
@@ -141,6 +142,76 @@ int vtkMGMParticleReader::RequestInformation(vtkInformation* request,
   const double range[2] = { times.front(), times.back() };
   outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);
   return 1;
+}
+
+std::string vtkMGMParticleReader::Read(bool& aborted)
+{
+  std::ifstream file(this->FileName);
+  if (!file || vtksys::SystemTools::FileIsDirectory(this->FileName))
+  {
+    // a relative path (a state file's) is resolved from the working directory: name it
+    const std::string where = vtksys::SystemTools::FileIsFullPath(this->FileName)
+      ? std::string()
+      : " (relative to the working directory " +
+        vtksys::SystemTools::GetCurrentWorkingDirectory() +
+        "; a state file's relative paths are resolved from the directory ParaView starts in)";
+    return std::string("cannot open '") + this->FileName + "'" + where +
+           (file ? ": it is a directory" : "") +
+           "; check the path: it names a CSV file of time, id, x, y, z rows.";
+  }
+  this->Motion->Frames.clear();
+  this->Motion->Times.clear();
+  this->Motion->FileName.clear();
+  try
+  {
+    // progress every 1 % of the rows; an abort stops the reading (read again next time)
+    this->Motion->Frames = mgm::ReadMotionCSV(file,
+      this->FileName,
+      [this](double done)
+      {
+        this->UpdateProgress(done);
+        return !this->GetAbortExecute();
+      });
+  }
+  catch (const mgm::Error& e)
+  {
+    aborted = this->GetAbortExecute() != 0;
+    return e.what();
+  }
+  return {};
+}
+
+void vtkMGMParticleReader::ShareFrames(vtkMultiProcessController* controller)
+{
+  // the first process's frames: times, particles per frame, ids, positions
+  auto& frames = this->Motion->Frames;
+  std::vector<double> times, points;
+  std::vector<std::int64_t> counts, ids;
+  for (const auto& frame : frames)
+  {
+    times.push_back(frame.Time);
+    counts.push_back(static_cast<std::int64_t>(frame.Ids.size()));
+    ids.insert(ids.end(), frame.Ids.begin(), frame.Ids.end());
+    points.insert(points.end(), frame.Points.begin(), frame.Points.end());
+  }
+  mgm::vtk::BroadcastFromFirst(controller, times);
+  mgm::vtk::BroadcastFromFirst(controller, counts);
+  mgm::vtk::BroadcastFromFirst(controller, ids);
+  mgm::vtk::BroadcastFromFirst(controller, points);
+  if (controller->GetLocalProcessId() == 0)
+  {
+    return;
+  }
+  frames.assign(times.size(), mgm::MotionFrame());
+  std::size_t at = 0;
+  for (std::size_t f = 0; f < frames.size(); ++f)
+  {
+    const auto n = static_cast<std::size_t>(counts[f]);
+    frames[f].Time = times[f];
+    frames[f].Ids.assign(ids.begin() + at, ids.begin() + at + n);
+    frames[f].Points.assign(points.begin() + 3 * at, points.begin() + 3 * (at + n));
+    at += n;
+  }
 }
 
 int vtkMGMParticleReader::RequestData(vtkInformation*,
@@ -191,4 +262,5 @@ void vtkMGMParticleReader::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
   os << indent << "Frames: " << this->Motion->Frames.size() << "\n";
+  os << indent << "ReadOnce: " << this->ReadOnce << "\n";
 }

@@ -19,6 +19,9 @@
 #include "vtkPolyDataAlgorithm.h"
 
 #include <memory> // for std::unique_ptr
+#include <string> // for std::string
+
+class vtkMultiProcessController;
 
 class MGMFILTERS_EXPORT vtkMGMParticleReader : public vtkPolyDataAlgorithm
 {
@@ -31,6 +34,19 @@ public:
   /// The CSV file to read.
   vtkSetStringMacro(FileName);
   vtkGetStringMacro(FileName);
+  ///@}
+
+  ///@{
+  /**
+   * Under MPI (the global controller has more than one process): the first process reads
+   * the file and sends the motion to the others, which do not open it (one read, the same
+   * particles on every rank, a file that only the first process sees). Every process must
+   * then update the reader together, as ParaView's engine does (pvbatch, pvserver; the
+   * plugin turns it on). Default off: a reader updated by one process alone reads alone.
+   */
+  vtkSetMacro(ReadOnce, bool);
+  vtkGetMacro(ReadOnce, bool);
+  vtkBooleanMacro(ReadOnce, bool);
   ///@}
 
   /// 1 when the file looks like a motion CSV (ParaView's reader factory asks).
@@ -46,8 +62,13 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   char* FileName = nullptr;
+  bool ReadOnce = false;
 
 private:
+  /// Read the file into Motion; empty, or what went wrong (`aborted`: the user stopped it).
+  std::string Read(bool& aborted);
+  /// Collective: the first process's frames, on every process.
+  void ShareFrames(vtkMultiProcessController* controller);
   struct Frames;
   std::unique_ptr<Frames> Motion;
   vtkMGMParticleReader(const vtkMGMParticleReader&) = delete;

@@ -12,6 +12,11 @@
         <FileListDomain name="files"/>
         <Documentation>The CSV motion file.</Documentation>
       </StringVectorProperty>
+      <IntVectorProperty name="ReadOnce" command="SetReadOnce" number_of_elements="1" default_values="1" panel_visibility="never">
+        <BooleanDomain name="bool"/>
+        <Documentation>Under MPI (pvbatch, pvserver): the first rank reads the file and sends the motion to
+          the others, which need not see it. Default on.</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="TimestepValues" information_only="1">
         <TimeStepsInformationHelper/>
       </DoubleVectorProperty>

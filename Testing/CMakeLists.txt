@@ -148,6 +148,18 @@ foreach (ranks IN ITEMS 2 3)
       "${CMAKE_CURRENT_SOURCE_DIR}/MPI/test_model_pieces.py")
   set_tests_properties(mpi.model_pieces_${ranks} PROPERTIES LABELS mpi TIMEOUT 180 ENVIRONMENT "${MGM_TEST_ENVIRONMENT}"
     PASS_REGULAR_EXPRESSION "MPI, ${ranks} ranks: the model simulated once for all ranks = one process")
+  # rank 0 in one directory, the others in another: the motion file only rank 0 sees
+  set(first "${CMAKE_CURRENT_BINARY_DIR}/read_once_${ranks}/first")
+  set(others "${CMAKE_CURRENT_BINARY_DIR}/read_once_${ranks}/others")
+  file(MAKE_DIRECTORY "${first}" "${others}")
+  math(EXPR other_ranks "${ranks} - 1")
+  add_test(NAME mpi.read_once_${ranks}
+    COMMAND "${MGM_MPIRUN}" --allow-run-as-root --oversubscribe
+      -np 1 -wdir "${first}" "${MGM_PVBATCH}" --mpi "${CMAKE_CURRENT_SOURCE_DIR}/MPI/test_read_once.py" :
+      -np ${other_ranks} -wdir "${others}" "${MGM_PVBATCH}" --mpi "${CMAKE_CURRENT_SOURCE_DIR}/MPI/test_read_once.py")
+  set_tests_properties(mpi.read_once_${ranks} PROPERTIES LABELS mpi TIMEOUT 120 ENVIRONMENT "${MGM_TEST_ENVIRONMENT}"
+    PASS_REGULAR_EXPRESSION "MPI, ${ranks} ranks: the motion read once on rank 0, every rank's particles = the file's"
+    FAIL_REGULAR_EXPRESSION "cannot open") # a rank that tried to open the file
 endforeach ()
 # a client connected to 2 ranks of pvserver on the loopback address (X for both: the server
 # reports its rendering capabilities when the client connects)
