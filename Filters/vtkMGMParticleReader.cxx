@@ -150,11 +150,12 @@ std::string vtkMGMParticleReader::Read(bool& aborted)
   if (!file || vtksys::SystemTools::FileIsDirectory(this->FileName))
   {
     // a relative path (a state file's) is resolved from the working directory: name it
-    const std::string where = vtksys::SystemTools::FileIsFullPath(this->FileName)
-      ? std::string()
-      : " (relative to the working directory " +
-        vtksys::SystemTools::GetCurrentWorkingDirectory() +
-        "; a state file's relative paths are resolved from the directory ParaView starts in)";
+    const std::string where =
+      vtksys::SystemTools::FileIsFullPath(this->FileName)
+        ? std::string()
+        : " (relative to the working directory " +
+            vtksys::SystemTools::GetCurrentWorkingDirectory() +
+            "; a state file's relative paths are resolved from the directory ParaView starts in)";
     return std::string("cannot open '") + this->FileName + "'" + where +
            (file ? ": it is a directory" : "") +
            "; check the path: it names a CSV file of time, id, x, y, z rows.";
