@@ -33,7 +33,9 @@ long long Received = 0; ///< bytes this process received from the others (BytesR
 
 /// Collective: every process's `mine`, concatenated in process order.
 template<typename T>
-std::vector<T> AllGatherV(vtkMultiProcessController* controller, const std::vector<T>& mine)
+std::vector<T> AllGatherV(vtkMultiProcessController* controller,
+  const std::vector<T>& mine,
+  std::vector<vtkIdType>* lengthsOut = nullptr)
 {
   const int processes = controller->GetNumberOfProcesses();
   vtkIdType length = static_cast<vtkIdType>(mine.size());
@@ -52,7 +54,62 @@ std::vector<T> AllGatherV(vtkMultiProcessController* controller, const std::vect
   }
   Received += static_cast<long long>(sizeof(vtkIdType)) * processes +
               static_cast<long long>(sizeof(T)) * (static_cast<long long>(all.size()) - length);
+  if (lengthsOut)
+  {
+    *lengthsOut = lengths;
+  }
   return all;
+}
+
+/// Collective between neighbours: `mine[r]` sent to every process r that shares vertices
+/// with this one (`neighbours[r]`), their data for this one received (empty elsewhere).
+/// Blocking sends and receives in ascending order of the pair (lower process sends
+/// first): the smallest pair not done yet can always proceed, so none waits forever.
+std::vector<std::vector<double>> TradeWithNeighbours(vtkMultiProcessController* controller,
+  const std::vector<char>& neighbours,
+  const std::vector<std::vector<double>>& mine)
+{
+  const int me = controller->GetLocalProcessId();
+  const int sizeTag = 471101, dataTag = 471102;
+  std::vector<std::vector<double>> theirs(neighbours.size());
+  for (int r = 0; r < static_cast<int>(neighbours.size()); ++r)
+  {
+    if (!neighbours[r] || r == me)
+    {
+      continue;
+    }
+    auto send = [&]
+    {
+      vtkIdType length = static_cast<vtkIdType>(mine[r].size());
+      controller->Send(&length, 1, r, sizeTag);
+      if (length > 0)
+      {
+        controller->Send(mine[r].data(), length, r, dataTag);
+      }
+    };
+    auto receive = [&]
+    {
+      vtkIdType length = 0;
+      controller->Receive(&length, 1, r, sizeTag);
+      theirs[r].resize(static_cast<std::size_t>(length));
+      if (length > 0)
+      {
+        controller->Receive(theirs[r].data(), length, r, dataTag);
+      }
+      Received += static_cast<long long>(sizeof(vtkIdType) + sizeof(double) * theirs[r].size());
+    };
+    if (me < r)
+    {
+      send();
+      receive();
+    }
+    else
+    {
+      receive();
+      send();
+    }
+  }
+  return theirs;
 }
 
 /// Collective: the sum (or the maximum) of `mine` over the processes, element-wise.
@@ -241,17 +298,39 @@ std::string ReadVolumeGlobalIds(vtkUnstructuredGrid* mesh,
 void FindSharedVertices(vtkMultiProcessController* controller, PieceVertices& vertices)
 {
   const std::vector<vtkIdType> mine(vertices.GlobalIds.begin(), vertices.GlobalIds.end());
-  std::unordered_map<std::int64_t, int> holders;
-  for (vtkIdType id : AllGatherV(controller, mine))
+  std::vector<vtkIdType> lengths;
+  const std::vector<vtkIdType> all = AllGatherV(controller, mine, &lengths);
+  // the other processes holding each of this piece's vertices
+  const int me = controller->GetLocalProcessId();
+  std::unordered_map<std::int64_t, std::vector<int>> holders;
+  for (std::int64_t v = 0; v < static_cast<std::int64_t>(vertices.GlobalIds.size()); ++v)
   {
-    ++holders[id];
+    holders[vertices.GlobalIds[v]];
+  }
+  std::size_t at = 0;
+  for (int r = 0; r < static_cast<int>(lengths.size()); ++r)
+  {
+    for (vtkIdType k = 0; k < lengths[r]; ++k, ++at)
+    {
+      const auto found = holders.find(all[at]);
+      if (r != me && found != holders.end())
+      {
+        found->second.push_back(r);
+      }
+    }
   }
   vertices.Shared.clear();
+  vertices.SharedWith.assign(lengths.size(), {});
   for (std::size_t v = 0; v < vertices.GlobalIds.size(); ++v)
   {
-    if (holders[vertices.GlobalIds[v]] > 1)
+    const auto& others = holders[vertices.GlobalIds[v]];
+    if (!others.empty())
     {
       vertices.Shared.push_back(static_cast<std::int64_t>(v));
+    }
+    for (int r : others)
+    {
+      vertices.SharedWith[r].push_back(static_cast<std::int64_t>(v));
     }
   }
 }
@@ -538,24 +617,44 @@ int FloodAcrossPieces(vtkMultiProcessController* controller,
     }
     else
     {
-      std::vector<double> mine; // (global id, particle, weight) of the shared vertices' lists
-      for (std::int64_t v : vertices.Shared)
+      // (global id, particle, weight) of the lists of the vertices shared with each
+      // neighbour, sent to it alone; the lists of every process holding a vertex, this
+      // one's too, taken in process order (as an all-gather would give them)
+      auto entries = [&](const std::vector<std::int64_t>& shared)
       {
-        for (int i = 0; i < K && ids[v * K + i] >= 0; ++i)
+        std::vector<double> list;
+        for (std::int64_t v : shared)
         {
-          mine.insert(mine.end(),
-            { static_cast<double>(vertices.GlobalIds[v]),
-              static_cast<double>(ids[v * K + i]),
-              weights[v * K + i] });
+          for (int i = 0; i < K && ids[v * K + i] >= 0; ++i)
+          {
+            list.insert(list.end(),
+              { static_cast<double>(vertices.GlobalIds[v]),
+                static_cast<double>(ids[v * K + i]),
+                weights[v * K + i] });
+          }
         }
-      }
-      const std::vector<double> all = AllGatherV(controller, mine);
-      for (std::size_t e = 0; e < all.size(); e += 3)
+        return list;
+      };
+      const auto processes = static_cast<std::size_t>(controller->GetNumberOfProcesses());
+      std::vector<char> neighbours(processes, 0);
+      std::vector<std::vector<double>> mine(processes);
+      for (std::size_t r = 0; r < processes && r < vertices.SharedWith.size(); ++r)
       {
-        const auto here = vertices.Local.find(static_cast<std::int64_t>(all[e]));
-        if (here != vertices.Local.end())
+        neighbours[r] = !vertices.SharedWith[r].empty();
+        mine[r] = entries(vertices.SharedWith[r]);
+      }
+      std::vector<std::vector<double>> lists = TradeWithNeighbours(controller, neighbours, mine);
+      lists[controller->GetLocalProcessId()] = entries(vertices.Shared);
+      for (const auto& list : lists)
+      {
+        for (std::size_t e = 0; e < list.size(); e += 3)
         {
-          received.push_back({ here->second, static_cast<std::int64_t>(all[e + 1]), all[e + 2] });
+          const auto here = vertices.Local.find(static_cast<std::int64_t>(list[e]));
+          if (here != vertices.Local.end())
+          {
+            received.push_back(
+              { here->second, static_cast<std::int64_t>(list[e + 1]), list[e + 2] });
+          }
         }
       }
     }
