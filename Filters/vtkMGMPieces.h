@@ -66,7 +66,7 @@ struct PieceVertices
   std::vector<std::int64_t> GlobalIds;                  ///< per local vertex
   std::unordered_map<std::int64_t, std::int64_t> Local; ///< global id -> local vertex
   std::vector<std::int64_t> Shared;                     ///< local vertices other pieces hold too
-  std::vector<std::vector<std::int64_t>> SharedWith; ///< per process: those it holds too
+  std::vector<std::vector<std::int64_t>> SharedWith;    ///< per process: those it holds too
   std::vector<std::int64_t> VolumeGlobalIds; ///< per volume (cell data GlobalIds), if any
   std::unordered_map<std::int64_t, std::int64_t> LocalVolume; ///< global cell id -> local volume
 };
