@@ -129,6 +129,7 @@ TearingMesh::TearingMesh(const VolumeCells& cells,
   , MemberTable(cells.NumberOfPoints, IndexMap::Absent)
   , SideTable(cells.NumberOfPoints, IndexMap::Absent)
   , CellSideTable(cells.NumberOfCells(), IndexMap::Absent)
+  , PieceTable(cells.NumberOfCells(), IndexMap::Absent)
   , Marks(cells.NumberOfPoints, 0)
   , CellMarks(cells.NumberOfCells(), 0)
 {

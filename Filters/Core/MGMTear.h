@@ -119,7 +119,7 @@ private:
   std::vector<char> NeighboursKnown;
   /// The dense tables of a tear's maps (MGMIndexMap.h) and of the re-flood's marks: kept
   /// between tears, so that a tear costs its region, not the mesh.
-  std::vector<int> MemberTable, SideTable, CellSideTable;
+  std::vector<int> MemberTable, SideTable, CellSideTable, PieceTable;
   std::vector<char> Marks, CellMarks;
   /// EdgeNeighbours' stamps: the call that last listed each point (not thread-safe)
   mutable std::vector<std::uint64_t> NeighbourStamp;

@@ -33,6 +33,7 @@ std::int64_t FaceOfCell(const VolumeCells& cells,
 bool TearSession::Unsew()
 {
   // The faces between the two sides, all of whose points are on the frontier (Figure 4.1).
+  std::vector<std::int64_t> marked;
   for (std::int64_t c : this->CellSide.Keys())
   {
     const int side = this->CellSide.Get(c);
@@ -62,11 +63,25 @@ bool TearSession::Unsew()
         const std::int64_t g = FaceOfCell(this->Mesh.Cells, d, key);
         if (g >= 0)
         {
+          if (!this->Mesh.FaceCrack[f] && !this->Mesh.FaceCrack[g])
+          {
+            this->Cracks.push_back({ f, g, c, d });
+          }
           this->Mesh.FaceCrack[f] = this->Mesh.FaceCrack[g] = 1;
-          this->FrontierPoints.insert(this->FrontierPoints.end(), face.begin(), face.end());
+          marked.push_back(f);
           this->Result.SourceCells.push_back(this->Mesh.SourceCell[c]);
         }
       }
+    }
+  }
+  this->KeepSmallPiecesAttached();
+  for (std::int64_t f : marked)
+  {
+    if (this->Mesh.FaceCrack[f]) // (not kept sewn to a small piece)
+    {
+      this->FrontierPoints.insert(this->FrontierPoints.end(),
+        this->Mesh.Cells.FacePoints.begin() + this->Mesh.Cells.FaceOffsets[f],
+        this->Mesh.Cells.FacePoints.begin() + this->Mesh.Cells.FaceOffsets[f + 1]);
     }
   }
   std::sort(this->FrontierPoints.begin(), this->FrontierPoints.end());
@@ -105,6 +120,157 @@ bool TearSession::Unsew()
   this->Result.Duplicated = copies.size();
   this->Result.Copies = copies;
   return !this->FrontierPoints.empty(); // else nothing separates the two sides here
+}
+
+void TearSession::KeepSmallPiecesAttached()
+{
+  // The pieces the new cracks would cut off, through the faces not cracked: one smaller
+  // than a quarter of its side's cells in the region is a sliver that no particle holds
+  // (a part of an area that meets the rest of it through edges or points only), not a
+  // piece: its new cracks are not cut and it stays with the other side.
+  const VolumeCells& cells = this->Mesh.Cells;
+  std::size_t count[2] = { 0, 0 };
+  for (std::int64_t c : this->CellSide.Keys())
+  {
+    const int side = this->CellSide.Get(c);
+    count[0] += side < 0;
+    count[1] += side > 0;
+  }
+  IndexMap piece(this->Mesh.PieceTable); // cell -> its piece
+  std::vector<std::vector<std::int64_t>> members;
+  std::vector<char> small;
+  std::vector<std::int64_t> points;
+  for (const NewCrack& crack : this->Cracks)
+  {
+    for (std::int64_t seed : { crack.C, crack.D })
+    {
+      if (piece.Has(seed))
+      {
+        continue;
+      }
+      const std::size_t budget = count[this->CellSide.Get(seed) > 0] / 4;
+      const int index = static_cast<int>(members.size());
+      std::vector<std::int64_t> list{ seed };
+      piece.Set(seed, index);
+      bool large = list.size() > budget;
+      for (std::size_t next = 0; next < list.size() && !large; ++next)
+      {
+        const std::int64_t x = list[next];
+        for (std::int64_t f = cells.CellFaceOffsets[x]; f < cells.CellFaceOffsets[x + 1] && !large;
+             ++f)
+        {
+          if (this->Mesh.FaceCrack[f])
+          {
+            continue;
+          }
+          points.assign(cells.FacePoints.begin() + cells.FaceOffsets[f],
+            cells.FacePoints.begin() + cells.FaceOffsets[f + 1]);
+          for (std::int64_t y : CellsWithAll(this->Mesh.Stars, points))
+          {
+            if (y == x)
+            {
+              continue;
+            }
+            if (piece.Has(y))
+            {
+              // reached before: by this piece, or by a large one that stopped early
+              large = large || piece.Get(y) != index;
+              continue;
+            }
+            piece.Set(y, index);
+            list.push_back(y);
+            large = large || list.size() > budget;
+          }
+        }
+      }
+      members.push_back(std::move(list));
+      small.push_back(!large);
+    }
+  }
+  for (std::size_t k = 0; k < members.size(); ++k)
+  {
+    if (!small[k])
+    {
+      continue;
+    }
+    const int side = this->CellSide.Get(members[k].front());
+    for (const NewCrack& crack : this->Cracks)
+    {
+      if ((piece.Has(crack.C) && piece.Get(crack.C) == static_cast<int>(k)) ||
+          (piece.Has(crack.D) && piece.Get(crack.D) == static_cast<int>(k)))
+      {
+        this->Mesh.FaceCrack[crack.F] = this->Mesh.FaceCrack[crack.G] = 0;
+      }
+    }
+    // its cells and points go to the other side; its points take that side's particles
+    for (std::int64_t c : members[k])
+    {
+      if (this->CellSide.Get(c) == side)
+      {
+        this->CellSide.Set(c, -side);
+      }
+      cells.CellPoints(static_cast<std::size_t>(c), points);
+      for (std::int64_t v : points)
+      {
+        if (this->Side.Has(v) && this->Side.Get(v) == side)
+        {
+          this->Side.Set(v, -side);
+          this->Reattached.push_back(v);
+        }
+      }
+    }
+  }
+  std::sort(this->Reattached.begin(), this->Reattached.end());
+  this->Reattached.erase(
+    std::unique(this->Reattached.begin(), this->Reattached.end()), this->Reattached.end());
+}
+
+void TearSession::TakeNeighboursParticles()
+{
+  // a point of a piece kept attached takes the particles of a neighbour on its new side,
+  // front by front from the points that have them
+  const auto w = static_cast<std::size_t>(this->Mesh.Width);
+  std::vector<std::int64_t> waiting = this->Reattached;
+  std::vector<char> done(waiting.size(), 0);
+  auto isWaiting = [&](std::int64_t v)
+  {
+    const auto at = std::lower_bound(waiting.begin(), waiting.end(), v);
+    return at != waiting.end() && *at == v && !done[at - waiting.begin()];
+  };
+  for (bool progress = true; progress;)
+  {
+    progress = false;
+    std::vector<std::pair<std::size_t, std::int64_t>> taken; // (waiting index, from)
+    for (std::size_t k = 0; k < waiting.size(); ++k)
+    {
+      if (done[k])
+      {
+        continue;
+      }
+      for (std::int64_t n : this->Mesh.Neighbours(waiting[k]))
+      {
+        if (!isWaiting(n) && this->SideOf(n) == this->SideOf(waiting[k]) &&
+            this->Mesh.Ids[n * w] >= 0)
+        {
+          taken.emplace_back(k, n);
+          break;
+        }
+      }
+    }
+    for (const auto& t : taken)
+    {
+      const std::int64_t v = waiting[t.first];
+      const std::vector<std::int64_t> ids(
+        this->Mesh.Ids.begin() + t.second * w, this->Mesh.Ids.begin() + (t.second + 1) * w);
+      const std::vector<double> weights(
+        this->Mesh.Weights.begin() + t.second * w, this->Mesh.Weights.begin() + (t.second + 1) * w);
+      this->Mesh.SetParticles(v, ids.data(), weights.data());
+      this->Mesh.Changed[v] = 1;
+      this->Result.ChangedPoints.push_back(v);
+      done[t.first] = 1;
+      progress = true;
+    }
+  }
 }
 
 void TearSession::SeparateParticles()
@@ -180,6 +346,7 @@ void TearSession::SeparateParticles()
       this->Result.ChangedPoints.push_back(v);
     }
   }
+  this->TakeNeighboursParticles();
   // No particle reaches across the cut: every particle of the frontier keeps the part of
   // its area connected to it (the local re-flood); points left without a particle take
   // one from a neighbour on their side.

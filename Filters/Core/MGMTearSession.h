@@ -99,8 +99,13 @@ struct TearSession
   // MGMTearSeparation.cxx
   /// Mark the faces between the two sides as cracks and unsew them; false when none.
   bool Unsew();
+  /// The new cracks that would cut off a small piece (a sliver no particle holds) are not
+  /// cut: the piece stays with the other side (Reattached: its points).
+  void KeepSmallPiecesAttached();
   /// Each side keeps its own particles; the particles of the frontier are re-flooded.
   void SeparateParticles();
+  /// The points of a piece kept attached take a neighbour's particles on their new side.
+  void TakeNeighboursParticles();
 
   // shared
   int MemberOf(std::int64_t v) const { return this->Member.Get(v); }
@@ -130,7 +135,13 @@ struct TearSession
   std::vector<char> Valid;
   std::map<std::int64_t, std::pair<std::int64_t, std::int64_t>> Ends; ///< inserted: its edge
   // the separation
+  struct NewCrack
+  {
+    std::int64_t F, G, C, D; ///< face F of cell C against face G of cell D, cut by this tear
+  };
+  std::vector<NewCrack> Cracks;
   std::vector<std::int64_t> FrontierPoints;
+  std::vector<std::int64_t> Reattached;
 };
 } // namespace mgm
 
