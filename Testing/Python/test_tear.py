@@ -476,3 +476,27 @@ def test_random_motions_keep_every_property_at_every_step(seed):
     for t in times:
         out, surface = at(tear, t)
         check_torn_mesh(grid, out, surface)
+
+
+@pytest.mark.parametrize("cell_type, method, stretch_rate, settings", [
+    (VTK_TETRA, "MethodToMean", -0.25, dict(ElongationThreshold=0.0, CompressionThreshold=0.8)),
+    (VTK_TETRA, "MethodToMean", 0.45, dict(ElongationThreshold=1.5)),
+    (VTK_HEXAHEDRON, "MethodToMean", 0.45, dict(ElongationThreshold=1.5)),
+    (VTK_WEDGE, "MethodToShapeMatching", 0.45, dict(ElongationThreshold=1.5))])
+def test_no_tear_cuts_off_a_sliver(cell_type, method, stretch_rate, settings):
+    """Seeded motions that tear a box of 30-180 cells into pieces (the scenes of the digests):
+    no fragment of fewer than 4 cells, the parts of an area that met the rest of it through
+    edges or points only (which no particle holds) staying with the other side (before, three
+    of these motions left fragments of 1 and 3 cells)."""
+    from test_scene_digests import Scene, _enum, _set
+    s = Scene(cell_type, stretch_rate=stretch_rate)
+    flood = _enum(s.flood(), "MetricToTopological")
+    flood.SetMaximumNumberOfParticles(6)
+    selection = _enum(s.filter(flood), "ModeToCount")
+    selection.SetCount(3)
+    tear = _set(s.tear(_enum(s.motion_map(selection), method)), **settings)
+    for time in (1.0, 2.0):
+        out, _ = at(tear, time)
+        sizes = numpy.bincount(numpy_support.vtk_to_numpy(out.GetCellData().GetArray("MGM_Fragment")))
+        assert len(sizes) > 1 or time == 1.0, "the motion tears"
+        assert sizes.min() >= 4, "time %g: fragments of %s cells" % (time, sorted(sizes.tolist()))
