@@ -351,34 +351,30 @@ int vtkMGMMassInteractionSource::RequestData(vtkInformation* request,
   if (stale)
   {
     cache.Valid = false;
-    std::string problem;
-    bool aborted = false;
     vtkSmartPointer<vtkDataSet> whole = mesh;
     if (controller && inputVector[0]->GetNumberOfInformationObjects() > 0)
     {
       whole = mgm::vtk::GatherOnFirst(controller, mesh);
     }
-    if (!controller || controller->GetLocalProcessId() == 0)
-    {
-      try
+    bool aborted = false;
+    const std::string problem = mgm::vtk::OnFirstForAll(
+      controller,
+      [this, &whole](bool& stopped)
       {
-        const mgm::vtk::ThreadScope threads(this->NumberOfThreads);
-        this->Simulate(whole);
-      }
-      catch (const mgm::Error& e)
-      {
-        problem = e.what();
-        aborted = this->GetAbortExecute() != 0;
-      }
-    }
-    if (controller)
-    {
-      mgm::vtk::BroadcastFromFirst(controller, problem);
-      if (problem.empty())
-      {
-        this->ShareSimulation(controller);
-      }
-    }
+        try
+        {
+          const mgm::vtk::ThreadScope threads(this->NumberOfThreads);
+          this->Simulate(whole);
+        }
+        catch (const mgm::Error& e)
+        {
+          stopped = this->GetAbortExecute() != 0;
+          return std::string(e.what());
+        }
+        return std::string();
+      },
+      [this, controller] { this->ShareSimulation(controller); },
+      aborted);
     if (aborted)
     {
       // stopped by the user: an empty output, the run done again next time

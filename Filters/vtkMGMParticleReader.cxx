@@ -98,20 +98,12 @@ int vtkMGMParticleReader::RequestInformation(vtkInformation* request,
   }
   if (stale)
   {
-    std::string problem;
     bool aborted = false;
-    if (!controller || controller->GetLocalProcessId() == 0)
-    {
-      problem = this->Read(aborted);
-    }
-    if (controller)
-    {
-      mgm::vtk::BroadcastFromFirst(controller, problem);
-      if (problem.empty())
-      {
-        this->ShareFrames(controller);
-      }
-    }
+    const std::string problem = mgm::vtk::OnFirstForAll(
+      controller,
+      [this](bool& stopped) { return this->Read(stopped); },
+      [this, controller] { this->ShareFrames(controller); },
+      aborted);
     if (aborted)
     {
       // no frames, no time steps: nothing is kept of the stopped reading, and the next

@@ -206,6 +206,28 @@ void BroadcastFromFirst(vtkMultiProcessController* controller, std::string& text
   text.assign(letters.begin(), letters.end());
 }
 
+std::string OnFirstForAll(vtkMultiProcessController* controller,
+  const std::function<std::string(bool& aborted)>& work,
+  const std::function<void()>& share,
+  bool& aborted)
+{
+  aborted = false;
+  std::string problem;
+  if (!controller || controller->GetLocalProcessId() == 0)
+  {
+    problem = work(aborted);
+  }
+  if (controller)
+  {
+    BroadcastFromFirst(controller, problem);
+    if (problem.empty())
+    {
+      share();
+    }
+  }
+  return problem;
+}
+
 vtkSmartPointer<vtkUnstructuredGrid> GatherOnFirst(vtkMultiProcessController* controller,
   vtkDataSet* piece)
 {

@@ -16,6 +16,7 @@
 #include "MGMTopologicalFlood.h"
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -56,6 +57,17 @@ void BroadcastFromFirst(vtkMultiProcessController* controller, std::vector<std::
 void BroadcastFromFirst(vtkMultiProcessController* controller, std::vector<char>& data);
 void BroadcastFromFirst(vtkMultiProcessController* controller, std::string& text);
 ///@}
+/**
+ * What a source does once for all processes (read a file, simulate): `work` runs on the
+ * first process (on this one when `controller` is null) and returns empty or what went
+ * wrong (`aborted`: the user stopped it); every process gets the first one's message, and
+ * when it is empty `share` runs on all of them (collective: it sends the result). Returns
+ * the message.
+ */
+std::string OnFirstForAll(vtkMultiProcessController* controller,
+  const std::function<std::string(bool& aborted)>& work,
+  const std::function<void()>& share,
+  bool& aborted);
 /// Collective: the pieces (null: none) appended on the first process (null elsewhere).
 vtkSmartPointer<vtkUnstructuredGrid> GatherOnFirst(vtkMultiProcessController* controller,
   vtkDataSet* piece);
