@@ -39,53 +39,6 @@
 
 vtkStandardNewMacro(vtkMGMFlood);
 
-namespace
-{
-
-/// A one-component node array: point data for vertex nodes, cell data (volumes) for volume nodes.
-std::string ReadNodeArray(vtkUnstructuredGrid* mesh,
-  const char* name,
-  int nodeDimension,
-  const mgm::vtk::MeshTopology& topology,
-  std::vector<double>& values)
-{
-  vtkDataArray* array =
-    nodeDimension == 0 ? mesh->GetPointData()->GetArray(name) : mesh->GetCellData()->GetArray(name);
-  if (!array || array->GetNumberOfComponents() != 1)
-  {
-    return std::string("there is no one-component ") + (nodeDimension == 0 ? "point" : "cell") +
-           " array named '" + name + "' on the mesh; name an array of the nodes (" +
-           (nodeDimension == 0 ? "point data for vertex nodes" : "cell data for volume nodes") +
-           ").";
-  }
-  const std::string shape = mgm::vtk::CheckArrayShape(array,
-    std::string("the node weight array '") + name + "'",
-    nodeDimension == 0 ? mesh->GetNumberOfPoints() : mesh->GetNumberOfCells(),
-    1);
-  if (!shape.empty())
-  {
-    return shape;
-  }
-  if (nodeDimension == 0)
-  {
-    values.resize(array->GetNumberOfTuples());
-    for (vtkIdType i = 0; i < array->GetNumberOfTuples(); ++i)
-    {
-      values[i] = array->GetComponent(i, 0);
-    }
-  }
-  else
-  {
-    values.resize(topology.CellIds.size());
-    for (std::size_t v = 0; v < values.size(); ++v)
-    {
-      values[v] = array->GetComponent(topology.CellIds[v], 0);
-    }
-  }
-  return std::string();
-}
-} // namespace
-
 /// What depends on the mesh alone, kept while the mesh is the same and unchanged (its
 /// MTime): changing the particles or any other setting floods again without them.
 struct vtkMGMFlood::MeshCache
@@ -290,8 +243,8 @@ void vtkMGMFlood::FloodNodes(vtkUnstructuredGrid* mesh, Run& run, vtkMultiProces
     std::vector<double> values;
     if (this->ArcWeightArrayName && *this->ArcWeightArrayName)
     {
-      problem =
-        ReadNodeArray(mesh, this->ArcWeightArrayName, this->NodeDimension, *run.Topology, values);
+      problem = mgm::vtk::ReadNodeArray(
+        mesh, this->ArcWeightArrayName, this->NodeDimension, *run.Topology, values);
       run.Costs.Arcs = problem.empty() ? mgm::ArcMeans(*run.Graph, values.data()) : run.Costs.Arcs;
       run.ArcValues = std::move(values);
     }
@@ -301,7 +254,7 @@ void vtkMGMFlood::FloodNodes(vtkUnstructuredGrid* mesh, Run& run, vtkMultiProces
     }
     if (problem.empty() && this->NodeWeightArrayName && *this->NodeWeightArrayName)
     {
-      problem = ReadNodeArray(
+      problem = mgm::vtk::ReadNodeArray(
         mesh, this->NodeWeightArrayName, this->NodeDimension, *run.Topology, run.Costs.Nodes);
     }
   }

@@ -3,15 +3,19 @@
 
 #include "vtkCell.h"
 #include "vtkCellArray.h"
+#include "vtkCellData.h"
 #include "vtkCellTypes.h"
+#include "vtkDataArray.h"
 #include "vtkGenericCell.h"
 #include "vtkIdList.h"
 #include "vtkNew.h"
+#include "vtkPointData.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 
 #include "MGMError.h"
 #include "MGMVolumeCells.h"
+#include "vtkMGMPipelineHelpers.h"
 
 #include <algorithm>
 #include <string>
@@ -226,6 +230,48 @@ void ExtractMeshTopology(vtkUnstructuredGrid* mesh,
     DistinctPointsCentroid(ids, points.data(), centroid);
     topology.Centroids.insert(topology.Centroids.end(), centroid, centroid + 3);
   }
+}
+
+std::string ReadNodeArray(vtkUnstructuredGrid* mesh,
+  const char* name,
+  int nodeDimension,
+  const mgm::vtk::MeshTopology& topology,
+  std::vector<double>& values)
+{
+  vtkDataArray* array =
+    nodeDimension == 0 ? mesh->GetPointData()->GetArray(name) : mesh->GetCellData()->GetArray(name);
+  if (!array || array->GetNumberOfComponents() != 1)
+  {
+    return std::string("there is no one-component ") + (nodeDimension == 0 ? "point" : "cell") +
+           " array named '" + name + "' on the mesh; name an array of the nodes (" +
+           (nodeDimension == 0 ? "point data for vertex nodes" : "cell data for volume nodes") +
+           ").";
+  }
+  const std::string shape = mgm::vtk::CheckArrayShape(array,
+    std::string("the node weight array '") + name + "'",
+    nodeDimension == 0 ? mesh->GetNumberOfPoints() : mesh->GetNumberOfCells(),
+    1);
+  if (!shape.empty())
+  {
+    return shape;
+  }
+  if (nodeDimension == 0)
+  {
+    values.resize(array->GetNumberOfTuples());
+    for (vtkIdType i = 0; i < array->GetNumberOfTuples(); ++i)
+    {
+      values[i] = array->GetComponent(i, 0);
+    }
+  }
+  else
+  {
+    values.resize(topology.CellIds.size());
+    for (std::size_t v = 0; v < values.size(); ++v)
+    {
+      values[v] = array->GetComponent(topology.CellIds[v], 0);
+    }
+  }
+  return std::string();
 }
 } // namespace vtk
 } // namespace mgm

@@ -14,6 +14,7 @@
 #include "MGMCellGraph.h"
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 class vtkUnstructuredGrid;
@@ -36,6 +37,15 @@ struct MeshTopology
 void ExtractMeshTopology(vtkUnstructuredGrid* mesh,
   const std::vector<double>& points,
   MeshTopology& topology);
+
+/// A one-component node array into `values`: point data for vertex nodes
+/// (`nodeDimension` 0), cell data for volume nodes (3), in `topology`'s order of the
+/// volumes. Empty, or the message that says what is wrong.
+std::string ReadNodeArray(vtkUnstructuredGrid* mesh,
+  const char* name,
+  int nodeDimension,
+  const MeshTopology& topology,
+  std::vector<double>& values);
 } // namespace vtk
 } // namespace mgm
 
