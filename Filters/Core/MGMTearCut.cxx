@@ -35,7 +35,7 @@ bool PiecesKeepOrientation(const VolumeCells& cells,
 void TearSession::SideCellsAround()
 {
   // the cells of the region's points: across (0) or on one side
-  const std::vector<std::int64_t> candidates = this->CellsAround();
+  const std::vector<std::int64_t>& candidates = this->CellsAround();
   this->CellSide.Clear();
   this->Across.clear();
   this->CrossingIndex.clear();

@@ -227,10 +227,16 @@ bool TearSession::FindSides()
   return met;
 }
 
-std::vector<std::int64_t> TearSession::CellsAround()
+const std::vector<std::int64_t>& TearSession::CellsAround()
 {
-  // each once: a mark per cell, reset after
-  std::vector<std::int64_t> cells;
+  // found once: from the frontier's classification to the split, the points that have a
+  // side stay the same (some move onto the frontier) and so do the cells around them
+  std::vector<std::int64_t>& cells = this->RegionCells;
+  if (!cells.empty())
+  {
+    return cells;
+  }
+  // each cell once: a mark per cell, reset after
   auto& marks = this->Mesh.CellMarks;
   marks.resize(this->Mesh.Cells.NumberOfCells(), 0);
   for (std::int64_t v : this->Side.Keys())

@@ -79,8 +79,9 @@ struct TearSession
   bool FindSides();
   /// Points that the plane between the particles passes (almost) through: on the frontier.
   void MovePointsOnThePlane();
-  /// The cells around the points that have a side, ascending.
-  std::vector<std::int64_t> CellsAround();
+  /// The cells around the points that have a side, ascending (found on the first call:
+  /// call it between FindSides and SplitCellsAcross only).
+  const std::vector<std::int64_t>& CellsAround();
 
   // MGMTearCut.cxx
   /// The cells across the frontier and their split; cells that cannot be split move the
@@ -132,6 +133,7 @@ struct TearSession
   std::vector<std::int64_t> Across;
   std::map<std::pair<std::int64_t, std::int64_t>, std::int64_t> CrossingIndex;
   std::vector<CellPieces> Pieces;
+  std::vector<std::int64_t> RegionCells; ///< CellsAround's
   std::vector<char> Valid;
   std::map<std::int64_t, std::pair<std::int64_t, std::int64_t>> Ends; ///< inserted: its edge
   // the separation
