@@ -63,11 +63,18 @@ void Select(const FilterInput& input,
   std::int64_t* ids,
   double* weights);
 
+/// How flat a triangle or tetrahedron of particles may be and still count as spanning:
+/// twice its area over its longest edge squared, six times its volume over the longest
+/// edge cubed (a regular tetrahedron: 0.87 and 0.71). Flatter ones would give
+/// barycentric coordinates of the order of its inverse.
+constexpr double NonPlanarTolerance = 1e-3;
+
 /**
  * NonPlanar rule on one node: from `candidates` (particle indices, best first) pick the
  * first, then the next distinct point, then the next not collinear, then the next not
- * coplanar with the three (CGAL's exact orientation predicate). Returns how many were
- * picked (4 unless the candidates are degenerate) into picked[0..3].
+ * coplanar with the three (CGAL's exact predicates, and not flatter than
+ * NonPlanarTolerance). Returns how many were picked (4 unless the candidates are
+ * degenerate) into picked[0..3].
  */
 int PickNonPlanar(const double* restParticles,
   const std::vector<std::int64_t>& candidates,

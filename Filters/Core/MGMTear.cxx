@@ -306,6 +306,15 @@ TearResult TearingMesh::Tear(const std::vector<std::int64_t>& groupI,
   {
     session.SeparateParticles();
   }
+  else
+  {
+    // nothing separates (every crack kept sewn to a small piece), but the split cells'
+    // new points are in the mesh: they must be placed and moved like the others
+    for (auto v = session.FirstNew; v < static_cast<std::int64_t>(this->NumberOfPoints()); ++v)
+    {
+      session.Result.ChangedPoints.push_back(v);
+    }
+  }
   return session.Result;
 }
 
