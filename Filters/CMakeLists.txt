@@ -6,6 +6,7 @@ add_library(MGMCore STATIC
   Core/MGMCellSplit.cxx
   Core/MGMGeometricFlood.cxx
   Core/MGMInterpolation.cxx
+  Core/MGMMassContact.cxx
   Core/MGMMassInteraction.cxx
   Core/MGMMassNetworkFile.cxx
   Core/MGMMassNetworks.cxx

@@ -43,7 +43,7 @@ vtkExecutive* vtkMGMMassInteractionSource::CreateDefaultExecutive()
 }
 
 static_assert(
-  static_cast<int>(mgm::MassScenario::PlasticBend) == vtkMGMMassInteractionSource::PLASTIC_BEND,
+  static_cast<int>(mgm::MassScenario::Shatter) == vtkMGMMassInteractionSource::SHATTER,
   "the scenarios are numbered as in Core");
 
 struct vtkMGMMassInteractionSource::Cache
@@ -188,6 +188,7 @@ void vtkMGMMassInteractionSource::Simulate(vtkDataSet* mesh)
     { "Gravity[2]", this->Gravity[2] },
     { "Drag", this->Drag },
     { "FloorHeight", this->FloorHeight },
+    { "ContactDistance", this->ContactDistance },
     { "TimeStep", this->TimeStep } });
   if (!problem.empty())
   {
@@ -240,6 +241,7 @@ void vtkMGMMassInteractionSource::Simulate(vtkDataSet* mesh)
     network.Drag = this->Drag;
     network.Floor = this->Floor;
     network.FloorHeight = this->FloorHeight;
+    network.Contact = { this->ContactDistance, this->Stiffness, this->Damping };
   }
   mgm::SimulationParameters parameters;
   parameters.TimeStep = this->TimeStep;
@@ -252,8 +254,12 @@ void vtkMGMMassInteractionSource::Simulate(vtkDataSet* mesh)
   };
   const double duration = std::max(
     1e-12, static_cast<double>(this->NumberOfOutputs - 1) * this->StepsPerOutput * this->TimeStep);
-  mgm::ApplyScenario(
-    static_cast<mgm::MassScenario>(this->Scenario), 0.5 * this->LatticeSpacing, duration, network);
+  mgm::ApplyScenario(static_cast<mgm::MassScenario>(this->Scenario),
+    0.5 * this->LatticeSpacing,
+    duration,
+    network,
+    this->NumberOfFragments,
+    this->Seed);
   if (network.Size() > 0)
   {
     this->StableTimeStep = mgm::StabilityBound(network);
@@ -450,7 +456,8 @@ void vtkMGMMassInteractionSource::ShareSimulation(vtkMultiProcessController* con
 
 void vtkMGMMassInteractionSource::PrintSelf(ostream& os, vtkIndent indent)
 {
-  static const char* scenarios[] = { "Custom", "PullApart", "Drop", "Twist", "PlasticBend" };
+  static const char* scenarios[] = { "Custom", "PullApart", "Drop", "Twist", "PlasticBend",
+    "Shatter" };
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Scenario: " << scenarios[this->Scenario] << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
@@ -470,6 +477,8 @@ void vtkMGMMassInteractionSource::PrintSelf(ostream& os, vtkIndent indent)
      << this->Gravity[2] << "\n";
   os << indent << "Drag: " << this->Drag << "\n";
   os << indent << "Floor: " << this->Floor << " at " << this->FloorHeight << "\n";
+  os << indent << "ContactDistance: " << this->ContactDistance
+     << ", NumberOfFragments: " << this->NumberOfFragments << "\n";
   os << indent << "TimeStep: " << this->TimeStep << ", StepsPerOutput: " << this->StepsPerOutput
      << ", NumberOfOutputs: " << this->NumberOfOutputs << "\n";
 }

@@ -17,7 +17,7 @@
  *    to its NumberOfNeighbors nearest, or
  *  - read from NetworkFileName (the text format of MGMMassInteraction.h:
  *    `mass X Y Z M [fixed]`, `link A B K C [REST [BREAK [YIELD]]]`, `gravity GX GY GZ`,
- *    `floor HEIGHT [K [C]]`), which then gives the whole model.
+ *    `floor HEIGHT [K [C]]`, `contact DISTANCE K [C]`), which then gives the whole model.
  *
  * Scenarios, each one parameter set on the network's bounding box (long axis = its
  * largest extent), over the whole run:
@@ -25,6 +25,11 @@
  *    across the middle break past 5 % elongation (so it tears there), the others hold;
  *  - DROP: gravity pulls the network onto a floor a quarter of its height below it;
  *  - TWIST: one end layer is fixed, the other turns a quarter turn about the long axis;
+ *  - SHATTER: DROP, the network cut into NumberOfFragments pieces (the masses nearest to
+ *    each of NumberOfFragments masses drawn with Seed): the links between two pieces
+ *    break past 1 % elongation, the others never, and the masses are in contact (at 0.9
+ *    times the shortest link unless ContactDistance is set), so the pieces that break
+ *    off on the floor do not pass through each other;
  *  - PLASTIC_BEND: one end layer is fixed, the other turns 45 degrees about it over the
  *    first half of the run and is then let go; links yield at 2 % and a drag of 5 N s/m
  *    per kg settles it, so it stays bent.
@@ -60,6 +65,7 @@ public:
     DROP = 2,
     TWIST = 3,
     PLASTIC_BEND = 4,
+    SHATTER = 5,
   };
   enum NetworkType
   {
@@ -69,13 +75,14 @@ public:
 
   ///@{
   /// A ready-made motion. Default CUSTOM.
-  vtkSetClampMacro(Scenario, int, CUSTOM, PLASTIC_BEND);
+  vtkSetClampMacro(Scenario, int, CUSTOM, SHATTER);
   vtkGetMacro(Scenario, int);
   void SetScenarioToCustom() { this->SetScenario(CUSTOM); }
   void SetScenarioToPullApart() { this->SetScenario(PULL_APART); }
   void SetScenarioToDrop() { this->SetScenario(DROP); }
   void SetScenarioToTwist() { this->SetScenario(TWIST); }
   void SetScenarioToPlasticBend() { this->SetScenario(PLASTIC_BEND); }
+  void SetScenarioToShatter() { this->SetScenario(SHATTER); }
   ///@}
 
   ///@{
@@ -107,6 +114,7 @@ public:
 
   ///@{
   /// SAMPLED: the number of masses (default 50) and the neighbours each links to (default 6).
+  /// Seed (default 2012): of the samples, and of SHATTER's fragments.
   vtkSetClampMacro(NumberOfSamples, int, 1, VTK_INT_MAX);
   vtkGetMacro(NumberOfSamples, int);
   vtkSetClampMacro(NumberOfNeighbors, int, 1, 64);
@@ -137,6 +145,20 @@ public:
   vtkBooleanMacro(Floor, bool);
   vtkSetMacro(FloorHeight, double);
   vtkGetMacro(FloorHeight, double);
+  ///@}
+
+  ///@{
+  /// Contact (CORDIS-ANIMA's buffer interaction): two masses closer than ContactDistance
+  /// push apart with the links' Stiffness and Damping. Default 0: none (SHATTER: 0.9 times
+  /// the shortest link).
+  vtkSetClampMacro(ContactDistance, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(ContactDistance, double);
+  ///@}
+
+  ///@{
+  /// SHATTER: the pieces the network breaks into. Default 5.
+  vtkSetClampMacro(NumberOfFragments, int, 1, VTK_INT_MAX);
+  vtkGetMacro(NumberOfFragments, int);
   ///@}
 
   ///@{
@@ -188,6 +210,8 @@ protected:
   double Drag = 0.0;
   bool Floor = false;
   double FloorHeight = -2.0;
+  double ContactDistance = 0.0;
+  int NumberOfFragments = 5;
   double TimeStep = 0.002;
   int NumberOfThreads = 0;
   int StepsPerOutput = 10;

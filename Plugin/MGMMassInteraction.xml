@@ -8,7 +8,7 @@
         Builds a network of masses and links (a lattice filling Bounds, points sampled inside it linked to
         their nearest neighbours, or a network file; MGM Mass Interaction In Mesh fills a mesh instead) and integrates it with
         velocity Verlet. Scenarios give ready motions: Pull Apart (tears in the middle), Drop (onto a floor),
-        Twist (a quarter turn), Plastic Bend (bent, let go, stays bent). Output: the particles with
+        Twist (a quarter turn), Plastic Bend (bent, let go, stays bent), Shatter (dropped, breaks in pieces). Output: the particles with
         ParticleId and Velocity, the intact links as lines, and the field array BrokenLinks
         (the two ParticleIds and the time of each broken link) for MGM Tear.
       </Documentation>
@@ -19,11 +19,14 @@
           <Entry value="2" text="Drop"/>
           <Entry value="3" text="Twist"/>
           <Entry value="4" text="Plastic Bend"/>
+          <Entry value="5" text="Shatter"/>
         </EnumerationDomain>
         <Documentation>A ready-made motion on the network's bounding box (its long axis is its largest extent).
           Pull Apart (the default here, so that the source moves as it is added; the C++ class's default is
-          Custom): the two end layers pulled apart, tearing in the middle. Custom: the properties as they
-          are.</Documentation>
+          Custom): the two end layers pulled apart, tearing in the middle. Drop: gravity onto a floor a quarter
+          of the height below. Shatter: Drop, the network cut into NumberOfFragments brittle pieces (its links
+          between pieces break past 1 %, the others never) and its masses in contact, so that the pieces do not
+          pass through each other. Custom: the properties as they are.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="Network" command="SetNetwork" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">
@@ -36,7 +39,7 @@
       <StringVectorProperty name="NetworkFileName" command="SetNetworkFileName" number_of_elements="1" default_values="">
         <FileListDomain name="files"/>
         <Documentation>A network file (lines: mass X Y Z M [fixed]; link A B K C [REST [BREAK [YIELD]]];
-          gravity GX GY GZ; floor HEIGHT [K [C]]) that gives the whole model. Empty (default): build it.</Documentation>
+          gravity GX GY GZ; floor HEIGHT [K [C]]; contact DISTANCE K [C]) that gives the whole model. Empty (default): build it.</Documentation>
       </StringVectorProperty>
       <DoubleVectorProperty name="Bounds" command="SetBounds" number_of_elements="6" default_values="0 10 -1 1 -1 1">
         <Documentation>The box filled without an input mesh. Default that of Data/beam.vtu.</Documentation>
@@ -56,7 +59,13 @@
         <Documentation>Sampled: the nearest masses each mass links to. Default 6.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="Seed" command="SetSeed" number_of_elements="1" default_values="2012" panel_visibility="never">
-        <Documentation>Seed of the sampling. Default 2012.</Documentation>
+        <Documentation>Seed of the sampling and of Shatter's fragments. Default 2012.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NumberOfFragments" command="SetNumberOfFragments" number_of_elements="1" default_values="5">
+        <IntRangeDomain name="range" min="1"/>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Scenario" value="5"/></Hints>
+        <Documentation>Shatter: the pieces the network breaks into (the masses nearest to each of this many
+          masses drawn with Seed). Default 5.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="Mass" command="SetMass" number_of_elements="1" default_values="1">
         <Documentation>Mass of every point (kg, > 0). Default 1.</Documentation>
@@ -87,6 +96,12 @@
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Floor" value="1"/></Hints>
         <Documentation>Height of the floor (z). Default -2.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="ContactDistance" command="SetContactDistance" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Two masses closer than this push apart, with the links' Stiffness and Damping
+          (CORDIS-ANIMA's buffer interaction): the pieces of a broken network do not pass through each other.
+          Default 0: no contact (Shatter: 0.9 times the shortest link).</Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="TimeStep" command="SetTimeStep" number_of_elements="1" default_values="0.002">
         <Documentation>Integration step (s). A step beyond the stability bound is refused with the bound. Default 0.002.</Documentation>
       </DoubleVectorProperty>
@@ -109,6 +124,7 @@
         <Property name="NumberOfSamples"/>
         <Property name="NumberOfNeighbors"/>
         <Property name="Seed"/>
+        <Property name="NumberOfFragments"/>
       </PropertyGroup>
       <PropertyGroup label="Physics">
         <Property name="Mass"/>
@@ -120,6 +136,7 @@
         <Property name="Drag"/>
         <Property name="Floor"/>
         <Property name="FloorHeight"/>
+        <Property name="ContactDistance"/>
       </PropertyGroup>
       <PropertyGroup label="Time">
         <Property name="TimeStep"/>

@@ -116,6 +116,7 @@ public:
     , Intact(network.Links.size(), 1)
     , LinkForces(3 * network.Links.size())
     , Accelerations(3 * network.Size())
+    , Contacts(network.Contact)
   {
     X = network.Positions;
     V = network.Velocities.empty() ? std::vector<double>(X.size(), 0.0) : network.Velocities;
@@ -261,6 +262,11 @@ private:
       }
     }
     const std::int64_t n = static_cast<std::int64_t>(Network.Size());
+    const bool contact = Network.Contact.Distance > 0.0;
+    if (contact)
+    {
+      Contacts.Locate(X.data(), Network.Size());
+    }
 #pragma omp parallel for schedule(static) if (n > ParallelThreshold)
     for (std::int64_t i = 0; i < n; ++i)
     {
@@ -280,6 +286,10 @@ private:
         {
           f[c] += (end & 1) ? -force[c] : force[c];
         }
+      }
+      if (contact)
+      {
+        Contacts.AddForce(i, X.data(), velocities.data(), f);
       }
       const double m = Network.Masses[i];
       if (Network.Floor && X[3 * i + 2] < Network.FloorHeight)
@@ -302,6 +312,7 @@ private:
   std::vector<HotLink> Hot;
   std::vector<double> Rest;
   std::vector<double> LinkForces, Accelerations;
+  MassContacts Contacts;
 };
 } // namespace
 
@@ -327,8 +338,11 @@ double StabilityBound(const MassNetwork& network)
     {
       continue;
     }
-    const double floorK = network.Floor ? network.FloorStiffness : 0.0;
-    const double floorC = network.Floor ? network.FloorDamping : 0.0;
+    const bool contact = network.Contact.Distance > 0.0;
+    const double floorK = (network.Floor ? network.FloorStiffness : 0.0) +
+                          (contact ? 12.0 * network.Contact.Stiffness : 0.0);
+    const double floorC = (network.Floor ? network.FloorDamping : 0.0) +
+                          (contact ? 12.0 * network.Contact.Damping : 0.0);
     omega2 = std::max(omega2, (2.0 * stiffness[i] + floorK) / network.Masses[i]);
     gamma = std::max(gamma, (2.0 * damping[i] + floorC + network.Drag) / network.Masses[i]);
   }
@@ -411,6 +425,16 @@ void CheckNetwork(const MassNetwork& network, const SimulationParameters& parame
   {
     problem = "the floor has stiffness " + Number(network.FloorStiffness) + " and damping " +
               Number(network.FloorDamping) + ": both must be finite and >= 0.";
+  }
+  const ContactLaw& contact = network.Contact;
+  if (problem.empty() &&
+      !(std::isfinite(contact.Distance) && std::fabs(contact.Distance) <= CoordinateLimit &&
+        contact.Stiffness >= 0.0 && std::isfinite(contact.Stiffness) && contact.Damping >= 0.0 &&
+        std::isfinite(contact.Damping)))
+  {
+    problem = "the contact has distance " + Number(contact.Distance) + ", stiffness " +
+              Number(contact.Stiffness) + " and damping " + Number(contact.Damping) +
+              ": all must be finite, the stiffness and damping >= 0 (distance <= 0: no contact).";
   }
   if (!problem.empty())
   {
@@ -544,6 +568,12 @@ double Energy(const MassNetwork& network,
       const double stretch = Length(positions, l.A, l.B) - rest;
       energy += 0.5 * l.Stiffness * stretch * stretch;
     }
+  }
+  if (network.Contact.Distance > 0.0)
+  {
+    MassContacts contacts(network.Contact);
+    contacts.Locate(positions.data(), network.Size());
+    energy += contacts.Energy(positions.data());
   }
   return energy;
 }

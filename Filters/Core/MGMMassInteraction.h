@@ -13,6 +13,8 @@
 #ifndef MGMMassInteraction_h
 #define MGMMassInteraction_h
 
+#include "MGMMassContact.h"
+
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -57,6 +59,7 @@ struct MassNetwork
   double FloorHeight = 0.0;
   double FloorStiffness = 1e4;
   double FloorDamping = 100.0;
+  ContactLaw Contact; ///< masses closer than its distance push apart (off by default)
 
   std::size_t Size() const { return Masses.size(); }
 };
@@ -89,7 +92,8 @@ struct Motion
 /**
  * The largest stable time step of the network: 2 / omega_max with omega_max^2 bounding
  * the eigenvalues of M^-1 K (Gershgorin: 2 sum of stiffnesses / mass, the floor's
- * stiffness included), and likewise 2 / gamma_max for the damping.
+ * stiffness included, and 12 contacts: the most equal spheres that touch one), and
+ * likewise 2 / gamma_max for the damping.
  */
 double StabilityBound(const MassNetwork& network);
 
@@ -102,7 +106,7 @@ void CheckNetwork(const MassNetwork& network, const SimulationParameters& parame
 /// Integrate and return every output frame. Throws as CheckNetwork does.
 Motion Simulate(const MassNetwork& network, const SimulationParameters& parameters);
 
-/// Kinetic + spring + gravity potential energy of a state (for tests and diagnostics).
+/// Kinetic + spring + floor + contact + gravity potential energy of a state (for tests and diagnostics).
 double Energy(const MassNetwork& network,
   const std::vector<double>& positions,
   const std::vector<double>& velocities,
@@ -114,6 +118,7 @@ double Energy(const MassNetwork& network,
  *   link A B STIFFNESS DAMPING [REST_LENGTH [BREAKING_ELONGATION [PLASTIC_YIELD]]]
  *   gravity GX GY GZ
  *   floor HEIGHT [STIFFNESS [DAMPING]]
+ *   contact DISTANCE STIFFNESS [DAMPING]
  * Masses are numbered from 0 in order; a negative REST_LENGTH means the initial distance.
  * Throws mgm::Error naming `sourceName` and the line.
  */

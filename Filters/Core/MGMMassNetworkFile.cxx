@@ -97,10 +97,15 @@ MassNetwork ReadMassNetwork(std::istream& input, const std::string& sourceName)
       network.FloorStiffness = values.size() > 1 ? values[1] : network.FloorStiffness;
       network.FloorDamping = values.size() > 2 ? values[2] : network.FloorDamping;
     }
+    else if (keyword == "contact")
+    {
+      need(2, 3, "contact DISTANCE STIFFNESS [DAMPING]");
+      network.Contact = { values[0], values[1], values.size() > 2 ? values[2] : 0.0 };
+    }
     else
     {
       throw Error(where + "unknown item '" + Excerpt(keyword) +
-                  "'; the items are mass, link, gravity, floor.");
+                  "'; the items are mass, link, gravity, floor, contact.");
     }
   }
   if (anyDrive)

@@ -2,6 +2,7 @@
 #include "MGMMassNetworks.h"
 
 #include "MGMError.h"
+#include "MGMGeometry.h"
 #include "MGMValidation.h"
 
 #include <algorithm>
@@ -153,7 +154,68 @@ void BuildSampledNetwork(const double box[6],
   AddLinks(pairs, prototype, network);
 }
 
-void ApplyScenario(MassScenario scenario, double layer, double duration, MassNetwork& network)
+std::vector<int> CutIntoFragments(int fragments, int seed, MassNetwork& network)
+{
+  const std::size_t n = network.Size();
+  std::vector<int> piece(n, 0);
+  if (n == 0 || fragments < 1)
+  {
+    return piece;
+  }
+  // the seeds: distinct masses, from the raw generator (its output is fixed by the standard)
+  std::mt19937 random(static_cast<std::mt19937::result_type>(seed));
+  std::vector<std::size_t> seeds;
+  while (seeds.size() < std::min<std::size_t>(static_cast<std::size_t>(fragments), n))
+  {
+    const std::size_t s = random() % n;
+    if (std::find(seeds.begin(), seeds.end(), s) == seeds.end())
+    {
+      seeds.push_back(s);
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    double nearest = std::numeric_limits<double>::max();
+    for (std::size_t k = 0; k < seeds.size(); ++k)
+    {
+      double d2 = 0.0;
+      for (int a = 0; a < 3; ++a)
+      {
+        const double d = network.Positions[3 * i + a] - network.Positions[3 * seeds[k] + a];
+        d2 += d * d;
+      }
+      if (d2 < nearest)
+      {
+        nearest = d2;
+        piece[i] = static_cast<int>(k);
+      }
+    }
+  }
+  double shortest = std::numeric_limits<double>::max(), stiffness = 0.0, damping = 0.0;
+  for (MassLink& l : network.Links)
+  {
+    l.BreakingElongation = piece[l.A] != piece[l.B] ? 0.01 : 0.0;
+    const double rest = l.RestLength >= 0.0
+      ? l.RestLength
+      : Distance(&network.Positions[3 * l.A], &network.Positions[3 * l.B]);
+    shortest = std::min(shortest, rest);
+    stiffness += l.Stiffness;
+    damping += l.Damping;
+  }
+  if (network.Contact.Distance <= 0.0 && !network.Links.empty())
+  {
+    const double links = static_cast<double>(network.Links.size());
+    network.Contact = { 0.9 * shortest, stiffness / links, damping / links };
+  }
+  return piece;
+}
+
+void ApplyScenario(MassScenario scenario,
+  double layer,
+  double duration,
+  MassNetwork& network,
+  int fragments,
+  int seed)
 {
   if (scenario == MassScenario::Custom || network.Size() == 0)
   {
@@ -184,10 +246,12 @@ void ApplyScenario(MassScenario scenario, double layer, double duration, MassNet
   {
     const double x = network.Positions[3 * i + axis];
     if (x <= box[2 * axis] + layer)
-      network.DriveOfMass[i] = scenario == MassScenario::Drop        ? -1
+      network.DriveOfMass[i] = scenario == MassScenario::Drop || scenario == MassScenario::Shatter
+                                 ? -1
                                : scenario == MassScenario::PullApart ? 1
                                                                      : 0;
-    else if (x >= box[2 * axis + 1] - layer && scenario != MassScenario::Drop)
+    else if (x >= box[2 * axis + 1] - layer && scenario != MassScenario::Drop &&
+             scenario != MassScenario::Shatter)
       network.DriveOfMass[i] = 2;
   }
   switch (scenario)
@@ -203,6 +267,9 @@ void ApplyScenario(MassScenario scenario, double layer, double duration, MassNet
         l.BreakingElongation = across ? 0.05 : 0.0;
       }
       break;
+    case MassScenario::Shatter:
+      CutIntoFragments(fragments, seed, network);
+      [[fallthrough]];
     case MassScenario::Drop:
       network.Gravity[0] = network.Gravity[1] = 0.0;
       network.Gravity[2] = -9.81;

@@ -8,7 +8,7 @@
  *   linked to its 26 lattice neighbours.
  * - Samples drawn (seeded) inside the volume, each linked to its k nearest.
  * - Scenarios on the network's bounding box (long axis = its largest extent): pull apart,
- *   drop on a floor, twist, plastic bend (see vtkMGMMassInteractionSource).
+ *   drop on a floor, twist, plastic bend, shatter (see vtkMGMMassInteractionSource).
  * The inside test and the nearest-neighbour search are given by the caller (the VTK
  * wrapper passes a cell locator and a point locator), so the same builders serve the
  * source, the tests and the benchmark. Each builder estimates its memory first
@@ -66,11 +66,28 @@ enum class MassScenario
   Drop = 2,
   Twist = 3,
   PlasticBend = 4,
+  Shatter = 5,
 };
 
 /// Drive the network for a scenario of `duration` seconds; `layer` is the thickness of
-/// the end layers that are driven (half the lattice spacing).
-void ApplyScenario(MassScenario scenario, double layer, double duration, MassNetwork& network);
+/// the end layers that are driven (half the lattice spacing). Shatter cuts the network
+/// into `fragments` pieces drawn with `seed` (CutIntoFragments).
+void ApplyScenario(MassScenario scenario,
+  double layer,
+  double duration,
+  MassNetwork& network,
+  int fragments = 5,
+  int seed = 2012);
+
+/**
+ * A brittle network that breaks into `fragments` pieces: the masses go to the nearest of
+ * `fragments` masses drawn with `seed` (std::mt19937, so the same on every platform);
+ * the links between two pieces break past 1 % elongation, the others never. Contact
+ * (MGMMassContact.h) keeps the pieces from passing through each other: at 0.9 times the
+ * shortest link when the network has none, with the links' mean stiffness and damping.
+ * Returns each mass's piece.
+ */
+std::vector<int> CutIntoFragments(int fragments, int seed, MassNetwork& network);
 } // namespace mgm
 
 #endif
