@@ -99,6 +99,33 @@ void BuildLatticeNetwork(const double box[6],
                 pairs.emplace(a, b);
             }
       }
+  // A mass with fewer than 4 links hangs by a hinge (springs along links resist no
+  // bending: a foot's tip flops); it also links to the points up to 2 spacings away.
+  std::vector<int> links(network.Masses.size(), 0);
+  for (const auto& p : pairs)
+  {
+    ++links[p.first];
+    ++links[p.second];
+  }
+  for (int k = 0; k < n[2]; ++k)
+    for (int j = 0; j < n[1]; ++j)
+      for (int i = 0; i < n[0]; ++i)
+      {
+        const std::int64_t a = index[cell(i, j, k)];
+        if (a < 0 || links[a] >= 4)
+          continue;
+        for (int dk = -2; dk <= 2; ++dk)
+          for (int dj = -2; dj <= 2; ++dj)
+            for (int di = -2; di <= 2; ++di)
+            {
+              const int ii = i + di, jj = j + dj, kk = k + dk;
+              if (ii < 0 || jj < 0 || kk < 0 || ii >= n[0] || jj >= n[1] || kk >= n[2])
+                continue;
+              const std::int64_t b = index[cell(ii, jj, kk)];
+              if (b >= 0 && b != a)
+                pairs.emplace(std::min(a, b), std::max(a, b));
+            }
+      }
   AddLinks(pairs, prototype, network);
 }
 

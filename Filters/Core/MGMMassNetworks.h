@@ -5,7 +5,8 @@
  * (paper 3.1: a meshless motion to map).
  *
  * - A lattice of spacing h over a box, keeping the points inside the volume; every point
- *   linked to its 26 lattice neighbours.
+ *   linked to its 26 lattice neighbours (and up to 2 spacings when that makes fewer
+ *   than 4 links).
  * - Samples drawn (seeded) inside the volume, each linked to its k nearest.
  * - Scenarios on the network's bounding box (long axis = its largest extent): pull apart,
  *   drop on a floor, twist, plastic bend, shatter (see vtkMGMMassInteractionSource).
@@ -38,7 +39,8 @@ using NearestPoints =
 double LatticePointCount(const double box[6], double spacing);
 
 /// Masses `mass` on the lattice points of `box` inside the volume, linked to their 26
-/// neighbours with links like `prototype`.
+/// neighbours with links like `prototype`; a mass with fewer than 4 such links (which
+/// would hang by a hinge) also to the points up to 2 spacings away.
 void BuildLatticeNetwork(const double box[6],
   double spacing,
   const InsideTest& inside,

@@ -273,10 +273,126 @@ void TearSession::TakeNeighboursParticles()
   }
 }
 
+std::map<std::int64_t, int> TearSession::CountParticles()
+{
+  const auto w = static_cast<std::size_t>(this->Mesh.Width);
+  auto count = [&](std::int64_t v)
+  {
+    const auto* ids = &this->Mesh.Ids[v * w];
+    return static_cast<int>(std::count_if(ids, ids + w, [](std::int64_t p) { return p >= 0; }));
+  };
+  std::set<std::int64_t> particles(this->InI);
+  particles.insert(this->InJ.begin(), this->InJ.end());
+  std::map<std::int64_t, int> before;
+  for (std::int64_t v : this->Side.Keys())
+  {
+    before[v] = count(v);
+    for (std::size_t k = 0; k < w && this->Mesh.Ids[v * w + k] >= 0; ++k)
+    {
+      particles.insert(this->Mesh.Ids[v * w + k]);
+    }
+  }
+  for (std::int64_t p : particles)
+  {
+    for (std::int64_t v : this->Mesh.Areas[p])
+    {
+      before.emplace(v, count(v));
+    }
+  }
+  return before;
+}
+
+void TearSession::RefillParticles(const std::map<std::int64_t, int>& before)
+{
+  // One relaxation of the flood through the edges, which no longer cross the cut: a
+  // neighbour's particle q reaches v at the neighbour's weight plus the edge's length.
+  const auto w = static_cast<std::size_t>(this->Mesh.Width);
+  auto count = [&](std::int64_t v)
+  {
+    const auto* ids = &this->Mesh.Ids[v * w];
+    return static_cast<std::size_t>(
+      std::count_if(ids, ids + w, [](std::int64_t p) { return p >= 0; }));
+  };
+  std::vector<std::pair<double, std::int64_t>> list; // (weight, particle), reused
+  for (int pass = 0; pass < 3; ++pass)
+  {
+    bool any = false;
+    for (std::int64_t v : this->Result.ChangedPoints)
+    {
+      std::size_t target = 0;
+      const auto known = before.find(v);
+      if (known != before.end())
+      {
+        target = static_cast<std::size_t>(known->second);
+      }
+      else
+      {
+        for (std::int64_t n : this->Mesh.Neighbours(v))
+          target = std::max(target, count(n));
+      }
+      const std::size_t have = count(v);
+      if (have >= target)
+      {
+        continue;
+      }
+      list.clear();
+      for (std::size_t k = 0; k < have; ++k)
+      {
+        list.emplace_back(this->Mesh.Weights[v * w + k], this->Mesh.Ids[v * w + k]);
+      }
+      const auto own = list.size();
+      for (std::int64_t n : this->Mesh.Neighbours(v))
+      {
+        const double edge = Distance(&this->Mesh.Rest[3 * v], &this->Mesh.Rest[3 * n]);
+        for (std::size_t k = 0; k < w && this->Mesh.Ids[n * w + k] >= 0; ++k)
+        {
+          const std::int64_t q = this->Mesh.Ids[n * w + k];
+          if (std::none_of(list.begin(), list.begin() + own,
+                [q](const std::pair<double, std::int64_t>& e) { return e.second == q; }))
+          {
+            list.emplace_back(this->Mesh.Weights[n * w + k] + edge, q);
+          }
+        }
+      }
+      // the nearest of each new particle, then the nearest new ones up to the target
+      std::sort(list.begin() + own, list.end());
+      std::vector<std::pair<double, std::int64_t>> taken(list.begin(), list.begin() + own);
+      for (auto e = list.begin() + own; e != list.end() && taken.size() < target; ++e)
+      {
+        if (std::none_of(taken.begin(), taken.end(),
+              [&](const std::pair<double, std::int64_t>& t) { return t.second == e->second; }))
+        {
+          taken.push_back(*e);
+        }
+      }
+      if (taken.size() == own)
+      {
+        continue; // no neighbour has more
+      }
+      std::sort(taken.begin(), taken.end());
+      std::vector<std::int64_t> ids(w, -1);
+      std::vector<double> weights(w, 0.0);
+      for (std::size_t k = 0; k < taken.size(); ++k)
+      {
+        weights[k] = taken[k].first;
+        ids[k] = taken[k].second;
+      }
+      this->Mesh.SetParticles(v, ids.data(), weights.data());
+      this->Mesh.Changed[v] = 1;
+      any = true;
+    }
+    if (!any)
+    {
+      break;
+    }
+  }
+}
+
 void TearSession::SeparateParticles()
 {
   // Each side keeps its own particle (the local re-flood that cannot cross the cut).
   const auto width = static_cast<std::size_t>(this->Mesh.Width);
+  const std::map<std::int64_t, int> before = this->CountParticles();
   std::map<std::int64_t, std::vector<std::int64_t>> endIds;
   std::map<std::int64_t, std::vector<double>> endWeights;
   for (const auto& e : this->Ends)
@@ -370,6 +486,7 @@ void TearSession::SeparateParticles()
   this->Result.ChangedPoints.erase(
     std::unique(this->Result.ChangedPoints.begin(), this->Result.ChangedPoints.end()),
     this->Result.ChangedPoints.end());
+  this->RefillParticles(before);
   std::sort(this->Result.SourceCells.begin(), this->Result.SourceCells.end());
   this->Result.SourceCells.erase(
     std::unique(this->Result.SourceCells.begin(), this->Result.SourceCells.end()),

@@ -107,6 +107,12 @@ struct TearSession
   void SeparateParticles();
   /// The points of a piece kept attached take a neighbour's particles on their new side.
   void TakeNeighboursParticles();
+  /// How many particles each point that a separation may change has now (before it).
+  std::map<std::int64_t, int> CountParticles();
+  /// The changed points that lost particles take their side's nearest ones again, from
+  /// their neighbours, up to the count they had (`before`; new points: their
+  /// neighbours' most).
+  void RefillParticles(const std::map<std::int64_t, int>& before);
 
   // shared
   int MemberOf(std::int64_t v) const { return this->Member.Get(v); }

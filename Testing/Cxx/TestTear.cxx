@@ -241,6 +241,46 @@ TEST_P(Tear, BetweenPointsSplitsTheCellsAcrossAndCutsTheBeam)
   }
 }
 
+TEST_P(Tear, PointsThatLoseParticlesTakeTheirSidesNearestAgain)
+{
+  // two particles at each end of the beam, every point driven by its 2 nearest: the
+  // points near the cut that had one of each side keep their side's one and take a
+  // second of their side from their neighbours (the local re-flood of paper 4.3)
+  std::mt19937 rng(mgm::test::Seed(20261220));
+  Scene s = MakeScene(8, 3, 3, GetParam(),
+    { 1.0, 0.5, 1.5, 1.0, 2.5, 1.5, 7.0, 0.5, 1.5, 7.0, 2.5, 1.5 }, rng,
+    GetParam() ? 0.2 : 0.0, 0.0);
+  for (std::size_t v = 0; v < s.Cells.NumberOfPoints; ++v)
+  {
+    std::vector<std::pair<double, std::int64_t>> d;
+    for (std::int64_t p = 0; p < 4; ++p)
+      d.emplace_back(mgm::Distance(&s.Points[3 * v], &s.Particles[3 * p]), p);
+    std::sort(d.begin(), d.end());
+    s.Ids[2 * v] = d[0].second;
+    s.Ids[2 * v + 1] = d[1].second;
+  }
+  mgm::TearingMesh mesh(s.Cells, s.Points.data(), s.Ids.data(), nullptr, s.Width, 4);
+  std::size_t mixedBefore = 0;
+  for (std::size_t v = 0; v < s.Cells.NumberOfPoints; ++v)
+    mixedBefore += (s.Ids[2 * v] < 2) != (s.Ids[2 * v + 1] < 2);
+  ASSERT_GT(mixedBefore, 0u) << "points near the middle have one particle of each side";
+  const mgm::TearResult r = mesh.Tear({ 0, 1 }, { 2, 3 }, s.Particles.data());
+  ASSERT_GT(r.Duplicated, 0u);
+  EXPECT_EQ(Fragments(mesh), 2);
+  for (std::size_t c = 0; c < mesh.Cells.NumberOfCells(); ++c)
+  {
+    if (!mesh.Alive[c])
+      continue;
+    for (std::int64_t v : mesh.Cells.CellPoints(c))
+    {
+      const std::int64_t* ids = &mesh.Ids[2 * v];
+      ASSERT_GE(ids[0], 0) << "point " << v;
+      EXPECT_GE(ids[1], 0) << "point " << v << " kept one particle only";
+      EXPECT_EQ(ids[0] < 2, ids[1] < 2) << "point " << v << " has particles of both sides";
+    }
+  }
+}
+
 TEST_P(Tear, ThroughSharedPointsOnlyUnsews)
 {
   mgm::test::Seed(0);
