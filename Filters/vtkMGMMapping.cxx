@@ -199,6 +199,7 @@ void vtkMGMMapping::ConfigureStages()
   this->Tearing->SetElongationThreshold(tear->GetElongationThreshold());
   this->Tearing->SetCompressionThreshold(tear->GetCompressionThreshold());
   this->Tearing->SetMaximumTearsPerStep(tear->GetMaximumTearsPerStep());
+  this->Tearing->SetPartialCracks(tear->GetPartialCracks());
   // 2. the preset, its distances in the spacing of the rest particles
   const std::string preset = this->Preset && *this->Preset ? this->Preset : "Custom";
   if (preset != "Custom")
@@ -254,6 +255,7 @@ void vtkMGMMapping::ConfigureStages()
   over(this->ElongationThreshold, [&](double v) { this->Tearing->SetElongationThreshold(v); });
   over(this->CompressionThreshold, [&](double v) { this->Tearing->SetCompressionThreshold(v); });
   over(this->MaximumTearsPerStep, [&](int v) { this->Tearing->SetMaximumTearsPerStep(v); });
+  over(this->PartialCracks, [&](int v) { this->Tearing->SetPartialCracks(v != 0); });
 }
 
 int vtkMGMMapping::Execute(vtkInformation*,

@@ -93,7 +93,7 @@ public:
   vtkSetClampMacro(Reference, int, -1, 1);
   vtkGetMacro(Reference, int);
   /// vtkMGMTear: ParticleEvents, BrokenLinkEvents, EdgeEvents, ElongationThreshold,
-  /// CompressionThreshold, MaximumTearsPerStep.
+  /// CompressionThreshold, MaximumTearsPerStep, PartialCracks.
   vtkSetClampMacro(ParticleEvents, int, -1, 1);
   vtkGetMacro(ParticleEvents, int);
   vtkSetClampMacro(BrokenLinkEvents, int, -1, 1);
@@ -106,6 +106,8 @@ public:
   vtkGetMacro(CompressionThreshold, double);
   vtkSetClampMacro(MaximumTearsPerStep, int, -1, VTK_INT_MAX);
   vtkGetMacro(MaximumTearsPerStep, int);
+  vtkSetClampMacro(PartialCracks, int, -1, 1);
+  vtkGetMacro(PartialCracks, int);
   ///@}
 
   ///@{
@@ -137,6 +139,7 @@ protected:
   double Beta = -1.0;
   vtkMGMKernel* Kernel = nullptr;
   int ParticleEvents = -1, BrokenLinkEvents = -1, EdgeEvents = -1, MaximumTearsPerStep = -1;
+  int PartialCracks = -1;
   double ElongationThreshold = -1.0, CompressionThreshold = -1.0;
 
 private:

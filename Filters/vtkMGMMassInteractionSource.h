@@ -13,7 +13,7 @@
  * The network is
  *  - a LATTICE of spacing LatticeSpacing filling Bounds, or the inside of the mesh on
  *    the optional input port 0 (every point linked to its 26 lattice neighbours, and to the
- *    points up to 2 spacings away when that makes fewer than 4 links), or
+ *    points up to 2 spacings away when that makes fewer than 6 links), or
  *  - SAMPLED: NumberOfSamples points drawn (Seed) inside the mesh or Bounds, each linked
  *    to its NumberOfNeighbors nearest, or
  *  - read from NetworkFileName (the text format of MGMMassInteraction.h:

@@ -316,6 +316,7 @@ mgm::TearParameters vtkMGMTear::Parameters() const
   p.ElongationThreshold = this->ElongationThreshold;
   p.CompressionThreshold = this->CompressionThreshold;
   p.MaximumTearsPerStep = this->MaximumTearsPerStep;
+  p.PartialCracks = this->PartialCracks;
   return p;
 }
 
@@ -368,4 +369,5 @@ void vtkMGMTear::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ElongationThreshold: " << this->ElongationThreshold << "\n";
   os << indent << "CompressionThreshold: " << this->CompressionThreshold << "\n";
   os << indent << "MaximumTearsPerStep: " << this->MaximumTearsPerStep << "\n";
+  os << indent << "PartialCracks: " << this->PartialCracks << "\n";
 }

@@ -100,6 +100,17 @@ public:
   ///@}
 
   ///@{
+  /// With a motion model's links (the particles' lines): on (default), every event tears
+  /// at once, a crack that may end inside the volume; off, an event between particles that
+  /// intact links still join waits until their pieces break apart, then the two pieces
+  /// separate in one cut across their whole frontier (clean fragments from a shattering
+  /// motion). Without links, every event tears at once.
+  vtkSetMacro(PartialCracks, bool);
+  vtkGetMacro(PartialCracks, bool);
+  vtkBooleanMacro(PartialCracks, bool);
+  ///@}
+
+  ///@{
   /// Events torn per time step at most, the most severe first. Default 100.
   vtkSetClampMacro(MaximumTearsPerStep, int, 0, VTK_INT_MAX);
   vtkGetMacro(MaximumTearsPerStep, int);
@@ -120,6 +131,7 @@ protected:
   double ElongationThreshold = 1.5;
   double CompressionThreshold = 0.0;
   int MaximumTearsPerStep = 100;
+  bool PartialCracks = true;
 
 private:
   bool WarnedOfPieces = false; ///< the warning that a split mesh tears piece by piece, once

@@ -194,6 +194,16 @@
         <IntRangeDomain name="range" min="-1"/>
         <Documentation>MGM Tear: at most this many events tear per time step. -1 (default): the preset's value.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="PartialCracks" command="SetPartialCracks" number_of_elements="1" default_values="-1" panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="-1" text="(preset)"/>
+          <Entry value="0" text="Off"/>
+          <Entry value="1" text="On"/>
+        </EnumerationDomain>
+        <Documentation>MGM Tear: on, every event tears at once; off, an event inside a piece of the model's
+          intact links waits until the piece breaks off, then the pieces separate in one cut. (preset): the
+          preset's value (default).</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads" number_of_elements="1"
         default_values="0" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0"/>
@@ -213,7 +223,7 @@
       <PropertyGroup label="Topological mapping (tear)">
         <Property name="Tear"/><Property name="ParticleEvents"/><Property name="BrokenLinkEvents"/>
         <Property name="EdgeEvents"/><Property name="ElongationThreshold"/><Property name="CompressionThreshold"/>
-        <Property name="MaximumTearsPerStep"/>
+        <Property name="MaximumTearsPerStep"/><Property name="PartialCracks"/>
       </PropertyGroup>
       <Hints><ShowInMenu category="MGM"/></Hints>
     </SourceProxy>

@@ -33,7 +33,7 @@
           <Entry value="0" text="Lattice"/>
           <Entry value="1" text="Sampled"/>
         </EnumerationDomain>
-        <Documentation>Lattice: points every LatticeSpacing, linked to their 26 neighbours (a point with fewer than 4
+        <Documentation>Lattice: points every LatticeSpacing, linked to their 26 neighbours (a point with fewer than 6
           of them also to the points up to 2 spacings away, so that it does not flop). Sampled:
           NumberOfSamples random points linked to their NumberOfNeighbors nearest. Default Lattice.</Documentation>
       </IntVectorProperty>

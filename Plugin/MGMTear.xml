@@ -57,10 +57,18 @@
         <Documentation>Events torn per time step at most, the most severe first; the others wait for the next
           steps (with a warning). Default 100.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="PartialCracks" command="SetPartialCracks" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>With a motion model's links (the particles' lines): on (default), every event tears at
+          once, a crack that may end inside the volume; off, an event between particles that intact links still
+          join waits until their pieces break apart, then the two pieces separate in one cut across their whole
+          frontier (clean fragments from a shattering motion, e.g. MGM Mass Interaction's Shatter).</Documentation>
+      </IntVectorProperty>
       <PropertyGroup label="Events">
         <Property name="ParticleEvents"/>
         <Property name="EdgeEvents"/>
         <Property name="BrokenLinkEvents"/>
+        <Property name="PartialCracks"/>
       </PropertyGroup>
       <PropertyGroup label="Thresholds">
         <Property name="ElongationThreshold"/>

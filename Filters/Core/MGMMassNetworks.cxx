@@ -99,8 +99,10 @@ void BuildLatticeNetwork(const double box[6],
                 pairs.emplace(a, b);
             }
       }
-  // A mass with fewer than 4 links hangs by a hinge (springs along links resist no
-  // bending: a foot's tip flops); it also links to the points up to 2 spacings away.
+  // A mass with fewer than 6 links (on a thin part: a foot's tip, an edge) is held by too
+  // few springs, which resist no bending, to keep its place when the network is struck
+  // (with fewer than 4 it hangs by a hinge): it also links to the points up to 2 spacings
+  // away.
   std::vector<int> links(network.Masses.size(), 0);
   for (const auto& p : pairs)
   {
@@ -112,7 +114,7 @@ void BuildLatticeNetwork(const double box[6],
       for (int i = 0; i < n[0]; ++i)
       {
         const std::int64_t a = index[cell(i, j, k)];
-        if (a < 0 || links[a] >= 4)
+        if (a < 0 || links[a] >= 6)
           continue;
         for (int dk = -2; dk <= 2; ++dk)
           for (int dj = -2; dj <= 2; ++dj)
@@ -216,6 +218,31 @@ std::vector<int> CutIntoFragments(int fragments, int seed, MassNetwork& network)
         nearest = d2;
         piece[i] = static_cast<int>(k);
       }
+    }
+  }
+  // a mass with fewer than 4 links into its own piece would hang from it by a hinge once
+  // the others break: it joins the piece it has the most links into (a few passes)
+  for (int pass = 0; pass < 4; ++pass)
+  {
+    std::vector<std::vector<int>> into(n, std::vector<int>(seeds.size(), 0));
+    for (const MassLink& l : network.Links)
+    {
+      ++into[l.A][piece[l.B]];
+      ++into[l.B][piece[l.A]];
+    }
+    bool moved = false;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      const auto most = std::max_element(into[i].begin(), into[i].end()) - into[i].begin();
+      if (into[i][piece[i]] < 4 && into[i][most] > into[i][piece[i]])
+      {
+        piece[i] = static_cast<int>(most);
+        moved = true;
+      }
+    }
+    if (!moved)
+    {
+      break;
     }
   }
   double shortest = std::numeric_limits<double>::max(), stiffness = 0.0, damping = 0.0;

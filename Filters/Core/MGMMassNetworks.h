@@ -6,7 +6,7 @@
  *
  * - A lattice of spacing h over a box, keeping the points inside the volume; every point
  *   linked to its 26 lattice neighbours (and up to 2 spacings when that makes fewer
- *   than 4 links).
+ *   than 6 links).
  * - Samples drawn (seeded) inside the volume, each linked to its k nearest.
  * - Scenarios on the network's bounding box (long axis = its largest extent): pull apart,
  *   drop on a floor, twist, plastic bend, shatter (see vtkMGMMassInteractionSource).
@@ -39,8 +39,8 @@ using NearestPoints =
 double LatticePointCount(const double box[6], double spacing);
 
 /// Masses `mass` on the lattice points of `box` inside the volume, linked to their 26
-/// neighbours with links like `prototype`; a mass with fewer than 4 such links (which
-/// would hang by a hinge) also to the points up to 2 spacings away.
+/// neighbours with links like `prototype`; a mass with fewer than 6 such links (which
+/// resist no bending: it would flop) also to the points up to 2 spacings away.
 void BuildLatticeNetwork(const double box[6],
   double spacing,
   const InsideTest& inside,
@@ -83,8 +83,10 @@ void ApplyScenario(MassScenario scenario,
 
 /**
  * A brittle network that breaks into `fragments` pieces: the masses go to the nearest of
- * `fragments` masses drawn with `seed` (std::mt19937, so the same on every platform);
- * the links between two pieces break past 1 % elongation, the others never. Contact
+ * `fragments` masses drawn with `seed` (std::mt19937, so the same on every platform),
+ * a mass with fewer than 4 links into its piece to the piece it has the most links into
+ * (else it would hang by a hinge once the others break); the links between two pieces
+ * break past 1 % elongation, the others never. Contact
  * (MGMMassContact.h) keeps the pieces from passing through each other: at 0.9 times the
  * shortest link when the network has none, with the links' mean stiffness and damping.
  * Returns each mass's piece.

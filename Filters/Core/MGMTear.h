@@ -208,6 +208,10 @@ struct TearPlan
   std::vector<std::size_t> Events; ///< indices into the events given, ascending
 };
 
+/// The connected pieces of n particles joined by `pairs`: a label per particle (the
+/// smallest particle of its piece).
+std::vector<std::int64_t> PiecesOf(const std::vector<ParticlePair>& pairs, std::size_t n);
+
 /**
  * The tears for `events` (already chosen, in order), the pairs in `torn` being torn
  * (these events' included). Where the torn pairs leave the particles in pieces that no

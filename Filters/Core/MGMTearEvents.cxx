@@ -166,6 +166,22 @@ void SortEvents(std::vector<TearEvent>& events)
              std::make_tuple(static_cast<int>(y.Kind), y.A, y.B);
     });
 }
+std::vector<std::int64_t> PiecesOf(const std::vector<ParticlePair>& pairs, std::size_t n)
+{
+  std::vector<std::int64_t> parent(n);
+  std::iota(parent.begin(), parent.end(), 0);
+  for (const ParticlePair& p : pairs)
+  {
+    const std::int64_t a = FindRoot(parent, p.A), b = FindRoot(parent, p.B);
+    parent[std::max(a, b)] = std::min(a, b);
+  }
+  for (std::size_t p = 0; p < n; ++p)
+  {
+    parent[p] = FindRoot(parent, static_cast<std::int64_t>(p));
+  }
+  return parent;
+}
+
 std::vector<TearPlan> PlanTears(const std::vector<ParticlePair>& pairs,
   const std::set<std::pair<std::int64_t, std::int64_t>>& torn,
   const std::vector<TearEvent>& events,

@@ -261,10 +261,17 @@ std::vector<std::string> TearTimeline::Advance(int index,
   // 3. the tears, most severe first, at most MaximumTearsPerStep
   std::vector<TearEvent> chosen;
   std::size_t waiting = 0;
+  const std::size_t n = this->RestIds.size();
+  // the pieces of the motion model: an event inside one waits (without partial cracks)
+  std::vector<std::int64_t> piece;
+  if (!parameters.PartialCracks && !frame.IntactLinks.empty())
+  {
+    piece = PiecesOf(frame.IntactLinks, n);
+  }
   for (const TearEvent& e : events)
   {
     const auto key = std::make_pair(std::min(e.Pi, e.Pj), std::max(e.Pi, e.Pj));
-    if (s.Handled.count(key))
+    if (s.Handled.count(key) || (!piece.empty() && piece[e.Pi] == piece[e.Pj]))
     {
       continue;
     }
@@ -279,7 +286,6 @@ std::vector<std::string> TearTimeline::Advance(int index,
   bool changed = false;
   // the pieces the particles make: the motion model's intact links when it gives them,
   // else the neighbour pairs not torn
-  const std::size_t n = this->RestIds.size();
   const auto plans = frame.IntactLinks.empty() ? PlanTears(this->Pairs, s.Handled, chosen, n)
                                                : PlanTears(frame.IntactLinks, {}, chosen, n);
   for (const TearPlan& plan : plans)

@@ -46,6 +46,10 @@ struct TearParameters
   double ElongationThreshold = 1.5; ///< length / rest length above which it tears; 0: off
   double CompressionThreshold = 0;  ///< length / rest length below which it tears; 0: off
   int MaximumTearsPerStep = 100;    ///< the most severe first; the others wait
+  /// With the motion model's links: false makes an event whose particles its intact links
+  /// still join wait until they break off, then tear once between the two pieces (no
+  /// crack that ends inside the volume); true (default) tears it at once.
+  bool PartialCracks = true;
 };
 
 /// The motion function's parameters and reference, as the motion map used them.

@@ -275,6 +275,42 @@ TEST(TearTimeline, BrokenLinksTearAndBadOnesAreRefused)
   }
 }
 
+TEST(TearTimeline, WithoutPartialCracksALinkWaitsUntilItsPieceBreaksOff)
+{
+  // links along the row and one bypass 1-4; 2-3 breaks at t = 1, the bypass at t = 2:
+  // with partial cracks the event tears at t = 1, without only at t = 2, when the
+  // particles fall in two pieces, and then between the pieces: the bar in two
+  for (bool partial : { true, false })
+  {
+    const Bar bar;
+    mgm::TearTimeline timeline;
+    bar.Reset(timeline);
+    mgm::TearParameters parameters;
+    parameters.ParticleEvents = false;
+    parameters.PartialCracks = partial;
+    const std::vector<double> links = { 14, 16, 1.0, 12, 18, 2.0 };
+    for (int index = 0; index <= 3; ++index)
+    {
+      Step s = MakeStep(bar, index, [](int, double) { return 0.0; });
+      s.Frame.BrokenLinks = links.data();
+      s.Frame.NumberOfBrokenLinks = index >= 2 ? 2 : index >= 1 ? 1 : 0;
+      for (std::int64_t p = 0; p + 1 < Nx; ++p)
+        if (p != 2)
+          s.Frame.IntactLinks.push_back({ p, p + 1, 1.0 });
+      if (index < 2)
+        s.Frame.IntactLinks.push_back({ 1, 4, 3.0 });
+      timeline.Advance(index, parameters, s.Frame);
+      const std::int64_t fragments = Fragments(timeline.Torn());
+      if (index == 1 && !partial)
+        EXPECT_EQ(fragments, 1) << "waits while 1-4 holds";
+      if (index >= 2 && !partial)
+        EXPECT_EQ(fragments, 2) << "t = " << index;
+    }
+    ASSERT_FALSE(timeline.Records().empty());
+    EXPECT_EQ(timeline.Records().front().Time, partial ? 1.0 : 2.0);
+  }
+}
+
 TEST(TearTimeline, AtMostSoManyTearsPerStepTheOthersWait)
 {
   const Bar bar;

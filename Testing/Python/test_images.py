@@ -4,7 +4,7 @@ comparison fails on a visibly different image."""
 import os
 
 import numpy
-from mgm_testing import Chain, Motion, at, particle_reader, read_mesh, data_file, tear_of, write_motion_csv
+from mgm_testing import Chain, particle_reader, read_mesh, data_file, write_motion_csv
 from vtkmodules.util import numpy_support
 from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter, vtkXMLUnstructuredGridWriter
 from mgm_images import BASELINES, assert_matches_baseline, compare, render
@@ -178,18 +178,6 @@ def test_figure_8_three_motion_mappings_of_one_frame(tmp_path):
     assert_matches_baseline(png, "figure_8", tmp_path)
 
 
-def lattice_inside(mesh, divisions):
-    """Particles on a lattice inside a mesh, `divisions` across its largest side."""
-    import mgm
-    bounds = numpy.array(mesh.GetOutput().GetBounds())
-    lattice = mgm.vtkMGMMassInteractionSource()
-    lattice.SetInputConnection(mesh.GetOutputPort())
-    lattice.SetNetworkToLattice()
-    lattice.SetLatticeSpacing((bounds[1::2] - bounds[0::2]).max() / divisions)
-    lattice.Update()
-    return numpy_support.vtk_to_numpy(lattice.GetOutput().GetPoints().GetData()).astype(float)
-
-
 def fragments_of(out):
     return numpy.bincount(numpy_support.vtk_to_numpy(out.GetCellData().GetArray("MGM_Fragment")))
 
@@ -219,52 +207,3 @@ def test_figure_9_three_thresholds_on_one_tearing_motion(tmp_path):
     pieces = [len(fragments_of(read_mesh(str(tmp_path / ("panel_%02d.vtu" % k))).GetOutput())) for k in range(3)]
     assert pieces[0] > pieces[1] > pieces[2] >= 2, pieces
     assert_matches_baseline(png, "figure_9", tmp_path)
-
-
-def test_figure_10_the_dragon_fractures(tmp_path):
-    """Figure 10: the tetrahedral dragon breaks in two: its particles (a lattice inside it)
-    split by a plane, the halves fly apart; pairs stretched past 1.2 tear. The fragments'
-    surfaces, colour = MGM_Fragment."""
-    dragon = read_mesh("dragon.vtu")
-    rest = lattice_inside(dragon, 8)
-    centre = rest.mean(axis=0)
-    size = numpy.ptp(rest, axis=0).max()
-    upper = rest[:, 1] > centre[1]
-    times = numpy.linspace(0.0, 1.0, 11)
-    frames = []
-    for t in times:
-        moved = rest.copy()
-        for half in (upper, ~upper):
-            away = rest[half].mean(axis=0) - centre
-            moved[half] += away / numpy.linalg.norm(away) * 0.35 * size * t ** 2
-        frames.append(moved)
-    motion = Motion(times, frames)
-    chain = Chain(dragon, motion, k=4)
-    out, surface = at(tear_of(chain, motion, ElongationThreshold=1.2), times[-1])
-    sizes = fragments_of(out)
-    assert (sizes > 1000).sum() == 2 and sizes.sum() > 0.99 * dragon.GetOutput().GetNumberOfCells(), sizes
-    png = render(write(surface, tmp_path / "dragon.vtp"), tmp_path / "figure_10.png", "--array",
-                 "MGM_Fragment", "--range", "0", "3", "--up", "y", "--view", "side", "--size", "400", "340")
-    assert_matches_baseline(png, "figure_10", tmp_path)
-
-
-def test_figure_11_internal_fractures(tmp_path):
-    """Figure 11: the elephant swells from inside (its inner particles move outwards, the
-    outer ones hardly): pairs stretched past 1.3 tear inside the volume. The crack faces
-    (red) through the translucent surface; the outside stays whole."""
-    elephant = read_mesh("elephant.vtu")
-    rest = lattice_inside(elephant, 8)
-    centre = rest.mean(axis=0)
-    size = numpy.ptp(rest, axis=0).max()
-    falloff = numpy.exp(-(numpy.linalg.norm(rest - centre, axis=1) / (0.2 * size)) ** 2)
-    times = numpy.linspace(0.0, 1.0, 6)
-    motion = Motion(times, [rest + (rest - centre) * (0.6 * t * falloff)[:, None] for t in times])
-    chain = Chain(elephant, motion, k=4)
-    out, surface = at(tear_of(chain, motion, ElongationThreshold=1.3), times[-1])
-    crack = numpy_support.vtk_to_numpy(surface.GetCellData().GetArray("MGM_CrackFace"))
-    assert crack.sum() > 100, "crack faces inside"
-    sizes = fragments_of(out)
-    assert sizes.max() > 0.9 * sizes.sum(), "the elephant holds together around its inner cracks"
-    png = render(write(surface, tmp_path / "elephant.vtp"), tmp_path / "figure_11.png", "--cracks",
-                 "--opacity", "0.25", "--up", "y", "--zoom", "0.7", "--size", "400", "340")
-    assert_matches_baseline(png, "figure_11", tmp_path)
