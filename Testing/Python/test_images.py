@@ -166,15 +166,18 @@ def test_figure_7_six_mappings_of_one_motion(tmp_path):
 
 
 def test_figure_8_three_motion_mappings_of_one_frame(tmp_path):
-    """Figure 8 as a contact sheet: one frame of the motion of Figure 7 under the presets
-    Fig8-*: a narrow Gaussian RBF makes wrinkles where the particles are sparse, localised
-    shape matching (the 4 nearest) makes clusters, a thin-plate spline makes it smooth."""
+    """Figure 8 as a contact sheet: the last frame of the motion of Figure 7 (the head turned
+    a quarter turn) under the presets Fig8-*, a detail of the head: a narrow Gaussian RBF
+    makes wrinkles where the particles are sparse, localised shape matching (the 4
+    nearest) makes clusters (facets), a thin-plate spline makes it smooth."""
     import mgm
-    dragon, model, frame = twisted_dragon()
-    settings = [("physical model (40 particles)", model)] + [p.name for p in mgm.presets() if p.name.startswith("Fig8")]
-    png = mgm.contact_sheet(dragon, model, settings, str(tmp_path / "figure_8.png"), time=frame, columns=2,
-                            title="Figure 8: one frame, three motion mappings", size=(360, 270),
-                            render_options=["--up", "y", "--view", "side"])
+    dragon, model, _ = twisted_dragon()
+    settings = [("physical model (its particles)", model)] + [p.name for p in mgm.presets() if p.name.startswith("Fig8")]
+    png = mgm.contact_sheet(dragon, model, settings, str(tmp_path / "figure_8.png"), time=mgm.time_steps(model)[-1],
+                            columns=2, title="Figure 8: one frame, three motion mappings (the head)",
+                            size=(360, 270),
+                            render_options=["--up", "y", "--view", "side", "--detail", "-40", "20", "-10", "60",
+                                            "-1000", "-927"])
     assert_matches_baseline(png, "figure_8", tmp_path)
 
 

@@ -156,7 +156,7 @@ class Scene:
             self.window.AddRenderer(renderer)
             self.renderers.append(renderer)
         self.renderer = self.renderers[0]
-        self.bounds = bounds
+        self.bounds = args.detail or bounds  # --detail: that box fills the view
         self.lut = colour_map()
         self.overlay = vtkRenderer()  # title, labels, time and colour bar over the panels
         self.overlay.SetLayer(1)
@@ -547,6 +547,8 @@ def main(argv=None):
     r.add_argument("--azimuth", type=float, default=0.0)
     r.add_argument("--elevation", type=float, default=0.0)
     r.add_argument("--zoom", type=float, default=1.0, help="> 1 moves the camera away")
+    r.add_argument("--detail", type=float, nargs=6, metavar=("X0", "X1", "Y0", "Y1", "Z0", "Z1"),
+                   help="frame this box instead of the data's bounds (a detail)")
     r.add_argument("--edges", action="store_true", help="draw the surface's cell edges")
     r.add_argument("--title", help="a title over the image")
     r.add_argument("--labels", nargs="+", help="a title per panel (as many as inputs)")
