@@ -2,11 +2,13 @@
 #include "vtkMGMParticleWriter.h"
 
 #include "MGMMotionCSV.h"
+#include "vtkMGMPieces.h"
 #include "vtkMGMPipelineHelpers.h"
 
 #include "vtkAlgorithmOutput.h"
 #include "vtkCellArray.h"
 #include "vtkInformation.h"
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPointSet.h"
@@ -38,6 +40,49 @@ int vtkMGMParticleWriter::FillInputPortInformation(int, vtkInformation* info)
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPointSet");
   return 1;
 }
+
+namespace
+{
+/// Write the frames to `name` (.csv, or .pvd and its .vtp files); empty, or what failed.
+std::string WriteFiles(const std::string& name,
+  const std::vector<double>& times,
+  const std::vector<mgm::MotionFrame>& frames,
+  const std::vector<vtkSmartPointer<vtkPolyData>>& copies)
+{
+  if (name.size() > 4 && name.compare(name.size() - 4, 4, ".csv") == 0)
+  {
+    std::ofstream out(name);
+    mgm::WriteMotionCSV(out, frames);
+    return out ? std::string()
+               : "could not write '" + name + "'; check the folder and the disk.";
+  }
+  const std::size_t slash = name.find_last_of('/');
+  const std::string directory = slash == std::string::npos ? "" : name.substr(0, slash + 1);
+  const std::string stem = name.substr(directory.size(), name.size() - directory.size() - 4);
+  std::ofstream collection(name);
+  collection
+    << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n  <Collection>\n";
+  for (std::size_t f = 0; f < copies.size(); ++f)
+  {
+    char file[64];
+    std::snprintf(file, sizeof file, "_%04zu.vtp", f);
+    vtkNew<vtkXMLPolyDataWriter> writer;
+    writer->SetFileName((directory + stem + file).c_str());
+    writer->SetInputData(copies[f]);
+    writer->SetDataModeToAppended();
+    if (!writer->Write())
+    {
+      return "could not write '" + directory + stem + file + "'.";
+    }
+    char time[64];
+    std::snprintf(time, sizeof time, "%.17g", times[f]);
+    collection << "    <DataSet timestep=\"" << time << "\" part=\"0\" file=\"" << stem + file
+               << "\"/>\n";
+  }
+  collection << "  </Collection>\n</VTKFile>\n";
+  return collection ? std::string() : "could not write '" + name + "'.";
+}
+} // namespace
 
 int vtkMGMParticleWriter::Write()
 {
@@ -117,44 +162,24 @@ int vtkMGMParticleWriter::Write()
     }
   }
 
-  if (ends(".csv"))
+  // the motion is the same on every process: the first writes it, the others take its word
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  if (controller && controller->GetNumberOfProcesses() < 2)
   {
-    std::ofstream out(name);
-    mgm::WriteMotionCSV(out, frames);
-    if (!out)
-    {
-      vtkErrorMacro(
-        "MGM Particle Writer: could not write '" << name << "'; check the folder and the disk.");
-      return 0;
-    }
-    return 1;
+    controller = nullptr;
   }
-  const std::size_t slash = name.find_last_of('/');
-  const std::string directory = slash == std::string::npos ? "" : name.substr(0, slash + 1);
-  const std::string stem = name.substr(directory.size(), name.size() - directory.size() - 4);
-  std::ofstream collection(name);
-  collection
-    << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n  <Collection>\n";
-  for (std::size_t f = 0; f < copies.size(); ++f)
+  bool aborted = false;
+  const std::string problem = mgm::vtk::OnFirstForAll(
+    controller,
+    [&](bool&) { return WriteFiles(name, times, frames, copies); },
+    [] {},
+    aborted);
+  if (!problem.empty())
   {
-    char file[64];
-    std::snprintf(file, sizeof file, "_%04zu.vtp", f);
-    vtkNew<vtkXMLPolyDataWriter> writer;
-    writer->SetFileName((directory + stem + file).c_str());
-    writer->SetInputData(copies[f]);
-    writer->SetDataModeToAppended();
-    if (!writer->Write())
-    {
-      vtkErrorMacro("MGM Particle Writer: could not write '" << directory + stem + file << "'.");
-      return 0;
-    }
-    char time[64];
-    std::snprintf(time, sizeof time, "%.17g", times[f]);
-    collection << "    <DataSet timestep=\"" << time << "\" part=\"0\" file=\"" << stem + file
-               << "\"/>\n";
+    vtkErrorMacro("MGM Particle Writer: " << problem);
+    return 0;
   }
-  collection << "  </Collection>\n</VTKFile>\n";
-  return collection ? 1 : 0;
+  return 1;
 }
 
 void vtkMGMParticleWriter::PrintSelf(ostream& os, vtkIndent indent)

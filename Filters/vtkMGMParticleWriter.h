@@ -8,6 +8,10 @@
  * `time,id,x,y,z` row per particle and frame with 17 significant digits, so that
  * vtkMGMParticleReader reads back exactly the same numbers; `.pvd` gives one `.vtp` per
  * frame beside it (all point arrays kept) and the collection that lists them.
+ *
+ * Under MPI (a global controller of several processes), every process has the whole
+ * motion: call Write() on all of them (it updates the input on each); the first one
+ * writes the files and the others return its result, so the files are written once.
  */
 #ifndef vtkMGMParticleWriter_h
 #define vtkMGMParticleWriter_h

@@ -161,6 +161,17 @@ foreach (ranks IN ITEMS 2 3)
   set_tests_properties(mpi.read_once_${ranks} PROPERTIES LABELS mpi TIMEOUT 120 ENVIRONMENT "${MGM_TEST_ENVIRONMENT}"
     PASS_REGULAR_EXPRESSION "MPI, ${ranks} ranks: the motion read once on rank 0, every rank's particles = the file's"
     FAIL_REGULAR_EXPRESSION "cannot open") # a rank that tried to open the file
+  # the same script on every rank (--symmetric), each in its directory: the file written once
+  set(first "${CMAKE_CURRENT_BINARY_DIR}/write_once_${ranks}/first")
+  set(others "${CMAKE_CURRENT_BINARY_DIR}/write_once_${ranks}/others")
+  file(MAKE_DIRECTORY "${first}" "${others}")
+  add_test(NAME mpi.write_once_${ranks}
+    COMMAND "${MGM_MPIRUN}" --allow-run-as-root --oversubscribe
+      -np 1 -wdir "${first}" "${MGM_PVBATCH}" --mpi --symmetric "${CMAKE_CURRENT_SOURCE_DIR}/MPI/test_write_once.py" :
+      -np ${other_ranks} -wdir "${others}" "${MGM_PVBATCH}" --mpi --symmetric "${CMAKE_CURRENT_SOURCE_DIR}/MPI/test_write_once.py")
+  set_tests_properties(mpi.write_once_${ranks} PROPERTIES LABELS mpi TIMEOUT 120 ENVIRONMENT "${MGM_TEST_ENVIRONMENT}"
+    PASS_REGULAR_EXPRESSION "MPI, ${ranks} ranks: the motion written once, by rank 0"
+    FAIL_REGULAR_EXPRESSION "FAIL")
 endforeach ()
 # a client connected to 2 ranks of pvserver on the loopback address (X for both: the server
 # reports its rendering capabilities when the client connects)
