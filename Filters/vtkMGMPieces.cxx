@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <memory>
@@ -533,8 +534,10 @@ void GlobalRoots(vtkMultiProcessController* controller,
 namespace
 {
 /// The records a piece sends of its border volumes: [n, n global ids of the contact's
-/// points, particle, weight, centroid xyz, arc value] per (contact, list entry); and what
-/// it makes of the others' (a list entry of each local volume touching the contact).
+/// points, particle, weight, centroid xyz, arc value] per (contact, list entry), to the
+/// processes that hold all the contact's points (only they can have a volume touching
+/// it); and what it makes of the others' (a list entry of each local volume touching the
+/// contact).
 class VolumeTrade
 {
 public:
@@ -547,31 +550,49 @@ public:
     {
       shared[v] = 1;
     }
+    std::vector<std::vector<int>> holders(vertices.GlobalIds.size()); // per vertex, ascending
+    for (std::size_t r = 0; r < vertices.SharedWith.size(); ++r)
+    {
+      for (std::int64_t v : vertices.SharedWith[r])
+      {
+        holders[v].push_back(static_cast<int>(r));
+      }
+    }
     for (VolumeContact& contact : BoundaryContacts(*volumes.Cells, volumes.ArcDimension, shared))
     {
       std::vector<std::int64_t> key;
+      std::vector<int> ranks = holders[contact.Points.front()];
       for (std::int64_t point : contact.Points)
       {
         key.push_back(vertices.GlobalIds[point]);
+        std::vector<int> both;
+        std::set_intersection(ranks.begin(), ranks.end(), holders[point].begin(),
+          holders[point].end(), std::back_inserter(both));
+        ranks.swap(both);
       }
       std::sort(key.begin(), key.end());
       this->Touching[key].push_back(contact.Volume);
-      this->Contacts.emplace_back(contact.Volume, std::move(key));
+      this->Contacts.push_back({ contact.Volume, std::move(key), std::move(ranks) });
     }
   }
 
-  std::vector<double> Records(const std::int64_t* ids, const double* weights, int K) const
+  /// The records for process `to` (-1: all of them, as this process sees its own).
+  std::vector<double> Records(const std::int64_t* ids, const double* weights, int K, int to) const
   {
     std::vector<double> records;
     for (const auto& contact : this->Contacts)
     {
-      const std::int64_t v = contact.first;
+      if (to >= 0 && !std::binary_search(contact.Ranks.begin(), contact.Ranks.end(), to))
+      {
+        continue;
+      }
+      const std::int64_t v = contact.Volume;
       const double* c = &(*this->Volumes.Centroids)[3 * v];
       const double value = this->Volumes.ArcValues ? (*this->Volumes.ArcValues)[v] : 0.0;
       for (int i = 0; i < K && ids[v * K + i] >= 0; ++i)
       {
-        records.push_back(static_cast<double>(contact.second.size()));
-        records.insert(records.end(), contact.second.begin(), contact.second.end());
+        records.push_back(static_cast<double>(contact.Key.size()));
+        records.insert(records.end(), contact.Key.begin(), contact.Key.end());
         records.insert(records.end(),
           { static_cast<double>(ids[v * K + i]), weights[v * K + i], c[0], c[1], c[2], value });
       }
@@ -609,9 +630,15 @@ public:
   }
 
 private:
+  struct Contact
+  {
+    std::int64_t Volume;
+    std::vector<std::int64_t> Key; ///< the global ids of its points, ascending
+    std::vector<int> Ranks;        ///< the other processes that hold all of them, ascending
+  };
   const PieceVolumes& Volumes;
   const FloodCosts& Costs;
-  std::vector<std::pair<std::int64_t, std::vector<std::int64_t>>> Contacts; ///< (volume, key)
+  std::vector<Contact> Contacts;
   std::map<std::vector<std::int64_t>, std::vector<std::int64_t>> Touching;  ///< key -> volumes
 };
 } // namespace
@@ -633,9 +660,31 @@ int FloodAcrossPieces(vtkMultiProcessController* controller,
   {
     TopologicalFlood(graph, costs, roots, parameters, ids, weights);
     std::vector<SharedEntry> received;
+    const auto processes = static_cast<std::size_t>(controller->GetNumberOfProcesses());
+    std::vector<char> neighbours(processes, 0);
+    for (std::size_t r = 0; r < processes && r < vertices.SharedWith.size(); ++r)
+    {
+      neighbours[r] = !vertices.SharedWith[r].empty();
+    }
     if (trade)
     {
-      received = trade->Entries(AllGatherV(controller, trade->Records(ids, weights, K)));
+      // each neighbour's records of the contacts it shares with this one; this one's own
+      // too, all taken in process order (as an all-gather would give them)
+      std::vector<std::vector<double>> mine(processes);
+      for (std::size_t r = 0; r < processes; ++r)
+      {
+        if (neighbours[r])
+        {
+          mine[r] = trade->Records(ids, weights, K, static_cast<int>(r));
+        }
+      }
+      std::vector<std::vector<double>> lists = TradeWithNeighbours(controller, neighbours, mine);
+      lists[controller->GetLocalProcessId()] = trade->Records(ids, weights, K, -1);
+      for (const auto& list : lists)
+      {
+        const std::vector<SharedEntry> entries = trade->Entries(list);
+        received.insert(received.end(), entries.begin(), entries.end());
+      }
     }
     else
     {
@@ -657,12 +706,9 @@ int FloodAcrossPieces(vtkMultiProcessController* controller,
         }
         return list;
       };
-      const auto processes = static_cast<std::size_t>(controller->GetNumberOfProcesses());
-      std::vector<char> neighbours(processes, 0);
       std::vector<std::vector<double>> mine(processes);
       for (std::size_t r = 0; r < processes && r < vertices.SharedWith.size(); ++r)
       {
-        neighbours[r] = !vertices.SharedWith[r].empty();
         mine[r] = entries(vertices.SharedWith[r]);
       }
       std::vector<std::vector<double>> lists = TradeWithNeighbours(controller, neighbours, mine);

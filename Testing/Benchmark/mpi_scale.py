@@ -6,7 +6,10 @@ motion map (K = 4). Per rank count: the flood with its graph, the re-flood (grap
 median of 5), the trade's rounds and the bytes the first rank received, and the time per
 frame.
 
-    python3 Testing/Benchmark/mpi_scale.py [--ranks 1 2 4] [--cells 1000000] [--frames 100]
+    python3 Testing/Benchmark/mpi_scale.py [--ranks 1 2 4] [--cells 1000000] [--frames 100] [--volumes]
+
+(--volumes: the flood's nodes are the tetrahedra, its arcs their faces; the motion map then
+runs on the vertices' nearest particles.)
 
 runs `mpirun -np N pvbatch --mpi` on this file for each N (PV_PLUGIN_PATH set from
 --build) and prints one table; more ranks than cores are oversubscribed (then the times
@@ -46,7 +49,8 @@ def worker(args):
     mesh = GenerateGlobalIds(Input=Tetrahedralize(Input=Wavelet(WholeExtent=[0, n, 0, n, 0, n])))
     mesh.UpdatePipeline()
     particles = MGMParticleReader(FileName=args.motion)
-    flood = MGMFlood(Input=mesh, Particles=particles, Metric="Topological", MaximumNumberOfParticles=8)
+    flood = MGMFlood(Input=mesh, Particles=particles, Metric="Topological", MaximumNumberOfParticles=8,
+                     **(dict(NodeDimension=3, ArcDimension=2) if args.volumes else {}))
 
     def timed(update):  # an update returns when every rank has done its part
         start = time.perf_counter()
@@ -59,7 +63,8 @@ def worker(args):
         flood.Cutoff = 1e9 + repeat
         refloods.append(timed(lambda: UpdatePipeline(proxy=flood)))
     local = flood.GetClientSideObject()
-    selection = MGMFilter(Input=flood, Particles=particles, Mode="Count", Count=4)
+    vertex_flood = MGMFlood(Input=mesh, Particles=particles, Metric="Geometric", MaximumNumberOfParticles=8)
+    selection = MGMFilter(Input=vertex_flood if args.volumes else flood, Particles=particles, Mode="Count", Count=4)
     motion = MGMMotionMap(Input=selection, Particles=particles, Method="Weighted Mean")
     times = particles.TimestepValues
     UpdatePipeline(time=times[0], proxy=motion)
@@ -78,13 +83,14 @@ def driver(args):
         command = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(ranks), "pvbatch", "--mpi",
                    os.path.abspath(__file__), "--worker", "--cells", str(args.cells), "--particles",
                    str(args.particles), "--frames", str(args.frames), "--motion", args.motion, "--build", args.build]
+        command += ["--volumes"] if args.volumes else []
         out = subprocess.run(command, env=env, capture_output=True, text=True)
         found = [json.loads(line.split(" ", 1)[1]) for line in out.stdout.splitlines() if line.startswith("MGM-SCALE ")]
         if out.returncode != 0 or len(found) != 1:
             sys.exit("mpirun -np %d failed:\n%s%s" % (ranks, out.stdout[-3000:], out.stderr[-3000:]))
         rows.append(found)
-    print("%d tetrahedra, %d particles, K = 8 (flood), K = 4 weighted mean over %d frames; %d cores" % (
-        rows[0][0]["cells"], args.particles, args.frames, os.cpu_count()))
+    print("%d tetrahedra, %d particles, K = 8 (flood of %s), K = 4 weighted mean over %d frames; %d cores" % (
+        rows[0][0]["cells"], args.particles, "volumes" if args.volumes else "vertices", args.frames, os.cpu_count()))
     print("%5s  %9s  %10s  %6s  %18s  %9s" % ("ranks", "flood s", "re-flood s", "floods", "rank 0 received MiB",
                                              "frame ms"))
     for found in rows:
@@ -100,6 +106,7 @@ def main():
     parser.add_argument("--cells", type=int, default=1000000)
     parser.add_argument("--particles", type=int, default=1000)
     parser.add_argument("--frames", type=int, default=100)
+    parser.add_argument("--volumes", action="store_true", help="flood the tetrahedra (arcs: faces), not the vertices")
     parser.add_argument("--motion", default=os.path.join("/tmp", "mgm-scale-motion.csv"))
     parser.add_argument("--build", default=os.path.abspath(os.path.join(HERE, "..", "..", "build")))
     args = parser.parse_args()
