@@ -39,6 +39,8 @@ vtkMultiProcessController* PiecesController(vtkInformation* outputInformation);
 /// The bytes this process has received from the others through these functions (as if
 /// each collective sent every process's part to every other), since it started.
 long long BytesReceived();
+/// Count bytes received by a trade of these functions' own (BytesReceived).
+void AddBytesReceived(long long bytes);
 
 /// True when the request asks for one of several pieces (with or without processes).
 bool RequestsPieces(vtkInformation* outputInformation);
