@@ -11,6 +11,7 @@
 #include "vtkMGMPipelineHelpers.h"
 #include "vtkMGMTearInput.h"
 #include "vtkMGMTearOutput.h"
+#include "vtkMGMTearPieces.h"
 
 #include "vtkDemandDrivenPipeline.h"
 #include "vtkDoubleArray.h"
@@ -18,6 +19,8 @@
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMultiProcessController.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPointSet.h"
@@ -170,24 +173,79 @@ int vtkMGMTear::Execute(vtkInformation* request,
   vtkPointSet* particleSet = vtkPointSet::GetData(inputVector[1], 0);
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
   vtkPolyData* surface = vtkPolyData::GetData(outputVector, 1);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkMultiProcessController* controller = mgm::vtk::PiecesController(outInfo);
+  std::string problem;
+  if (!controller)
+  {
+    if (input->GetNumberOfCells() == 0 && mgm::vtk::RequestsPieces(outInfo))
+    {
+      request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
+      output->Initialize(); // an empty piece of a mesh split without processes
+      surface->Initialize();
+      return 1;
+    }
+    return this->TearWhole(request, input, particleSet, output, surface, outInfo, problem);
+  }
+  // a mesh split over processes: torn whole on every process, each keeps its own cells
+  mgm::vtk::GatheredMesh gathered;
+  problem = mgm::vtk::GatherWhole(controller, input, gathered);
+  if (!problem.empty())
+  {
+    vtkErrorMacro("MGM Tear: " << problem);
+    state.Timeline.Forget();
+    request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
+    return 0;
+  }
+  vtkNew<vtkUnstructuredGrid> torn;
+  vtkNew<vtkPolyData> tornSurface;
+  if (!this->TearWhole(request, gathered.Whole, particleSet, torn, tornSurface, outInfo, problem))
+  {
+    return 0;
+  }
+  if (request->Has(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING()))
+  {
+    return 1; // the next step, on the next pass
+  }
+  mgm::vtk::KeepOwnCells(controller, torn, gathered, output);
+  if (controller->GetLocalProcessId() == 0)
+  {
+    surface->ShallowCopy(tornSurface); // the fragments' surfaces, once: on the first process
+  }
+  else
+  {
+    surface->Initialize();
+  }
+  for (vtkDataObject* data : { static_cast<vtkDataObject*>(output), static_cast<vtkDataObject*>(surface) })
+  {
+    if (tornSurface->GetInformation()->Has(vtkDataObject::DATA_TIME_STEP()))
+    {
+      data->GetInformation()->Set(
+        vtkDataObject::DATA_TIME_STEP(), tornSurface->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP()));
+    }
+  }
+  return 1;
+}
+
+int vtkMGMTear::TearWhole(vtkInformation* request,
+  vtkUnstructuredGrid* input,
+  vtkPointSet* particleSet,
+  vtkUnstructuredGrid* output,
+  vtkPolyData* surface,
+  vtkInformation* outInfo,
+  std::string& problemOut)
+{
+  State& state = *this->Torn;
+  const bool temporal = !state.Steps.empty();
+  const double step = temporal ? state.Steps[state.RequestedIndex] : 0.0;
   auto fail = [&](const std::string& message)
   {
     vtkErrorMacro("MGM Tear: " << message);
+    problemOut = message;
     state.Timeline.Forget();
     request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
     return 0;
   };
-
-  if (mgm::vtk::RequestsPieces(outputVector->GetInformationObject(0)) &&
-      input->GetPointData()->GetGlobalIds() && !this->WarnedOfPieces)
-  {
-    // a piece of a mesh split over processes (its points numbered across them)
-    vtkWarningMacro("MGM Tear: this is one piece of a mesh split over processes, and the "
-                    "tear cuts each piece alone: a cut across a piece's border is made on each "
-                    "side separately. Tear a mesh whose cells are all on one process (read it "
-                    "without RedistributeDataSet) for the one-process result.");
-    this->WarnedOfPieces = true;
-  }
   vtkIdTypeArray* association;
   vtkDoubleArray* associationWeights;
   AssociationArrays(input->GetPointData(), association, associationWeights);
@@ -231,7 +289,7 @@ int vtkMGMTear::Execute(vtkInformation* request,
   }
   if (problem.empty())
   {
-    problem = mgm::vtk::CheckRequestedTime(outputVector->GetInformationObject(0));
+    problem = mgm::vtk::CheckRequestedTime(outInfo);
   }
   mgm::vtk::TearInput frame;
   if (problem.empty())
@@ -292,7 +350,6 @@ int vtkMGMTear::Execute(vtkInformation* request,
   request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
   state.Output.Write(
     state.Timeline, state.Topology, input, association, associationWeights, output, surface);
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
   if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
   {
     const double t = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());

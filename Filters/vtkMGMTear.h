@@ -51,6 +51,11 @@
 #include "vtkMGMStage.h"
 
 #include <memory> // for std::unique_ptr
+#include <string> // for std::string
+
+class vtkPointSet;
+class vtkPolyData;
+class vtkUnstructuredGrid;
 
 namespace mgm
 {
@@ -124,6 +129,8 @@ protected:
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int Execute(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   void ForgetPartialWork() override;
+  /// Every piece of a mesh split over processes takes part: the pieces are torn as one.
+  bool ExecutesOnEmptyPieces() const override { return true; }
 
   bool ParticleEvents = true;
   bool EdgeEvents = false;
@@ -134,7 +141,15 @@ protected:
   bool PartialCracks = true;
 
 private:
-  bool WarnedOfPieces = false; ///< the warning that a split mesh tears piece by piece, once
+  /// One pass of the tear of a whole mesh (on one process; under MPI, on the first, of
+  /// the gathered pieces). On failure returns 0 with the message in `problem`.
+  int TearWhole(vtkInformation* request,
+    vtkUnstructuredGrid* input,
+    vtkPointSet* particleSet,
+    vtkUnstructuredGrid* output,
+    vtkPolyData* surface,
+    vtkInformation* outInfo,
+    std::string& problem);
   mgm::TearParameters Parameters() const;
   struct State;
   std::unique_ptr<State> Torn;

@@ -149,6 +149,12 @@ foreach (ranks IN ITEMS 2 3)
       "${CMAKE_CURRENT_SOURCE_DIR}/MPI/test_model_pieces.py")
   set_tests_properties(mpi.model_pieces_${ranks} PROPERTIES LABELS mpi TIMEOUT 180 ENVIRONMENT "${MGM_TEST_ENVIRONMENT}"
     PASS_REGULAR_EXPRESSION "MPI, ${ranks} ranks: the model simulated once for all ranks = one process")
+  # the beam spread over the ranks, torn: gathered = one process
+  add_test(NAME mpi.tear_pieces_${ranks}
+    COMMAND "${MGM_MPIRUN}" --allow-run-as-root --oversubscribe -np ${ranks} "${MGM_PVBATCH}" --mpi
+      "${CMAKE_CURRENT_SOURCE_DIR}/MPI/test_tear_pieces.py")
+  set_tests_properties(mpi.tear_pieces_${ranks} PROPERTIES LABELS mpi TIMEOUT 180 ENVIRONMENT "${MGM_TEST_ENVIRONMENT}"
+    PASS_REGULAR_EXPRESSION "MPI, ${ranks} ranks: the tear over the pieces = one process")
   # rank 0 in one directory, the others in another: the motion file only rank 0 sees
   set(first "${CMAKE_CURRENT_BINARY_DIR}/read_once_${ranks}/first")
   set(others "${CMAKE_CURRENT_BINARY_DIR}/read_once_${ranks}/others")

@@ -1,0 +1,63 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * @file vtkMGMTearPieces.h
+ * @brief The tear of a mesh split over processes (paper 4.3 under MPI): the pieces
+ * gathered into the whole mesh on every process, torn there as on one process (the same
+ * steps everywhere: the tear is deterministic), and each process keeps the cells whose
+ * source cell it held.
+ *
+ * A tear cuts across the pieces' borders and numbers the fragments of the whole mesh; on
+ * the gathered mesh it is the one-process tear itself. Every process holds the whole
+ * mesh while it tears (the cost of exactness; a distributed tear would trade the cut
+ * regions instead). The points shared by the pieces
+ * are merged by their global ids; the output's points keep theirs, and each point a tear
+ * adds (on an edge, or a copy) gets a new one after the largest, the same on every
+ * process that holds it.
+ */
+#ifndef vtkMGMTearPieces_h
+#define vtkMGMTearPieces_h
+
+#include <vtkSmartPointer.h>
+
+#include <vector>
+
+class vtkMultiProcessController;
+class vtkUnstructuredGrid;
+
+namespace mgm
+{
+namespace vtk
+{
+/// The whole mesh gathered on the first process, and where its cells came from.
+struct GatheredMesh
+{
+  vtkSmartPointer<vtkUnstructuredGrid> Whole;
+  std::vector<int> Origins;                   ///< per cell of Whole: its process
+  std::vector<long long> PointIds;            ///< per point of Whole: its global id
+};
+
+/**
+ * Collective: the pieces on every process as one mesh: points merged by their global
+ * ids (point data GlobalIds), in ascending order of them; cells in ascending order of
+ * their global ids (cell data GlobalIds; else by process, then index), with the point and
+ * cell data of the piece they come from and the field data of the first piece that has
+ * any. Returns the message of a piece without global point ids (the same on all), or empty.
+ */
+std::string GatherWhole(vtkMultiProcessController* controller,
+  vtkUnstructuredGrid* piece,
+  GatheredMesh& gathered);
+
+/**
+ * Local: of the torn whole mesh `torn` (whose cell data MGM_SourceCellId indexes the
+ * gathered mesh), the cells whose source cell came from this process, with their points
+ * into `piece`: their point data GlobalIds the gathered points' (a point a tear added: a
+ * new id after the largest, the same on every process), and the field data.
+ */
+void KeepOwnCells(vtkMultiProcessController* controller,
+  vtkUnstructuredGrid* torn,
+  const GatheredMesh& gathered,
+  vtkUnstructuredGrid* piece);
+} // namespace vtk
+} // namespace mgm
+
+#endif

@@ -1,0 +1,105 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Under MPI (mpirun -np N pvbatch --mpi, from CTest): the beam numbered (GenerateGlobalIds)
+and spread over the ranks (RedistributeDataSet), pulled apart by the built-in model, torn
+by MGM Tear, and by MGM Mapping with its tear: the torn mesh, gathered, equals one
+process's (the same chain through `import mgm`, in this process) as a set of cells (type,
+centroid, volume within 1e-9), every cell in the same fragment (MGM_Fragment), and the
+points a tear added numbered once across the ranks (GlobalIds).
+
+    mpirun -np 2 pvbatch --mpi Testing/MPI/test_tear_pieces.py   (MGM_PLUGIN, MGM_SOURCE_DIR set)
+"""
+import os
+import sys
+
+from paraview import servermanager
+from paraview.simple import GenerateGlobalIds, LoadPlugin, RedistributeDataSet, UpdatePipeline, XMLUnstructuredGridReader
+from vtkmodules.util import numpy_support
+from vtkmodules.vtkFiltersVerdict import vtkCellSizeFilter
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Plugin"))
+from pv_testing import SOURCE, check, gather  # noqa: E402
+
+BEAM = os.path.join(SOURCE, "Data", "beam.vtu")
+TEAR = dict(ElongationThreshold=1.1)  # the events of Figure 9's middle panel
+
+
+def cells(grid):
+    """Per cell (type, centroid and volume, rounded), and its MGM_Fragment, sorted."""
+    sizes = vtkCellSizeFilter()
+    sizes.SetInputData(grid)
+    sizes.Update()
+    volume = numpy_support.vtk_to_numpy(sizes.GetOutput().GetCellData().GetArray("Volume"))
+    fragment = numpy_support.vtk_to_numpy(grid.GetCellData().GetArray("MGM_Fragment"))
+    points = numpy_support.vtk_to_numpy(grid.GetPoints().GetData())
+    rows = []
+    for c in range(grid.GetNumberOfCells()):
+        ids = [grid.GetCell(c).GetPointId(k) for k in range(grid.GetCell(c).GetNumberOfPoints())]
+        centre = points[ids].mean(axis=0)
+        rows.append((grid.GetCellType(c), tuple(round(float(x), 9) for x in centre), round(float(volume[c]), 9),
+                     int(fragment[c])))
+    return sorted(rows)
+
+
+def one_process(time, mapping):
+    """The same chain on the whole beam, in this process only (no pieces)."""
+    import mgm
+    from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
+    mesh = vtkXMLUnstructuredGridReader()
+    mesh.SetFileName(BEAM)
+    model = mgm.vtkMGMMassInteractionSource()
+    model.SetScenarioToPullApart()
+    if mapping:
+        stage = mgm.vtkMGMMapping()
+        stage.SetInputConnection(0, mesh.GetOutputPort())
+        stage.SetInputConnection(1, model.GetOutputPort())
+        stage.SetPreset("ACF07-SOFA")
+        stages = [stage]
+    else:
+        stages = [mgm.vtkMGMFlood(), mgm.vtkMGMFilter(), mgm.vtkMGMMotionMap(), mgm.vtkMGMTear()]
+        stages[0].SetInputConnection(mesh.GetOutputPort())
+        for previous, stage in zip(stages, stages[1:]):
+            stage.SetInputConnection(previous.GetOutputPort())
+        for stage in stages:
+            stage.SetSourceConnection(model.GetOutputPort())
+        stages[0].SetMaximumNumberOfParticles(4)
+        stages[0].SetMetricToTopological()
+        for name, value in TEAR.items():
+            getattr(stages[-1], "Set" + name)(value)
+    check(stages[-1].UpdateTimeStep(time), "the one-process chain failed")
+    return stages[-1].GetOutput(), (mesh, model, stages)
+
+
+def main():
+    LoadPlugin(os.environ["MGM_PLUGIN"], remote=False, ns=globals())
+    ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
+    check(ranks > 1, "not under MPI: %d rank(s); run through mpirun -np N pvbatch --mpi" % ranks)
+    spread = RedistributeDataSet(Input=GenerateGlobalIds(Input=XMLUnstructuredGridReader(FileName=[BEAM])))
+    model = MGMMassInteraction(Scenario=1)  # noqa: F821  (Pull Apart)
+    flood = MGMFlood(Input=spread, Particles=model, Metric="Topological", MaximumNumberOfParticles=4)  # noqa: F821
+    motion = MGMMotionMap(Input=MGMFilter(Input=flood, Particles=model), Particles=model)  # noqa: F821
+    tear = MGMTear(Input=motion, Particles=model, **TEAR)  # noqa: F821
+    mapping = MGMMapping(Input=spread, Particles=model, Preset="ACF07-SOFA")  # noqa: F821
+    times = model.TimestepValues
+    for name, proxy in (("MGM Tear", tear), ("MGM Mapping", mapping)):
+        for t in (times[len(times) // 2], times[-1]):
+            UpdatePipeline(time=t, proxy=proxy)
+            gathered = gather(proxy)
+            expected, keep = one_process(t, proxy is mapping)
+            got, want = cells(gathered), cells(expected)
+            check(len(got) == len(want), "%s, t = %g: %d cells over %d ranks, one process %d"
+                  % (name, t, len(got), ranks, len(want)))
+            fragments = len({row[3] for row in want})
+            check(fragments >= 2 or t != times[-1], "%s: the beam does not tear (a weak test)" % name)
+            for g, w in zip(got, want):
+                check(g[:3] == w[:3], "%s, t = %g: the cells differ from one process's: %s against %s" % (name, t, g, w))
+                check(g[3] == w[3], "%s, t = %g: a cell in fragment %d, one process's in %d" % (name, t, g[3], w[3]))
+            ids = numpy_support.vtk_to_numpy(gathered.GetPointData().GetGlobalIds())
+            points = numpy_support.vtk_to_numpy(gathered.GetPoints().GetData())
+            by_id = {}
+            for i, x in zip(ids.tolist(), points.tolist()):
+                check(by_id.setdefault(i, x) == x, "%s: global point id %d names two points" % (name, i))
+            print("%s, t = %g: %d ranks, %d cells in %d fragments = one process" % (name, t, ranks, len(got), fragments))
+    print("MPI, %d ranks: the tear over the pieces = one process" % ranks)
+
+
+if __name__ == "__main__":
+    main()
