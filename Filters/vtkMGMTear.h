@@ -42,6 +42,10 @@
  * Output 1: the surface of every fragment (polygons), crack faces included and marked by
  * cell data `MGM_CrackFace`, with `MGM_Fragment`: what renders inner fractures.
  *
+ * Under MPI, a mesh split over processes is torn whole (vtkMGMTearPieces.h): every
+ * process gathers the pieces, tears the whole mesh as one process does and keeps its own
+ * cells; output 1 is on the first process.
+ *
  * @sa vtkMGMMotionMap vtkMGMMassInteractionSource
  */
 #ifndef vtkMGMTear_h
@@ -141,8 +145,8 @@ protected:
   bool PartialCracks = true;
 
 private:
-  /// One pass of the tear of a whole mesh (on one process; under MPI, on the first, of
-  /// the gathered pieces). On failure returns 0 with the message in `problem`.
+  /// One pass of the tear of a whole mesh (on one process; under MPI, of the pieces
+  /// gathered on every process). On failure returns 0 with the message in `problem`.
   int TearWhole(vtkInformation* request,
     vtkUnstructuredGrid* input,
     vtkPointSet* particleSet,
