@@ -15,6 +15,7 @@
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
+#include <vtkUnsignedCharArray.h>
 #include <vtkUnstructuredGrid.h>
 
 #include <algorithm>
@@ -139,9 +140,14 @@ std::string GatherWhole(vtkMultiProcessController* controller,
   std::vector<std::tuple<long long, std::size_t, vtkIdType>> order; // (key, process, cell)
   for (std::size_t r = 0; r < grids.size(); ++r)
   {
+    // a ghost cell (a copy of another piece's, vtkGhostType) is taken from its own piece
+    vtkUnsignedCharArray* ghosts = grids[r] ? grids[r]->GetCellGhostArray() : nullptr;
     for (vtkIdType c = 0; grids[r] && c < grids[r]->GetNumberOfCells(); ++c)
     {
-      order.emplace_back(allCellIds ? cellIds[r][c] : 0, r, c);
+      if (!ghosts || !(ghosts->GetValue(c) & vtkDataSetAttributes::DUPLICATECELL))
+      {
+        order.emplace_back(allCellIds ? cellIds[r][c] : 0, r, c);
+      }
     }
   }
   std::stable_sort(order.begin(), order.end());

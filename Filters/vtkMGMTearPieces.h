@@ -39,7 +39,8 @@ struct GatheredMesh
 /**
  * Collective: the pieces on every process as one mesh: points merged by their global
  * ids (point data GlobalIds), in ascending order of them; cells in ascending order of
- * their global ids (cell data GlobalIds; else by process, then index), with the point and
+ * their global ids (cell data GlobalIds; else by process, then index), ghost cells left
+ * out (each is another piece's own cell), with the point and
  * cell data of the piece they come from and the field data of the first piece that has
  * any. Returns the message of a piece without global point ids (the same on all), or empty.
  */

@@ -4,7 +4,8 @@ and spread over the ranks (RedistributeDataSet), pulled apart by the built-in mo
 by MGM Tear, and by MGM Mapping with its tear: the torn mesh, gathered, equals one
 process's (the same chain through `import mgm`, in this process) as a set of cells (type,
 centroid, volume within 1e-9), every cell in the same fragment (MGM_Fragment), and the
-points a tear added numbered once across the ranks (GlobalIds).
+points a tear added numbered once across the ranks (GlobalIds); also with a layer of ghost
+cells around each piece (GhostCellsGenerator, on 2 ranks), which the tear leaves out.
 
     mpirun -np 2 pvbatch --mpi Testing/MPI/test_tear_pieces.py   (MGM_PLUGIN, MGM_SOURCE_DIR set)
 """
@@ -12,7 +13,8 @@ import os
 import sys
 
 from paraview import servermanager
-from paraview.simple import GenerateGlobalIds, LoadPlugin, RedistributeDataSet, UpdatePipeline, XMLUnstructuredGridReader
+from paraview.simple import (GenerateGlobalIds, GhostCellsGenerator, LoadPlugin, RedistributeDataSet, UpdatePipeline,
+                             XMLUnstructuredGridReader)
 from vtkmodules.util import numpy_support
 from vtkmodules.vtkFiltersVerdict import vtkCellSizeFilter
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Plugin"))
@@ -73,17 +75,28 @@ def main():
     ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
     check(ranks > 1, "not under MPI: %d rank(s); run through mpirun -np N pvbatch --mpi" % ranks)
     spread = RedistributeDataSet(Input=GenerateGlobalIds(Input=XMLUnstructuredGridReader(FileName=[BEAM])))
+    ghosted = GhostCellsGenerator(Input=spread, BuildIfRequired=0, MinimumNumberOfGhosts=1)
     model = MGMMassInteraction(Scenario=1)  # noqa: F821  (Pull Apart)
-    flood = MGMFlood(Input=spread, Particles=model, Metric="Topological", MaximumNumberOfParticles=4)  # noqa: F821
-    motion = MGMMotionMap(Input=MGMFilter(Input=flood, Particles=model), Particles=model)  # noqa: F821
-    tear = MGMTear(Input=motion, Particles=model, **TEAR)  # noqa: F821
+
+    def tear_of(mesh):
+        flood = MGMFlood(Input=mesh, Particles=model, Metric="Topological", MaximumNumberOfParticles=4)  # noqa: F821
+        motion = MGMMotionMap(Input=MGMFilter(Input=flood, Particles=model), Particles=model)  # noqa: F821
+        return MGMTear(Input=motion, Particles=model, **TEAR)  # noqa: F821
+
+    tear = tear_of(spread)
     mapping = MGMMapping(Input=spread, Particles=model, Preset="ACF07-SOFA")  # noqa: F821
     times = model.TimestepValues
-    for name, proxy in (("MGM Tear", tear), ("MGM Mapping", mapping)):
+    cases = [("MGM Tear", tear), ("MGM Mapping", mapping)]
+    if ranks == 2:  # on 3, ParaView 5.11's generator gives a piece two points of one global id (the flood refuses it)
+        cases.append(("MGM Tear with ghost cells", tear_of(ghosted)))
+    for name, proxy in cases:
         for t in (times[len(times) // 2], times[-1]):
             UpdatePipeline(time=t, proxy=proxy)
             gathered = gather(proxy)
             expected, keep = one_process(t, proxy is mapping)
+            if "ghost" in name:
+                ghosts = gather(ghosted).GetCellData().GetArray("vtkGhostType")
+                check(ghosts and max(ghosts.GetRange()) > 0, "GhostCellsGenerator made no ghost cell")
             got, want = cells(gathered), cells(expected)
             check(len(got) == len(want), "%s, t = %g: %d cells over %d ranks, one process %d"
                   % (name, t, len(got), ranks, len(want)))
