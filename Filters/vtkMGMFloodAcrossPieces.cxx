@@ -55,7 +55,8 @@ std::vector<std::vector<double>> TradeWithNeighbours(vtkMultiProcessController* 
       {
         controller->Receive(theirs[r].data(), length, r, dataTag);
       }
-      AddBytesReceived(static_cast<long long>(sizeof(vtkIdType) + sizeof(double) * theirs[r].size()));
+      AddBytesReceived(
+        static_cast<long long>(sizeof(vtkIdType) + sizeof(double) * theirs[r].size()));
     };
     if (me < r)
     {
@@ -107,8 +108,11 @@ public:
       {
         key.push_back(vertices.GlobalIds[point]);
         std::vector<int> both;
-        std::set_intersection(ranks.begin(), ranks.end(), holders[point].begin(),
-          holders[point].end(), std::back_inserter(both));
+        std::set_intersection(ranks.begin(),
+          ranks.end(),
+          holders[point].begin(),
+          holders[point].end(),
+          std::back_inserter(both));
         ranks.swap(both);
       }
       std::sort(key.begin(), key.end());
@@ -180,7 +184,7 @@ private:
   const PieceVolumes& Volumes;
   const FloodCosts& Costs;
   std::vector<Contact> Contacts;
-  std::map<std::vector<std::int64_t>, std::vector<std::int64_t>> Touching;  ///< key -> volumes
+  std::map<std::vector<std::int64_t>, std::vector<std::int64_t>> Touching; ///< key -> volumes
 };
 } // namespace
 

@@ -42,8 +42,7 @@ vtkExecutive* vtkMGMMassInteractionSource::CreateDefaultExecutive()
   return vtkMGMExecutive::New();
 }
 
-static_assert(
-  static_cast<int>(mgm::MassScenario::Shatter) == vtkMGMMassInteractionSource::SHATTER,
+static_assert(static_cast<int>(mgm::MassScenario::Shatter) == vtkMGMMassInteractionSource::SHATTER,
   "the scenarios are numbered as in Core");
 
 struct vtkMGMMassInteractionSource::Cache
@@ -456,8 +455,9 @@ void vtkMGMMassInteractionSource::ShareSimulation(vtkMultiProcessController* con
 
 void vtkMGMMassInteractionSource::PrintSelf(ostream& os, vtkIndent indent)
 {
-  static const char* scenarios[] = { "Custom", "PullApart", "Drop", "Twist", "PlasticBend",
-    "Shatter" };
+  static const char* scenarios[] = {
+    "Custom", "PullApart", "Drop", "Twist", "PlasticBend", "Shatter"
+  };
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Scenario: " << scenarios[this->Scenario] << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";

@@ -53,8 +53,7 @@ std::string WriteFiles(const std::string& name,
   {
     std::ofstream out(name);
     mgm::WriteMotionCSV(out, frames);
-    return out ? std::string()
-               : "could not write '" + name + "'; check the folder and the disk.";
+    return out ? std::string() : "could not write '" + name + "'; check the folder and the disk.";
   }
   const std::size_t slash = name.find_last_of('/');
   const std::string directory = slash == std::string::npos ? "" : name.substr(0, slash + 1);
@@ -170,10 +169,7 @@ int vtkMGMParticleWriter::Write()
   }
   bool aborted = false;
   const std::string problem = mgm::vtk::OnFirstForAll(
-    controller,
-    [&](bool&) { return WriteFiles(name, times, frames, copies); },
-    [] {},
-    aborted);
+    controller, [&](bool&) { return WriteFiles(name, times, frames, copies); }, [] {}, aborted);
   if (!problem.empty())
   {
     vtkErrorMacro("MGM Particle Writer: " << problem);

@@ -62,7 +62,6 @@ std::vector<T> AllGatherV(vtkMultiProcessController* controller,
   return all;
 }
 
-
 /// Collective: the sum (or the maximum) of `mine` over the processes, element-wise.
 std::vector<vtkIdType> AllReduce(vtkMultiProcessController* controller,
   const std::vector<vtkIdType>& mine,

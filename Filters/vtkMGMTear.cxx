@@ -216,12 +216,13 @@ int vtkMGMTear::Execute(vtkInformation* request,
   {
     surface->Initialize();
   }
-  for (vtkDataObject* data : { static_cast<vtkDataObject*>(output), static_cast<vtkDataObject*>(surface) })
+  for (vtkDataObject* data :
+    { static_cast<vtkDataObject*>(output), static_cast<vtkDataObject*>(surface) })
   {
     if (tornSurface->GetInformation()->Has(vtkDataObject::DATA_TIME_STEP()))
     {
-      data->GetInformation()->Set(
-        vtkDataObject::DATA_TIME_STEP(), tornSurface->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP()));
+      data->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(),
+        tornSurface->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP()));
     }
   }
   return 1;

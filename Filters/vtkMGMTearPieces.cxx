@@ -93,11 +93,12 @@ std::string GatherWhole(vtkMultiProcessController* controller,
       std::iota(pointIds[r].begin(), pointIds[r].end(), 0LL); // the one piece's own numbering
     }
     allCellIds = allCellIds && !alone &&
-      (g->GetNumberOfCells() == 0 ||
-        ReadIds(g->GetCellData()->GetGlobalIds(), g->GetNumberOfCells(), cellIds[r]));
+                 (g->GetNumberOfCells() == 0 ||
+                   ReadIds(g->GetCellData()->GetGlobalIds(), g->GetNumberOfCells(), cellIds[r]));
     withPoints = withPoints ? withPoints : (g->GetNumberOfPoints() > 0 ? g : nullptr);
     withCells = withCells ? withCells : (g->GetNumberOfCells() > 0 ? g : nullptr);
-    withFields = withFields ? withFields : (g->GetFieldData()->GetNumberOfArrays() > 0 ? g : nullptr);
+    withFields =
+      withFields ? withFields : (g->GetFieldData()->GetNumberOfArrays() > 0 ? g : nullptr);
   }
   std::vector<long long>& all = gathered.PointIds;
   all.clear();
@@ -183,8 +184,11 @@ std::string GatherWhole(vtkMultiProcessController* controller,
         }
         k += n + 1;
       }
-      id = whole->InsertNextCell(VTK_POLYHEDRON, cellPoints->GetNumberOfIds(),
-        cellPoints->GetPointer(0), count, faces->GetPointer(1));
+      id = whole->InsertNextCell(VTK_POLYHEDRON,
+        cellPoints->GetNumberOfIds(),
+        cellPoints->GetPointer(0),
+        count,
+        faces->GetPointer(1));
     }
     else
     {

@@ -32,8 +32,8 @@ namespace vtk
 struct GatheredMesh
 {
   vtkSmartPointer<vtkUnstructuredGrid> Whole;
-  std::vector<int> Origins;                   ///< per cell of Whole: its process
-  std::vector<long long> PointIds;            ///< per point of Whole: its global id
+  std::vector<int> Origins;        ///< per cell of Whole: its process
+  std::vector<long long> PointIds; ///< per point of Whole: its global id
 };
 
 /**

@@ -58,7 +58,7 @@ void MassContacts::Locate(const double* x, std::size_t n)
   }
 }
 
-template <typename Visit>
+template<typename Visit>
 void MassContacts::ForNeighbours(std::size_t i, Visit visit) const
 {
   const auto& c = this->Cells[i];
@@ -85,8 +85,9 @@ void MassContacts::AddForce(std::size_t i, const double* x, const double* v, dou
   this->ForNeighbours(i,
     [&](std::size_t j)
     {
-      const double d[3] = { x[3 * j] - x[3 * i], x[3 * j + 1] - x[3 * i + 1],
-        x[3 * j + 2] - x[3 * i + 2] };
+      const double d[3] = {
+        x[3 * j] - x[3 * i], x[3 * j + 1] - x[3 * i + 1], x[3 * j + 2] - x[3 * i + 2]
+      };
       const double r = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
       if (r >= law.Distance || r == 0.0)
       {
@@ -98,8 +99,7 @@ void MassContacts::AddForce(std::size_t i, const double* x, const double* v, dou
         closing += (v[3 * i + c] - v[3 * j + c]) * d[c];
       }
       closing /= r;
-      const double push =
-        std::max(0.0, law.Stiffness * (law.Distance - r) + law.Damping * closing);
+      const double push = std::max(0.0, law.Stiffness * (law.Distance - r) + law.Damping * closing);
       for (int c = 0; c < 3; ++c)
       {
         f[c] -= push * d[c] / r; // away from j

@@ -54,15 +54,15 @@ private:
   std::array<std::int64_t, 3> CellOf(const double* p) const;
   std::size_t BucketOf(Cell c) const;
   /// Calls visit(j) for every mass j != i in the 27 cells around mass i, in order.
-  template <typename Visit>
+  template<typename Visit>
   void ForNeighbours(std::size_t i, Visit visit) const;
 
   ContactLaw Law;
   std::vector<std::array<std::int64_t, 3>> Cells; ///< per mass
-  std::vector<Cell> Keys;                          ///< per mass
-  std::vector<std::uint32_t> BucketOffsets; ///< per bucket (a power of 2), into Order
-  std::vector<std::uint32_t> Order;         ///< masses by bucket, ascending in each
-  int Shift = 63;                           ///< 64 - log2(buckets)
+  std::vector<Cell> Keys;                         ///< per mass
+  std::vector<std::uint32_t> BucketOffsets;       ///< per bucket (a power of 2), into Order
+  std::vector<std::uint32_t> Order;               ///< masses by bucket, ascending in each
+  int Shift = 63;                                 ///< 64 - log2(buckets)
 };
 } // namespace mgm
 

@@ -106,7 +106,8 @@ void CheckNetwork(const MassNetwork& network, const SimulationParameters& parame
 /// Integrate and return every output frame. Throws as CheckNetwork does.
 Motion Simulate(const MassNetwork& network, const SimulationParameters& parameters);
 
-/// Kinetic + spring + floor + contact + gravity potential energy of a state (for tests and diagnostics).
+/// Kinetic + spring + floor + contact + gravity potential energy of a state (for tests and
+/// diagnostics).
 double Energy(const MassNetwork& network,
   const std::vector<double>& positions,
   const std::vector<double>& velocities,

@@ -250,8 +250,8 @@ std::vector<int> CutIntoFragments(int fragments, int seed, MassNetwork& network)
   {
     l.BreakingElongation = piece[l.A] != piece[l.B] ? 0.01 : 0.0;
     const double rest = l.RestLength >= 0.0
-      ? l.RestLength
-      : Distance(&network.Positions[3 * l.A], &network.Positions[3 * l.B]);
+                          ? l.RestLength
+                          : Distance(&network.Positions[3 * l.A], &network.Positions[3 * l.B]);
     shortest = std::min(shortest, rest);
     stiffness += l.Stiffness;
     damping += l.Damping;

@@ -31,7 +31,8 @@ bool Spans2(const Point* p)
 {
   if (CGAL::collinear(p[0], p[1], p[2]))
     return false;
-  const double twiceArea = std::sqrt(CGAL::cross_product(p[1] - p[0], p[2] - p[0]).squared_length());
+  const double twiceArea =
+    std::sqrt(CGAL::cross_product(p[1] - p[0], p[2] - p[0]).squared_length());
   return twiceArea > NonPlanarTolerance * LongestSquaredEdge(p, 3);
 }
 
@@ -56,10 +57,10 @@ int PickNonPlanar(const double* restParticles,
   for (std::int64_t j : candidates)
   {
     p[found] = point(j);
-    const bool accept = found == 0 ? true
-      : found == 1                 ? p[1] != p[0]
-      : found == 2                 ? Spans2(p)
-                                   : Spans3(p);
+    const bool accept = found == 0   ? true
+                        : found == 1 ? p[1] != p[0]
+                        : found == 2 ? Spans2(p)
+                                     : Spans3(p);
     if (accept)
     {
       picked[found++] = j;

@@ -347,7 +347,8 @@ void TearSession::RefillParticles(const std::map<std::int64_t, int>& before)
         for (std::size_t k = 0; k < w && this->Mesh.Ids[n * w + k] >= 0; ++k)
         {
           const std::int64_t q = this->Mesh.Ids[n * w + k];
-          if (std::none_of(list.begin(), list.begin() + own,
+          if (std::none_of(list.begin(),
+                list.begin() + own,
                 [q](const std::pair<double, std::int64_t>& e) { return e.second == q; }))
           {
             list.emplace_back(this->Mesh.Weights[n * w + k] + edge, q);
@@ -359,7 +360,8 @@ void TearSession::RefillParticles(const std::map<std::int64_t, int>& before)
       std::vector<std::pair<double, std::int64_t>> taken(list.begin(), list.begin() + own);
       for (auto e = list.begin() + own; e != list.end() && taken.size() < target; ++e)
       {
-        if (std::none_of(taken.begin(), taken.end(),
+        if (std::none_of(taken.begin(),
+              taken.end(),
               [&](const std::pair<double, std::int64_t>& t) { return t.second == e->second; }))
         {
           taken.push_back(*e);

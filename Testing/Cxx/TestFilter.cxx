@@ -278,16 +278,30 @@ TEST(Filter, NonPlanarSkipsNearlyDegenerateCandidates)
   // lattice points of spacing 10 written to 9 digits: 0, 2 and 3 lie on a diagonal but
   // rounding puts 2 5e-7 off it, so the exact predicates alone take 0, 1, 2, 3, whose
   // barycentric coordinates reach 1e8 (the mesh flew off to 7e7); 4 spans a good tetrahedron
-  const std::vector<double> rest{ 15.5666924, 957.312439, -2.69711685, 15.5666924, 957.312439,
-    7.30288315, 5.56669235, 947.312439, -2.69711685, 25.5666924, 967.312439, -2.69711685,
-    25.5666924, 957.312439, -2.69711685 };
+  const std::vector<double> rest{ 15.5666924,
+    957.312439,
+    -2.69711685,
+    15.5666924,
+    957.312439,
+    7.30288315,
+    5.56669235,
+    947.312439,
+    -2.69711685,
+    25.5666924,
+    967.312439,
+    -2.69711685,
+    25.5666924,
+    957.312439,
+    -2.69711685 };
   std::int64_t picked[4];
   ASSERT_EQ(mgm::PickNonPlanar(rest.data(), { 0, 1, 2, 3, 4 }, picked), 4);
-  EXPECT_EQ(std::vector<std::int64_t>(picked, picked + 4), (std::vector<std::int64_t>{ 0, 1, 2, 4 }));
+  EXPECT_EQ(
+    std::vector<std::int64_t>(picked, picked + 4), (std::vector<std::int64_t>{ 0, 1, 2, 4 }));
   // three nearly collinear points: the third is refused, the next that spans is taken
   const std::vector<double> line{ 0, 0, 0, 1, 0, 0, 2, 1e-7, 0, 0, 1, 0, 0, 0, 1 };
   ASSERT_EQ(mgm::PickNonPlanar(line.data(), { 0, 1, 2, 3, 4 }, picked), 4);
-  EXPECT_EQ(std::vector<std::int64_t>(picked, picked + 4), (std::vector<std::int64_t>{ 0, 1, 3, 4 }));
+  EXPECT_EQ(
+    std::vector<std::int64_t>(picked, picked + 4), (std::vector<std::int64_t>{ 0, 1, 3, 4 }));
 }
 
 TEST(Filter, InsideVolumeKeepsTheAllowedParticles)

@@ -26,7 +26,8 @@ void AddCube(mgm::MassNetwork& n, int side, double x0, double y0, double z0, dou
   mgm::MassLink prototype;
   prototype.Stiffness = k;
   prototype.Damping = 2.0;
-  mgm::BuildLatticeNetwork(box, 1.0, [](const double*) { return true; }, prototype, 1.0, cube);
+  mgm::BuildLatticeNetwork(
+    box, 1.0, [](const double*) { return true; }, prototype, 1.0, cube);
   const auto offset = static_cast<std::int64_t>(n.Size());
   n.Positions.insert(n.Positions.end(), cube.Positions.begin(), cube.Positions.end());
   n.Masses.insert(n.Masses.end(), cube.Masses.begin(), cube.Masses.end());
@@ -142,7 +143,7 @@ TEST(MassContact, ACubeFallingOnAnotherDoesNotPassThroughIt)
         for (std::size_t j = 27; j < 54; ++j)
           closest = std::min(closest,
             std::sqrt(std::pow(x[3 * i] - x[3 * j], 2) + std::pow(x[3 * i + 1] - x[3 * j + 1], 2) +
-              std::pow(x[3 * i + 2] - x[3 * j + 2], 2)));
+                      std::pow(x[3 * i + 2] - x[3 * j + 2], 2)));
     if (contact)
       EXPECT_GT(closest, 0.7) << "the cubes touch, they do not mix";
     else
@@ -157,12 +158,14 @@ TEST(MassContact, ShatterBreaksOnlyBetweenItsPiecesAndTheyDoNotMix)
   mgm::MassLink prototype;
   prototype.Stiffness = 2000.0;
   prototype.Damping = 2.0;
-  mgm::BuildLatticeNetwork(box, 1.0, [](const double*) { return true; }, prototype, 1.0, n);
+  mgm::BuildLatticeNetwork(
+    box, 1.0, [](const double*) { return true; }, prototype, 1.0, n);
   mgm::MassNetwork cut = n;
   const std::vector<int> piece = mgm::CutIntoFragments(4, 7, cut);
   EXPECT_EQ(*std::max_element(piece.begin(), piece.end()), 3);
   for (std::size_t k = 0; k < cut.Links.size(); ++k)
-    EXPECT_EQ(cut.Links[k].BreakingElongation, piece[cut.Links[k].A] != piece[cut.Links[k].B] ? 0.01 : 0.0);
+    EXPECT_EQ(
+      cut.Links[k].BreakingElongation, piece[cut.Links[k].A] != piece[cut.Links[k].B] ? 0.01 : 0.0);
   EXPECT_DOUBLE_EQ(cut.Contact.Distance, 0.9);
   EXPECT_EQ(cut.Contact.Stiffness, 2000.0);
 
@@ -184,7 +187,7 @@ TEST(MassContact, ShatterBreaksOnlyBetweenItsPiecesAndTheyDoNotMix)
         if (piece[i] != piece[j])
           closest = std::min(closest,
             std::sqrt(std::pow(x[3 * i] - x[3 * j], 2) + std::pow(x[3 * i + 1] - x[3 * j + 1], 2) +
-              std::pow(x[3 * i + 2] - x[3 * j + 2], 2)));
+                      std::pow(x[3 * i + 2] - x[3 * j + 2], 2)));
   EXPECT_GT(closest, 0.45);
 }
 
@@ -242,8 +245,8 @@ TEST(MassContact, TextFormat)
   }
   catch (const mgm::Error& e)
   {
-    EXPECT_NE(std::string(e.what()).find("the contact has distance 0.8, stiffness -1"),
-      std::string::npos)
+    EXPECT_NE(
+      std::string(e.what()).find("the contact has distance 0.8, stiffness -1"), std::string::npos)
       << e.what();
   }
 }

@@ -247,9 +247,14 @@ TEST_P(Tear, PointsThatLoseParticlesTakeTheirSidesNearestAgain)
   // points near the cut that had one of each side keep their side's one and take a
   // second of their side from their neighbours (the local re-flood of paper 4.3)
   std::mt19937 rng(mgm::test::Seed(20261220));
-  Scene s = MakeScene(8, 3, 3, GetParam(),
-    { 1.0, 0.5, 1.5, 1.0, 2.5, 1.5, 7.0, 0.5, 1.5, 7.0, 2.5, 1.5 }, rng,
-    GetParam() ? 0.2 : 0.0, 0.0);
+  Scene s = MakeScene(8,
+    3,
+    3,
+    GetParam(),
+    { 1.0, 0.5, 1.5, 1.0, 2.5, 1.5, 7.0, 0.5, 1.5, 7.0, 2.5, 1.5 },
+    rng,
+    GetParam() ? 0.2 : 0.0,
+    0.0);
   for (std::size_t v = 0; v < s.Cells.NumberOfPoints; ++v)
   {
     std::vector<std::pair<double, std::int64_t>> d;
