@@ -28,10 +28,16 @@ def standing(name):
     return mesh
 
 
-def copy(data):
-    frame = vtkPolyData()
-    frame.DeepCopy(data)
-    return frame
+def panels_of(mapping, times, shown):
+    """(label, a copy of the fragments' surfaces) at each frame of `shown` (frame: label),
+    in time order, and the torn mesh at the last."""
+    panels = []
+    for frame, label in sorted(shown.items()):
+        assert mapping.UpdateTimeStep(times[frame])
+        surface = vtkPolyData()
+        surface.DeepCopy(mapping.GetTearStage().GetOutputDataObject(1))
+        panels.append((label, surface))
+    return panels, mapping.GetOutput()
 
 
 def input_worst_dihedral(mesh):
@@ -86,11 +92,7 @@ def test_figure_10_the_dragon_shatters(tmp_path):
     times = mgm.time_steps(model)
     shown = {0: "t = 0 s: let go", 30: "t = 3.0 s: the face breaks off", 36: "t = 3.6 s: and the mane",
              59: "t = 5.9 s: the pieces fall apart"}
-    panels = []
-    for frame, label in sorted(shown.items()):
-        assert mapping.UpdateTimeStep(times[frame])
-        panels.append((label, copy(mapping.GetTearStage().GetOutputDataObject(1))))
-    out = mapping.GetOutput()
+    panels, out = panels_of(mapping, times, shown)
 
     # the network broke in its 3 pieces; each fragment of the mesh follows one of them
     model.UpdateTimeStep(times[-1])
@@ -175,11 +177,7 @@ def test_figure_11_the_elephant_cracks_inside(tmp_path):
     mapping.SetPreset("PKA05")
     times = mgm.time_steps(model)
     shown = {18: "t = 1.8 s: falling", 24: "t = 2.4 s: the core cracks", 28: "t = 2.8 s: the skin holds"}
-    panels = []
-    for frame, label in sorted(shown.items()):
-        assert mapping.UpdateTimeStep(times[frame])
-        panels.append((label, copy(mapping.GetTearStage().GetOutputDataObject(1))))
-    out = mapping.GetOutput()
+    panels, out = panels_of(mapping, times, shown)
     model.UpdateTimeStep(times[-1])
     broken = model.GetOutput().GetFieldData().GetArray("BrokenLinks")
     assert broken and broken.GetNumberOfTuples() > 10, "the impact breaks the core's links"
