@@ -38,6 +38,11 @@ bool ReadIds(vtkDataArray* array, vtkIdType n, std::vector<long long>& ids)
     return false;
   }
   ids.resize(static_cast<std::size_t>(n));
+  if (auto* typed = vtkIdTypeArray::SafeDownCast(array)) // Generate Global Ids' type
+  {
+    std::copy(typed->GetPointer(0), typed->GetPointer(0) + n, ids.begin());
+    return true;
+  }
   for (vtkIdType i = 0; i < n; ++i)
   {
     ids[i] = static_cast<long long>(array->GetTuple1(i));

@@ -273,14 +273,21 @@ void TearSession::TakeNeighboursParticles()
   }
 }
 
+namespace
+{
+/// How many particles drive point v of the mesh.
+std::size_t ParticleCount(const TearingMesh& mesh, std::int64_t v)
+{
+  const std::int64_t* ids = &mesh.Ids[v * mesh.Width];
+  return static_cast<std::size_t>(
+    std::count_if(ids, ids + mesh.Width, [](std::int64_t p) { return p >= 0; }));
+}
+} // namespace
+
 std::map<std::int64_t, int> TearSession::CountParticles()
 {
   const auto w = static_cast<std::size_t>(this->Mesh.Width);
-  auto count = [&](std::int64_t v)
-  {
-    const auto* ids = &this->Mesh.Ids[v * w];
-    return static_cast<int>(std::count_if(ids, ids + w, [](std::int64_t p) { return p >= 0; }));
-  };
+  auto count = [&](std::int64_t v) { return static_cast<int>(ParticleCount(this->Mesh, v)); };
   std::set<std::int64_t> particles(this->InI);
   particles.insert(this->InJ.begin(), this->InJ.end());
   std::map<std::int64_t, int> before;
@@ -307,12 +314,7 @@ void TearSession::RefillParticles(const std::map<std::int64_t, int>& before)
   // One relaxation of the flood through the edges, which no longer cross the cut: a
   // neighbour's particle q reaches v at the neighbour's weight plus the edge's length.
   const auto w = static_cast<std::size_t>(this->Mesh.Width);
-  auto count = [&](std::int64_t v)
-  {
-    const auto* ids = &this->Mesh.Ids[v * w];
-    return static_cast<std::size_t>(
-      std::count_if(ids, ids + w, [](std::int64_t p) { return p >= 0; }));
-  };
+  auto count = [&](std::int64_t v) { return ParticleCount(this->Mesh, v); };
   std::vector<std::pair<double, std::int64_t>> list; // (weight, particle), reused
   for (int pass = 0; pass < 3; ++pass)
   {
