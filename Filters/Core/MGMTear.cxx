@@ -16,17 +16,19 @@
 namespace mgm
 {
 /// Cells of `stars` holding every point of `points` (ascending).
-std::vector<std::int64_t> CellsWithAll(const PointStars& stars,
-  const std::vector<std::int64_t>& points)
+void CellsWithAll(const PointStars& stars,
+  const std::int64_t* first,
+  const std::int64_t* last,
+  std::vector<std::int64_t>& common)
 {
   // stars are short (tens of cells): a search in each beats sorted copies
-  std::vector<std::int64_t> common;
-  for (std::int64_t c : stars[points[0]])
+  common.clear();
+  for (std::int64_t c : stars[*first])
   {
     bool inAll = true;
-    for (std::size_t k = 1; k < points.size() && inAll; ++k)
+    for (const std::int64_t* p = first + 1; p < last && inAll; ++p)
     {
-      const auto& star = stars[points[k]];
+      const auto& star = stars[*p];
       inAll = std::find(star.begin(), star.end(), c) != star.end();
     }
     if (inAll)
@@ -35,6 +37,13 @@ std::vector<std::int64_t> CellsWithAll(const PointStars& stars,
     }
   }
   std::sort(common.begin(), common.end());
+}
+
+std::vector<std::int64_t> CellsWithAll(const PointStars& stars,
+  const std::vector<std::int64_t>& points)
+{
+  std::vector<std::int64_t> common;
+  CellsWithAll(stars, points.data(), points.data() + points.size(), common);
   return common;
 }
 

@@ -33,7 +33,7 @@ std::int64_t FaceOfCell(const VolumeCells& cells,
 bool TearSession::Unsew()
 {
   // The faces between the two sides, all of whose points are on the frontier (Figure 4.1).
-  std::vector<std::int64_t> marked;
+  std::vector<std::int64_t> marked, across;
   for (std::int64_t c : this->CellSide.Keys())
   {
     const int side = this->CellSide.Get(c);
@@ -52,9 +52,9 @@ bool TearSession::Unsew()
       {
         continue;
       }
-      const std::vector<std::int64_t> face(begin, end);
       const auto key = FaceKey(this->Mesh.Cells, f);
-      for (std::int64_t d : CellsWithAll(this->Mesh.Stars, face))
+      CellsWithAll(this->Mesh.Stars, begin, end, across);
+      for (std::int64_t d : across)
       {
         if (d == c || this->CellSide.Get(d) != -side)
         {
@@ -139,7 +139,7 @@ void TearSession::KeepSmallPiecesAttached()
   IndexMap piece(this->Mesh.PieceTable); // cell -> its piece
   std::vector<std::vector<std::int64_t>> members;
   std::vector<char> small;
-  std::vector<std::int64_t> points;
+  std::vector<std::int64_t> points, across;
   for (const NewCrack& crack : this->Cracks)
   {
     for (std::int64_t seed : { crack.C, crack.D })
@@ -163,9 +163,11 @@ void TearSession::KeepSmallPiecesAttached()
           {
             continue;
           }
-          points.assign(cells.FacePoints.begin() + cells.FaceOffsets[f],
-            cells.FacePoints.begin() + cells.FaceOffsets[f + 1]);
-          for (std::int64_t y : CellsWithAll(this->Mesh.Stars, points))
+          CellsWithAll(this->Mesh.Stars,
+            cells.FacePoints.data() + cells.FaceOffsets[f],
+            cells.FacePoints.data() + cells.FaceOffsets[f + 1],
+            across);
+          for (std::int64_t y : across)
           {
             if (y == x)
             {

@@ -38,6 +38,11 @@ inline std::vector<std::int64_t> FacePoints(const VolumeCells& cells, std::int64
 /// Cells of `stars` holding every point of `points` (ascending).
 std::vector<std::int64_t> CellsWithAll(const PointStars& stars,
   const std::vector<std::int64_t>& points);
+/// The same for the points [first, last) into `common` (its room kept between calls).
+void CellsWithAll(const PointStars& stars,
+  const std::int64_t* first,
+  const std::int64_t* last,
+  std::vector<std::int64_t>& common);
 
 /// Six times the signed volume of a polyhedron (faces fanned to the first point of its
 /// first face), from each point's position.
