@@ -175,7 +175,6 @@ int vtkMGMTear::Execute(vtkInformation* request,
   vtkPolyData* surface = vtkPolyData::GetData(outputVector, 1);
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   vtkMultiProcessController* controller = mgm::vtk::PiecesController(outInfo);
-  std::string problem;
   if (!controller)
   {
     if (input->GetNumberOfCells() == 0 && mgm::vtk::RequestsPieces(outInfo))
@@ -185,11 +184,11 @@ int vtkMGMTear::Execute(vtkInformation* request,
       surface->Initialize();
       return 1;
     }
-    return this->TearWhole(request, input, particleSet, output, surface, outInfo, problem);
+    return this->TearWhole(request, input, particleSet, output, surface, outInfo);
   }
   // a mesh split over processes: torn whole on every process, each keeps its own cells
   mgm::vtk::GatheredMesh gathered;
-  problem = mgm::vtk::GatherWhole(controller, input, gathered);
+  const std::string problem = mgm::vtk::GatherWhole(controller, input, gathered);
   if (!problem.empty())
   {
     vtkErrorMacro("MGM Tear: " << problem);
@@ -199,7 +198,7 @@ int vtkMGMTear::Execute(vtkInformation* request,
   }
   vtkNew<vtkUnstructuredGrid> torn;
   vtkNew<vtkPolyData> tornSurface;
-  if (!this->TearWhole(request, gathered.Whole, particleSet, torn, tornSurface, outInfo, problem))
+  if (!this->TearWhole(request, gathered.Whole, particleSet, torn, tornSurface, outInfo))
   {
     return 0;
   }
@@ -233,8 +232,7 @@ int vtkMGMTear::TearWhole(vtkInformation* request,
   vtkPointSet* particleSet,
   vtkUnstructuredGrid* output,
   vtkPolyData* surface,
-  vtkInformation* outInfo,
-  std::string& problemOut)
+  vtkInformation* outInfo)
 {
   State& state = *this->Torn;
   const bool temporal = !state.Steps.empty();
@@ -242,7 +240,6 @@ int vtkMGMTear::TearWhole(vtkInformation* request,
   auto fail = [&](const std::string& message)
   {
     vtkErrorMacro("MGM Tear: " << message);
-    problemOut = message;
     state.Timeline.Forget();
     request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
     return 0;

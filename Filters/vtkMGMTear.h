@@ -55,7 +55,6 @@
 #include "vtkMGMStage.h"
 
 #include <memory> // for std::unique_ptr
-#include <string> // for std::string
 
 class vtkPointSet;
 class vtkPolyData;
@@ -146,14 +145,13 @@ protected:
 
 private:
   /// One pass of the tear of a whole mesh (on one process; under MPI, of the pieces
-  /// gathered on every process). On failure returns 0 with the message in `problem`.
+  /// gathered on every process). On failure says why and returns 0.
   int TearWhole(vtkInformation* request,
     vtkUnstructuredGrid* input,
     vtkPointSet* particleSet,
     vtkUnstructuredGrid* output,
     vtkPolyData* surface,
-    vtkInformation* outInfo,
-    std::string& problem);
+    vtkInformation* outInfo);
   mgm::TearParameters Parameters() const;
   struct State;
   std::unique_ptr<State> Torn;
