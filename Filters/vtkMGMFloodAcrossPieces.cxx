@@ -262,12 +262,9 @@ int FloodAcrossPieces(vtkMultiProcessController* controller,
       {
         for (std::size_t e = 0; e < list.size(); e += 3)
         {
-          const auto here = vertices.Local.find(static_cast<std::int64_t>(list[e]));
-          if (here != vertices.Local.end())
-          {
-            received.push_back(
-              { here->second, static_cast<std::int64_t>(list[e + 1]), list[e + 2] });
-          }
+          vertices.ForEachLocal(static_cast<std::int64_t>(list[e]),
+            [&](std::int64_t v)
+            { received.push_back({ v, static_cast<std::int64_t>(list[e + 1]), list[e + 2] }); });
         }
       }
     }

@@ -235,13 +235,28 @@ std::string ReadGlobalIds(vtkUnstructuredGrid* mesh, PieceVertices& vertices)
   vertices.Local.reserve(static_cast<std::size_t>(n));
   for (vtkIdType v = 0; v < n; ++v)
   {
-    if (!vertices.Local.emplace(vertices.GlobalIds[v], v).second)
+    const std::int64_t id = vertices.GlobalIds[v];
+    const auto first = vertices.Local.emplace(id, v);
+    if (first.second)
     {
-      return "the global point id " + std::to_string(vertices.GlobalIds[v]) +
-             " is given to two points of one piece (" +
-             std::to_string(vertices.Local[vertices.GlobalIds[v]]) + " and " + std::to_string(v) +
-             "): regenerate them (Generate Global Ids merges coincident points).";
+      continue;
     }
+    double a[3], b[3];
+    mesh->GetPoint(first.first->second, a);
+    mesh->GetPoint(v, b);
+    if (!std::equal(a, a + 3, b))
+    {
+      return "the global point id " + std::to_string(id) + " is given to two points of one piece (" +
+             std::to_string(first.first->second) + " and " + std::to_string(v) +
+             ") at different positions: regenerate them (Generate Global Ids merges coincident "
+             "points).";
+    }
+    auto& copies = vertices.Copies[id];
+    if (copies.empty())
+    {
+      copies.push_back(first.first->second);
+    }
+    copies.push_back(v);
   }
   return std::string();
 }
@@ -301,7 +316,7 @@ void FindSharedVertices(vtkMultiProcessController* controller, PieceVertices& ve
   for (std::size_t v = 0; v < vertices.GlobalIds.size(); ++v)
   {
     const auto& others = holders[vertices.GlobalIds[v]];
-    if (!others.empty())
+    if (!others.empty() || vertices.Copies.count(vertices.GlobalIds[v]))
     {
       vertices.Shared.push_back(static_cast<std::int64_t>(v));
     }
@@ -352,11 +367,7 @@ void UniteSharedLists(vtkMultiProcessController* controller,
   const std::vector<vtkIdType> all = AllGatherV(controller, mine);
   for (std::size_t e = 0; e < all.size(); e += 2)
   {
-    const auto here = vertices.Local.find(all[e]);
-    if (here != vertices.Local.end())
-    {
-      lists[here->second].push_back(all[e + 1]);
-    }
+    vertices.ForEachLocal(all[e], [&](std::int64_t v) { lists[v].push_back(all[e + 1]); });
   }
   for (std::int64_t v : vertices.Shared)
   {

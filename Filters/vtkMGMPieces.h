@@ -83,9 +83,33 @@ struct PieceVertices
   std::vector<std::vector<std::int64_t>> SharedWith;    ///< per process: those it holds too
   std::vector<std::int64_t> VolumeGlobalIds; ///< per volume (cell data GlobalIds), if any
   std::unordered_map<std::int64_t, std::int64_t> LocalVolume; ///< global cell id -> local volume
+  /// Global ids that name several local vertices at one position (ghost points a ghost
+  /// cells generator copied twice): the same point, so their lists are traded as one.
+  std::unordered_map<std::int64_t, std::vector<std::int64_t>> Copies;
+
+  /// Calls `f(v)` for every local vertex of global id `id` (none, one, or its copies).
+  template <class F>
+  void ForEachLocal(std::int64_t id, F f) const
+  {
+    const auto copies = this->Copies.find(id);
+    if (copies != this->Copies.end())
+    {
+      for (std::int64_t v : copies->second)
+      {
+        f(v);
+      }
+      return;
+    }
+    const auto here = this->Local.find(id);
+    if (here != this->Local.end())
+    {
+      f(here->second);
+    }
+  }
 };
 
-/// Local: the piece's global point ids (point data GlobalIds); empty, or the message.
+/// Local: the piece's global point ids (point data GlobalIds); empty, or the message. An id
+/// given to several points of the piece is refused unless they coincide (then Copies).
 std::string ReadGlobalIds(vtkUnstructuredGrid* mesh, PieceVertices& vertices);
 
 /// Local: the global cell ids of the piece's volumes (`cellIds`: the cell of each volume),
@@ -94,7 +118,8 @@ std::string ReadVolumeGlobalIds(vtkUnstructuredGrid* mesh,
   const std::vector<std::int64_t>& cellIds,
   PieceVertices& vertices);
 
-/// Collective: which of the piece's vertices other pieces hold too.
+/// Collective: which of the piece's vertices other pieces hold too (Shared also lists the
+/// vertices with copies in this piece).
 void FindSharedVertices(vtkMultiProcessController* controller, PieceVertices& vertices);
 
 /**

@@ -6,17 +6,21 @@ the topological and hybrid floods of every root mode over the pieces: each node'
 flood through `import mgm`, in this process): the ids exactly, the weights to 1e-12. Then
 chains of flood, filter (Inside Volume, Count, At Least) and motion map (weighted mean,
 global RBF, shape matching, mean): the association and the cluster ids equal, every vertex
-moved where one process moves it; and MGM Mapping (PKA05, no tear) likewise. A split mesh
+moved where one process moves it; and MGM Mapping (PKA05, no tear) likewise. The floods and
+the chains again with a layer of ghost cells (GhostCellsGenerator): every copy of a node
+equals one process's node. A split mesh
 without global point ids gets an error that says what to add, on every rank, no rank left
-waiting.
+waiting; so does one that gives a global id to two points of a piece at different positions.
 
     mpirun -np 2 pvbatch --mpi Testing/MPI/test_flood_pieces.py   (MGM_PLUGIN, MGM_SOURCE_DIR, MGM_BUILD_DIR set)
 """
+import itertools
 import os
 import sys
 
 from paraview import servermanager
-from paraview.simple import GenerateGlobalIds, LoadPlugin, RedistributeDataSet, UpdatePipeline, XMLUnstructuredGridReader
+from paraview.simple import (GenerateGlobalIds, GhostCellsGenerator, LoadPlugin, ProgrammableFilter, RedistributeDataSet,
+                             UpdatePipeline, XMLUnstructuredGridReader)
 from vtkmodules.vtkCommonCore import vtkOutputWindow, vtkStringOutputWindow
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Plugin"))
 from pv_testing import SOURCE, check, gather  # noqa: E402
@@ -128,6 +132,15 @@ def one_process_mapping(mesh_file, motion_file, t):
     return {tuple(round(c, 9) for c in rest.GetPoint(i)): moved.GetPoint(i) for i in range(rest.GetNumberOfPoints())}
 
 
+def ghosted(mesh):
+    """`mesh` with a layer of ghost cells around each piece (checked: there are some); on 3
+    ranks ParaView 5.11's generator copies some ghost points twice into one piece."""
+    ghosts = GhostCellsGenerator(Input=mesh, BuildIfRequired=0, MinimumNumberOfGhosts=1)
+    levels = gather(ghosts).GetCellData().GetArray("vtkGhostType")
+    check(levels is not None and max(levels.GetRange()) > 0, "GhostCellsGenerator made no ghost cell")
+    return ghosts
+
+
 def by_position(data, array_names, cells=False):
     """{rounded position (of a point, or a cell's first point): [tuples of the arrays]}"""
     table = {}
@@ -169,18 +182,21 @@ def main():
         spread = RedistributeDataSet(Input=reader)
         numbered = GenerateGlobalIds(Input=spread)
         particles = MGMParticleReader(FileName=motion_file)  # noqa: F821
-        for label, settings in FLOODS:
-            flood = MGMFlood(Input=numbered, Particles=particles, **settings)  # noqa: F821
-            UpdatePipeline(proxy=flood)
-            worst = compare_floods("%s, %s" % (name, label), gather(flood),
-                                   one_process_flood(mesh_file, motion_file, settings), settings.get("NodeDimension") == 3)
-            print("%s, %s: %d ranks = one process (weights within %.1e)" % (name, label, ranks, worst))
-            if label == FLOODS[0][0]:  # again on the same mesh: the shared vertices kept
-                flood.MaximumNumberOfParticles = 5
+        for ghosts, mesh in ((False, numbered), (True, ghosted(numbered))):
+            for label, settings in FLOODS:
+                label = label + (", ghost cells" if ghosts else "")
+                flood = MGMFlood(Input=mesh, Particles=particles, **settings)  # noqa: F821
                 UpdatePipeline(proxy=flood)
-                compare_floods("%s, %s, K = 5 after K = 8" % (name, label), gather(flood),
-                               one_process_flood(mesh_file, motion_file, dict(settings, MaximumNumberOfParticles=5)),
-                               False)
+                worst = compare_floods("%s, %s" % (name, label), gather(flood),
+                                       one_process_flood(mesh_file, motion_file, settings),
+                                       settings.get("NodeDimension") == 3)
+                print("%s, %s: %d ranks = one process (weights within %.1e)" % (name, label, ranks, worst))
+                if label == FLOODS[0][0]:  # again on the same mesh: the shared vertices kept
+                    flood.MaximumNumberOfParticles = 5
+                    UpdatePipeline(proxy=flood)
+                    compare_floods("%s, %s, K = 5 after K = 8" % (name, label), gather(flood),
+                                   one_process_flood(mesh_file, motion_file, dict(settings, MaximumNumberOfParticles=5)),
+                                   False)
 
     # flood -> filter -> motion map over pieces: the association, the clusters and the motion
     mesh_file, motion_file = MESHES["elephant"]
@@ -190,8 +206,10 @@ def main():
     gids = rest.GetPointData().GetArray("GlobalPointIds")
     rest_of = {int(gids.GetValue(i)): tuple(round(c, 9) for c in rest.GetPoint(i)) for i in range(rest.GetNumberOfPoints())}
     t = particles.TimestepValues[len(particles.TimestepValues) // 2]
-    for label, flood_settings, filter_settings, motion_settings in CHAINS:
-        flood = MGMFlood(Input=numbered, Particles=particles, **flood_settings)  # noqa: F821
+    for (label, flood_settings, filter_settings, motion_settings), ghosts in itertools.product(CHAINS, (False, True)):
+        mesh = ghosted(numbered) if ghosts else numbered
+        label = label + (", ghost cells" if ghosts else "")
+        flood = MGMFlood(Input=mesh, Particles=particles, **flood_settings)  # noqa: F821
         selection = MGMFilter(Input=flood, Particles=particles, **filter_settings)  # noqa: F821
         motion = MGMMotionMap(Input=selection, Particles=particles, **motion_settings) if motion_settings else None  # noqa: F821
         UpdatePipeline(time=t, proxy=motion or selection)
@@ -224,6 +242,15 @@ def main():
     vtkOutputWindow.SetInstance(console)
     check("no global point ids" in messages.GetOutput() and "Generate Global Ids" in messages.GetOutput(),
           "no clear error for a split mesh without global ids:\n" + messages.GetOutput())
+    # a global point id given to two points of one piece at different positions
+    vtkOutputWindow.SetInstance(messages)
+    clash = ProgrammableFilter(Input=numbered, CopyArrays=1, Script=(
+        "ids = self.GetOutput().GetPointData().GetGlobalIds()\n"
+        "if ids.GetNumberOfTuples() > 1: ids.SetValue(1, ids.GetValue(0))"))
+    UpdatePipeline(proxy=MGMFlood(Input=clash, Particles=particles, Metric="Topological"))  # noqa: F821
+    vtkOutputWindow.SetInstance(console)
+    check("is given to two points of one piece" in messages.GetOutput() and "different positions" in messages.GetOutput(),
+          "no clear error for a global id given to two points:\n" + messages.GetOutput())
     print("MPI, %d ranks: the floods over the pieces = one process" % ranks)
 
 

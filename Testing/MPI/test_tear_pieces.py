@@ -5,7 +5,7 @@ by MGM Tear, and by MGM Mapping with its tear: the torn mesh, gathered, equals o
 process's (the same chain through `import mgm`, in this process) as a set of cells (type,
 centroid, volume within 1e-9), every cell in the same fragment (MGM_Fragment), and the
 points a tear added numbered once across the ranks (GlobalIds); also with a layer of ghost
-cells around each piece (GhostCellsGenerator, on 2 ranks), which the tear leaves out.
+cells around each piece (GhostCellsGenerator), which the tear leaves out.
 
     mpirun -np 2 pvbatch --mpi Testing/MPI/test_tear_pieces.py   (MGM_PLUGIN, MGM_SOURCE_DIR set)
 """
@@ -86,9 +86,9 @@ def main():
     tear = tear_of(spread)
     mapping = MGMMapping(Input=spread, Particles=model, Preset="ACF07-SOFA")  # noqa: F821
     times = model.TimestepValues
-    cases = [("MGM Tear", tear), ("MGM Mapping", mapping)]
-    if ranks == 2:  # on 3, ParaView 5.11's generator gives a piece two points of one global id (the flood refuses it)
-        cases.append(("MGM Tear with ghost cells", tear_of(ghosted)))
+    # with ghost cells; on 3 ranks ParaView 5.11's generator copies some ghost points twice
+    # into one piece (two points of one global id, at one position): the stages take them as one
+    cases = [("MGM Tear", tear), ("MGM Mapping", mapping), ("MGM Tear with ghost cells", tear_of(ghosted))]
     for name, proxy in cases:
         for t in (times[len(times) // 2], times[-1]):
             UpdatePipeline(time=t, proxy=proxy)
