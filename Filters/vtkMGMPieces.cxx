@@ -206,6 +206,12 @@ vtkSmartPointer<vtkUnstructuredGrid> GatherOnFirst(vtkMultiProcessController* co
   return append->GetOutput();
 }
 
+std::vector<double> AllGatherDoubles(vtkMultiProcessController* controller,
+  const std::vector<double>& mine)
+{
+  return AllGatherV(controller, mine);
+}
+
 std::string ReadGlobalIds(vtkUnstructuredGrid* mesh, PieceVertices& vertices)
 {
   vertices = PieceVertices();

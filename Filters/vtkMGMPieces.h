@@ -49,6 +49,10 @@ bool RequestsPieces(vtkInformation* outputInformation);
 /// where it has none, a message that another process failed.
 std::string AgreeOnProblem(vtkMultiProcessController* controller, const std::string& problem);
 
+/// Collective: every process's `mine`, concatenated in process order.
+std::vector<double> AllGatherDoubles(vtkMultiProcessController* controller,
+  const std::vector<double>& mine);
+
 /// Collective: the sum of `count` over the processes.
 long long SumOverPieces(vtkMultiProcessController* controller, std::size_t count);
 ///@{

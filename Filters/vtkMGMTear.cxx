@@ -55,6 +55,7 @@ struct vtkMGMTear::State
   mgm::MotionRecord Motion;
   mgm::TearTimeline Timeline;
   mgm::vtk::TearOutput Output;
+  mgm::vtk::GatheredMesh Gathered; ///< the pieces as one mesh, under MPI
 
   void Reset(vtkUnstructuredGrid* input,
     vtkIdTypeArray* association,
@@ -175,6 +176,7 @@ int vtkMGMTear::Execute(vtkInformation* request,
   vtkPolyData* surface = vtkPolyData::GetData(outputVector, 1);
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   vtkMultiProcessController* controller = mgm::vtk::PiecesController(outInfo);
+  this->BytesExchanged = 0.0;
   if (!controller)
   {
     if (input->GetNumberOfCells() == 0 && mgm::vtk::RequestsPieces(outInfo))
@@ -187,10 +189,18 @@ int vtkMGMTear::Execute(vtkInformation* request,
     return this->TearWhole(request, input, particleSet, output, surface, outInfo);
   }
   // a mesh split over processes: torn whole on every process, each keeps its own cells
-  mgm::vtk::GatheredMesh gathered;
-  const std::string problem = mgm::vtk::GatherWhole(controller, input, gathered);
+  // gathered at a walk's first step; at the next ones, only the moved points are traded
+  mgm::vtk::GatheredMesh& gathered = state.Gathered;
+  std::string problem;
+  const long long received = mgm::vtk::BytesReceived();
+  if (state.RequestedIndex == 0 || !mgm::vtk::RefreshWhole(controller, input, gathered))
+  {
+    problem = mgm::vtk::GatherWhole(controller, input, gathered);
+  }
+  this->BytesExchanged = static_cast<double>(mgm::vtk::BytesReceived() - received);
   if (!problem.empty())
   {
+    gathered = mgm::vtk::GatheredMesh();
     vtkErrorMacro("MGM Tear: " << problem);
     state.Timeline.Forget();
     request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
@@ -425,4 +435,5 @@ void vtkMGMTear::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CompressionThreshold: " << this->CompressionThreshold << "\n";
   os << indent << "MaximumTearsPerStep: " << this->MaximumTearsPerStep << "\n";
   os << indent << "PartialCracks: " << this->PartialCracks << "\n";
+  os << indent << "BytesExchanged: " << this->BytesExchanged << "\n";
 }

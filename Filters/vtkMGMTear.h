@@ -124,6 +124,11 @@ public:
   vtkGetMacro(MaximumTearsPerStep, int);
   ///@}
 
+  /// Of the last time step torn on a piece of a mesh split over processes: the bytes this
+  /// process received from the others (the whole mesh at a walk's first step, then the
+  /// moved points). 0 on one process.
+  vtkGetMacro(BytesExchanged, double);
+
 protected:
   vtkMGMTear();
   ~vtkMGMTear() override;
@@ -142,6 +147,7 @@ protected:
   double CompressionThreshold = 0.0;
   int MaximumTearsPerStep = 100;
   bool PartialCracks = true;
+  double BytesExchanged = 0.0;
 
 private:
   /// One pass of the tear of a whole mesh (on one process; under MPI, of the pieces

@@ -7,6 +7,7 @@
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
 #include <vtkExtractCells.h>
 #include <vtkFieldData.h>
 #include <vtkIdList.h>
@@ -15,10 +16,12 @@
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
+#include <vtkStringArray.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkUnstructuredGrid.h>
 
 #include <algorithm>
+#include <cstring>
 #include <numeric>
 #include <string>
 #include <tuple>
@@ -128,6 +131,7 @@ std::string GatherWhole(vtkMultiProcessController* controller,
     pd->CopyAllocate(withPoints->GetPointData(), static_cast<vtkIdType>(all.size()));
   }
   std::vector<char> placed(all.size(), 0);
+  gathered.Placed.assign(grids.size(), {});
   for (std::size_t r = 0; r < grids.size(); ++r)
   {
     for (vtkIdType i = 0; grids[r] && i < grids[r]->GetNumberOfPoints(); ++i)
@@ -138,6 +142,7 @@ std::string GatherWhole(vtkMultiProcessController* controller,
         placed[to] = 1;
         points->SetPoint(to, grids[r]->GetPoint(i));
         pd->CopyData(grids[r]->GetPointData(), i, to);
+        gathered.Placed[r].emplace_back(i, to);
       }
     }
   }
@@ -207,7 +212,131 @@ std::string GatherWhole(vtkMultiProcessController* controller,
     whole->GetFieldData()->ShallowCopy(withFields->GetFieldData());
   }
   gathered.Whole = whole;
+  gathered.Layout = PieceLayout::Of(piece);
   return std::string();
+}
+
+PieceLayout PieceLayout::Of(vtkUnstructuredGrid* piece)
+{
+  PieceLayout layout;
+  layout.Points = piece->GetNumberOfPoints();
+  layout.Cells = piece->GetNumberOfCells();
+  auto add = [&](vtkObject* part)
+  { layout.Parts.emplace_back(part, part ? part->GetMTime() : 0); };
+  add(piece->GetCells());
+  add(piece->GetCellTypesArray());
+  add(piece->GetFaces());
+  for (vtkDataSetAttributes* data :
+    { static_cast<vtkDataSetAttributes*>(piece->GetPointData()),
+      static_cast<vtkDataSetAttributes*>(piece->GetCellData()) })
+  {
+    for (int a = 0; a < data->GetNumberOfArrays(); ++a)
+    {
+      vtkAbstractArray* array = data->GetAbstractArray(a);
+      const char* name = array->GetName();
+      if (data != piece->GetPointData() || !name || std::string(name) != DisplacementName)
+      {
+        add(array);
+      }
+    }
+  }
+  layout.Fields = vtkSmartPointer<vtkFieldData>::New();
+  layout.Fields->DeepCopy(piece->GetFieldData());
+  return layout;
+}
+
+namespace
+{
+/// The same arrays with the same values (a motion map writes its record anew each time).
+bool EqualFieldData(vtkFieldData* a, vtkFieldData* b)
+{
+  if (a->GetNumberOfArrays() != b->GetNumberOfArrays())
+  {
+    return false;
+  }
+  for (int i = 0; i < a->GetNumberOfArrays(); ++i)
+  {
+    vtkAbstractArray* x = a->GetAbstractArray(i);
+    vtkAbstractArray* y = b->GetAbstractArray(i);
+    if (std::string(x->GetName() ? x->GetName() : "") != (y->GetName() ? y->GetName() : "") ||
+        x->GetDataType() != y->GetDataType() || x->GetNumberOfValues() != y->GetNumberOfValues() ||
+        x->GetNumberOfComponents() != y->GetNumberOfComponents())
+    {
+      return false;
+    }
+    auto* xs = vtkStringArray::SafeDownCast(x);
+    auto* ys = vtkStringArray::SafeDownCast(y);
+    for (vtkIdType v = 0; xs && ys && v < xs->GetNumberOfValues(); ++v)
+    {
+      if (xs->GetValue(v) != ys->GetValue(v))
+      {
+        return false;
+      }
+    }
+    if (!xs && (!vtkDataArray::SafeDownCast(x) ||
+                 std::memcmp(x->GetVoidPointer(0),
+                   y->GetVoidPointer(0),
+                   static_cast<std::size_t>(x->GetNumberOfValues()) * x->GetDataTypeSize()) != 0))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+} // namespace
+
+bool PieceLayout::Same(const PieceLayout& now) const
+{
+  return this->Points == now.Points && this->Cells == now.Cells && this->Parts == now.Parts &&
+         this->Fields && now.Fields && EqualFieldData(this->Fields, now.Fields);
+}
+
+bool RefreshWhole(vtkMultiProcessController* controller,
+  vtkUnstructuredGrid* piece,
+  GatheredMesh& gathered)
+{
+  const int me = controller->GetLocalProcessId();
+  vtkUnstructuredGrid* whole = gathered.Whole;
+  auto* wholePoints = whole ? vtkDoubleArray::SafeDownCast(whole->GetPoints()->GetData()) : nullptr;
+  auto* wholeMoves =
+    whole ? vtkDoubleArray::SafeDownCast(whole->GetPointData()->GetArray(DisplacementName)) : nullptr;
+  auto* points = piece->GetPoints() ? vtkDoubleArray::SafeDownCast(piece->GetPoints()->GetData())
+                                    : nullptr;
+  auto* moves = vtkDoubleArray::SafeDownCast(piece->GetPointData()->GetArray(DisplacementName));
+  const bool ready = wholePoints && wholeMoves && gathered.Placed.size() > static_cast<std::size_t>(me) &&
+                     (piece->GetNumberOfPoints() == 0 || (points && moves)) &&
+                     gathered.Layout.Same(PieceLayout::Of(piece));
+  if (SumOverPieces(controller, ready ? 0 : 1) > 0)
+  {
+    return false;
+  }
+  // the points this process gave Whole: their positions and displacements
+  std::vector<double> mine;
+  mine.reserve(6 * gathered.Placed[me].size());
+  for (const auto& entry : gathered.Placed[me])
+  {
+    const double* x = points->GetPointer(3 * entry.first);
+    const double* d = moves->GetPointer(3 * entry.first);
+    mine.insert(mine.end(), { x[0], x[1], x[2], d[0], d[1], d[2] });
+  }
+  const std::vector<double> all = AllGatherDoubles(controller, mine);
+  double* x = wholePoints->GetPointer(0);
+  double* d = wholeMoves->GetPointer(0);
+  std::size_t at = 0;
+  for (const auto& placed : gathered.Placed)
+  {
+    for (const auto& entry : placed)
+    {
+      std::copy(&all[at], &all[at] + 3, x + 3 * entry.second);
+      std::copy(&all[at + 3], &all[at + 3] + 3, d + 3 * entry.second);
+      at += 6;
+    }
+  }
+  wholePoints->Modified();
+  whole->GetPoints()->Modified();
+  wholeMoves->Modified();
+  whole->Modified();
+  return true;
 }
 
 void KeepOwnCells(vtkMultiProcessController* controller,

@@ -5,7 +5,8 @@ by MGM Tear, and by MGM Mapping with its tear: the torn mesh, gathered, equals o
 process's (the same chain through `import mgm`, in this process) as a set of cells (type,
 centroid, volume within 1e-9), every cell in the same fragment (MGM_Fragment), and the
 points a tear added numbered once across the ranks (GlobalIds); also with a layer of ghost
-cells around each piece (GhostCellsGenerator), which the tear leaves out.
+cells around each piece (GhostCellsGenerator), which the tear leaves out. After a walk's first
+step the tear trades only the moved points (its BytesExchanged), not the whole mesh again.
 
     mpirun -np 2 pvbatch --mpi Testing/MPI/test_tear_pieces.py   (MGM_PLUGIN, MGM_SOURCE_DIR set)
 """
@@ -110,6 +111,12 @@ def main():
             by_id = {}
             for i, x in zip(ids.tolist(), points.tolist()):
                 check(by_id.setdefault(i, x) == x, "%s: global point id %d names two points" % (name, i))
+            if proxy is not mapping:  # after a walk's first step only the moved points are traded
+                received = proxy.GetClientSideObject().GetBytesExchanged()
+                points = gather(proxy.Input).GetNumberOfPoints()  # the pieces' points, shared ones repeated
+                check(0 < received <= 6 * 8 * points + 64 * ranks, "%s: rank 0 received %d bytes for the last "
+                      "step, more than the moved points of %d (the whole mesh again?)" % (name, received, points))
+                print("%s, t = %g: rank 0 received %d bytes for the last step" % (name, t, received))
             print("%s, t = %g: %d ranks, %d cells in %d fragments = one process" % (name, t, ranks, len(got), fragments))
     print("MPI, %d ranks: the tear over the pieces = one process" % ranks)
 
