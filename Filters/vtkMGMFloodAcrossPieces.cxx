@@ -263,8 +263,9 @@ int FloodAcrossPieces(vtkMultiProcessController* controller,
         for (std::size_t e = 0; e < list.size(); e += 3)
         {
           vertices.ForEachLocal(static_cast<std::int64_t>(list[e]),
-            [&](std::int64_t v)
-            { received.push_back({ v, static_cast<std::int64_t>(list[e + 1]), list[e + 2] }); });
+            [&](std::int64_t v) {
+              received.push_back({ v, static_cast<std::int64_t>(list[e + 1]), list[e + 2] });
+            });
         }
       }
     }

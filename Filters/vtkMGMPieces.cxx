@@ -252,8 +252,9 @@ std::string ReadGlobalIds(vtkUnstructuredGrid* mesh, PieceVertices& vertices)
     mesh->GetPoint(v, b);
     if (!std::equal(a, a + 3, b))
     {
-      return "the global point id " + std::to_string(id) + " is given to two points of one piece (" +
-             std::to_string(first.first->second) + " and " + std::to_string(v) +
+      return "the global point id " + std::to_string(id) +
+             " is given to two points of one piece (" + std::to_string(first.first->second) +
+             " and " + std::to_string(v) +
              ") at different positions: regenerate them (Generate Global Ids merges coincident "
              "points).";
     }

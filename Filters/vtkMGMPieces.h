@@ -92,7 +92,7 @@ struct PieceVertices
   std::unordered_map<std::int64_t, std::vector<std::int64_t>> Copies;
 
   /// Calls `f(v)` for every local vertex of global id `id` (none, one, or its copies).
-  template <class F>
+  template<class F>
   void ForEachLocal(std::int64_t id, F f) const
   {
     const auto copies = this->Copies.find(id);

@@ -221,14 +221,12 @@ PieceLayout PieceLayout::Of(vtkUnstructuredGrid* piece)
   PieceLayout layout;
   layout.Points = piece->GetNumberOfPoints();
   layout.Cells = piece->GetNumberOfCells();
-  auto add = [&](vtkObject* part)
-  { layout.Parts.emplace_back(part, part ? part->GetMTime() : 0); };
+  auto add = [&](vtkObject* part) { layout.Parts.emplace_back(part, part ? part->GetMTime() : 0); };
   add(piece->GetCells());
   add(piece->GetCellTypesArray());
   add(piece->GetFaces());
-  for (vtkDataSetAttributes* data :
-    { static_cast<vtkDataSetAttributes*>(piece->GetPointData()),
-      static_cast<vtkDataSetAttributes*>(piece->GetCellData()) })
+  for (vtkDataSetAttributes* data : { static_cast<vtkDataSetAttributes*>(piece->GetPointData()),
+         static_cast<vtkDataSetAttributes*>(piece->GetCellData()) })
   {
     for (int a = 0; a < data->GetNumberOfArrays(); ++a)
     {
@@ -299,11 +297,13 @@ bool RefreshWhole(vtkMultiProcessController* controller,
   vtkUnstructuredGrid* whole = gathered.Whole;
   auto* wholePoints = whole ? vtkDoubleArray::SafeDownCast(whole->GetPoints()->GetData()) : nullptr;
   auto* wholeMoves =
-    whole ? vtkDoubleArray::SafeDownCast(whole->GetPointData()->GetArray(DisplacementName)) : nullptr;
-  auto* points = piece->GetPoints() ? vtkDoubleArray::SafeDownCast(piece->GetPoints()->GetData())
-                                    : nullptr;
+    whole ? vtkDoubleArray::SafeDownCast(whole->GetPointData()->GetArray(DisplacementName))
+          : nullptr;
+  auto* points =
+    piece->GetPoints() ? vtkDoubleArray::SafeDownCast(piece->GetPoints()->GetData()) : nullptr;
   auto* moves = vtkDoubleArray::SafeDownCast(piece->GetPointData()->GetArray(DisplacementName));
-  const bool ready = wholePoints && wholeMoves && gathered.Placed.size() > static_cast<std::size_t>(me) &&
+  const bool ready = wholePoints && wholeMoves &&
+                     gathered.Placed.size() > static_cast<std::size_t>(me) &&
                      (piece->GetNumberOfPoints() == 0 || (points && moves)) &&
                      gathered.Layout.Same(PieceLayout::Of(piece));
   if (SumOverPieces(controller, ready ? 0 : 1) > 0)

@@ -9,8 +9,8 @@
  * A tear cuts across the pieces' borders and numbers the fragments of the whole mesh; on
  * the gathered mesh it is the one-process tear itself. Every process holds the whole
  * mesh while it tears (the cost of exactness; a distributed tear would trade the cut
- * regions instead); later steps trade only the moved points (RefreshWhole). The points shared by the pieces
- * are merged by their global ids; the output's points keep theirs, and each point a tear
+ * regions instead); later steps trade only the moved points (RefreshWhole). The points shared by
+ * the pieces are merged by their global ids; the output's points keep theirs, and each point a tear
  * adds (on an edge, or a copy) gets a new one after the largest, the same on every
  * process that holds it.
  */
