@@ -127,16 +127,12 @@ add_test(NAME gui.state_missing_data
 set_tests_properties(gui.state_missing_data PROPERTIES LABELS gui TIMEOUT 300 ENVIRONMENT "${mgm_gui_environment}"
   PASS_REGULAR_EXPRESSION "state with missing data: every missing file named, the rest runs")
 
-# Under MPI: 2 and 3 ranks of pvbatch (oversubscribed on fewer cores), empty pieces on all
+# Under MPI: 1, 2 and 3 ranks of pvbatch (oversubscribed on fewer cores), empty pieces on all
 # but rank 0; a rank left waiting fails by the timeout.
 find_program(MGM_MPIRUN mpirun REQUIRED)
 find_program(MGM_PVBATCH pvbatch REQUIRED)
-foreach (ranks IN ITEMS 2 3)
-  add_test(NAME mpi.empty_pieces_${ranks}
-    COMMAND "${MGM_MPIRUN}" --allow-run-as-root --oversubscribe -np ${ranks} "${MGM_PVBATCH}" --mpi
-      "${CMAKE_CURRENT_SOURCE_DIR}/MPI/test_empty_pieces.py")
-  set_tests_properties(mpi.empty_pieces_${ranks} PROPERTIES LABELS mpi TIMEOUT 120 ENVIRONMENT "${MGM_TEST_ENVIRONMENT}"
-    PASS_REGULAR_EXPRESSION "MPI, ${ranks} ranks: every stage on empty pieces, gathered = one process")
+# the chains over 1 (pvbatch --mpi alone), 2 and 3 ranks: gathered = one process
+foreach (ranks IN ITEMS 1 2 3)
   # the elephant and the beam distributed over the ranks: the floods and MGM Mapping = one process
   add_test(NAME mpi.flood_pieces_${ranks}
     COMMAND "${MGM_MPIRUN}" --allow-run-as-root --oversubscribe -np ${ranks} "${MGM_PVBATCH}" --mpi
@@ -155,6 +151,13 @@ foreach (ranks IN ITEMS 2 3)
       "${CMAKE_CURRENT_SOURCE_DIR}/MPI/test_tear_pieces.py")
   set_tests_properties(mpi.tear_pieces_${ranks} PROPERTIES LABELS mpi TIMEOUT 180 ENVIRONMENT "${MGM_TEST_ENVIRONMENT}"
     PASS_REGULAR_EXPRESSION "MPI, ${ranks} ranks: the tear over the pieces = one process")
+endforeach ()
+foreach (ranks IN ITEMS 2 3)
+  add_test(NAME mpi.empty_pieces_${ranks}
+    COMMAND "${MGM_MPIRUN}" --allow-run-as-root --oversubscribe -np ${ranks} "${MGM_PVBATCH}" --mpi
+      "${CMAKE_CURRENT_SOURCE_DIR}/MPI/test_empty_pieces.py")
+  set_tests_properties(mpi.empty_pieces_${ranks} PROPERTIES LABELS mpi TIMEOUT 120 ENVIRONMENT "${MGM_TEST_ENVIRONMENT}"
+    PASS_REGULAR_EXPRESSION "MPI, ${ranks} ranks: every stage on empty pieces, gathered = one process")
   # rank 0 in one directory, the others in another: the motion file only rank 0 sees
   set(first "${CMAKE_CURRENT_BINARY_DIR}/read_once_${ranks}/first")
   set(others "${CMAKE_CURRENT_BINARY_DIR}/read_once_${ranks}/others")

@@ -12,11 +12,10 @@ motion map over the pieces) moves every vertex where one process moves it.
 import os
 import sys
 
-from paraview import servermanager
 from paraview.simple import GenerateGlobalIds, LoadPlugin, RedistributeDataSet, UpdatePipeline, XMLUnstructuredGridReader
 from vtkmodules.util import numpy_support
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Plugin"))
-from pv_testing import SOURCE, check, gather  # noqa: E402
+from pv_testing import SOURCE, check, gather, mpi_ranks  # noqa: E402
 
 BUILD = os.environ.get("MGM_BUILD_DIR", os.path.join(SOURCE, "build"))
 ELEPHANT = os.path.join(BUILD, "Data", "elephant.vtu")
@@ -57,8 +56,7 @@ def arrays(particles, first, count):
 
 def main():
     LoadPlugin(os.environ["MGM_PLUGIN"], remote=False, ns=globals())
-    ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
-    check(ranks > 1, "not under MPI: %d rank(s); run through mpirun -np N pvbatch --mpi" % ranks)
+    ranks = mpi_ranks()
     spread = RedistributeDataSet(Input=XMLUnstructuredGridReader(FileName=[ELEPHANT]))
     model = MGMMassInteractionInMesh(Input=spread, **MODEL)  # noqa: F821
     times = model.TimestepValues

@@ -13,13 +13,12 @@ step the tear trades only the moved points (its BytesExchanged), not the whole m
 import os
 import sys
 
-from paraview import servermanager
 from paraview.simple import (GenerateGlobalIds, GhostCellsGenerator, LoadPlugin, RedistributeDataSet, UpdatePipeline,
                              XMLUnstructuredGridReader)
 from vtkmodules.util import numpy_support
 from vtkmodules.vtkFiltersVerdict import vtkCellSizeFilter
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Plugin"))
-from pv_testing import SOURCE, check, gather  # noqa: E402
+from pv_testing import SOURCE, check, gather, mpi_ranks  # noqa: E402
 
 BEAM = os.path.join(SOURCE, "Data", "beam.vtu")
 TEAR = dict(ElongationThreshold=1.1)  # the events of Figure 9's middle panel
@@ -73,8 +72,7 @@ def one_process(time, mapping):
 
 def main():
     LoadPlugin(os.environ["MGM_PLUGIN"], remote=False, ns=globals())
-    ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
-    check(ranks > 1, "not under MPI: %d rank(s); run through mpirun -np N pvbatch --mpi" % ranks)
+    ranks = mpi_ranks()
     spread = RedistributeDataSet(Input=GenerateGlobalIds(Input=XMLUnstructuredGridReader(FileName=[BEAM])))
     ghosted = GhostCellsGenerator(Input=spread, BuildIfRequired=0, MinimumNumberOfGhosts=1)
     model = MGMMassInteraction(Scenario=1)  # noqa: F821  (Pull Apart)
@@ -97,7 +95,7 @@ def main():
             expected, keep = one_process(t, proxy is mapping)
             if "ghost" in name:
                 ghosts = gather(ghosted).GetCellData().GetArray("vtkGhostType")
-                check(ghosts and max(ghosts.GetRange()) > 0, "GhostCellsGenerator made no ghost cell")
+                check(ranks == 1 or (ghosts and max(ghosts.GetRange()) > 0), "GhostCellsGenerator made no ghost cell")
             got, want = cells(gathered), cells(expected)
             check(len(got) == len(want), "%s, t = %g: %d cells over %d ranks, one process %d"
                   % (name, t, len(got), ranks, len(want)))
@@ -106,16 +104,17 @@ def main():
             for g, w in zip(got, want):
                 check(g[:3] == w[:3], "%s, t = %g: the cells differ from one process's: %s against %s" % (name, t, g, w))
                 check(g[3] == w[3], "%s, t = %g: a cell in fragment %d, one process's in %d" % (name, t, g[3], w[3]))
-            ids = numpy_support.vtk_to_numpy(gathered.GetPointData().GetGlobalIds())
-            points = numpy_support.vtk_to_numpy(gathered.GetPoints().GetData())
-            by_id = {}
-            for i, x in zip(ids.tolist(), points.tolist()):
-                check(by_id.setdefault(i, x) == x, "%s: global point id %d names two points" % (name, i))
+            if ranks > 1:  # (on one process the torn mesh carries no global point ids: no pieces to join)
+                ids = numpy_support.vtk_to_numpy(gathered.GetPointData().GetGlobalIds())
+                points = numpy_support.vtk_to_numpy(gathered.GetPoints().GetData())
+                by_id = {}
+                for i, x in zip(ids.tolist(), points.tolist()):
+                    check(by_id.setdefault(i, x) == x, "%s: global point id %d names two points" % (name, i))
             if proxy is not mapping:  # after a walk's first step only the moved points are traded
                 received = proxy.GetClientSideObject().GetBytesExchanged()
                 points = gather(proxy.Input).GetNumberOfPoints()  # the pieces' points, shared ones repeated
-                check(0 < received <= 6 * 8 * points + 64 * ranks, "%s: rank 0 received %d bytes for the last "
-                      "step, more than the moved points of %d (the whole mesh again?)" % (name, received, points))
+                check((ranks == 1) == (received == 0) and received <= 6 * 8 * points + 64 * ranks, "%s: rank 0 received "
+                      "%d bytes for the last step (the moved points of %d?)" % (name, received, points))
                 print("%s, t = %g: rank 0 received %d bytes for the last step" % (name, t, received))
             print("%s, t = %g: %d ranks, %d cells in %d fragments = one process" % (name, t, ranks, len(got), fragments))
     print("MPI, %d ranks: the tear over the pieces = one process" % ranks)

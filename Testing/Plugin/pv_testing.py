@@ -24,3 +24,14 @@ def gather(proxy):
     from paraview import servermanager
     reducer = servermanager.filters.ReductionFilter(Input=proxy, PostGatherHelperName="vtkAppendFilter")
     return servermanager.Fetch(reducer, 0)
+
+
+def mpi_ranks():
+    """The number of MPI ranks of this pvbatch --mpi run, 1 included; fails the script when
+    it does not run under MPI (a plain pvbatch, or pvbatch without --mpi)."""
+    from paraview import servermanager
+    from vtkmodules.vtkParallelCore import vtkMultiProcessController
+    controller = vtkMultiProcessController.GetGlobalController()
+    check(controller is not None and controller.IsA("vtkMPIController"),
+          "not under MPI: run through mpirun -np N pvbatch --mpi")
+    return servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
