@@ -21,17 +21,43 @@ void CellsWithAll(const PointStars& stars,
   const std::int64_t* last,
   std::vector<std::int64_t>& common)
 {
-  // stars are short (tens of cells): a search in each beats sorted copies
   common.clear();
+  if (last - first == 1)
+  {
+    common = stars[*first];
+    std::sort(common.begin(), common.end());
+    return;
+  }
+  // one pass over each star (tens of cells), not a search of the others for each cell: a
+  // cell's mark says through how many of the points so far it has been reached, in this
+  // call (its generation); the marks are kept between calls, on each thread
+  thread_local std::vector<std::uint64_t> marks;
+  thread_local std::uint32_t generation = 0;
+  if (++generation == 0) // wrapped: no mark may look like this call's
+  {
+    std::fill(marks.begin(), marks.end(), 0);
+    generation = 1;
+  }
+  const std::uint64_t call = static_cast<std::uint64_t>(generation) << 32;
+  const auto count = static_cast<std::uint64_t>(last - first);
+  for (std::uint64_t j = 1; j < count; ++j)
+  {
+    for (std::int64_t c : stars[first[j]])
+    {
+      if (static_cast<std::size_t>(c) >= marks.size())
+      {
+        marks.resize(static_cast<std::size_t>(c) + 1 + marks.size() / 2, 0);
+      }
+      std::uint64_t& mark = marks[c];
+      if (j == 1 || mark == (call | (j - 1)))
+      {
+        mark = call | j;
+      }
+    }
+  }
   for (std::int64_t c : stars[*first])
   {
-    bool inAll = true;
-    for (const std::int64_t* p = first + 1; p < last && inAll; ++p)
-    {
-      const auto& star = stars[*p];
-      inAll = std::find(star.begin(), star.end(), c) != star.end();
-    }
-    if (inAll)
+    if (static_cast<std::size_t>(c) < marks.size() && marks[c] == (call | (count - 1)))
     {
       common.push_back(c);
     }
