@@ -21,6 +21,7 @@
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkLogger.h"
 #include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -53,6 +54,7 @@ struct vtkMGMFlood::MeshCache
   mgm::vtk::PieceVertices Piece;        ///< of a split mesh: global ids, shared vertices
   std::string PieceProblem;             ///< why Piece could not be read (empty: it was)
   bool SharedKnown = false;             ///< Piece.Shared found for this mesh
+  mgm::vtk::NumberedMesh Numbered;      ///< a split mesh that came without global ids
 };
 
 vtkMGMFlood::vtkMGMFlood()
@@ -564,6 +566,19 @@ int vtkMGMFlood::Execute(vtkInformation*,
   this->ReportProgress(0.0);
   const long long received = mgm::vtk::BytesReceived();
   this->NumberOfFloods = 1;
+  if (pieces && mgm::vtk::SumOverPieces(pieces, mesh && mesh->GetNumberOfCells() > 0 ? 1 : 0) > 1)
+  {
+    // a mesh split without global point ids: numbered here, and the output carries the
+    // ids to the next stages (a mesh whole on one process needs none)
+    bool generated = false;
+    mesh = mgm::vtk::WithGlobalIds(pieces, mesh, this->Meshes->Numbered, generated);
+    if (generated && pieces->GetLocalProcessId() == 0)
+    {
+      vtkLogF(INFO,
+        "MGM Flood: the mesh is split over processes without global point ids: numbered "
+        "here (Generate Global Ids), and passed on with the output.");
+    }
+  }
   Run run;
   std::string problem;
   try

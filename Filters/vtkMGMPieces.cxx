@@ -9,6 +9,7 @@
 #include <vtkCellData.h>
 #include <vtkCommunicator.h>
 #include <vtkDataArray.h>
+#include <vtkGenerateGlobalIds.h>
 #include <vtkIdTypeArray.h>
 #include <vtkInformation.h>
 #include <vtkMultiProcessController.h>
@@ -210,6 +211,39 @@ std::vector<double> AllGatherDoubles(vtkMultiProcessController* controller,
   const std::vector<double>& mine)
 {
   return AllGatherV(controller, mine);
+}
+
+vtkUnstructuredGrid* WithGlobalIds(vtkMultiProcessController* controller,
+  vtkUnstructuredGrid* mesh,
+  NumberedMesh& numbered,
+  bool& generated)
+{
+  const bool lacks = mesh && mesh->GetNumberOfPoints() > 0 && !mesh->GetPointData()->GetGlobalIds();
+  generated = SumOverPieces(controller, lacks ? 1 : 0) > 0;
+  if (!generated)
+  {
+    numbered = NumberedMesh();
+    return mesh;
+  }
+  const bool kept =
+    numbered.Mesh && numbered.From == mesh && mesh && numbered.Time == mesh->GetMTime();
+  if (SumOverPieces(controller, kept ? 0 : 1) > 0)
+  {
+    vtkNew<vtkUnstructuredGrid> copy;
+    if (mesh)
+    {
+      copy->ShallowCopy(mesh);
+    }
+    vtkNew<vtkGenerateGlobalIds> generate;
+    generate->SetController(controller);
+    generate->SetInputData(copy);
+    generate->Update();
+    numbered.Mesh = vtkSmartPointer<vtkUnstructuredGrid>::New();
+    numbered.Mesh->ShallowCopy(generate->GetOutputDataObject(0));
+    numbered.From = mesh;
+    numbered.Time = mesh ? mesh->GetMTime() : 0;
+  }
+  return numbered.Mesh;
 }
 
 std::string ReadGlobalIds(vtkUnstructuredGrid* mesh, PieceVertices& vertices)

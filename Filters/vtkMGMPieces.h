@@ -22,6 +22,7 @@
 #include <vector>
 
 #include <vtkSmartPointer.h>
+#include <vtkType.h>
 
 class vtkDataSet;
 class vtkInformation;
@@ -77,6 +78,25 @@ std::string OnFirstForAll(vtkMultiProcessController* controller,
 /// Collective: the pieces (null: none) appended on the first process (null elsewhere).
 vtkSmartPointer<vtkUnstructuredGrid> GatherOnFirst(vtkMultiProcessController* controller,
   vtkDataSet* piece);
+
+/// A split mesh without global point ids, numbered (WithGlobalIds), and what from.
+struct NumberedMesh
+{
+  vtkUnstructuredGrid* From = nullptr;
+  vtkMTimeType Time = 0;
+  vtkSmartPointer<vtkUnstructuredGrid> Mesh;
+};
+
+/**
+ * Collective: `mesh` itself when every piece with points has global point ids (point
+ * data GlobalIds); else the pieces numbered together by vtkGenerateGlobalIds (points and
+ * cells; coincident points of different pieces share an id), kept in `numbered` while no
+ * piece changes; `generated` says which.
+ */
+vtkUnstructuredGrid* WithGlobalIds(vtkMultiProcessController* controller,
+  vtkUnstructuredGrid* mesh,
+  NumberedMesh& numbered,
+  bool& generated);
 
 /// A piece's vertices as the other pieces know them.
 struct PieceVertices

@@ -8,9 +8,9 @@ chains of flood, filter (Inside Volume, Count, At Least) and motion map (weighte
 global RBF, shape matching, mean): the association and the cluster ids equal, every vertex
 moved where one process moves it; and MGM Mapping (PKA05, no tear) likewise. The floods and
 the chains again with a layer of ghost cells (GhostCellsGenerator): every copy of a node
-equals one process's node. A split mesh
-without global point ids gets an error that says what to add, on every rank, no rank left
-waiting; so does one that gives a global id to two points of a piece at different positions.
+equals one process's node. A split mesh without global ids is numbered by the flood: the
+same flood, the ids passed on; one that gives a global id to two points of a piece at
+different positions gets an error that says so, on every rank, no rank left waiting.
 
     mpirun -np 2 pvbatch --mpi Testing/MPI/test_flood_pieces.py   (MGM_PLUGIN, MGM_SOURCE_DIR, MGM_BUILD_DIR set)
 """
@@ -231,17 +231,22 @@ def main():
     check(worst <= 1e-12, "MGM Mapping over the pieces: a vertex %g from one process's" % worst)
     print("elephant, MGM Mapping PKA05 at t = %g: %d ranks = one process (within %.1e)" % (t, ranks, worst))
 
+    # a split mesh without global point ids: the flood numbers it (Generate Global Ids), the
+    # same flood as one process's, and passes the ids on
+    bare = MGMFlood(Input=RedistributeDataSet(Input=XMLUnstructuredGridReader(FileName=[mesh_file])),  # noqa: F821
+                    Particles=particles, Metric="Topological")
+    UpdatePipeline(proxy=bare)
+    flooded = gather(bare)
+    compare_floods("elephant, no global ids", flooded, one_process_flood(mesh_file, motion_file, dict(Metric="Topological")),
+                   False)
+    check(ranks == 1 or (flooded.GetPointData().GetGlobalIds() is not None and
+                         flooded.GetCellData().GetGlobalIds() is not None),
+          "the flood of a mesh split without global ids does not pass on the ids it generated")
+    print("elephant, no global ids: numbered by the flood, %d ranks = one process" % ranks)
     if ranks > 1:  # on one rank nothing is split: no ids needed
-        # a split mesh without global point ids: an error that says what to add, no rank waiting
+        # a global point id given to two points of one piece at different positions
         console = vtkOutputWindow.GetInstance()
         messages = vtkStringOutputWindow()
-        vtkOutputWindow.SetInstance(messages)
-        bare = MGMFlood(Input=spread, Particles=particles, Metric="Topological")  # noqa: F821
-        UpdatePipeline(proxy=bare)
-        vtkOutputWindow.SetInstance(console)
-        check("no global point ids" in messages.GetOutput() and "Generate Global Ids" in messages.GetOutput(),
-              "no clear error for a split mesh without global ids:\n" + messages.GetOutput())
-        # a global point id given to two points of one piece at different positions
         vtkOutputWindow.SetInstance(messages)
         clash = ProgrammableFilter(Input=numbered, CopyArrays=1, Script=(
             "ids = self.GetOutput().GetPointData().GetGlobalIds()\n"

@@ -7,6 +7,8 @@ centroid, volume within 1e-9), every cell in the same fragment (MGM_Fragment), a
 points a tear added numbered once across the ranks (GlobalIds); also with a layer of ghost
 cells around each piece (GhostCellsGenerator), which the tear leaves out. After a walk's first
 step the tear trades only the moved points (its BytesExchanged), not the whole mesh again.
+A mesh split without global ids is numbered by the topological flood, and the tear joins
+the pieces by those; after a geometric flood the tear says what to add.
 
     mpirun -np 2 pvbatch --mpi Testing/MPI/test_tear_pieces.py   (MGM_PLUGIN, MGM_SOURCE_DIR set)
 """
@@ -16,6 +18,7 @@ import sys
 from paraview.simple import (GenerateGlobalIds, GhostCellsGenerator, LoadPlugin, RedistributeDataSet, UpdatePipeline,
                              XMLUnstructuredGridReader)
 from vtkmodules.util import numpy_support
+from vtkmodules.vtkCommonCore import vtkOutputWindow, vtkStringOutputWindow
 from vtkmodules.vtkFiltersVerdict import vtkCellSizeFilter
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Plugin"))
 from pv_testing import SOURCE, check, gather, mpi_ranks  # noqa: E402
@@ -87,7 +90,10 @@ def main():
     times = model.TimestepValues
     # with ghost cells; on 3 ranks ParaView 5.11's generator copies some ghost points twice
     # into one piece (two points of one global id, at one position): the stages take them as one
-    cases = [("MGM Tear", tear), ("MGM Mapping", mapping), ("MGM Tear with ghost cells", tear_of(ghosted))]
+    # and without global ids: the topological flood numbers the pieces, the tear joins them by those
+    bare = RedistributeDataSet(Input=XMLUnstructuredGridReader(FileName=[BEAM]))
+    cases = [("MGM Tear", tear), ("MGM Mapping", mapping), ("MGM Tear with ghost cells", tear_of(ghosted)),
+             ("MGM Tear, ids by the flood", tear_of(bare))]
     for name, proxy in cases:
         for t in (times[len(times) // 2], times[-1]):
             UpdatePipeline(time=t, proxy=proxy)
@@ -117,6 +123,15 @@ def main():
                       "%d bytes for the last step (the moved points of %d?)" % (name, received, points))
                 print("%s, t = %g: rank 0 received %d bytes for the last step" % (name, t, received))
             print("%s, t = %g: %d ranks, %d cells in %d fragments = one process" % (name, t, ranks, len(got), fragments))
+    if ranks > 1:  # a geometric flood numbers nothing: the tear of a split mesh without ids says what to add
+        console = vtkOutputWindow.GetInstance()
+        messages = vtkStringOutputWindow()
+        vtkOutputWindow.SetInstance(messages)
+        UpdatePipeline(time=times[-1], proxy=MGMMapping(Input=bare, Particles=model, Preset="ACF07-SOFA"))  # noqa: F821
+        vtkOutputWindow.SetInstance(console)
+        check("no global point ids" in messages.GetOutput() and "GenerateGlobalIds" in messages.GetOutput(),
+              "no clear error for the tear of a split mesh without global ids:\n" + messages.GetOutput())
+        print("MGM Mapping (geometric flood) of a split mesh without ids: the tear says what to add")
     print("MPI, %d ranks: the tear over the pieces = one process" % ranks)
 
 
