@@ -180,7 +180,8 @@ def motion_map(build, quick, repeats):
     # machine's copy bandwidth
     limit = 184e-6 * (1e5 if quick else 1e6) / core["bandwidth"] if core.get("bandwidth") else None
     row("motion map weighted mean, %s vertices, K = 4" % size, per_frame, core.get("mgm"), core.get("interpolator"),
-        "<= 10 ms, <= 1.5x copy limit", per_frame <= 10 and (limit is None or per_frame <= 1.5 * limit))
+        "<= 10 ms, <= 1.5x copy limit" + (" (%.1f ms)" % limit if limit else ""),
+        per_frame <= 10 and (limit is None or per_frame <= 1.5 * limit))
     # global thin-plate RBF: every vertex driven by all 30 particles, one cluster
     mesh, motion = motion_chain(20000 if quick else 100000, 30, frames, 22)
     f.SetInputConnection(mesh.GetOutputPort())
