@@ -6,6 +6,7 @@ add_library(MGMCore STATIC
   Core/MGMCellSplit.cxx
   Core/MGMGeometricFlood.cxx
   Core/MGMInterpolation.cxx
+  Core/MGMLinkForces.cxx
   Core/MGMMassContact.cxx
   Core/MGMMassInteraction.cxx
   Core/MGMMassNetworkFile.cxx
@@ -33,6 +34,8 @@ add_library(MGM::Core ALIAS MGMCore)
 set_target_properties(MGMCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(MGMCore PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Core>")
 target_link_libraries(MGMCore PRIVATE MGM::CoreDependencies PUBLIC OpenMP::OpenMP_CXX)
+# the links' forces four at a time give the one-at-a-time bits: no fused multiply-adds
+set_source_files_properties(Core/MGMLinkForces.cxx PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 install(TARGETS MGMCore MGMCoreDependencies EXPORT MGM ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}")
 
 vtk_module_add_module(MGM::Filters

@@ -2,6 +2,7 @@
 #include "MGMMassInteraction.h"
 
 #include "MGMGeometry.h"
+#include "MGMLinkForces.h"
 
 #include "MGMError.h"
 #include "MGMValidation.h"
@@ -11,6 +12,8 @@
 #include <cstdio>
 #include <limits>
 #include <sstream>
+
+#include <omp.h>
 
 namespace mgm
 {
@@ -53,13 +56,6 @@ struct Incidence
       Ends[fill[l.B]++] = static_cast<std::uint32_t>(2 * k + 1);
     }
   }
-};
-
-/// What the loop over the links reads of a link (40 bytes, not MassLink's 56).
-struct HotLink
-{
-  std::uint32_t A, B;
-  double Stiffness, Damping, BreakingElongation, PlasticYield;
 };
 
 /// Rodrigues' rotation of v about the unit axis by angle.
@@ -210,49 +206,22 @@ private:
       BrokeNow.assign(Network.Links.size(), 0);
     }
     bool any = false;
-#pragma omp parallel for schedule(static) reduction(|| : any) if (links > ParallelThreshold)
-    for (std::int64_t k = 0; k < links; ++k)
+    const LinkState state{ Rest.data(), Intact.data(), BrokeNow.data() };
+#pragma omp parallel reduction(|| : any) if (links > ParallelThreshold)
     {
-      const HotLink& l = Hot[k];
-      double* f = &LinkForces[3 * k];
-      f[0] = f[1] = f[2] = 0.0;
-      if (!Intact[k])
-      {
-        continue;
-      }
-      const double d[3] = {
-        X[3 * l.B] - X[3 * l.A], X[3 * l.B + 1] - X[3 * l.A + 1], X[3 * l.B + 2] - X[3 * l.A + 2]
-      };
-      const double length = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-      if (broken && Rest[k] > 0.0 && (l.BreakingElongation > 0.0 || l.PlasticYield > 0.0))
-      {
-        const double elongation = length / Rest[k] - 1.0;
-        if (l.BreakingElongation > 0.0 && std::abs(elongation) > l.BreakingElongation)
-        {
-          Intact[k] = 0;
-          BrokeNow[k] = 1;
-          any = true;
-          continue;
-        }
-        if (l.PlasticYield > 0.0 && std::abs(elongation) > l.PlasticYield)
-        {
-          Rest[k] = length / (1.0 + std::copysign(l.PlasticYield, elongation));
-        }
-      }
-      if (length == 0.0)
-      {
-        continue;
-      }
-      double closing = 0.0;
-      for (int c = 0; c < 3; ++c)
-      {
-        closing += (velocities[3 * l.B + c] - velocities[3 * l.A + c]) * d[c] / length;
-      }
-      const double magnitude = l.Stiffness * (length - Rest[k]) + l.Damping * closing;
-      for (int c = 0; c < 3; ++c)
-      {
-        f[c] = magnitude * d[c] / length; // on A, towards B when stretched
-      }
+      // a contiguous block of links per thread; each link's force is its own
+      const auto threads = static_cast<std::size_t>(omp_get_num_threads());
+      const auto me = static_cast<std::size_t>(omp_get_thread_num());
+      const auto n = static_cast<std::size_t>(links);
+      any = ComputeLinkForces(Hot.data(),
+              n * me / threads,
+              n * (me + 1) / threads,
+              X.data(),
+              velocities.data(),
+              broken != nullptr,
+              state,
+              LinkForces.data()) ||
+            any;
     }
     for (std::int64_t k = 0; any && k < links; ++k) // in link order: the same for any thread count
     {
