@@ -23,6 +23,7 @@ add_executable(MGMCoreTests
   Cxx/TestFilter.cxx
   Cxx/TestFuzzCorpus.cxx
   Cxx/TestGeometricFlood.cxx
+  Cxx/TestLinkForces.cxx
   Cxx/TestMassContact.cxx
   Cxx/TestMassInteraction.cxx
   Cxx/TestMassNetworks.cxx

@@ -175,4 +175,16 @@ bool ComputeLinkForces(const HotLink* hot,
 #endif
   return OneAtATime(hot, begin, end, x, v, check, state, forces);
 }
+
+bool ComputeLinkForcesOneAtATime(const HotLink* hot,
+  std::size_t begin,
+  std::size_t end,
+  const double* x,
+  const double* v,
+  bool check,
+  const LinkState& state,
+  double* forces)
+{
+  return OneAtATime(hot, begin, end, x, v, check, state, forces);
+}
 } // namespace mgm

@@ -44,6 +44,16 @@ bool ComputeLinkForces(const HotLink* hot,
   bool check,
   const LinkState& state,
   double* forces);
+/// The same, one link at a time whatever the processor: the reference that
+/// ComputeLinkForces gives bit for bit (its test).
+bool ComputeLinkForcesOneAtATime(const HotLink* hot,
+  std::size_t begin,
+  std::size_t end,
+  const double* x,
+  const double* v,
+  bool check,
+  const LinkState& state,
+  double* forces);
 } // namespace mgm
 
 #endif
