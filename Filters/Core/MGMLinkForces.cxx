@@ -98,7 +98,8 @@ __attribute__((target("avx2"))) bool FourAtATime(const HotLink* hot,
     for (int j = 0; j < 4; ++j)
     {
       const HotLink& l = hot[k + j];
-      const std::size_t a = 3 * static_cast<std::size_t>(l.A), b = 3 * static_cast<std::size_t>(l.B);
+      const std::size_t a = 3 * static_cast<std::size_t>(l.A),
+                        b = 3 * static_cast<std::size_t>(l.B);
       for (int c = 0; c < 3; ++c)
       {
         xa[c][j] = x[a + c];
@@ -114,8 +115,9 @@ __attribute__((target("avx2"))) bool FourAtATime(const HotLink* hot,
     {
       d[c] = _mm256_sub_pd(_mm256_load_pd(xb[c]), _mm256_load_pd(xa[c]));
     }
-    const __m256d length = _mm256_sqrt_pd(_mm256_add_pd(
-      _mm256_add_pd(_mm256_mul_pd(d[0], d[0]), _mm256_mul_pd(d[1], d[1])), _mm256_mul_pd(d[2], d[2])));
+    const __m256d length = _mm256_sqrt_pd(
+      _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(d[0], d[0]), _mm256_mul_pd(d[1], d[1])),
+        _mm256_mul_pd(d[2], d[2])));
     alignas(32) double lengths[4];
     _mm256_store_pd(lengths, length);
     bool acts[4];
@@ -134,7 +136,8 @@ __attribute__((target("avx2"))) bool FourAtATime(const HotLink* hot,
     {
       closing = _mm256_add_pd(closing,
         _mm256_div_pd(
-          _mm256_mul_pd(_mm256_sub_pd(_mm256_load_pd(vb[c]), _mm256_load_pd(va[c])), d[c]), length));
+          _mm256_mul_pd(_mm256_sub_pd(_mm256_load_pd(vb[c]), _mm256_load_pd(va[c])), d[c]),
+          length));
     }
     const __m256d magnitude = _mm256_add_pd(
       _mm256_mul_pd(_mm256_load_pd(stiffness), _mm256_sub_pd(length, _mm256_loadu_pd(s.Rest + k))),

@@ -24,9 +24,9 @@ struct HotLink
 /// The links' changing state.
 struct LinkState
 {
-  double* Rest;    ///< per link: its rest length (a yield changes it)
-  char* Intact;    ///< per link: 0 once broken, for good
-  char* BrokeNow;  ///< per link: 1 when it broke in this call (with `check`)
+  double* Rest;   ///< per link: its rest length (a yield changes it)
+  char* Intact;   ///< per link: 0 once broken, for good
+  char* BrokeNow; ///< per link: 1 when it broke in this call (with `check`)
 };
 
 /**

@@ -28,7 +28,8 @@ Links RandomLinks(unsigned seed, std::size_t masses, std::size_t links)
   Links n;
   for (std::size_t i = 0; i < masses; ++i)
   {
-    n.X.insert(n.X.end(), { static_cast<double>(i) + jitter(random), jitter(random), jitter(random) });
+    n.X.insert(
+      n.X.end(), { static_cast<double>(i) + jitter(random), jitter(random), jitter(random) });
     n.V.insert(n.V.end(), { jitter(random), jitter(random), jitter(random) });
   }
   for (std::size_t k = 0; k < links; ++k)
