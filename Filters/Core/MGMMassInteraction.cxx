@@ -175,8 +175,18 @@ private:
     {
       return;
     }
-    Released.resize(Network.Size(), 0);
-    for (std::size_t i = 0; i < Network.Size(); ++i)
+    if (Released.empty()) // the driven masses, ascending: the only ones to visit
+    {
+      Released.assign(Network.Size(), 0);
+      for (std::size_t i = 0; i < Network.Size(); ++i)
+      {
+        if (Network.DriveOfMass[i] >= 0)
+        {
+          DrivenMasses.push_back(i);
+        }
+      }
+    }
+    for (std::size_t i : DrivenMasses)
     {
       if (Driven(i))
       {
@@ -186,7 +196,7 @@ private:
           &X[3 * i],
           &V[3 * i]);
       }
-      else if (Network.DriveOfMass[i] >= 0 && !Released[i])
+      else if (!Released[i])
       {
         Released[i] = 1; // the drive stops, then lets go
         V[3 * i] = V[3 * i + 1] = V[3 * i + 2] = 0.0;
@@ -277,6 +287,7 @@ private:
   const SimulationParameters& Parameters;
   double Time = 0.0;
   std::vector<char> Released, BrokeNow;
+  std::vector<std::size_t> DrivenMasses; ///< those with a drive (DriveOfMass >= 0)
   Incidence Links;
   std::vector<HotLink> Hot;
   std::vector<double> Rest;
