@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <random>
@@ -51,9 +52,8 @@ Links RandomLinks(unsigned seed, std::size_t masses, std::size_t links)
     n.Intact.push_back(kind > 0.9 && kind < 0.95 ? 0 : 1); // some broken before
   }
   // a link of length 0: two masses in one place
-  n.X[3 * n.Hot[7].B] = n.X[3 * n.Hot[7].A];
-  n.X[3 * n.Hot[7].B + 1] = n.X[3 * n.Hot[7].A + 1];
-  n.X[3 * n.Hot[7].B + 2] = n.X[3 * n.Hot[7].A + 2];
+  const mgm::HotLink& zero = n.Hot[links / 2];
+  std::copy_n(&n.X[3 * zero.A], 3, &n.X[3 * zero.B]);
   return n;
 }
 } // namespace
