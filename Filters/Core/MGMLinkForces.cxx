@@ -32,8 +32,9 @@ inline bool Survives(const HotLink& l, std::size_t k, double length, bool check,
   return true;
 }
 
-/// One link at a time: the reference the vector path gives bit for bit.
-bool OneAtATime(const HotLink* hot,
+} // namespace
+
+bool ComputeLinkForcesOneAtATime(const HotLink* hot,
   std::size_t begin,
   std::size_t end,
   const double* x,
@@ -78,6 +79,8 @@ bool OneAtATime(const HotLink* hot,
   return any;
 }
 
+namespace
+{
 #ifdef MGM_LINK_FORCES_AVX2
 /// Four links a lane each: the divisions and the square root, the loop's cost, in vector
 /// registers; the rare break or yield per lane as one at a time does it.
@@ -155,7 +158,7 @@ __attribute__((target("avx2"))) bool FourAtATime(const HotLink* hot,
       }
     }
   }
-  return OneAtATime(hot, k, end, x, v, check, s, forces) || any;
+  return ComputeLinkForcesOneAtATime(hot, k, end, x, v, check, s, forces) || any;
 }
 #endif
 } // namespace
@@ -176,18 +179,7 @@ bool ComputeLinkForces(const HotLink* hot,
     return FourAtATime(hot, begin, end, x, v, check, state, forces);
   }
 #endif
-  return OneAtATime(hot, begin, end, x, v, check, state, forces);
+  return ComputeLinkForcesOneAtATime(hot, begin, end, x, v, check, state, forces);
 }
 
-bool ComputeLinkForcesOneAtATime(const HotLink* hot,
-  std::size_t begin,
-  std::size_t end,
-  const double* x,
-  const double* v,
-  bool check,
-  const LinkState& state,
-  double* forces)
-{
-  return OneAtATime(hot, begin, end, x, v, check, state, forces);
-}
 } // namespace mgm
