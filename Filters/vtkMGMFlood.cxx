@@ -566,7 +566,11 @@ int vtkMGMFlood::Execute(vtkInformation*,
   this->ReportProgress(0.0);
   const long long received = mgm::vtk::BytesReceived();
   this->NumberOfFloods = 1;
-  if (pieces && mgm::vtk::SumOverPieces(pieces, mesh && mesh->GetNumberOfCells() > 0 ? 1 : 0) > 1)
+  // the pieces that hold cells (one: a single-file mesh read on N processes gives them all
+  // to the first, and its flood is the whole mesh's: no trade, no global ids)
+  const long long withCells =
+    pieces ? mgm::vtk::SumOverPieces(pieces, mesh && mesh->GetNumberOfCells() > 0 ? 1 : 0) : 0;
+  if (withCells > 1)
   {
     // a mesh split without global point ids: numbered here, and the output carries the
     // ids to the next stages (a mesh whole on one process needs none)
@@ -602,10 +606,7 @@ int vtkMGMFlood::Execute(vtkInformation*,
     {
       throw mgm::Error(problem);
     }
-    // one piece with cells (a single-file mesh read on N processes gives them all to the
-    // first): its flood is the whole mesh's, the others' are empty; no trade, no global ids
-    const bool cells = mesh && mesh->GetNumberOfCells() > 0;
-    if (mgm::vtk::SumOverPieces(pieces, cells ? 1 : 0) <= 1)
+    if (withCells <= 1) // one piece with cells: the others' floods are empty
     {
       pieces = nullptr;
     }

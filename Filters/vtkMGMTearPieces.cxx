@@ -216,7 +216,10 @@ std::string GatherWhole(vtkMultiProcessController* controller,
   return std::string();
 }
 
-PieceLayout PieceLayout::Of(vtkUnstructuredGrid* piece)
+namespace
+{
+/// A piece's points, cells and parts (a layout without its field data).
+PieceLayout PartsOf(vtkUnstructuredGrid* piece)
 {
   PieceLayout layout;
   layout.Points = piece->GetNumberOfPoints();
@@ -238,13 +241,9 @@ PieceLayout PieceLayout::Of(vtkUnstructuredGrid* piece)
       }
     }
   }
-  layout.Fields = vtkSmartPointer<vtkFieldData>::New();
-  layout.Fields->DeepCopy(piece->GetFieldData());
   return layout;
 }
 
-namespace
-{
 /// The same arrays with the same values (a motion map writes its record anew each time).
 bool EqualFieldData(vtkFieldData* a, vtkFieldData* b)
 {
@@ -283,10 +282,19 @@ bool EqualFieldData(vtkFieldData* a, vtkFieldData* b)
 }
 } // namespace
 
-bool PieceLayout::Same(const PieceLayout& now) const
+PieceLayout PieceLayout::Of(vtkUnstructuredGrid* piece)
 {
+  PieceLayout layout = PartsOf(piece);
+  layout.Fields = vtkSmartPointer<vtkFieldData>::New();
+  layout.Fields->DeepCopy(piece->GetFieldData());
+  return layout;
+}
+
+bool PieceLayout::Same(vtkUnstructuredGrid* piece) const
+{
+  const PieceLayout now = PartsOf(piece); // the field data compared in place, not copied
   return this->Points == now.Points && this->Cells == now.Cells && this->Parts == now.Parts &&
-         this->Fields && now.Fields && EqualFieldData(this->Fields, now.Fields);
+         this->Fields && EqualFieldData(this->Fields, piece->GetFieldData());
 }
 
 bool RefreshWhole(vtkMultiProcessController* controller,
@@ -302,10 +310,9 @@ bool RefreshWhole(vtkMultiProcessController* controller,
   auto* points =
     piece->GetPoints() ? vtkDoubleArray::SafeDownCast(piece->GetPoints()->GetData()) : nullptr;
   auto* moves = vtkDoubleArray::SafeDownCast(piece->GetPointData()->GetArray(DisplacementName));
-  const bool ready = wholePoints && wholeMoves &&
-                     gathered.Placed.size() > static_cast<std::size_t>(me) &&
-                     (piece->GetNumberOfPoints() == 0 || (points && moves)) &&
-                     gathered.Layout.Same(PieceLayout::Of(piece));
+  const bool ready =
+    wholePoints && wholeMoves && gathered.Placed.size() > static_cast<std::size_t>(me) &&
+    (piece->GetNumberOfPoints() == 0 || (points && moves)) && gathered.Layout.Same(piece);
   if (SumOverPieces(controller, ready ? 0 : 1) > 0)
   {
     return false;

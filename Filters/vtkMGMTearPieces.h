@@ -41,8 +41,8 @@ struct PieceLayout
   vtkSmartPointer<vtkFieldData> Fields;
 
   static PieceLayout Of(vtkUnstructuredGrid* piece);
-  /// True when `now` has the same parts, unchanged, and field data of equal values.
-  bool Same(const PieceLayout& now) const;
+  /// True when `piece` has the same parts, unchanged, and field data of equal values.
+  bool Same(vtkUnstructuredGrid* piece) const;
 };
 
 /// The whole mesh gathered on every process, and where its cells came from.
