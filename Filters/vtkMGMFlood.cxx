@@ -557,6 +557,25 @@ int vtkMGMFlood::Execute(vtkInformation*,
   vtkMultiProcessController* split =
     mgm::vtk::PiecesController(outputVector->GetInformationObject(0));
   vtkMultiProcessController* pieces = this->Metric != GEOMETRIC ? split : nullptr;
+  const long long received = mgm::vtk::BytesReceived();
+  // the pieces that hold cells (one: a single-file mesh read on N processes gives them all
+  // to the first, and its flood is the whole mesh's: no trade, no global ids)
+  const long long withCells =
+    split ? mgm::vtk::SumOverPieces(split, mesh && mesh->GetNumberOfCells() > 0 ? 1 : 0) : 0;
+  if (withCells > 1)
+  {
+    // a mesh split without global point ids: numbered here, whatever the metric, and the
+    // output carries the ids to the stages that join the pieces by them (Inside Volume,
+    // the tear); a mesh whole on one process needs none
+    bool generated = false;
+    mesh = mgm::vtk::WithGlobalIds(split, mesh, this->Meshes->Numbered, generated);
+    if (generated && split->GetLocalProcessId() == 0)
+    {
+      vtkLogF(INFO,
+        "MGM Flood: the mesh is split over processes without global point ids: numbered "
+        "here (Generate Global Ids), and passed on with the output.");
+    }
+  }
   if (!pieces && (!mesh || mesh->GetNumberOfCells() == 0) &&
       mgm::vtk::RequestsPieces(outputVector->GetInformationObject(0)))
   {
@@ -564,25 +583,7 @@ int vtkMGMFlood::Execute(vtkInformation*,
     return 1; // an empty piece, and no other process to join: nothing to flood
   }
   this->ReportProgress(0.0);
-  const long long received = mgm::vtk::BytesReceived();
   this->NumberOfFloods = 1;
-  // the pieces that hold cells (one: a single-file mesh read on N processes gives them all
-  // to the first, and its flood is the whole mesh's: no trade, no global ids)
-  const long long withCells =
-    pieces ? mgm::vtk::SumOverPieces(pieces, mesh && mesh->GetNumberOfCells() > 0 ? 1 : 0) : 0;
-  if (withCells > 1)
-  {
-    // a mesh split without global point ids: numbered here, and the output carries the
-    // ids to the next stages (a mesh whole on one process needs none)
-    bool generated = false;
-    mesh = mgm::vtk::WithGlobalIds(pieces, mesh, this->Meshes->Numbered, generated);
-    if (generated && pieces->GetLocalProcessId() == 0)
-    {
-      vtkLogF(INFO,
-        "MGM Flood: the mesh is split over processes without global point ids: numbered "
-        "here (Generate Global Ids), and passed on with the output.");
-    }
-  }
   Run run;
   std::string problem;
   try

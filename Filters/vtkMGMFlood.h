@@ -34,6 +34,10 @@
  * the flood. Nodes that no particle reaches (a component without particles, a cut-off)
  * are reported with a warning; vtkMGMFilter decides how they move.
  *
+ * A mesh split over processes: the geometric flood is local, the topological and hybrid
+ * ones join the pieces over their borders; a split mesh without global point ids is
+ * numbered here (vtkGenerateGlobalIds) for any metric, and the output carries the ids.
+ *
  * @sa vtkMGMFilter vtkMGMMotionMap
  */
 #ifndef vtkMGMFlood_h

@@ -233,8 +233,8 @@ def main():
 
     # a split mesh without global point ids: the flood numbers it (Generate Global Ids), the
     # same flood as one process's, and passes the ids on
-    bare = MGMFlood(Input=RedistributeDataSet(Input=XMLUnstructuredGridReader(FileName=[mesh_file])),  # noqa: F821
-                    Particles=particles, Metric="Topological")
+    unnumbered = RedistributeDataSet(Input=XMLUnstructuredGridReader(FileName=[mesh_file]))
+    bare = MGMFlood(Input=unnumbered, Particles=particles, Metric="Topological")  # noqa: F821
     UpdatePipeline(proxy=bare)
     flooded = gather(bare)
     compare_floods("elephant, no global ids", flooded, one_process_flood(mesh_file, motion_file, dict(Metric="Topological")),
@@ -243,6 +243,22 @@ def main():
                          flooded.GetCellData().GetGlobalIds() is not None),
           "the flood of a mesh split without global ids does not pass on the ids it generated")
     print("elephant, no global ids: numbered by the flood, %d ranks = one process" % ranks)
+    # the geometric flood numbers it too, so that Inside Volume (and the tear) can join the pieces
+    settings = (dict(Metric="Geometric"), dict(Mode="Inside Volume"), dict(Method="Weighted Mean"))
+    geometric = MGMFlood(Input=unnumbered, Particles=particles, **settings[0])  # noqa: F821
+    selection = MGMFilter(Input=geometric, Particles=particles, **settings[1])  # noqa: F821
+    motion = MGMMotionMap(Input=selection, Particles=particles, **settings[2])  # noqa: F821
+    UpdatePipeline(time=t, proxy=motion)
+    flooded = gather(geometric)
+    gids = flooded.GetPointData().GetGlobalIds()
+    check(ranks == 1 or gids is not None, "the geometric flood of a mesh split without ids passes on no ids")
+    if gids is not None:
+        rest_of = {int(gids.GetValue(i)): tuple(round(c, 9) for c in flooded.GetPoint(i))
+                   for i in range(flooded.GetNumberOfPoints())}
+        worst = compare_chain("elephant, no global ids, geometric, inside volume", gather(selection), gather(motion),
+                              rest_of, one_process_chain(mesh_file, motion_file, settings, t), False)
+        print("elephant, no global ids, geometric flood, inside volume, weighted mean at t = %g: "
+              "%d ranks = one process (within %.1e)" % (t, ranks, worst))
     if ranks > 1:  # on one rank nothing is split: no ids needed
         # a global point id given to two points of one piece at different positions
         console = vtkOutputWindow.GetInstance()

@@ -15,8 +15,8 @@ the pieces by those; after a geometric flood the tear says what to add.
 import os
 import sys
 
-from paraview.simple import (GenerateGlobalIds, GhostCellsGenerator, LoadPlugin, RedistributeDataSet, UpdatePipeline,
-                             XMLUnstructuredGridReader)
+from paraview.simple import (GenerateGlobalIds, GhostCellsGenerator, LoadPlugin, ProgrammableFilter, RedistributeDataSet,
+                             UpdatePipeline, XMLUnstructuredGridReader)
 from vtkmodules.util import numpy_support
 from vtkmodules.vtkCommonCore import vtkOutputWindow, vtkStringOutputWindow
 from vtkmodules.vtkFiltersVerdict import vtkCellSizeFilter
@@ -92,13 +92,15 @@ def main():
     # into one piece (two points of one global id, at one position): the stages take them as one
     # and without global ids: the topological flood numbers the pieces, the tear joins them by those
     bare = RedistributeDataSet(Input=XMLUnstructuredGridReader(FileName=[BEAM]))
-    cases = [("MGM Tear", tear), ("MGM Mapping", mapping), ("MGM Tear with ghost cells", tear_of(ghosted)),
-             ("MGM Tear, ids by the flood", tear_of(bare))]
+    # and a geometric flood (MGM Mapping's preset) numbers them too
+    mappings = (mapping, MGMMapping(Input=bare, Particles=model, Preset="ACF07-SOFA"))  # noqa: F821
+    cases = [("MGM Tear", tear), ("MGM Mapping", mappings[0]), ("MGM Tear with ghost cells", tear_of(ghosted)),
+             ("MGM Tear, ids by the flood", tear_of(bare)), ("MGM Mapping, ids by the geometric flood", mappings[1])]
     for name, proxy in cases:
         for t in (times[len(times) // 2], times[-1]):
             UpdatePipeline(time=t, proxy=proxy)
             gathered = gather(proxy)
-            expected, keep = one_process(t, proxy is mapping)
+            expected, keep = one_process(t, proxy in mappings)
             if "ghost" in name:
                 ghosts = gather(ghosted).GetCellData().GetArray("vtkGhostType")
                 check(ranks == 1 or (ghosts and max(ghosts.GetRange()) > 0), "GhostCellsGenerator made no ghost cell")
@@ -116,22 +118,25 @@ def main():
                 by_id = {}
                 for i, x in zip(ids.tolist(), points.tolist()):
                     check(by_id.setdefault(i, x) == x, "%s: global point id %d names two points" % (name, i))
-            if proxy is not mapping:  # after a walk's first step only the moved points are traded
+            if proxy not in mappings:  # after a walk's first step only the moved points are traded
                 received = proxy.GetClientSideObject().GetBytesExchanged()
                 points = gather(proxy.Input).GetNumberOfPoints()  # the pieces' points, shared ones repeated
                 check((ranks == 1) == (received == 0) and received <= 6 * 8 * points + 64 * ranks, "%s: rank 0 received "
                       "%d bytes for the last step (the moved points of %d?)" % (name, received, points))
                 print("%s, t = %g: rank 0 received %d bytes for the last step" % (name, t, received))
             print("%s, t = %g: %d ranks, %d cells in %d fragments = one process" % (name, t, ranks, len(got), fragments))
-    if ranks > 1:  # a geometric flood numbers nothing: the tear of a split mesh without ids says what to add
+    if ranks > 1:  # the ids removed between the motion map and the tear: the tear says what to add
         console = vtkOutputWindow.GetInstance()
         messages = vtkStringOutputWindow()
         vtkOutputWindow.SetInstance(messages)
-        UpdatePipeline(time=times[-1], proxy=MGMMapping(Input=bare, Particles=model, Preset="ACF07-SOFA"))  # noqa: F821
+        motion = tear.Input
+        stripped = ProgrammableFilter(Input=motion, CopyArrays=1, Script=(
+            "self.GetOutput().GetPointData().RemoveArray(self.GetOutput().GetPointData().GetGlobalIds().GetName())"))
+        UpdatePipeline(time=times[-1], proxy=MGMTear(Input=stripped, Particles=model, **TEAR))  # noqa: F821
         vtkOutputWindow.SetInstance(console)
         check("no global point ids" in messages.GetOutput() and "GenerateGlobalIds" in messages.GetOutput(),
               "no clear error for the tear of a split mesh without global ids:\n" + messages.GetOutput())
-        print("MGM Mapping (geometric flood) of a split mesh without ids: the tear says what to add")
+        print("MGM Tear of a split mesh whose ids were removed: the tear says what to add")
     print("MPI, %d ranks: the tear over the pieces = one process" % ranks)
 
 
