@@ -361,24 +361,27 @@ void CheckNetwork(const MassNetwork& network, const SimulationParameters& parame
   for (std::size_t k = 0; k < network.Links.size(); ++k)
   {
     const MassLink& l = network.Links[k];
-    const std::string name =
-      "link " + std::to_string(k) + " (" + std::to_string(l.A) + "-" + std::to_string(l.B) + ")";
+    auto name = [&] // written only for the message
+    {
+      return "link " + std::to_string(k) + " (" + std::to_string(l.A) + "-" + std::to_string(l.B) +
+             ")";
+    };
     if (l.A < 0 || l.B < 0 || static_cast<std::size_t>(l.A) >= n ||
         static_cast<std::size_t>(l.B) >= n || l.A == l.B)
     {
-      throw Error(name + " does not join two different masses of the " + std::to_string(n) + ".");
+      throw Error(name() + " does not join two different masses of the " + std::to_string(n) + ".");
     }
     if (!(l.Stiffness >= 0.0) || !std::isfinite(l.Stiffness) || !(l.Damping >= 0.0) ||
         !std::isfinite(l.Damping))
     {
-      throw Error(name + " has stiffness " + std::to_string(l.Stiffness) + " and damping " +
+      throw Error(name() + " has stiffness " + std::to_string(l.Stiffness) + " and damping " +
                   std::to_string(l.Damping) + ": both must be finite and >= 0.");
     }
     if (!(std::fabs(l.RestLength) <= CoordinateLimit) ||
         !(l.BreakingElongation >= 0.0 && l.BreakingElongation <= CoordinateLimit) ||
         !(l.PlasticYield >= 0.0 && l.PlasticYield <= CoordinateLimit))
     {
-      throw Error(name + " has rest length " + Number(l.RestLength) + ", breaking elongation " +
+      throw Error(name() + " has rest length " + Number(l.RestLength) + ", breaking elongation " +
                   Number(l.BreakingElongation) + " and plastic yield " + Number(l.PlasticYield) +
                   ": the rest length is finite (< 0: the initial distance), the others finite "
                   "and >= 0 (0: off).");

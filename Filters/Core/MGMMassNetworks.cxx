@@ -9,7 +9,6 @@
 #include <cmath>
 #include <limits>
 #include <random>
-#include <set>
 #include <string>
 
 namespace mgm
@@ -17,12 +16,21 @@ namespace mgm
 namespace
 {
 constexpr double Pi = 3.14159265358979323846;
-constexpr double LinkBytes = sizeof(MassLink) + 40.0; // a link and its pair in the set
+constexpr double LinkBytes = sizeof(MassLink) + 16.0; // a link and its pair of masses
+using Pairs = std::vector<std::pair<std::int64_t, std::int64_t>>;
 
-void AddLinks(const std::set<std::pair<std::int64_t, std::int64_t>>& pairs,
-  const MassLink& prototype,
-  MassNetwork& network)
+/// Each pair once, ascending.
+void SortUnique(Pairs& pairs)
 {
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+}
+
+/// The links of the pairs (ascending, each once), in that order.
+void AddLinks(Pairs& pairs, const MassLink& prototype, MassNetwork& network)
+{
+  SortUnique(pairs);
+  network.Links.reserve(network.Links.size() + pairs.size());
   for (const auto& p : pairs)
   {
     MassLink link = prototype;
@@ -61,7 +69,8 @@ void BuildLatticeNetwork(const double box[6],
   {
     throw Error(problem);
   }
-  std::set<std::pair<std::int64_t, std::int64_t>> pairs;
+  Pairs pairs;
+  pairs.reserve(static_cast<std::size_t>(13 * cells));
   int n[3];
   for (int a = 0; a < 3; ++a)
   {
@@ -96,7 +105,7 @@ void BuildLatticeNetwork(const double box[6],
                 continue;
               const std::int64_t b = index[cell(ii, jj, kk)];
               if (b > a)
-                pairs.emplace(a, b);
+                pairs.emplace_back(a, b);
             }
       }
   // A mass with fewer than 6 links (on a thin part: a foot's tip, an edge) is held by too
@@ -104,7 +113,7 @@ void BuildLatticeNetwork(const double box[6],
   // (with fewer than 4 it hangs by a hinge): it also links to the points up to 2 spacings
   // away.
   std::vector<int> links(network.Masses.size(), 0);
-  for (const auto& p : pairs)
+  for (const auto& p : pairs) // each once: the 26 neighbours give each pair once
   {
     ++links[p.first];
     ++links[p.second];
@@ -125,7 +134,7 @@ void BuildLatticeNetwork(const double box[6],
                 continue;
               const std::int64_t b = index[cell(ii, jj, kk)];
               if (b >= 0 && b != a)
-                pairs.emplace(std::min(a, b), std::max(a, b));
+                pairs.emplace_back(std::min(a, b), std::max(a, b));
             }
       }
   AddLinks(pairs, prototype, network);
@@ -151,7 +160,7 @@ void BuildSampledNetwork(const double box[6],
   {
     throw Error(problem);
   }
-  std::set<std::pair<std::int64_t, std::int64_t>> pairs;
+  Pairs pairs;
   std::mt19937 rng(static_cast<unsigned>(seed));
   for (long attempt = 0; network.Masses.size() < static_cast<std::size_t>(samples); ++attempt)
   {
@@ -177,7 +186,7 @@ void BuildSampledNetwork(const double box[6],
     for (const std::int64_t b : near[a])
     {
       if (b != static_cast<std::int64_t>(a))
-        pairs.emplace(std::min<std::int64_t>(a, b), std::max<std::int64_t>(a, b));
+        pairs.emplace_back(std::min<std::int64_t>(a, b), std::max<std::int64_t>(a, b));
     }
   }
   AddLinks(pairs, prototype, network);

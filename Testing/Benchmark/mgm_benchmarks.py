@@ -15,6 +15,7 @@ import platform
 import re
 import subprocess
 import sys
+import tempfile
 import time
 
 import numpy
@@ -28,8 +29,9 @@ import mgm
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "Support"))
 from meshes import mesh_of  # noqa: E402
-from mgm_testing import Motion, producer  # noqa: E402
+from mgm_testing import producer  # noqa: E402
 
+SCRATCH = tempfile.TemporaryDirectory(prefix="mgm-benchmarks-")  # the motions read back as CSV
 ROWS = []
 
 
@@ -135,8 +137,20 @@ def motion_chain(n_vertices, n_particles, frames, seed):
                   numpy_support.numpy_to_vtkIdTypeArray(connectivity, deep=1))
     grid.SetCells(VTK_TETRA, cells)
     rest = g.uniform(0, 10, (n_particles, 3))
-    motion = Motion(list(range(frames)), [rest + 0.05 * k * g.standard_normal(rest.shape) for k in range(frames)])
-    return producer(grid), motion
+    return producer(grid), csv_motion([rest + 0.05 * k * g.standard_normal(rest.shape) for k in range(frames)])
+
+
+def csv_motion(positions):
+    """The frames as a script gives them: a motion CSV (exact digits) read by the MGM Particle
+    Reader, which keeps the frames, so a frame's particles cost a copy of them."""
+    path = os.path.join(SCRATCH.name, "motion-%d.csv" % len(os.listdir(SCRATCH.name)))
+    with open(path, "w") as csv:
+        csv.write("time,id,x,y,z\n")
+        for frame, points in enumerate(positions):
+            csv.writelines("%d,%d,%.17g,%.17g,%.17g\n" % (frame, i, *p) for i, p in enumerate(points))
+    reader = mgm.vtkMGMParticleReader()
+    reader.SetFileName(path)
+    return reader
 
 
 def frame_median(motion_map, frames, quick):
@@ -260,16 +274,19 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--build", default=os.environ.get("MGM_BUILD_DIR", "build"))
     parser.add_argument("--quick", action="store_true")
+    parser.add_argument("--only", nargs="+", choices=["flood", "motion", "mass", "tear"],
+                        default=["flood", "motion", "mass", "tear"], help="some of the works (default: all)")
     args = parser.parse_args()
     model = next((line.split(":", 1)[1].strip() for line in open("/proc/cpuinfo") if line.startswith("model name")),
                  platform.processor())
     print("MGM benchmarks: %s, %d cores, %s; times in ms (medians), peers in the same run" % (
         model, os.cpu_count(), time.strftime("%Y-%m-%d")))
     repeats = 1 if args.quick else 7
-    flood(args.build, args.quick, repeats)
-    motion_map(args.build, args.quick, repeats)
-    mass_interaction(args.build, args.quick)
-    tear(args.build, args.quick)
+    works = {"flood": lambda: flood(args.build, args.quick, repeats),
+             "motion": lambda: motion_map(args.build, args.quick, repeats),
+             "mass": lambda: mass_interaction(args.build, args.quick), "tear": lambda: tear(args.build, args.quick)}
+    for name in args.only:
+        works[name]()
     print_table()
 
 
