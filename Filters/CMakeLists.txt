@@ -2,6 +2,7 @@
 
 # Core: a static library of its own so the unit tests link the very same code.
 add_library(MGMCore STATIC
+  Core/MGMApplyMapping.cxx
   Core/MGMCellGraph.cxx
   Core/MGMCellSplit.cxx
   Core/MGMGeometricFlood.cxx
@@ -34,8 +35,10 @@ add_library(MGM::Core ALIAS MGMCore)
 set_target_properties(MGMCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(MGMCore PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Core>")
 target_link_libraries(MGMCore PRIVATE MGM::CoreDependencies PUBLIC OpenMP::OpenMP_CXX)
-# the links' forces four at a time give the one-at-a-time bits: no fused multiply-adds
-set_source_files_properties(Core/MGMLinkForces.cxx PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+# the links' forces and the mappings' product, four at a time, give the one-at-a-time
+# bits: no fused multiply-adds
+set_source_files_properties(Core/MGMLinkForces.cxx Core/MGMApplyMapping.cxx
+  PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 install(TARGETS MGMCore MGMCoreDependencies EXPORT MGM ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}")
 
 vtk_module_add_module(MGM::Filters

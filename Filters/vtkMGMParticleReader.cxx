@@ -77,11 +77,27 @@ int vtkMGMParticleReader::RequestInformation(vtkInformation* request,
   vtkInformationVector**,
   vtkInformationVector* outputVector)
 {
+  // a file that cannot be read leaves nothing of the one read before: no particles, no
+  // time steps (the output would otherwise keep showing the previous motion)
+  auto forget = [this, outputVector]
+  {
+    this->Motion->Frames.clear();
+    this->Motion->Times.clear();
+    this->Motion->FileName.clear();
+    vtkInformation* info = outputVector->GetInformationObject(0);
+    info->Remove(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
+    info->Remove(vtkStreamingDemandDrivenPipeline::TIME_RANGE());
+    if (vtkDataObject* output = vtkDataObject::GetData(outputVector, 0))
+    {
+      output->Initialize();
+    }
+    return 0;
+  };
   if (!this->FileName || !*this->FileName)
   {
     vtkErrorMacro(
       "MGM Particle Reader: no FileName; set it to a CSV file of time, id, x, y, z rows.");
-    return 0;
+    return forget();
   }
   // under MPI with ReadOnce: the first process reads, the others receive (all agree first
   // on whether to read again)
@@ -109,12 +125,12 @@ int vtkMGMParticleReader::RequestInformation(vtkInformation* request,
       // no frames, no time steps: nothing is kept of the stopped reading, and the next
       // update reads again
       vtkMGMExecutive::AcknowledgeAbort(this, request);
-      return 0;
+      return forget();
     }
     if (!problem.empty())
     {
       vtkErrorMacro("MGM Particle Reader: " << problem);
-      return 0;
+      return forget();
     }
     this->Motion->Times.clear();
     for (const auto& frame : this->Motion->Frames)

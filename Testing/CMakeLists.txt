@@ -19,6 +19,7 @@ set(MGM_TEST_ENVIRONMENT
 
 # Core (no VTK): GoogleTest.
 add_executable(MGMCoreTests
+  Cxx/TestApplyMapping.cxx
   Cxx/TestCellGraph.cxx
   Cxx/TestFilter.cxx
   Cxx/TestFuzzCorpus.cxx

@@ -98,8 +98,18 @@ LinearMapping RBFMapping(const Association& association,
   bool affineTerm);
 
 /// x = x_ref + sum_j c_j (current_j - reference_j), for every node (OpenMP); with
-/// `displacements`, also x - x_ref (as Difference gives it) in the same pass.
+/// `displacements`, also x - x_ref (as Difference gives it) in the same pass. Four nodes
+/// at a time where the processor has AVX2 (MGMApplyMapping.cxx), each node's sum in the
+/// same order as one at a time: the same bits.
 void ApplyLinearMapping(const LinearMapping& mapping,
+  const double* referenceNodes,
+  std::size_t numberOfNodes,
+  const double* referenceParticles,
+  const double* currentParticles,
+  double* movedNodes,
+  double* displacements);
+/// ApplyLinearMapping one node at a time, on one thread: the reference of the fast path.
+void ApplyLinearMappingOneAtATime(const LinearMapping& mapping,
   const double* referenceNodes,
   std::size_t numberOfNodes,
   const double* referenceParticles,

@@ -6,6 +6,7 @@ from mgm_testing import Chain, Errors, inside_beam, particle_reader, points_of, 
 from vtkmodules.vtkCommonCore import vtkPoints
 from vtkmodules.vtkCommonDataModel import VTK_TRIANGLE, vtkPolyData, vtkUnstructuredGrid
 from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
+from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline
 
 import mgm
 
@@ -91,6 +92,28 @@ def test_missing_file(beam, tmp_path):
     errors = Errors(reader, chain.motion)
     assert not chain.motion.Update()
     assert "cannot open" in errors.text() and "nowhere.csv" in errors.text(), errors.text()
+
+
+def test_file_replaced_by_a_missing_one(tmp_path):
+    """A reader pointed from a good motion to a path that cannot be read gives no
+    particles and no time steps: nothing of the previous file stays on view."""
+    good = tmp_path / "good.csv"
+    good.write_text("time,id,x,y,z\n0,0,1,0,0\n0,1,2,0,0\n1,0,1.5,0,0\n1,1,2,0,0\n")
+    reader = particle_reader(good)
+    reader.UpdateTimeStep(1.0)
+    assert reader.GetOutput().GetNumberOfPoints() == 2
+    for broken in ("nowhere.csv", "broken.csv"):
+        (tmp_path / "broken.csv").write_text("time,id,x,y,z\n0,0,1,zero,0\n")
+        reader.SetFileName(str(tmp_path / broken))
+        errors = Errors(reader)
+        reader.UpdateTimeStep(1.0)
+        assert errors.messages, "no error for " + broken
+        assert reader.GetOutput().GetNumberOfPoints() == 0, "%s: the old particles stay" % broken
+        info = reader.GetOutputInformation(0)
+        assert not info.Has(vtkStreamingDemandDrivenPipeline.TIME_STEPS()), "%s: the old time steps stay" % broken
+    reader.SetFileName(str(good))  # and back: the good file again
+    reader.UpdateTimeStep(1.0)
+    assert reader.GetOutput().GetNumberOfPoints() == 2
 
 
 def test_particle_count_changes_without_ids(beam, tmp_path):
