@@ -13,12 +13,17 @@
 #include <limits>
 #include <sstream>
 
-#include <omp.h>
-
 namespace mgm
 {
 namespace
 {
+// The loops run in chunks that the threads take in turn (schedule dynamic): while another
+// process shares a core, the thread there takes fewer, instead of holding up every step
+// with a fixed half of the work (static halves make such a step twice as long). Links
+// in multiples of 4 (the four-at-a-time blocks); a few hundred chunks a step.
+constexpr std::int64_t LinkChunk = 4096;
+constexpr std::int64_t MassChunk = 2048;
+
 /// For every mass, its links (ascending) and the sign of the link's force on it: entry
 /// 2 k + 0 for link k's end A (+1), 2 k + 1 for its end B (-1). 32-bit entries: the loop
 /// over the masses reads 4 bytes per end, not 16.
@@ -137,7 +142,7 @@ public:
     const double dt = Parameters.TimeStep;
     Time = t + dt;
     const std::int64_t n = static_cast<std::int64_t>(Network.Size());
-#pragma omp parallel for schedule(static) if (n > ParallelThreshold)
+#pragma omp parallel for schedule(dynamic, MassChunk) if (n > ParallelThreshold)
     for (std::int64_t i = 0; i < n; ++i)
     {
       for (int k = 0; k < 3; ++k)
@@ -148,7 +153,7 @@ public:
     }
     ApplyDrives(t + dt);
     ComputeAccelerations(V, &broken);
-#pragma omp parallel for schedule(static) if (n > ParallelThreshold)
+#pragma omp parallel for schedule(dynamic, MassChunk) if (n > ParallelThreshold)
     for (std::int64_t i = 0; i < n; ++i)
     {
       for (int k = 0; k < 3; ++k)
@@ -217,15 +222,15 @@ private:
     }
     bool any = false;
     const LinkState state{ Rest.data(), Intact.data(), BrokeNow.data() };
-#pragma omp parallel reduction(|| : any) if (links > ParallelThreshold)
+    // chunks of links taken in turn (each link's force is its own: the same for any
+    // thread count and order)
+    const std::int64_t chunks = (links + LinkChunk - 1) / LinkChunk;
+#pragma omp parallel for schedule(dynamic, 1) reduction(|| : any) if (links > ParallelThreshold)
+    for (std::int64_t c = 0; c < chunks; ++c)
     {
-      // a contiguous block of links per thread; each link's force is its own
-      const auto threads = static_cast<std::size_t>(omp_get_num_threads());
-      const auto me = static_cast<std::size_t>(omp_get_thread_num());
-      const auto n = static_cast<std::size_t>(links);
       any = ComputeLinkForces(Hot.data(),
-              n * me / threads,
-              n * (me + 1) / threads,
+              static_cast<std::size_t>(c * LinkChunk),
+              static_cast<std::size_t>(std::min(links, (c + 1) * LinkChunk)),
               X.data(),
               velocities.data(),
               broken != nullptr,
@@ -246,7 +251,7 @@ private:
     {
       Contacts.Locate(X.data(), Network.Size());
     }
-#pragma omp parallel for schedule(static) if (n > ParallelThreshold)
+#pragma omp parallel for schedule(dynamic, MassChunk) if (n > ParallelThreshold)
     for (std::int64_t i = 0; i < n; ++i)
     {
       double* a = &Accelerations[3 * i];

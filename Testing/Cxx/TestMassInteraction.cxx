@@ -167,6 +167,10 @@ TEST(MassInteraction, IdenticalOutputForIdenticalParametersAndThreadCounts)
   const mgm::Motion one = mgm::Simulate(n, p);
   omp_set_num_threads(2);
   const mgm::Motion two = mgm::Simulate(n, p), again = mgm::Simulate(n, p);
+  omp_set_num_threads(3); // the chunks taken in turn by three threads, in any order
+  const mgm::Motion three = mgm::Simulate(n, p);
+  omp_set_num_threads(2);
+  EXPECT_EQ(one.Positions, three.Positions);
   EXPECT_EQ(one.Positions, two.Positions);
   EXPECT_EQ(one.Velocities, two.Velocities);
   EXPECT_EQ(two.Positions, again.Positions);
