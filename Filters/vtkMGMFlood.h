@@ -165,9 +165,10 @@ protected:
   ~vtkMGMFlood() override;
 
   int Execute(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
-  /// The topological and hybrid floods of a mesh split into pieces join every process's
-  /// piece, the empty ones too (vtkMGMPieces.h).
-  bool ExecutesOnEmptyPieces() const override { return this->Metric != GEOMETRIC; }
+  /// A mesh split into pieces: every process runs, the empty pieces too, whatever the
+  /// metric (a mesh without global ids is numbered by all together; the topological and
+  /// hybrid floods join the pieces, vtkMGMPieces.h).
+  bool ExecutesOnEmptyPieces() const override { return true; }
 
   int Metric = GEOMETRIC;
   int NodeDimension = 0;

@@ -22,7 +22,7 @@ def points(data):
     return [p.GetPoint(i) for i in range(p.GetNumberOfPoints())]
 
 
-def one_process(time):
+def one_process(time, metric="Topological"):
     """The same chain, in this process only (no pieces)."""
     import mgm
     from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
@@ -36,7 +36,7 @@ def one_process(time):
         stage.SetInputConnection(previous.GetOutputPort())
     for stage in stages:
         stage.SetSourceConnection(particles.GetOutputPort())
-    stages[0].SetMetricToTopological()
+    getattr(stages[0], "SetMetricTo" + metric)()
     check(stages[-1].UpdateTimeStep(time), "the one-process chain failed")
     return stages[-1].GetOutput()
 
@@ -52,14 +52,19 @@ def main():
     motion = MGMMotionMap(Input=selection, Particles=particles)  # noqa: F821
     tear = MGMTear(Input=motion, Particles=particles)  # noqa: F821
     mapping = MGMMapping(Input=mesh, Particles=particles, Preset="Custom", Metric=1)  # noqa: F821
+    # the geometric flood too (its numbering of a split mesh is collective: every rank runs)
+    geometric = MGMFlood(Input=mesh, Particles=particles, Metric="Geometric")  # noqa: F821
+    geometric_tear = MGMTear(Input=MGMMotionMap(Input=MGMFilter(Input=geometric, Particles=particles),  # noqa: F821
+                                                Particles=particles), Particles=particles)
     end = particles.TimestepValues[-1]
-    expected = one_process(end)
-    for proxy in (tear, mapping):
+    for proxy, metric in ((tear, "Topological"), (mapping, "Topological"), (geometric_tear, "Geometric")):
+        expected = one_process(end, metric)
         UpdatePipeline(time=end, proxy=proxy)
         gathered = servermanager.Fetch(proxy)
+        label = "%s (%s flood)" % (proxy.GetXMLLabel(), metric)
         check(gathered.GetNumberOfCells() == expected.GetNumberOfCells(), "%s: %d cells, one process %d" % (
-            proxy.GetXMLLabel(), gathered.GetNumberOfCells(), expected.GetNumberOfCells()))
-        check(points(gathered) == points(expected), "%s: the points differ from one process" % proxy.GetXMLLabel())
+            label, gathered.GetNumberOfCells(), expected.GetNumberOfCells()))
+        check(points(gathered) == points(expected), "%s: the points differ from one process" % label)
     print("MPI, %d ranks: every stage on empty pieces, gathered = one process" % ranks)
 
 
