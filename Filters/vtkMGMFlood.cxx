@@ -152,7 +152,7 @@ void vtkMGMFlood::PrepareMesh(vtkUnstructuredGrid* mesh, bool piece)
   {
     throw mgm::Error(problem);
   }
-  mgm::vtk::ExtractMeshTopology(mesh, cache.Points, cache.Topology);
+  mgm::vtk::ExtractMeshTopology(mesh, cache.Topology);
   // a piece's global ids: needed only when several pieces hold cells (Execute decides)
   cache.SharedKnown = false;
   cache.PieceProblem = piece ? mgm::vtk::ReadGlobalIds(mesh, cache.Piece) : std::string();
@@ -184,7 +184,7 @@ void vtkMGMFlood::ReadInputs(vtkPointSet* particleSet, Run& run) const
   }
   run.VertexNodes = this->NodeDimension == 0;
   run.Topological = this->Metric != GEOMETRIC;
-  run.Nodes = run.VertexNodes ? run.Points : &run.Topology->Centroids;
+  run.Nodes = run.VertexNodes ? run.Points : &this->Meshes->Topology.Centroids(*run.Points);
   run.NumberOfNodes = run.Nodes->size() / 3;
   // a node cannot keep more particles than there are: K beyond that only pads with -1
   run.K = static_cast<int>(std::min<std::size_t>(

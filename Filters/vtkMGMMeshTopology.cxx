@@ -76,9 +76,7 @@ std::string CellName(vtkIdType c, int type)
 
 /// Cells of fixed-size types only: the face table of each type present, then the core
 /// fills the cells in parallel. False when the mesh has a polyhedron.
-bool ExtractFixedSizeCells(vtkUnstructuredGrid* mesh,
-  const std::vector<double>& points,
-  MeshTopology& topology)
+bool ExtractFixedSizeCells(vtkUnstructuredGrid* mesh, MeshTopology& topology)
 {
   const vtkIdType numberOfCells = mesh->GetNumberOfCells();
   const unsigned char* types = mesh->GetCellTypesArray()->GetPointer(0);
@@ -112,10 +110,8 @@ bool ExtractFixedSizeCells(vtkUnstructuredGrid* mesh,
       connectivity,
       static_cast<std::size_t>(numberOfCells),
       tables,
-      points.data(),
       cells,
-      topology.CellIds,
-      topology.Centroids);
+      topology.CellIds);
   };
   const std::int64_t bad =
     array->IsStorage64Bit()
@@ -133,11 +129,20 @@ bool ExtractFixedSizeCells(vtkUnstructuredGrid* mesh,
 }
 } // namespace
 
-void ExtractMeshTopology(vtkUnstructuredGrid* mesh,
-  const std::vector<double>& points,
-  MeshTopology& topology)
+const std::vector<double>& MeshTopology::Centroids(const std::vector<double>& points)
 {
-  if (ExtractFixedSizeCells(mesh, points, topology))
+  if (!this->CentroidsKnown)
+  {
+    VolumeCentroids(this->Cells, points.data(), this->CentroidValues);
+    this->CentroidsKnown = true;
+  }
+  return this->CentroidValues;
+}
+
+void ExtractMeshTopology(vtkUnstructuredGrid* mesh, MeshTopology& topology)
+{
+  topology.CentroidsKnown = false;
+  if (ExtractFixedSizeCells(mesh, topology))
   {
     return;
   }
@@ -150,9 +155,7 @@ void ExtractMeshTopology(vtkUnstructuredGrid* mesh,
   vtkNew<vtkGenericCell> cell;
   const vtkIdType numberOfCells = mesh->GetNumberOfCells();
   topology.CellIds.reserve(static_cast<std::size_t>(numberOfCells));
-  topology.Centroids.reserve(3 * static_cast<std::size_t>(numberOfCells));
   cells.CellFaceOffsets.reserve(static_cast<std::size_t>(numberOfCells) + 1);
-  std::vector<std::int64_t> ids;
   for (vtkIdType c = 0; c < numberOfCells; ++c)
   {
     const int type = mesh->GetCellType(c);
@@ -217,18 +220,6 @@ void ExtractMeshTopology(vtkUnstructuredGrid* mesh,
       }
     }
     cells.CellFaceOffsets.push_back(static_cast<std::int64_t>(cells.FaceOffsets.size() - 1));
-    // centroid of the cell's distinct points
-    if (type == VTK_POLYHEDRON)
-    {
-      cells.CellPoints(cells.NumberOfCells() - 1, ids);
-    }
-    else
-    {
-      ids.assign(pts, pts + npts);
-    }
-    double centroid[3];
-    DistinctPointsCentroid(ids, points.data(), centroid);
-    topology.Centroids.insert(topology.Centroids.end(), centroid, centroid + 3);
   }
 }
 

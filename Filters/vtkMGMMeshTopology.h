@@ -27,16 +27,20 @@ struct MeshTopology
 {
   VolumeCells Cells;
   std::vector<std::int64_t> CellIds; ///< mesh cell id of each volumetric cell
-  std::vector<double> Centroids;     ///< xyz per volumetric cell: mean of its points
+
+  /// xyz per volumetric cell, the mean of its distinct points: computed at the first call
+  /// after an extraction, from the mesh's `points` (only volume nodes stand at them).
+  const std::vector<double>& Centroids(const std::vector<double>& points);
+
+  std::vector<double> CentroidValues; ///< Centroids' storage, reused
+  bool CentroidsKnown = false;        ///< false after each extraction
 };
 
 /// The volumetric cells of `mesh` (cells of another dimension are left out), into
 /// `topology` (its storage reused: a new mesh of the same size allocates nothing). Throws
 /// mgm::Error naming a cell whose number of points does not match its type, or a
 /// polyhedron whose face stream is broken; point ids are checked by CheckVolumetricMesh.
-void ExtractMeshTopology(vtkUnstructuredGrid* mesh,
-  const std::vector<double>& points,
-  MeshTopology& topology);
+void ExtractMeshTopology(vtkUnstructuredGrid* mesh, MeshTopology& topology);
 
 /// A one-component node array into `values`: point data for vertex nodes
 /// (`nodeDimension` 0), cell data for volume nodes (3), in `topology`'s order of the

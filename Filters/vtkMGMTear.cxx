@@ -401,7 +401,7 @@ void vtkMGMTear::State::Reset(vtkUnstructuredGrid* input,
   {
     restPoints[i] -= d[i];
   }
-  mgm::vtk::ExtractMeshTopology(input, restPoints, this->Topology);
+  mgm::vtk::ExtractMeshTopology(input, this->Topology);
   if (this->Topology.Cells.NumberOfCells() == 0)
   {
     throw mgm::Error("the mesh has no volumetric cell to tear.");

@@ -29,10 +29,8 @@ std::int64_t FixedSizeVolumeCells(const unsigned char* types,
   const Id* connectivity,
   std::size_t numberOfCells,
   const std::vector<CellTypeFaces>& tables,
-  const double* points,
   VolumeCells& cells,
-  std::vector<std::int64_t>& cellIds,
-  std::vector<double>& centroids)
+  std::vector<std::int64_t>& cellIds)
 {
   // the kept cells and where their faces and face points start: prefix sums by type
   std::vector<std::int64_t> faceCount(tables.size(), 0), pointCount(tables.size(), 0);
@@ -69,30 +67,38 @@ std::int64_t FixedSizeVolumeCells(const unsigned char* types,
   }
   cells.FaceOffsets.assign(static_cast<std::size_t>(cells.CellFaceOffsets.back()) + 1, 0);
   cells.FacePoints.resize(static_cast<std::size_t>(pointStart.back()));
-  centroids.resize(3 * cellIds.size());
-#pragma omp parallel if (kept > 4096)
+#pragma omp parallel for schedule(static) if (kept > 4096)
+  for (std::int64_t k = 0; k < kept; ++k)
   {
-    std::vector<std::int64_t> ids;
-#pragma omp for schedule(static)
-    for (std::int64_t k = 0; k < kept; ++k)
+    const std::int64_t c = cellIds[k];
+    const Id* pts = connectivity + offsets[c];
+    std::int64_t face = cells.CellFaceOffsets[k], at = pointStart[k];
+    for (const auto& local : tables[types[c]].Faces)
     {
-      const std::int64_t c = cellIds[k];
-      const Id* pts = connectivity + offsets[c];
-      const std::size_t n = static_cast<std::size_t>(offsets[c + 1] - offsets[c]);
-      std::int64_t face = cells.CellFaceOffsets[k], at = pointStart[k];
-      for (const auto& local : tables[types[c]].Faces)
+      for (int i : local)
       {
-        for (int i : local)
-        {
-          cells.FacePoints[at++] = static_cast<std::int64_t>(pts[i]);
-        }
-        cells.FaceOffsets[++face] = at;
+        cells.FacePoints[at++] = static_cast<std::int64_t>(pts[i]);
       }
-      ids.assign(pts, pts + n);
-      DistinctPointsCentroid(ids, points, &centroids[3 * k]);
+      cells.FaceOffsets[++face] = at;
     }
   }
   return -1;
+}
+
+void VolumeCentroids(const VolumeCells& cells, const double* points, std::vector<double>& centroids)
+{
+  const auto n = static_cast<std::int64_t>(cells.NumberOfCells());
+  centroids.resize(3 * static_cast<std::size_t>(n));
+#pragma omp parallel if (n > 4096)
+  {
+    std::vector<std::int64_t> ids;
+#pragma omp for schedule(static)
+    for (std::int64_t c = 0; c < n; ++c)
+    {
+      cells.CellPoints(static_cast<std::size_t>(c), ids);
+      DistinctPointsCentroid(ids, points, &centroids[3 * c]);
+    }
+  }
 }
 
 #define MGM_FIXED_SIZE_VOLUME_CELLS(Id)                                                            \
@@ -101,10 +107,8 @@ std::int64_t FixedSizeVolumeCells(const unsigned char* types,
     const Id*,                                                                                     \
     std::size_t,                                                                                   \
     const std::vector<CellTypeFaces>&,                                                             \
-    const double*,                                                                                 \
     VolumeCells&,                                                                                  \
-    std::vector<std::int64_t>&,                                                                    \
-    std::vector<double>&);
+    std::vector<std::int64_t>&);
 MGM_FIXED_SIZE_VOLUME_CELLS(std::int32_t)
 MGM_FIXED_SIZE_VOLUME_CELLS(std::int64_t)
 #undef MGM_FIXED_SIZE_VOLUME_CELLS

@@ -35,8 +35,7 @@ void DistinctPointsCentroid(std::vector<std::int64_t>& ids, const double* points
  * The volumetric cells among `numberOfCells` cells of fixed-size types: cell c has type
  * types[c] (an index into `tables`) and the points connectivity[offsets[c] ..
  * offsets[c+1]). Fills `cells` (its NumberOfPoints set by the caller), the index of each
- * kept cell and the centroid of its distinct points (summed in ascending id order).
- * Returns -1, or the first cell whose number of points is not its type's (then the
+ * kept cell. Returns -1, or the first cell whose number of points is not its type's (then the
  * outputs are unspecified).
  */
 template<typename Id>
@@ -45,9 +44,13 @@ std::int64_t FixedSizeVolumeCells(const unsigned char* types,
   const Id* connectivity,
   std::size_t numberOfCells,
   const std::vector<CellTypeFaces>& tables,
-  const double* points,
   VolumeCells& cells,
-  std::vector<std::int64_t>& cellIds,
+  std::vector<std::int64_t>& cellIds);
+
+/// The centroid of each cell of `cells` (xyz, in `centroids`): DistinctPointsCentroid of
+/// its points, in parallel. Volume nodes of the flood stand at them (paper 4.1.1).
+void VolumeCentroids(const VolumeCells& cells,
+  const double* points,
   std::vector<double>& centroids);
 } // namespace mgm
 
