@@ -28,6 +28,7 @@
 #include "vtkPointSet.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
 #include "vtkStaticPointLocator.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkTimerLog.h"
@@ -108,8 +109,12 @@ struct vtkMGMFlood::Run
   const std::vector<double>* Nodes = nullptr; ///< the points, or the cells' centroids
   std::size_t NumberOfNodes = 0;
   int K = 0;
-  std::vector<std::int64_t> Ids; ///< K particle indices per node, -1 padded
-  std::vector<double> Weights;
+  /// The output arrays, a tuple per node: the flood writes into them, and when every
+  /// tuple of the mesh is a node they are the output's (no copy)
+  vtkSmartPointer<vtkIdTypeArray> IdArray;
+  vtkSmartPointer<vtkDoubleArray> WeightArray;
+  std::int64_t* Ids = nullptr; ///< K particle indices per node, -1 padded (in IdArray)
+  double* Weights = nullptr;   ///< in WeightArray
   const mgm::Graph* Graph = nullptr; ///< in the cache; topological only
   mgm::FloodCosts Costs;
   std::vector<double> ArcValues; ///< hybrid with an arc array: its value per node
@@ -204,8 +209,16 @@ void vtkMGMFlood::FloodNodes(vtkUnstructuredGrid* mesh, Run& run, vtkMultiProces
 {
   vtkNew<vtkTimerLog> timer;
   timer->StartTimer();
-  run.Ids.resize(run.NumberOfNodes * run.K);
-  run.Weights.resize(run.NumberOfNodes * run.K);
+  run.IdArray = vtkSmartPointer<vtkIdTypeArray>::New();
+  run.IdArray->SetName(mgm::vtk::FloodIdsName);
+  run.IdArray->SetNumberOfComponents(run.K);
+  run.IdArray->SetNumberOfTuples(static_cast<vtkIdType>(run.NumberOfNodes));
+  run.WeightArray = vtkSmartPointer<vtkDoubleArray>::New();
+  run.WeightArray->SetName(mgm::vtk::FloodWeightsName);
+  run.WeightArray->SetNumberOfComponents(run.K);
+  run.WeightArray->SetNumberOfTuples(static_cast<vtkIdType>(run.NumberOfNodes));
+  run.Ids = reinterpret_cast<std::int64_t*>(run.IdArray->GetPointer(0));
+  run.Weights = run.WeightArray->GetPointer(0);
   mgm::FloodParameters parameters;
   parameters.MaximumNumberOfParticles = run.K;
   parameters.Cutoff = this->Cutoff;
@@ -217,8 +230,8 @@ void vtkMGMFlood::FloodNodes(vtkUnstructuredGrid* mesh, Run& run, vtkMultiProces
       run.Particles.Points.data(),
       run.Particles.Size(),
       parameters,
-      run.Ids.data(),
-      run.Weights.data());
+      run.Ids,
+      run.Weights);
     timer->StopTimer();
     this->FloodTime = timer->GetElapsedTime();
     return;
@@ -338,13 +351,13 @@ void vtkMGMFlood::FloodNodes(vtkUnstructuredGrid* mesh, Run& run, vtkMultiProces
       run.Costs,
       parameters,
       run.Roots,
-      run.Ids.data(),
-      run.Weights.data());
+      run.Ids,
+      run.Weights);
   }
   else
   {
     mgm::TopologicalFlood(
-      *run.Graph, run.Costs, run.Roots, parameters, run.Ids.data(), run.Weights.data());
+      *run.Graph, run.Costs, run.Roots, parameters, run.Ids, run.Weights);
   }
   timer->StopTimer();
   this->FloodTime = timer->GetElapsedTime();
@@ -490,44 +503,57 @@ std::vector<double> vtkMGMFlood::WeightField(const Run& run, vtkMultiProcessCont
 }
 
 void vtkMGMFlood::Package(vtkUnstructuredGrid* mesh,
-  const Run& run,
+  Run& run,
   const std::vector<double>& field,
   vtkUnstructuredGrid* output) const
 {
-  // Package: ParticleId values, on point data (vertices) or cell data (volumes).
+  // Package: ParticleId values, on point data (vertices) or cell data (volumes); the
+  // tuples of no node (cells that are not volumes) hold -1
   const vtkIdType tuples = run.VertexNodes ? mesh->GetNumberOfPoints() : mesh->GetNumberOfCells();
-  vtkNew<vtkIdTypeArray> idArray;
-  idArray->SetName(mgm::vtk::FloodIdsName);
-  idArray->SetNumberOfComponents(run.K);
-  idArray->SetNumberOfTuples(tuples);
-  idArray->Fill(-1);
-  vtkNew<vtkDoubleArray> weightArray;
-  weightArray->SetName(mgm::vtk::FloodWeightsName);
-  weightArray->SetNumberOfComponents(run.K);
-  weightArray->SetNumberOfTuples(tuples);
-  weightArray->Fill(-1.0);
+  const std::size_t K = static_cast<std::size_t>(run.K);
+  vtkSmartPointer<vtkIdTypeArray> idArray = run.IdArray;
+  vtkSmartPointer<vtkDoubleArray> weightArray = run.WeightArray;
   vtkNew<vtkDoubleArray> fieldArray;
   fieldArray->SetName(mgm::vtk::ParticleWeightName);
-  fieldArray->SetNumberOfTuples(tuples);
+  fieldArray->SetNumberOfTuples(field.empty() ? 0 : tuples);
   fieldArray->Fill(-1.0);
-  vtkIdType* idValues = idArray->GetPointer(0);
-  double* weightValues = weightArray->GetPointer(0);
-  double* fieldValues = fieldArray->GetPointer(0);
-  const std::size_t K = static_cast<std::size_t>(run.K);
-  for (std::size_t v = 0; v < run.NumberOfNodes; ++v)
+  if (static_cast<std::size_t>(tuples) == run.NumberOfNodes) // node v is tuple v
+  {
+    for (std::size_t i = 0; i < run.NumberOfNodes * K; ++i)
+    {
+      run.Ids[i] = run.Ids[i] < 0 ? -1 : run.Particles.Ids[run.Ids[i]];
+    }
+  }
+  else
+  {
+    idArray = vtkSmartPointer<vtkIdTypeArray>::New();
+    idArray->SetName(mgm::vtk::FloodIdsName);
+    idArray->SetNumberOfComponents(run.K);
+    idArray->SetNumberOfTuples(tuples);
+    idArray->Fill(-1);
+    weightArray = vtkSmartPointer<vtkDoubleArray>::New();
+    weightArray->SetName(mgm::vtk::FloodWeightsName);
+    weightArray->SetNumberOfComponents(run.K);
+    weightArray->SetNumberOfTuples(tuples);
+    weightArray->Fill(-1.0);
+    vtkIdType* idValues = idArray->GetPointer(0);
+    double* weightValues = weightArray->GetPointer(0);
+    for (std::size_t v = 0; v < run.NumberOfNodes; ++v)
+    {
+      const auto tuple = static_cast<std::size_t>(run.Topology->CellIds[v]);
+      for (std::size_t k = 0; k < K; ++k)
+      {
+        const std::int64_t j = run.Ids[v * K + k];
+        idValues[tuple * K + k] = j < 0 ? -1 : run.Particles.Ids[j];
+        weightValues[tuple * K + k] = run.Weights[v * K + k];
+      }
+    }
+  }
+  for (std::size_t v = 0; v < field.size(); ++v)
   {
     const auto tuple = static_cast<std::size_t>(
       run.VertexNodes ? static_cast<vtkIdType>(v) : run.Topology->CellIds[v]);
-    for (std::size_t k = 0; k < K; ++k)
-    {
-      const std::int64_t j = run.Ids[v * K + k];
-      idValues[tuple * K + k] = j < 0 ? -1 : run.Particles.Ids[j];
-      weightValues[tuple * K + k] = run.Weights[v * K + k];
-    }
-    if (!field.empty())
-    {
-      fieldValues[tuple] = std::isfinite(field[v]) ? field[v] : -1.0;
-    }
+    fieldArray->GetPointer(0)[tuple] = std::isfinite(field[v]) ? field[v] : -1.0;
   }
 
   output->ShallowCopy(mesh);

@@ -204,8 +204,9 @@ private:
   void ReportUnreached(const Run& run, vtkMultiProcessController* pieces, bool piece);
   /// Figure 3's view: the weight field of WeightParticleId (empty when none).
   std::vector<double> WeightField(const Run& run, vtkMultiProcessController* pieces);
+  /// The output: the mesh with the run's arrays (their particle indices become particle ids).
   void Package(vtkUnstructuredGrid* mesh,
-    const Run& run,
+    Run& run,
     const std::vector<double>& field,
     vtkUnstructuredGrid* output) const;
   vtkMGMFlood(const vtkMGMFlood&) = delete;
