@@ -13,8 +13,8 @@ from mgm_testing import Errors, inside_beam, particle_set, point_array, points_o
 from meshes import cell_faces_neighbours, mesh_of, vertex_edges
 from vtkmodules.util import numpy_support
 from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkPoints
-from vtkmodules.vtkCommonDataModel import (VTK_HEXAHEDRON, VTK_POLYHEDRON, VTK_PYRAMID, VTK_TETRA, VTK_WEDGE,
-                                           vtkCellLocator, vtkPolyData)
+from vtkmodules.vtkCommonDataModel import (VTK_HEXAHEDRON, VTK_POLYHEDRON, VTK_PYRAMID, VTK_QUAD, VTK_TETRA, VTK_VERTEX,
+                                           VTK_WEDGE, vtkCellLocator, vtkPolyData)
 from vtkmodules.vtkCommonExecutionModel import vtkTrivialProducer
 from vtkmodules.vtkFiltersCore import vtkAppendFilter
 from vtkmodules.vtkFiltersGeneral import vtkTransformFilter
@@ -153,6 +153,44 @@ def test_volume_nodes_through_faces_and_a_cell_array():
     numpy.testing.assert_array_equal(cell_ids, ids)
     numpy.testing.assert_allclose(numpy_support.vtk_to_numpy(out.GetCellData().GetArray("MGM_FloodWeights")),
                                   weights, atol=1e-12)
+
+
+def test_volume_nodes_of_a_mesh_with_surface_cells():
+    """Cells that are not volumes are no nodes: their tuples of the cell arrays hold -1,
+    the volumes' hold their K nearest particles (ids from ParticleId) by centroid distance."""
+    grid = mesh_of(VTK_HEXAHEDRON)
+    volumes = grid.GetNumberOfCells()
+    grid.InsertNextCell(VTK_QUAD, 4, [0, 1, 6, 5])  # a face of the box, and a lone vertex
+    grid.InsertNextCell(VTK_VERTEX, 1, [3])
+    g = rng(3350)
+    positions = g.uniform([0, 0, 0], [4, 2.4, 1.8], size=(5, 3))
+    particles = particle_set(positions)
+    particle_ids = numpy.array([40, 10, 30, 20, 50])
+    particles.GetPointData().AddArray(numpy_support.numpy_to_vtkIdTypeArray(particle_ids, deep=1))
+    particles.GetPointData().GetArray(0).SetName("ParticleId")
+    f = flood(grid, particles, NodeDimension=3, MaximumNumberOfParticles=3, WeightParticleId=30)
+    out = f.GetOutput()
+    centroids = numpy.array([numpy.mean([grid.GetPoint(grid.GetCell(c).GetPointId(i)) for i in range(8)], axis=0)
+                             for c in range(volumes)])
+    fields = [numpy.linalg.norm(centroids - p, axis=1) for p in positions]
+    indices, weights = k_best(fields, 3)
+    ids = numpy_support.vtk_to_numpy(out.GetCellData().GetArray("MGM_FloodIds"))
+    got_weights = numpy_support.vtk_to_numpy(out.GetCellData().GetArray("MGM_FloodWeights"))
+    field = numpy_support.vtk_to_numpy(out.GetCellData().GetArray("MGM_ParticleWeight"))
+    assert ids.shape == (volumes + 2, 3) and field.shape == (volumes + 2,)
+    numpy.testing.assert_array_equal(ids[:volumes], particle_ids[indices])
+    numpy.testing.assert_allclose(got_weights[:volumes], weights, atol=1e-12)
+    numpy.testing.assert_allclose(field[:volumes], fields[2], atol=1e-12)
+    numpy.testing.assert_array_equal(ids[volumes:], -1)
+    numpy.testing.assert_array_equal(got_weights[volumes:], -1.0)
+    numpy.testing.assert_array_equal(field[volumes:], -1.0)
+    # vertex nodes of the same mesh: every point is a node, the ids translated in place
+    f = flood(grid, particles, MaximumNumberOfParticles=2)
+    nodes = points_of(grid)
+    indices, weights = k_best([numpy.linalg.norm(nodes - p, axis=1) for p in positions], 2)
+    numpy.testing.assert_array_equal(point_array(f.GetOutput(), "MGM_FloodIds"), particle_ids[indices])
+    numpy.testing.assert_allclose(point_array(f.GetOutput(), "MGM_FloodWeights"), weights, atol=1e-12)
+    assert f.GetOutput().GetPointData().GetArray("MGM_ParticleWeight") is None
 
 
 def test_root_modes():
