@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "vtkMGMRootFinder.h"
 
+#include "MGMGeometricFlood.h" // NearestPointsByScan
 #include "MGMGeometry.h"
 #include "vtkMGMFlood.h" // the root modes
 
@@ -21,7 +22,6 @@ RootFinder::RootFinder(vtkUnstructuredGrid* mesh,
   , Topology(topology)
   , Nodes(nodes)
   , NodeDimension(nodeDimension)
-  , NodeLocator(PointLocator(nodes))
 {
 }
 
@@ -45,6 +45,13 @@ std::vector<std::vector<FloodRoot>> RootFinder::Find(const Particles& particles,
     {
       this->VolumeOfCell[this->Topology.CellIds[v]] = static_cast<std::int64_t>(v);
     }
+  }
+  // the first search of a mesh for a few particles scans the nodes (cheaper than building
+  // the locator); the locator is built for the next searches, or for many particles
+  this->Scan = this->Searches++ == 0 && particles.Size() <= 64;
+  if (!this->Scan && !this->NodeLocator)
+  {
+    this->NodeLocator = PointLocator(this->Nodes);
   }
   vtkNew<vtkIdList> found;
   std::vector<std::vector<FloodRoot>> roots(particles.Size());
@@ -100,6 +107,15 @@ void RootFinder::NearestNodes(const double x[3], vtkIdType k, vtkIdList* nearest
   nearest->Reset();
   if (k <= 0)
   {
+    return;
+  }
+  if (this->Scan)
+  {
+    for (std::int64_t node :
+      NearestPointsByScan(this->Nodes.data(), this->Nodes.size() / 3, x, static_cast<std::size_t>(k)))
+    {
+      nearest->InsertNextId(node);
+    }
     return;
   }
   this->NodeLocator->FindClosestNPoints(k, x, this->Candidates);

@@ -4,7 +4,8 @@
  * @brief The roots of every particle's flood (paper 4.1.1, "initial relationship"): the
  * nearest node, the k nearest nodes, or the nodes of the volume that holds the particle.
  *
- * The locators are built once per mesh and node dimension. Every choice depends on the
+ * The locators are built once per mesh and node dimension, at need (the first search for
+ * a few particles scans the nodes instead: the same nodes, found sooner). Every choice depends on the
  * geometry only (equally near nodes: first in x, y, z order; a particle on a face shared
  * by volumes: vtkMGMEnclosingVolume's), so one process and the pieces of a split mesh
  * choose alike.
@@ -62,7 +63,9 @@ private:
   const MeshTopology& Topology;
   const std::vector<double>& Nodes; ///< node positions
   int NodeDimension;
-  vtkSmartPointer<vtkStaticPointLocator> NodeLocator;
+  vtkSmartPointer<vtkStaticPointLocator> NodeLocator; ///< built at need (see Find)
+  std::size_t Searches = 0;                           ///< calls of Find so far
+  bool Scan = false; ///< this Find's nearest nodes by a scan of all (NearestPointsByScan)
   std::vector<std::int64_t> VolumeOfCell; ///< empty until an enclosing cell is asked for
   std::unique_ptr<EnclosingVolume> Enclosing;
   vtkNew<vtkIdList> Candidates;

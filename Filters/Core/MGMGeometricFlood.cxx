@@ -2,7 +2,9 @@
 #include "MGMGeometricFlood.h"
 
 #include "MGMError.h"
+#include "MGMGeometry.h"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -72,5 +74,50 @@ void GeometricFlood(const double* nodes,
       }
     }
   }
+}
+std::vector<std::int64_t> NearestPointsByScan(const double* points,
+  std::size_t numberOfPoints,
+  const double x[3],
+  std::size_t k)
+{
+  // the best k so far, kept sorted (k is small: the roots of one particle)
+  k = std::min(k, numberOfPoints);
+  std::vector<std::pair<double, std::int64_t>> best;
+  best.reserve(k + 1);
+  auto before = [points](const std::pair<double, std::int64_t>& a,
+                  const std::pair<double, std::int64_t>& b)
+  {
+    if (a.first != b.first)
+    {
+      return a.first < b.first;
+    }
+    const double* pa = points + 3 * a.second;
+    const double* pb = points + 3 * b.second;
+    if (!std::equal(pa, pa + 3, pb))
+    {
+      return std::lexicographical_compare(pa, pa + 3, pb, pb + 3);
+    }
+    return a.second < b.second;
+  };
+  for (std::size_t i = 0; i < numberOfPoints && k > 0; ++i)
+  {
+    const std::pair<double, std::int64_t> candidate(
+      Distance(x, points + 3 * i), static_cast<std::int64_t>(i));
+    if (best.size() == k && !before(candidate, best.back()))
+    {
+      continue;
+    }
+    best.insert(std::upper_bound(best.begin(), best.end(), candidate, before), candidate);
+    if (best.size() > k)
+    {
+      best.pop_back();
+    }
+  }
+  std::vector<std::int64_t> nearest;
+  for (const auto& b : best)
+  {
+    nearest.push_back(b.second);
+  }
+  return nearest;
 }
 } // namespace mgm

@@ -13,6 +13,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <vector>
 
 namespace mgm
 {
@@ -38,6 +39,16 @@ void GeometricFlood(const double* nodes,
   const FloodParameters& parameters,
   std::int64_t* ids,
   double* weights);
+/**
+ * The `k` points of `points` (xyz interleaved, `numberOfPoints` of them) nearest to `x`, by
+ * a scan of all: ascending Distance, equally near ones first in x, y, z order, then by
+ * index. Where a locator would cost more to build than the scan (a few queries), the roots
+ * of the floods are found so; the order is the one the locator's roots are ranked in.
+ */
+std::vector<std::int64_t> NearestPointsByScan(const double* points,
+  std::size_t numberOfPoints,
+  const double x[3],
+  std::size_t k);
 } // namespace mgm
 
 #endif

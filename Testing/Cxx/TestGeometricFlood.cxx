@@ -147,3 +147,55 @@ TEST(GeometricFlood, RejectsZeroK)
       << e.what();
   }
 }
+
+TEST(GeometricFlood, NearestPointsByScanRanksAsTheRootsAre)
+{
+  // a lattice (many equally near points: first in x, y, z order), a repeated point (then
+  // by index) and random points, against a full sort written here
+  std::vector<double> points;
+  for (int k = 0; k < 3; ++k)
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < 3; ++i)
+        points.insert(points.end(), { double(i), double(j), double(k) });
+  points.insert(points.end(), { 1.0, 1.0, 1.0 });
+  std::mt19937 rng(mgm::test::Seed(4400));
+  const std::vector<double> random = RandomPoints(200, rng, -1.0, 3.0);
+  points.insert(points.end(), random.begin(), random.end());
+  const std::size_t n = points.size() / 3;
+  auto reference = [&](const double* x, std::size_t k)
+  {
+    std::vector<std::int64_t> order(n);
+    for (std::size_t i = 0; i < n; ++i)
+      order[i] = static_cast<std::int64_t>(i);
+    auto distance = [&](std::int64_t i)
+    {
+      return std::sqrt(std::pow(points[3 * i] - x[0], 2) + std::pow(points[3 * i + 1] - x[1], 2) +
+                       std::pow(points[3 * i + 2] - x[2], 2));
+    };
+    std::stable_sort(order.begin(),
+      order.end(),
+      [&](std::int64_t a, std::int64_t b)
+      {
+        const double da = distance(a), db = distance(b);
+        if (da != db)
+          return da < db;
+        return std::lexicographical_compare(
+          &points[3 * a], &points[3 * a] + 3, &points[3 * b], &points[3 * b] + 3);
+      });
+    order.resize(std::min(k, n));
+    return order;
+  };
+  const double queries[][3] = { { 1.0, 1.0, 1.0 }, { 0.5, 0.5, 0.5 }, { 1.5, 0.5, 2.5 },
+    { -4.0, 1.0, 1.0 }, { 0.3, 2.9, 1.7 } };
+  for (const auto& x : queries)
+  {
+    for (std::size_t k : { 0, 1, 2, 4, 9, 27, 300 })
+    {
+      EXPECT_EQ(mgm::NearestPointsByScan(points.data(), n, x, k), reference(x, k))
+        << "x = (" << x[0] << ", " << x[1] << ", " << x[2] << "), k = " << k;
+    }
+  }
+  // the repeated point: the lattice's centre (index 13) before its copy (27)
+  const std::vector<std::int64_t> centre = mgm::NearestPointsByScan(points.data(), n, queries[0], 2);
+  EXPECT_EQ(centre, (std::vector<std::int64_t>{ 13, 27 }));
+}

@@ -218,6 +218,46 @@ def test_root_modes():
         numpy.testing.assert_array_equal(point_array(f.GetOutput(), "MGM_FloodWeights"), weights, err_msg=mode)
 
 
+def test_roots_by_scan_and_by_locator_are_the_same():
+    """The first search of a mesh for a few particles scans the nodes, the next ones and
+    searches for many particles use a locator: the same roots (equally near vertices of the
+    lattice first in x, y, z order), so the same floods."""
+    grid = mesh_of(VTK_TETRA)
+    g = rng(3370)
+    nodes = points_of(grid)
+    neighbours = vertex_edges(grid)
+    # cube centres and face centres (8 and 4 equally near vertices), then random points
+    x, y, z = (numpy.unique(nodes[:, a]) for a in range(3))
+    mid = lambda values, i: (values[i] + values[i + 1]) / 2
+    ties = numpy.array([[mid(x, 0), mid(y, 0), mid(z, 0)], [mid(x, 2), mid(y, 1), mid(z, 0)],
+                        [x[1], mid(y, 0), mid(z, 1)], [mid(x, 3), y[2], mid(z, 0)]])
+    few = numpy.vstack([ties, g.uniform(nodes.min(axis=0), nodes.max(axis=0), size=(4, 3))])
+    many = numpy.vstack([few, g.uniform(nodes.min(axis=0), nodes.max(axis=0), size=(70, 3))])
+
+    def by_lattice_order(p, k):
+        d = numpy.linalg.norm(nodes - p, axis=1)
+        return numpy.lexsort((nodes[:, 2], nodes[:, 1], nodes[:, 0], d))[:k]
+
+    for positions in (few, many):
+        fields = [dijkstra(neighbours, [(r, 0.0) for r in by_lattice_order(p, 3)], lambda a, b: 1.0)
+                  for p in positions]
+        ids, weights = k_best(fields, 2)
+        f = mgm.vtkMGMFlood()
+        f.SetInputData(0, grid)
+        f.SetMetricToTopological()
+        f.SetRootModeToNearestVertices()
+        f.SetNumberOfRoots(3)
+        f.SetMaximumNumberOfParticles(2)
+        for first in (True, False):  # the first search (a scan for few), then the locator's
+            if not first:
+                f.SetInputData(1, particle_set(positions[::-1]))
+                f.Update()
+            f.SetInputData(1, particle_set(positions))
+            f.Update()
+            numpy.testing.assert_array_equal(point_array(f.GetOutput(), "MGM_FloodIds"), ids)
+            numpy.testing.assert_array_equal(point_array(f.GetOutput(), "MGM_FloodWeights"), weights)
+
+
 def test_cutoff_and_the_weight_field_of_one_particle(beam):
     g = rng(3400)
     positions = inside_beam(g, 4)
