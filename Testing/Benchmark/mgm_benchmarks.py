@@ -86,10 +86,12 @@ def flood(build, quick, repeats):
         source.SetOutput(cloud(g.uniform(lo, hi, (8, 3))))
         f.Update()
 
-    kept = median_ms(new_particles, repeats)
+    # a few milliseconds each: many runs, so that the median stands against a busy host
+    many = 4 * repeats + 1
+    kept = median_ms(new_particles, many)
 
     copies = []  # the new meshes, made before the clock runs
-    for _ in range(repeats):
+    for _ in range(2 * repeats + 1):
         copies.append(vtkUnstructuredGrid())
         copies[-1].DeepCopy(grid)
 
@@ -97,9 +99,9 @@ def flood(build, quick, repeats):
         f.SetInputData(0, copies.pop())
         f.Update()
 
-    fresh = median_ms(new_mesh, repeats)
+    fresh = median_ms(new_mesh, len(copies))
     f.SetMetricToGeometric()
-    geometric = median_ms(new_particles, repeats)
+    geometric = median_ms(new_particles, many)
     # the peer: scipy's dijkstra on the same vertex graph (unit weights), from the same roots
     cells = numpy_support.vtk_to_numpy(grid.GetCells().GetConnectivityArray()).reshape(-1, 4)
     pairs = numpy.vstack([cells[:, [a, b]] for a in range(4) for b in range(4) if a != b])
