@@ -42,6 +42,51 @@ std::int64_t FixedSizeVolumeCells(const unsigned char* types,
       pointCount[t] += static_cast<std::int64_t>(face.size());
     }
   }
+  // cell c's faces into cells, from its face `face` and face point `at` on
+  auto fill = [&](std::size_t c, std::int64_t face, std::int64_t at)
+  {
+    const Id* pts = connectivity + offsets[c];
+    for (const auto& local : tables[types[c]].Faces)
+    {
+      for (int i : local)
+      {
+        cells.FacePoints[at++] = static_cast<std::int64_t>(pts[i]);
+      }
+      cells.FaceOffsets[++face] = at;
+    }
+  };
+  const auto n = static_cast<std::int64_t>(numberOfCells);
+  const unsigned char first = numberOfCells > 0 ? types[0] : 0;
+  if (numberOfCells > 0 && faceCount[first] > 0 &&
+      std::all_of(types, types + numberOfCells, [first](unsigned char t) { return t == first; }))
+  {
+    // one volumetric type (a tetrahedral mesh): the starts are multiples, no prefix sums
+    const std::int64_t faces = faceCount[first], facePoints = pointCount[first];
+    const auto points = static_cast<std::int64_t>(tables[first].Points);
+    std::int64_t bad = n;
+#pragma omp parallel for schedule(static) reduction(min : bad) if (n > 4096)
+    for (std::int64_t c = 0; c < n; ++c)
+    {
+      bad = offsets[c + 1] - offsets[c] != points ? std::min(bad, c) : bad;
+    }
+    if (bad < n)
+    {
+      return bad;
+    }
+    cellIds.resize(numberOfCells);
+    cells.CellFaceOffsets.resize(numberOfCells + 1);
+    cells.FaceOffsets.resize(numberOfCells * faces + 1);
+    cells.FacePoints.resize(numberOfCells * facePoints);
+    cells.CellFaceOffsets[0] = cells.FaceOffsets[0] = 0;
+#pragma omp parallel for schedule(static) if (n > 4096)
+    for (std::int64_t c = 0; c < n; ++c)
+    {
+      cellIds[c] = c;
+      cells.CellFaceOffsets[c + 1] = (c + 1) * faces;
+      fill(static_cast<std::size_t>(c), c * faces, c * facePoints);
+    }
+    return -1;
+  }
   cellIds.clear();
   for (std::size_t c = 0; c < numberOfCells; ++c)
   {
@@ -70,17 +115,7 @@ std::int64_t FixedSizeVolumeCells(const unsigned char* types,
 #pragma omp parallel for schedule(static) if (kept > 4096)
   for (std::int64_t k = 0; k < kept; ++k)
   {
-    const std::int64_t c = cellIds[k];
-    const Id* pts = connectivity + offsets[c];
-    std::int64_t face = cells.CellFaceOffsets[k], at = pointStart[k];
-    for (const auto& local : tables[types[c]].Faces)
-    {
-      for (int i : local)
-      {
-        cells.FacePoints[at++] = static_cast<std::int64_t>(pts[i]);
-      }
-      cells.FaceOffsets[++face] = at;
-    }
+    fill(static_cast<std::size_t>(cellIds[k]), cells.CellFaceOffsets[k], pointStart[k]);
   }
   return -1;
 }

@@ -515,6 +515,17 @@ def test_a_cell_with_too_few_points_for_its_type_is_refused():
     flood.SetSourceConnection(source.GetOutputPort())
     message = watched_update(flood)
     assert "cell 0 (vtkTetra) has 3 points; its type has 4" in message, message
+    # among many cells (checked in parallel): the first one named
+    grid = vtkUnstructuredGrid()
+    grid.SetPoints(points)
+    for c in range(6000):
+        if c in (3001, 4500):
+            grid.InsertNextCell(VTK_TETRA, 5 if c == 3001 else 3, [0, 1, 2, 3, 0][:5 if c == 3001 else 3])
+        else:
+            grid.InsertNextCell(VTK_TETRA, 4, [0, 1, 2, 3])
+    flood.SetInputData(grid)
+    message = watched_update(flood)
+    assert "cell 3001 (vtkTetra) has 5 points; its type has 4" in message, message
 
 
 # ---- weak messages -------------------------------------------------------------------
