@@ -235,6 +235,27 @@ std::vector<std::int64_t> VolumeCells::CellPoints(std::size_t c) const
 
 void VolumeCells::CellPoints(std::size_t c, std::vector<std::int64_t>& ids) const
 {
+  const std::int64_t f0 = CellFaceOffsets[c], f1 = CellFaceOffsets[c + 1];
+  std::int64_t tetrahedron[4];
+  if (f1 - f0 == 4 && FaceOffsets[f1] - FaceOffsets[f0] == 12 &&
+      TetrahedronPoints(&FacePoints[FaceOffsets[f0]], tetrahedron))
+  {
+    // four ids in order by a sorting network (std::sort's set-up costs more)
+    auto order = [&](int a, int b)
+    {
+      if (tetrahedron[b] < tetrahedron[a])
+      {
+        std::swap(tetrahedron[a], tetrahedron[b]);
+      }
+    };
+    order(0, 1);
+    order(2, 3);
+    order(0, 2);
+    order(1, 3);
+    order(1, 2);
+    ids.assign(tetrahedron, tetrahedron + 4);
+    return;
+  }
   ids.assign(FacePoints.begin() + FaceOffsets[CellFaceOffsets[c]],
     FacePoints.begin() + FaceOffsets[CellFaceOffsets[c + 1]]);
   std::sort(ids.begin(), ids.end());

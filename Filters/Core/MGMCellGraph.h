@@ -35,6 +35,33 @@ struct VolumeCells
   void CellPoints(std::size_t c, std::vector<std::int64_t>& ids) const;
 };
 
+/// The four points of a cell given by four triangles (`q`: its 12 face point ids), in
+/// the order they first appear, when the cell is a tetrahedron: four distinct points, all
+/// named by its first two faces. False for a degenerate cell (then `points` is unspecified).
+inline bool TetrahedronPoints(const std::int64_t* q, std::int64_t points[4])
+{
+  if (q[0] == q[1] || q[1] == q[2] || q[0] == q[2])
+  {
+    return false;
+  }
+  points[0] = q[0];
+  points[1] = q[1];
+  points[2] = q[2];
+  points[3] = -1;
+  for (int k = 3; k < 6 && points[3] < 0; ++k)
+  {
+    points[3] = q[k] != q[0] && q[k] != q[1] && q[k] != q[2] ? q[k] : -1;
+  }
+  for (int k = 3; k < 12 && points[3] >= 0; ++k)
+  {
+    if (q[k] != q[0] && q[k] != q[1] && q[k] != q[2] && q[k] != points[3])
+    {
+      return false;
+    }
+  }
+  return points[3] >= 0;
+}
+
 /// An undirected graph in compressed rows: the neighbours of node n are
 /// Targets[Offsets[n] .. Offsets[n+1]-1], ascending, without repetition or n itself.
 struct Graph

@@ -192,6 +192,13 @@ TearingMesh::TearingMesh(const VolumeCells& cells,
 
 std::vector<std::int64_t> TearingMesh::EdgeNeighbours(std::int64_t v) const
 {
+  std::vector<std::int64_t> result;
+  this->EdgeNeighbours(v, result);
+  return result;
+}
+
+void TearingMesh::EdgeNeighbours(std::int64_t v, std::vector<std::int64_t>& result) const
+{
   // each neighbour once (a stamp per point, new for each call: an edge is in several
   // faces and cells)
   if (this->NeighbourStamp.size() < this->NumberOfPoints())
@@ -199,8 +206,7 @@ std::vector<std::int64_t> TearingMesh::EdgeNeighbours(std::int64_t v) const
     this->NeighbourStamp.resize(this->NumberOfPoints(), 0);
   }
   const std::uint64_t stamp = ++this->NeighbourCalls;
-  std::vector<std::int64_t> result;
-  result.reserve(32); // a point of a tetrahedral mesh has about 14
+  result.clear();
   auto add = [&](std::int64_t n)
   {
     if (this->NeighbourStamp[n] != stamp)
@@ -213,21 +219,27 @@ std::vector<std::int64_t> TearingMesh::EdgeNeighbours(std::int64_t v) const
   for (std::int64_t c : this->Stars[v])
   {
     const std::int64_t f0 = cells.CellFaceOffsets[c], f1 = cells.CellFaceOffsets[c + 1];
-    const bool tetrahedron = f1 - f0 == 4 && cells.FaceOffsets[f1] - cells.FaceOffsets[f0] == 12;
+    const std::int64_t p0 = cells.FaceOffsets[f0];
+    std::int64_t tetrahedron[4];
+    if (f1 - f0 == 4 && cells.FaceOffsets[f1] - p0 == 12 &&
+        TetrahedronPoints(&cells.FacePoints[p0], tetrahedron))
+    {
+      // every other point of a tetrahedron shares an edge with v
+      for (std::int64_t n : tetrahedron)
+      {
+        if (n != v)
+        {
+          add(n);
+        }
+      }
+      continue;
+    }
     for (std::int64_t f = f0; f < f1; ++f)
     {
       const std::int64_t b = cells.FaceOffsets[f], n = cells.FaceOffsets[f + 1] - b;
       for (std::int64_t k = 0; k < n; ++k)
       {
-        if (tetrahedron)
-        {
-          // every other point of a tetrahedron shares an edge with v
-          if (cells.FacePoints[b + k] != v)
-          {
-            add(cells.FacePoints[b + k]);
-          }
-        }
-        else if (cells.FacePoints[b + k] == v)
+        if (cells.FacePoints[b + k] == v)
         {
           add(cells.FacePoints[b + (k + 1) % n]);
           add(cells.FacePoints[b + (k + n - 1) % n]);
@@ -236,7 +248,6 @@ std::vector<std::int64_t> TearingMesh::EdgeNeighbours(std::int64_t v) const
     }
   }
   std::sort(result.begin(), result.end());
-  return result;
 }
 
 TearingMesh::PointList TearingMesh::Neighbours(std::int64_t v)
@@ -249,7 +260,7 @@ TearingMesh::PointList TearingMesh::Neighbours(std::int64_t v)
   }
   if (!this->NeighboursKnown[v])
   {
-    this->KnownNeighbours[v] = this->EdgeNeighbours(v);
+    this->EdgeNeighbours(v, this->KnownNeighbours[v]);
     this->NeighboursKnown[v] = 1;
   }
   const auto& known = this->KnownNeighbours[v];

@@ -109,6 +109,8 @@ public:
 
   /// Points sharing an edge with v (sides of the faces around it), ascending.
   std::vector<std::int64_t> EdgeNeighbours(std::int64_t v) const;
+  /// The same into `result` (its storage reused).
+  void EdgeNeighbours(std::int64_t v, std::vector<std::int64_t>& result) const;
 
 private:
   friend struct TearSession; // the steps of one tear (MGMTearSession.h)

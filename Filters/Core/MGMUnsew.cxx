@@ -19,17 +19,33 @@ bool FaceHasPoint(const VolumeCells& cells, std::int64_t f, std::int64_t v)
 
 PointStars BuildPointStars(const VolumeCells& cells, const std::vector<char>& alive)
 {
+  // counted first, so that each star is allocated once
   PointStars stars(cells.NumberOfPoints);
+  std::vector<std::uint32_t> count(cells.NumberOfPoints, 0);
   std::vector<std::int64_t> ids;
-  for (std::size_t c = 0; c < cells.NumberOfCells(); ++c)
+  for (int pass = 0; pass < 2; ++pass)
   {
-    if (alive.empty() || alive[c])
+    for (std::size_t c = 0; c < cells.NumberOfCells(); ++c)
     {
-      cells.CellPoints(c, ids);
-      for (std::int64_t id : ids)
+      if (alive.empty() || alive[c])
       {
-        stars[id].push_back(static_cast<std::int64_t>(c));
+        cells.CellPoints(c, ids);
+        for (std::int64_t id : ids)
+        {
+          if (pass == 0)
+          {
+            ++count[id];
+          }
+          else
+          {
+            stars[id].push_back(static_cast<std::int64_t>(c));
+          }
+        }
       }
+    }
+    for (std::size_t v = 0; v < stars.size() && pass == 0; ++v)
+    {
+      stars[v].reserve(count[v]);
     }
   }
   return stars;

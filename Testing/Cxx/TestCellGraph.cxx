@@ -165,3 +165,47 @@ TEST(CellGraphComponents, CountsSeparatePieces)
   EXPECT_EQ(count, 3);
   EXPECT_EQ(label, (std::vector<std::int64_t>{ 0, 0, 1, 2, 2 }));
 }
+
+TEST(CellGraphCells, CellPointsOfFourTrianglesAsTheFacesNameThem)
+{
+  // tetrahedra (VTK's face order, and shuffled faces), a degenerate one (a repeated id),
+  // four triangles naming five points (a broken polyhedron), and random tetrahedral boxes:
+  // always the faces' distinct points, ascending (the Reference's sets)
+  mgm::VolumeCells cells;
+  auto add = [&](std::vector<std::vector<std::int64_t>> faces)
+  {
+    for (const auto& face : faces)
+    {
+      cells.FacePoints.insert(cells.FacePoints.end(), face.begin(), face.end());
+      cells.FaceOffsets.push_back(static_cast<std::int64_t>(cells.FacePoints.size()));
+    }
+    cells.CellFaceOffsets.push_back(static_cast<std::int64_t>(cells.FaceOffsets.size() - 1));
+  };
+  add({ { 7, 3, 9 }, { 3, 5, 9 }, { 5, 7, 9 }, { 7, 5, 3 } });
+  add({ { 5, 7, 9 }, { 7, 5, 3 }, { 7, 3, 9 }, { 3, 5, 9 } });
+  add({ { 7, 7, 9 }, { 7, 5, 9 }, { 5, 7, 9 }, { 7, 5, 7 } });
+  add({ { 1, 2, 3 }, { 1, 2, 3 }, { 1, 4, 6 }, { 2, 3, 4 } });
+  add({ { 1, 2, 3 }, { 2, 3, 4 }, { 1, 4, 6 }, { 3, 4, 6 } });
+  cells.NumberOfPoints = 10;
+  const Reference reference(cells);
+  for (std::size_t c = 0; c < cells.NumberOfCells(); ++c)
+  {
+    const std::vector<std::int64_t> expected(
+      reference.CellPoints[c].begin(), reference.CellPoints[c].end());
+    EXPECT_EQ(cells.CellPoints(c), expected) << "cell " << c;
+  }
+  EXPECT_EQ(cells.CellPoints(0), (std::vector<std::int64_t>{ 3, 5, 7, 9 }));
+  EXPECT_EQ(cells.CellPoints(2), (std::vector<std::int64_t>{ 5, 7, 9 }));
+  EXPECT_EQ(cells.CellPoints(4), (std::vector<std::int64_t>{ 1, 2, 3, 4, 6 }));
+  for (bool tetrahedra : { true, false })
+  {
+    const mgm::VolumeCells box = mgm::test::Box(3, 2, 2, tetrahedra);
+    const Reference boxReference(box);
+    for (std::size_t c = 0; c < box.NumberOfCells(); ++c)
+    {
+      const std::vector<std::int64_t> expected(
+        boxReference.CellPoints[c].begin(), boxReference.CellPoints[c].end());
+      EXPECT_EQ(box.CellPoints(c), expected) << "box cell " << c;
+    }
+  }
+}
