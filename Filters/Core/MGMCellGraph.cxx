@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <array>
+#include <limits>
 #include <string>
 #include <utility>
 
@@ -22,9 +23,10 @@ using Pair = std::pair<std::int64_t, std::int64_t>;
 /// [begin, end), listed once or more, either way round; it is called twice per item range.
 /// Threads take contiguous ranges of items, each with its own counts, and place their
 /// pairs after those of the threads before them; rows come out sorted, without repeats,
-/// the same for any number of threads.
-template<typename Emit>
-Graph CompressedRows(std::size_t numberOfNodes, std::size_t numberOfItems, Emit emit)
+/// the same for any number of threads. The rows with their repeats are held as `Index`
+/// (32 bits where the nodes allow: half the memory traffic and the pages to touch).
+template<typename Index, typename Emit>
+Graph CompressedRowsOf(std::size_t numberOfNodes, std::size_t numberOfItems, Emit emit)
 {
   Graph graph;
   std::vector<std::int64_t>& offsets = graph.Offsets;
@@ -65,7 +67,7 @@ Graph CompressedRows(std::size_t numberOfNodes, std::size_t numberOfItems, Emit 
     }
     offsets[n + 1] = at;
   }
-  std::vector<std::int64_t> targets(offsets.back());
+  std::vector<Index> targets(offsets.back());
 #pragma omp parallel num_threads(parts)
   for (int t = omp_get_thread_num(); t < parts; t += omp_get_num_threads())
   {
@@ -75,18 +77,18 @@ Graph CompressedRows(std::size_t numberOfNodes, std::size_t numberOfItems, Emit 
       items.second,
       [&](std::int64_t a, std::int64_t b)
       {
-        targets[cursor[a]++] = b;
-        targets[cursor[b]++] = a;
+        targets[cursor[a]++] = static_cast<Index>(b);
+        targets[cursor[b]++] = static_cast<Index>(a);
       });
   }
   counts.clear();
   // each row without its repeats (a mark of the last row that saw a target), sorted, in
-  // place: rows in parallel (each thread its own marks), then compacted
+  // place: rows in parallel (each thread its own marks), then copied out
   const auto rows = static_cast<std::int64_t>(numberOfNodes);
   std::vector<std::int64_t> kept(numberOfNodes + 1, 0);
 #pragma omp parallel if (rows > 4096)
   {
-    std::vector<std::int64_t> seenBy(numberOfNodes, -1);
+    std::vector<Index> seenBy(numberOfNodes, static_cast<Index>(-1));
 #pragma omp for schedule(static)
     for (std::int64_t n = 0; n < rows; ++n)
     {
@@ -94,10 +96,10 @@ Graph CompressedRows(std::size_t numberOfNodes, std::size_t numberOfItems, Emit 
       std::int64_t write = begin;
       for (std::int64_t i = begin; i < end; ++i)
       {
-        const std::int64_t t = targets[i];
-        if (seenBy[t] != n)
+        const Index t = targets[i];
+        if (seenBy[t] != static_cast<Index>(n))
         {
-          seenBy[t] = n;
+          seenBy[t] = static_cast<Index>(n);
           targets[write++] = t;
         }
       }
@@ -105,20 +107,30 @@ Graph CompressedRows(std::size_t numberOfNodes, std::size_t numberOfItems, Emit 
       kept[n + 1] = write - begin;
     }
   }
-  std::int64_t write = 0;
+  std::vector<std::int64_t> starts(offsets); // the rows' starts in `targets`
   for (std::size_t n = 0; n < numberOfNodes; ++n)
   {
-    const std::int64_t begin = offsets[n];
-    offsets[n] = write;
-    std::copy(
-      targets.begin() + begin, targets.begin() + begin + kept[n + 1], targets.begin() + write);
-    write += kept[n + 1];
+    offsets[n + 1] = offsets[n] + kept[n + 1];
   }
-  offsets[numberOfNodes] = write;
-  targets.resize(write);
-  targets.shrink_to_fit();
-  graph.Targets = std::move(targets);
+  graph.Targets.resize(static_cast<std::size_t>(offsets[numberOfNodes]));
+#pragma omp parallel for schedule(static) if (rows > 4096)
+  for (std::int64_t n = 0; n < rows; ++n)
+  {
+    std::copy(targets.begin() + starts[n],
+      targets.begin() + starts[n] + kept[n + 1],
+      graph.Targets.begin() + offsets[n]);
+  }
   return graph;
+}
+
+template<typename Emit>
+Graph CompressedRows(std::size_t numberOfNodes, std::size_t numberOfItems, Emit emit)
+{
+  if (numberOfNodes < static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
+  {
+    return CompressedRowsOf<std::int32_t>(numberOfNodes, numberOfItems, emit);
+  }
+  return CompressedRowsOf<std::int64_t>(numberOfNodes, numberOfItems, emit);
 }
 
 Graph FromPairs(std::size_t numberOfNodes, const std::vector<Pair>& pairs)
