@@ -96,11 +96,15 @@ bool SplitFace(const Polygon& face,
   return true;
 }
 
-/// The loop of the edges of `faces` that no other face of them runs back along; empty
-/// when they do not make exactly one simple loop.
-Polygon OpenBoundary(const std::vector<Polygon>& faces)
+/// The loop of the edges of `faces` that no other face of them runs back along, into
+/// `loop`; empty when they do not make exactly one simple loop.
+void OpenBoundary(const std::vector<Polygon>& faces, Polygon& loop)
 {
-  std::vector<std::pair<std::int64_t, std::int64_t>> edges;
+  // kept from cell to cell: no allocation
+  thread_local std::vector<std::pair<std::int64_t, std::int64_t>> edges, open;
+  edges.clear();
+  open.clear();
+  loop.clear();
   for (const Polygon& f : faces)
   {
     for (std::size_t k = 0; k < f.size(); ++k)
@@ -109,7 +113,6 @@ Polygon OpenBoundary(const std::vector<Polygon>& faces)
     }
   }
   std::sort(edges.begin(), edges.end());
-  std::vector<std::pair<std::int64_t, std::int64_t>> open;
   for (const auto& e : edges)
   {
     if (!std::binary_search(edges.begin(), edges.end(), std::make_pair(e.second, e.first)))
@@ -119,16 +122,16 @@ Polygon OpenBoundary(const std::vector<Polygon>& faces)
   }
   if (open.size() < 3)
   {
-    return {};
+    return;
   }
   for (std::size_t k = 1; k < open.size(); ++k)
   {
     if (open[k].first == open[k - 1].first)
     {
-      return {}; // two loops through one point
+      return; // two loops through one point
     }
   }
-  Polygon loop{ open.front().first };
+  loop.push_back(open.front().first);
   std::int64_t at = open.front().second;
   while (at != loop.front() && loop.size() <= open.size())
   {
@@ -137,22 +140,25 @@ Polygon OpenBoundary(const std::vector<Polygon>& faces)
       open.begin(), open.end(), std::make_pair(at, std::numeric_limits<std::int64_t>::min()));
     if (next == open.end() || next->first != at)
     {
-      return {};
+      loop.clear();
+      return;
     }
     at = next->second;
   }
   if (loop.size() != open.size())
   {
-    return {}; // more than one loop
+    loop.clear(); // more than one loop
+    return;
   }
   std::rotate(loop.begin(), std::min_element(loop.begin(), loop.end()), loop.end());
-  return loop;
 }
 /// A plane meets a face that is not in it along a chord: two points at most. Three
 /// points of the loop on one face (0 points there made so by a tolerance) would make the
 /// cut overlap the face, a piece with two faces in one place.
-bool LoopMeetsFacesInChords(const VolumeCells& cells, std::int64_t c, Polygon loop)
+bool LoopMeetsFacesInChords(const VolumeCells& cells, std::int64_t c, const Polygon& cut)
 {
+  thread_local Polygon loop;
+  loop.assign(cut.begin(), cut.end());
   std::sort(loop.begin(), loop.end());
   for (std::int64_t f = cells.CellFaceOffsets[c]; f < cells.CellFaceOffsets[c + 1]; ++f)
   {
@@ -175,8 +181,11 @@ bool SplitCell(const VolumeCells& cells,
   CellPieces& pieces)
 {
   pieces = CellPieces();
-  thread_local Polygon negative, positive, face;
+  thread_local Polygon negative, positive, face, loop, back, positiveLoop;
   const std::int64_t first = cells.CellFaceOffsets[c];
+  const auto faces = static_cast<std::size_t>(cells.CellFaceOffsets[c + 1] - first);
+  pieces.Negative.reserve(faces + 4); // its faces' parts and the cut's triangles
+  pieces.Positive.reserve(faces + 4);
   for (std::int64_t f = first; f < cells.CellFaceOffsets[c + 1]; ++f)
   {
     face.assign(cells.FacePoints.begin() + cells.FaceOffsets[f],
@@ -198,14 +207,18 @@ bool SplitCell(const VolumeCells& cells,
     }
   }
   // the negative piece runs the cut loop backwards, the positive one forwards
-  const Polygon loop = OpenBoundary(pieces.Negative);
-  Polygon back;
+  OpenBoundary(pieces.Negative, loop);
+  back.clear();
   if (!loop.empty())
   {
     back.push_back(loop.front());
     back.insert(back.end(), loop.rbegin(), loop.rend() - 1);
   }
-  if (loop.empty() || pieces.Positive.empty() || OpenBoundary(pieces.Positive) != back ||
+  if (!loop.empty() && !pieces.Positive.empty())
+  {
+    OpenBoundary(pieces.Positive, positiveLoop);
+  }
+  if (loop.empty() || pieces.Positive.empty() || positiveLoop != back ||
       !LoopMeetsFacesInChords(cells, c, loop))
   {
     pieces = CellPieces();
