@@ -184,8 +184,14 @@ bool SplitCell(const VolumeCells& cells,
   thread_local Polygon negative, positive, face, loop, back, positiveLoop;
   const std::int64_t first = cells.CellFaceOffsets[c];
   const auto faces = static_cast<std::size_t>(cells.CellFaceOffsets[c + 1] - first);
-  pieces.Negative.reserve(faces + 4); // its faces' parts and the cut's triangles
-  pieces.Positive.reserve(faces + 4);
+  for (auto* piece : { &pieces.Negative, &pieces.Positive })
+  {
+    piece->reserve(faces + 4); // its faces' parts and the cut's triangles
+  }
+  for (auto* parents : { &pieces.NegativeParent, &pieces.PositiveParent })
+  {
+    parents->reserve(faces + 4);
+  }
   for (std::int64_t f = first; f < cells.CellFaceOffsets[c + 1]; ++f)
   {
     face.assign(cells.FacePoints.begin() + cells.FaceOffsets[f],
