@@ -111,8 +111,8 @@ void RootFinder::NearestNodes(const double x[3], vtkIdType k, vtkIdList* nearest
   }
   if (this->Scan)
   {
-    for (std::int64_t node :
-      NearestPointsByScan(this->Nodes.data(), this->Nodes.size() / 3, x, static_cast<std::size_t>(k)))
+    for (std::int64_t node : NearestPointsByScan(
+           this->Nodes.data(), this->Nodes.size() / 3, x, static_cast<std::size_t>(k)))
     {
       nearest->InsertNextId(node);
     }

@@ -5,10 +5,10 @@
  * nearest node, the k nearest nodes, or the nodes of the volume that holds the particle.
  *
  * The locators are built once per mesh and node dimension, at need (the first search for
- * a few particles scans the nodes instead: the same nodes, found sooner). Every choice depends on the
- * geometry only (equally near nodes: first in x, y, z order; a particle on a face shared
- * by volumes: vtkMGMEnclosingVolume's), so one process and the pieces of a split mesh
- * choose alike.
+ * a few particles scans the nodes instead: the same nodes, found sooner). Every choice
+ * depends on the geometry only (equally near nodes: first in x, y, z order; a particle on
+ * a face shared by volumes: vtkMGMEnclosingVolume's), so one process and the pieces of a
+ * split mesh choose alike.
  */
 #ifndef vtkMGMRootFinder_h
 #define vtkMGMRootFinder_h

@@ -84,8 +84,8 @@ std::vector<std::int64_t> NearestPointsByScan(const double* points,
   k = std::min(k, numberOfPoints);
   std::vector<std::pair<double, std::int64_t>> best;
   best.reserve(k + 1);
-  auto before = [points](const std::pair<double, std::int64_t>& a,
-                  const std::pair<double, std::int64_t>& b)
+  auto before =
+    [points](const std::pair<double, std::int64_t>& a, const std::pair<double, std::int64_t>& b)
   {
     if (a.first != b.first)
     {

@@ -185,8 +185,9 @@ TEST(GeometricFlood, NearestPointsByScanRanksAsTheRootsAre)
     order.resize(std::min(k, n));
     return order;
   };
-  const double queries[][3] = { { 1.0, 1.0, 1.0 }, { 0.5, 0.5, 0.5 }, { 1.5, 0.5, 2.5 },
-    { -4.0, 1.0, 1.0 }, { 0.3, 2.9, 1.7 } };
+  const double queries[][3] = {
+    { 1.0, 1.0, 1.0 }, { 0.5, 0.5, 0.5 }, { 1.5, 0.5, 2.5 }, { -4.0, 1.0, 1.0 }, { 0.3, 2.9, 1.7 }
+  };
   for (const auto& x : queries)
   {
     for (std::size_t k : { 0, 1, 2, 4, 9, 27, 300 })
@@ -196,6 +197,7 @@ TEST(GeometricFlood, NearestPointsByScanRanksAsTheRootsAre)
     }
   }
   // the repeated point: the lattice's centre (index 13) before its copy (27)
-  const std::vector<std::int64_t> centre = mgm::NearestPointsByScan(points.data(), n, queries[0], 2);
+  const std::vector<std::int64_t> centre =
+    mgm::NearestPointsByScan(points.data(), n, queries[0], 2);
   EXPECT_EQ(centre, (std::vector<std::int64_t>{ 13, 27 }));
 }
