@@ -20,10 +20,8 @@ bool FaceHasPoint(const VolumeCells& cells, std::int64_t f, std::int64_t v)
 PointStars BuildPointStars(const VolumeCells& cells, const std::vector<char>& alive)
 {
   // counted first, so that each star is allocated once
-  PointStars stars(cells.NumberOfPoints);
-  std::vector<std::uint32_t> count(cells.NumberOfPoints, 0);
   std::vector<std::int64_t> ids;
-  for (int pass = 0; pass < 2; ++pass)
+  auto forEachCellPoint = [&](auto visit)
   {
     for (std::size_t c = 0; c < cells.NumberOfCells(); ++c)
     {
@@ -32,22 +30,19 @@ PointStars BuildPointStars(const VolumeCells& cells, const std::vector<char>& al
         cells.CellPoints(c, ids);
         for (std::int64_t id : ids)
         {
-          if (pass == 0)
-          {
-            ++count[id];
-          }
-          else
-          {
-            stars[id].push_back(static_cast<std::int64_t>(c));
-          }
+          visit(id, static_cast<std::int64_t>(c));
         }
       }
     }
-    for (std::size_t v = 0; v < stars.size() && pass == 0; ++v)
-    {
-      stars[v].reserve(count[v]);
-    }
+  };
+  std::vector<std::uint32_t> count(cells.NumberOfPoints, 0);
+  forEachCellPoint([&](std::int64_t id, std::int64_t) { ++count[id]; });
+  PointStars stars(cells.NumberOfPoints);
+  for (std::size_t v = 0; v < stars.size(); ++v)
+  {
+    stars[v].reserve(count[v]);
   }
+  forEachCellPoint([&](std::int64_t id, std::int64_t c) { stars[id].push_back(c); });
   return stars;
 }
 
