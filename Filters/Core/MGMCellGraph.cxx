@@ -290,29 +290,19 @@ Graph BuildCellGraph(const VolumeCells& cells, int nodeDimension, int arcDimensi
         {
           const std::int64_t f0 = cells.CellFaceOffsets[c], f1 = cells.CellFaceOffsets[c + 1];
           const std::int64_t p0 = cells.FaceOffsets[f0];
-          if (f1 - f0 == 4 && cells.FaceOffsets[f1] - p0 == 12)
+          std::int64_t q[4];
+          if (f1 - f0 == 4 && cells.FaceOffsets[f1] - p0 == 12 &&
+              TetrahedronPoints(&cells.FacePoints[p0], q))
           {
-            // a tetrahedron: its edges are the six pairs of the points of its first face
-            // and the one point the second face adds
-            const std::int64_t* face = &cells.FacePoints[p0];
-            std::int64_t apex = -1;
-            for (int k = 3; k < 6; ++k)
+            // a tetrahedron: its edges are the six pairs of its four points
+            for (int i = 0; i < 4; ++i)
             {
-              const std::int64_t v = cells.FacePoints[p0 + k];
-              apex = v != face[0] && v != face[1] && v != face[2] ? v : apex;
-            }
-            const std::int64_t q[4] = { face[0], face[1], face[2], apex };
-            if (apex >= 0 && q[0] != q[1] && q[1] != q[2] && q[0] != q[2])
-            {
-              for (int i = 0; i < 4; ++i)
+              for (int j = i + 1; j < 4; ++j)
               {
-                for (int j = i + 1; j < 4; ++j)
-                {
-                  visit(std::min(q[i], q[j]), std::max(q[i], q[j]));
-                }
+                visit(std::min(q[i], q[j]), std::max(q[i], q[j]));
               }
-              continue;
             }
+            continue;
           }
           edges.clear();
           ForEachEdge(cells,

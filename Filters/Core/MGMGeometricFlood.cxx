@@ -75,6 +75,7 @@ void GeometricFlood(const double* nodes,
     }
   }
 }
+
 std::vector<std::int64_t> NearestPointsByScan(const double* points,
   std::size_t numberOfPoints,
   const double x[3],
