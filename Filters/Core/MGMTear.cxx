@@ -73,6 +73,17 @@ std::vector<std::int64_t> CellsWithAll(const PointStars& stars,
   return common;
 }
 
+void TearingMesh::CellsWithAll(const std::int64_t* first,
+  const std::int64_t* last,
+  std::vector<std::int64_t>& common) const
+{
+  for (const std::int64_t* v = first; v != last; ++v)
+  {
+    this->StarOf(*v);
+  }
+  mgm::CellsWithAll(this->Stars, first, last, common);
+}
+
 double CellVolume(const VolumeCells& cells, std::size_t c, const double* points)
 {
   // PolyhedronVolume's sum, in its order, on the cell's faces in place
@@ -216,7 +227,7 @@ void TearingMesh::EdgeNeighbours(std::int64_t v, std::vector<std::int64_t>& resu
     }
   };
   const auto& cells = this->Cells;
-  for (std::int64_t c : this->Stars[v])
+  for (std::int64_t c : this->StarOf(v))
   {
     const std::int64_t f0 = cells.CellFaceOffsets[c], f1 = cells.CellFaceOffsets[c + 1];
     const std::int64_t p0 = cells.FaceOffsets[f0];

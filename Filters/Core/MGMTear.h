@@ -112,8 +112,43 @@ public:
   /// The same into `result` (its storage reused).
   void EdgeNeighbours(std::int64_t v, std::vector<std::int64_t>& result) const;
 
+  /// A region of a larger mesh (MGMTearRegion.h), numbered in the larger mesh's order:
+  /// per point, its star reaches outside the region (empty: the whole mesh); per
+  /// particle, its whole area is here (empty: all are).
+  std::vector<char> Rim, AreaWhole;
+  /// The larger mesh's index of each point (empty: the same): inserted points name their
+  /// edge's ends by it.
+  std::vector<std::int64_t> WholePoint;
+  /// Set by a tear that looked at the cells of a rim point (LeftRegion), or at the area
+  /// of a particle not whole here (MissingAreas): its result may not be the larger mesh's.
+  mutable bool LeftRegion = false;
+  mutable std::vector<std::int64_t> MissingAreas;
+
 private:
-  friend struct TearSession; // the steps of one tear (MGMTearSession.h)
+  friend struct TearSession;      // the steps of one tear (MGMTearSession.h)
+  friend struct TearRegionAccess; // a region cut out and written back (MGMTearRegion.cxx)
+  /// The cells around v (ascending), and the points of particle p: what a tear reads
+  /// through these, a region checks it holds.
+  const std::vector<std::int64_t>& StarOf(std::int64_t v) const
+  {
+    if (static_cast<std::size_t>(v) < this->Rim.size() && this->Rim[v]) // (new points: inside)
+    {
+      this->LeftRegion = true;
+    }
+    return this->Stars[v];
+  }
+  const std::vector<std::int64_t>& AreaOf(std::int64_t p) const
+  {
+    if (!this->AreaWhole.empty() && !this->AreaWhole[p])
+    {
+      this->MissingAreas.push_back(p);
+    }
+    return this->Areas[p];
+  }
+  /// CellsWithAll (MGMTearSession.h) of the stars of [first, last).
+  void CellsWithAll(const std::int64_t* first,
+    const std::int64_t* last,
+    std::vector<std::int64_t>& common) const;
   PointStars Stars;
   std::vector<std::vector<std::int64_t>> Areas; ///< points of each particle
   /// EdgeNeighbours of the points asked so far, forgotten where the cells change.

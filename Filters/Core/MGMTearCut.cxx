@@ -124,6 +124,7 @@ void TearSession::KeepWholeAround(std::vector<std::int64_t> invalid)
   // A cell that cannot be split keeps its faces and edges whole: so must the cells that
   // share a face or an edge of it from one side to the other.
   this->Valid.assign(this->Across.size(), 1);
+  std::vector<std::int64_t> common;
   for (std::int64_t c : invalid)
   {
     this->Valid[this->IndexAcross(c)] = 0;
@@ -155,7 +156,8 @@ void TearSession::KeepWholeAround(std::vector<std::int64_t> invalid)
       }
       for (const auto& points : shared)
       {
-        for (std::int64_t d : CellsWithAll(this->Mesh.Stars, points))
+        this->Mesh.CellsWithAll(points.data(), points.data() + points.size(), common);
+        for (std::int64_t d : common)
         {
           const std::int64_t k = this->IndexAcross(d);
           if (k >= 0 && this->Valid[k])
@@ -240,7 +242,10 @@ void TearSession::SplitCellsAcross()
     this->Mesh.Stars.emplace_back();
     realId[temporary] = id;
     this->Ends[id] = { a, b };
-    this->Mesh.Inserted[id] = { a, b, this->CrossingParameter(a, b, true) };
+    const std::vector<std::int64_t>& whole = this->Mesh.WholePoint; // a region's ends
+    this->Mesh.Inserted[id] = { whole.empty() ? a : whole[a],
+      whole.empty() ? b : whole[b],
+      this->CrossingParameter(a, b, true) };
     this->Side.Set(id, 0);
     ++this->Result.Inserted;
   }

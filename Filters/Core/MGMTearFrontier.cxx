@@ -111,7 +111,7 @@ bool TearSession::FindAreas(const std::vector<std::int64_t>& groupI,
   {
     for (std::int64_t p : g == 0 ? groupI : groupJ)
     {
-      for (std::int64_t v : this->Mesh.Areas[p])
+      for (std::int64_t v : this->Mesh.AreaOf(p))
       {
         bits.emplace_back(v, 1 << g);
       }
@@ -241,7 +241,7 @@ const std::vector<std::int64_t>& TearSession::CellsAround()
   marks.resize(this->Mesh.Cells.NumberOfCells(), 0);
   for (std::int64_t v : this->Side.Keys())
   {
-    for (std::int64_t c : this->Mesh.Stars[v])
+    for (std::int64_t c : this->Mesh.StarOf(v))
     {
       if (!marks[c])
       {

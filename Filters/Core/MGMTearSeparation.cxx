@@ -53,7 +53,7 @@ bool TearSession::Unsew()
         continue;
       }
       const auto key = FaceKey(this->Mesh.Cells, f);
-      CellsWithAll(this->Mesh.Stars, begin, end, across);
+      this->Mesh.CellsWithAll(begin, end, across);
       for (std::int64_t d : across)
       {
         if (d == c || this->CellSide.Get(d) != -side)
@@ -92,7 +92,7 @@ bool TearSession::Unsew()
   // Unsew them; the copies keep their source's rest position and particles.
   for (std::int64_t v : this->FrontierPoints)
   {
-    for (std::int64_t c : this->Mesh.Stars[v])
+    for (std::int64_t c : this->Mesh.StarOf(v))
     {
       this->Mesh.ForgetNeighbours(c); // their points may change
     }
@@ -163,7 +163,7 @@ void TearSession::KeepSmallPiecesAttached()
           {
             continue;
           }
-          CellsWithAll(this->Mesh.Stars,
+          this->Mesh.CellsWithAll(
             cells.FacePoints.data() + cells.FaceOffsets[f],
             cells.FacePoints.data() + cells.FaceOffsets[f + 1],
             across);
@@ -303,7 +303,7 @@ std::map<std::int64_t, int> TearSession::CountParticles()
   }
   for (std::int64_t p : particles)
   {
-    for (std::int64_t v : this->Mesh.Areas[p])
+    for (std::int64_t v : this->Mesh.AreaOf(p))
     {
       before.emplace(v, count(v));
     }
@@ -419,7 +419,7 @@ void TearSession::SeparateParticles()
     if (where == 0)
     {
       bool negative = false, positive = false;
-      for (std::int64_t c : this->Mesh.Stars[v])
+      for (std::int64_t c : this->Mesh.StarOf(v))
       {
         negative = negative || this->CellSide.Get(c) < 0;
         positive = positive || this->CellSide.Get(c) > 0;
@@ -503,12 +503,15 @@ void TearingMesh::Reflood(std::int64_t p,
   const double* restParticles,
   std::vector<std::int64_t>& changed)
 {
-  const std::vector<std::int64_t> area = this->Areas[p];
+  std::vector<std::int64_t> area = this->AreaOf(p);
   if (area.size() < 2)
   {
     return;
   }
-  // from the point of the area nearest to the particle, through the area only
+  // in ascending order: the result depends on the points, not on the order the tears
+  // gave the area (a region cut out of the mesh lists it so too); from the point of the
+  // area nearest to the particle (the first of equals), through the area only
+  std::sort(area.begin(), area.end());
   std::int64_t seed = area.front();
   for (std::int64_t v : area)
   {

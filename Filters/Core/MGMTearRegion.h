@@ -1,0 +1,137 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * @file MGMTearRegion.h
+ * @brief A tear (paper 4.3) made on the part of the mesh it visits: the region cut out
+ * in the mesh's own order, torn there, checked to have stayed inside, written back.
+ *
+ * A tear is local: it visits the influence areas of the particles involved, the points a
+ * remap grows into, and the cells around them (MGMTear.h). Cut out with the mesh's order
+ * kept (points and cells ascending by their index in the whole mesh), such a region tears
+ * as the whole mesh does: every choice of the tear depends on the order of indices only.
+ * The region's mesh marks its rim (points with cells outside) and the particles whose
+ * areas it holds whole; a tear that looks at a rim point's cells or at an area not held
+ * whole says so (TearingMesh::LeftRegion, MissingAreas), and is made again on a larger
+ * region. That is what lets a mesh split over processes tear without gathering it whole:
+ * each piece gives its part of the region (CutRegion), the parts are merged
+ * (MergeRegionParts), and every process that holds a part tears the same region.
+ *
+ * @sa TearingMesh TearByRegions
+ */
+#ifndef MGMTearRegion_h
+#define MGMTearRegion_h
+
+#include "MGMTear.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace mgm
+{
+/// A part of a tearing mesh, every point and cell named by its index in the whole mesh:
+/// what a tear reads and writes of them.
+struct TearRegionPart
+{
+  int Width = 0;
+  std::vector<std::int64_t> Points; ///< whole index of each point, ascending
+  std::vector<double> Rest;         ///< xyz per point
+  std::vector<std::int64_t> Ids;    ///< Width particle indices per point
+  std::vector<double> Weights;      ///< Width per point
+  std::vector<std::int64_t> SourcePoint;
+  std::vector<char> Changed;
+  std::vector<char> Rim; ///< the point has a live cell outside the region
+  /// per point: the edge it was inserted on (whole indices), A = -1 for the others
+  std::vector<TearingMesh::EdgePoint> Edges;
+  std::vector<std::int64_t> Cells; ///< whole index of each cell, ascending
+  VolumeCells Faces;               ///< their faces, points named by whole index
+  std::vector<std::int64_t> SourceCell;
+  std::vector<char> Alive;     ///< per cell (a torn region: the split cells are dead)
+  std::vector<char> FaceCrack; ///< per face of Faces
+
+  std::size_t NumberOfPoints() const { return this->Points.size(); }
+  std::size_t NumberOfCells() const { return this->Cells.size(); }
+};
+
+/**
+ * The region of a tear for `particles` (indices), on one mesh: the live cells around the
+ * points of their areas and `rings` rings of cells around those (cells sharing a point),
+ * ascending.
+ */
+std::vector<std::int64_t> RegionCells(const TearingMesh& mesh,
+  const std::vector<std::int64_t>& particles,
+  int rings);
+
+/**
+ * The part of `mesh` on its live cells `cells` (ascending) and their points. `wholePoint`
+ * and `wholeCell` give the whole mesh's index of each of mesh's points and cells, ascending
+ * with them (empty: mesh is the whole mesh). A point is on the rim when a live cell of
+ * `mesh` not in `cells` holds it. A piece of a mesh split over processes gives, in
+ * `regionPoints` (whole indices, ascending), the points of the whole region: those of them
+ * that only its other cells hold are in its part too, on the rim, so that the merge of
+ * the parts knows every rim point.
+ */
+TearRegionPart CutRegion(const TearingMesh& mesh,
+  const std::vector<std::int64_t>& cells,
+  const std::vector<std::int64_t>& wholePoint = {},
+  const std::vector<std::int64_t>& wholeCell = {},
+  const std::vector<std::int64_t>& regionPoints = {});
+
+/// The parts of one region (from the pieces of a mesh) as one: points and cells by their
+/// whole index, each once; a point on the rim where any part says so. Throws mgm::Error
+/// when a point that no cell of the parts holds is listed.
+TearRegionPart MergeRegionParts(const std::vector<TearRegionPart>& parts);
+
+/**
+ * The region as a tearing mesh of its own, numbered in its order. `areaWhole` says for
+ * each of the `numberOfParticles` particles whether the region holds every point of its
+ * area. Throws mgm::Error on an inconsistent region.
+ */
+TearingMesh RegionMesh(const TearRegionPart& region,
+  std::size_t numberOfParticles,
+  std::vector<char> areaWhole);
+
+/**
+ * After a tear of RegionMesh(region) (`torn`), the region as it is now: its points and
+ * cells first, then the new ones, numbered after the whole mesh's `wholePoints` and
+ * `wholeCells` in the order the tear made them (as the whole mesh numbers them). `result`
+ * (the tear's) is renumbered into the whole mesh.
+ */
+TearRegionPart TornRegion(const TearRegionPart& region,
+  const TearingMesh& torn,
+  std::int64_t wholePoints,
+  std::int64_t wholeCells,
+  TearResult& result);
+
+/**
+ * Write a region torn into the mesh it was cut from (`before`: the region cut, `after`:
+ * TornRegion of it): the points' particles, the cells' faces and cracks, the new points and
+ * cells, the stars. `mesh` is the whole mesh (its numbering is the whole one).
+ */
+void WriteRegion(TearingMesh& mesh, const TearRegionPart& before, const TearRegionPart& after);
+
+/// How a tear on regions went: the attempts, and the last region's size.
+struct TearRegionStatistics
+{
+  int Attempts = 0;
+  std::size_t Cells = 0, Points = 0;
+};
+
+/**
+ * mesh.Tear(groupI, groupJ, restParticles) made on regions: from the areas of the groups'
+ * particles and of the particles of their points, one ring around; a tear that leaves its
+ * region is made again on a larger one (the missing areas added, twice the rings). The
+ * result and the mesh after it are those of mesh.Tear.
+ */
+TearResult TearByRegions(TearingMesh& mesh,
+  const std::vector<std::int64_t>& groupI,
+  const std::vector<std::int64_t>& groupJ,
+  const double* restParticles,
+  TearRegionStatistics* statistics = nullptr);
+
+/// The particles whose areas a tear between the groups reads first: the groups' and those
+/// of the points of their areas, ascending.
+std::vector<std::int64_t> TearParticles(const TearingMesh& mesh,
+  const std::vector<std::int64_t>& groupI,
+  const std::vector<std::int64_t>& groupJ);
+} // namespace mgm
+
+#endif
