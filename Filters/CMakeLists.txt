@@ -24,6 +24,7 @@ add_library(MGMCore STATIC
   Core/MGMTearCut.cxx
   Core/MGMTearEvents.cxx
   Core/MGMTearFrontier.cxx
+  Core/MGMTearPieces.cxx
   Core/MGMTearRegion.cxx
   Core/MGMTearSeparation.cxx
   Core/MGMTearTimeline.cxx

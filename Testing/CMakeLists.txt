@@ -33,6 +33,7 @@ add_executable(MGMCoreTests
   Cxx/TestMotionMapMean.cxx
   Cxx/TestStageRecord.cxx
   Cxx/TestTear.cxx
+  Cxx/TestTearPieces.cxx
   Cxx/TestTearRegion.cxx
   Cxx/TestTearTimeline.cxx
   Cxx/TestTetrahedralization.cxx

@@ -164,6 +164,7 @@ TearingMesh::TearingMesh(const VolumeCells& cells,
   , Alive(WithRoom(std::vector<char>(cells.NumberOfCells(), 1)))
   , SourceCell(WithRoom(std::vector<std::int64_t>(cells.NumberOfCells())))
   , SourcePoint(WithRoom(std::vector<std::int64_t>(cells.NumberOfPoints)))
+  , DataPoint(WithRoom(std::vector<std::int64_t>(cells.NumberOfPoints)))
   , Rest(WithRoom(std::vector<double>(restPoints, restPoints + 3 * cells.NumberOfPoints)))
   , Ids(WithRoom(std::vector<std::int64_t>(ids, ids + cells.NumberOfPoints * width)))
   , Weights(WithRoom(std::vector<double>(cells.NumberOfPoints * width)))
@@ -185,6 +186,7 @@ TearingMesh::TearingMesh(const VolumeCells& cells,
   }
   std::iota(this->SourceCell.begin(), this->SourceCell.end(), 0);
   std::iota(this->SourcePoint.begin(), this->SourcePoint.end(), 0);
+  std::iota(this->DataPoint.begin(), this->DataPoint.end(), 0);
   for (std::size_t i = 0; i < this->Ids.size(); ++i)
   {
     const std::int64_t id = this->Ids[i];
@@ -329,6 +331,7 @@ void TearingMesh::AppendPoint(const std::array<double, 3>& rest,
     this->Weights.begin() + from * w, this->Weights.begin() + (from + 1) * w);
   this->Rest.insert(this->Rest.end(), rest.begin(), rest.end());
   this->SourcePoint.push_back(source);
+  this->DataPoint.push_back(source >= 0 ? source : this->DataPoint[from]);
   this->Ids.insert(this->Ids.end(), ids.begin(), ids.end());
   this->Weights.insert(this->Weights.end(), weights.begin(), weights.end());
   this->Changed.push_back(1);

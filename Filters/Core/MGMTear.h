@@ -88,11 +88,15 @@ public:
     const double* restParticles);
 
   std::size_t NumberOfPoints() const { return this->Cells.NumberOfPoints; }
+  std::size_t NumberOfParticles() const { return this->Areas.size(); }
   /// Every cell ever made; the live ones have Alive[c] != 0 (a split cell dies).
   VolumeCells Cells;
   std::vector<char> Alive;
   std::vector<std::int64_t> SourceCell;  ///< the original cell each cell comes from
   std::vector<std::int64_t> SourcePoint; ///< the original point, -1 for inserted points
+  /// The original point whose data a point carries: its source point, or for a point
+  /// inserted on an edge (and its copies) the first end's.
+  std::vector<std::int64_t> DataPoint;
   std::vector<double> Rest;              ///< xyz at rest per point
   std::vector<std::int64_t> Ids;         ///< Width per point
   std::vector<double> Weights;           ///< Width per point

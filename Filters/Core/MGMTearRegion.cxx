@@ -78,6 +78,7 @@ void AppendPoint(const TearingMesh& mesh, std::int64_t v, std::int64_t id, TearR
   part.Ids.insert(part.Ids.end(), &mesh.Ids[w * v], &mesh.Ids[w * v] + w);
   part.Weights.insert(part.Weights.end(), &mesh.Weights[w * v], &mesh.Weights[w * v] + w);
   part.SourcePoint.push_back(mesh.SourcePoint[v]);
+  part.DataPoint.push_back(mesh.DataPoint[v]);
   part.Changed.push_back(mesh.Changed[v]);
   const auto inserted = mesh.Inserted.find(v);
   part.Edges.push_back(
@@ -85,62 +86,100 @@ void AppendPoint(const TearingMesh& mesh, std::int64_t v, std::int64_t id, TearR
 }
 } // namespace
 
-std::vector<std::int64_t> RegionCells(const TearingMesh& mesh,
-  const std::vector<std::int64_t>& particles,
-  int rings)
+std::vector<std::int64_t> AreaPoints(const TearingMesh& mesh,
+  const std::vector<std::int64_t>& particles)
 {
-  const PointStars& stars = TearRegionAccess::Stars(mesh);
-  std::vector<char> cellIn(mesh.Cells.NumberOfCells(), 0), pointIn(mesh.NumberOfPoints(), 0);
-  std::vector<std::int64_t> cells, front, points;
+  std::vector<std::int64_t> points;
   for (std::int64_t p : particles)
   {
-    for (std::int64_t v : TearRegionAccess::Area(mesh, p))
+    const auto& area = TearRegionAccess::Area(mesh, p);
+    points.insert(points.end(), area.begin(), area.end());
+  }
+  std::sort(points.begin(), points.end());
+  points.erase(std::unique(points.begin(), points.end()), points.end());
+  return points;
+}
+
+void GrowRegion(const TearingMesh& mesh,
+  const std::vector<std::int64_t>& front,
+  std::vector<char>& cellIn,
+  std::vector<char>& pointIn,
+  std::vector<std::int64_t>& cells,
+  std::vector<std::int64_t>& next)
+{
+  const PointStars& stars = TearRegionAccess::Stars(mesh);
+  cellIn.resize(mesh.Cells.NumberOfCells(), 0);
+  pointIn.resize(mesh.NumberOfPoints(), 0);
+  next.clear();
+  std::vector<std::int64_t> points;
+  const std::size_t first = cells.size();
+  for (std::int64_t v : front)
+  {
+    pointIn[v] = 1;
+    for (std::int64_t c : stars[v])
+    {
+      if (!cellIn[c])
+      {
+        cellIn[c] = 1;
+        cells.push_back(c);
+      }
+    }
+  }
+  for (std::size_t k = first; k < cells.size(); ++k)
+  {
+    mesh.Cells.CellPoints(static_cast<std::size_t>(cells[k]), points);
+    for (std::int64_t v : points)
     {
       if (!pointIn[v])
       {
         pointIn[v] = 1;
-        front.push_back(v);
+        next.push_back(v);
       }
     }
   }
+}
+
+std::vector<std::int64_t> RegionCells(const TearingMesh& mesh,
+  const std::vector<std::int64_t>& particles,
+  int rings)
+{
+  std::vector<char> cellIn, pointIn;
+  std::vector<std::int64_t> cells, front = AreaPoints(mesh, particles), next;
   for (int ring = 0; ring <= rings && !front.empty(); ++ring)
   {
-    std::vector<std::int64_t> added;
-    for (std::int64_t v : front)
-    {
-      for (std::int64_t c : stars[v])
-      {
-        if (!cellIn[c])
-        {
-          cellIn[c] = 1;
-          cells.push_back(c);
-          added.push_back(c);
-        }
-      }
-    }
-    front.clear();
-    for (std::int64_t c : added)
-    {
-      mesh.Cells.CellPoints(static_cast<std::size_t>(c), points);
-      for (std::int64_t v : points)
-      {
-        if (!pointIn[v])
-        {
-          pointIn[v] = 1;
-          front.push_back(v);
-        }
-      }
-    }
+    GrowRegion(mesh, front, cellIn, pointIn, cells, next);
+    front.swap(next);
   }
   std::sort(cells.begin(), cells.end());
   return cells;
+}
+
+std::vector<std::int64_t> AreasNotIn(const TearingMesh& mesh,
+  const std::vector<std::int64_t>& regionPoints,
+  const std::vector<std::int64_t>& wholePoint)
+{
+  const PointStars& stars = TearRegionAccess::Stars(mesh);
+  std::vector<std::int64_t> particles;
+  for (std::size_t p = 0; p < TearRegionAccess::NumberOfParticles(mesh); ++p)
+  {
+    for (std::int64_t v : TearRegionAccess::Area(mesh, static_cast<std::int64_t>(p)))
+    {
+      if (!stars[v].empty() && IndexIn(regionPoints, WholeIndex(wholePoint, v)) < 0)
+      {
+        particles.push_back(static_cast<std::int64_t>(p));
+        break;
+      }
+    }
+  }
+  return particles;
 }
 
 TearRegionPart CutRegion(const TearingMesh& mesh,
   const std::vector<std::int64_t>& cells,
   const std::vector<std::int64_t>& wholePoint,
   const std::vector<std::int64_t>& wholeCell,
-  const std::vector<std::int64_t>& regionPoints)
+  const std::vector<std::int64_t>& regionPoints,
+  const double* positions)
 {
   TearRegionPart part;
   part.Width = mesh.Width;
@@ -166,6 +205,10 @@ TearRegionPart CutRegion(const TearingMesh& mesh,
   for (std::int64_t v : points)
   {
     AppendPoint(mesh, v, WholeIndex(wholePoint, v), part);
+    if (positions)
+    {
+      part.Positions.insert(part.Positions.end(), positions + 3 * v, positions + 3 * v + 3);
+    }
     const bool inside = std::all_of(stars[v].begin(),
       stars[v].end(),
       [&](std::int64_t c) { return std::binary_search(cells.begin(), cells.end(), c); });
@@ -221,7 +264,13 @@ TearRegionPart MergeRegionParts(const std::vector<TearRegionPart>& parts)
     region.Ids.insert(region.Ids.end(), &from.Ids[w * k], &from.Ids[w * k] + w);
     region.Weights.insert(region.Weights.end(), &from.Weights[w * k], &from.Weights[w * k] + w);
     region.SourcePoint.push_back(from.SourcePoint[k]);
+    region.DataPoint.push_back(from.DataPoint[k]);
     region.Changed.push_back(from.Changed[k]);
+    if (!from.Positions.empty())
+    {
+      region.Positions.insert(
+        region.Positions.end(), &from.Positions[3 * k], &from.Positions[3 * k] + 3);
+    }
     region.Edges.push_back(from.Edges[k]);
     char rim = 0;
     std::size_t b = a;
@@ -285,6 +334,7 @@ TearingMesh RegionMesh(const TearRegionPart& region,
     numberOfParticles);
   mesh.SourceCell = region.SourceCell;
   mesh.SourcePoint = region.SourcePoint;
+  mesh.DataPoint = region.DataPoint;
   mesh.Changed = region.Changed;
   mesh.FaceCrack = region.FaceCrack;
   for (std::size_t v = 0; v < region.NumberOfPoints(); ++v)
@@ -341,15 +391,79 @@ TearRegionPart TornRegion(const TearRegionPart& region,
   return after;
 }
 
-void WriteRegion(TearingMesh& mesh, const TearRegionPart& before, const TearRegionPart& after)
+std::int64_t TearPieceNumbering::LocalPoint(std::int64_t v) const
+{
+  const auto at = std::lower_bound(
+    this->PointIndex.begin(), this->PointIndex.end(), std::make_pair(v, std::int64_t(-1)));
+  return at != this->PointIndex.end() && at->first == v ? at->second : -1;
+}
+
+std::int64_t TearPieceNumbering::LocalCell(std::int64_t c) const
+{
+  const auto at = std::lower_bound(
+    this->CellIndex.begin(), this->CellIndex.end(), std::make_pair(c, std::int64_t(-1)));
+  return at != this->CellIndex.end() && at->first == c ? at->second : -1;
+}
+
+void TearPieceNumbering::Index()
+{
+  // (a whole index two points of the piece share: the first of them)
+  for (int kind = 0; kind < 2; ++kind)
+  {
+    const auto& whole = kind == 0 ? this->WholePoint : this->WholeCell;
+    auto& index = kind == 0 ? this->PointIndex : this->CellIndex;
+    index.clear();
+    for (std::size_t k = 0; k < whole.size(); ++k)
+    {
+      index.emplace_back(whole[k], static_cast<std::int64_t>(k));
+    }
+    std::sort(index.begin(), index.end());
+    index.erase(std::unique(index.begin(),
+                  index.end(),
+                  [](const std::pair<std::int64_t, std::int64_t>& a,
+                    const std::pair<std::int64_t, std::int64_t>& b) { return a.first == b.first; }),
+      index.end());
+  }
+}
+
+void WriteRegion(TearingMesh& mesh,
+  const TearRegionPart& before,
+  const TearRegionPart& after,
+  TearPieceNumbering* piece)
 {
   const auto w = static_cast<std::size_t>(mesh.Width);
   PointStars& stars = TearRegionAccess::Stars(mesh);
-  // the region's cells leave the stars of the points they had
+  // the whole mesh's indices before this tear: the new points and cells come after
+  const std::int64_t firstNewPoint = piece ? piece->WholePoints : mesh.NumberOfPoints();
+  const std::int64_t firstNewCell = piece ? piece->WholeCells : mesh.Cells.NumberOfCells();
+  auto localPoint = [&](std::int64_t v) { return piece ? piece->LocalPoint(v) : v; };
+  auto localCell = [&](std::int64_t c) { return piece ? piece->LocalCell(c) : c; };
+  // a piece keeps the region's cells it holds and the new cells of its original cells
+  std::vector<char> kept(after.NumberOfCells(), 1);
+  std::vector<char> used(after.NumberOfPoints(), piece ? 0 : 1);
   std::vector<std::int64_t> touched, ids;
+  for (std::size_t k = 0; piece && k < after.NumberOfCells(); ++k)
+  {
+    kept[k] = after.Cells[k] < firstNewCell
+                ? localCell(after.Cells[k]) >= 0
+                : std::binary_search(piece->OwnSourceCells.begin(),
+                    piece->OwnSourceCells.end(),
+                    after.SourceCell[k]);
+    for (std::int64_t i = after.Faces.FaceOffsets[after.Faces.CellFaceOffsets[k]];
+         kept[k] && i < after.Faces.FaceOffsets[after.Faces.CellFaceOffsets[k + 1]];
+         ++i)
+    {
+      used[IndexIn(after.Points, after.Faces.FacePoints[i])] = 1;
+    }
+  }
+  // the region's cells leave the stars of the points they had
   for (std::size_t k = 0; k < before.NumberOfCells(); ++k)
   {
-    const std::int64_t c = before.Cells[k];
+    const std::int64_t c = localCell(before.Cells[k]);
+    if (c < 0)
+    {
+      continue;
+    }
     mesh.Cells.CellPoints(static_cast<std::size_t>(c), ids);
     for (std::int64_t v : ids)
     {
@@ -362,24 +476,33 @@ void WriteRegion(TearingMesh& mesh, const TearRegionPart& before, const TearRegi
   // the points: their particles, and the new ones after the mesh's
   for (std::size_t k = 0; k < after.NumberOfPoints(); ++k)
   {
-    const std::int64_t v = after.Points[k];
     const std::int64_t* pointIds = &after.Ids[w * k];
     const double* pointWeights = &after.Weights[w * k];
-    if (v < static_cast<std::int64_t>(mesh.NumberOfPoints()))
+    if (after.Points[k] < firstNewPoint)
     {
-      TearRegionAccess::SetParticles(mesh, v, pointIds, pointWeights);
-      mesh.Changed[v] = after.Changed[k];
+      const std::int64_t v = localPoint(after.Points[k]);
+      if (v >= 0)
+      {
+        TearRegionAccess::SetParticles(mesh, v, pointIds, pointWeights);
+        mesh.Changed[v] = after.Changed[k];
+      }
       continue;
     }
-    if (v != static_cast<std::int64_t>(mesh.NumberOfPoints()))
+    if (!used[k])
     {
-      throw Error("a torn region's new point " + std::to_string(v) + " does not follow the mesh's " +
-                  std::to_string(mesh.NumberOfPoints()) + " points");
+      continue;
+    }
+    const auto v = static_cast<std::int64_t>(mesh.NumberOfPoints());
+    if (!piece && after.Points[k] != v)
+    {
+      throw Error("a torn region's new point " + std::to_string(after.Points[k]) +
+                  " does not follow the mesh's " + std::to_string(v) + " points");
     }
     mesh.Rest.insert(mesh.Rest.end(), &after.Rest[3 * k], &after.Rest[3 * k] + 3);
     mesh.Ids.insert(mesh.Ids.end(), pointIds, pointIds + w);
     mesh.Weights.insert(mesh.Weights.end(), pointWeights, pointWeights + w);
     mesh.SourcePoint.push_back(after.SourcePoint[k]);
+    mesh.DataPoint.push_back(after.DataPoint[k]);
     mesh.Changed.push_back(after.Changed[k]);
     mesh.Cells.NumberOfPoints++;
     stars.emplace_back();
@@ -388,40 +511,64 @@ void WriteRegion(TearingMesh& mesh, const TearRegionPart& before, const TearRegi
     {
       mesh.Inserted[v] = after.Edges[k];
     }
+    if (piece)
+    {
+      piece->WholePoint.push_back(after.Points[k]);
+      piece->PointIndex.emplace_back(after.Points[k], v); // (ascending: after the others)
+    }
   }
   // the cells: the region's own in place (a tear renames their points or kills them),
   // the new ones after the mesh's
   for (std::size_t k = 0; k < after.NumberOfCells(); ++k)
   {
-    const std::int64_t c = after.Cells[k];
-    const std::int64_t f0 = after.Faces.CellFaceOffsets[k], f1 = after.Faces.CellFaceOffsets[k + 1];
-    if (c < static_cast<std::int64_t>(mesh.Cells.NumberOfCells()))
+    if (!kept[k])
     {
+      continue;
+    }
+    const std::int64_t f0 = after.Faces.CellFaceOffsets[k], f1 = after.Faces.CellFaceOffsets[k + 1];
+    const std::int64_t p0 = after.Faces.FaceOffsets[f0], p1 = after.Faces.FaceOffsets[f1];
+    std::int64_t c = after.Cells[k];
+    if (c < firstNewCell)
+    {
+      c = localCell(c);
       const std::int64_t g0 = mesh.Cells.CellFaceOffsets[c];
-      const std::int64_t size = after.Faces.FaceOffsets[f1] - after.Faces.FaceOffsets[f0];
-      if (mesh.Cells.CellFaceOffsets[c + 1] - g0 != f1 - f0 ||
-          mesh.Cells.FaceOffsets[mesh.Cells.CellFaceOffsets[c + 1]] - mesh.Cells.FaceOffsets[g0] !=
-            size)
+      const std::int64_t g1 = mesh.Cells.CellFaceOffsets[c + 1];
+      if (g1 - g0 != f1 - f0 || mesh.Cells.FaceOffsets[g1] - mesh.Cells.FaceOffsets[g0] != p1 - p0)
       {
-        throw Error("a torn region's cell " + std::to_string(c) + " changed its faces' shape");
+        throw Error("a torn region's cell " + std::to_string(after.Cells[k]) +
+                    " changed its faces' shape");
       }
-      std::copy_n(&after.Faces.FacePoints[after.Faces.FaceOffsets[f0]],
-        size,
-        &mesh.Cells.FacePoints[mesh.Cells.FaceOffsets[g0]]);
+      for (std::int64_t i = 0; i < p1 - p0; ++i)
+      {
+        const std::int64_t v = localPoint(after.Faces.FacePoints[p0 + i]);
+        if (v < 0)
+        {
+          throw Error("a torn region's cell " + std::to_string(after.Cells[k]) + " names point " +
+                      std::to_string(after.Faces.FacePoints[p0 + i]) + ", which its piece lacks");
+        }
+        mesh.Cells.FacePoints[mesh.Cells.FaceOffsets[g0] + i] = v;
+      }
       std::copy_n(&after.FaceCrack[f0], f1 - f0, &mesh.FaceCrack[g0]);
       mesh.Alive[c] = after.Alive[k];
     }
-    else if (c == static_cast<std::int64_t>(mesh.Cells.NumberOfCells()))
+    else
     {
-      AppendCell(after.Faces, k, mesh.Cells, [](std::int64_t v) { return v; });
+      if (!piece && c != static_cast<std::int64_t>(mesh.Cells.NumberOfCells()))
+      {
+        throw Error("a torn region's new cell " + std::to_string(c) +
+                    " does not follow the mesh's " +
+                    std::to_string(mesh.Cells.NumberOfCells()) + " cells");
+      }
+      if (piece)
+      {
+        piece->WholeCell.push_back(c);
+        piece->CellIndex.emplace_back(c, static_cast<std::int64_t>(mesh.Cells.NumberOfCells()));
+      }
+      c = static_cast<std::int64_t>(mesh.Cells.NumberOfCells());
+      AppendCell(after.Faces, k, mesh.Cells, localPoint);
       mesh.FaceCrack.insert(mesh.FaceCrack.end(), &after.FaceCrack[f0], &after.FaceCrack[f1]);
       mesh.Alive.push_back(after.Alive[k]);
       mesh.SourceCell.push_back(after.SourceCell[k]);
-    }
-    else
-    {
-      throw Error("a torn region's new cell " + std::to_string(c) + " does not follow the mesh's " +
-                  std::to_string(mesh.Cells.NumberOfCells()) + " cells");
     }
     if (after.Alive[k])
     {
@@ -440,6 +587,11 @@ void WriteRegion(TearingMesh& mesh, const TearRegionPart& before, const TearRegi
   for (std::int64_t v : touched)
   {
     std::sort(stars[v].begin(), stars[v].end());
+  }
+  if (piece)
+  {
+    piece->WholePoints += static_cast<std::int64_t>(after.NumberOfPoints() - before.NumberOfPoints());
+    piece->WholeCells += static_cast<std::int64_t>(after.NumberOfCells() - before.NumberOfCells());
   }
 }
 
@@ -481,16 +633,9 @@ TearResult TearByRegions(TearingMesh& mesh,
     const TearRegionPart before = CutRegion(mesh, RegionCells(mesh, particles, rings));
     // an area is whole in the region when every point of it is
     std::vector<char> areaWhole(numberOfParticles, 1);
-    for (std::size_t p = 0; p < numberOfParticles; ++p)
+    for (std::int64_t p : AreasNotIn(mesh, before.Points))
     {
-      for (std::int64_t v : TearRegionAccess::Area(mesh, static_cast<std::int64_t>(p)))
-      {
-        if (IndexIn(before.Points, v) < 0)
-        {
-          areaWhole[p] = 0;
-          break;
-        }
-      }
+      areaWhole[p] = 0;
     }
     TearingMesh region = RegionMesh(before, numberOfParticles, std::move(areaWhole));
     TearResult result = region.Tear(groupI, groupJ, restParticles);

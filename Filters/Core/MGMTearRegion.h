@@ -36,7 +36,7 @@ struct TearRegionPart
   std::vector<double> Rest;         ///< xyz per point
   std::vector<std::int64_t> Ids;    ///< Width particle indices per point
   std::vector<double> Weights;      ///< Width per point
-  std::vector<std::int64_t> SourcePoint;
+  std::vector<std::int64_t> SourcePoint, DataPoint;
   std::vector<char> Changed;
   std::vector<char> Rim; ///< the point has a live cell outside the region
   /// per point: the edge it was inserted on (whole indices), A = -1 for the others
@@ -46,6 +46,8 @@ struct TearRegionPart
   std::vector<std::int64_t> SourceCell;
   std::vector<char> Alive;     ///< per cell (a torn region: the split cells are dead)
   std::vector<char> FaceCrack; ///< per face of Faces
+  /// Optional: xyz per point where the points are now (a tear places its new points by them)
+  std::vector<double> Positions;
 
   std::size_t NumberOfPoints() const { return this->Points.size(); }
   std::size_t NumberOfCells() const { return this->Cells.size(); }
@@ -60,6 +62,27 @@ std::vector<std::int64_t> RegionCells(const TearingMesh& mesh,
   const std::vector<std::int64_t>& particles,
   int rings);
 
+/// The points of the areas of `particles`, each once, ascending.
+std::vector<std::int64_t> AreaPoints(const TearingMesh& mesh,
+  const std::vector<std::int64_t>& particles);
+
+/**
+ * One ring of a region's growth: the live cells around the points of `front` that are not
+ * in yet (cellIn) join `cells`; their points not in yet (pointIn) are the next front.
+ */
+void GrowRegion(const TearingMesh& mesh,
+  const std::vector<std::int64_t>& front,
+  std::vector<char>& cellIn,
+  std::vector<char>& pointIn,
+  std::vector<std::int64_t>& cells,
+  std::vector<std::int64_t>& next);
+
+/// The particles with a point of `mesh` in a live cell (whole index through `wholePoint`,
+/// empty: the same) that is not among `regionPoints` (ascending): their areas are not whole.
+std::vector<std::int64_t> AreasNotIn(const TearingMesh& mesh,
+  const std::vector<std::int64_t>& regionPoints,
+  const std::vector<std::int64_t>& wholePoint = {});
+
 /**
  * The part of `mesh` on its live cells `cells` (ascending) and their points. `wholePoint`
  * and `wholeCell` give the whole mesh's index of each of mesh's points and cells, ascending
@@ -73,7 +96,8 @@ TearRegionPart CutRegion(const TearingMesh& mesh,
   const std::vector<std::int64_t>& cells,
   const std::vector<std::int64_t>& wholePoint = {},
   const std::vector<std::int64_t>& wholeCell = {},
-  const std::vector<std::int64_t>& regionPoints = {});
+  const std::vector<std::int64_t>& regionPoints = {},
+  const double* positions = nullptr);
 
 /// The parts of one region (from the pieces of a mesh) as one: points and cells by their
 /// whole index, each once; a point on the rim where any part says so. Throws mgm::Error
@@ -101,12 +125,32 @@ TearRegionPart TornRegion(const TearRegionPart& region,
   std::int64_t wholeCells,
   TearResult& result);
 
+/// A piece of a mesh split over processes, in the whole mesh's numbering.
+struct TearPieceNumbering
+{
+  std::vector<std::int64_t> WholePoint, WholeCell; ///< of each of the piece's points, cells
+  std::int64_t WholePoints = 0, WholeCells = 0;    ///< the next new index of the whole mesh
+  std::vector<std::int64_t> OwnSourceCells; ///< the piece's original cells (whole), ascending
+  /// The piece's point of whole index v (-1: none), from WholePoint.
+  std::int64_t LocalPoint(std::int64_t v) const;
+  std::int64_t LocalCell(std::int64_t c) const;
+  /// Make the lookups (after WholePoint or WholeCell changed other than by WriteRegion).
+  void Index();
+  /// The lookups: (whole, local) ascending, one per whole index (WriteRegion extends them).
+  std::vector<std::pair<std::int64_t, std::int64_t>> PointIndex, CellIndex;
+};
+
 /**
  * Write a region torn into the mesh it was cut from (`before`: the region cut, `after`:
  * TornRegion of it): the points' particles, the cells' faces and cracks, the new points and
- * cells, the stars. `mesh` is the whole mesh (its numbering is the whole one).
+ * cells, the stars. Without `piece`, `mesh` is the whole mesh. With it, `mesh` is a piece:
+ * it keeps the cells it holds and the new cells of its original cells, adds the new points
+ * they use, and its numbering follows.
  */
-void WriteRegion(TearingMesh& mesh, const TearRegionPart& before, const TearRegionPart& after);
+void WriteRegion(TearingMesh& mesh,
+  const TearRegionPart& before,
+  const TearRegionPart& after,
+  TearPieceNumbering* piece = nullptr);
 
 /// How a tear on regions went: the attempts, and the last region's size.
 struct TearRegionStatistics

@@ -2,12 +2,14 @@
 #include "MGMTearTimeline.h"
 
 #include "MGMError.h"
+#include "MGMGeometry.h"
 #include "MGMValidation.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <tuple>
 
 namespace mgm
 {
@@ -22,9 +24,17 @@ void TearTimeline::Reset(const VolumeCells& cells,
   int width,
   const std::vector<double>& restParticles,
   const std::vector<std::int64_t>& restIds,
-  const TearMotion& motion)
+  const TearMotion& motion,
+  const TearPieceNumbering* piece,
+  TearExchange* exchange)
 {
   this->Mesh.reset();
+  this->Numbering.reset(piece ? new TearPieceNumbering(*piece) : nullptr);
+  this->Exchange = piece ? exchange : nullptr;
+  if (this->Numbering)
+  {
+    this->Numbering->Index();
+  }
   this->Checkpoints.clear();
   this->UseBuildOmega = false;
   this->RestParticles = restParticles;
@@ -36,13 +46,54 @@ void TearTimeline::Reset(const VolumeCells& cells,
     this->RestIndex.emplace(restIds[i], static_cast<std::int64_t>(i));
   }
   this->Motion = motion;
-  if (cells.NumberOfCells() == 0)
+  const std::size_t numberOfCells = this->Exchange
+                                      ? UnionOverPieces(*this->Exchange,
+                                          { static_cast<std::int64_t>(cells.NumberOfCells()) })
+                                          .back()
+                                      : cells.NumberOfCells();
+  if (numberOfCells == 0)
   {
     throw Error("the mesh has no volumetric cell to tear.");
   }
   this->Mesh.reset(
     new TearingMesh(cells, restPoints.data(), association, weights, width, restIds.size()));
   this->Pairs = NeighbourPairs(*this->Mesh, restParticles.data());
+  if (this->Numbering)
+  {
+    // the piece's source points and cells in the whole mesh's numbering; the pairs of
+    // every piece
+    TearingMesh& mesh = *this->Mesh;
+    for (std::size_t v = 0; v < mesh.NumberOfPoints(); ++v)
+    {
+      mesh.SourcePoint[v] = mesh.DataPoint[v] = this->Numbering->WholePoint[v];
+    }
+    for (std::size_t c = 0; c < mesh.Cells.NumberOfCells(); ++c)
+    {
+      mesh.SourceCell[c] = this->Numbering->WholeCell[c];
+    }
+    std::vector<std::int64_t> ends;
+    for (const ParticlePair& pair : this->Pairs)
+    {
+      ends.insert(ends.end(), { pair.A, pair.B });
+    }
+    const std::vector<std::int64_t> all = this->Exchange->AllGather(ends);
+    std::vector<std::pair<std::int64_t, std::int64_t>> pairs;
+    for (std::size_t k = 0; k < all.size(); k += 2)
+    {
+      pairs.emplace_back(all[k], all[k + 1]);
+    }
+    std::sort(pairs.begin(), pairs.end());
+    pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+    this->Pairs.clear();
+    for (const auto& p : pairs)
+    {
+      this->Pairs.push_back({ p.first,
+        p.second,
+        Distance(&restParticles[3 * p.first], &restParticles[3 * p.second]) });
+    }
+  }
+  this->SourceInput.clear();
+  this->MapSourcePoints();
   this->State = Kept();
   this->State.Current = movedPoints;
   this->State.PreviousPositions = restPoints;
@@ -56,31 +107,96 @@ void TearTimeline::Forget()
   this->Checkpoints.clear();
 }
 
+void TearTimeline::MapSourcePoints()
+{
+  const TearingMesh& mesh = *this->Mesh;
+  if (this->SourceInput.size() > mesh.NumberOfPoints())
+  {
+    this->SourceInput.clear(); // (a checkpoint restored)
+  }
+  for (std::size_t v = this->SourceInput.size(); v < mesh.NumberOfPoints(); ++v)
+  {
+    const std::int64_t source = mesh.SourcePoint[v];
+    this->SourceInput.push_back(
+      source < 0 ? -1 : this->Numbering ? this->Numbering->LocalPoint(source) : source);
+  }
+}
+
+void TearTimeline::GatherChangedPoints(const std::vector<double>& reference,
+  std::vector<std::int64_t>& whole,
+  std::vector<double>& nodes,
+  std::vector<std::int64_t>& ids) const
+{
+  const TearingMesh& mesh = *this->Mesh;
+  const auto w = static_cast<std::size_t>(mesh.Width);
+  std::vector<std::int64_t> mine;
+  std::vector<double> at;
+  for (std::int64_t v : this->State.ChangedPoints)
+  {
+    mine.push_back(this->Numbering->WholePoint[v]);
+    mine.insert(mine.end(), &mesh.Ids[w * v], &mesh.Ids[w * v] + w);
+    at.insert(at.end(), &reference[3 * v], &reference[3 * v] + 3);
+  }
+  const std::vector<std::int64_t> allIds = this->Exchange->AllGather(mine);
+  const std::vector<double> allAt = this->Exchange->AllGather(at);
+  // each point once (a point on a border is on several pieces), by whole index
+  std::vector<std::pair<std::int64_t, std::size_t>> order;
+  for (std::size_t k = 0; k < allAt.size() / 3; ++k)
+  {
+    order.emplace_back(allIds[(w + 1) * k], k);
+  }
+  std::sort(order.begin(), order.end());
+  whole.clear();
+  nodes.clear();
+  ids.clear();
+  for (const auto& o : order)
+  {
+    if (!whole.empty() && whole.back() == o.first)
+    {
+      continue;
+    }
+    whole.push_back(o.first);
+    nodes.insert(nodes.end(), &allAt[3 * o.second], &allAt[3 * o.second] + 3);
+    ids.insert(
+      ids.end(), &allIds[(w + 1) * o.second + 1], &allIds[(w + 1) * o.second + 1] + w);
+  }
+}
+
 void TearTimeline::MoveChangedPoints(const TearFrame& frame)
 {
   const TearingMesh& mesh = *this->Mesh;
   Kept& s = this->State;
-  const std::size_t m = s.ChangedPoints.size(), w = static_cast<std::size_t>(mesh.Width);
-  if (m == 0)
-  {
-    return;
-  }
+  const std::size_t w = static_cast<std::size_t>(mesh.Width);
   // the changed points' reference: the rest shape, or the previous frame (eq. 2)
   const bool previous = this->Motion.PreviousReference;
   const std::vector<double>& reference = previous ? s.PreviousPositions : mesh.Rest;
   const std::vector<double>& referenceParticles =
     previous ? s.PreviousParticles : this->RestParticles;
+  // a piece's: every piece's, merged (the function is built from all of them)
+  std::vector<std::int64_t> whole, pieceIds;
+  std::vector<double> pieceNodes;
+  if (this->Numbering)
+  {
+    this->GatherChangedPoints(reference, whole, pieceNodes, pieceIds);
+  }
+  const std::size_t m = this->Numbering ? whole.size() : s.ChangedPoints.size();
+  if (m == 0)
+  {
+    return;
+  }
   std::vector<double> nodes(3 * m), movedNodes(3 * m);
   for (std::size_t k = 0; k < m; ++k)
   {
-    std::copy_n(&reference[3 * s.ChangedPoints[k]], 3, &nodes[3 * k]);
+    std::copy_n(
+      this->Numbering ? &pieceNodes[3 * k] : &reference[3 * s.ChangedPoints[k]], 3, &nodes[3 * k]);
   }
   if (previous || !s.FunctionBuilt)
   {
     std::vector<std::int64_t> ids(w * m);
     for (std::size_t k = 0; k < m; ++k)
     {
-      std::copy_n(&mesh.Ids[w * s.ChangedPoints[k]], w, &ids[w * k]);
+      std::copy_n(
+        this->Numbering ? &pieceIds[w * k] : &mesh.Ids[w * s.ChangedPoints[k]], w, &ids[w * k]);
     }
     std::vector<double> omega;
     if (this->UseBuildOmega && !previous)
@@ -103,9 +219,16 @@ void TearTimeline::MoveChangedPoints(const TearFrame& frame)
   }
   this->Function.Apply(
     nodes.data(), m, referenceParticles.data(), frame.Particles, movedNodes.data());
-  for (std::size_t k = 0; k < m; ++k)
+  for (std::size_t k = 0; k < s.ChangedPoints.size(); ++k)
   {
-    std::copy_n(&movedNodes[3 * k], 3, &s.Current[3 * s.ChangedPoints[k]]);
+    const std::size_t at = this->Numbering
+                             ? static_cast<std::size_t>(
+                                 std::lower_bound(whole.begin(),
+                                   whole.end(),
+                                   this->Numbering->WholePoint[s.ChangedPoints[k]]) -
+                                 whole.begin())
+                             : k;
+    std::copy_n(&movedNodes[3 * at], 3, &s.Current[3 * s.ChangedPoints[k]]);
   }
 }
 
@@ -148,7 +271,13 @@ void TearTimeline::CollectEvents(const TearParameters& parameters,
   }
   if (parameters.EdgeEvents)
   {
-    EdgeEvents(*this->Mesh, this->State.Current.data(), elongation, compression, events);
+    std::vector<TearEvent> edges;
+    EdgeEvents(*this->Mesh, this->State.Current.data(), elongation, compression, edges);
+    if (this->Numbering)
+    {
+      this->GatherEdgeEvents(edges);
+    }
+    events.insert(events.end(), edges.begin(), edges.end());
   }
   for (std::size_t k = 0; parameters.BrokenLinkEvents && k < frame.NumberOfBrokenLinks; ++k)
   {
@@ -191,6 +320,47 @@ void TearTimeline::CollectEvents(const TearParameters& parameters,
     events.push_back(event);
   }
   SortEvents(events);
+}
+
+void TearTimeline::GatherEdgeEvents(std::vector<TearEvent>& edges) const
+{
+  // every piece's, by whole index, each edge once (an edge on a border is on two pieces)
+  std::vector<std::int64_t> ids;
+  std::vector<double> values;
+  for (const TearEvent& e : edges)
+  {
+    ids.insert(ids.end(),
+      { static_cast<std::int64_t>(e.Kind),
+        this->Numbering->WholePoint[e.A],
+        this->Numbering->WholePoint[e.B],
+        e.Pi,
+        e.Pj });
+    values.insert(values.end(), { e.Ratio, e.Severity });
+  }
+  const std::vector<std::int64_t> allIds = this->Exchange->AllGather(ids);
+  const std::vector<double> allValues = this->Exchange->AllGather(values);
+  edges.clear();
+  for (std::size_t k = 0; k < allValues.size() / 2; ++k)
+  {
+    TearEvent e;
+    e.Kind = static_cast<EventKind>(allIds[5 * k]);
+    e.A = std::min(allIds[5 * k + 1], allIds[5 * k + 2]);
+    e.B = std::max(allIds[5 * k + 1], allIds[5 * k + 2]);
+    e.Pi = allIds[5 * k + 3];
+    e.Pj = allIds[5 * k + 4];
+    e.Ratio = allValues[2 * k];
+    e.Severity = allValues[2 * k + 1];
+    edges.push_back(e);
+  }
+  std::stable_sort(edges.begin(),
+    edges.end(),
+    [](const TearEvent& a, const TearEvent& b)
+    { return std::make_tuple(a.A, a.B, a.Kind) < std::make_tuple(b.A, b.B, b.Kind); });
+  edges.erase(std::unique(edges.begin(),
+                edges.end(),
+                [](const TearEvent& a, const TearEvent& b)
+                { return a.A == b.A && a.B == b.B && a.Kind == b.Kind; }),
+    edges.end());
 }
 
 void TearTimeline::LogTear(const TearFrame& frame,
@@ -249,7 +419,7 @@ std::vector<std::string> TearTimeline::Advance(int index,
   {
     if (!mesh.Changed[v])
     {
-      std::copy_n(&frame.MovedMesh[3 * mesh.SourcePoint[v]], 3, &s.Current[3 * v]);
+      std::copy_n(&frame.MovedMesh[3 * this->SourceInput[v]], 3, &s.Current[3 * v]);
     }
   }
   this->MoveChangedPoints(frame);
@@ -290,12 +460,22 @@ std::vector<std::string> TearTimeline::Advance(int index,
                                                : PlanTears(frame.IntactLinks, {}, chosen, n);
   for (const TearPlan& plan : plans)
   {
-    const TearResult result = mesh.Tear(plan.GroupI, plan.GroupJ, this->RestParticles.data());
+    // a piece's tear places its new points itself (their edges' ends may be elsewhere)
+    const TearResult result =
+      this->Numbering ? TearPieceByRegions({ &mesh, this->Numbering.get(), this->Exchange },
+                          plan.GroupI,
+                          plan.GroupJ,
+                          this->RestParticles.data(),
+                          s.Current)
+                      : mesh.Tear(plan.GroupI, plan.GroupJ, this->RestParticles.data());
     this->LogTear(frame, plan, chosen, result, warnings);
     if (!result.ChangedPoints.empty())
     {
       changed = true;
-      this->PlaceNewPoints(result);
+      if (!this->Numbering)
+      {
+        this->PlaceNewPoints(result);
+      }
     }
     if (result.SplitCells > 0 || result.Duplicated > 0)
     {
@@ -316,6 +496,7 @@ std::vector<std::string> TearTimeline::Advance(int index,
   }
 
   // 4. from now on the changed points follow their new particles
+  this->MapSourcePoints();
   if (changed)
   {
     s.ChangedPoints.clear();
@@ -344,8 +525,13 @@ void TearTimeline::KeepCheckpoint(int numberOfSteps)
   // first: going back there starts again anyway)
   const TearingMesh& mesh = *this->Mesh;
   // (faces and their offsets; per point its stars, neighbours, particles and positions)
-  const double bytes = 8.0 * (3.0 * static_cast<double>(mesh.Cells.FacePoints.size()) +
-                               64.0 * static_cast<double>(mesh.NumberOfPoints()));
+  double bytes = 8.0 * (3.0 * static_cast<double>(mesh.Cells.FacePoints.size()) +
+                         64.0 * static_cast<double>(mesh.NumberOfPoints()));
+  if (this->Exchange) // the largest piece's: every piece keeps the same checkpoints
+  {
+    const std::vector<double> all = this->Exchange->AllGather(std::vector<double>{ bytes });
+    bytes = *std::max_element(all.begin(), all.end());
+  }
   const int most = static_cast<int>(std::min(16.0, 256.0 * 1024 * 1024 / bytes));
   if (most < 1 || numberOfSteps < 2)
   {
@@ -358,7 +544,8 @@ void TearTimeline::KeepCheckpoint(int numberOfSteps)
   {
     return;
   }
-  this->Checkpoints.push_back(Checkpoint{ mesh, this->State });
+  this->Checkpoints.push_back(Checkpoint{
+    mesh, this->State, this->Numbering ? *this->Numbering : TearPieceNumbering() });
 }
 
 bool TearTimeline::RestoreCheckpoint(int index)
@@ -373,6 +560,11 @@ bool TearTimeline::RestoreCheckpoint(int index)
   }
   *this->Mesh = this->Checkpoints.back().Mesh;
   this->State = this->Checkpoints.back().State;
+  if (this->Numbering)
+  {
+    *this->Numbering = this->Checkpoints.back().Numbering;
+  }
+  this->MapSourcePoints();
   // the motion function is built again, from the same inputs
   this->UseBuildOmega = this->State.FunctionBuilt;
   this->State.FunctionBuilt = false;

@@ -25,6 +25,7 @@
 
 #include "MGMMotionMap.h"
 #include "MGMTear.h"
+#include "MGMTearPieces.h"
 
 #include <cstdint>
 #include <functional>
@@ -100,6 +101,12 @@ public:
    * where the motion map put it at the first step; `association` holds `width` rest
    * particle indices per point (-1 padded) and `weights` (may be null) their weights;
    * `restParticles` / `restIds` the particles at rest and their ids. Throws mgm::Error.
+   *
+   * A piece of a mesh split over processes also gives its numbering in the whole mesh
+   * (its points' and cells' whole indices, its original cells) and the exchange with the
+   * other pieces: from then on every step is collective, each process advances its piece,
+   * and the events, the tears' regions and the changed points are traded (MGMTearPieces.h).
+   * The piece's source points and cells are then whole indices.
    */
   void Reset(const VolumeCells& cells,
     const std::vector<double>& restPoints,
@@ -109,7 +116,9 @@ public:
     int width,
     const std::vector<double>& restParticles,
     const std::vector<std::int64_t>& restIds,
-    const TearMotion& motion);
+    const TearMotion& motion,
+    const TearPieceNumbering* piece = nullptr,
+    TearExchange* exchange = nullptr);
 
   /// Advance to step `index` (after LastIndex) with that step's frame. Returns the
   /// warnings of this step (each kind is said once per timeline). Throws mgm::Error.
@@ -130,6 +139,8 @@ public:
   bool RestoreCheckpoint(int index);
 
   const TearingMesh& Torn() const { return *this->Mesh; }
+  /// A piece's numbering in the whole mesh (null: the whole mesh).
+  const TearPieceNumbering* Piece() const { return this->Numbering.get(); }
   /// xyz per point of the torn mesh at the current step.
   const std::vector<double>& Positions() const { return this->State.Current; }
   const std::vector<TearRecord>& Records() const { return this->State.Log; }
@@ -169,7 +180,20 @@ private:
     const TearResult& result,
     std::vector<std::string>& warnings);
 
+  /// The piece's changed points, all pieces' merged: whole index, reference, particles.
+  void GatherChangedPoints(const std::vector<double>& reference,
+    std::vector<std::int64_t>& whole,
+    std::vector<double>& nodes,
+    std::vector<std::int64_t>& ids) const;
+  /// The input point (MovedMesh) of each point's source point, for the points added since.
+  void MapSourcePoints();
+  /// A piece's edge events: every piece's, by whole index, each edge once.
+  void GatherEdgeEvents(std::vector<TearEvent>& edges) const;
+
   std::unique_ptr<TearingMesh> Mesh;
+  std::unique_ptr<TearPieceNumbering> Numbering; ///< a piece's (null: the whole mesh)
+  TearExchange* Exchange = nullptr;
+  std::vector<std::int64_t> SourceInput; ///< per point: its source point's input point
   std::vector<double> RestParticles;
   std::vector<std::int64_t> RestIds;
   std::unordered_map<std::int64_t, std::int64_t> RestIndex; ///< id -> rest index
@@ -183,6 +207,7 @@ private:
   {
     TearingMesh Mesh;
     Kept State;
+    TearPieceNumbering Numbering;
   };
   std::vector<Checkpoint> Checkpoints; ///< ascending step
 };
