@@ -213,6 +213,14 @@ std::vector<double> AllGatherDoubles(vtkMultiProcessController* controller,
   return AllGatherV(controller, mine);
 }
 
+std::vector<std::int64_t> AllGatherIds(vtkMultiProcessController* controller,
+  const std::vector<std::int64_t>& mine)
+{
+  const std::vector<vtkIdType> all =
+    AllGatherV(controller, std::vector<vtkIdType>(mine.begin(), mine.end()));
+  return { all.begin(), all.end() };
+}
+
 vtkUnstructuredGrid* WithGlobalIds(vtkMultiProcessController* controller,
   vtkUnstructuredGrid* mesh,
   NumberedMesh& numbered,

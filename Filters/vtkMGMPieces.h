@@ -54,6 +54,10 @@ std::string AgreeOnProblem(vtkMultiProcessController* controller, const std::str
 std::vector<double> AllGatherDoubles(vtkMultiProcessController* controller,
   const std::vector<double>& mine);
 
+/// Collective: every process's `mine`, concatenated in process order.
+std::vector<std::int64_t> AllGatherIds(vtkMultiProcessController* controller,
+  const std::vector<std::int64_t>& mine);
+
 /// Collective: the sum of `count` over the processes.
 long long SumOverPieces(vtkMultiProcessController* controller, std::size_t count);
 ///@{

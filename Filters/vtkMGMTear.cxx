@@ -55,7 +55,9 @@ struct vtkMGMTear::State
   mgm::MotionRecord Motion;
   mgm::TearTimeline Timeline;
   mgm::vtk::TearOutput Output;
-  mgm::vtk::GatheredMesh Gathered; ///< the pieces as one mesh, under MPI
+  /// Under MPI: the piece made ready to tear, and the trades with the other pieces.
+  mgm::vtk::TearPieceSetUp Piece;
+  std::unique_ptr<mgm::vtk::ControllerExchange> Exchange;
 
   void Reset(vtkUnstructuredGrid* input,
     vtkIdTypeArray* association,
@@ -63,7 +65,8 @@ struct vtkMGMTear::State
     vtkDoubleArray* displacement,
     const mgm::vtk::Particles& rest,
     const mgm::MotionRecord& motion,
-    const std::vector<double>& moved);
+    const std::vector<double>& moved,
+    vtkMultiProcessController* controller);
 };
 
 vtkMGMTear::vtkMGMTear()
@@ -177,72 +180,27 @@ int vtkMGMTear::Execute(vtkInformation* request,
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   vtkMultiProcessController* controller = mgm::vtk::PiecesController(outInfo);
   this->BytesExchanged = 0.0;
-  if (!controller)
+  if (!controller && input->GetNumberOfCells() == 0 && mgm::vtk::RequestsPieces(outInfo))
   {
-    if (input->GetNumberOfCells() == 0 && mgm::vtk::RequestsPieces(outInfo))
-    {
-      request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
-      output->Initialize(); // an empty piece of a mesh split without processes
-      surface->Initialize();
-      return 1;
-    }
-    return this->TearWhole(request, input, particleSet, output, surface, outInfo);
-  }
-  // a mesh split over processes: torn whole on every process, each keeps its own cells
-  // gathered at a walk's first step; at the next ones, only the moved points are traded
-  mgm::vtk::GatheredMesh& gathered = state.Gathered;
-  std::string problem;
-  const long long received = mgm::vtk::BytesReceived();
-  if (state.RequestedIndex == 0 || !mgm::vtk::RefreshWhole(controller, input, gathered))
-  {
-    problem = mgm::vtk::GatherWhole(controller, input, gathered);
-  }
-  this->BytesExchanged = static_cast<double>(mgm::vtk::BytesReceived() - received);
-  if (!problem.empty())
-  {
-    gathered = mgm::vtk::GatheredMesh();
-    vtkErrorMacro("MGM Tear: " << problem);
-    state.Timeline.Forget();
     request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
-    return 0;
-  }
-  vtkNew<vtkUnstructuredGrid> torn;
-  vtkNew<vtkPolyData> tornSurface;
-  if (!this->TearWhole(request, gathered.Whole, particleSet, torn, tornSurface, outInfo))
-  {
-    return 0;
-  }
-  if (request->Has(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING()))
-  {
-    return 1; // the next step, on the next pass
-  }
-  mgm::vtk::KeepOwnCells(controller, torn, gathered, output);
-  if (controller->GetLocalProcessId() == 0)
-  {
-    surface->ShallowCopy(tornSurface); // the fragments' surfaces, once: on the first process
-  }
-  else
-  {
+    output->Initialize(); // an empty piece of a mesh split without processes
     surface->Initialize();
+    return 1;
   }
-  for (vtkDataObject* data :
-    { static_cast<vtkDataObject*>(output), static_cast<vtkDataObject*>(surface) })
-  {
-    if (tornSurface->GetInformation()->Has(vtkDataObject::DATA_TIME_STEP()))
-    {
-      data->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(),
-        tornSurface->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP()));
-    }
-  }
-  return 1;
+  // a mesh split over processes: each process tears its piece (vtkMGMTearPieces.h)
+  const long long received = mgm::vtk::BytesReceived();
+  const int done = this->TearPiece(request, input, particleSet, output, surface, outInfo, controller);
+  this->BytesExchanged = static_cast<double>(mgm::vtk::BytesReceived() - received);
+  return done;
 }
 
-int vtkMGMTear::TearWhole(vtkInformation* request,
+int vtkMGMTear::TearPiece(vtkInformation* request,
   vtkUnstructuredGrid* input,
   vtkPointSet* particleSet,
   vtkUnstructuredGrid* output,
   vtkPolyData* surface,
-  vtkInformation* outInfo)
+  vtkInformation* outInfo,
+  vtkMultiProcessController* controller)
 {
   State& state = *this->Torn;
   const bool temporal = !state.Steps.empty();
@@ -259,30 +217,48 @@ int vtkMGMTear::TearWhole(vtkInformation* request,
   AssociationArrays(input->GetPointData(), association, associationWeights);
   auto* displacement =
     vtkDoubleArray::SafeDownCast(input->GetPointData()->GetArray(mgm::vtk::DisplacementName));
+  // an empty piece of a split mesh may have no arrays: the others' field data serve
+  const bool empty = controller && input->GetNumberOfPoints() == 0;
+  vtkNew<vtkFieldData> fields;
+  if (controller)
+  {
+    mgm::vtk::ShareFieldData(controller, input, fields);
+  }
+  else
+  {
+    fields->ShallowCopy(input->GetFieldData());
+  }
   mgm::vtk::Particles rest;
   mgm::MotionRecord motion;
-  if (!association || !displacement || !mgm::vtk::ReadRestParticles(input->GetFieldData(), rest) ||
-      !mgm::vtk::ReadMotionRecord(input->GetFieldData(), motion))
+  std::string problem;
+  if ((!empty && (!association || !displacement)) || !mgm::vtk::ReadRestParticles(fields, rest) ||
+      !mgm::vtk::ReadMotionRecord(fields, motion))
   {
-    return fail(std::string("the input is not the output of MGM Motion Map (it lacks ") +
-                mgm::vtk::ParticleIdsName + ", " + mgm::vtk::DisplacementName + " or the " +
-                mgm::vtk::MotionParametersName +
-                " field data): connect MGM Motion Map to port 0 and the particles to port 1.");
+    problem = std::string("the input is not the output of MGM Motion Map (it lacks ") +
+              mgm::vtk::ParticleIdsName + ", " + mgm::vtk::DisplacementName + " or the " +
+              mgm::vtk::MotionParametersName +
+              " field data): connect MGM Motion Map to port 0 and the particles to port 1.";
   }
-  if (motion.Parameters.Kernel.Type == mgm::KernelType::Custom)
+  if (problem.empty() && motion.Parameters.Kernel.Type == mgm::KernelType::Custom)
   {
     auto* kernel =
       vtkMGMKernel::SafeDownCast(input->GetInformation()->Get(vtkMGMMotionMap::KERNEL()));
     if (!kernel)
     {
-      return fail("the motion map used a custom kernel, which did not come with its output "
-                  "(a file keeps only the built-in kernels): connect MGM Motion Map to port 0.");
+      problem = "the motion map used a custom kernel, which did not come with its output "
+                "(a file keeps only the built-in kernels): connect MGM Motion Map to port 0.";
     }
-    motion.Parameters.Kernel = mgm::vtk::CoreKernel(kernel);
+    else
+    {
+      motion.Parameters.Kernel = mgm::vtk::CoreKernel(kernel);
+    }
   }
   const vtkIdType numberOfPoints = input->GetNumberOfPoints();
-  std::string problem = mgm::vtk::CheckArrayShape(
-    displacement, std::string("the input's ") + mgm::vtk::DisplacementName, numberOfPoints, 3);
+  if (problem.empty() && !empty)
+  {
+    problem = mgm::vtk::CheckArrayShape(
+      displacement, std::string("the input's ") + mgm::vtk::DisplacementName, numberOfPoints, 3);
+  }
   if (problem.empty() && associationWeights)
   {
     problem = mgm::vtk::CheckArrayShape(associationWeights,
@@ -305,9 +281,13 @@ int vtkMGMTear::TearWhole(vtkInformation* request,
     problem = frame.Extract(particleSet, rest, this->BrokenLinkEvents);
   }
   std::vector<double> moved;
-  if (problem.empty())
+  if (problem.empty() && numberOfPoints > 0)
   {
     problem = mgm::vtk::ExtractPoints(input, moved);
+  }
+  if (controller)
+  {
+    problem = mgm::vtk::AgreeOnProblem(controller, problem); // every piece goes on, or none
   }
   if (!problem.empty())
   {
@@ -321,7 +301,8 @@ int vtkMGMTear::TearWhole(vtkInformation* request,
       static_cast<double>(state.RequestedIndex) / static_cast<double>(state.TargetIndex + 1));
     if (state.Timeline.LastIndex() < 0 || state.RequestedIndex == 0)
     {
-      state.Reset(input, association, associationWeights, displacement, rest, motion, moved);
+      state.Reset(
+        input, association, associationWeights, displacement, rest, motion, moved, controller);
     }
     if (state.RequestedIndex > state.Timeline.LastIndex())
     {
@@ -356,8 +337,15 @@ int vtkMGMTear::TearWhole(vtkInformation* request,
     return 1; // the next step, on the next pass
   }
   request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
-  state.Output.Write(
-    state.Timeline, state.Topology, input, association, associationWeights, output, surface);
+  state.Output.Write(state.Timeline,
+    controller ? state.Piece.Topology : state.Topology,
+    input,
+    association,
+    associationWeights,
+    output,
+    surface,
+    controller,
+    state.Exchange.get());
   if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
   {
     const double t = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
@@ -391,37 +379,76 @@ void vtkMGMTear::State::Reset(vtkUnstructuredGrid* input,
   vtkDoubleArray* displacement,
   const mgm::vtk::Particles& rest,
   const mgm::MotionRecord& motion,
-  const std::vector<double>& moved)
+  const std::vector<double>& moved,
+  vtkMultiProcessController* controller)
 {
   this->Rest = rest;
   this->Motion = motion;
   std::vector<double> restPoints(moved);
-  const double* d = displacement->GetPointer(0);
+  const double* d = restPoints.empty() ? nullptr : displacement->GetPointer(0);
   for (std::size_t i = 0; i < restPoints.size(); ++i)
   {
     restPoints[i] -= d[i];
   }
-  mgm::vtk::ExtractMeshTopology(input, this->Topology);
-  if (this->Topology.Cells.NumberOfCells() == 0)
+  std::string problem;
+  try
+  {
+    if (input->GetNumberOfCells() > 0)
+    {
+      mgm::vtk::ExtractMeshTopology(input, this->Topology);
+    }
+    else
+    {
+      this->Topology = mgm::vtk::MeshTopology(); // (an empty piece: nothing to extract)
+    }
+  }
+  catch (const mgm::Error& e)
+  {
+    problem = e.what(); // (under MPI: said on every process, below)
+  }
+  if (!controller && problem.empty() && this->Topology.Cells.NumberOfCells() == 0)
   {
     throw mgm::Error("the mesh has no volumetric cell to tear.");
   }
   std::vector<std::int64_t> ids;
-  const std::string problem =
-    mgm::vtk::AssociationIndices(association, weights, input->GetNumberOfPoints(), rest, ids);
+  if (problem.empty() && input->GetNumberOfPoints() > 0)
+  {
+    problem =
+      mgm::vtk::AssociationIndices(association, weights, input->GetNumberOfPoints(), rest, ids);
+  }
+  const mgm::TearPieceNumbering* numbering = nullptr;
+  int width = association ? association->GetNumberOfComponents() : 0;
+  if (controller)
+  {
+    // a piece: its own volumes and numbering; the association's width of every piece
+    problem = mgm::vtk::AgreeOnProblem(controller, problem);
+    if (problem.empty())
+    {
+      problem = mgm::vtk::SetUpTearPiece(controller, input, this->Topology, this->Piece);
+    }
+    const std::vector<std::int64_t> widths = mgm::vtk::AllGatherIds(controller, { width });
+    width = static_cast<int>(*std::max_element(widths.begin(), widths.end()));
+    if (!this->Exchange)
+    {
+      this->Exchange.reset(new mgm::vtk::ControllerExchange(controller));
+    }
+    numbering = &this->Piece.Numbering;
+  }
   if (!problem.empty())
   {
     throw mgm::Error(problem);
   }
-  this->Timeline.Reset(this->Topology.Cells,
+  this->Timeline.Reset(controller ? this->Piece.Topology.Cells : this->Topology.Cells,
     restPoints,
     moved,
     ids.data(),
-    weights ? weights->GetPointer(0) : nullptr,
-    association->GetNumberOfComponents(),
+    weights && !ids.empty() ? weights->GetPointer(0) : nullptr,
+    width,
     rest.Points,
     rest.Ids,
-    mgm::TearMotion{ motion.Parameters, motion.PreviousReference });
+    mgm::TearMotion{ motion.Parameters, motion.PreviousReference },
+    numbering,
+    controller ? this->Exchange.get() : nullptr);
   this->Output.Clear();
 }
 

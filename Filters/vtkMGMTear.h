@@ -42,9 +42,13 @@
  * Output 1: the surface of every fragment (polygons), crack faces included and marked by
  * cell data `MGM_CrackFace`, with `MGM_Fragment`: what renders inner fractures.
  *
- * Under MPI, a mesh split over processes is torn whole (vtkMGMTearPieces.h): every
- * process gathers the pieces, tears the whole mesh as one process does and keeps its own
- * cells; output 1 is on the first process.
+ * Under MPI, each process tears its piece of a mesh split over processes
+ * (vtkMGMTearPieces.h, MGMTearPieces.h): no process gathers the mesh; the events, the
+ * regions the tears visit and the points on the pieces' borders are traded, and the torn
+ * pieces, gathered, are the mesh one process tears. The output's points carry their global
+ * ids (GlobalIds; a point a tear adds gets a new one after the largest), MGM_SourcePointId
+ * and MGM_TearEventCells name points and cells by their global ids, output 1 is each
+ * piece's part of the surfaces.
  *
  * @sa vtkMGMMotionMap vtkMGMMassInteractionSource
  */
@@ -56,6 +60,7 @@
 
 #include <memory> // for std::unique_ptr
 
+class vtkMultiProcessController;
 class vtkPointSet;
 class vtkPolyData;
 class vtkUnstructuredGrid;
@@ -150,14 +155,15 @@ protected:
   double BytesExchanged = 0.0;
 
 private:
-  /// One pass of the tear of a whole mesh (on one process; under MPI, of the pieces
-  /// gathered on every process). On failure says why and returns 0.
-  int TearWhole(vtkInformation* request,
+  /// One pass of the tear of the mesh, or under MPI (`controller`) of this process's
+  /// piece (collective). On failure says why and returns 0.
+  int TearPiece(vtkInformation* request,
     vtkUnstructuredGrid* input,
     vtkPointSet* particleSet,
     vtkUnstructuredGrid* output,
     vtkPolyData* surface,
-    vtkInformation* outInfo);
+    vtkInformation* outInfo,
+    vtkMultiProcessController* controller);
   mgm::TearParameters Parameters() const;
   struct State;
   std::unique_ptr<State> Torn;

@@ -4,6 +4,7 @@
 #include "MGMFilter.h"
 #include "MGMGeometry.h"
 #include "MGMInterpolation.h"
+#include "vtkMGMPieces.h"
 #include "vtkMGMPipelineHelpers.h"
 
 #include "vtkCellArray.h"
@@ -32,7 +33,8 @@ constexpr int EventWidth = 11; // the components of MGM_TearEvents
 
 void TearOutput::BuildCells(const TearTimeline& timeline,
   const MeshTopology& topology,
-  vtkUnstructuredGrid* input)
+  vtkUnstructuredGrid* input,
+  mgm::TearExchange* exchange)
 {
   const mgm::TearingMesh& mesh = timeline.Torn();
   const mgm::VolumeCells& cells = mesh.Cells;
@@ -120,7 +122,19 @@ void TearOutput::BuildCells(const TearTimeline& timeline,
     this->Faces = nullptr;
   }
   // fragments and the surface of every fragment, crack faces included
-  mgm::FaceConnectivity(mesh, this->Fragments, this->NumberOfFragments, this->BoundaryFaces);
+  if (timeline.Piece())
+  {
+    mgm::PieceFaceConnectivity(mesh,
+      *timeline.Piece(),
+      *exchange,
+      this->Fragments,
+      this->NumberOfFragments,
+      this->BoundaryFaces);
+  }
+  else
+  {
+    mgm::FaceConnectivity(mesh, this->Fragments, this->NumberOfFragments, this->BoundaryFaces);
+  }
   this->Surface = vtkSmartPointer<vtkCellArray>::New();
   for (std::int64_t f : this->BoundaryFaces)
   {
@@ -137,13 +151,15 @@ void TearOutput::Write(const TearTimeline& timeline,
   vtkIdTypeArray* association,
   vtkDoubleArray* associationWeights,
   vtkUnstructuredGrid* output,
-  vtkPolyData* surface)
+  vtkPolyData* surface,
+  vtkMultiProcessController* controller,
+  mgm::TearExchange* exchange)
 {
   const mgm::TearingMesh& mesh = timeline.Torn();
   const std::vector<double>& positions = timeline.Positions();
   if (this->CellsVersion != timeline.TopologyVersion())
   {
-    this->BuildCells(timeline, topology, input);
+    this->BuildCells(timeline, topology, input, exchange);
   }
   const auto n = static_cast<vtkIdType>(mesh.NumberOfPoints());
   vtkNew<vtkDoubleArray> xyz;
@@ -161,7 +177,7 @@ void TearOutput::Write(const TearTimeline& timeline,
   {
     output->SetCells(this->Types, this->CellArray);
   }
-  this->WritePointData(timeline, input, association, associationWeights, output);
+  this->WritePointData(timeline, input, association, associationWeights, output, controller);
   this->WriteCellData(timeline, topology, input, output);
   this->WriteEvents(timeline, topology, input, output);
   this->WriteSurface(timeline, output, surface);
@@ -171,32 +187,40 @@ void TearOutput::WritePointData(const TearTimeline& timeline,
   vtkUnstructuredGrid* input,
   vtkIdTypeArray* association,
   vtkDoubleArray* associationWeights,
-  vtkUnstructuredGrid* output) const
+  vtkUnstructuredGrid* output,
+  vtkMultiProcessController* controller) const
 {
   const mgm::TearingMesh& mesh = timeline.Torn();
+  const mgm::TearPieceNumbering* piece = timeline.Piece();
   const auto n = static_cast<vtkIdType>(mesh.NumberOfPoints());
   const std::vector<double>& positions = timeline.Positions();
   // point data: the input's, from the point each point copies (an edge's point: its end)
   vtkNew<vtkIdList> from, to;
   from->SetNumberOfIds(n);
   to->SetNumberOfIds(n);
-  std::vector<vtkIdType> representative(static_cast<std::size_t>(n));
   for (vtkIdType v = 0; v < n; ++v)
   {
-    const std::int64_t source = mesh.SourcePoint[v];
-    representative[v] = source >= 0 ? source : representative[mesh.Inserted.at(v).A];
-  }
-  for (vtkIdType v = 0; v < n; ++v)
-  {
-    from->SetId(v, representative[v]);
+    const std::int64_t data = mesh.DataPoint[v];
+    from->SetId(v, piece ? piece->LocalPoint(data) : data);
     to->SetId(v, v);
   }
   vtkPointData* outPD = output->GetPointData();
   outPD->CopyAllocate(input->GetPointData(), n);
   outPD->CopyData(input->GetPointData(), from, to);
+  if (piece)
+  {
+    // every point's global id: the input's, a new one for a point a tear added
+    vtkNew<vtkIdTypeArray> globalIds;
+    globalIds->SetName(input->GetPointData()->GetGlobalIds()
+                         ? input->GetPointData()->GetGlobalIds()->GetName()
+                         : "GlobalIds");
+    globalIds->SetNumberOfTuples(n);
+    std::copy(piece->WholePoint.begin(), piece->WholePoint.end(), globalIds->GetPointer(0));
+    outPD->SetGlobalIds(globalIds);
+  }
   const int w = mesh.Width;
   vtkNew<vtkIdTypeArray> ids;
-  ids->SetName(association->GetName());
+  ids->SetName(association ? association->GetName() : mgm::vtk::ParticleIdsName); // (an empty piece: none)
   ids->SetNumberOfComponents(w);
   ids->SetNumberOfTuples(n);
   vtkIdType* idValues = ids->GetPointer(0);
@@ -218,15 +242,23 @@ void TearOutput::WritePointData(const TearTimeline& timeline,
     }
     outPD->AddArray(weights);
   }
-  if (outPD->GetArray(mgm::vtk::ClusterName))
+  const bool clustered = outPD->GetArray(mgm::vtk::ClusterName) != nullptr;
+  if (piece ? mgm::vtk::SumOverPieces(controller, clustered ? 1 : 0) > 0 : clustered)
   {
+    // the clusters of all pieces (the same particle set, the same id everywhere)
     vtkNew<vtkIdTypeArray> clusters;
     clusters->SetName(mgm::vtk::ClusterName);
     clusters->SetNumberOfTuples(n);
-    mgm::LabelClusters(reinterpret_cast<const std::int64_t*>(ids->GetPointer(0)),
-      static_cast<std::size_t>(n),
-      w,
-      reinterpret_cast<std::int64_t*>(clusters->GetPointer(0)));
+    const auto* values = reinterpret_cast<const std::int64_t*>(ids->GetPointer(0));
+    auto* labels = reinterpret_cast<std::int64_t*>(clusters->GetPointer(0));
+    if (piece)
+    {
+      mgm::vtk::LabelClustersOfAllPieces(controller, values, static_cast<std::size_t>(n), w, labels);
+    }
+    else
+    {
+      mgm::LabelClusters(values, static_cast<std::size_t>(n), w, labels);
+    }
     outPD->AddArray(clusters);
   }
   vtkNew<vtkDoubleArray> displacement;
@@ -261,7 +293,9 @@ void TearOutput::WriteCellData(const TearTimeline& timeline,
   {
     if (mesh.Alive[c])
     {
-      const vtkIdType inputCell = topology.CellIds[mesh.SourceCell[c]];
+      const std::int64_t source = mesh.SourceCell[c];
+      const vtkIdType inputCell =
+        topology.CellIds[timeline.Piece() ? timeline.Piece()->LocalCell(source) : source];
       toCells->InsertNextId(fromCells->GetNumberOfIds());
       fromCells->InsertNextId(inputCell);
       sourceCell->InsertNextValue(inputCell);
@@ -332,7 +366,7 @@ void TearOutput::WriteEvents(const TearTimeline& timeline,
   for (const auto& rc : recordCells)
   {
     *pair++ = static_cast<vtkIdType>(rc.first);
-    *pair++ = topology.CellIds[rc.second];
+    *pair++ = timeline.Piece() ? rc.second : topology.CellIds[rc.second]; // (a piece: global)
   }
   output->GetFieldData()->AddArray(eventCells);
 }

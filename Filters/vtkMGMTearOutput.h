@@ -19,6 +19,7 @@
 class vtkCellArray;
 class vtkDoubleArray;
 class vtkIdTypeArray;
+class vtkMultiProcessController;
 class vtkPolyData;
 class vtkUnsignedCharArray;
 class vtkUnstructuredGrid;
@@ -33,13 +34,17 @@ public:
   /// Write the timeline's current state. `input` is the torn stage's input (the motion
   /// map's output), `topology` its volumetric cells, `association` / `weights` the arrays
   /// the motion map used (their names are kept).
+  /// Under MPI (a timeline of a piece: `controller` and `exchange` given) collective: the
+  /// fragments and clusters are those of all pieces, and the points carry global ids.
   void Write(const TearTimeline& timeline,
     const MeshTopology& topology,
     vtkUnstructuredGrid* input,
     vtkIdTypeArray* association,
     vtkDoubleArray* weights,
     vtkUnstructuredGrid* output,
-    vtkPolyData* surface);
+    vtkPolyData* surface,
+    vtkMultiProcessController* controller = nullptr,
+    mgm::TearExchange* exchange = nullptr);
 
   /// Forget the cells built (a new input).
   void Clear() { this->CellsVersion = -1; }
@@ -49,7 +54,8 @@ private:
     vtkUnstructuredGrid* input,
     vtkIdTypeArray* association,
     vtkDoubleArray* weights,
-    vtkUnstructuredGrid* output) const;
+    vtkUnstructuredGrid* output,
+    vtkMultiProcessController* controller) const;
   void WriteCellData(const TearTimeline& timeline,
     const MeshTopology& topology,
     vtkUnstructuredGrid* input,
@@ -65,7 +71,8 @@ private:
     vtkPolyData* surface) const;
   void BuildCells(const TearTimeline& timeline,
     const MeshTopology& topology,
-    vtkUnstructuredGrid* input);
+    vtkUnstructuredGrid* input,
+    mgm::TearExchange* exchange);
   int CellsVersion = -1;
   vtkSmartPointer<vtkUnsignedCharArray> Types;
   vtkSmartPointer<vtkCellArray> CellArray;

@@ -1,28 +1,23 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 /**
  * @file vtkMGMTearPieces.h
- * @brief The tear of a mesh split over processes (paper 4.3 under MPI): the pieces
- * gathered into the whole mesh on every process, torn there as on one process (the same
- * steps everywhere: the tear is deterministic), and each process keeps the cells whose
- * source cell it held.
+ * @brief Private: the tear (paper 4.3) of a mesh split over processes, on each piece
+ * (MGMTearPieces.h): the collectives through a vtkMultiProcessController, and a piece made
+ * ready to tear.
  *
- * A tear cuts across the pieces' borders and numbers the fragments of the whole mesh; on
- * the gathered mesh it is the one-process tear itself. Every process holds the whole
- * mesh while it tears (the cost of exactness; a distributed tear would trade the cut
- * regions instead); later steps trade only the moved points (RefreshWhole). The points shared by
- * the pieces are merged by their global ids; the output's points keep theirs, and each point a tear
- * adds (on an edge, or a copy) gets a new one after the largest, the same on every
- * process that holds it.
+ * No process gathers the mesh. Each tears its piece: its own volumes (ghost cells are
+ * another piece's), its points named by their global ids (point data GlobalIds; a mesh
+ * read whole on one process needs none), its volumes by their global cell ids where every
+ * piece has them, else in the order of the processes. The points a tear adds take new ids
+ * after the largest, the same on every process that holds them.
  */
 #ifndef vtkMGMTearPieces_h
 #define vtkMGMTearPieces_h
 
-#include <vtkSmartPointer.h>
-#include <vtkType.h>
+#include "MGMTearPieces.h"
+#include "vtkMGMMeshTopology.h"
 
 #include <string>
-#include <utility>
-#include <vector>
 
 class vtkFieldData;
 class vtkMultiProcessController;
@@ -32,63 +27,43 @@ namespace mgm
 {
 namespace vtk
 {
-/// What a piece was made of when gathered: its cells and arrays (by object and time), and
-/// a copy of its field data; all but the moving parts (points, MGM_Displacement).
-struct PieceLayout
+/// A piece's all-gathers through a controller; the bytes count in BytesReceived.
+class ControllerExchange : public mgm::TearExchange
 {
-  vtkIdType Points = -1, Cells = -1;
-  std::vector<std::pair<const void*, vtkMTimeType>> Parts;
-  vtkSmartPointer<vtkFieldData> Fields;
+public:
+  explicit ControllerExchange(vtkMultiProcessController* controller)
+    : Controller(controller)
+  {
+  }
+  std::vector<std::int64_t> AllGather(const std::vector<std::int64_t>& mine) override;
+  std::vector<double> AllGather(const std::vector<double>& mine) override;
 
-  static PieceLayout Of(vtkUnstructuredGrid* piece);
-  /// True when `piece` has the same parts, unchanged, and field data of equal values.
-  bool Same(vtkUnstructuredGrid* piece) const;
+private:
+  vtkMultiProcessController* Controller;
 };
 
-/// The whole mesh gathered on every process, and where its cells came from.
-struct GatheredMesh
+/// A piece ready to tear: its volumes without the ghost cells (each point named once: a
+/// global id given to two points of the piece names the first), and its numbering.
+struct TearPieceSetUp
 {
-  vtkSmartPointer<vtkUnstructuredGrid> Whole;
-  std::vector<int> Origins;        ///< per cell of Whole: its process
-  std::vector<long long> PointIds; ///< per point of Whole: its global id
-  /// per process: (its point, Whole's point) for the points Whole took from it
-  std::vector<std::vector<std::pair<vtkIdType, vtkIdType>>> Placed;
-  PieceLayout Layout; ///< of this process's piece
+  MeshTopology Topology;
+  mgm::TearPieceNumbering Numbering;
 };
 
 /**
- * Collective: the pieces on every process as one mesh: points merged by their global
- * ids (point data GlobalIds), in ascending order of them; cells in ascending order of
- * their global ids (cell data GlobalIds; else by process, then index), ghost cells left
- * out (each is another piece's own cell), with the point and
- * cell data of the piece they come from and the field data of the first piece that has
- * any. Returns the message of a piece without global point ids (the same on all), or empty.
+ * Collective: `input`'s piece (`all`: its volumes) made ready to tear. Returns the message,
+ * the same on every process (a split mesh without global point ids), or empty.
  */
-std::string GatherWhole(vtkMultiProcessController* controller,
-  vtkUnstructuredGrid* piece,
-  GatheredMesh& gathered);
+std::string SetUpTearPiece(vtkMultiProcessController* controller,
+  vtkUnstructuredGrid* input,
+  const MeshTopology& all,
+  TearPieceSetUp& piece);
 
-/**
- * Collective: after GatherWhole of the same pieces, when only their points and
- * MGM_Displacement changed on every process (the steps of a walk through time: the
- * mesh is static), Whole's points and displacements from the pieces', 6 doubles a point
- * traded, not the whole mesh. Returns false, changing nothing, when a piece changed
- * otherwise: then GatherWhole again.
- */
-bool RefreshWhole(vtkMultiProcessController* controller,
-  vtkUnstructuredGrid* piece,
-  GatheredMesh& gathered);
-
-/**
- * Local: of the torn whole mesh `torn` (whose cell data MGM_SourceCellId indexes the
- * gathered mesh), the cells whose source cell came from this process, with their points
- * into `piece`: their point data GlobalIds the gathered points' (a point a tear added: a
- * new id after the largest, the same on every process), and the field data.
- */
-void KeepOwnCells(vtkMultiProcessController* controller,
-  vtkUnstructuredGrid* torn,
-  const GatheredMesh& gathered,
-  vtkUnstructuredGrid* piece);
+/// Collective: for a piece without field data (an empty piece), the first piece's with
+/// points, into `fields`; the others keep their own.
+void ShareFieldData(vtkMultiProcessController* controller,
+  vtkUnstructuredGrid* input,
+  vtkFieldData* fields);
 } // namespace vtk
 } // namespace mgm
 

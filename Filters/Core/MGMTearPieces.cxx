@@ -336,14 +336,15 @@ std::int64_t Root(std::map<std::int64_t, std::int64_t>& parent, std::int64_t a)
 }
 } // namespace
 
-void PieceFaceConnectivity(const TearPiece& piece,
+void PieceFaceConnectivity(const TearingMesh& mesh,
+  const TearPieceNumbering& numbering,
+  TearExchange& exchange,
   std::vector<std::int64_t>& fragments,
   std::int64_t& numberOfFragments,
   std::vector<std::int64_t>& boundaryFaces)
 {
-  const TearingMesh& mesh = *piece.Mesh;
   const VolumeCells& cells = mesh.Cells;
-  const std::vector<std::int64_t>& wholeCell = piece.Numbering->WholeCell;
+  const std::vector<std::int64_t>& wholeCell = numbering.WholeCell;
   // the piece's own pieces, through the faces its cells share (FaceConnectivity)
   std::vector<std::pair<std::array<std::int64_t, 3>, std::int64_t>> faces; // (key, face)
   std::vector<std::int64_t> cellOfFace(cells.FaceOffsets.size() - 1, -1);
@@ -351,7 +352,7 @@ void PieceFaceConnectivity(const TearPiece& piece,
   {
     for (std::int64_t f = cells.CellFaceOffsets[c]; mesh.Alive[c] && f < cells.CellFaceOffsets[c + 1]; ++f)
     {
-      faces.emplace_back(WholeFaceKey(cells, f, piece.Numbering->WholePoint), f);
+      faces.emplace_back(WholeFaceKey(cells, f, numbering.WholePoint), f);
       cellOfFace[f] = static_cast<std::int64_t>(c);
     }
   }
@@ -400,8 +401,8 @@ void PieceFaceConnectivity(const TearPiece& piece,
       names.push_back(first[c]);
     }
   }
-  const std::vector<std::int64_t> all = piece.Exchange->AllGather(mine);
-  const std::vector<std::int64_t> allNames = UnionOverPieces(*piece.Exchange, names);
+  const std::vector<std::int64_t> all = exchange.AllGather(mine);
+  const std::vector<std::int64_t> allNames = UnionOverPieces(exchange, names);
   std::map<std::int64_t, std::int64_t> joined; // name -> a smaller name of its fragment
   for (std::int64_t name : allNames)
   {

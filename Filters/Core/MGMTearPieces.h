@@ -64,7 +64,9 @@ TearResult TearPieceByRegions(const TearPiece& piece,
  * fragments of the whole mesh; and the piece's faces that no other live cell of any piece
  * shares, or that are cracks.
  */
-void PieceFaceConnectivity(const TearPiece& piece,
+void PieceFaceConnectivity(const TearingMesh& mesh,
+  const TearPieceNumbering& numbering,
+  TearExchange& exchange,
   std::vector<std::int64_t>& fragments,
   std::int64_t& numberOfFragments,
   std::vector<std::int64_t>& boundaryFaces);

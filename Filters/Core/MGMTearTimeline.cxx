@@ -172,10 +172,12 @@ void TearTimeline::MoveChangedPoints(const TearFrame& frame)
   const std::vector<double>& reference = previous ? s.PreviousPositions : mesh.Rest;
   const std::vector<double>& referenceParticles =
     previous ? s.PreviousParticles : this->RestParticles;
-  // a piece's: every piece's, merged (the function is built from all of them)
-  std::vector<std::int64_t> whole, pieceIds;
-  std::vector<double> pieceNodes;
-  if (this->Numbering)
+  // a piece's: every piece's, merged (the function is built from all of them); kept while
+  // the function is (the rest shape as reference: the same nodes every step)
+  std::vector<std::int64_t>& whole = this->ChangedWhole;
+  std::vector<double>& pieceNodes = this->ChangedNodes;
+  std::vector<std::int64_t> pieceIds;
+  if (this->Numbering && (previous || !s.FunctionBuilt))
   {
     this->GatherChangedPoints(reference, whole, pieceNodes, pieceIds);
   }

@@ -194,6 +194,10 @@ private:
   std::unique_ptr<TearPieceNumbering> Numbering; ///< a piece's (null: the whole mesh)
   TearExchange* Exchange = nullptr;
   std::vector<std::int64_t> SourceInput; ///< per point: its source point's input point
+  /// A piece's: the changed points of all pieces (whole index, reference) the motion
+  /// function was built on
+  std::vector<std::int64_t> ChangedWhole;
+  std::vector<double> ChangedNodes;
   std::vector<double> RestParticles;
   std::vector<std::int64_t> RestIds;
   std::unordered_map<std::int64_t, std::int64_t> RestIndex; ///< id -> rest index

@@ -346,7 +346,9 @@ TEST_P(TearPieces, PiecesTornTogetherAreTheWholeMeshTorn)
       [&, r]()
       {
         ThreadPiece exchange(shared, r);
-        mgm::PieceFaceConnectivity({ pieces[r].Mesh.get(), &pieces[r].Numbering, &exchange },
+        mgm::PieceFaceConnectivity(*pieces[r].Mesh,
+          pieces[r].Numbering,
+          exchange,
           pieceLabels[r],
           pieceFragments[r],
           pieceBoundary[r]);

@@ -5,8 +5,10 @@ by MGM Tear, and by MGM Mapping with its tear: the torn mesh, gathered, equals o
 process's (the same chain through `import mgm`, in this process) as a set of cells (type,
 centroid, volume within 1e-9), every cell in the same fragment (MGM_Fragment), and the
 points a tear added numbered once across the ranks (GlobalIds); also with a layer of ghost
-cells around each piece (GhostCellsGenerator), which the tear leaves out. After a walk's first
-step the tear trades only the moved points (its BytesExchanged), not the whole mesh again.
+cells around each piece (GhostCellsGenerator), which the tear leaves out. No process gathers
+the mesh: each tears its own piece, and a step without a new tear trades a few hundred bytes
+per process (its BytesExchanged), whatever the mesh's size; a step that tears trades the
+regions its tears visit.
 A mesh split without global ids is numbered by the topological flood, and the tear joins
 the pieces by those; after a geometric flood the tear says what to add.
 
@@ -118,11 +120,13 @@ def main():
                 by_id = {}
                 for i, x in zip(ids.tolist(), points.tolist()):
                     check(by_id.setdefault(i, x) == x, "%s: global point id %d names two points" % (name, i))
-            if proxy not in mappings:  # after a walk's first step only the moved points are traded
+            if proxy not in mappings:  # a step without a new tear trades no mesh data
                 received = proxy.GetClientSideObject().GetBytesExchanged()
                 points = gather(proxy.Input).GetNumberOfPoints()  # the pieces' points, shared ones repeated
-                check((ranks == 1) == (received == 0) and received <= 6 * 8 * points + 64 * ranks, "%s: rank 0 received "
-                      "%d bytes for the last step (the moved points of %d?)" % (name, received, points))
+                check((ranks == 1) == (received == 0), "%s: rank 0 received %d bytes on %d ranks" % (name, received, ranks))
+                if t == times[-1]:  # (the tears are over by then)
+                    check(received <= 1024 * ranks and received < 8 * points, "%s: rank 0 received %d bytes for a "
+                          "step without a tear (%d points)" % (name, received, points))
                 print("%s, t = %g: rank 0 received %d bytes for the last step" % (name, t, received))
             print("%s, t = %g: %d ranks, %d cells in %d fragments = one process" % (name, t, ranks, len(got), fragments))
     if ranks > 1:  # the ids removed between the motion map and the tear: the tear says what to add
