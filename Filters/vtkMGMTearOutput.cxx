@@ -46,6 +46,39 @@ void TearOutput::BuildCells(const TearTimeline& timeline,
   bool polyhedra = false;
   std::vector<vtkIdType> points;
   std::vector<std::pair<std::int64_t, std::int64_t>> renamed;
+  // a piece's output: only the points its cells use (a piece also holds points that
+  // only other pieces' cells, or its ghost cells, use)
+  this->KeptPoints.clear();
+  this->OutputPoint.clear();
+  if (timeline.Piece())
+  {
+    std::vector<char> used(mesh.NumberOfPoints(), 0);
+    for (std::size_t c = 0; c < cells.NumberOfCells(); ++c)
+    {
+      for (std::int64_t i = cells.FaceOffsets[cells.CellFaceOffsets[c]];
+           mesh.Alive[c] && i < cells.FaceOffsets[cells.CellFaceOffsets[c + 1]];
+           ++i)
+      {
+        used[cells.FacePoints[i]] = 1;
+      }
+    }
+    this->OutputPoint.assign(mesh.NumberOfPoints(), -1);
+    for (std::size_t v = 0; v < used.size(); ++v)
+    {
+      if (used[v])
+      {
+        this->OutputPoint[v] = static_cast<vtkIdType>(this->KeptPoints.size());
+        this->KeptPoints.push_back(static_cast<std::int64_t>(v));
+      }
+    }
+  }
+  auto out = [&](std::vector<vtkIdType>& ids)
+  {
+    for (vtkIdType& v : ids)
+    {
+      v = this->OutputPoint.empty() ? v : this->OutputPoint[v];
+    }
+  };
   for (std::size_t c = 0; c < cells.NumberOfCells(); ++c)
   {
     if (!mesh.Alive[c])
@@ -77,6 +110,7 @@ void TearOutput::BuildCells(const TearTimeline& timeline,
         points.push_back(found == renamed.end() ? ids[k] : found->second);
       }
       this->Types->InsertNextValue(static_cast<unsigned char>(type));
+      out(points);
       this->CellArray->InsertNextCell(static_cast<vtkIdType>(points.size()), points.data());
       this->FaceLocations->InsertNextValue(-1);
       continue;
@@ -95,6 +129,7 @@ void TearOutput::BuildCells(const TearTimeline& timeline,
         std::swap(points[1], points[2]);
       }
       this->Types->InsertNextValue(VTK_TETRA);
+      out(points);
       this->CellArray->InsertNextCell(4, points.data());
       this->FaceLocations->InsertNextValue(-1);
       continue;
@@ -103,6 +138,7 @@ void TearOutput::BuildCells(const TearTimeline& timeline,
     polyhedra = true;
     points.assign(distinct.begin(), distinct.end());
     this->Types->InsertNextValue(VTK_POLYHEDRON);
+    out(points);
     this->CellArray->InsertNextCell(static_cast<vtkIdType>(points.size()), points.data());
     this->FaceLocations->InsertNextValue(this->Faces->GetNumberOfValues());
     this->Faces->InsertNextValue(endFace - firstFace);
@@ -112,7 +148,8 @@ void TearOutput::BuildCells(const TearTimeline& timeline,
       this->Faces->InsertNextValue(e - b);
       for (std::int64_t i = 0; i < e - b; ++i)
       {
-        this->Faces->InsertNextValue(cells.FacePoints[outward || i == 0 ? b + i : e - i]);
+        const std::int64_t v = cells.FacePoints[outward || i == 0 ? b + i : e - i];
+        this->Faces->InsertNextValue(this->OutputPoint.empty() ? v : this->OutputPoint[v]);
       }
     }
   }
@@ -140,6 +177,7 @@ void TearOutput::BuildCells(const TearTimeline& timeline,
   {
     const std::int64_t b = cells.FaceOffsets[f], e = cells.FaceOffsets[f + 1];
     points.assign(cells.FacePoints.begin() + b, cells.FacePoints.begin() + e);
+    out(points);
     this->Surface->InsertNextCell(static_cast<vtkIdType>(points.size()), points.data());
   }
   this->CellsVersion = timeline.TopologyVersion();
@@ -161,11 +199,14 @@ void TearOutput::Write(const TearTimeline& timeline,
   {
     this->BuildCells(timeline, topology, input, exchange);
   }
-  const auto n = static_cast<vtkIdType>(mesh.NumberOfPoints());
+  const auto n = static_cast<vtkIdType>(this->NumberOfOutputPoints(mesh));
   vtkNew<vtkDoubleArray> xyz;
   xyz->SetNumberOfComponents(3);
   xyz->SetNumberOfTuples(n);
-  std::copy(positions.begin(), positions.end(), xyz->GetPointer(0));
+  for (vtkIdType v = 0; v < n; ++v)
+  {
+    std::copy_n(&positions[3 * this->MeshPoint(v)], 3, xyz->GetPointer(3 * v));
+  }
   vtkNew<vtkPoints> points;
   points->SetData(xyz);
   output->SetPoints(points);
@@ -192,7 +233,7 @@ void TearOutput::WritePointData(const TearTimeline& timeline,
 {
   const mgm::TearingMesh& mesh = timeline.Torn();
   const mgm::TearPieceNumbering* piece = timeline.Piece();
-  const auto n = static_cast<vtkIdType>(mesh.NumberOfPoints());
+  const auto n = static_cast<vtkIdType>(this->NumberOfOutputPoints(mesh));
   const std::vector<double>& positions = timeline.Positions();
   // point data: the input's, from the point each point copies (an edge's point: its end)
   vtkNew<vtkIdList> from, to;
@@ -200,7 +241,7 @@ void TearOutput::WritePointData(const TearTimeline& timeline,
   to->SetNumberOfIds(n);
   for (vtkIdType v = 0; v < n; ++v)
   {
-    const std::int64_t data = mesh.DataPoint[v];
+    const std::int64_t data = mesh.DataPoint[this->MeshPoint(v)];
     from->SetId(v, piece ? piece->LocalPoint(data) : data);
     to->SetId(v, v);
   }
@@ -215,7 +256,10 @@ void TearOutput::WritePointData(const TearTimeline& timeline,
                          ? input->GetPointData()->GetGlobalIds()->GetName()
                          : "GlobalIds");
     globalIds->SetNumberOfTuples(n);
-    std::copy(piece->WholePoint.begin(), piece->WholePoint.end(), globalIds->GetPointer(0));
+    for (vtkIdType v = 0; v < n; ++v)
+    {
+      globalIds->SetValue(v, piece->WholePoint[this->MeshPoint(v)]);
+    }
     outPD->SetGlobalIds(globalIds);
   }
   const int w = mesh.Width;
@@ -226,7 +270,8 @@ void TearOutput::WritePointData(const TearTimeline& timeline,
   vtkIdType* idValues = ids->GetPointer(0);
   for (vtkIdType i = 0; i < n * w; ++i)
   {
-    idValues[i] = mesh.Ids[i] < 0 ? -1 : timeline.IdOf(mesh.Ids[i]);
+    const std::int64_t p = mesh.Ids[this->MeshPoint(i / w) * w + i % w];
+    idValues[i] = p < 0 ? -1 : timeline.IdOf(p);
   }
   outPD->AddArray(ids);
   if (associationWeights)
@@ -238,7 +283,8 @@ void TearOutput::WritePointData(const TearTimeline& timeline,
     double* weightValues = weights->GetPointer(0);
     for (vtkIdType i = 0; i < n * w; ++i)
     {
-      weightValues[i] = mesh.Ids[i] < 0 ? -1.0 : mesh.Weights[i];
+      const std::size_t at = this->MeshPoint(i / w) * w + i % w;
+      weightValues[i] = mesh.Ids[at] < 0 ? -1.0 : mesh.Weights[at];
     }
     outPD->AddArray(weights);
   }
@@ -265,15 +311,24 @@ void TearOutput::WritePointData(const TearTimeline& timeline,
   displacement->SetName(mgm::vtk::DisplacementName);
   displacement->SetNumberOfComponents(3);
   displacement->SetNumberOfTuples(n);
-  mgm::Difference(positions.data(),
-    mesh.Rest.data(),
-    3 * static_cast<std::size_t>(n),
-    displacement->GetPointer(0));
-  outPD->AddArray(displacement);
   vtkNew<vtkIdTypeArray> sourcePoint;
   sourcePoint->SetName(mgm::vtk::SourcePointIdName);
   sourcePoint->SetNumberOfTuples(n);
-  std::copy(mesh.SourcePoint.begin(), mesh.SourcePoint.end(), sourcePoint->GetPointer(0));
+  if (this->KeptPoints.empty())
+  {
+    mgm::Difference(positions.data(),
+      mesh.Rest.data(),
+      3 * static_cast<std::size_t>(n),
+      displacement->GetPointer(0));
+    std::copy_n(mesh.SourcePoint.begin(), n, sourcePoint->GetPointer(0));
+  }
+  for (vtkIdType v = 0; !this->KeptPoints.empty() && v < n; ++v)
+  {
+    const std::size_t m = this->MeshPoint(v);
+    mgm::Difference(&positions[3 * m], &mesh.Rest[3 * m], 3, displacement->GetPointer(3 * v));
+    sourcePoint->SetValue(v, mesh.SourcePoint[m]);
+  }
+  outPD->AddArray(displacement);
   outPD->AddArray(sourcePoint);
 }
 

@@ -73,6 +73,20 @@ private:
     const MeshTopology& topology,
     vtkUnstructuredGrid* input,
     mgm::TearExchange* exchange);
+  /// The output's points: a piece's, those its cells use (KeptPoints: the mesh point of
+  /// each, OutputPoint: the output point of each mesh point, -1 for none); empty: all.
+  std::vector<std::int64_t> KeptPoints;
+  std::vector<vtkIdType> OutputPoint;
+  std::size_t NumberOfOutputPoints(const mgm::TearingMesh& mesh) const
+  {
+    return this->KeptPoints.empty() && this->OutputPoint.empty() ? mesh.NumberOfPoints()
+                                                                 : this->KeptPoints.size();
+  }
+  std::size_t MeshPoint(vtkIdType v) const
+  {
+    return this->KeptPoints.empty() ? static_cast<std::size_t>(v)
+                                    : static_cast<std::size_t>(this->KeptPoints[v]);
+  }
   int CellsVersion = -1;
   vtkSmartPointer<vtkUnsignedCharArray> Types;
   vtkSmartPointer<vtkCellArray> CellArray;

@@ -160,8 +160,7 @@ std::vector<std::int64_t> PieceRegionCells(const TearPiece& piece,
 
 /// Where the tear put the new points and the changed points on an edge (the whole mesh's
 /// timeline: on its edge, then a copy where its source is), for the region's points.
-void PlacePoints(TearExchange& exchange,
-  const TearRegionPart& region,
+void PlacePoints(const TearRegionPart& region,
   const TearRegionPart& after,
   const TearResult& result,
   std::map<std::int64_t, std::array<double, 3>>& placed,
@@ -233,7 +232,6 @@ void PlacePoints(TearExchange& exchange,
   {
     x[copy.first] = placed[copy.first] = x.at(copy.second);
   }
-  (void)exchange;
 }
 } // namespace
 
@@ -282,7 +280,7 @@ TearResult TearPieceByRegions(const TearPiece& piece,
       const TearRegionPart after =
         TornRegion(before, region, numbering.WholePoints, numbering.WholeCells, result);
       std::map<std::int64_t, std::array<double, 3>> placed;
-      PlacePoints(exchange, before, after, result, placed, piece, positions);
+      PlacePoints(before, after, result, placed, piece, positions);
       WriteRegion(mesh, before, after, &numbering);
       positions.resize(3 * mesh.NumberOfPoints(), 0.0);
       for (const auto& p : placed)
