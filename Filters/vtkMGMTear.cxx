@@ -189,7 +189,8 @@ int vtkMGMTear::Execute(vtkInformation* request,
   }
   // a mesh split over processes: each process tears its piece (vtkMGMTearPieces.h)
   const long long received = mgm::vtk::BytesReceived();
-  const int done = this->TearPiece(request, input, particleSet, output, surface, outInfo, controller);
+  const int done =
+    this->TearPiece(request, input, particleSet, output, surface, outInfo, controller);
   this->BytesExchanged = static_cast<double>(mgm::vtk::BytesReceived() - received);
   return done;
 }

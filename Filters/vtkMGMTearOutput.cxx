@@ -264,7 +264,8 @@ void TearOutput::WritePointData(const TearTimeline& timeline,
   }
   const int w = mesh.Width;
   vtkNew<vtkIdTypeArray> ids;
-  ids->SetName(association ? association->GetName() : mgm::vtk::ParticleIdsName); // (an empty piece: none)
+  ids->SetName(
+    association ? association->GetName() : mgm::vtk::ParticleIdsName); // (an empty piece: none)
   ids->SetNumberOfComponents(w);
   ids->SetNumberOfTuples(n);
   vtkIdType* idValues = ids->GetPointer(0);
@@ -299,7 +300,8 @@ void TearOutput::WritePointData(const TearTimeline& timeline,
     auto* labels = reinterpret_cast<std::int64_t*>(clusters->GetPointer(0));
     if (piece)
     {
-      mgm::vtk::LabelClustersOfAllPieces(controller, values, static_cast<std::size_t>(n), w, labels);
+      mgm::vtk::LabelClustersOfAllPieces(
+        controller, values, static_cast<std::size_t>(n), w, labels);
     }
     else
     {

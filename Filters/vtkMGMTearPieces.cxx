@@ -5,9 +5,9 @@
 
 #include <vtkCellData.h>
 #include <vtkFieldData.h>
-#include <vtkPointData.h>
 #include <vtkMultiProcessController.h>
 #include <vtkNew.h>
+#include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkUnstructuredGrid.h>

@@ -170,16 +170,17 @@ void PlacePoints(const TearRegionPart& region,
   std::map<std::int64_t, std::array<double, 3>> x; // whole index -> position
   for (std::size_t k = 0; k < region.NumberOfPoints(); ++k)
   {
-    x[region.Points[k]] = { region.Positions[3 * k],
-      region.Positions[3 * k + 1],
-      region.Positions[3 * k + 2] };
+    x[region.Points[k]] = {
+      region.Positions[3 * k], region.Positions[3 * k + 1], region.Positions[3 * k + 2]
+    };
   }
   // the ends outside the region: from the pieces that hold them
   std::vector<std::int64_t> ask;
   for (std::size_t k = 0; k < after.NumberOfPoints(); ++k)
   {
     const auto& e = after.Edges[k];
-    if (e.A >= 0 && std::binary_search(result.ChangedPoints.begin(), result.ChangedPoints.end(), after.Points[k]))
+    if (e.A >= 0 && std::binary_search(
+                      result.ChangedPoints.begin(), result.ChangedPoints.end(), after.Points[k]))
     {
       for (std::int64_t end : { e.A, e.B })
       {
@@ -207,7 +208,8 @@ void PlacePoints(const TearRegionPart& region,
   const std::vector<double> allValues = piece.Exchange->AllGather(values);
   for (std::size_t k = 0; k < allIds.size(); ++k)
   {
-    x.emplace(allIds[k], std::array<double, 3>{ allValues[3 * k], allValues[3 * k + 1], allValues[3 * k + 2] });
+    x.emplace(allIds[k],
+      std::array<double, 3>{ allValues[3 * k], allValues[3 * k + 1], allValues[3 * k + 2] });
   }
   for (std::size_t k = 0; k < after.NumberOfPoints(); ++k)
   {
@@ -262,7 +264,8 @@ TearResult TearPieceByRegions(const TearPiece& piece,
     }
     const std::vector<std::int64_t> regionPoints = UnionOverPieces(exchange, points);
     const TearRegionPart before = GatherRegion(exchange,
-      CutRegion(mesh, cells, numbering.WholePoint, numbering.WholeCell, regionPoints, positions.data()));
+      CutRegion(
+        mesh, cells, numbering.WholePoint, numbering.WholeCell, regionPoints, positions.data()));
     std::vector<char> areaWhole(numberOfParticles, 1);
     for (std::int64_t p :
       UnionOverPieces(exchange, AreasNotIn(mesh, regionPoints, numbering.WholePoint)))
@@ -348,7 +351,9 @@ void PieceFaceConnectivity(const TearingMesh& mesh,
   std::vector<std::int64_t> cellOfFace(cells.FaceOffsets.size() - 1, -1);
   for (std::size_t c = 0; c < cells.NumberOfCells(); ++c)
   {
-    for (std::int64_t f = cells.CellFaceOffsets[c]; mesh.Alive[c] && f < cells.CellFaceOffsets[c + 1]; ++f)
+    for (std::int64_t f = cells.CellFaceOffsets[c];
+         mesh.Alive[c] && f < cells.CellFaceOffsets[c + 1];
+         ++f)
     {
       faces.emplace_back(WholeFaceKey(cells, f, numbering.WholePoint), f);
       cellOfFace[f] = static_cast<std::int64_t>(c);
@@ -389,12 +394,13 @@ void PieceFaceConnectivity(const TearingMesh& mesh,
   for (std::size_t k : alone)
   {
     const auto& key = faces[k].first;
-    mine.insert(mine.end(),
-      { key[0], key[1], key[2], first[FindRoot(parent, cellOfFace[faces[k].second])] });
+    mine.insert(
+      mine.end(), { key[0], key[1], key[2], first[FindRoot(parent, cellOfFace[faces[k].second])] });
   }
   for (std::size_t c = 0; c < cells.NumberOfCells(); ++c)
   {
-    if (mesh.Alive[c] && FindRoot(parent, static_cast<std::int64_t>(c)) == static_cast<std::int64_t>(c))
+    if (mesh.Alive[c] &&
+        FindRoot(parent, static_cast<std::int64_t>(c)) == static_cast<std::int64_t>(c))
     {
       names.push_back(first[c]);
     }
@@ -455,7 +461,8 @@ void PieceFaceConnectivity(const TearingMesh& mesh,
   }
   for (std::size_t k = 0; k < faces.size(); ++k)
   {
-    const bool open = isAlone[k] && !std::binary_search(sharedKeys.begin(), sharedKeys.end(), faces[k].first);
+    const bool open =
+      isAlone[k] && !std::binary_search(sharedKeys.begin(), sharedKeys.end(), faces[k].first);
     if (open || mesh.FaceCrack[faces[k].second])
     {
       boundaryFaces.push_back(faces[k].second);

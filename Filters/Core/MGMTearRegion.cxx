@@ -444,11 +444,10 @@ void WriteRegion(TearingMesh& mesh,
   std::vector<std::int64_t> touched, ids;
   for (std::size_t k = 0; piece && k < after.NumberOfCells(); ++k)
   {
-    kept[k] = after.Cells[k] < firstNewCell
-                ? localCell(after.Cells[k]) >= 0
-                : std::binary_search(piece->OwnSourceCells.begin(),
-                    piece->OwnSourceCells.end(),
-                    after.SourceCell[k]);
+    kept[k] = after.Cells[k] < firstNewCell ? localCell(after.Cells[k]) >= 0
+                                            : std::binary_search(piece->OwnSourceCells.begin(),
+                                                piece->OwnSourceCells.end(),
+                                                after.SourceCell[k]);
     for (std::int64_t i = after.Faces.FaceOffsets[after.Faces.CellFaceOffsets[k]];
          kept[k] && i < after.Faces.FaceOffsets[after.Faces.CellFaceOffsets[k + 1]];
          ++i)
@@ -535,8 +534,8 @@ void WriteRegion(TearingMesh& mesh,
       const std::int64_t g1 = mesh.Cells.CellFaceOffsets[c + 1];
       if (g1 - g0 != f1 - f0 || mesh.Cells.FaceOffsets[g1] - mesh.Cells.FaceOffsets[g0] != p1 - p0)
       {
-        throw Error("a torn region's cell " + std::to_string(after.Cells[k]) +
-                    " changed its faces' shape");
+        throw Error(
+          "a torn region's cell " + std::to_string(after.Cells[k]) + " changed its faces' shape");
       }
       for (std::int64_t i = 0; i < p1 - p0; ++i)
       {
@@ -556,8 +555,8 @@ void WriteRegion(TearingMesh& mesh,
       if (!piece && c != static_cast<std::int64_t>(mesh.Cells.NumberOfCells()))
       {
         throw Error("a torn region's new cell " + std::to_string(c) +
-                    " does not follow the mesh's " +
-                    std::to_string(mesh.Cells.NumberOfCells()) + " cells");
+                    " does not follow the mesh's " + std::to_string(mesh.Cells.NumberOfCells()) +
+                    " cells");
       }
       if (piece)
       {
@@ -590,7 +589,8 @@ void WriteRegion(TearingMesh& mesh,
   }
   if (piece)
   {
-    piece->WholePoints += static_cast<std::int64_t>(after.NumberOfPoints() - before.NumberOfPoints());
+    piece->WholePoints +=
+      static_cast<std::int64_t>(after.NumberOfPoints() - before.NumberOfPoints());
     piece->WholeCells += static_cast<std::int64_t>(after.NumberOfCells() - before.NumberOfCells());
   }
 }

@@ -163,8 +163,7 @@ void TearSession::KeepSmallPiecesAttached()
           {
             continue;
           }
-          this->Mesh.CellsWithAll(
-            cells.FacePoints.data() + cells.FaceOffsets[f],
+          this->Mesh.CellsWithAll(cells.FacePoints.data() + cells.FaceOffsets[f],
             cells.FacePoints.data() + cells.FaceOffsets[f + 1],
             across);
           for (std::int64_t y : across)

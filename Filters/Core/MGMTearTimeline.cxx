@@ -46,11 +46,11 @@ void TearTimeline::Reset(const VolumeCells& cells,
     this->RestIndex.emplace(restIds[i], static_cast<std::int64_t>(i));
   }
   this->Motion = motion;
-  const std::size_t numberOfCells = this->Exchange
-                                      ? UnionOverPieces(*this->Exchange,
-                                          { static_cast<std::int64_t>(cells.NumberOfCells()) })
-                                          .back()
-                                      : cells.NumberOfCells();
+  const std::size_t numberOfCells =
+    this->Exchange
+      ? UnionOverPieces(*this->Exchange, { static_cast<std::int64_t>(cells.NumberOfCells()) })
+          .back()
+      : cells.NumberOfCells();
   if (numberOfCells == 0)
   {
     throw Error("the mesh has no volumetric cell to tear.");
@@ -87,9 +87,8 @@ void TearTimeline::Reset(const VolumeCells& cells,
     this->Pairs.clear();
     for (const auto& p : pairs)
     {
-      this->Pairs.push_back({ p.first,
-        p.second,
-        Distance(&restParticles[3 * p.first], &restParticles[3 * p.second]) });
+      this->Pairs.push_back(
+        { p.first, p.second, Distance(&restParticles[3 * p.first], &restParticles[3 * p.second]) });
     }
   }
   this->SourceInput.clear();
@@ -117,8 +116,9 @@ void TearTimeline::MapSourcePoints()
   for (std::size_t v = this->SourceInput.size(); v < mesh.NumberOfPoints(); ++v)
   {
     const std::int64_t source = mesh.SourcePoint[v];
-    this->SourceInput.push_back(
-      source < 0 ? -1 : this->Numbering ? this->Numbering->LocalPoint(source) : source);
+    this->SourceInput.push_back(source < 0        ? -1
+                                : this->Numbering ? this->Numbering->LocalPoint(source)
+                                                  : source);
   }
 }
 
@@ -157,8 +157,7 @@ void TearTimeline::GatherChangedPoints(const std::vector<double>& reference,
     }
     whole.push_back(o.first);
     nodes.insert(nodes.end(), &allAt[3 * o.second], &allAt[3 * o.second] + 3);
-    ids.insert(
-      ids.end(), &allIds[(w + 1) * o.second + 1], &allIds[(w + 1) * o.second + 1] + w);
+    ids.insert(ids.end(), &allIds[(w + 1) * o.second + 1], &allIds[(w + 1) * o.second + 1] + w);
   }
 }
 
@@ -223,13 +222,13 @@ void TearTimeline::MoveChangedPoints(const TearFrame& frame)
     nodes.data(), m, referenceParticles.data(), frame.Particles, movedNodes.data());
   for (std::size_t k = 0; k < s.ChangedPoints.size(); ++k)
   {
-    const std::size_t at = this->Numbering
-                             ? static_cast<std::size_t>(
-                                 std::lower_bound(whole.begin(),
-                                   whole.end(),
-                                   this->Numbering->WholePoint[s.ChangedPoints[k]]) -
-                                 whole.begin())
-                             : k;
+    const std::size_t at =
+      this->Numbering
+        ? static_cast<std::size_t>(
+            std::lower_bound(
+              whole.begin(), whole.end(), this->Numbering->WholePoint[s.ChangedPoints[k]]) -
+            whole.begin())
+        : k;
     std::copy_n(&movedNodes[3 * at], 3, &s.Current[3 * s.ChangedPoints[k]]);
   }
 }
@@ -546,8 +545,8 @@ void TearTimeline::KeepCheckpoint(int numberOfSteps)
   {
     return;
   }
-  this->Checkpoints.push_back(Checkpoint{
-    mesh, this->State, this->Numbering ? *this->Numbering : TearPieceNumbering() });
+  this->Checkpoints.push_back(
+    Checkpoint{ mesh, this->State, this->Numbering ? *this->Numbering : TearPieceNumbering() });
 }
 
 bool TearTimeline::RestoreCheckpoint(int index)

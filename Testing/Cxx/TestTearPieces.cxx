@@ -152,7 +152,8 @@ Piece MakePiece(const mgm::TearingMesh& whole,
   cells.NumberOfPoints = wholePoint.size();
   for (std::int64_t c : wholeCell)
   {
-    for (std::int64_t f = whole.Cells.CellFaceOffsets[c]; f < whole.Cells.CellFaceOffsets[c + 1]; ++f)
+    for (std::int64_t f = whole.Cells.CellFaceOffsets[c]; f < whole.Cells.CellFaceOffsets[c + 1];
+         ++f)
     {
       for (std::int64_t i = whole.Cells.FaceOffsets[f]; i < whole.Cells.FaceOffsets[f + 1]; ++i)
         cells.FacePoints.push_back(local[whole.Cells.FacePoints[i]]);
@@ -183,7 +184,9 @@ Piece MakePiece(const mgm::TearingMesh& whole,
 }
 
 /// The whole mesh's timeline placing a tear's points (TearTimeline::PlaceNewPoints).
-void PlaceNewPoints(const mgm::TearingMesh& mesh, const mgm::TearResult& result, std::vector<double>& x)
+void PlaceNewPoints(const mgm::TearingMesh& mesh,
+  const mgm::TearResult& result,
+  std::vector<double>& x)
 {
   x.resize(3 * mesh.NumberOfPoints());
   for (const auto& inserted : mesh.Inserted)
@@ -234,8 +237,8 @@ void ExpectPiecesAreTheMesh(const std::vector<Piece>& pieces,
     for (std::size_t v = 0; v < mesh.NumberOfPoints(); ++v)
     {
       const std::int64_t w = number.WholePoint[v];
-      bool same = mesh.SourcePoint[v] == whole.SourcePoint[w] && mesh.DataPoint[v] == whole.DataPoint[w] &&
-                  mesh.Changed[v] == whole.Changed[w];
+      bool same = mesh.SourcePoint[v] == whole.SourcePoint[w] &&
+                  mesh.DataPoint[v] == whole.DataPoint[w] && mesh.Changed[v] == whole.Changed[w];
       for (int k = 0; k < 3; ++k)
         same = same && mesh.Rest[3 * v + k] == whole.Rest[3 * w + k] &&
                piece.Positions[3 * v + k] == positions[3 * w + k];
@@ -310,11 +313,12 @@ TEST_P(TearPieces, PiecesTornTogetherAreTheWholeMeshTorn)
           ThreadPiece exchange(shared, r);
           try
           {
-            results[r] = mgm::TearPieceByRegions({ pieces[r].Mesh.get(), &pieces[r].Numbering, &exchange },
-              tears[t].first,
-              tears[t].second,
-              particles.data(),
-              pieces[r].Positions);
+            results[r] =
+              mgm::TearPieceByRegions({ pieces[r].Mesh.get(), &pieces[r].Numbering, &exchange },
+                tears[t].first,
+                tears[t].second,
+                particles.data(),
+                pieces[r].Positions);
           }
           catch (const std::exception& e)
           {

@@ -142,8 +142,7 @@ TEST_P(TearRegion, ASequenceOfTearsOnRegionsIsTheWholeMeshsTears)
     changed += !a.ChangedPoints.empty();
   }
   std::cout << tears.size() << " tears: " << changed << " changed the mesh, " << smaller
-            << " on a region smaller than the mesh, " << grown << " on a grown region"
-            << std::endl;
+            << " on a region smaller than the mesh, " << grown << " on a grown region" << std::endl;
   EXPECT_GT(changed, tears.size() / 2);
   EXPECT_GT(smaller, tears.size() / 2) << "the regions are the tears' neighbourhoods";
 }
@@ -159,7 +158,8 @@ TEST_P(TearRegion, AnIllDefinedFrontierGrowsItsRegion)
   mgm::TearingMesh whole = start, byRegions = start;
   const mgm::TearResult a = whole.Tear(0, 1, particles.data());
   mgm::TearRegionStatistics statistics;
-  const mgm::TearResult b = mgm::TearByRegions(byRegions, { 0 }, { 1 }, particles.data(), &statistics);
+  const mgm::TearResult b =
+    mgm::TearByRegions(byRegions, { 0 }, { 1 }, particles.data(), &statistics);
   EXPECT_EQ(a.Type, mgm::Frontier::Remapped);
   ExpectSameResult(a, b);
   ExpectSameMesh(whole, byRegions, "after the remapped tear");
@@ -210,7 +210,8 @@ TEST_P(TearRegion, PartsOfPiecesMergeIntoTheRegion)
     for (std::size_t k = 0; k < wholeCell.size(); ++k)
     {
       const std::int64_t c = wholeCell[k];
-      for (std::int64_t f = mesh.Cells.CellFaceOffsets[c]; f < mesh.Cells.CellFaceOffsets[c + 1]; ++f)
+      for (std::int64_t f = mesh.Cells.CellFaceOffsets[c]; f < mesh.Cells.CellFaceOffsets[c + 1];
+           ++f)
       {
         for (std::int64_t i = mesh.Cells.FaceOffsets[f]; i < mesh.Cells.FaceOffsets[f + 1]; ++i)
           local.FacePoints.push_back(
