@@ -7,9 +7,17 @@ median of 5), the trade's rounds and the bytes the first rank received, and the 
 frame.
 
     python3 Testing/Benchmark/mpi_scale.py [--ranks 1 2 4] [--cells 1000000] [--frames 100] [--volumes]
+    python3 Testing/Benchmark/mpi_scale.py --tear [--ranks 1 2 4] [--cells 1000000] [--frames 20]
 
 (--volumes: the flood's nodes are the tetrahedra, its arcs their faces; the motion map then
 runs on the vertices' nearest particles.)
+
+--tear: the same box torn instead: a block of 18 particles in the middle pulled apart
+(its upper layer moving up), so that cracks open inside the volume, torn by MGM Tear
+(elongation above 1.3) after the weighted-mean motion map. Per rank count: the first
+step (the pieces made ready to tear), the steps with tears and without (medians), the
+bytes rank 0 received for them (the largest of a step with tears, the median of one
+without), the tears, the torn mesh's points, and rank 0's peak memory.
 
 runs `mpirun -np N pvbatch --mpi` on this file for each N (PV_PLUGIN_PATH set from
 --build) and prints one table; more ranks than cores are oversubscribed (then the times
@@ -24,6 +32,78 @@ import sys
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+def pulled_block(args, n):
+    """The tear's motion: a lattice of particles, a block of 2 x 3 x 3 in the middle whose
+    upper layer moves up by a fifth of the spacing a frame."""
+    side = round(args.particles ** (1.0 / 3.0))
+    spacing = n / side
+    middle = side // 2
+    with open(args.motion, "w") as out:
+        out.write("time,id,x,y,z\n")
+        for f in range(args.frames):
+            p = 0
+            for i in range(side):
+                for j in range(side):
+                    for k in range(side):
+                        lifted = i in (middle - 1, middle) and j == middle + 1 and k in range(middle - 1, middle + 2)
+                        y = (j + 0.5) * spacing + (0.2 * spacing * f if lifted else 0.0)
+                        out.write("%g,%d,%.9g,%.9g,%.9g\n" % (0.04 * f, p, (i + 0.5) * spacing, y, (k + 0.5) * spacing))
+                        p += 1
+
+
+def tear_worker(args):
+    sys.path.insert(0, os.path.join(args.build, "lib", "python%d.%d" % sys.version_info[:2], "site-packages"))
+    import resource
+    import mgm  # noqa: F401  (the tear's own getters on its client-side object)
+    from paraview.modules.vtkRemotingCore import vtkProcessModule
+    from paraview.simple import (GenerateGlobalIds, MGMFilter, MGMFlood, MGMMotionMap, MGMParticleReader, MGMTear,
+                                 Tetrahedralize, UpdatePipeline, Wavelet)
+    ranks = vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
+    n = max(2, round((args.cells / 5.0) ** (1.0 / 3.0)))
+    pulled_block(args, n)
+    mesh = GenerateGlobalIds(Input=Tetrahedralize(Input=Wavelet(WholeExtent=[0, n, 0, n, 0, n])))
+    mesh.UpdatePipeline()
+    particles = MGMParticleReader(FileName=args.motion)
+    flood = MGMFlood(Input=mesh, Particles=particles, Metric="Geometric", MaximumNumberOfParticles=4)
+    motion = MGMMotionMap(Input=MGMFilter(Input=flood, Particles=particles), Particles=particles,
+                          Method="Weighted Mean")
+    tear = MGMTear(Input=motion, Particles=particles, ElongationThreshold=1.3)
+    times = particles.TimestepValues
+    UpdatePipeline(time=times[0], proxy=motion)  # (the flood and the filter once, before)
+    local = tear.GetClientSideObject()
+    steps = []
+    for t in times:
+        start = time.perf_counter()
+        UpdatePipeline(time=t, proxy=tear)
+        seconds = time.perf_counter() - start
+        events = local.GetOutputDataObject(0).GetFieldData().GetArray("MGM_TearEvents")
+        steps.append((seconds, local.GetBytesExchanged(), events.GetNumberOfTuples() if events else 0))
+    torn = [s for s, before in zip(steps[1:], steps) if s[2] > before[2]]
+    quiet = [s for s, before in zip(steps[1:], steps) if s[2] == before[2]]
+    figures = {"ranks": ranks, "cells": mesh.GetDataInformation().GetNumberOfCells(), "first_s": steps[0][0],
+               "torn_steps": len(torn), "tears": steps[-1][2],
+               "torn_s": statistics.median([s[0] for s in torn]) if torn else 0.0,
+               "torn_bytes": max([s[1] for s in torn]) if torn else 0,
+               "quiet_s": statistics.median([s[0] for s in quiet]) if quiet else 0.0,
+               "quiet_bytes": statistics.median([s[1] for s in quiet]) if quiet else 0,
+               "points": tear.GetDataInformation().GetNumberOfPoints(),
+               "peak_mib": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0}
+    print("MGM-SCALE " + json.dumps(figures), flush=True)
+
+
+def tear_table(args, rows):
+    print("%d tetrahedra, %d particles, a block of 18 pulled apart over %d frames, MGM Tear (elongation > 1.3); "
+          "%d cores" % (rows[0][0]["cells"], args.particles, args.frames, os.cpu_count()))
+    print("%5s  %7s  %11s  %8s  %16s  %10s  %14s  %5s  %9s  %15s" % (
+        "ranks", "first s", "torn steps", "torn s", "torn: rank 0 MiB", "quiet s", "quiet: rank 0 B", "tears",
+        "points", "rank 0 peak MiB"))
+    for found in rows:
+        r = found[0]
+        print("%5d  %7.2f  %11d  %8.3f  %16.2f  %10.3f  %14d  %5d  %9d  %15.0f" % (
+            r["ranks"], r["first_s"], r["torn_steps"], r["torn_s"], r["torn_bytes"] / 2.0 ** 20, r["quiet_s"],
+            r["quiet_bytes"], r["tears"], r["points"], r["peak_mib"]))
 
 
 def worker(args):
@@ -84,11 +164,14 @@ def driver(args):
                    os.path.abspath(__file__), "--worker", "--cells", str(args.cells), "--particles",
                    str(args.particles), "--frames", str(args.frames), "--motion", args.motion, "--build", args.build]
         command += ["--volumes"] if args.volumes else []
+        command += ["--tear"] if args.tear else []
         out = subprocess.run(command, env=env, capture_output=True, text=True)
         found = [json.loads(line.split(" ", 1)[1]) for line in out.stdout.splitlines() if line.startswith("MGM-SCALE ")]
         if out.returncode != 0 or len(found) != 1:
             sys.exit("mpirun -np %d failed:\n%s%s" % (ranks, out.stdout[-3000:], out.stderr[-3000:]))
         rows.append(found)
+    if args.tear:
+        return tear_table(args, rows)
     print("%d tetrahedra, %d particles, K = 8 (flood of %s), K = 4 weighted mean over %d frames; %d cores" % (
         rows[0][0]["cells"], args.particles, "volumes" if args.volumes else "vertices", args.frames, os.cpu_count()))
     print("%5s  %9s  %10s  %6s  %18s  %9s" % ("ranks", "flood s", "re-flood s", "floods", "rank 0 received MiB",
@@ -105,12 +188,17 @@ def main():
     parser.add_argument("--ranks", type=int, nargs="+", default=[1, 2, 4])
     parser.add_argument("--cells", type=int, default=1000000)
     parser.add_argument("--particles", type=int, default=1000)
-    parser.add_argument("--frames", type=int, default=100)
+    parser.add_argument("--frames", type=int, default=None, help="100 (with --tear: 20)")
+    parser.add_argument("--tear", action="store_true", help="tear a block pulled apart in the box")
     parser.add_argument("--volumes", action="store_true", help="flood the tetrahedra (arcs: faces), not the vertices")
     parser.add_argument("--motion", default=os.path.join("/tmp", "mgm-scale-motion.csv"))
     parser.add_argument("--build", default=os.path.abspath(os.path.join(HERE, "..", "..", "build")))
     args = parser.parse_args()
-    worker(args) if args.worker else driver(args)
+    args.frames = args.frames or (20 if args.tear else 100)
+    if args.worker:
+        tear_worker(args) if args.tear else worker(args)
+    else:
+        driver(args)
 
 
 if __name__ == "__main__":
