@@ -289,25 +289,35 @@ void TearOutput::WritePointData(const TearTimeline& timeline,
     }
     outPD->AddArray(weights);
   }
-  const bool clustered = outPD->GetArray(mgm::vtk::ClusterName) != nullptr;
-  if (piece ? mgm::vtk::SumOverPieces(controller, clustered ? 1 : 0) > 0 : clustered)
+  // the clusters of all pieces (the same particle set, the same id everywhere), labelled
+  // again only when a tear changed the particles (a piece's labels are traded)
+  const std::pair<int, std::size_t> key{ timeline.TopologyVersion(), timeline.Records().size() };
+  if (!this->Clusters || this->ClustersKey != key) // (the same on every piece)
   {
-    // the clusters of all pieces (the same particle set, the same id everywhere)
-    vtkNew<vtkIdTypeArray> clusters;
-    clusters->SetName(mgm::vtk::ClusterName);
-    clusters->SetNumberOfTuples(n);
-    const auto* values = reinterpret_cast<const std::int64_t*>(ids->GetPointer(0));
-    auto* labels = reinterpret_cast<std::int64_t*>(clusters->GetPointer(0));
-    if (piece)
+    this->Clusters = nullptr;
+    const bool clustered = outPD->GetArray(mgm::vtk::ClusterName) != nullptr;
+    if (piece ? mgm::vtk::SumOverPieces(controller, clustered ? 1 : 0) > 0 : clustered)
     {
-      mgm::vtk::LabelClustersOfAllPieces(
-        controller, values, static_cast<std::size_t>(n), w, labels);
+      this->Clusters = vtkSmartPointer<vtkIdTypeArray>::New();
+      this->Clusters->SetName(mgm::vtk::ClusterName);
+      this->Clusters->SetNumberOfTuples(n);
+      const auto* values = reinterpret_cast<const std::int64_t*>(ids->GetPointer(0));
+      auto* labels = reinterpret_cast<std::int64_t*>(this->Clusters->GetPointer(0));
+      if (piece)
+      {
+        mgm::vtk::LabelClustersOfAllPieces(
+          controller, values, static_cast<std::size_t>(n), w, labels);
+      }
+      else
+      {
+        mgm::LabelClusters(values, static_cast<std::size_t>(n), w, labels);
+      }
     }
-    else
-    {
-      mgm::LabelClusters(values, static_cast<std::size_t>(n), w, labels);
-    }
-    outPD->AddArray(clusters);
+    this->ClustersKey = key;
+  }
+  if (this->Clusters)
+  {
+    outPD->AddArray(this->Clusters);
   }
   vtkNew<vtkDoubleArray> displacement;
   displacement->SetName(mgm::vtk::DisplacementName);

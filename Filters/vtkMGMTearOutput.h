@@ -16,6 +16,8 @@
 #include "vtkMGMMeshTopology.h"
 #include "vtkSmartPointer.h"
 
+#include <utility>
+
 class vtkCellArray;
 class vtkDoubleArray;
 class vtkIdTypeArray;
@@ -47,7 +49,11 @@ public:
     mgm::TearExchange* exchange = nullptr);
 
   /// Forget the cells built (a new input).
-  void Clear() { this->CellsVersion = -1; }
+  void Clear()
+  {
+    this->CellsVersion = -1;
+    this->Clusters = nullptr;
+  }
 
 private:
   void WritePointData(const TearTimeline& timeline,
@@ -88,6 +94,9 @@ private:
                                     : static_cast<std::size_t>(this->KeptPoints[v]);
   }
   int CellsVersion = -1;
+  /// MGM_Cluster as last labelled, for (TopologyVersion, number of records)
+  mutable vtkSmartPointer<vtkIdTypeArray> Clusters;
+  mutable std::pair<int, std::size_t> ClustersKey{ -1, 0 };
   vtkSmartPointer<vtkUnsignedCharArray> Types;
   vtkSmartPointer<vtkCellArray> CellArray;
   vtkSmartPointer<vtkIdTypeArray> FaceLocations, Faces;

@@ -120,9 +120,15 @@ public:
   /// per point, its star reaches outside the region (empty: the whole mesh); per
   /// particle, its whole area is here (empty: all are).
   std::vector<char> Rim, AreaWhole;
-  /// The larger mesh's index of each point (empty: the same): inserted points name their
-  /// edge's ends by it.
+  /// The larger mesh's index of each point (empty: the same), and of the first point the
+  /// region's tears add (the next ones follow): inserted points name their edge's ends by it.
   std::vector<std::int64_t> WholePoint;
+  std::int64_t WholeNewPoint = 0;
+  std::int64_t WholeIndex(std::int64_t v) const
+  {
+    const auto n = static_cast<std::int64_t>(this->WholePoint.size());
+    return this->WholePoint.empty() ? v : v < n ? this->WholePoint[v] : this->WholeNewPoint + v - n;
+  }
   /// Set by a tear that looked at the cells of a rim point (LeftRegion), or at the area
   /// of a particle not whole here (MissingAreas): its result may not be the larger mesh's.
   mutable bool LeftRegion = false;

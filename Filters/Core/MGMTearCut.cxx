@@ -242,9 +242,9 @@ void TearSession::SplitCellsAcross()
     this->Mesh.Stars.emplace_back();
     realId[temporary] = id;
     this->Ends[id] = { a, b };
-    const std::vector<std::int64_t>& whole = this->Mesh.WholePoint; // a region's ends
-    this->Mesh.Inserted[id] = { whole.empty() ? a : whole[a],
-      whole.empty() ? b : whole[b],
+    // (a region's ends by their whole index)
+    this->Mesh.Inserted[id] = { this->Mesh.WholeIndex(a),
+      this->Mesh.WholeIndex(b),
       this->CrossingParameter(a, b, true) };
     this->Side.Set(id, 0);
     ++this->Result.Inserted;

@@ -162,7 +162,7 @@ std::vector<std::int64_t> PieceRegionCells(const TearPiece& piece,
 /// timeline: on its edge, then a copy where its source is), for the region's points.
 void PlacePoints(const TearRegionPart& region,
   const TearRegionPart& after,
-  const TearResult& result,
+  const std::vector<TearResult>& results,
   std::map<std::int64_t, std::array<double, 3>>& placed,
   const TearPiece& piece,
   const std::vector<double>& positions)
@@ -176,17 +176,21 @@ void PlacePoints(const TearRegionPart& region,
   }
   // the ends outside the region: from the pieces that hold them
   std::vector<std::int64_t> ask;
-  for (std::size_t k = 0; k < after.NumberOfPoints(); ++k)
+  for (const TearResult& result : results)
   {
-    const auto& e = after.Edges[k];
-    if (e.A >= 0 && std::binary_search(
-                      result.ChangedPoints.begin(), result.ChangedPoints.end(), after.Points[k]))
+    for (std::size_t k = 0; k < after.NumberOfPoints(); ++k)
     {
-      for (std::int64_t end : { e.A, e.B })
+      const auto& e = after.Edges[k];
+      if (e.A >= 0 && std::binary_search(result.ChangedPoints.begin(),
+                        result.ChangedPoints.end(),
+                        after.Points[k]))
       {
-        if (!x.count(end))
+        for (std::int64_t end : { e.A, e.B })
         {
-          ask.push_back(end);
+          if (!x.count(end))
+          {
+            ask.push_back(end);
+          }
         }
       }
     }
@@ -211,35 +215,39 @@ void PlacePoints(const TearRegionPart& region,
     x.emplace(allIds[k],
       std::array<double, 3>{ allValues[3 * k], allValues[3 * k + 1], allValues[3 * k + 2] });
   }
-  for (std::size_t k = 0; k < after.NumberOfPoints(); ++k)
+  // tear after tear, as the whole mesh's timeline: on their edges, then the copies
+  for (const TearResult& result : results)
   {
-    const auto& e = after.Edges[k];
-    const std::int64_t v = after.Points[k];
-    if (e.A < 0 || !std::binary_search(result.ChangedPoints.begin(), result.ChangedPoints.end(), v))
+    for (std::size_t k = 0; k < after.NumberOfPoints(); ++k)
     {
-      continue;
+      const auto& e = after.Edges[k];
+      const std::int64_t v = after.Points[k];
+      if (e.A < 0 ||
+          !std::binary_search(result.ChangedPoints.begin(), result.ChangedPoints.end(), v))
+      {
+        continue;
+      }
+      if (!x.count(e.A) || !x.count(e.B))
+      {
+        throw Error("the ends of the edge of point " + std::to_string(v) + " are on no piece");
+      }
+      std::array<double, 3> p;
+      for (int c = 0; c < 3; ++c)
+      {
+        p[c] = (1 - e.T) * x[e.A][c] + e.T * x[e.B][c];
+      }
+      x[v] = placed[v] = p;
     }
-    if (!x.count(e.A) || !x.count(e.B))
+    for (const auto& copy : result.Copies)
     {
-      throw Error("the ends of the edge of point " + std::to_string(v) + " are on no piece");
+      x[copy.first] = placed[copy.first] = x.at(copy.second);
     }
-    std::array<double, 3> p;
-    for (int c = 0; c < 3; ++c)
-    {
-      p[c] = (1 - e.T) * x[e.A][c] + e.T * x[e.B][c];
-    }
-    x[v] = placed[v] = p;
-  }
-  for (const auto& copy : result.Copies)
-  {
-    x[copy.first] = placed[copy.first] = x.at(copy.second);
   }
 }
 } // namespace
 
-TearResult TearPieceByRegions(const TearPiece& piece,
-  const std::vector<std::int64_t>& groupI,
-  const std::vector<std::int64_t>& groupJ,
+std::vector<TearResult> TearPieceByRegions(const TearPiece& piece,
+  const std::vector<TearPlan>& plans,
   const double* restParticles,
   std::vector<double>& positions,
   TearRegionStatistics* statistics)
@@ -248,8 +256,17 @@ TearResult TearPieceByRegions(const TearPiece& piece,
   TearPieceNumbering& numbering = *piece.Numbering;
   TearExchange& exchange = *piece.Exchange;
   const std::size_t numberOfParticles = mesh.NumberOfParticles();
-  std::vector<std::int64_t> particles =
-    UnionOverPieces(exchange, TearParticles(mesh, groupI, groupJ));
+  std::vector<std::int64_t> particles;
+  for (const TearPlan& plan : plans)
+  {
+    const std::vector<std::int64_t> more = TearParticles(mesh, plan.GroupI, plan.GroupJ);
+    particles.insert(particles.end(), more.begin(), more.end());
+  }
+  particles = UnionOverPieces(exchange, particles);
+  if (plans.empty())
+  {
+    return {};
+  }
   for (int rings = 1, attempt = 1;; ++attempt)
   {
     const std::vector<std::int64_t> cells = PieceRegionCells(piece, particles, rings);
@@ -272,8 +289,16 @@ TearResult TearPieceByRegions(const TearPiece& piece,
     {
       areaWhole[p] = 0;
     }
-    TearingMesh region = RegionMesh(before, numberOfParticles, std::move(areaWhole));
-    TearResult result = region.Tear(groupI, groupJ, restParticles);
+    TearingMesh region =
+      RegionMesh(before, numberOfParticles, std::move(areaWhole), numbering.WholePoints);
+    // the tears one after the other, until one leaves the region
+    std::vector<TearResult> results;
+    for (std::size_t k = 0;
+         k < plans.size() && !region.LeftRegion && region.MissingAreas.empty();
+         ++k)
+    {
+      results.push_back(region.Tear(plans[k].GroupI, plans[k].GroupJ, restParticles));
+    }
     if (statistics)
     {
       *statistics = { attempt, before.NumberOfCells(), before.NumberOfPoints() };
@@ -281,9 +306,9 @@ TearResult TearPieceByRegions(const TearPiece& piece,
     if (!region.LeftRegion && region.MissingAreas.empty())
     {
       const TearRegionPart after =
-        TornRegion(before, region, numbering.WholePoints, numbering.WholeCells, result);
+        TornRegion(before, region, numbering.WholePoints, numbering.WholeCells, results);
       std::map<std::int64_t, std::array<double, 3>> placed;
-      PlacePoints(before, after, result, placed, piece, positions);
+      PlacePoints(before, after, results, placed, piece, positions);
       WriteRegion(mesh, before, after, &numbering);
       positions.resize(3 * mesh.NumberOfPoints(), 0.0);
       for (const auto& p : placed)
@@ -294,7 +319,7 @@ TearResult TearPieceByRegions(const TearPiece& piece,
           std::copy(p.second.begin(), p.second.end(), &positions[3 * v]);
         }
       }
-      return result;
+      return results;
     }
     const std::size_t known = particles.size();
     particles.insert(particles.end(), region.MissingAreas.begin(), region.MissingAreas.end());

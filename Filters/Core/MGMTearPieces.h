@@ -45,15 +45,15 @@ struct TearPiece
 };
 
 /**
- * Collective: TearByRegions on a piece. The region is found across the pieces and torn
- * on every process; the piece keeps its part. `positions` (xyz per point of the piece)
- * places the new points and the points whose particles changed on an edge, as the whole
- * mesh's timeline places them; it grows with the piece. The result is in the whole mesh's
- * numbering, the same on every process.
+ * Collective: TearByRegions on a piece, for the tears `plans` in order (a step's: one
+ * region for them all). The region is found across the pieces and torn on every process;
+ * the piece keeps its part. `positions` (xyz per point of the piece) places the new points
+ * and the points whose particles changed on an edge, as the whole mesh's timeline places
+ * them; it grows with the piece. The results are in the whole mesh's numbering, the same
+ * on every process.
  */
-TearResult TearPieceByRegions(const TearPiece& piece,
-  const std::vector<std::int64_t>& groupI,
-  const std::vector<std::int64_t>& groupJ,
+std::vector<TearResult> TearPieceByRegions(const TearPiece& piece,
+  const std::vector<TearPlan>& plans,
   const double* restParticles,
   std::vector<double>& positions,
   TearRegionStatistics* statistics = nullptr);

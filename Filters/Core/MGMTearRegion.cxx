@@ -311,7 +311,8 @@ TearRegionPart MergeRegionParts(const std::vector<TearRegionPart>& parts)
 
 TearingMesh RegionMesh(const TearRegionPart& region,
   std::size_t numberOfParticles,
-  std::vector<char> areaWhole)
+  std::vector<char> areaWhole,
+  std::int64_t wholePoints)
 {
   // the faces in the region's numbering
   VolumeCells cells = region.Faces;
@@ -347,6 +348,7 @@ TearingMesh RegionMesh(const TearRegionPart& region,
   mesh.Rim = region.Rim;
   mesh.AreaWhole = std::move(areaWhole);
   mesh.WholePoint = region.Points;
+  mesh.WholeNewPoint = wholePoints;
   return mesh;
 }
 
@@ -354,7 +356,7 @@ TearRegionPart TornRegion(const TearRegionPart& region,
   const TearingMesh& torn,
   std::int64_t wholePoints,
   std::int64_t wholeCells,
-  TearResult& result)
+  std::vector<TearResult>& results)
 {
   const auto oldPoints = static_cast<std::int64_t>(region.NumberOfPoints());
   const auto oldCells = static_cast<std::int64_t>(region.NumberOfCells());
@@ -380,13 +382,16 @@ TearRegionPart TornRegion(const TearRegionPart& region,
     }
   }
   after.Faces.NumberOfPoints = after.Points.size();
-  for (std::int64_t& v : result.ChangedPoints)
+  for (TearResult& result : results)
   {
-    v = pointId(v);
-  }
-  for (auto& copy : result.Copies)
-  {
-    copy = { pointId(copy.first), pointId(copy.second) };
+    for (std::int64_t& v : result.ChangedPoints)
+    {
+      v = pointId(v);
+    }
+    for (auto& copy : result.Copies)
+    {
+      copy = { pointId(copy.first), pointId(copy.second) };
+    }
   }
   return after;
 }
@@ -637,8 +642,11 @@ TearResult TearByRegions(TearingMesh& mesh,
     {
       areaWhole[p] = 0;
     }
-    TearingMesh region = RegionMesh(before, numberOfParticles, std::move(areaWhole));
-    TearResult result = region.Tear(groupI, groupJ, restParticles);
+    TearingMesh region = RegionMesh(before,
+      numberOfParticles,
+      std::move(areaWhole),
+      static_cast<std::int64_t>(mesh.NumberOfPoints()));
+    std::vector<TearResult> results{ region.Tear(groupI, groupJ, restParticles) };
     if (statistics)
     {
       *statistics = { attempt, before.NumberOfCells(), before.NumberOfPoints() };
@@ -649,9 +657,9 @@ TearResult TearByRegions(TearingMesh& mesh,
         region,
         static_cast<std::int64_t>(mesh.NumberOfPoints()),
         static_cast<std::int64_t>(mesh.Cells.NumberOfCells()),
-        result);
+        results);
       WriteRegion(mesh, before, after);
-      return result;
+      return results.front();
     }
     const std::size_t known = particles.size();
     particles.insert(particles.end(), region.MissingAreas.begin(), region.MissingAreas.end());

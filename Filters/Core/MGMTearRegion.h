@@ -107,23 +107,25 @@ TearRegionPart MergeRegionParts(const std::vector<TearRegionPart>& parts);
 /**
  * The region as a tearing mesh of its own, numbered in its order. `areaWhole` says for
  * each of the `numberOfParticles` particles whether the region holds every point of its
- * area. Throws mgm::Error on an inconsistent region.
+ * area; `wholePoints` is the whole index of the first point its tears add. Throws
+ * mgm::Error on an inconsistent region.
  */
 TearingMesh RegionMesh(const TearRegionPart& region,
   std::size_t numberOfParticles,
-  std::vector<char> areaWhole);
+  std::vector<char> areaWhole,
+  std::int64_t wholePoints);
 
 /**
- * After a tear of RegionMesh(region) (`torn`), the region as it is now: its points and
+ * After tears of RegionMesh(region) (`torn`), the region as it is now: its points and
  * cells first, then the new ones, numbered after the whole mesh's `wholePoints` and
- * `wholeCells` in the order the tear made them (as the whole mesh numbers them). `result`
- * (the tear's) is renumbered into the whole mesh.
+ * `wholeCells` in the order the tears made them (as the whole mesh numbers them).
+ * `results` (the tears', in order) are renumbered into the whole mesh.
  */
 TearRegionPart TornRegion(const TearRegionPart& region,
   const TearingMesh& torn,
   std::int64_t wholePoints,
   std::int64_t wholeCells,
-  TearResult& result);
+  std::vector<TearResult>& results);
 
 /// A piece of a mesh split over processes, in the whole mesh's numbering.
 struct TearPieceNumbering

@@ -459,16 +459,20 @@ std::vector<std::string> TearTimeline::Advance(int index,
   // else the neighbour pairs not torn
   const auto plans = frame.IntactLinks.empty() ? PlanTears(this->Pairs, s.Handled, chosen, n)
                                                : PlanTears(frame.IntactLinks, {}, chosen, n);
-  for (const TearPlan& plan : plans)
+  // a piece's tears: on one region for the step, found across the pieces; they place
+  // their new points themselves (their edges' ends may be on other pieces)
+  const std::vector<TearResult> pieceResults =
+    this->Numbering ? TearPieceByRegions({ &mesh, this->Numbering.get(), this->Exchange },
+                        plans,
+                        this->RestParticles.data(),
+                        s.Current)
+                    : std::vector<TearResult>();
+  for (std::size_t k = 0; k < plans.size(); ++k)
   {
-    // a piece's tear places its new points itself (their edges' ends may be elsewhere)
-    const TearResult result =
-      this->Numbering ? TearPieceByRegions({ &mesh, this->Numbering.get(), this->Exchange },
-                          plan.GroupI,
-                          plan.GroupJ,
-                          this->RestParticles.data(),
-                          s.Current)
-                      : mesh.Tear(plan.GroupI, plan.GroupJ, this->RestParticles.data());
+    const TearPlan& plan = plans[k];
+    const TearResult result = this->Numbering
+                                ? pieceResults[k]
+                                : mesh.Tear(plan.GroupI, plan.GroupJ, this->RestParticles.data());
     this->LogTear(frame, plan, chosen, result, warnings);
     if (!result.ChangedPoints.empty())
     {

@@ -299,11 +299,21 @@ TEST_P(TearPieces, PiecesTornTogetherAreTheWholeMeshTorn)
   ASSERT_GT(tears.size(), 4u);
   ExpectPiecesAreTheMesh(pieces, whole, positions, "before the tears");
   ThreadExchange shared(n);
-  for (std::size_t t = 0; t < tears.size(); ++t)
+  // the tears in steps of three (a step's tears share one region on the pieces)
+  for (std::size_t first = 0; first < tears.size(); first += 3)
   {
-    const mgm::TearResult expected = whole.Tear(tears[t].first, tears[t].second, particles.data());
-    PlaceNewPoints(whole, expected, positions);
-    std::vector<mgm::TearResult> results(n);
+    std::vector<mgm::TearPlan> plans;
+    std::vector<mgm::TearResult> expected;
+    for (std::size_t t = first; t < std::min(first + 3, tears.size()); ++t)
+    {
+      mgm::TearPlan plan;
+      plan.GroupI = tears[t].first;
+      plan.GroupJ = tears[t].second;
+      plans.push_back(plan);
+      expected.push_back(whole.Tear(plan.GroupI, plan.GroupJ, particles.data()));
+      PlaceNewPoints(whole, expected.back(), positions);
+    }
+    std::vector<std::vector<mgm::TearResult>> results(n);
     std::vector<std::string> errors(n);
     std::vector<std::thread> threads;
     for (int r = 0; r < n; ++r)
@@ -313,12 +323,11 @@ TEST_P(TearPieces, PiecesTornTogetherAreTheWholeMeshTorn)
           ThreadPiece exchange(shared, r);
           try
           {
-            results[r] =
-              mgm::TearPieceByRegions({ pieces[r].Mesh.get(), &pieces[r].Numbering, &exchange },
-                tears[t].first,
-                tears[t].second,
-                particles.data(),
-                pieces[r].Positions);
+            results[r] = mgm::TearPieceByRegions(
+              { pieces[r].Mesh.get(), &pieces[r].Numbering, &exchange },
+              plans,
+              particles.data(),
+              pieces[r].Positions);
           }
           catch (const std::exception& e)
           {
@@ -330,13 +339,17 @@ TEST_P(TearPieces, PiecesTornTogetherAreTheWholeMeshTorn)
     for (int r = 0; r < n; ++r)
     {
       ASSERT_EQ(errors[r], "") << "piece " << r;
-      EXPECT_EQ(results[r].Type, expected.Type);
-      EXPECT_EQ(results[r].SourceCells, expected.SourceCells);
-      EXPECT_EQ(results[r].ChangedPoints, expected.ChangedPoints);
-      EXPECT_EQ(results[r].Copies, expected.Copies);
-      EXPECT_EQ(results[r].SplitCells, expected.SplitCells);
+      ASSERT_EQ(results[r].size(), expected.size());
+      for (std::size_t k = 0; k < expected.size(); ++k)
+      {
+        EXPECT_EQ(results[r][k].Type, expected[k].Type);
+        EXPECT_EQ(results[r][k].SourceCells, expected[k].SourceCells);
+        EXPECT_EQ(results[r][k].ChangedPoints, expected[k].ChangedPoints);
+        EXPECT_EQ(results[r][k].Copies, expected[k].Copies);
+        EXPECT_EQ(results[r][k].SplitCells, expected[k].SplitCells);
+      }
     }
-    ExpectPiecesAreTheMesh(pieces, whole, positions, "after tear " + std::to_string(t));
+    ExpectPiecesAreTheMesh(pieces, whole, positions, "after tear " + std::to_string(first + 2));
   }
   // the fragments and the surfaces' faces
   std::vector<std::int64_t> labels, boundary;
