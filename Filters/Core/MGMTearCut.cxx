@@ -243,9 +243,9 @@ void TearSession::SplitCellsAcross()
     realId[temporary] = id;
     this->Ends[id] = { a, b };
     // (a region's ends by their whole index)
-    this->Mesh.Inserted[id] = { this->Mesh.WholeIndex(a),
-      this->Mesh.WholeIndex(b),
-      this->CrossingParameter(a, b, true) };
+    this->Mesh.Inserted[id] = {
+      this->Mesh.WholeIndex(a), this->Mesh.WholeIndex(b), this->CrossingParameter(a, b, true)
+    };
     this->Side.Set(id, 0);
     ++this->Result.Inserted;
   }

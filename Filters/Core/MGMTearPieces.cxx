@@ -181,9 +181,8 @@ void PlacePoints(const TearRegionPart& region,
     for (std::size_t k = 0; k < after.NumberOfPoints(); ++k)
     {
       const auto& e = after.Edges[k];
-      if (e.A >= 0 && std::binary_search(result.ChangedPoints.begin(),
-                        result.ChangedPoints.end(),
-                        after.Points[k]))
+      if (e.A >= 0 && std::binary_search(
+                        result.ChangedPoints.begin(), result.ChangedPoints.end(), after.Points[k]))
       {
         for (std::int64_t end : { e.A, e.B })
         {
@@ -293,8 +292,7 @@ std::vector<TearResult> TearPieceByRegions(const TearPiece& piece,
       RegionMesh(before, numberOfParticles, std::move(areaWhole), numbering.WholePoints);
     // the tears one after the other, until one leaves the region
     std::vector<TearResult> results;
-    for (std::size_t k = 0;
-         k < plans.size() && !region.LeftRegion && region.MissingAreas.empty();
+    for (std::size_t k = 0; k < plans.size() && !region.LeftRegion && region.MissingAreas.empty();
          ++k)
     {
       results.push_back(region.Tear(plans[k].GroupI, plans[k].GroupJ, restParticles));

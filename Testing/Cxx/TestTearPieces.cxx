@@ -323,11 +323,11 @@ TEST_P(TearPieces, PiecesTornTogetherAreTheWholeMeshTorn)
           ThreadPiece exchange(shared, r);
           try
           {
-            results[r] = mgm::TearPieceByRegions(
-              { pieces[r].Mesh.get(), &pieces[r].Numbering, &exchange },
-              plans,
-              particles.data(),
-              pieces[r].Positions);
+            results[r] =
+              mgm::TearPieceByRegions({ pieces[r].Mesh.get(), &pieces[r].Numbering, &exchange },
+                plans,
+                particles.data(),
+                pieces[r].Positions);
           }
           catch (const std::exception& e)
           {
