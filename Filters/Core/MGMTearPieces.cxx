@@ -249,7 +249,8 @@ std::vector<TearResult> TearPieceByRegions(const TearPiece& piece,
   const std::vector<TearPlan>& plans,
   const double* restParticles,
   std::vector<double>& positions,
-  TearRegionStatistics* statistics)
+  TearRegionStatistics* statistics,
+  int firstRings)
 {
   TearingMesh& mesh = *piece.Mesh;
   TearPieceNumbering& numbering = *piece.Numbering;
@@ -266,7 +267,7 @@ std::vector<TearResult> TearPieceByRegions(const TearPiece& piece,
   {
     return {};
   }
-  for (int rings = 1, attempt = 1;; ++attempt)
+  for (int rings = std::max(1, firstRings), attempt = 1;; ++attempt)
   {
     const std::vector<std::int64_t> cells = PieceRegionCells(piece, particles, rings);
     std::vector<std::int64_t> points, ids;
@@ -299,7 +300,7 @@ std::vector<TearResult> TearPieceByRegions(const TearPiece& piece,
     }
     if (statistics)
     {
-      *statistics = { attempt, before.NumberOfCells(), before.NumberOfPoints() };
+      *statistics = { attempt, before.NumberOfCells(), before.NumberOfPoints(), rings };
     }
     if (!region.LeftRegion && region.MissingAreas.empty())
     {
@@ -319,15 +320,7 @@ std::vector<TearResult> TearPieceByRegions(const TearPiece& piece,
       }
       return results;
     }
-    const std::size_t known = particles.size();
-    particles.insert(particles.end(), region.MissingAreas.begin(), region.MissingAreas.end());
-    std::sort(particles.begin(), particles.end());
-    particles.erase(std::unique(particles.begin(), particles.end()), particles.end());
-    if (!region.LeftRegion && particles.size() == known)
-    {
-      throw Error("a tear's region misses an area it holds whole"); // (a bug, not an input)
-    }
-    rings = region.LeftRegion ? 2 * rings : rings;
+    NextRegion(region, before, particles, rings);
   }
 }
 

@@ -50,13 +50,15 @@ struct TearPiece
  * the piece keeps its part. `positions` (xyz per point of the piece) places the new points
  * and the points whose particles changed on an edge, as the whole mesh's timeline places
  * them; it grows with the piece. The results are in the whole mesh's numbering, the same
- * on every process.
+ * on every process. The first region has `firstRings` rings around the areas (the rings
+ * the last step's tears needed are a good start: fewer regions traded).
  */
 std::vector<TearResult> TearPieceByRegions(const TearPiece& piece,
   const std::vector<TearPlan>& plans,
   const double* restParticles,
   std::vector<double>& positions,
-  TearRegionStatistics* statistics = nullptr);
+  TearRegionStatistics* statistics = nullptr,
+  int firstRings = 1);
 /**
  * Collective: FaceConnectivity of the whole mesh, for a piece: the fragment of each of its
  * live cells (-1 for dead ones) numbered as the whole mesh numbers them (in the order of

@@ -625,6 +625,34 @@ std::vector<std::int64_t> TearParticles(const TearingMesh& mesh,
   return { all.begin(), all.end() };
 }
 
+void NextRegion(const TearingMesh& region,
+  const TearRegionPart& before,
+  std::vector<std::int64_t>& particles,
+  int& rings)
+{
+  const std::size_t known = particles.size();
+  // the missing areas, and those of every particle of the region's points: the ones next
+  // to the areas (a tear that reads one area beyond reads its neighbours' too, most often:
+  // one larger region rather than many)
+  particles.insert(particles.end(), region.MissingAreas.begin(), region.MissingAreas.end());
+  for (std::size_t k = 0; !region.MissingAreas.empty() && k < before.Ids.size(); ++k)
+  {
+    if (before.Ids[k] >= 0)
+    {
+      particles.push_back(before.Ids[k]);
+    }
+  }
+  std::sort(particles.begin(), particles.end());
+  particles.erase(std::unique(particles.begin(), particles.end()), particles.end());
+  if (!region.LeftRegion && particles.size() == known)
+  {
+    throw Error("a tear's region misses an area it holds whole"); // (a bug, not an input)
+  }
+  // (a tear that read an area not held whole may have left the region through it: the
+  // areas first, more rings only if it leaves again)
+  rings = region.LeftRegion && region.MissingAreas.empty() ? 2 * rings : rings;
+}
+
 TearResult TearByRegions(TearingMesh& mesh,
   const std::vector<std::int64_t>& groupI,
   const std::vector<std::int64_t>& groupJ,
@@ -649,7 +677,7 @@ TearResult TearByRegions(TearingMesh& mesh,
     std::vector<TearResult> results{ region.Tear(groupI, groupJ, restParticles) };
     if (statistics)
     {
-      *statistics = { attempt, before.NumberOfCells(), before.NumberOfPoints() };
+      *statistics = { attempt, before.NumberOfCells(), before.NumberOfPoints(), rings };
     }
     if (!region.LeftRegion && region.MissingAreas.empty())
     {
@@ -661,15 +689,7 @@ TearResult TearByRegions(TearingMesh& mesh,
       WriteRegion(mesh, before, after);
       return results.front();
     }
-    const std::size_t known = particles.size();
-    particles.insert(particles.end(), region.MissingAreas.begin(), region.MissingAreas.end());
-    std::sort(particles.begin(), particles.end());
-    particles.erase(std::unique(particles.begin(), particles.end()), particles.end());
-    if (!region.LeftRegion && particles.size() == known)
-    {
-      throw Error("a tear's region misses an area it holds whole"); // (a bug, not an input)
-    }
-    rings = region.LeftRegion ? 2 * rings : rings;
+    NextRegion(region, before, particles, rings);
   }
 }
 } // namespace mgm

@@ -159,13 +159,25 @@ struct TearRegionStatistics
 {
   int Attempts = 0;
   std::size_t Cells = 0, Points = 0;
+  int Rings = 0; ///< of the last region
 };
+
+/**
+ * After tears that left their region (`region`, the region's mesh, cut as `before`): the
+ * particles and rings of the next region. A tear that read areas the region did not hold
+ * whole gets them and those of every particle of the region's points (its neighbours);
+ * else twice the rings. Throws mgm::Error when nothing would grow.
+ */
+void NextRegion(const TearingMesh& region,
+  const TearRegionPart& before,
+  std::vector<std::int64_t>& particles,
+  int& rings);
 
 /**
  * mesh.Tear(groupI, groupJ, restParticles) made on regions: from the areas of the groups'
  * particles and of the particles of their points, one ring around; a tear that leaves its
- * region is made again on a larger one (the missing areas added, twice the rings). The
- * result and the mesh after it are those of mesh.Tear.
+ * region is made again on a larger one (NextRegion). The result and the mesh after it are
+ * those of mesh.Tear.
  */
 TearResult TearByRegions(TearingMesh& mesh,
   const std::vector<std::int64_t>& groupI,

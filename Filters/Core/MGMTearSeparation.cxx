@@ -125,9 +125,10 @@ bool TearSession::Unsew()
 void TearSession::KeepSmallPiecesAttached()
 {
   // The pieces the new cracks would cut off, through the faces not cracked: one smaller
-  // than a quarter of its side's cells in the region is a sliver that no particle holds
-  // (a part of an area that meets the rest of it through edges or points only), not a
-  // piece: its new cracks are not cut and it stays with the other side.
+  // than a quarter of its side's cells in the region, and inside the cells around the
+  // areas (else it joins the rest of the mesh), is a sliver that no particle holds (a part
+  // of an area that meets the rest of it through edges or points only), not a piece: its
+  // new cracks are not cut and it stays with the other side.
   const VolumeCells& cells = this->Mesh.Cells;
   std::size_t count[2] = { 0, 0 };
   for (std::int64_t c : this->CellSide.Keys())
@@ -170,6 +171,12 @@ void TearSession::KeepSmallPiecesAttached()
           {
             if (y == x)
             {
+              continue;
+            }
+            if (!this->CellSide.Has(y))
+            {
+              // beyond the cells around the areas: joined to the rest of the mesh
+              large = true;
               continue;
             }
             if (piece.Has(y))

@@ -93,6 +93,7 @@ void TearTimeline::Reset(const VolumeCells& cells,
   }
   this->SourceInput.clear();
   this->MapSourcePoints();
+  this->RegionRings = 1;
   this->State = Kept();
   this->State.Current = movedPoints;
   this->State.PreviousPositions = restPoints;
@@ -461,12 +462,16 @@ std::vector<std::string> TearTimeline::Advance(int index,
                                                : PlanTears(frame.IntactLinks, {}, chosen, n);
   // a piece's tears: on one region for the step, found across the pieces; they place
   // their new points themselves (their edges' ends may be on other pieces)
+  TearRegionStatistics region;
   const std::vector<TearResult> pieceResults =
     this->Numbering ? TearPieceByRegions({ &mesh, this->Numbering.get(), this->Exchange },
                         plans,
                         this->RestParticles.data(),
-                        s.Current)
+                        s.Current,
+                        &region,
+                        this->RegionRings)
                     : std::vector<TearResult>();
+  this->RegionRings = plans.empty() || !this->Numbering ? this->RegionRings : region.Rings;
   for (std::size_t k = 0; k < plans.size(); ++k)
   {
     const TearPlan& plan = plans[k];

@@ -198,6 +198,7 @@ private:
   /// function was built on
   std::vector<std::int64_t> ChangedWhole;
   std::vector<double> ChangedNodes;
+  int RegionRings = 1; ///< a piece's: the rings its last tears' region needed
   std::vector<double> RestParticles;
   std::vector<std::int64_t> RestIds;
   std::unordered_map<std::int64_t, std::int64_t> RestIndex; ///< id -> rest index

@@ -17,7 +17,8 @@ runs on the vertices' nearest particles.)
 (elongation above 1.3) after the weighted-mean motion map. Per rank count: the first
 step (the pieces made ready to tear), the steps with tears and without (medians), the
 bytes rank 0 received for them (the largest of a step with tears, the median of one
-without), the tears, the torn mesh's points, and rank 0's peak memory.
+without), the tears, the torn mesh's points, and rank 0's peak memory (and before the
+tear's first step).
 
 runs `mpirun -np N pvbatch --mpi` on this file for each N (PV_PLUGIN_PATH set from
 --build) and prints one table; more ranks than cores are oversubscribed (then the times
@@ -72,6 +73,7 @@ def tear_worker(args):
     tear = MGMTear(Input=motion, Particles=particles, ElongationThreshold=1.3)
     times = particles.TimestepValues
     UpdatePipeline(time=times[0], proxy=motion)  # (the flood and the filter once, before)
+    before_tear = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
     local = tear.GetClientSideObject()
     steps = []
     for t in times:
@@ -89,21 +91,21 @@ def tear_worker(args):
                "quiet_s": statistics.median([s[0] for s in quiet]) if quiet else 0.0,
                "quiet_bytes": statistics.median([s[1] for s in quiet]) if quiet else 0,
                "points": tear.GetDataInformation().GetNumberOfPoints(),
-               "peak_mib": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0}
+               "peak_mib": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0, "before_mib": before_tear}
     print("MGM-SCALE " + json.dumps(figures), flush=True)
 
 
 def tear_table(args, rows):
     print("%d tetrahedra, %d particles, a block of 18 pulled apart over %d frames, MGM Tear (elongation > 1.3); "
           "%d cores" % (rows[0][0]["cells"], args.particles, args.frames, os.cpu_count()))
-    print("%5s  %7s  %11s  %8s  %16s  %10s  %14s  %5s  %9s  %15s" % (
+    print("%5s  %7s  %11s  %8s  %16s  %10s  %14s  %5s  %9s  %27s" % (
         "ranks", "first s", "torn steps", "torn s", "torn: rank 0 MiB", "quiet s", "quiet: rank 0 B", "tears",
-        "points", "rank 0 peak MiB"))
+        "points", "rank 0 peak MiB (untorn)"))
     for found in rows:
         r = found[0]
-        print("%5d  %7.2f  %11d  %8.3f  %16.2f  %10.3f  %14d  %5d  %9d  %15.0f" % (
+        print("%5d  %7.2f  %11d  %8.3f  %16.2f  %10.3f  %14d  %5d  %9d  %18.0f (%5.0f)" % (
             r["ranks"], r["first_s"], r["torn_steps"], r["torn_s"], r["torn_bytes"] / 2.0 ** 20, r["quiet_s"],
-            r["quiet_bytes"], r["tears"], r["points"], r["peak_mib"]))
+            r["quiet_bytes"], r["tears"], r["points"], r["peak_mib"], r["before_mib"]))
 
 
 def worker(args):
