@@ -46,9 +46,10 @@
  * (vtkMGMTearPieces.h, MGMTearPieces.h): no process gathers the mesh; the events, the
  * regions the tears visit and the points on the pieces' borders are traded, and the torn
  * pieces, gathered, are the mesh one process tears. The output's points carry their global
- * ids (GlobalIds; a point a tear adds gets a new one after the largest), MGM_SourcePointId
- * and MGM_TearEventCells name points and cells by their global ids, output 1 is each
- * piece's part of the surfaces.
+ * ids (GlobalIds; a point a tear adds gets a new one after the largest); MGM_SourcePointId
+ * gives the source point's global id and MGM_TearEventCells the cells' global numbers (their
+ * global cell ids, else their order over the ranks), MGM_SourceCellId the cell of the rank's
+ * input; output 1 is each piece's part of the surfaces.
  *
  * @sa vtkMGMMotionMap vtkMGMMassInteractionSource
  */

@@ -16,8 +16,8 @@ runs on the vertices' nearest particles.)
 (its upper layer moving up), so that cracks open inside the volume, torn by MGM Tear
 (elongation above 1.3) after the weighted-mean motion map. Per rank count: the first
 step (the pieces made ready to tear), the steps with tears and without (medians), the
-bytes rank 0 received for them (the largest of a step with tears, the median of one
-without), the tears, the torn mesh's points, and rank 0's peak memory (and before the
+bytes rank 0 received for them (medians; and the most of a step with tears: the step
+whose tears cut the block off the rest visits the areas of all particles), the tears, the torn mesh's points, and rank 0's peak memory (and before the
 tear's first step).
 
 runs `mpirun -np N pvbatch --mpi` on this file for each N (PV_PLUGIN_PATH set from
@@ -87,7 +87,8 @@ def tear_worker(args):
     figures = {"ranks": ranks, "cells": mesh.GetDataInformation().GetNumberOfCells(), "first_s": steps[0][0],
                "torn_steps": len(torn), "tears": steps[-1][2],
                "torn_s": statistics.median([s[0] for s in torn]) if torn else 0.0,
-               "torn_bytes": max([s[1] for s in torn]) if torn else 0,
+               "torn_bytes": statistics.median([s[1] for s in torn]) if torn else 0,
+               "torn_most": max([s[1] for s in torn]) if torn else 0,
                "quiet_s": statistics.median([s[0] for s in quiet]) if quiet else 0.0,
                "quiet_bytes": statistics.median([s[1] for s in quiet]) if quiet else 0,
                "points": tear.GetDataInformation().GetNumberOfPoints(),
@@ -98,14 +99,15 @@ def tear_worker(args):
 def tear_table(args, rows):
     print("%d tetrahedra, %d particles, a block of 18 pulled apart over %d frames, MGM Tear (elongation > 1.3); "
           "%d cores" % (rows[0][0]["cells"], args.particles, args.frames, os.cpu_count()))
-    print("%5s  %7s  %11s  %8s  %16s  %10s  %14s  %5s  %9s  %27s" % (
-        "ranks", "first s", "torn steps", "torn s", "torn: rank 0 MiB", "quiet s", "quiet: rank 0 B", "tears",
+    print("%5s  %7s  %11s  %8s  %23s  %10s  %14s  %5s  %9s  %27s" % (
+        "ranks", "first s", "torn steps", "torn s", "torn: rank 0 MiB (most)", "quiet s", "quiet: rank 0 B", "tears",
         "points", "rank 0 peak MiB (untorn)"))
     for found in rows:
         r = found[0]
-        print("%5d  %7.2f  %11d  %8.3f  %16.2f  %10.3f  %14d  %5d  %9d  %18.0f (%5.0f)" % (
-            r["ranks"], r["first_s"], r["torn_steps"], r["torn_s"], r["torn_bytes"] / 2.0 ** 20, r["quiet_s"],
-            r["quiet_bytes"], r["tears"], r["points"], r["peak_mib"], r["before_mib"]))
+        print("%5d  %7.2f  %11d  %8.3f  %14.2f (%6.2f)  %10.3f  %14d  %5d  %9d  %18.0f (%5.0f)" % (
+            r["ranks"], r["first_s"], r["torn_steps"], r["torn_s"], r["torn_bytes"] / 2.0 ** 20,
+            r["torn_most"] / 2.0 ** 20, r["quiet_s"], r["quiet_bytes"], r["tears"], r["points"], r["peak_mib"],
+            r["before_mib"]))
 
 
 def worker(args):
