@@ -234,10 +234,8 @@ void TearTimeline::MoveChangedPoints(const TearFrame& frame)
   }
 }
 
-void TearTimeline::PlaceNewPoints(const TearResult& result)
+void PlaceTornPoints(const TearingMesh& mesh, const TearResult& result, std::vector<double>& x)
 {
-  const TearingMesh& mesh = *this->Mesh;
-  std::vector<double>& x = this->State.Current;
   x.resize(3 * mesh.NumberOfPoints());
   // points on edges first (copies may copy them), then the copies
   for (const auto& inserted : mesh.Inserted)
@@ -484,7 +482,7 @@ std::vector<std::string> TearTimeline::Advance(int index,
       changed = true;
       if (!this->Numbering)
       {
-        this->PlaceNewPoints(result);
+        PlaceTornPoints(mesh, result, s.Current);
       }
     }
     if (result.SplitCells > 0 || result.Duplicated > 0)

@@ -90,6 +90,11 @@ struct TearRecord
   std::int64_t SplitCells, InsertedPoints, DuplicatedPoints;
 };
 
+/// Where a tear put the points it added and those it changed on an edge: on their edge
+/// between its ends at `x` (xyz per point of `mesh`, grown to its points), then each copy
+/// where its source is.
+void PlaceTornPoints(const TearingMesh& mesh, const TearResult& result, std::vector<double>& x);
+
 class TearTimeline
 {
 public:
@@ -173,7 +178,6 @@ private:
     const TearFrame& frame,
     std::vector<TearEvent>& events,
     std::vector<std::string>& warnings);
-  void PlaceNewPoints(const TearResult& result);
   void LogTear(const TearFrame& frame,
     const TearPlan& plan,
     const std::vector<TearEvent>& chosen,

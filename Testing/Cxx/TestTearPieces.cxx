@@ -4,9 +4,9 @@
 // the pieces together hold exactly the whole mesh's live cells (each once, by its owner),
 // with the whole mesh's faces, points and particles; the new points sit where the whole
 // mesh's timeline puts them; the fragments are the whole mesh's, numbered alike.
-#include "MGMGeometry.h"
 #include "MGMTearPieces.h"
-#include "MGMTestUtilities.h"
+#include "MGMTearTimeline.h"
+#include "MGMTearTestMeshes.h"
 
 #include <gtest/gtest.h>
 
@@ -86,44 +86,9 @@ private:
   int Rank;
 };
 
-/// A box of hexahedra or tetrahedra, points jittered, each with its nearest particle and,
-/// within `tie`, the next one.
-mgm::TearingMesh MakeMesh(int n,
-  bool tetrahedra,
-  const std::vector<double>& particles,
-  double tie,
-  std::mt19937& rng)
+/// A piece on its thread: its mesh and numbering, and its points' positions.
+struct Piece : mgm::test::TearingPiece
 {
-  const mgm::VolumeCells cells = mgm::test::Box(n, n, n, tetrahedra);
-  std::uniform_real_distribution<double> u(-0.2, 0.2);
-  std::vector<double> points;
-  std::vector<std::int64_t> ids;
-  std::vector<double> weights;
-  const std::size_t np = particles.size() / 3;
-  for (std::size_t id = 0; id < cells.NumberOfPoints; ++id)
-  {
-    const int g[3] = { static_cast<int>(id % (n + 1)),
-      static_cast<int>((id / (n + 1)) % (n + 1)),
-      static_cast<int>(id / ((n + 1) * (n + 1))) };
-    for (int k = 0; k < 3; ++k)
-      points.push_back(g[k] + (tetrahedra && g[k] > 0 && g[k] < n ? u(rng) : 0.0));
-    std::vector<std::pair<double, std::int64_t>> d;
-    for (std::size_t p = 0; p < np; ++p)
-      d.emplace_back(mgm::Distance(&points[3 * id], &particles[3 * p]), p);
-    std::sort(d.begin(), d.end());
-    const bool second = d[1].first - d[0].first < tie;
-    ids.insert(ids.end(), { d[0].second, second ? d[1].second : -1 });
-    weights.insert(weights.end(), { d[0].first, second ? d[1].first : 0.0 });
-  }
-  return mgm::TearingMesh(cells, points.data(), ids.data(), weights.data(), 2, np);
-}
-
-/// Piece r of an untorn mesh: the cells `owner` gives it, its points numbered in a
-/// shuffled order (a piece's numbering need not follow the whole mesh's).
-struct Piece
-{
-  std::unique_ptr<mgm::TearingMesh> Mesh;
-  mgm::TearPieceNumbering Numbering;
   std::vector<double> Positions;
 };
 
@@ -134,72 +99,10 @@ Piece MakePiece(const mgm::TearingMesh& whole,
   std::mt19937& rng)
 {
   Piece piece;
-  std::vector<std::int64_t>& wholeCell = piece.Numbering.WholeCell;
-  std::vector<std::int64_t>& wholePoint = piece.Numbering.WholePoint;
-  for (std::size_t c = 0; c < whole.Cells.NumberOfCells(); ++c)
-    if (owner[c] == r)
-      wholeCell.push_back(static_cast<std::int64_t>(c));
-  for (std::int64_t c : wholeCell)
-    for (std::int64_t v : whole.Cells.CellPoints(static_cast<std::size_t>(c)))
-      wholePoint.push_back(v);
-  std::sort(wholePoint.begin(), wholePoint.end());
-  wholePoint.erase(std::unique(wholePoint.begin(), wholePoint.end()), wholePoint.end());
-  std::shuffle(wholePoint.begin(), wholePoint.end(), rng);
-  std::vector<std::int64_t> local(whole.NumberOfPoints(), -1);
-  for (std::size_t k = 0; k < wholePoint.size(); ++k)
-    local[wholePoint[k]] = static_cast<std::int64_t>(k);
-  mgm::VolumeCells cells;
-  cells.NumberOfPoints = wholePoint.size();
-  for (std::int64_t c : wholeCell)
-  {
-    for (std::int64_t f = whole.Cells.CellFaceOffsets[c]; f < whole.Cells.CellFaceOffsets[c + 1];
-         ++f)
-    {
-      for (std::int64_t i = whole.Cells.FaceOffsets[f]; i < whole.Cells.FaceOffsets[f + 1]; ++i)
-        cells.FacePoints.push_back(local[whole.Cells.FacePoints[i]]);
-      cells.FaceOffsets.push_back(static_cast<std::int64_t>(cells.FacePoints.size()));
-    }
-    cells.CellFaceOffsets.push_back(static_cast<std::int64_t>(cells.FaceOffsets.size() - 1));
-  }
-  std::vector<double> rest;
-  std::vector<std::int64_t> ids;
-  std::vector<double> weights;
-  for (std::int64_t v : wholePoint)
-  {
-    rest.insert(rest.end(), &whole.Rest[3 * v], &whole.Rest[3 * v] + 3);
-    ids.insert(ids.end(), &whole.Ids[2 * v], &whole.Ids[2 * v] + 2);
-    weights.insert(weights.end(), &whole.Weights[2 * v], &whole.Weights[2 * v] + 2);
+  static_cast<mgm::test::TearingPiece&>(piece) = mgm::test::PieceOfMesh(whole, owner, r, &rng);
+  for (std::int64_t v : piece.Numbering.WholePoint)
     piece.Positions.insert(piece.Positions.end(), &positions[3 * v], &positions[3 * v] + 3);
-  }
-  piece.Mesh.reset(new mgm::TearingMesh(
-    cells, rest.data(), ids.data(), weights.data(), 2, whole.NumberOfParticles()));
-  for (std::size_t k = 0; k < wholePoint.size(); ++k)
-    piece.Mesh->SourcePoint[k] = piece.Mesh->DataPoint[k] = wholePoint[k];
-  piece.Mesh->SourceCell = wholeCell;
-  piece.Numbering.WholePoints = static_cast<std::int64_t>(whole.NumberOfPoints());
-  piece.Numbering.WholeCells = static_cast<std::int64_t>(whole.Cells.NumberOfCells());
-  piece.Numbering.OwnSourceCells = wholeCell;
-  piece.Numbering.Index();
   return piece;
-}
-
-/// The whole mesh's timeline placing a tear's points (TearTimeline::PlaceNewPoints).
-void PlaceNewPoints(const mgm::TearingMesh& mesh,
-  const mgm::TearResult& result,
-  std::vector<double>& x)
-{
-  x.resize(3 * mesh.NumberOfPoints());
-  for (const auto& inserted : mesh.Inserted)
-  {
-    const std::int64_t v = inserted.first;
-    if (!std::binary_search(result.ChangedPoints.begin(), result.ChangedPoints.end(), v))
-      continue;
-    const auto& e = inserted.second;
-    for (int k = 0; k < 3; ++k)
-      x[3 * v + k] = (1 - e.T) * x[3 * e.A + k] + e.T * x[3 * e.B + k];
-  }
-  for (const auto& copy : result.Copies)
-    std::copy_n(&x[3 * copy.second], 3, &x[3 * copy.first]);
 }
 
 /// The pieces hold the whole mesh's live cells, each once, as the whole mesh has them.
@@ -268,8 +171,9 @@ TEST_P(TearPieces, PiecesTornTogetherAreTheWholeMeshTorn)
   std::mt19937 rng(seed);
   const std::size_t np = 30;
   const auto particles = mgm::test::RandomPoints(np, rng, 0.5, 9.5);
-  mgm::TearingMesh whole =
-    MakeMesh(10, std::get<0>(GetParam()), particles, std::get<1>(GetParam()), rng);
+  const bool tetrahedra = std::get<0>(GetParam());
+  mgm::TearingMesh whole = mgm::test::TearingBox(
+    10, 10, 10, tetrahedra, particles, rng, tetrahedra ? 0.2 : 0.0, std::get<1>(GetParam()));
   std::vector<double> positions = whole.Rest;
   std::uniform_real_distribution<double> shake(-0.05, 0.05);
   for (double& x : positions)
@@ -311,7 +215,7 @@ TEST_P(TearPieces, PiecesTornTogetherAreTheWholeMeshTorn)
       plan.GroupJ = tears[t].second;
       plans.push_back(plan);
       expected.push_back(whole.Tear(plan.GroupI, plan.GroupJ, particles.data()));
-      PlaceNewPoints(whole, expected.back(), positions);
+      mgm::PlaceTornPoints(whole, expected.back(), positions);
     }
     std::vector<std::vector<mgm::TearResult>> results(n);
     std::vector<std::string> errors(n);

@@ -4,9 +4,8 @@
 // torn whole, in every array and in each point's neighbours; the regions stay smaller than
 // the mesh, and grow where the tear reaches past them (an ill-defined frontier's remap).
 // A region merged from the parts of pieces equals the region cut from the whole mesh.
-#include "MGMGeometry.h"
 #include "MGMTearRegion.h"
-#include "MGMTestUtilities.h"
+#include "MGMTearTestMeshes.h"
 
 #include <gtest/gtest.h>
 
@@ -15,46 +14,6 @@
 
 namespace
 {
-/// A box of hexahedra or tetrahedra, its points jittered, each with its nearest particle
-/// and, within `tie`, the next one.
-mgm::TearingMesh MakeMesh(int nx,
-  int ny,
-  int nz,
-  bool tetrahedra,
-  const std::vector<double>& particles,
-  std::mt19937& rng,
-  double jitter,
-  double tie)
-{
-  const mgm::VolumeCells cells = mgm::test::Box(nx, ny, nz, tetrahedra);
-  std::uniform_real_distribution<double> u(-jitter, jitter);
-  std::vector<double> points;
-  std::vector<std::int64_t> ids;
-  std::vector<double> weights;
-  const std::size_t np = particles.size() / 3;
-  for (std::size_t id = 0; id < cells.NumberOfPoints; ++id)
-  {
-    const int g[3] = { static_cast<int>(id % (nx + 1)),
-      static_cast<int>((id / (nx + 1)) % (ny + 1)),
-      static_cast<int>(id / ((nx + 1) * (ny + 1))) };
-    const int n[3] = { nx, ny, nz };
-    for (int k = 0; k < 3; ++k)
-    {
-      points.push_back(g[k] + (g[k] > 0 && g[k] < n[k] ? u(rng) : 0.0));
-    }
-    std::vector<std::pair<double, std::int64_t>> d;
-    for (std::size_t p = 0; p < np; ++p)
-    {
-      d.emplace_back(mgm::Distance(&points[3 * id], &particles[3 * p]), p);
-    }
-    std::sort(d.begin(), d.end());
-    const bool second = np > 1 && d[1].first - d[0].first < tie;
-    ids.insert(ids.end(), { d[0].second, second ? d[1].second : -1 });
-    weights.insert(weights.end(), { d[0].first, second ? d[1].first : 0.0 });
-  }
-  return mgm::TearingMesh(cells, points.data(), ids.data(), weights.data(), 2, np);
-}
-
 /// Every array of the two meshes, and each point's neighbours, equal.
 void ExpectSameMesh(const mgm::TearingMesh& a, const mgm::TearingMesh& b, const std::string& when)
 {
@@ -112,7 +71,7 @@ TEST_P(TearRegion, ASequenceOfTearsOnRegionsIsTheWholeMeshsTears)
   const std::size_t np = 40;
   const auto particles = mgm::test::RandomPoints(np, rng, 0.5, 11.5);
   const mgm::TearingMesh start =
-    MakeMesh(12, 12, 12, GetParam(), particles, rng, GetParam() ? 0.2 : 0.0, 0.3);
+    mgm::test::TearingBox(12, 12, 12, GetParam(), particles, rng, GetParam() ? 0.2 : 0.0, 0.3);
   mgm::TearingMesh whole = start, byRegions = start;
   // one-pair tears (cracks inside the volume) and group tears (cuts across a frontier)
   std::vector<std::pair<std::vector<std::int64_t>, std::vector<std::int64_t>>> tears;
@@ -154,7 +113,7 @@ TEST_P(TearRegion, AnIllDefinedFrontierGrowsItsRegion)
   // a third particle's area between the two: the remap grows through it (Figure 5.2),
   // past the first region
   const std::vector<double> particles = { 0.0, 1.0, 1.0, 12.0, 1.0, 1.0, 6.0, 1.0, 1.0 };
-  const mgm::TearingMesh start = MakeMesh(12, 2, 2, GetParam(), particles, rng, 0.0, 0.0);
+  const mgm::TearingMesh start = mgm::test::TearingBox(12, 2, 2, GetParam(), particles, rng, 0.0, 0.0);
   mgm::TearingMesh whole = start, byRegions = start;
   const mgm::TearResult a = whole.Tear(0, 1, particles.data());
   mgm::TearRegionStatistics statistics;
@@ -171,7 +130,7 @@ TEST_P(TearRegion, PartsOfPiecesMergeIntoTheRegion)
   const std::uint32_t seed = mgm::test::Seed(5);
   std::mt19937 rng(seed);
   const auto particles = mgm::test::RandomPoints(6, rng, 0.5, 5.5);
-  mgm::TearingMesh mesh = MakeMesh(6, 6, 6, GetParam(), particles, rng, 0.0, 0.3);
+  mgm::TearingMesh mesh = mgm::test::TearingBox(6, 6, 6, GetParam(), particles, rng, 0.0, 0.3);
   mesh.Tear(0, 1, particles.data()); // a torn mesh: new points, dead cells, cracks
   const std::vector<std::int64_t> cells = mgm::RegionCells(mesh, { 2, 3 }, 1);
   const mgm::TearRegionPart region = mgm::CutRegion(mesh, cells);
@@ -185,58 +144,16 @@ TEST_P(TearRegion, PartsOfPiecesMergeIntoTheRegion)
     o = draw(rng);
   for (int r = 0; r < 3; ++r)
   {
-    std::vector<std::int64_t> wholeCell, wholePoint, pieceCells;
-    for (std::size_t c = 0; c < mesh.Cells.NumberOfCells(); ++c)
-      if (owner[c] == r && mesh.Alive[c])
-        wholeCell.push_back(static_cast<std::int64_t>(c));
-    for (std::int64_t c : wholeCell)
-      for (std::int64_t v : mesh.Cells.CellPoints(static_cast<std::size_t>(c)))
-        wholePoint.push_back(v);
-    std::sort(wholePoint.begin(), wholePoint.end());
-    wholePoint.erase(std::unique(wholePoint.begin(), wholePoint.end()), wholePoint.end());
-    mgm::VolumeCells local;
-    local.NumberOfPoints = wholePoint.size();
-    std::vector<double> rest;
-    std::vector<std::int64_t> ids;
-    std::vector<double> weights;
-    for (std::int64_t v : wholePoint)
-    {
-      rest.insert(rest.end(), &mesh.Rest[3 * v], &mesh.Rest[3 * v] + 3);
-      ids.insert(ids.end(), &mesh.Ids[2 * v], &mesh.Ids[2 * v] + 2);
-      weights.insert(weights.end(), &mesh.Weights[2 * v], &mesh.Weights[2 * v] + 2);
-    }
-    std::vector<char> crack;
-    std::vector<std::int64_t> sourceCell;
-    for (std::size_t k = 0; k < wholeCell.size(); ++k)
-    {
-      const std::int64_t c = wholeCell[k];
-      for (std::int64_t f = mesh.Cells.CellFaceOffsets[c]; f < mesh.Cells.CellFaceOffsets[c + 1];
-           ++f)
-      {
-        for (std::int64_t i = mesh.Cells.FaceOffsets[f]; i < mesh.Cells.FaceOffsets[f + 1]; ++i)
-          local.FacePoints.push_back(
-            std::lower_bound(wholePoint.begin(), wholePoint.end(), mesh.Cells.FacePoints[i]) -
-            wholePoint.begin());
-        local.FaceOffsets.push_back(static_cast<std::int64_t>(local.FacePoints.size()));
-        crack.push_back(mesh.FaceCrack[f]);
-      }
-      local.CellFaceOffsets.push_back(static_cast<std::int64_t>(local.FaceOffsets.size() - 1));
-      sourceCell.push_back(mesh.SourceCell[c]);
-      if (std::binary_search(cells.begin(), cells.end(), c))
+    const mgm::test::TearingPiece piece = mgm::test::PieceOfMesh(mesh, owner, r);
+    std::vector<std::int64_t> pieceCells; // the region's cells on the piece
+    for (std::size_t k = 0; k < piece.Numbering.WholeCell.size(); ++k)
+      if (std::binary_search(cells.begin(), cells.end(), piece.Numbering.WholeCell[k]))
         pieceCells.push_back(static_cast<std::int64_t>(k));
-    }
-    mgm::TearingMesh piece(local, rest.data(), ids.data(), weights.data(), 2, 6);
-    piece.FaceCrack = crack;
-    piece.SourceCell = sourceCell;
-    for (std::size_t k = 0; k < wholePoint.size(); ++k)
-    {
-      piece.SourcePoint[k] = mesh.SourcePoint[wholePoint[k]];
-      piece.Changed[k] = mesh.Changed[wholePoint[k]];
-      const auto inserted = mesh.Inserted.find(wholePoint[k]);
-      if (inserted != mesh.Inserted.end())
-        piece.Inserted[static_cast<std::int64_t>(k)] = inserted->second;
-    }
-    parts.push_back(mgm::CutRegion(piece, pieceCells, wholePoint, wholeCell, region.Points));
+    parts.push_back(mgm::CutRegion(*piece.Mesh,
+      pieceCells,
+      piece.Numbering.WholePoint,
+      piece.Numbering.WholeCell,
+      region.Points));
   }
   const mgm::TearRegionPart merged = mgm::MergeRegionParts(parts);
   EXPECT_EQ(merged.Points, region.Points);
