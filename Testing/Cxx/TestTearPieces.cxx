@@ -5,8 +5,8 @@
 // with the whole mesh's faces, points and particles; the new points sit where the whole
 // mesh's timeline puts them; the fragments are the whole mesh's, numbered alike.
 #include "MGMTearPieces.h"
-#include "MGMTearTimeline.h"
 #include "MGMTearTestMeshes.h"
+#include "MGMTearTimeline.h"
 
 #include <gtest/gtest.h>
 

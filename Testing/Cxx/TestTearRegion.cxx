@@ -113,7 +113,8 @@ TEST_P(TearRegion, AnIllDefinedFrontierGrowsItsRegion)
   // a third particle's area between the two: the remap grows through it (Figure 5.2),
   // past the first region
   const std::vector<double> particles = { 0.0, 1.0, 1.0, 12.0, 1.0, 1.0, 6.0, 1.0, 1.0 };
-  const mgm::TearingMesh start = mgm::test::TearingBox(12, 2, 2, GetParam(), particles, rng, 0.0, 0.0);
+  const mgm::TearingMesh start =
+    mgm::test::TearingBox(12, 2, 2, GetParam(), particles, rng, 0.0, 0.0);
   mgm::TearingMesh whole = start, byRegions = start;
   const mgm::TearResult a = whole.Tear(0, 1, particles.data());
   mgm::TearRegionStatistics statistics;
