@@ -308,7 +308,7 @@ std::vector<TearResult> TearPieceByRegions(const TearPiece& piece,
         TornRegion(before, region, numbering.WholePoints, numbering.WholeCells, results);
       std::map<std::int64_t, std::array<double, 3>> placed;
       PlacePoints(before, after, results, placed, piece, positions);
-      WriteRegion(mesh, before, after, &numbering);
+      WriteRegion(mesh, before, after, numbering);
       positions.resize(3 * mesh.NumberOfPoints(), 0.0);
       for (const auto& p : placed)
       {
@@ -322,6 +322,49 @@ std::vector<TearResult> TearPieceByRegions(const TearPiece& piece,
     }
     NextRegion(region, before, particles, rings);
   }
+}
+
+namespace
+{
+/// The exchange of one process alone: its own values.
+class Alone : public TearExchange
+{
+public:
+  std::vector<std::int64_t> AllGather(const std::vector<std::int64_t>& mine) override
+  {
+    return mine;
+  }
+  std::vector<double> AllGather(const std::vector<double>& mine) override { return mine; }
+};
+} // namespace
+
+TearResult TearByRegions(TearingMesh& mesh,
+  const std::vector<std::int64_t>& groupI,
+  const std::vector<std::int64_t>& groupJ,
+  const double* restParticles,
+  TearRegionStatistics* statistics)
+{
+  // the whole mesh, numbered as itself, is the one piece of the one process
+  TearPieceNumbering numbering;
+  numbering.WholePoint.resize(mesh.NumberOfPoints());
+  std::iota(numbering.WholePoint.begin(), numbering.WholePoint.end(), 0);
+  numbering.WholeCell.resize(mesh.Cells.NumberOfCells());
+  std::iota(numbering.WholeCell.begin(), numbering.WholeCell.end(), 0);
+  numbering.WholePoints = static_cast<std::int64_t>(mesh.NumberOfPoints());
+  numbering.WholeCells = static_cast<std::int64_t>(mesh.Cells.NumberOfCells());
+  numbering.OwnSourceCells = mesh.SourceCell;
+  std::sort(numbering.OwnSourceCells.begin(), numbering.OwnSourceCells.end());
+  numbering.OwnSourceCells.erase(
+    std::unique(numbering.OwnSourceCells.begin(), numbering.OwnSourceCells.end()),
+    numbering.OwnSourceCells.end());
+  numbering.Index();
+  Alone alone;
+  std::vector<double> positions(3 * mesh.NumberOfPoints(), 0.0); // (not asked for)
+  TearPlan plan;
+  plan.GroupI = groupI;
+  plan.GroupJ = groupJ;
+  return TearPieceByRegions({ &mesh, &numbering, &alone }, { plan }, restParticles, positions, statistics)
+    .front();
 }
 
 namespace

@@ -60,6 +60,17 @@ std::vector<TearResult> TearPieceByRegions(const TearPiece& piece,
   TearRegionStatistics* statistics = nullptr,
   int firstRings = 1);
 /**
+ * mesh.Tear(groupI, groupJ, restParticles) made on regions: the whole mesh as the one piece
+ * of one process (TearPieceByRegions). The result and the mesh after it are those of
+ * mesh.Tear; a way to see what a piece's tear does, on one process.
+ */
+TearResult TearByRegions(TearingMesh& mesh,
+  const std::vector<std::int64_t>& groupI,
+  const std::vector<std::int64_t>& groupJ,
+  const double* restParticles,
+  TearRegionStatistics* statistics = nullptr);
+
+/**
  * Collective: FaceConnectivity of the whole mesh, for a piece: the fragment of each of its
  * live cells (-1 for dead ones) numbered as the whole mesh numbers them (in the order of
  * their first cells), joined across the pieces through their shared faces; the number of

@@ -434,25 +434,23 @@ void TearPieceNumbering::Index()
 void WriteRegion(TearingMesh& mesh,
   const TearRegionPart& before,
   const TearRegionPart& after,
-  TearPieceNumbering* piece)
+  TearPieceNumbering& piece)
 {
   const auto w = static_cast<std::size_t>(mesh.Width);
   PointStars& stars = TearRegionAccess::Stars(mesh);
   // the whole mesh's indices before this tear: the new points and cells come after
-  const std::int64_t firstNewPoint = piece ? piece->WholePoints : mesh.NumberOfPoints();
-  const std::int64_t firstNewCell = piece ? piece->WholeCells : mesh.Cells.NumberOfCells();
-  auto localPoint = [&](std::int64_t v) { return piece ? piece->LocalPoint(v) : v; };
-  auto localCell = [&](std::int64_t c) { return piece ? piece->LocalCell(c) : c; };
-  // a piece keeps the region's cells it holds and the new cells of its original cells
-  std::vector<char> kept(after.NumberOfCells(), 1);
-  std::vector<char> used(after.NumberOfPoints(), piece ? 0 : 1);
+  const std::int64_t firstNewPoint = piece.WholePoints, firstNewCell = piece.WholeCells;
+  auto localPoint = [&](std::int64_t v) { return piece.LocalPoint(v); };
+  // the piece keeps the region's cells it holds and the new cells of its original cells,
+  // with the new points they use
+  std::vector<char> kept(after.NumberOfCells(), 0), used(after.NumberOfPoints(), 0);
   std::vector<std::int64_t> touched, ids;
-  for (std::size_t k = 0; piece && k < after.NumberOfCells(); ++k)
+  for (std::size_t k = 0; k < after.NumberOfCells(); ++k)
   {
-    kept[k] = after.Cells[k] < firstNewCell ? localCell(after.Cells[k]) >= 0
-                                            : std::binary_search(piece->OwnSourceCells.begin(),
-                                                piece->OwnSourceCells.end(),
-                                                after.SourceCell[k]);
+    kept[k] = after.Cells[k] < firstNewCell
+                ? piece.LocalCell(after.Cells[k]) >= 0
+                : std::binary_search(
+                    piece.OwnSourceCells.begin(), piece.OwnSourceCells.end(), after.SourceCell[k]);
     for (std::int64_t i = after.Faces.FaceOffsets[after.Faces.CellFaceOffsets[k]];
          kept[k] && i < after.Faces.FaceOffsets[after.Faces.CellFaceOffsets[k + 1]];
          ++i)
@@ -461,9 +459,9 @@ void WriteRegion(TearingMesh& mesh,
     }
   }
   // the region's cells leave the stars of the points they had
-  for (std::size_t k = 0; k < before.NumberOfCells(); ++k)
+  for (std::int64_t cell : before.Cells)
   {
-    const std::int64_t c = localCell(before.Cells[k]);
+    const std::int64_t c = piece.LocalCell(cell);
     if (c < 0)
     {
       continue;
@@ -477,7 +475,7 @@ void WriteRegion(TearingMesh& mesh,
     }
     TearRegionAccess::ForgetNeighbours(mesh, c);
   }
-  // the points: their particles, and the new ones after the mesh's
+  // the points: their particles, and the new ones after the piece's
   for (std::size_t k = 0; k < after.NumberOfPoints(); ++k)
   {
     const std::int64_t* pointIds = &after.Ids[w * k];
@@ -497,11 +495,6 @@ void WriteRegion(TearingMesh& mesh,
       continue;
     }
     const auto v = static_cast<std::int64_t>(mesh.NumberOfPoints());
-    if (!piece && after.Points[k] != v)
-    {
-      throw Error("a torn region's new point " + std::to_string(after.Points[k]) +
-                  " does not follow the mesh's " + std::to_string(v) + " points");
-    }
     mesh.Rest.insert(mesh.Rest.end(), &after.Rest[3 * k], &after.Rest[3 * k] + 3);
     mesh.Ids.insert(mesh.Ids.end(), pointIds, pointIds + w);
     mesh.Weights.insert(mesh.Weights.end(), pointWeights, pointWeights + w);
@@ -515,14 +508,11 @@ void WriteRegion(TearingMesh& mesh,
     {
       mesh.Inserted[v] = after.Edges[k];
     }
-    if (piece)
-    {
-      piece->WholePoint.push_back(after.Points[k]);
-      piece->PointIndex.emplace_back(after.Points[k], v); // (ascending: after the others)
-    }
+    piece.WholePoint.push_back(after.Points[k]);
+    piece.PointIndex.emplace_back(after.Points[k], v); // (ascending: after the others)
   }
   // the cells: the region's own in place (a tear renames their points or kills them),
-  // the new ones after the mesh's
+  // the new ones after the piece's
   for (std::size_t k = 0; k < after.NumberOfCells(); ++k)
   {
     if (!kept[k])
@@ -534,7 +524,7 @@ void WriteRegion(TearingMesh& mesh,
     std::int64_t c = after.Cells[k];
     if (c < firstNewCell)
     {
-      c = localCell(c);
+      c = piece.LocalCell(c);
       const std::int64_t g0 = mesh.Cells.CellFaceOffsets[c];
       const std::int64_t g1 = mesh.Cells.CellFaceOffsets[c + 1];
       if (g1 - g0 != f1 - f0 || mesh.Cells.FaceOffsets[g1] - mesh.Cells.FaceOffsets[g0] != p1 - p0)
@@ -557,18 +547,9 @@ void WriteRegion(TearingMesh& mesh,
     }
     else
     {
-      if (!piece && c != static_cast<std::int64_t>(mesh.Cells.NumberOfCells()))
-      {
-        throw Error("a torn region's new cell " + std::to_string(c) +
-                    " does not follow the mesh's " + std::to_string(mesh.Cells.NumberOfCells()) +
-                    " cells");
-      }
-      if (piece)
-      {
-        piece->WholeCell.push_back(c);
-        piece->CellIndex.emplace_back(c, static_cast<std::int64_t>(mesh.Cells.NumberOfCells()));
-      }
+      piece.WholeCell.push_back(c);
       c = static_cast<std::int64_t>(mesh.Cells.NumberOfCells());
+      piece.CellIndex.emplace_back(piece.WholeCell.back(), c);
       AppendCell(after.Faces, k, mesh.Cells, localPoint);
       mesh.FaceCrack.insert(mesh.FaceCrack.end(), &after.FaceCrack[f0], &after.FaceCrack[f1]);
       mesh.Alive.push_back(after.Alive[k]);
@@ -592,12 +573,8 @@ void WriteRegion(TearingMesh& mesh,
   {
     std::sort(stars[v].begin(), stars[v].end());
   }
-  if (piece)
-  {
-    piece->WholePoints +=
-      static_cast<std::int64_t>(after.NumberOfPoints() - before.NumberOfPoints());
-    piece->WholeCells += static_cast<std::int64_t>(after.NumberOfCells() - before.NumberOfCells());
-  }
+  piece.WholePoints += static_cast<std::int64_t>(after.NumberOfPoints() - before.NumberOfPoints());
+  piece.WholeCells += static_cast<std::int64_t>(after.NumberOfCells() - before.NumberOfCells());
 }
 
 std::vector<std::int64_t> TearParticles(const TearingMesh& mesh,
@@ -653,43 +630,4 @@ void NextRegion(const TearingMesh& region,
   rings = region.LeftRegion && region.MissingAreas.empty() ? 2 * rings : rings;
 }
 
-TearResult TearByRegions(TearingMesh& mesh,
-  const std::vector<std::int64_t>& groupI,
-  const std::vector<std::int64_t>& groupJ,
-  const double* restParticles,
-  TearRegionStatistics* statistics)
-{
-  std::vector<std::int64_t> particles = TearParticles(mesh, groupI, groupJ);
-  const std::size_t numberOfParticles = TearRegionAccess::NumberOfParticles(mesh);
-  for (int rings = 1, attempt = 1;; ++attempt)
-  {
-    const TearRegionPart before = CutRegion(mesh, RegionCells(mesh, particles, rings));
-    // an area is whole in the region when every point of it is
-    std::vector<char> areaWhole(numberOfParticles, 1);
-    for (std::int64_t p : AreasNotIn(mesh, before.Points))
-    {
-      areaWhole[p] = 0;
-    }
-    TearingMesh region = RegionMesh(before,
-      numberOfParticles,
-      std::move(areaWhole),
-      static_cast<std::int64_t>(mesh.NumberOfPoints()));
-    std::vector<TearResult> results{ region.Tear(groupI, groupJ, restParticles) };
-    if (statistics)
-    {
-      *statistics = { attempt, before.NumberOfCells(), before.NumberOfPoints(), rings };
-    }
-    if (!region.LeftRegion && region.MissingAreas.empty())
-    {
-      const TearRegionPart after = TornRegion(before,
-        region,
-        static_cast<std::int64_t>(mesh.NumberOfPoints()),
-        static_cast<std::int64_t>(mesh.Cells.NumberOfCells()),
-        results);
-      WriteRegion(mesh, before, after);
-      return results.front();
-    }
-    NextRegion(region, before, particles, rings);
-  }
-}
 } // namespace mgm

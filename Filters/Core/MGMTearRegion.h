@@ -15,7 +15,7 @@
  * each piece gives its part of the region (CutRegion), the parts are merged
  * (MergeRegionParts), and every process that holds a part tears the same region.
  *
- * @sa TearingMesh TearByRegions
+ * @sa TearingMesh TearByRegions (MGMTearPieces.h)
  */
 #ifndef MGMTearRegion_h
 #define MGMTearRegion_h
@@ -143,16 +143,16 @@ struct TearPieceNumbering
 };
 
 /**
- * Write a region torn into the mesh it was cut from (`before`: the region cut, `after`:
- * TornRegion of it): the points' particles, the cells' faces and cracks, the new points and
- * cells, the stars. Without `piece`, `mesh` is the whole mesh. With it, `mesh` is a piece:
- * it keeps the cells it holds and the new cells of its original cells, adds the new points
- * they use, and its numbering follows.
+ * Write a region torn into the piece it was cut from (`before`: the region cut, `after`:
+ * TornRegion of it, `piece`: the piece's numbering; a whole mesh is a piece numbered as
+ * itself). The piece keeps the region's cells it holds and the new cells of its original
+ * cells, with their faces, cracks and the new points they use; its points take their
+ * particles; the stars follow, and so does the numbering.
  */
 void WriteRegion(TearingMesh& mesh,
   const TearRegionPart& before,
   const TearRegionPart& after,
-  TearPieceNumbering* piece = nullptr);
+  TearPieceNumbering& piece);
 
 /// How a tear on regions went: the attempts, and the last region's size.
 struct TearRegionStatistics
@@ -172,18 +172,6 @@ void NextRegion(const TearingMesh& region,
   const TearRegionPart& before,
   std::vector<std::int64_t>& particles,
   int& rings);
-
-/**
- * mesh.Tear(groupI, groupJ, restParticles) made on regions: from the areas of the groups'
- * particles and of the particles of their points, one ring around; a tear that leaves its
- * region is made again on a larger one (NextRegion). The result and the mesh after it are
- * those of mesh.Tear.
- */
-TearResult TearByRegions(TearingMesh& mesh,
-  const std::vector<std::int64_t>& groupI,
-  const std::vector<std::int64_t>& groupJ,
-  const double* restParticles,
-  TearRegionStatistics* statistics = nullptr);
 
 /// The particles whose areas a tear between the groups reads first: the groups' and those
 /// of the points of their areas, ascending.

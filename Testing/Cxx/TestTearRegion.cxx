@@ -4,7 +4,7 @@
 // torn whole, in every array and in each point's neighbours; the regions stay smaller than
 // the mesh, and grow where the tear reaches past them (an ill-defined frontier's remap).
 // A region merged from the parts of pieces equals the region cut from the whole mesh.
-#include "MGMTearRegion.h"
+#include "MGMTearPieces.h"
 #include "MGMTearTestMeshes.h"
 
 #include <gtest/gtest.h>
