@@ -363,7 +363,8 @@ TearResult TearByRegions(TearingMesh& mesh,
   TearPlan plan;
   plan.GroupI = groupI;
   plan.GroupJ = groupJ;
-  return TearPieceByRegions({ &mesh, &numbering, &alone }, { plan }, restParticles, positions, statistics)
+  return TearPieceByRegions(
+    { &mesh, &numbering, &alone }, { plan }, restParticles, positions, statistics)
     .front();
 }
 
