@@ -15,7 +15,7 @@
 
 namespace mgm
 {
-/// Cells of `stars` holding every point of `points` (ascending).
+/// Cells of `stars` holding every point of [first, last), ascending.
 void CellsWithAll(const PointStars& stars,
   const std::int64_t* first,
   const std::int64_t* last,
@@ -63,14 +63,6 @@ void CellsWithAll(const PointStars& stars,
     }
   }
   std::sort(common.begin(), common.end());
-}
-
-std::vector<std::int64_t> CellsWithAll(const PointStars& stars,
-  const std::vector<std::int64_t>& points)
-{
-  std::vector<std::int64_t> common;
-  CellsWithAll(stars, points.data(), points.data() + points.size(), common);
-  return common;
 }
 
 void TearingMesh::CellsWithAll(const std::int64_t* first,

@@ -35,10 +35,8 @@ inline std::vector<std::int64_t> FacePoints(const VolumeCells& cells, std::int64
     cells.FacePoints.begin() + cells.FaceOffsets[f + 1] };
 }
 
-/// Cells of `stars` holding every point of `points` (ascending).
-std::vector<std::int64_t> CellsWithAll(const PointStars& stars,
-  const std::vector<std::int64_t>& points);
-/// The same for the points [first, last) into `common` (its room kept between calls).
+/// Cells of `stars` holding every point of [first, last), ascending, into `common` (its
+/// room kept between calls).
 void CellsWithAll(const PointStars& stars,
   const std::int64_t* first,
   const std::int64_t* last,
