@@ -43,6 +43,22 @@ vtkTypeBool vtkMGMExecutive::ProcessRequest(vtkInformation* request,
   return result;
 }
 
+int vtkMGMExecutive::CallAlgorithm(vtkInformation* request,
+  int direction,
+  vtkInformationVector** inInfo,
+  vtkInformationVector* outInfo)
+{
+  if (!request->Has(REQUEST_DATA()))
+  {
+    return this->Superclass::CallAlgorithm(request, direction, inInfo, outInfo);
+  }
+  this->CopyDefaultInformation(request, direction, inInfo, outInfo);
+  this->InAlgorithm = 1;
+  const int result = this->Algorithm->ProcessRequest(request, inInfo, outInfo);
+  this->InAlgorithm = 0;
+  return result;
+}
+
 void vtkMGMExecutive::AcknowledgeAbort(vtkAlgorithm* algorithm, vtkInformation* request)
 {
   algorithm->SetAbortExecute(0);

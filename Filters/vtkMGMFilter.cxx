@@ -187,6 +187,17 @@ bool vtkMGMFilter::ParticlesInsideVolumes(vtkMultiProcessController* pieces,
   std::vector<std::int64_t>& offsets,
   std::vector<std::int64_t>& allowed)
 {
+  if (pieces && mgm::vtk::SumOverPieces(pieces, input->GetNumberOfCells() > 0 ? 1 : 0) <= 1)
+  {
+    // one piece holds every cell (a mesh read whole on one process): it is the whole mesh
+    if (input->GetNumberOfCells() == 0)
+    {
+      offsets.assign(1, 0);
+      allowed.clear();
+      return true;
+    }
+    pieces = nullptr;
+  }
   // each particle's volume (of several holding it, the one EnclosingVolume chooses; over
   // pieces, the piece whose volume wins keeps it), then its vertices' or its own list
   mgm::vtk::EnclosingVolume enclosing(input);
@@ -199,13 +210,10 @@ bool vtkMGMFilter::ParticlesInsideVolumes(vtkMultiProcessController* pieces,
   mgm::vtk::PieceVertices vertices;
   if (pieces)
   {
-    const std::string problem = mgm::vtk::AgreeOnProblem(
-      pieces, vertexNodes ? mgm::vtk::ReadGlobalIds(input, vertices) : std::string());
-    if (!problem.empty())
-    {
-      vtkErrorMacro("MGM Filter: Inside Volume over pieces: " << problem);
-      return false;
-    }
+    const std::string problem =
+      vertexNodes ? mgm::vtk::ReadGlobalIds(input, vertices) : std::string();
+    mgm::vtk::AgreeOnProblem(
+      pieces, problem.empty() ? problem : "Inside Volume over pieces: " + problem);
     mgm::vtk::FindSharedVertices(pieces, vertices);
     const std::vector<int> owners = mgm::vtk::FirstVolumeOwners(pieces, keys);
     for (std::size_t p = 0; p < rest.Size(); ++p)
@@ -254,49 +262,47 @@ bool vtkMGMFilter::ParticlesInsideVolumes(vtkMultiProcessController* pieces,
                                 : static_cast<long long>(allowed.size());
   if (kept == 0)
   {
-    vtkErrorMacro("MGM Filter: Inside Volume keeps the particles inside the volumes around "
-                  "each node, but none of the "
-                  << rest.Size()
-                  << " particles lies inside a volume of the mesh at rest; move the "
-                     "particles into the mesh or choose another mode (Count, Nearest).");
+    this->ReportError("Inside Volume keeps the particles inside the volumes around each node, "
+                      "but none of the " +
+                      std::to_string(rest.Size()) +
+                      " particles lies inside a volume of the mesh at rest; move the "
+                      "particles into the mesh or choose another mode (Count, Nearest).");
     return false;
   }
   return true;
 }
 
-int vtkMGMFilter::Fail(vtkMultiProcessController* pieces, const std::string& problem)
+int vtkMGMFilter::Fail(const std::string& problem)
 {
-  // over pieces, every process learns that one failed (none is left waiting for it)
-  const std::string told = pieces ? mgm::vtk::AgreeOnProblem(pieces, problem) : problem;
-  vtkErrorMacro("MGM Filter: " << told);
+  this->ReportError(problem); // over pieces, every process learns it (vtkMGMStage)
   return 0;
 }
 
-int vtkMGMFilter::JoinPieces(vtkMultiProcessController* pieces, vtkUnstructuredGrid* input)
+int vtkMGMFilter::JoinPieces(vtkMultiProcessController* pieces,
+  vtkUnstructuredGrid* input,
+  vtkPointSet* particles)
 {
-  // the collective steps of Execute, in its order, with nothing of this empty piece
-  std::string failure = mgm::vtk::AgreeOnProblem(pieces, "");
-  if (failure.empty() && this->Mode == INSIDE_VOLUME)
+  // the collective steps of Execute, in its order, with nothing of this empty piece (the
+  // particles at rest from port 1 when the piece carries none: the volumes' trade has
+  // one entry per particle)
+  if (this->Mode == INSIDE_VOLUME)
   {
+    mgm::vtk::Particles rest;
+    if (!mgm::vtk::ReadRestParticles(input->GetFieldData(), rest))
+    {
+      const std::string problem = mgm::vtk::ExtractParticles(particles, "particles", rest);
+      if (!problem.empty())
+      {
+        throw mgm::Error(problem);
+      }
+    }
     std::vector<std::int64_t> offsets, allowed;
-    if (!this->ParticlesInsideVolumes(pieces, input, true, mgm::vtk::Particles(), offsets, allowed))
+    if (!this->ParticlesInsideVolumes(pieces, input, true, rest, offsets, allowed))
     {
       return 0;
     }
   }
-  if (failure.empty())
-  {
-    failure = mgm::vtk::AgreeOnProblem(pieces, "");
-  }
-  if (failure.empty())
-  {
-    mgm::vtk::LabelClustersOfAllPieces(pieces, nullptr, 0, 1, nullptr);
-  }
-  if (!failure.empty())
-  {
-    vtkErrorMacro("MGM Filter: " << failure);
-    return 0;
-  }
+  mgm::vtk::LabelClustersOfAllPieces(pieces, nullptr, 0, 1, nullptr);
   return 1;
 }
 
@@ -314,7 +320,8 @@ int vtkMGMFilter::Execute(vtkInformation* request,
       mgm::vtk::RequestsPieces(outputVector->GetInformationObject(0)))
   {
     output->Initialize();
-    return pieces ? this->JoinPieces(pieces, input) : 1; // alone, an empty piece is done
+    return pieces ? this->JoinPieces(pieces, input, vtkPointSet::GetData(inputVector[1], 0))
+                  : 1; // alone, an empty piece is done
   }
   const bool vertexNodes = input->GetPointData()->GetArray(mgm::vtk::FloodIdsName) != nullptr;
   vtkDataSetAttributes* attributes = vertexNodes
@@ -326,7 +333,7 @@ int vtkMGMFilter::Execute(vtkInformation* request,
   mgm::vtk::Particles rest;
   if (!floodIds || !floodWeights || !mgm::vtk::ReadRestParticles(input->GetFieldData(), rest))
   {
-    return this->Fail(pieces,
+    return this->Fail(
       std::string("the input has no ") + mgm::vtk::FloodIdsName + " / " +
         mgm::vtk::FloodWeightsName +
         " arrays and rest particles: connect the output of MGM Flood to port 0.");
@@ -335,14 +342,14 @@ int vtkMGMFilter::Execute(vtkInformation* request,
   const bool counted = this->Mode == COUNT || this->Mode == AT_LEAST;
   if (counted && static_cast<std::size_t>(this->Count) > rest.Size())
   {
-    return this->Fail(pieces,
+    return this->Fail(
       "Count is " + std::to_string(this->Count) + " but there are only " +
         std::to_string(rest.Size()) + " particles; lower Count to at most " +
         std::to_string(rest.Size()) + ".");
   }
   if (counted && this->Count > width)
   {
-    return this->Fail(pieces,
+    return this->Fail(
       "Count is " + std::to_string(this->Count) + " but the flood kept only " +
         std::to_string(width) +
         " particles per node; raise the flood's MaximumNumberOfParticles to at least " +
@@ -362,12 +369,7 @@ int vtkMGMFilter::Execute(vtkInformation* request,
     mgm::vtk::AssociationIndices(floodIds, floodWeights, numberOfNodes, rest, candidates);
   if (!problem.empty())
   {
-    return this->Fail(pieces, problem);
-  }
-  if (pieces && !mgm::vtk::AgreeOnProblem(pieces, "").empty())
-  {
-    vtkErrorMacro("MGM Filter: the piece of another process failed (its message says why).");
-    return 0;
+    return this->Fail( problem);
   }
   mgm::FilterInput selection;
   selection.FloodIds = candidates.data();
@@ -424,14 +426,9 @@ int vtkMGMFilter::Execute(vtkInformation* request,
   {
     failure = e.what();
   }
-  if (pieces)
-  {
-    failure = mgm::vtk::AgreeOnProblem(pieces, failure);
-  }
   if (!failure.empty())
   {
-    vtkErrorMacro("MGM Filter: " << failure);
-    return 0;
+    return this->Fail(failure);
   }
 
   auto* clusterIds = reinterpret_cast<std::int64_t*>(clusters->GetPointer(0));

@@ -42,6 +42,7 @@
 #include <vector>  // for std::vector
 
 class vtkMultiProcessController;
+class vtkPointSet;
 class vtkUnstructuredGrid;
 namespace mgm
 {
@@ -141,10 +142,12 @@ protected:
   bool ExecutesOnEmptyPieces() const override { return true; }
 
 private:
-  /// Report `problem` (over `pieces`: after every process learnt that one failed); 0.
-  int Fail(vtkMultiProcessController* pieces, const std::string& problem);
+  /// Report `problem` (over pieces, vtkMGMStage makes every process learn it); 0.
+  int Fail(const std::string& problem);
   /// An empty piece of a split mesh: Execute's collective steps, with nothing of its own.
-  int JoinPieces(vtkMultiProcessController* pieces, vtkUnstructuredGrid* input);
+  int JoinPieces(vtkMultiProcessController* pieces,
+    vtkUnstructuredGrid* input,
+    vtkPointSet* particles);
   /// INSIDE_VOLUME: for every node, the rest particles inside a volume around it
   /// (compressed rows), of the whole mesh when `pieces`; false (reported) when none is.
   bool ParticlesInsideVolumes(vtkMultiProcessController* pieces,

@@ -282,7 +282,7 @@ void vtkMGMFlood::FloodNodes(vtkUnstructuredGrid* mesh, Run& run, vtkMultiProces
   }
   if (pieces)
   {
-    problem = mgm::vtk::AgreeOnProblem(pieces, problem);
+    mgm::vtk::AgreeOnProblem(pieces, problem); // every process stops, not only this one
   }
   if (!problem.empty())
   {
@@ -628,11 +628,7 @@ int vtkMGMFlood::Execute(vtkInformation*,
   }
   if (pieces)
   {
-    problem = mgm::vtk::AgreeOnProblem(pieces, problem);
-    if (!problem.empty())
-    {
-      throw mgm::Error(problem);
-    }
+    mgm::vtk::AgreeOnProblem(pieces, problem);
     if (withCells <= 1) // one piece with cells: the others' floods are empty
     {
       pieces = nullptr;
@@ -640,11 +636,7 @@ int vtkMGMFlood::Execute(vtkInformation*,
   }
   if (pieces)
   {
-    problem = mgm::vtk::AgreeOnProblem(pieces, this->Meshes->PieceProblem);
-    if (!problem.empty())
-    {
-      throw mgm::Error(problem);
-    }
+    mgm::vtk::AgreeOnProblem(pieces, this->Meshes->PieceProblem);
     // which vertices other pieces share: found again only when a piece's mesh changed (a
     // change of particles or settings floods again without it)
     MeshCache& cache = *this->Meshes;

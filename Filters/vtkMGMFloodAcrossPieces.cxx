@@ -28,6 +28,7 @@ std::vector<std::vector<double>> TradeWithNeighbours(vtkMultiProcessController* 
   const std::vector<char>& neighbours,
   const std::vector<std::vector<double>>& mine)
 {
+  Checkpoint(controller); // every process ready: none is left waiting on a send
   const int me = controller->GetLocalProcessId();
   const int sizeTag = 471101, dataTag = 471102;
   std::vector<std::vector<double>> theirs(neighbours.size());

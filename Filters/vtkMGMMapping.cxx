@@ -2,7 +2,9 @@
 #include "vtkMGMMapping.h"
 
 #include "MGMError.h"
+#include "vtkMGMExecutive.h"
 #include "vtkMGMFilter.h"
+#include "vtkMGMPieces.h"
 #include "vtkMGMFlood.h"
 #include "vtkMGMKernel.h"
 #include "vtkMGMMotionMap.h"
@@ -29,14 +31,8 @@ vtkStandardNewMacro(vtkMGMMapping);
 
 namespace
 {
-/// Keeps the text of the last error a stage inside reports.
-void KeepError(vtkObject*, unsigned long, void* clientData, void* callData)
-{
-  if (callData)
-  {
-    *static_cast<std::string*>(clientData) = static_cast<const char*>(callData);
-  }
-}
+/// The stages inside report to this filter (GetLastErrorMessage), not to the output window.
+void KeepErrorInside(vtkObject*, unsigned long, void*, void*) {}
 } // namespace
 
 void vtkMGMMapping::ForwardProgress(vtkObject* caller, unsigned long, void* clientData, void*)
@@ -67,8 +63,7 @@ vtkMGMMapping::vtkMGMMapping()
   this->Motion->SetInputConnection(this->Selection->GetOutputPort());
   this->Tearing->SetInputConnection(this->Motion->GetOutputPort());
   vtkNew<vtkCallbackCommand> errors;
-  errors->SetCallback(KeepError);
-  errors->SetClientData(&this->StageError);
+  errors->SetCallback(KeepErrorInside);
   vtkNew<vtkCallbackCommand> progress;
   progress->SetCallback(vtkMGMMapping::ForwardProgress);
   progress->SetClientData(this);
@@ -142,16 +137,42 @@ int vtkMGMMapping::RequestUpdateExtent(vtkInformation*,
 
 bool vtkMGMMapping::UpdateStage(vtkMGMStage* stage, double t, const char* what)
 {
-  this->StageError.clear();
   if (stage->UpdateTimeStep(t, this->Piece, this->NumberOfPieces, this->GhostLevels))
   {
+    vtkDataObject* output = stage->GetOutputDataObject(0);
+    if (output && output->GetInformation()->Has(vtkMGMExecutive::ABORTED()))
+    {
+      this->SetAbortExecute(1); // a stage inside was stopped: so is this filter
+      this->ReportProgress(this->Progress);
+    }
     return true;
   }
-  if (!this->GetAbortExecute())
+  if (this->GetAbortExecute())
   {
-    this->ReportError(std::string("the ") + what + " inside failed" +
-                      (this->StageError.empty() ? "." : ": " + this->StageError));
+    return false;
   }
+  // the stage that failed: this one, or the first before it with an error (a stage that
+  // ran without one cleared its own)
+  std::string message;
+  for (vtkMGMStage* inside : this->Stages())
+  {
+    if (message.empty() && !inside->GetLastErrorMessage().empty())
+    {
+      message = std::string("its ") + inside->GetStageName() + " stage failed: " +
+                inside->GetLastErrorMessage();
+    }
+    if (inside == stage)
+    {
+      break;
+    }
+  }
+  message = message.empty() ? std::string("the ") + what + " inside failed." : message;
+  if (this->NumberOfPieces > 1 && mgm::vtk::PiecesController(this->GetOutputInformation(0)))
+  {
+    // over pieces, the stage inside failed on every process with the same message
+    throw mgm::vtk::PiecesFailure(message, false);
+  }
+  this->ReportError(message);
   return false;
 }
 

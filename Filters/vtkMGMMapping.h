@@ -147,7 +147,6 @@ private:
   vtkNew<vtkMGMFilter> Selection;
   vtkNew<vtkMGMMotionMap> Motion;
   vtkNew<vtkMGMTear> Tearing;
-  std::string StageError;      ///< the last error a stage inside reported
   vtkMTimeType Configured = 0; ///< the time the stages were last set from here
   double Progress = 0.0;       ///< of the current execution, from the stages inside
   static void ForwardProgress(vtkObject* caller, unsigned long, void* clientData, void*);

@@ -336,6 +336,21 @@ void vtkMGMMassInteractionSource::WriteFrame(vtkInformationVector* outputVector)
   output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), times[frame]);
 }
 
+vtkTypeBool vtkMGMMassInteractionSource::ProcessRequest(vtkInformation* request,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
+{
+  try
+  {
+    return this->Superclass::ProcessRequest(request, inputVector, outputVector);
+  }
+  catch (const mgm::vtk::PiecesFailure& failure)
+  {
+    this->Simulation->Valid = false; // simulated again at the next update
+    return mgm::vtk::EndSourceStep(this, failure, outputVector);
+  }
+}
+
 int vtkMGMMassInteractionSource::RequestData(vtkInformation* request,
   vtkInformationVector** inputVector,
   vtkInformationVector* outputVector)

@@ -79,6 +79,12 @@ std::string CellName(vtkIdType c, int type)
 bool ExtractFixedSizeCells(vtkUnstructuredGrid* mesh, MeshTopology& topology)
 {
   const vtkIdType numberOfCells = mesh->GetNumberOfCells();
+  if (numberOfCells == 0 || !mesh->GetCellTypesArray())
+  {
+    topology = MeshTopology(); // (a grid after Initialize() has no cell arrays at all)
+    topology.Cells.NumberOfPoints = static_cast<std::size_t>(mesh->GetNumberOfPoints());
+    return true;
+  }
   const unsigned char* types = mesh->GetCellTypesArray()->GetPointer(0);
   std::vector<char> present(256, 0);
   for (vtkIdType c = 0; c < numberOfCells; ++c)

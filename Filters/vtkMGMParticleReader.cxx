@@ -73,6 +73,23 @@ int vtkMGMParticleReader::CanReadFile(const char* fileName)
   return 0;
 }
 
+vtkTypeBool vtkMGMParticleReader::ProcessRequest(vtkInformation* request,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
+{
+  try
+  {
+    return this->Superclass::ProcessRequest(request, inputVector, outputVector);
+  }
+  catch (const mgm::vtk::PiecesFailure& failure)
+  {
+    this->Motion->Frames.clear(); // nothing of a reading that did not end on every process
+    this->Motion->Times.clear();
+    this->Motion->FileName.clear();
+    return mgm::vtk::EndSourceStep(this, failure, outputVector);
+  }
+}
+
 int vtkMGMParticleReader::RequestInformation(vtkInformation* request,
   vtkInformationVector**,
   vtkInformationVector* outputVector)

@@ -168,8 +168,16 @@ int vtkMGMParticleWriter::Write()
     controller = nullptr;
   }
   bool aborted = false;
-  const std::string problem = mgm::vtk::OnFirstForAll(
-    controller, [&](bool&) { return WriteFiles(name, times, frames, copies); }, [] {}, aborted);
+  std::string problem;
+  try
+  {
+    problem = mgm::vtk::OnFirstForAll(
+      controller, [&](bool&) { return WriteFiles(name, times, frames, copies); }, [] {}, aborted);
+  }
+  catch (const mgm::vtk::PiecesFailure& failure)
+  {
+    return mgm::vtk::EndSourceStep(this, failure, nullptr);
+  }
   if (!problem.empty())
   {
     vtkErrorMacro("MGM Particle Writer: " << problem);

@@ -4,8 +4,11 @@
 #include "MGMFilter.h" // NodeParticleSet
 #include "MGMFloodAcrossPieces.h"
 #include "MGMGeometry.h"
+#include "vtkMGMPipelineHelpers.h"
 
+#include <vtkAlgorithm.h>
 #include <vtkAppendFilter.h>
+#include <vtkInformationVector.h>
 #include <vtkCellData.h>
 #include <vtkCommunicator.h>
 #include <vtkDataArray.h>
@@ -15,6 +18,8 @@
 #include <vtkMultiProcessController.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
+#include <vtkPointSet.h>
+#include <vtkPoints.h>
 #include <vtkStreamingDemandDrivenPipeline.h>
 #include <vtkUnstructuredGrid.h>
 
@@ -33,17 +38,34 @@ namespace
 {
 long long Received = 0; ///< bytes this process received from the others (BytesReceived)
 
-/// Collective: every process's `mine`, concatenated in process order.
-template<typename T>
-std::vector<T> AllGatherV(vtkMultiProcessController* controller,
-  const std::vector<T>& mine,
-  std::vector<vtkIdType>* lengthsOut = nullptr)
+/// What a process brings to a collective step.
+enum Status : vtkIdType
 {
-  const int processes = controller->GetNumberOfProcesses();
-  vtkIdType length = static_cast<vtkIdType>(mine.size());
-  std::vector<vtkIdType> lengths(processes), offsets(processes, 0);
-  controller->AllGather(&length, lengths.data(), 1);
-  for (int p = 1; p < processes; ++p)
+  Ready = 0,
+  Failed = 1,
+  Stopped = 2, ///< the user aborted it
+};
+
+/// A step's name as a number every process computes alike (FNV-1a, 62 bits).
+vtkIdType SiteNumber(const char* site)
+{
+  std::uint64_t hash = 14695981039346656037ull;
+  for (const char* c = site ? site : ""; *c; ++c)
+  {
+    hash = (hash ^ static_cast<unsigned char>(*c)) * 1099511628211ull;
+  }
+  return static_cast<vtkIdType>(hash >> 2);
+}
+
+/// Collective, unchecked: every process's `mine`, concatenated in process order.
+template<typename T>
+std::vector<T> RawAllGatherV(vtkMultiProcessController* controller,
+  const std::vector<T>& mine,
+  const std::vector<vtkIdType>& lengths)
+{
+  const auto processes = lengths.size();
+  std::vector<vtkIdType> counts(lengths), offsets(processes, 0);
+  for (std::size_t p = 1; p < processes; ++p)
   {
     offsets[p] = offsets[p - 1] + lengths[p - 1];
   }
@@ -51,11 +73,111 @@ std::vector<T> AllGatherV(vtkMultiProcessController* controller,
   if (!all.empty()) // every process knows the total, so every one skips it or none does
   {
     const T none{}; // a valid address for a process that sends nothing
-    controller->AllGatherV(
-      mine.empty() ? &none : mine.data(), all.data(), length, lengths.data(), offsets.data());
+    controller->AllGatherV(mine.empty() ? &none : mine.data(),
+      all.data(),
+      static_cast<vtkIdType>(mine.size()),
+      counts.data(),
+      offsets.data());
   }
-  Received += static_cast<long long>(sizeof(vtkIdType)) * processes +
-              static_cast<long long>(sizeof(T)) * (static_cast<long long>(all.size()) - length);
+  return all;
+}
+
+/// Every process has reached a collective step: the message all of them agree on, from
+/// each one's status, step and message (`texts`, in process order).
+PiecesFailure AgreedFailure(const std::vector<vtkIdType>& statuses,
+  const std::vector<std::string>& texts)
+{
+  const auto processes = statuses.size();
+  const auto of = " of " + std::to_string(processes);
+  for (std::size_t p = 0; p < processes; ++p)
+  {
+    if (statuses[p] == Failed)
+    {
+      const auto others = std::count(statuses.begin(), statuses.end(), Failed) - 1;
+      return PiecesFailure("process " + std::to_string(p) + of + ": " + texts[p] +
+                             (others > 0 ? " (" + std::to_string(others) +
+                                             " other process(es) failed too)"
+                                         : ""),
+        false);
+    }
+  }
+  for (std::size_t p = 0; p < processes; ++p)
+  {
+    if (statuses[p] == Stopped)
+    {
+      return PiecesFailure("aborted on process " + std::to_string(p) + of + ".", true);
+    }
+  }
+  std::string steps;
+  for (std::size_t p = 0; p < processes; ++p)
+  {
+    steps += (p ? ", process " : "process ") + std::to_string(p) + " at " + texts[p];
+  }
+  return PiecesFailure("the processes reached different collective steps (" + steps +
+                         "): every process must run the same pipeline with the same settings "
+                         "and the same particles.",
+    false);
+}
+
+/**
+ * Collective: every process's `value`, in process order, when every process is ready at
+ * the same step `site`; else every process throws the same PiecesFailure (its message
+ * names the process that failed and why, from `message`).
+ */
+std::vector<vtkIdType> GatherChecked(vtkMultiProcessController* controller,
+  vtkIdType value,
+  Status status,
+  const char* site,
+  const std::string& message = std::string())
+{
+  const int processes = controller->GetNumberOfProcesses();
+  const vtkIdType mine[3] = { value, status, SiteNumber(site) };
+  std::vector<vtkIdType> all(3 * static_cast<std::size_t>(processes));
+  controller->AllGather(mine, all.data(), 3);
+  Received += static_cast<long long>(3 * sizeof(vtkIdType)) * (processes - 1);
+  bool agreed = true;
+  std::vector<vtkIdType> values(processes), statuses(processes);
+  for (int p = 0; p < processes; ++p)
+  {
+    values[p] = all[3 * p];
+    statuses[p] = all[3 * p + 1];
+    agreed = agreed && statuses[p] == Ready && all[3 * p + 2] == all[2];
+  }
+  if (agreed)
+  {
+    return values;
+  }
+  // every process is at this step: they trade what they know (their message, or their
+  // step), then every one stops with the same failure
+  const std::string text =
+    status == Failed ? message.substr(0, 2000) : std::string("'") + (site ? site : "") + "'";
+  const std::vector<char> mineText(text.begin(), text.end());
+  std::vector<vtkIdType> lengths(processes);
+  const vtkIdType length = static_cast<vtkIdType>(mineText.size());
+  controller->AllGather(&length, lengths.data(), 1);
+  const std::vector<char> letters = RawAllGatherV(controller, mineText, lengths);
+  std::vector<std::string> texts(processes);
+  std::size_t at = 0;
+  for (int p = 0; p < processes; ++p)
+  {
+    texts[p].assign(letters.begin() + at, letters.begin() + at + lengths[p]);
+    at += static_cast<std::size_t>(lengths[p]);
+  }
+  throw AgreedFailure(statuses, texts);
+}
+
+/// Collective: every process's `mine`, concatenated in process order (checked first).
+template<typename T>
+std::vector<T> AllGatherV(vtkMultiProcessController* controller,
+  const std::vector<T>& mine,
+  std::vector<vtkIdType>* lengthsOut = nullptr,
+  const char* site = __builtin_FUNCTION())
+{
+  const std::vector<vtkIdType> lengths =
+    GatherChecked(controller, static_cast<vtkIdType>(mine.size()), Ready, site);
+  std::vector<T> all = RawAllGatherV(controller, mine, lengths);
+  Received += static_cast<long long>(sizeof(T)) *
+              (static_cast<long long>(all.size()) - static_cast<long long>(mine.size()));
   if (lengthsOut)
   {
     *lengthsOut = lengths;
@@ -66,8 +188,10 @@ std::vector<T> AllGatherV(vtkMultiProcessController* controller,
 /// Collective: the sum (or the maximum) of `mine` over the processes, element-wise.
 std::vector<vtkIdType> AllReduce(vtkMultiProcessController* controller,
   const std::vector<vtkIdType>& mine,
-  int operation)
+  int operation,
+  const char* site)
 {
+  Checkpoint(controller, site);
   std::vector<vtkIdType> all(mine.size());
   if (!mine.empty())
   {
@@ -78,6 +202,22 @@ std::vector<vtkIdType> AllReduce(vtkMultiProcessController* controller,
   return all;
 }
 } // namespace
+
+void Checkpoint(vtkMultiProcessController* controller, const char* site)
+{
+  if (controller)
+  {
+    GatherChecked(controller, 0, Ready, site);
+  }
+}
+
+void FailTogether(vtkMultiProcessController* controller,
+  const std::string& message,
+  bool aborted)
+{
+  GatherChecked(controller, 0, aborted ? Stopped : Failed, "a failure", message);
+  throw PiecesFailure(message, aborted); // not reached: GatherChecked throws
+}
 
 void AddBytesReceived(long long bytes)
 {
@@ -104,28 +244,70 @@ vtkMultiProcessController* PiecesController(vtkInformation* outputInformation)
            : nullptr;
 }
 
-std::string AgreeOnProblem(vtkMultiProcessController* controller, const std::string& problem)
+void AgreeOnProblem(vtkMultiProcessController* controller,
+  const std::string& problem,
+  const char* site)
 {
-  const std::vector<vtkIdType> failed =
-    AllReduce(controller, { problem.empty() ? 0 : 1 }, vtkCommunicator::SUM_OP);
-  if (failed[0] == 0 || !problem.empty())
+  if (problem.empty())
   {
-    return problem;
+    Checkpoint(controller, site);
+    return;
   }
-  return "the piece of another process failed (its message says why); this piece stops with it.";
+  FailTogether(controller, problem, false);
 }
 
-long long SumOverPieces(vtkMultiProcessController* controller, std::size_t count)
+void AgreeOnParticles(vtkMultiProcessController* controller, vtkPointSet* particles)
 {
-  return AllReduce(controller, { static_cast<vtkIdType>(count) }, vtkCommunicator::SUM_OP)[0];
+  // a digest of the coordinates as stored (FNV-1a over their bytes, 62 bits)
+  vtkDataArray* coordinates =
+    particles && particles->GetPoints() ? particles->GetPoints()->GetData() : nullptr;
+  const vtkIdType n = coordinates ? coordinates->GetNumberOfTuples() : 0;
+  std::uint64_t digest = 14695981039346656037ull;
+  if (n > 0)
+  {
+    const auto* bytes = static_cast<const unsigned char*>(coordinates->GetVoidPointer(0));
+    const auto size = static_cast<std::size_t>(n) * 3 * coordinates->GetDataTypeSize();
+    for (std::size_t b = 0; b < size; ++b)
+    {
+      digest = (digest ^ bytes[b]) * 1099511628211ull;
+    }
+  }
+  // a particle that is not finite is this process's own error, named
+  Particles copy;
+  AgreeOnProblem(controller,
+    particles ? ExtractParticles(particles, "particles", copy) : std::string(),
+    "AgreeOnParticles");
+  const std::vector<vtkIdType> counts = GatherChecked(controller, n, Ready, "AgreeOnParticles");
+  const std::vector<vtkIdType> digests =
+    GatherChecked(controller, static_cast<vtkIdType>(digest >> 2), Ready, "AgreeOnParticles");
+  for (std::size_t r = 1; r < counts.size(); ++r)
+  {
+    if (counts[r] != counts[0] || digests[r] != digests[0])
+    {
+      const std::string of = " of " + std::to_string(counts.size());
+      throw PiecesFailure("process " + std::to_string(r) + of + " holds " +
+                            (counts[r] == counts[0]
+                                ? "its particles at other positions than process 0"
+                                : std::to_string(counts[r]) + " particles, process 0 " +
+                                    std::to_string(counts[0])) +
+                            ": every process must read the same motion at the same time.",
+        false);
+    }
+  }
+}
+
+long long SumOverPieces(vtkMultiProcessController* controller, std::size_t count, const char* site)
+{
+  return AllReduce(controller, { static_cast<vtkIdType>(count) }, vtkCommunicator::SUM_OP, site)[0];
 }
 
 namespace
 {
 template<typename T, typename Wire>
-void BroadcastVector(vtkMultiProcessController* controller, std::vector<T>& data)
+void BroadcastVector(vtkMultiProcessController* controller, std::vector<T>& data, const char* site)
 {
   static_assert(sizeof(T) == sizeof(Wire), "sent as it is");
+  Checkpoint(controller, site);
   vtkIdType length = static_cast<vtkIdType>(data.size());
   controller->Broadcast(&length, 1, 0);
   data.resize(static_cast<std::size_t>(length));
@@ -140,25 +322,25 @@ void BroadcastVector(vtkMultiProcessController* controller, std::vector<T>& data
 }
 } // namespace
 
-void BroadcastFromFirst(vtkMultiProcessController* controller, std::vector<double>& data)
+void BroadcastFromFirst(vtkMultiProcessController* controller, std::vector<double>& data, const char* site)
 {
-  BroadcastVector<double, double>(controller, data);
+  BroadcastVector<double, double>(controller, data, site);
 }
 
-void BroadcastFromFirst(vtkMultiProcessController* controller, std::vector<std::int64_t>& data)
+void BroadcastFromFirst(vtkMultiProcessController* controller, std::vector<std::int64_t>& data, const char* site)
 {
-  BroadcastVector<std::int64_t, vtkTypeInt64>(controller, data);
+  BroadcastVector<std::int64_t, vtkTypeInt64>(controller, data, site);
 }
 
-void BroadcastFromFirst(vtkMultiProcessController* controller, std::vector<char>& data)
+void BroadcastFromFirst(vtkMultiProcessController* controller, std::vector<char>& data, const char* site)
 {
-  BroadcastVector<char, char>(controller, data);
+  BroadcastVector<char, char>(controller, data, site);
 }
 
-void BroadcastFromFirst(vtkMultiProcessController* controller, std::string& text)
+void BroadcastFromFirst(vtkMultiProcessController* controller, std::string& text, const char* site)
 {
   std::vector<char> letters(text.begin(), text.end());
-  BroadcastFromFirst(controller, letters);
+  BroadcastFromFirst(controller, letters, site);
   text.assign(letters.begin(), letters.end());
 }
 
@@ -184,9 +366,30 @@ std::string OnFirstForAll(vtkMultiProcessController* controller,
   return problem;
 }
 
+int EndSourceStep(vtkAlgorithm* source,
+  const PiecesFailure& failure,
+  vtkInformationVector* outputVector)
+{
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  if (!controller || controller->GetLocalProcessId() == 0)
+  {
+    vtkErrorWithObjectMacro(source, << failure.what());
+  }
+  for (int port = 0; outputVector && port < outputVector->GetNumberOfInformationObjects(); ++port)
+  {
+    if (vtkDataObject* data =
+          outputVector->GetInformationObject(port)->Get(vtkDataObject::DATA_OBJECT()))
+    {
+      data->Initialize();
+    }
+  }
+  return 0;
+}
+
 vtkSmartPointer<vtkUnstructuredGrid> GatherOnFirst(vtkMultiProcessController* controller,
   vtkDataSet* piece)
 {
+  Checkpoint(controller, "GatherOnFirst");
   vtkNew<vtkUnstructuredGrid> empty;
   std::vector<vtkSmartPointer<vtkDataObject>> pieces;
   controller->Gather(piece ? static_cast<vtkDataObject*>(piece) : empty.Get(), pieces, 0);
@@ -208,16 +411,19 @@ vtkSmartPointer<vtkUnstructuredGrid> GatherOnFirst(vtkMultiProcessController* co
 }
 
 std::vector<double> AllGatherDoubles(vtkMultiProcessController* controller,
-  const std::vector<double>& mine)
+  const std::vector<double>& mine,
+  const char* site)
 {
-  return AllGatherV(controller, mine);
+  return AllGatherV(controller, mine, nullptr, site);
 }
 
 std::vector<std::int64_t> AllGatherIds(vtkMultiProcessController* controller,
-  const std::vector<std::int64_t>& mine)
+  const std::vector<std::int64_t>& mine,
+  const char* site)
 {
+  static_assert(sizeof(vtkIdType) == sizeof(std::int64_t), "ids sent as they are");
   const std::vector<vtkIdType> all =
-    AllGatherV(controller, std::vector<vtkIdType>(mine.begin(), mine.end()));
+    AllGatherV(controller, std::vector<vtkIdType>(mine.begin(), mine.end()), nullptr, site);
   return { all.begin(), all.end() };
 }
 
@@ -237,6 +443,10 @@ vtkUnstructuredGrid* WithGlobalIds(vtkMultiProcessController* controller,
     numbered.Mesh && numbered.From == mesh && mesh && numbered.Time == mesh->GetMTime();
   if (SumOverPieces(controller, kept ? 0 : 1) > 0)
   {
+    // the numbering joins the pieces by their points' positions (ParaView's exchange, which
+    // waits forever on a NaN): every piece's points are finite first, or every process stops
+    std::vector<double> xyz;
+    AgreeOnProblem(controller, mesh ? ExtractPoints(mesh, xyz) : std::string());
     vtkNew<vtkUnstructuredGrid> copy;
     if (mesh)
     {

@@ -13,6 +13,7 @@
 #ifndef vtkMGMPieces_h
 #define vtkMGMPieces_h
 
+#include "MGMError.h"
 #include "MGMTopologicalFlood.h"
 
 #include <cstdint>
@@ -24,9 +25,12 @@
 #include <vtkSmartPointer.h>
 #include <vtkType.h>
 
+class vtkAlgorithm;
 class vtkDataSet;
+class vtkInformationVector;
 class vtkInformation;
 class vtkMultiProcessController;
+class vtkPointSet;
 class vtkUnstructuredGrid;
 
 namespace mgm
@@ -46,27 +50,78 @@ void AddBytesReceived(long long bytes);
 /// True when the request asks for one of several pieces (with or without processes).
 bool RequestsPieces(vtkInformation* outputInformation);
 
-/// Collective: empty when no process has a problem; else this process's own problem, or,
-/// where it has none, a message that another process failed.
-std::string AgreeOnProblem(vtkMultiProcessController* controller, const std::string& problem);
+/**
+ * What every process of a collective step throws when one of them failed, was aborted, or
+ * reached another step (a pipeline or settings that differ between processes): the same
+ * message everywhere, naming the process and its cause. Every collective of this file
+ * checks first that every process is ready at the same step (`site`: the caller's name),
+ * so that an error on one process ends the step on all of them instead of leaving the
+ * others waiting. It is no mgm::Error or std::exception: no handler of a stage's own
+ * errors takes it for one; vtkMGMStage (or a source's EndSourceStep) ends the step.
+ */
+class PiecesFailure
+{
+public:
+  PiecesFailure(const std::string& message, bool aborted)
+    : Message(message)
+    , Aborted(aborted)
+  {
+  }
+  const char* what() const noexcept { return this->Message.c_str(); }
+  std::string Message;
+  bool Aborted; ///< the user stopped one of the processes
+};
+
+/// Collective: returns when every process is ready at step `site`; else throws
+/// PiecesFailure on every one. Nothing when `controller` is null.
+void Checkpoint(vtkMultiProcessController* controller, const char* site = __builtin_FUNCTION());
+
+/// Collective: this process failed with `message` (`aborted`: the user stopped it). The
+/// others learn it at their next collective step; every process throws PiecesFailure.
+[[noreturn]] void FailTogether(vtkMultiProcessController* controller,
+  const std::string& message,
+  bool aborted);
+
+/// Collective: returns when no process has a problem; else every process throws the
+/// PiecesFailure of the first with one.
+void AgreeOnProblem(vtkMultiProcessController* controller,
+  const std::string& problem,
+  const char* site = __builtin_FUNCTION());
+
+/// Collective: returns when every process holds the same particles (their number and
+/// coordinates, bit for bit; none counts as zero); else every process throws the
+/// PiecesFailure that says which differ.
+void AgreeOnParticles(vtkMultiProcessController* controller, vtkPointSet* particles);
 
 /// Collective: every process's `mine`, concatenated in process order.
 std::vector<double> AllGatherDoubles(vtkMultiProcessController* controller,
-  const std::vector<double>& mine);
+  const std::vector<double>& mine,
+  const char* site = __builtin_FUNCTION());
 
 /// Collective: every process's `mine`, concatenated in process order.
 std::vector<std::int64_t> AllGatherIds(vtkMultiProcessController* controller,
-  const std::vector<std::int64_t>& mine);
+  const std::vector<std::int64_t>& mine,
+  const char* site = __builtin_FUNCTION());
 
 /// Collective: the sum of `count` over the processes.
-long long SumOverPieces(vtkMultiProcessController* controller, std::size_t count);
+long long SumOverPieces(vtkMultiProcessController* controller,
+  std::size_t count,
+  const char* site = __builtin_FUNCTION());
 ///@{
 /// Collective: every process gets the first process's data (what a source reads or
 /// simulates once for all: the particles every piece needs).
-void BroadcastFromFirst(vtkMultiProcessController* controller, std::vector<double>& data);
-void BroadcastFromFirst(vtkMultiProcessController* controller, std::vector<std::int64_t>& data);
-void BroadcastFromFirst(vtkMultiProcessController* controller, std::vector<char>& data);
-void BroadcastFromFirst(vtkMultiProcessController* controller, std::string& text);
+void BroadcastFromFirst(vtkMultiProcessController* controller,
+  std::vector<double>& data,
+  const char* site = __builtin_FUNCTION());
+void BroadcastFromFirst(vtkMultiProcessController* controller,
+  std::vector<std::int64_t>& data,
+  const char* site = __builtin_FUNCTION());
+void BroadcastFromFirst(vtkMultiProcessController* controller,
+  std::vector<char>& data,
+  const char* site = __builtin_FUNCTION());
+void BroadcastFromFirst(vtkMultiProcessController* controller,
+  std::string& text,
+  const char* site = __builtin_FUNCTION());
 ///@}
 /**
  * What a source does once for all processes (read a file, simulate): `work` runs on the
@@ -79,6 +134,12 @@ std::string OnFirstForAll(vtkMultiProcessController* controller,
   const std::function<std::string(bool& aborted)>& work,
   const std::function<void()>& share,
   bool& aborted);
+/// What a source does when one of its collective steps threw `failure`: report it on the
+/// first process only, and leave its outputs empty; returns 0.
+int EndSourceStep(vtkAlgorithm* source,
+  const PiecesFailure& failure,
+  vtkInformationVector* outputVector);
+
 /// Collective: the pieces (null: none) appended on the first process (null elsewhere).
 vtkSmartPointer<vtkUnstructuredGrid> GatherOnFirst(vtkMultiProcessController* controller,
   vtkDataSet* piece);

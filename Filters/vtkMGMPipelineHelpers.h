@@ -190,6 +190,10 @@ void CopyTimeSteps(vtkInformation* from, vtkInformation* to);
 /// (0 when the input is not temporal).
 double RequestedTime(vtkInformation* outInfo, vtkInformation* inputInfo);
 
+/// The information of the output port a request came from (ParaView updates each port of
+/// a filter in turn), or of port 0 when it names none.
+vtkInformation* RequestedOutput(vtkInformation* request, vtkInformationVector* outputVector);
+
 /// First of the input's TIME_STEPS; false when the input is not temporal.
 bool FirstTimeStep(vtkInformation* inputInfo, double& time);
 

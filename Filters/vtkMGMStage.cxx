@@ -3,12 +3,14 @@
 
 #include "MGMError.h"
 #include "vtkMGMExecutive.h"
+#include "vtkMGMPieces.h"
 #include "vtkMGMPipelineHelpers.h"
 
 #include "vtkDataObject.h"
 #include "vtkDataSet.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMultiProcessController.h"
 #include "vtkPointSet.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
@@ -21,6 +23,28 @@ namespace
 struct Aborted
 {
 };
+
+/// The outputs of a stage that the user stopped carry this mark, so that the stages after
+/// it stop too instead of reporting an empty input.
+void MarkAborted(vtkInformationVector* outputVector)
+{
+  for (int port = 0; port < outputVector->GetNumberOfInformationObjects(); ++port)
+  {
+    if (vtkDataObject* data =
+          outputVector->GetInformationObject(port)->Get(vtkDataObject::DATA_OBJECT()))
+    {
+      data->GetInformation()->Set(vtkMGMExecutive::ABORTED(), 1);
+    }
+  }
+}
+
+/// True when the data on this input came from a stage that the user stopped.
+bool IsAborted(vtkInformation* inputInformation)
+{
+  vtkDataObject* data =
+    inputInformation ? inputInformation->Get(vtkDataObject::DATA_OBJECT()) : nullptr;
+  return data && data->GetInformation()->Has(vtkMGMExecutive::ABORTED());
+}
 
 /// This request ends here, every output empty.
 void EndWithEmptyOutputs(vtkInformation* request, vtkInformationVector* outputVector)
@@ -131,6 +155,16 @@ void vtkMGMStage::ReportProgress(double fraction)
 
 void vtkMGMStage::ReportError(const std::string& message)
 {
+  if (this->Collective)
+  {
+    // over pieces, the processes agree first, and the first reports for all (RequestData)
+    if (this->PendingError.empty())
+    {
+      this->PendingError = message;
+    }
+    return;
+  }
+  this->LastError = message;
   vtkErrorMacro(<< this->StageName << ": " << message);
 }
 
@@ -138,6 +172,9 @@ int vtkMGMStage::RequestData(vtkInformation* request,
   vtkInformationVector** inputVector,
   vtkInformationVector* outputVector)
 {
+  // an abort asked after the last execution ended (the executive's last progress event)
+  // belongs to that one: this execution starts afresh
+  this->SetAbortExecute(0);
   // the shared-source check: a rest stage at the particles' first time step
   vtkInformation* particlesInfo = inputVector[1]->GetInformationObject(0);
   double first = 0.0;
@@ -147,15 +184,105 @@ int vtkMGMStage::RequestData(vtkInformation* request,
   {
     return result;
   }
+  for (int port = 0; port < outputVector->GetNumberOfInformationObjects(); ++port)
+  {
+    if (vtkDataObject* data =
+          outputVector->GetInformationObject(port)->Get(vtkDataObject::DATA_OBJECT()))
+    {
+      data->GetInformation()->Remove(vtkMGMExecutive::ABORTED()); // (of an earlier abort)
+    }
+  }
+  this->LastError.clear();
+  vtkInformation* outInfo = mgm::vtk::RequestedOutput(request, outputVector);
+  vtkMultiProcessController* controller = mgm::vtk::PiecesController(outInfo);
+  if (!controller)
+  {
+    return this->ExecuteGuarded(request, inputVector, outputVector);
+  }
+  // over pieces: every process ends the step as every other does, together (an error,
+  // an abort or another step on one of them ends it on all, with one message)
+  this->Collective = true;
+  this->PendingError.clear();
+  int done = 0;
+  bool aborted = false;
+  try
+  {
+    try
+    {
+      // the same particles on every process, empty pieces included (a process that read
+      // or moved other ones would trade lists of other sizes)
+      mgm::vtk::AgreeOnParticles(
+        controller, vtkPointSet::SafeDownCast(vtkDataObject::GetData(inputVector[1], 0)));
+      done = this->ExecuteGuarded(request, inputVector, outputVector, &aborted);
+    }
+    catch (const mgm::vtk::PiecesFailure&)
+    {
+      throw;
+    }
+    catch (const mgm::Error& e)
+    {
+      this->PendingError = e.what(); // (ExecuteGuarded lets nothing else through)
+    }
+    if (aborted || !done)
+    {
+      mgm::vtk::FailTogether(controller,
+        this->PendingError.empty() ? "failed (no message)." : this->PendingError,
+        aborted);
+    }
+    mgm::vtk::Checkpoint(controller, this->StageName);
+  }
+  catch (const mgm::vtk::PiecesFailure& failure)
+  {
+    done = 0;
+    aborted = failure.Aborted;
+    this->PendingError = failure.what();
+  }
+  this->Collective = false;
+  if (done)
+  {
+    return 1;
+  }
+  this->ForgetPartialWork();
+  EndWithEmptyOutputs(request, outputVector);
+  if (aborted)
+  {
+    vtkMGMExecutive::AcknowledgeAbort(this, request);
+    MarkAborted(outputVector);
+    return 1;
+  }
+  this->LastError = this->PendingError;
+  if (controller->GetLocalProcessId() == 0)
+  {
+    vtkErrorMacro(<< this->StageName << ": " << this->PendingError);
+  }
+  return 0;
+}
+
+int vtkMGMStage::ExecuteGuarded(vtkInformation* request,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector,
+  bool* abortedOut)
+{
+  // an upstream stage stopped by the user: this one stops too, without an error
+  if (IsAborted(inputVector[0]->GetInformationObject(0)))
+  {
+    if (abortedOut)
+    {
+      *abortedOut = true;
+      return 0;
+    }
+    vtkMGMExecutive::AcknowledgeAbort(this, request);
+    EndWithEmptyOutputs(request, outputVector);
+    MarkAborted(outputVector);
+    return 1;
+  }
   // a piece of a distributed mesh may hold no cell (a single-file mesh read on N ranks gives
-  // them all to rank 0): that rank's outputs are empty, without an error, so that the ranks
-  // meet at their next collective step instead of one waiting for the one that failed (a
-  // stage whose work is collective runs on its empty piece too)
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  // them all to rank 0): that rank's outputs are empty, without an error (a stage whose
+  // work is collective runs on its empty piece too)
+  vtkInformation* outInfo = mgm::vtk::RequestedOutput(request, outputVector);
   vtkDataSet* mesh = vtkDataSet::GetData(inputVector[0], 0);
   if (mesh && mesh->GetNumberOfCells() == 0 && !this->ExecutesOnEmptyPieces() &&
-      outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()) &&
-      outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()) > 1)
+      mgm::vtk::RequestsPieces(outInfo))
   {
     EndWithEmptyOutputs(request, outputVector);
     return 1;
@@ -177,15 +304,30 @@ int vtkMGMStage::RequestData(vtkInformation* request,
   }
   try
   {
-    return this->Execute(request, inputVector, outputVector);
+    const int done = this->Execute(request, inputVector, outputVector);
+    if (!done)
+    {
+      request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
+    }
+    return done;
+  }
+  catch (const mgm::vtk::PiecesFailure&)
+  {
+    throw; // every process knows: RequestData ends the step
   }
   catch (const Aborted&)
   {
     // the user stopped it: empty outputs, nothing half done kept, no error; the flag is
     // cleared and the executive makes the outputs stale, so the next update computes again
+    if (abortedOut)
+    {
+      *abortedOut = true;
+      return 0;
+    }
     this->ForgetPartialWork();
     vtkMGMExecutive::AcknowledgeAbort(this, request);
     EndWithEmptyOutputs(request, outputVector);
+    MarkAborted(outputVector);
     return 1;
   }
   catch (const mgm::Error& e)
@@ -201,6 +343,7 @@ int vtkMGMStage::RequestData(vtkInformation* request,
   {
     this->ReportError(std::string("unexpected failure: ") + e.what());
   }
+  this->ForgetPartialWork();
   request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
   return 0;
 }

@@ -19,10 +19,17 @@
  * - one error path: an exception from the stage's work (mgm::Error with its message, or
  *   any std::exception such as std::bad_alloc) becomes an error message naming the stage
  *   and an empty output; nothing leaves RequestData;
+ * - over pieces (a mesh split over MPI processes), one outcome for all: the processes check
+ *   that they hold the same particles, every collective step checks that they are all
+ *   ready at the same step, and each execution ends with one more such check; so an error,
+ *   an exception or an abort on one process ends the step on every process, the first
+ *   reports it once, naming the process and the cause, and none is left waiting;
  * - progress and abort: a stage reports its progress with ReportProgress from its outer
  *   loops; when the user sets the abort flag (ParaView's cancel button, AbortExecuteOn()
  *   from an observer), the next ReportProgress stops the work: the outputs are left
- *   empty, ForgetPartialWork drops what was half done, and the next update recomputes.
+ *   empty, ForgetPartialWork drops what was half done, and the next update recomputes;
+ *   the outputs carry vtkMGMExecutive::ABORTED(), so the stages after it stop too
+ *   (instead of reporting an empty input), and recompute at the next update.
  * A subclass implements Execute (and, when temporal, RequestUpdateExtent).
  *
  * @sa vtkMGMFlood vtkMGMFilter vtkMGMMotionMap vtkMGMTear vtkMGMExecutive
@@ -51,6 +58,10 @@ public:
   vtkSetClampMacro(NumberOfThreads, int, 0, VTK_INT_MAX);
   vtkGetMacro(NumberOfThreads, int);
   ///@}
+
+  /// The last error this stage reported, without its name ("" after a success); over
+  /// pieces, the message every process agreed on.
+  const std::string& GetLastErrorMessage() const { return this->LastError; }
 
   /// The stage's name in messages ("MGM Flood", ...).
   const char* GetStageName() const { return this->StageName; }
@@ -109,6 +120,17 @@ protected:
   int NumberOfThreads = 0;
 
 private:
+  /// Execute with every exception turned into an error message and an empty output (over
+  /// pieces, `aborted` set: an abort and an error are returned as 0, for the processes to
+  /// agree on).
+  int ExecuteGuarded(vtkInformation* request,
+    vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector,
+    bool* aborted = nullptr);
+
+  bool Collective = false;  ///< executing a piece together with other processes
+  std::string PendingError; ///< over pieces: this process's error, until they agree
+  std::string LastError;    ///< GetLastErrorMessage
   const char* StageName;
   TimeRole Role;
   bool ParticlesOptional;

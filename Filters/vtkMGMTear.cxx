@@ -84,14 +84,14 @@ int vtkMGMTear::FillOutputPortInformation(int port, vtkInformation* info)
   return 1;
 }
 
-int vtkMGMTear::RequestUpdateExtent(vtkInformation*,
+int vtkMGMTear::RequestUpdateExtent(vtkInformation* request,
   vtkInformationVector** inputVector,
   vtkInformationVector* outputVector)
 {
   State& state = *this->Torn;
   vtkInformation* meshInfo = inputVector[0]->GetInformationObject(0);
   vtkInformation* particlesInfo = inputVector[1]->GetInformationObject(0);
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkInformation* outInfo = mgm::vtk::RequestedOutput(request, outputVector);
   const double t = mgm::vtk::RequestedTime(outInfo, particlesInfo);
   // a change anywhere upstream, or here, starts again from the first step
   const vtkMTimeType meshTime = PipelineTime(this, 0), particleTime = PipelineTime(this, 1);
@@ -177,7 +177,7 @@ int vtkMGMTear::Execute(vtkInformation* request,
   vtkPointSet* particleSet = vtkPointSet::GetData(inputVector[1], 0);
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
   vtkPolyData* surface = vtkPolyData::GetData(outputVector, 1);
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkInformation* outInfo = mgm::vtk::RequestedOutput(request, outputVector);
   vtkMultiProcessController* controller = mgm::vtk::PiecesController(outInfo);
   this->BytesExchanged = 0.0;
   if (!controller && input->GetNumberOfCells() == 0 && mgm::vtk::RequestsPieces(outInfo))
@@ -208,7 +208,7 @@ int vtkMGMTear::TearPiece(vtkInformation* request,
   const double step = temporal ? state.Steps[state.RequestedIndex] : 0.0;
   auto fail = [&](const std::string& message)
   {
-    vtkErrorMacro("MGM Tear: " << message);
+    this->ReportError(message);
     state.Timeline.Forget();
     request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
     return 0;
@@ -288,7 +288,7 @@ int vtkMGMTear::TearPiece(vtkInformation* request,
   }
   if (controller)
   {
-    problem = mgm::vtk::AgreeOnProblem(controller, problem); // every piece goes on, or none
+    mgm::vtk::AgreeOnProblem(controller, problem); // every piece goes on, or none
   }
   if (!problem.empty())
   {
@@ -422,7 +422,7 @@ void vtkMGMTear::State::Reset(vtkUnstructuredGrid* input,
   if (controller)
   {
     // a piece: its own volumes and numbering; the association's width of every piece
-    problem = mgm::vtk::AgreeOnProblem(controller, problem);
+    mgm::vtk::AgreeOnProblem(controller, problem);
     if (problem.empty())
     {
       problem = mgm::vtk::SetUpTearPiece(controller, input, this->Topology, this->Piece);

@@ -48,11 +48,7 @@ std::string SetUpTearPiece(vtkMultiProcessController* controller,
                 "mesh before the stages.";
     }
   }
-  problem = AgreeOnProblem(controller, problem);
-  if (!problem.empty())
-  {
-    return problem;
-  }
+  AgreeOnProblem(controller, problem);
   const auto n = static_cast<std::size_t>(input->GetNumberOfPoints());
   mgm::TearPieceNumbering& numbering = piece.Numbering;
   numbering = mgm::TearPieceNumbering();
@@ -153,6 +149,7 @@ void ShareFieldData(vtkMultiProcessController* controller,
   {
     carrier->GetFieldData()->ShallowCopy(input->GetFieldData());
   }
+  Checkpoint(controller);
   controller->Broadcast(carrier, first);
   if (input->GetFieldData()->GetNumberOfArrays() == 0)
   {

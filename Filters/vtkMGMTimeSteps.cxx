@@ -85,6 +85,15 @@ TimeCheck CheckReceivedTime(vtkInformation* request,
   return TimeCheck::Failed;
 }
 
+vtkInformation* RequestedOutput(vtkInformation* request, vtkInformationVector* outputVector)
+{
+  const int port = request && request->Has(vtkExecutive::FROM_OUTPUT_PORT())
+                     ? request->Get(vtkExecutive::FROM_OUTPUT_PORT())
+                     : 0;
+  return outputVector->GetInformationObject(
+    port >= 0 && port < outputVector->GetNumberOfInformationObjects() ? port : 0);
+}
+
 double RequestedTime(vtkInformation* outInfo, vtkInformation* inputInfo)
 {
   double t = 0.0;

@@ -157,6 +157,21 @@ foreach (ranks IN ITEMS 1 2 3)
     PASS_REGULAR_EXPRESSION "MPI, ${ranks} ranks: the tear over the pieces = one process")
 endforeach ()
 foreach (ranks IN ITEMS 2 3)
+  # a failure (bad data, an abort, other settings) on one rank: every rank stops, rank 0 says
+  # why; with the script on rank 0 only, and on every rank (--symmetric)
+  add_test(NAME mpi.failures_${ranks}
+    COMMAND "${MGM_MPIRUN}" --allow-run-as-root --oversubscribe -np ${ranks} "${MGM_PVBATCH}" --mpi
+      "${CMAKE_CURRENT_SOURCE_DIR}/MPI/test_failures.py")
+  set_tests_properties(mpi.failures_${ranks} PROPERTIES LABELS mpi TIMEOUT 90 ENVIRONMENT "${MGM_TEST_ENVIRONMENT}"
+    PASS_REGULAR_EXPRESSION "MPI, ${ranks} ranks: a failure on one rank stops every rank"
+    FAIL_REGULAR_EXPRESSION "FAIL:")
+  add_test(NAME mpi.failures_symmetric_${ranks}
+    COMMAND "${MGM_MPIRUN}" --allow-run-as-root --oversubscribe -np ${ranks} "${MGM_PVBATCH}" --mpi
+      --symmetric "${CMAKE_CURRENT_SOURCE_DIR}/MPI/test_failures.py" --symmetric)
+  set_tests_properties(mpi.failures_symmetric_${ranks} PROPERTIES LABELS mpi TIMEOUT 90
+    ENVIRONMENT "${MGM_TEST_ENVIRONMENT}"
+    PASS_REGULAR_EXPRESSION "MPI, ${ranks} ranks, symmetric: a failure on one rank stops every rank"
+    FAIL_REGULAR_EXPRESSION "FAIL:")
   add_test(NAME mpi.empty_pieces_${ranks}
     COMMAND "${MGM_MPIRUN}" --allow-run-as-root --oversubscribe -np ${ranks} "${MGM_PVBATCH}" --mpi
       "${CMAKE_CURRENT_SOURCE_DIR}/MPI/test_empty_pieces.py")
