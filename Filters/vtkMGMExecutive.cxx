@@ -16,6 +16,12 @@ vtkTypeBool vtkMGMExecutive::ProcessRequest(vtkInformation* request,
   vtkInformationVector* outInfo)
 {
   const vtkTypeBool result = this->Superclass::ProcessRequest(request, inInfo, outInfo);
+  if (request->Has(REQUEST_DATA()) && this->GetAlgorithm())
+  {
+    // an abort asked once the execution was over (at the executive's last progress event)
+    // has nothing left to stop: it must not stop the next one
+    this->GetAlgorithm()->SetAbortExecute(0);
+  }
   if (request->Has(ABORTED()))
   {
     // what an aborted request gave is recorded as up to date: make it stale

@@ -16,6 +16,9 @@
  * executive then marks the algorithm modified once its outputs are recorded, so that the
  * next update computes again instead of keeping the empty output.
  *
+ * An abort asked after a data request ended (at the executive's last progress event) is
+ * cleared: it has nothing left to stop, and must not stop the next update.
+ *
  * Every vtkMGM stage and source creates it by default; the ParaView proxies name it in their XML
  * (`executive="vtkMGMExecutive"`), as ParaView otherwise sets its own.
  */

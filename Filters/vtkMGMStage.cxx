@@ -172,9 +172,6 @@ int vtkMGMStage::RequestData(vtkInformation* request,
   vtkInformationVector** inputVector,
   vtkInformationVector* outputVector)
 {
-  // an abort asked after the last execution ended (the executive's last progress event)
-  // belongs to that one: this execution starts afresh
-  this->SetAbortExecute(0);
   // the shared-source check: a rest stage at the particles' first time step
   vtkInformation* particlesInfo = inputVector[1]->GetInformationObject(0);
   double first = 0.0;

@@ -4,6 +4,7 @@ asked for from a progress observer (as ParaView's cancel button does) stops the 
 an empty output, no error, and nothing half done: the next update gives what a fresh
 pipeline gives."""
 import numpy
+import pytest
 from mgm_testing import Chain, Errors, Motion, inside_beam, point_array, points_of, read_mesh, rng, tear_of
 
 import mgm
@@ -19,7 +20,7 @@ class Stopper:
     def on_progress(self, algorithm, _event):
         self.seen.append(algorithm.GetProgress())
         if self.armed and algorithm.GetProgress() >= self.at:
-            self.armed = False
+            self.armed, self.fired_at = False, algorithm.GetProgress()
             algorithm.AbortExecuteOn()
 
 
@@ -101,3 +102,65 @@ def test_an_aborted_csv_reading_keeps_nothing(tmp_path):
     reader.UpdateTimeStep(59)
     assert len(mgm.time_steps(reader)) == 60
     numpy.testing.assert_allclose(points_of(reader.GetOutput()), rest + 0.59, atol=1e-12)
+
+
+def mapping_of(mesh, motion, preset):
+    mapping = mgm.vtkMGMMapping()
+    mapping.SetInputConnection(0, mesh.GetOutputPort())
+    mapping.SetInputConnection(1, motion.GetOutputPort())
+    mapping.SetPreset(preset)
+    mapping.SetTear(True)
+    return mapping
+
+
+STAGES = ("flood", "filter", "motion", "tear", "mapping")
+
+
+def aborted_pipeline(stage):
+    """The pulled beam's chain and tear, or MGM Mapping on the same inputs: (the stage to
+    abort, the last algorithm)."""
+    chain, tear = pulled_beam(40)
+    if stage == "mapping":
+        mapping = mapping_of(chain.mesh, chain.motion, "PKA05")
+        return mapping, mapping, (chain, tear)
+    return (tear if stage == "tear" else getattr(chain, stage)), tear, (chain, tear)
+
+
+@pytest.mark.parametrize("stage", STAGES)
+@pytest.mark.parametrize("at", [0.0, 0.3, 0.6, 0.95])
+def test_after_an_abort_at_any_progress_point_the_next_update_is_a_fresh_one(stage, at):
+    target, last, keep = aborted_pipeline(stage)
+    stopper = Stopper(target, at)
+    watched = [target, last] + ([keep[0].flood, keep[0].filter, keep[0].motion] if stage != "mapping" else [])
+    errors = Errors(*watched)
+    last.UpdateTimeStep(39)
+    # (an abort asked at the last progress event, 1, comes when the work is done)
+    if not stopper.armed and stopper.fired_at < 1.0:
+        assert last.GetOutput().GetNumberOfPoints() == 0, "%s aborted at %g: the last stage went on" % (stage, at)
+    assert not errors.messages, "an abort reported as an error:\n" + errors.text()
+    assert not target.GetAbortExecute(), "the abort flag stayed set"
+    last.UpdateTimeStep(39)
+    fresh, fresh_last, _keep = aborted_pipeline(stage)
+    fresh_last.UpdateTimeStep(39)
+    done, expected = last.GetOutput(), fresh_last.GetOutput()
+    assert done.GetNumberOfPoints() == expected.GetNumberOfPoints() > 0, "%s aborted at %g: %d points, fresh %d" % (
+        stage, at, done.GetNumberOfPoints(), expected.GetNumberOfPoints())
+    numpy.testing.assert_array_equal(points_of(done), points_of(expected))
+    for name in ("MGM_SourcePointId", "MGM_ParticleIds"):
+        numpy.testing.assert_array_equal(numpy.asarray(point_array(done, name)),
+                                         numpy.asarray(point_array(expected, name)))
+
+
+def test_an_abort_at_every_progress_event_then_an_update_is_a_fresh_one():
+    chain, tear = pulled_beam(40)
+    mapping = mapping_of(chain.mesh, chain.motion, "PKA05")
+    tag = mapping.AddObserver("ProgressEvent", lambda algorithm, _event: algorithm.AbortExecuteOn())
+    for _ in range(5):
+        mapping.UpdateTimeStep(39)
+        assert mapping.GetOutput().GetNumberOfPoints() == 0
+    mapping.RemoveObserver(tag)
+    mapping.UpdateTimeStep(39)
+    fresh = mapping_of(chain.mesh, chain.motion, "PKA05")
+    fresh.UpdateTimeStep(39)
+    assert mapping.GetOutput().GetNumberOfPoints() == fresh.GetOutput().GetNumberOfPoints() > 0
+    numpy.testing.assert_array_equal(points_of(mapping.GetOutput()), points_of(fresh.GetOutput()))
