@@ -2,6 +2,7 @@
 #include "vtkMGMMapping.h"
 
 #include "MGMError.h"
+#include "MGMValidation.h"
 #include "vtkMGMExecutive.h"
 #include "vtkMGMFilter.h"
 #include "vtkMGMPieces.h"
@@ -214,6 +215,7 @@ void vtkMGMMapping::ConfigureStages()
   this->Motion->SetShapeMatchingMode(motion->GetShapeMatchingMode());
   this->Motion->SetBeta(motion->GetBeta());
   this->Motion->SetReference(motion->GetReference());
+  this->Motion->SetKernel(motion->GetKernel()); // (a preset's kernel, with its shape, goes)
   this->Tearing->SetParticleEvents(tear->GetParticleEvents());
   this->Tearing->SetBrokenLinkEvents(tear->GetBrokenLinkEvents());
   this->Tearing->SetEdgeEvents(tear->GetEdgeEvents());
@@ -227,8 +229,8 @@ void vtkMGMMapping::ConfigureStages()
   {
     if (vtkMGMPresets::FindPreset(preset.c_str()) < 0)
     {
-      throw mgm::Error("there is no preset named '" + preset + "'; the presets are: Custom, " +
-                       vtkMGMPresets::GetNames() + ".");
+      throw mgm::Error("there is no preset named '" + mgm::Excerpt(preset, 200) +
+                       "'; the presets are: Custom, " + vtkMGMPresets::GetNames() + ".");
     }
     vtkPointSet* rest = this->RestParticles();
     const std::string problem = vtkMGMPresets::Apply(preset.c_str(),
@@ -243,7 +245,16 @@ void vtkMGMMapping::ConfigureStages()
       throw mgm::Error(problem);
     }
   }
-  // 3. the overrides
+  // 3. the overrides (unset: -1; NaN or infinite: refused by name, not taken for unset)
+  const std::string problem = mgm::CheckFinite({ { "Interval[0]", this->Interval[0] },
+    { "Interval[1]", this->Interval[1] },
+    { "Beta", this->Beta },
+    { "ElongationThreshold", this->ElongationThreshold },
+    { "CompressionThreshold", this->CompressionThreshold } });
+  if (!problem.empty())
+  {
+    throw mgm::Error(problem);
+  }
   auto over = [](auto value, auto set)
   {
     if (value >= 0)

@@ -23,6 +23,7 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkUnstructuredGrid.h"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -81,6 +82,36 @@ struct vtkMGMMotionMap::Inputs
   mgm::vtk::ParticleFrame Frame;
   std::vector<double> Omega; ///< empty: 1 for every particle
 };
+
+namespace
+{
+/**
+ * A decreasing kernel phi(e r) (paper eq. 4-5, 7) measures distances in 1 / e: refused when
+ * e times the rest particles' extent D is so small that every particle weighs the same (a 0
+ * or a negative shape, clamped to 1e-12, comes here) or so large that the weights underflow.
+ * (The thin-plate spline with the affine term does not depend on e.)
+ */
+void CheckKernelScale(double shape, const std::vector<double>& rest)
+{
+  double lo[3] = { 0, 0, 0 }, hi[3] = { 0, 0, 0 };
+  for (std::size_t i = 0; i < rest.size(); ++i)
+  {
+    lo[i % 3] = i < 3 ? rest[i] : std::min(lo[i % 3], rest[i]);
+    hi[i % 3] = i < 3 ? rest[i] : std::max(hi[i % 3], rest[i]);
+  }
+  const double extent = std::hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]);
+  const double scaled = shape * extent;
+  if (extent > 0.0 && (scaled < 1e-6 || scaled > 1e6))
+  {
+    throw mgm::Error("the kernel's ShapeParameter " + mgm::Number(shape) + " times the rest " +
+                     "particles' extent " + mgm::Number(extent) + " is " + mgm::Number(scaled) +
+                     (scaled < 1e-6 ? ": every particle would weigh the same"
+                                    : ": every weight would underflow to 0") +
+                     "; give a ShapeParameter near 1 / (the particles' spacing), e.g. " +
+                     mgm::Number(std::pow(10.0, std::round(std::log10(10.0 / extent)))) + ".");
+  }
+}
+} // namespace
 
 vtkMGMMotionMap::vtkMGMMotionMap()
   : vtkMGMStage("MGM Motion Map", TEMPORAL)
@@ -385,6 +416,11 @@ int vtkMGMMotionMap::Execute(vtkInformation* request,
   Inputs& in = *this->Known;
   this->ReadRest(input, in);
   this->ReadFrame(particleSet, step, in);
+  if (this->Kernel && this->Kernel->IsDecreasing() &&
+      (this->Method == WEIGHTED_MEAN || this->Method == RBF))
+  {
+    CheckKernelScale(this->Kernel->GetShapeParameter(), in.Rest.Points);
+  }
 
   mgm::MotionRecord record;
   record.Parameters.Method = static_cast<mgm::MotionMethod>(this->Method);

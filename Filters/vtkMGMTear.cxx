@@ -272,6 +272,13 @@ int vtkMGMTear::TearPiece(vtkInformation* request,
     problem = mgm::CheckFinite({ { "ElongationThreshold", this->ElongationThreshold },
       { "CompressionThreshold", this->CompressionThreshold } });
   }
+  if (problem.empty() && this->ElongationThreshold > 0.0 && this->ElongationThreshold < 1.0)
+  {
+    problem = "ElongationThreshold is " + mgm::Number(this->ElongationThreshold) +
+              ": a length over its rest length below 1 tears the mesh at rest; give a ratio "
+              "above 1 (1.5 tears where a pair is half as long again), or 0 for no elongation "
+              "events.";
+  }
   if (problem.empty())
   {
     problem = mgm::vtk::CheckRequestedTime(outInfo);

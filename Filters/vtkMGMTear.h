@@ -100,8 +100,8 @@ public:
   ///@}
 
   ///@{
-  /// Length / rest length above which a pair or an edge tears; 0 turns elongation off.
-  /// Default 1.5.
+  /// Length / rest length above which a pair or an edge tears, at least 1 (below, the
+  /// mesh would tear at rest: refused); 0 turns elongation off. Default 1.5.
   vtkSetClampMacro(ElongationThreshold, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(ElongationThreshold, double);
   ///@}

@@ -205,6 +205,39 @@ LinearMapping BarycentricMapping(const Association& association,
   return Finished(std::move(m));
 }
 
+namespace
+{
+/// The affine terms [1, (x - centre) / extent] of a set of particles (RBFMapping).
+struct Frame
+{
+  double Centre[3] = { 0, 0, 0 };
+  double Extent = 1.0;
+  double Term(const double* x, int c) const
+  {
+    return c == 0 ? 1.0 : (x[c - 1] - this->Centre[c - 1]) / this->Extent;
+  }
+};
+
+Frame FrameOf(const double* particles, const std::vector<std::int64_t>& ids)
+{
+  Frame frame;
+  for (std::int64_t id : ids)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      frame.Centre[k] += particles[3 * id + k] / static_cast<double>(ids.size());
+    }
+  }
+  double extent = 0.0;
+  for (std::int64_t id : ids)
+  {
+    extent = std::max(extent, Distance(particles + 3 * id, frame.Centre));
+  }
+  frame.Extent = extent > 0.0 ? extent : 1.0;
+  return frame;
+}
+} // namespace
+
 LinearMapping RBFMapping(const Association& association,
   const std::int64_t* clusters,
   const double* nodes,
@@ -228,7 +261,21 @@ LinearMapping RBFMapping(const Association& association,
     }
     // [Phi P; P^T 0] (symmetric), factorised once. P is [1 x y z] with the affine term;
     // when the particles cannot carry it (coplanar, collinear), [1] alone (translations
-    // are still exact), then nothing.
+    // are still exact), then nothing. Scaled, so that a mesh of any size solves alike: P
+    // in coordinates about the particles' centroid in units of their extent, Phi divided
+    // by its largest entry (the same interpolant: the same polynomial space, a kernel
+    // times a constant)
+    const Frame frame = FrameOf(particles, ids);
+    double largest = 0.0;
+    for (int a = 0; a < n; ++a)
+    {
+      for (int b = 0; b < n; ++b)
+      {
+        largest =
+          std::max(largest, std::abs(kernel(Distance(particles + 3 * ids[a], particles + 3 * ids[b]))));
+      }
+    }
+    const double unit = largest > 0.0 && std::isfinite(largest) ? 1.0 / largest : 1.0;
     Eigen::FullPivLU<Eigen::MatrixXd> lu;
     int size = 0, terms = 0;
     for (int polynomial : { 4, 1, 0 })
@@ -243,11 +290,11 @@ LinearMapping RBFMapping(const Association& association,
       {
         for (int b = 0; b < n; ++b)
         {
-          system(a, b) = kernel(Distance(particles + 3 * ids[a], particles + 3 * ids[b]));
+          system(a, b) = unit * kernel(Distance(particles + 3 * ids[a], particles + 3 * ids[b]));
         }
         for (int c = 0; c < polynomial; ++c)
         {
-          system(a, n + c) = system(n + c, a) = c == 0 ? 1.0 : particles[3 * ids[a] + c - 1];
+          system(a, n + c) = system(n + c, a) = frame.Term(particles + 3 * ids[a], c);
         }
       }
       lu.compute(system);
@@ -284,11 +331,11 @@ LinearMapping RBFMapping(const Association& association,
       const double* x = nodes + 3 * node;
       for (int a = 0; a < n; ++a)
       {
-        row[a] = kernel(Distance(x, particles + 3 * ids[a]));
+        row[a] = unit * kernel(Distance(x, particles + 3 * ids[a]));
       }
       for (int c = 0; c < terms; ++c)
       {
-        row[n + c] = c == 0 ? 1.0 : x[c - 1];
+        row[n + c] = frame.Term(x, c);
       }
       const Eigen::VectorXd c = lu.solve(row); // the system is symmetric: row . A^-1 = (A^-1 row)^T
       for (int a = 0; a < n; ++a)

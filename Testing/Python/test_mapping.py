@@ -118,3 +118,38 @@ def test_progress_is_reported():
     both.mapping.AddObserver("ProgressEvent", lambda caller, _: seen.append(caller.GetProgress()))
     both.mapped(both.times[-1])
     assert len(seen) >= 3 and seen[-1] == 1.0 and seen == sorted(seen)
+
+
+def test_a_preset_change_leaves_nothing_of_the_previous_preset():
+    """Every pair of presets (Custom included): A, then B, gives what a fresh B gives."""
+    from mgm_testing import Motion, inside_beam, rng
+    generator = rng(2701)
+    rest = inside_beam(generator, 30)
+    moved = rest + numpy.outer(rest[:, 0] > 5, [1.5, 0, 0]) + generator.normal(0, 0.02, rest.shape)
+    mesh, motion = read_mesh("beam.vtu"), Motion([0.0, 1.0], [rest, moved])
+    names = ["Custom"] + [p.name for p in mgm.presets()]
+
+    def mapping(preset):
+        m = mgm.vtkMGMMapping()
+        m.SetInputConnection(mesh.GetOutputPort())
+        m.SetSourceConnection(motion.GetOutputPort())
+        m.SetPreset(preset)
+        m.SetTear(True)
+        return m
+
+    fresh = {}
+    for name in names:
+        m = mapping(name)
+        assert m.UpdateTimeStep(1.0), name
+        fresh[name] = m.GetOutput()
+    for first in names:
+        m = mapping(first)
+        assert m.UpdateTimeStep(1.0), first
+        for second in names:
+            if second == first:
+                continue
+            m.SetPreset(second)
+            assert m.UpdateTimeStep(1.0), "%s then %s" % (first, second)
+            out, expected = m.GetOutput(), fresh[second]
+            assert out.GetNumberOfPoints() == expected.GetNumberOfPoints(), "%s then %s" % (first, second)
+            numpy.testing.assert_array_equal(points_of(out), points_of(expected), err_msg="%s then %s" % (first, second))

@@ -3,6 +3,7 @@
 defining property on seeded random motions of a tetrahedral box, against numpy."""
 import numpy
 import pytest
+from vtkmodules.util import numpy_support
 from vtkmodules.vtkCommonDataModel import VTK_TETRA
 
 import mgm
@@ -33,11 +34,14 @@ class Scene:
     """A tetrahedral box of 6 x 4 x 3 cubes, particles on a jittered lattice inside, and
     a motion of two frames: rest, then `moved` (a function of the rest positions)."""
 
-    def __init__(self, preset, generator, moved):
+    def __init__(self, preset, generator, moved, scale=1.0):
         self.grid = mesh_of(VTK_TETRA, (6, 4, 3))
+        if scale != 1.0:  # the same box in other units
+            scaled = points_of(self.grid) * scale
+            self.grid.GetPoints().SetData(numpy_support.numpy_to_vtk(scaled, deep=1))
         lattice = numpy.array([(x, y, z) for x in numpy.arange(0.5, 6, 1.2) for y in numpy.arange(0.5, 4, 1.2)
                                for z in numpy.arange(0.5, 3, 1.2)])
-        self.rest = lattice + generator.uniform(-0.2, 0.2, lattice.shape)
+        self.rest = (lattice + generator.uniform(-0.2, 0.2, lattice.shape)) * scale
         self.moved = moved(self.rest)
         self.mesh, self.motion_source = producer(self.grid), Motion([0.0, 1.0], [self.rest, self.moved])
         mesh_port, port = self.mesh.GetOutputPort(), self.motion_source.GetOutputPort()
@@ -122,6 +126,21 @@ def test_rbf_presets_reproduce_an_affine_motion(preset):
     affine = random_affine(generator)
     scene = Scene(preset, generator, affine)
     numpy.testing.assert_allclose(scene.moved_mesh(), affine(points_of(scene.grid)), atol=1e-7)
+
+
+@pytest.mark.parametrize("preset", RBF + [full_name("ACF07")])
+@pytest.mark.parametrize("scale", [1e-12, 1e-9, 1e-6, 1e6, 1e9, 1e12])
+def test_affine_presets_reproduce_an_affine_motion_at_any_scale(preset, scale):
+    """The systems are solved in the particles' own units: a box of 6 x 4 x 3 times `scale`
+    moves by an affine map to 1e-9 of its size."""
+    generator = rng(1507)
+    a = numpy.eye(3) + generator.uniform(-0.3, 0.3, (3, 3))
+    b = generator.uniform(-2, 2, 3) * scale
+    affine = lambda x: x @ a.T + b  # noqa: E731
+    scene = Scene(preset, generator, affine, scale)
+    error = numpy.abs(scene.moved_mesh() - affine(points_of(scene.grid))).max()
+    print("%s at scale %g: largest error %.3g of the size" % (preset, scale, error / (7 * scale)))
+    assert error <= 1e-9 * 7 * scale
 
 
 @pytest.mark.parametrize("preset", ["Fig7-AtLeast10-Mean", "Fig7-AtLeast24-Mean", "MHHR07"])

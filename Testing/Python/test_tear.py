@@ -277,12 +277,12 @@ def two_groups(grid, spread):
 def test_thresholds_that_tear_everything_at_once_hold_the_limit():
     grid = mesh_of(VTK_TETRA, (4, 4, 4))
     mesh = producer(grid)
-    motion = two_groups(grid, lambda t: 0.0)
+    motion = two_groups(grid, lambda t: 2.0 * t)
     chain = Chain(mesh, motion, k=2)
-    tear = tear_of(chain, motion, ElongationThreshold=0.5, MaximumTearsPerStep=3)  # even at rest
+    tear = tear_of(chain, motion, ElongationThreshold=1.01, MaximumTearsPerStep=3)  # every pair
     warnings = []
     tear.AddObserver("WarningEvent", lambda *_: warnings.append(1))
-    out, surface = at(tear, 0.0)
+    out, surface = at(tear, 1.0)
     events = numpy_support.vtk_to_numpy(out.GetFieldData().GetArray("MGM_TearEvents")).reshape(-1, 11)
     assert len(events) == 3 and warnings
     check_torn_mesh(grid, out, surface)
