@@ -54,10 +54,6 @@ int vtkMGMExecutive::CallAlgorithm(vtkInformation* request,
   vtkInformationVector** inInfo,
   vtkInformationVector* outInfo)
 {
-  if (!request->Has(REQUEST_DATA()))
-  {
-    return this->Superclass::CallAlgorithm(request, direction, inInfo, outInfo);
-  }
   this->CopyDefaultInformation(request, direction, inInfo, outInfo);
   this->InAlgorithm = 1;
   const int result = this->Algorithm->ProcessRequest(request, inInfo, outInfo);

@@ -42,8 +42,8 @@ public:
     vtkInformationVector** inInfo,
     vtkInformationVector* outInfo) override;
 
-  /// As vtkExecutive's, without its dump of the request when a data request fails: the
-  /// MGM algorithm said what went wrong and what to do (and over pieces, the first process
+  /// As vtkExecutive's, without its dump of the request when a request fails: the MGM
+  /// algorithm said what went wrong and what to do (and over pieces, the first process
   /// said it for all of them).
   int CallAlgorithm(vtkInformation* request,
     int direction,

@@ -22,6 +22,7 @@
 #include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
+#include "vtkPointSet.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkStaticCellLocator.h"
@@ -196,6 +197,11 @@ void vtkMGMMassInteractionSource::Simulate(vtkDataSet* mesh)
   mgm::MassNetwork network;
   if (this->NetworkFileName && *this->NetworkFileName)
   {
+    const std::string refused = mgm::CheckReadableFile(this->NetworkFileName, "the network file");
+    if (!refused.empty())
+    {
+      throw mgm::Error(refused);
+    }
     std::ifstream file(this->NetworkFileName);
     if (!file || vtksys::SystemTools::FileIsDirectory(this->NetworkFileName))
     {
@@ -203,7 +209,20 @@ void vtkMGMMassInteractionSource::Simulate(vtkDataSet* mesh)
                        (file ? "' (it is a directory)" : "'") +
                        "; check the path: it names a text file of mass and link lines.");
     }
-    network = mgm::ReadMassNetwork(file, this->NetworkFileName);
+    try
+    {
+      network = mgm::ReadMassNetwork(file, this->NetworkFileName);
+      if (file.bad())
+      {
+        throw std::ios_base::failure("an input/output error");
+      }
+    }
+    catch (const std::ios_base::failure& e)
+    {
+      throw mgm::Error(std::string("cannot read the network file '") +
+                       mgm::Excerpt(this->NetworkFileName, 200) + "': " + e.what() +
+                       "; give a regular file.");
+    }
   }
   else
   {
@@ -214,6 +233,16 @@ void vtkMGMMassInteractionSource::Simulate(vtkDataSet* mesh)
     prototype.PlasticYield = this->PlasticYield;
     double box[6];
     std::copy(this->Bounds, this->Bounds + 6, box);
+    if (vtkPointSet* points = vtkPointSet::SafeDownCast(mesh))
+    {
+      // a NaN point would leave the bounds and the inside test meaningless
+      std::vector<double> xyz;
+      const std::string bad = mgm::vtk::ExtractPoints(points, xyz);
+      if (!bad.empty())
+      {
+        throw mgm::Error("the mesh on port 0 shapes the network, but " + bad);
+      }
+    }
     if (mesh)
     {
       mesh->GetBounds(box);
@@ -348,6 +377,11 @@ vtkTypeBool vtkMGMMassInteractionSource::ProcessRequest(vtkInformation* request,
   {
     this->Simulation->Valid = false; // simulated again at the next update
     return mgm::vtk::EndSourceStep(this, failure, outputVector);
+  }
+  catch (const std::exception& e)
+  {
+    this->Simulation->Valid = false;
+    return mgm::vtk::EndSourceStep(this, "MGM Mass Interaction", e, outputVector);
   }
 }
 

@@ -3,6 +3,7 @@
 
 #include "MGMError.h"
 #include "MGMMotionCSV.h"
+#include "MGMValidation.h"
 #include "vtkMGMExecutive.h"
 #include "vtkMGMPieces.h"
 #include "vtkMGMPipelineHelpers.h"
@@ -88,6 +89,13 @@ vtkTypeBool vtkMGMParticleReader::ProcessRequest(vtkInformation* request,
     this->Motion->FileName.clear();
     return mgm::vtk::EndSourceStep(this, failure, outputVector);
   }
+  catch (const std::exception& e)
+  {
+    this->Motion->Frames.clear();
+    this->Motion->Times.clear();
+    this->Motion->FileName.clear();
+    return mgm::vtk::EndSourceStep(this, "MGM Particle Reader", e, outputVector);
+  }
 }
 
 int vtkMGMParticleReader::RequestInformation(vtkInformation* request,
@@ -171,6 +179,12 @@ int vtkMGMParticleReader::RequestInformation(vtkInformation* request,
 
 std::string vtkMGMParticleReader::Read(bool& aborted)
 {
+  // a FIFO, a device or a file larger than the memory limit would never end or not fit
+  const std::string refused = mgm::CheckReadableFile(this->FileName, "the motion file");
+  if (!refused.empty())
+  {
+    return refused;
+  }
   std::ifstream file(this->FileName);
   if (!file || vtksys::SystemTools::FileIsDirectory(this->FileName))
   {
@@ -203,6 +217,11 @@ std::string vtkMGMParticleReader::Read(bool& aborted)
   {
     aborted = this->GetAbortExecute() != 0;
     return e.what();
+  }
+  catch (const std::ios_base::failure& e)
+  {
+    return std::string("cannot read '") + mgm::Excerpt(this->FileName, 200) + "': " + e.what() +
+           "; give a regular file.";
   }
   return {};
 }

@@ -353,7 +353,19 @@ std::string OnFirstForAll(vtkMultiProcessController* controller,
   std::string problem;
   if (!controller || controller->GetLocalProcessId() == 0)
   {
-    problem = work(aborted);
+    try
+    {
+      problem = work(aborted);
+    }
+    catch (const std::bad_alloc&)
+    {
+      problem = "out of memory; lower the sizes asked for (or raise MGM_MEMORY_LIMIT_MIB only "
+                "if the machine has the memory).";
+    }
+    catch (const std::exception& e)
+    {
+      problem = std::string("unexpected failure: ") + e.what();
+    }
   }
   if (controller)
   {
@@ -366,6 +378,41 @@ std::string OnFirstForAll(vtkMultiProcessController* controller,
   return problem;
 }
 
+namespace
+{
+void EmptyOutputs(vtkInformationVector* outputVector)
+{
+  for (int port = 0; outputVector && port < outputVector->GetNumberOfInformationObjects(); ++port)
+  {
+    if (vtkDataObject* data =
+          outputVector->GetInformationObject(port)->Get(vtkDataObject::DATA_OBJECT()))
+    {
+      data->Initialize();
+    }
+  }
+}
+} // namespace
+
+int EndSourceStep(vtkAlgorithm* source,
+  const char* name,
+  const std::exception& error,
+  vtkInformationVector* outputVector)
+{
+  if (dynamic_cast<const std::bad_alloc*>(&error))
+  {
+    vtkErrorWithObjectMacro(source,
+      << name
+      << ": out of memory; lower the sizes asked for (or raise MGM_MEMORY_LIMIT_MIB only if "
+         "the machine has the memory).");
+  }
+  else
+  {
+    vtkErrorWithObjectMacro(source, << name << ": unexpected failure: " << error.what());
+  }
+  EmptyOutputs(outputVector);
+  return 0;
+}
+
 int EndSourceStep(vtkAlgorithm* source,
   const PiecesFailure& failure,
   vtkInformationVector* outputVector)
@@ -375,14 +422,7 @@ int EndSourceStep(vtkAlgorithm* source,
   {
     vtkErrorWithObjectMacro(source, << failure.what());
   }
-  for (int port = 0; outputVector && port < outputVector->GetNumberOfInformationObjects(); ++port)
-  {
-    if (vtkDataObject* data =
-          outputVector->GetInformationObject(port)->Get(vtkDataObject::DATA_OBJECT()))
-    {
-      data->Initialize();
-    }
-  }
+  EmptyOutputs(outputVector);
   return 0;
 }
 

@@ -140,6 +140,13 @@ int EndSourceStep(vtkAlgorithm* source,
   const PiecesFailure& failure,
   vtkInformationVector* outputVector);
 
+/// What a source does when its work threw `error` (an allocation that failed, ...): report
+/// it (`name`: the source's name in messages), and leave its outputs empty; returns 0.
+int EndSourceStep(vtkAlgorithm* source,
+  const char* name,
+  const std::exception& error,
+  vtkInformationVector* outputVector);
+
 /// Collective: the pieces (null: none) appended on the first process (null elsewhere).
 vtkSmartPointer<vtkUnstructuredGrid> GatherOnFirst(vtkMultiProcessController* controller,
   vtkDataSet* piece);

@@ -27,6 +27,8 @@
 #include "vtkPolyData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkUnstructuredGrid.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkCellTypes.h"
 
 #include <algorithm>
 #include <cmath>
@@ -83,6 +85,27 @@ int vtkMGMTear::FillOutputPortInformation(int port, vtkInformation* info)
   info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 0 ? "vtkUnstructuredGrid" : "vtkPolyData");
   return 1;
 }
+
+namespace
+{
+/// Empty, or why the tear cannot cut `mesh`: it splits cells by their corners (paper 4.3),
+/// and a quadratic or higher-order cell's mid-edge nodes would be left in both pieces.
+std::string LinearCellsOnly(vtkUnstructuredGrid* mesh)
+{
+  vtkUnsignedCharArray* types = mesh->GetCellTypesArray();
+  for (vtkIdType c = 0; types && c < types->GetNumberOfTuples(); ++c)
+  {
+    const unsigned char type = types->GetValue(c);
+    if (vtkCellTypes::GetDimension(type) == 3 && !vtkCellTypes::IsLinear(type))
+    {
+      return "cell " + std::to_string(c) + " is a " + vtkCellTypes::GetClassNameFromTypeId(type) +
+             ": the tear cuts linear cells only; give the mesh linear cells (ParaView's "
+             "Tessellate, or vtkTessellatorFilter, turns quadratic cells into linear ones).";
+    }
+  }
+  return std::string();
+}
+} // namespace
 
 int vtkMGMTear::RequestUpdateExtent(vtkInformation* request,
   vtkInformationVector** inputVector,
@@ -239,6 +262,10 @@ int vtkMGMTear::TearPiece(vtkInformation* request,
               mgm::vtk::ParticleIdsName + ", " + mgm::vtk::DisplacementName + " or the " +
               mgm::vtk::MotionParametersName +
               " field data): connect MGM Motion Map to port 0 and the particles to port 1.";
+  }
+  if (problem.empty())
+  {
+    problem = LinearCellsOnly(input);
   }
   if (problem.empty() && motion.Parameters.Kernel.Type == mgm::KernelType::Custom)
   {

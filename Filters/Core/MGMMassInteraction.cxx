@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <limits>
 #include <sstream>
+#include <unordered_map>
 
 namespace mgm
 {
@@ -301,6 +302,45 @@ private:
 };
 } // namespace
 
+/// At most the pairs of masses within `distance` at `positions` (xyz): the masses of each
+/// grid cell of that size times those of the 27 cells around, halved. O(n).
+double ContactPairsBound(const std::vector<double>& positions, double distance)
+{
+  std::unordered_map<std::uint64_t, double> cells;
+  const std::size_t n = positions.size() / 3;
+  auto key = [distance](const double* p, int dx, int dy, int dz)
+  {
+    std::uint64_t k = 0;
+    const int offsets[3] = { dx, dy, dz };
+    for (int c = 0; c < 3; ++c)
+    {
+      const auto i = static_cast<std::int64_t>(std::floor(p[c] / distance)) + offsets[c];
+      k = (k << 21) ^ (static_cast<std::uint64_t>(i) & 0x1FFFFF);
+    }
+    return k;
+  };
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    cells[key(&positions[3 * i], 0, 0, 0)] += 1.0;
+  }
+  double pairs = 0.0;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    for (int dx = -1; dx <= 1; ++dx)
+    {
+      for (int dy = -1; dy <= 1; ++dy)
+      {
+        for (int dz = -1; dz <= 1; ++dz)
+        {
+          const auto found = cells.find(key(&positions[3 * i], dx, dy, dz));
+          pairs += found == cells.end() ? 0.0 : found->second;
+        }
+      }
+    }
+  }
+  return 0.5 * (pairs - static_cast<double>(n));
+}
+
 double StabilityBound(const MassNetwork& network)
 {
   std::vector<double> stiffness(network.Size(), 0.0), damping(network.Size(), 0.0);
@@ -392,6 +432,22 @@ void CheckNetwork(const MassNetwork& network, const SimulationParameters& parame
                   "and >= 0 (0: off).");
     }
   }
+  // one link per pair of masses (a repeated one is a second spring there: say so, in O(links))
+  std::unordered_map<std::uint64_t, std::size_t> pairs;
+  pairs.reserve(network.Links.size());
+  for (std::size_t k = 0; k < network.Links.size(); ++k)
+  {
+    const auto lo = static_cast<std::uint64_t>(std::min(network.Links[k].A, network.Links[k].B));
+    const auto hi = static_cast<std::uint64_t>(std::max(network.Links[k].A, network.Links[k].B));
+    const auto first = pairs.emplace((lo << 32) ^ hi, k);
+    if (!first.second) // (mass numbers are below 2^32: the key is the pair)
+    {
+      throw Error("links " + std::to_string(first.first->second) + " and " + std::to_string(k) +
+                  " both join masses " + std::to_string(lo) + " and " + std::to_string(hi) +
+                  ": give each pair one link (two springs in parallel are one of their summed "
+                  "stiffness and damping).");
+    }
+  }
   std::string problem = CheckCoordinates(
     network.Positions.data(), n, [](std::size_t i) { return "mass " + std::to_string(i); });
   if (problem.empty() && !network.Velocities.empty())
@@ -439,17 +495,23 @@ void CheckNetwork(const MassNetwork& network, const SimulationParameters& parame
                 "outputs >= 1.");
   }
   const double steps = static_cast<double>(parameters.NumberOfOutputs - 1) * parameters.StepsPerOutput;
-  // a step costs about one update per mass and link, and ten for its own overhead
-  const double work = steps * static_cast<double>(n + network.Links.size() + 10);
+  // a step costs about one update per mass, link and touching pair (those at rest), and ten
+  // for its own overhead
+  const double touching = network.Contact.Distance > 0.0
+                            ? ContactPairsBound(network.Positions, network.Contact.Distance)
+                            : 0.0;
+  const double work = steps * (static_cast<double>(n + network.Links.size()) + touching + 10.0);
   if (work > WorkLimit())
   {
     char figures[128];
     std::snprintf(figures,
       sizeof figures,
-      "%.3g integration steps of %zu masses and %zu links (%.3g updates, past the limit of %.3g)",
+      "%.3g integration steps of %zu masses, %zu links and %.3g touching pairs (%.3g updates, "
+      "past the limit of %.3g)",
       steps,
       n,
       network.Links.size(),
+      touching,
       work,
       WorkLimit());
     throw Error(std::string("the simulation would run ") + figures +

@@ -7,14 +7,36 @@
 
 #include <cmath>
 #include <istream>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
 
 namespace mgm
 {
-MassNetwork ReadMassNetwork(std::istream& input, const std::string& sourceName)
+MassNetwork ReadMassNetwork(std::istream& stream, const std::string& sourceName)
 {
+  // lines end in LF, CR LF or CR (old Mac files); a UTF-8 byte order mark is not text
+  std::string text((std::istreambuf_iterator<char>(stream)), std::istreambuf_iterator<char>());
+  if (text.compare(0, 3, "\xEF\xBB\xBF") == 0)
+  {
+    text.erase(0, 3);
+  }
+  std::string lines;
+  lines.reserve(text.size());
+  for (std::size_t i = 0; i < text.size(); ++i)
+  {
+    if (text[i] != '\r')
+    {
+      lines += text[i];
+    }
+    else if (i + 1 == text.size() || text[i + 1] != '\n')
+    {
+      lines += '\n'; // a CR alone ends a line; before an LF it is dropped
+    }
+  }
+  text.swap(lines);
+  std::istringstream input(text);
   MassNetwork network;
   std::string line;
   std::size_t lineNumber = 0;

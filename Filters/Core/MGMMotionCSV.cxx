@@ -120,7 +120,8 @@ bool ParseId(const std::string& field, std::int64_t& id)
 
 bool ParseNumber(const std::string& field, double& value)
 {
-  if (field.empty())
+  // decimal only: strtod's hexadecimal ("0x10", "0x1p3") is no CSV number
+  if (field.empty() || field.find_first_of("xXpP") != std::string::npos)
   {
     return false;
   }
@@ -183,6 +184,8 @@ std::vector<MotionFrame> ReadMotionCSV(std::istream& input,
   const std::function<bool(double)>& progress)
 {
   std::array<int, 5> columns{ 0, 1, 2, 3, 4 };
+  std::size_t width = 5; ///< the fields of a row: the header's, or time, id, x, y, z
+  bool header = false;
   bool firstRow = true;
   char separator = ',';
   // time -> (id -> xyz, line of first appearance)
@@ -214,6 +217,8 @@ std::vector<MotionFrame> ReadMotionCSV(std::istream& input,
       double unused;
       if (!ParseNumber(fields[0], unused))
       {
+        width = fields.size();
+        header = true;
         columns = HeaderColumns(fields, where);
         for (int role = 0; role < 5; ++role)
         {
@@ -227,6 +232,16 @@ std::vector<MotionFrame> ReadMotionCSV(std::istream& input,
         }
         continue;
       }
+    }
+    if (fields.size() > width)
+    {
+      // a trailing separator, or columns the header does not name: not taken for data
+      throw Error(where + "the row has " + std::to_string(fields.size()) + " fields, " +
+                  (header ? "the header " + std::to_string(width)
+                          : std::string("and without a header the rows are time, id, x, y, z")) +
+                  (fields.back().empty() ? " (the row ends with a separator: remove it)"
+                                         : ": name every column in a header row") +
+                  row);
     }
     double values[5];
     std::int64_t id = 0;
@@ -251,6 +266,19 @@ std::vector<MotionFrame> ReadMotionCSV(std::istream& input,
     {
       throw Error(where + "the time '" + Excerpt(fields[columns[0]]) +
                   "' is not finite; every frame needs a finite time" + row);
+    }
+    for (int role = 2; role < 5; ++role)
+    {
+      if (!(std::fabs(values[role]) <= CoordinateLimit))
+      {
+        throw Error(where + "the " + roleNames[role] + " field '" +
+                    Excerpt(fields[columns[role]]) +
+                    (std::isnan(values[role]) || std::isinf(values[role])
+                        ? "' is not finite"
+                        : "' is beyond " + Number(CoordinateLimit) +
+                            " (squared distances would overflow)") +
+                    "; give every particle a finite position in the mesh's units" + row);
+      }
     }
     if (id < 0)
     {

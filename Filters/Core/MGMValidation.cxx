@@ -3,6 +3,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 
 namespace mgm
 {
@@ -132,6 +133,33 @@ std::string CheckConnectivity(const std::int64_t* offsets,
     }
   }
   return std::string();
+}
+
+std::string CheckReadableFile(const std::string& path, const std::string& what)
+{
+  std::error_code error;
+  const std::filesystem::file_status status = std::filesystem::status(path, error);
+  const std::string quoted = "'" + Excerpt(path, 200) + "'";
+  if (error || !std::filesystem::exists(status))
+  {
+    return ""; // (the opening says that it cannot be opened, and where it looked)
+  }
+  if (std::filesystem::is_directory(status))
+  {
+    return "cannot read " + what + " " + quoted + ": it is a directory; name a file in it.";
+  }
+  if (!std::filesystem::is_regular_file(status))
+  {
+    return "cannot read " + what + " " + quoted +
+           ": it is not a regular file (a pipe, a device or a socket, which may never end); "
+           "copy what it gives into a file and name that.";
+  }
+  const auto bytes = std::filesystem::file_size(path, error);
+  if (!error && static_cast<double>(bytes) > MemoryLimitBytes())
+  {
+    return CheckMemory(static_cast<double>(bytes), what + " " + quoted, "split it");
+  }
+  return "";
 }
 
 double MemoryLimitBytes()

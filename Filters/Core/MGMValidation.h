@@ -71,6 +71,13 @@ std::string CheckConnectivity(const std::int64_t* offsets,
   std::size_t connectivitySize,
   std::size_t numberOfPoints);
 
+/**
+ * Empty when `path` names a regular file that fits MemoryLimitBytes(), else the message
+ * (`what`: "the motion file", ...): a FIFO, a device or a socket would never end or block
+ * the reading, a directory is no file, a larger file would not fit.
+ */
+std::string CheckReadableFile(const std::string& path, const std::string& what);
+
 /// The memory any one allocation that grows with a parameter may take: 4 GiB, or the
 /// environment variable MGM_MEMORY_LIMIT_MIB (MiB) when it is set.
 double MemoryLimitBytes();

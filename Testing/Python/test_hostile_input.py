@@ -354,7 +354,7 @@ def test_mass_network_files_with_non_finite_or_negative_values_are_refused(tmp_p
         source = mgm.vtkMGMMassInteractionSource()
         source.SetNetworkFileName(str(tmp_path))
         message = watched_update(source)
-        assert "(it is a directory)" in message, message
+        assert "it is a directory" in message, message
         return
     for text, expected in cases.items():
         path = tmp_path / "network.txt"
