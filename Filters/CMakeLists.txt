@@ -1,38 +1,9 @@
 # The algorithms (Core/, plain C++17 + OpenMP, no VTK) and their thin VTK wrappers.
 
 # Core: a static library of its own so the unit tests link the very same code.
-add_library(MGMCore STATIC
-  Core/MGMApplyMapping.cxx
-  Core/MGMCellGraph.cxx
-  Core/MGMCellSplit.cxx
-  Core/MGMGeometricFlood.cxx
-  Core/MGMInterpolation.cxx
-  Core/MGMLinkForces.cxx
-  Core/MGMMassContact.cxx
-  Core/MGMMassInteraction.cxx
-  Core/MGMMassNetworkFile.cxx
-  Core/MGMMassNetworks.cxx
-  Core/MGMMotionMap.cxx
-  Core/MGMMotionCSV.cxx
-  Core/MGMNonPlanar.cxx
-  Core/MGMFilter.cxx
-  Core/MGMFloodAcrossPieces.cxx
-  Core/MGMShapeMatching.cxx
-  Core/MGMStageRecord.cxx
-  Core/MGMSurfaceRepair.cxx
-  Core/MGMTear.cxx
-  Core/MGMTearCut.cxx
-  Core/MGMTearEvents.cxx
-  Core/MGMTearFrontier.cxx
-  Core/MGMTearPieces.cxx
-  Core/MGMTearRegion.cxx
-  Core/MGMTearSeparation.cxx
-  Core/MGMTearTimeline.cxx
-  Core/MGMTetrahedralization.cxx
-  Core/MGMTopologicalFlood.cxx
-  Core/MGMUnsew.cxx
-  Core/MGMValidation.cxx
-  Core/MGMVolumeCells.cxx)
+include("${CMAKE_CURRENT_SOURCE_DIR}/Core/Sources.cmake")
+list(TRANSFORM MGM_CORE_SOURCES PREPEND "Core/")
+add_library(MGMCore STATIC ${MGM_CORE_SOURCES})
 add_library(MGM::Core ALIAS MGMCore)
 set_target_properties(MGMCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(MGMCore PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Core>")

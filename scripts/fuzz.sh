@@ -6,7 +6,7 @@
 set -euo pipefail
 MGM_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 missing=()
-for package in clang-14 libclang-rt-14-dev cmake ninja-build; do
+for package in clang-14 libclang-rt-14-dev libomp-14-dev cmake ninja-build; do
   dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" || missing+=("$package")
 done
 if [ ${#missing[@]} -gt 0 ]; then

@@ -41,3 +41,8 @@ TEST(FuzzCorpus, Validation)
 {
   RunCorpus("Validation", mgm::fuzz::Validation);
 }
+
+TEST(FuzzCorpus, TearEvents)
+{
+  RunCorpus("TearEvents", mgm::fuzz::TearEvents);
+}

@@ -1,17 +1,24 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # libFuzzer targets of the parsers and boundary checks (configure preset "fuzz": clang,
-# AddressSanitizer + UndefinedBehaviorSanitizer). Built alone: the Core sources they
-# need, no VTK. Each CTest runs one target for MGM_FUZZ_RUNS inputs from its corpus.
+# AddressSanitizer + UndefinedBehaviorSanitizer). Built alone: the core, no VTK. Each
+# CTest runs one target for MGM_FUZZ_RUNS inputs from its corpus and prints libFuzzer's
+# final figures (executions, coverage, the corpus); an input that crashes is written
+# beside the build and fails the test.
 set(MGM_FUZZ_RUNS 1000000 CACHE STRING "inputs each fuzz test runs")
 set(mgm_fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
-add_library(MGMFuzzCore STATIC
-  ../../Filters/Core/MGMMassInteraction.cxx
-  ../../Filters/Core/MGMMassNetworkFile.cxx
-  ../../Filters/Core/MGMMotionCSV.cxx
-  ../../Filters/Core/MGMValidation.cxx)
-target_include_directories(MGMFuzzCore PUBLIC ../../Filters/Core)
-target_compile_options(MGMFuzzCore PRIVATE -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -Wno-unknown-pragmas)
-foreach (target IN ITEMS MotionCSV MassNetwork Validation)
+# the core as the library builds it (but TetGen's meshing and CGAL's surface repair, which
+# no target reaches), instrumented
+find_package(CGAL REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+include("${CMAKE_CURRENT_SOURCE_DIR}/../../Filters/Core/Sources.cmake")
+list(REMOVE_ITEM MGM_CORE_SOURCES MGMTetrahedralization.cxx MGMSurfaceRepair.cxx)
+list(TRANSFORM MGM_CORE_SOURCES PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/../../Filters/Core/")
+add_library(MGMFuzzCore STATIC ${MGM_CORE_SOURCES})
+target_include_directories(MGMFuzzCore PUBLIC ../../Filters/Core ../Support)
+target_link_libraries(MGMFuzzCore PUBLIC CGAL::CGAL Eigen3::Eigen OpenMP::OpenMP_CXX)
+target_compile_options(MGMFuzzCore PRIVATE -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+foreach (target IN ITEMS MotionCSV MassNetwork Validation TearEvents)
   add_executable(Fuzz${target} Fuzz${target}.cxx)
   target_compile_options(Fuzz${target} PRIVATE ${mgm_fuzz_flags})
   target_link_options(Fuzz${target} PRIVATE ${mgm_fuzz_flags})
