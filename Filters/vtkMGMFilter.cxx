@@ -333,27 +333,25 @@ int vtkMGMFilter::Execute(vtkInformation* request,
   mgm::vtk::Particles rest;
   if (!floodIds || !floodWeights || !mgm::vtk::ReadRestParticles(input->GetFieldData(), rest))
   {
-    return this->Fail(
-      std::string("the input has no ") + mgm::vtk::FloodIdsName + " / " +
-        mgm::vtk::FloodWeightsName +
-        " arrays and rest particles: connect the output of MGM Flood to port 0.");
+    return this->Fail(std::string("the input has no ") + mgm::vtk::FloodIdsName + " / " +
+                      mgm::vtk::FloodWeightsName +
+                      " arrays and rest particles: connect the output of MGM Flood to port 0.");
   }
   const int width = floodIds->GetNumberOfComponents();
   const bool counted = this->Mode == COUNT || this->Mode == AT_LEAST;
   if (counted && static_cast<std::size_t>(this->Count) > rest.Size())
   {
-    return this->Fail(
-      "Count is " + std::to_string(this->Count) + " but there are only " +
-        std::to_string(rest.Size()) + " particles; lower Count to at most " +
-        std::to_string(rest.Size()) + ".");
+    return this->Fail("Count is " + std::to_string(this->Count) + " but there are only " +
+                      std::to_string(rest.Size()) + " particles; lower Count to at most " +
+                      std::to_string(rest.Size()) + ".");
   }
   if (counted && this->Count > width)
   {
     return this->Fail(
       "Count is " + std::to_string(this->Count) + " but the flood kept only " +
-        std::to_string(width) +
-        " particles per node; raise the flood's MaximumNumberOfParticles to at least " +
-        std::to_string(this->Count) + ".");
+      std::to_string(width) +
+      " particles per node; raise the flood's MaximumNumberOfParticles to at least " +
+      std::to_string(this->Count) + ".");
   }
 
   // Coefficients by rest-particle index, from the particles' influence array when given.
@@ -369,7 +367,7 @@ int vtkMGMFilter::Execute(vtkInformation* request,
     mgm::vtk::AssociationIndices(floodIds, floodWeights, numberOfNodes, rest, candidates);
   if (!problem.empty())
   {
-    return this->Fail( problem);
+    return this->Fail(problem);
   }
   mgm::FilterInput selection;
   selection.FloodIds = candidates.data();

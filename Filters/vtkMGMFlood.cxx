@@ -8,10 +8,10 @@
 #include "MGMGeometricFlood.h"
 #include "MGMTopologicalFlood.h"
 #include "MGMValidation.h"
-#include "vtkMGMRootFinder.h"
 #include "vtkMGMMeshTopology.h"
 #include "vtkMGMPieces.h"
 #include "vtkMGMPipelineHelpers.h"
+#include "vtkMGMRootFinder.h"
 
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
@@ -52,10 +52,10 @@ struct vtkMGMFlood::MeshCache
   int GraphNodeDimension = -1, GraphArcDimension = -1; ///< of Graph; -1: none
   mgm::Graph Graph;
   std::unique_ptr<mgm::vtk::RootFinder> Roots[2]; ///< for vertex nodes, for volume nodes
-  mgm::vtk::PieceVertices Piece;        ///< of a split mesh: global ids, shared vertices
-  std::string PieceProblem;             ///< why Piece could not be read (empty: it was)
-  bool SharedKnown = false;             ///< Piece.Shared found for this mesh
-  mgm::vtk::NumberedMesh Numbered;      ///< a split mesh that came without global ids
+  mgm::vtk::PieceVertices Piece;                  ///< of a split mesh: global ids, shared vertices
+  std::string PieceProblem;                       ///< why Piece could not be read (empty: it was)
+  bool SharedKnown = false;                       ///< Piece.Shared found for this mesh
+  mgm::vtk::NumberedMesh Numbered;                ///< a split mesh that came without global ids
 };
 
 vtkMGMFlood::vtkMGMFlood()
@@ -113,8 +113,8 @@ struct vtkMGMFlood::Run
   /// tuple of the mesh is a node they are the output's (no copy)
   vtkSmartPointer<vtkIdTypeArray> IdArray;
   vtkSmartPointer<vtkDoubleArray> WeightArray;
-  std::int64_t* Ids = nullptr; ///< K particle indices per node, -1 padded (in IdArray)
-  double* Weights = nullptr;   ///< in WeightArray
+  std::int64_t* Ids = nullptr;       ///< K particle indices per node, -1 padded (in IdArray)
+  double* Weights = nullptr;         ///< in WeightArray
   const mgm::Graph* Graph = nullptr; ///< in the cache; topological only
   mgm::FloodCosts Costs;
   std::vector<double> ArcValues; ///< hybrid with an arc array: its value per node
@@ -356,8 +356,7 @@ void vtkMGMFlood::FloodNodes(vtkUnstructuredGrid* mesh, Run& run, vtkMultiProces
   }
   else
   {
-    mgm::TopologicalFlood(
-      *run.Graph, run.Costs, run.Roots, parameters, run.Ids, run.Weights);
+    mgm::TopologicalFlood(*run.Graph, run.Costs, run.Roots, parameters, run.Ids, run.Weights);
   }
   timer->StopTimer();
   this->FloodTime = timer->GetElapsedTime();

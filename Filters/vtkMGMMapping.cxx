@@ -5,10 +5,10 @@
 #include "MGMValidation.h"
 #include "vtkMGMExecutive.h"
 #include "vtkMGMFilter.h"
-#include "vtkMGMPieces.h"
 #include "vtkMGMFlood.h"
 #include "vtkMGMKernel.h"
 #include "vtkMGMMotionMap.h"
+#include "vtkMGMPieces.h"
 #include "vtkMGMPipelineHelpers.h"
 #include "vtkMGMPresets.h"
 #include "vtkMGMTear.h"
@@ -159,8 +159,8 @@ bool vtkMGMMapping::UpdateStage(vtkMGMStage* stage, double t, const char* what)
   {
     if (message.empty() && !inside->GetLastErrorMessage().empty())
     {
-      message = std::string("its ") + inside->GetStageName() + " stage failed: " +
-                inside->GetLastErrorMessage();
+      message = std::string("its ") + inside->GetStageName() +
+                " stage failed: " + inside->GetLastErrorMessage();
     }
     if (inside == stage)
     {

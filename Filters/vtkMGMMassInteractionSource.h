@@ -191,7 +191,9 @@ protected:
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   /// Under MPI: a collective step that another process failed ends here, with its message.
-  vtkTypeBool ProcessRequest(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  vtkTypeBool ProcessRequest(vtkInformation*,
+    vtkInformationVector**,
+    vtkInformationVector*) override;
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;

@@ -8,13 +8,13 @@
 
 #include <vtkAlgorithm.h>
 #include <vtkAppendFilter.h>
-#include <vtkInformationVector.h>
 #include <vtkCellData.h>
 #include <vtkCommunicator.h>
 #include <vtkDataArray.h>
 #include <vtkGenerateGlobalIds.h>
 #include <vtkIdTypeArray.h>
 #include <vtkInformation.h>
+#include <vtkInformationVector.h>
 #include <vtkMultiProcessController.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -94,10 +94,9 @@ PiecesFailure AgreedFailure(const std::vector<vtkIdType>& statuses,
     if (statuses[p] == Failed)
     {
       const auto others = std::count(statuses.begin(), statuses.end(), Failed) - 1;
-      return PiecesFailure("process " + std::to_string(p) + of + ": " + texts[p] +
-                             (others > 0 ? " (" + std::to_string(others) +
-                                             " other process(es) failed too)"
-                                         : ""),
+      return PiecesFailure(
+        "process " + std::to_string(p) + of + ": " + texts[p] +
+          (others > 0 ? " (" + std::to_string(others) + " other process(es) failed too)" : ""),
         false);
     }
   }
@@ -211,9 +210,7 @@ void Checkpoint(vtkMultiProcessController* controller, const char* site)
   }
 }
 
-void FailTogether(vtkMultiProcessController* controller,
-  const std::string& message,
-  bool aborted)
+void FailTogether(vtkMultiProcessController* controller, const std::string& message, bool aborted)
 {
   GatherChecked(controller, 0, aborted ? Stopped : Failed, "a failure", message);
   throw PiecesFailure(message, aborted); // not reached: GatherChecked throws
@@ -285,12 +282,12 @@ void AgreeOnParticles(vtkMultiProcessController* controller, vtkPointSet* partic
     if (counts[r] != counts[0] || digests[r] != digests[0])
     {
       const std::string of = " of " + std::to_string(counts.size());
-      throw PiecesFailure("process " + std::to_string(r) + of + " holds " +
-                            (counts[r] == counts[0]
-                                ? "its particles at other positions than process 0"
-                                : std::to_string(counts[r]) + " particles, process 0 " +
-                                    std::to_string(counts[0])) +
-                            ": every process must read the same motion at the same time.",
+      throw PiecesFailure(
+        "process " + std::to_string(r) + of + " holds " +
+          (counts[r] == counts[0]
+              ? "its particles at other positions than process 0"
+              : std::to_string(counts[r]) + " particles, process 0 " + std::to_string(counts[0])) +
+          ": every process must read the same motion at the same time.",
         false);
     }
   }
@@ -322,17 +319,23 @@ void BroadcastVector(vtkMultiProcessController* controller, std::vector<T>& data
 }
 } // namespace
 
-void BroadcastFromFirst(vtkMultiProcessController* controller, std::vector<double>& data, const char* site)
+void BroadcastFromFirst(vtkMultiProcessController* controller,
+  std::vector<double>& data,
+  const char* site)
 {
   BroadcastVector<double, double>(controller, data, site);
 }
 
-void BroadcastFromFirst(vtkMultiProcessController* controller, std::vector<std::int64_t>& data, const char* site)
+void BroadcastFromFirst(vtkMultiProcessController* controller,
+  std::vector<std::int64_t>& data,
+  const char* site)
 {
   BroadcastVector<std::int64_t, vtkTypeInt64>(controller, data, site);
 }
 
-void BroadcastFromFirst(vtkMultiProcessController* controller, std::vector<char>& data, const char* site)
+void BroadcastFromFirst(vtkMultiProcessController* controller,
+  std::vector<char>& data,
+  const char* site)
 {
   BroadcastVector<char, char>(controller, data, site);
 }

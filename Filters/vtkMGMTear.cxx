@@ -13,6 +13,7 @@
 #include "vtkMGMTearOutput.h"
 #include "vtkMGMTearPieces.h"
 
+#include "vtkCellTypes.h"
 #include "vtkDemandDrivenPipeline.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -26,9 +27,8 @@
 #include "vtkPointSet.h"
 #include "vtkPolyData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
-#include "vtkUnstructuredGrid.h"
 #include "vtkUnsignedCharArray.h"
-#include "vtkCellTypes.h"
+#include "vtkUnstructuredGrid.h"
 
 #include <algorithm>
 #include <cmath>

@@ -15,6 +15,6 @@ if [ ${#missing[@]} -gt 0 ]; then
   as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends "${missing[@]}"
 fi
 cd "$MGM_ROOT"
-cmake --preset fuzz ${MGM_FUZZ_RUNS:+-DMGM_FUZZ_RUNS=$MGM_FUZZ_RUNS}
+cmake --preset fuzz -DMGM_FUZZ_RUNS="${MGM_FUZZ_RUNS:-1000000}" # (not the cached count of an earlier run)
 cmake --build --preset fuzz
 ctest --preset fuzz

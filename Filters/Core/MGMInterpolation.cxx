@@ -271,8 +271,8 @@ LinearMapping RBFMapping(const Association& association,
     {
       for (int b = 0; b < n; ++b)
       {
-        largest =
-          std::max(largest, std::abs(kernel(Distance(particles + 3 * ids[a], particles + 3 * ids[b]))));
+        largest = std::max(
+          largest, std::abs(kernel(Distance(particles + 3 * ids[a], particles + 3 * ids[b]))));
       }
     }
     const double unit = largest > 0.0 && std::isfinite(largest) ? 1.0 / largest : 1.0;

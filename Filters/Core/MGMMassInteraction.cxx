@@ -494,7 +494,8 @@ void CheckNetwork(const MassNetwork& network, const SimulationParameters& parame
     throw Error("the time step must be finite and > 0, and the steps per output and number of "
                 "outputs >= 1.");
   }
-  const double steps = static_cast<double>(parameters.NumberOfOutputs - 1) * parameters.StepsPerOutput;
+  const double steps =
+    static_cast<double>(parameters.NumberOfOutputs - 1) * parameters.StepsPerOutput;
   // a step costs about one update per mass, link and touching pair (those at rest), and ten
   // for its own overhead
   const double touching = network.Contact.Distance > 0.0
@@ -520,11 +521,12 @@ void CheckNetwork(const MassNetwork& network, const SimulationParameters& parame
   }
   // every output frame keeps positions and velocities (48 bytes per mass) and the links'
   // states (1 byte per link)
-  problem = CheckMemory(static_cast<double>(parameters.NumberOfOutputs) *
-                          (48.0 * static_cast<double>(n) + static_cast<double>(network.Links.size())),
-    "keeping " + std::to_string(parameters.NumberOfOutputs) + " output frames of " +
-      std::to_string(n) + " masses",
-    "lower NumberOfOutputs or use a coarser network");
+  problem =
+    CheckMemory(static_cast<double>(parameters.NumberOfOutputs) *
+                  (48.0 * static_cast<double>(n) + static_cast<double>(network.Links.size())),
+      "keeping " + std::to_string(parameters.NumberOfOutputs) + " output frames of " +
+        std::to_string(n) + " masses",
+      "lower NumberOfOutputs or use a coarser network");
   if (!problem.empty())
   {
     throw Error(problem);

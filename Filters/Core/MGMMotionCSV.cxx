@@ -271,13 +271,12 @@ std::vector<MotionFrame> ReadMotionCSV(std::istream& input,
     {
       if (!(std::fabs(values[role]) <= CoordinateLimit))
       {
-        throw Error(where + "the " + roleNames[role] + " field '" +
-                    Excerpt(fields[columns[role]]) +
-                    (std::isnan(values[role]) || std::isinf(values[role])
-                        ? "' is not finite"
-                        : "' is beyond " + Number(CoordinateLimit) +
-                            " (squared distances would overflow)") +
-                    "; give every particle a finite position in the mesh's units" + row);
+        throw Error(
+          where + "the " + roleNames[role] + " field '" + Excerpt(fields[columns[role]]) +
+          (std::isnan(values[role]) || std::isinf(values[role])
+              ? "' is not finite"
+              : "' is beyond " + Number(CoordinateLimit) + " (squared distances would overflow)") +
+          "; give every particle a finite position in the mesh's units" + row);
       }
     }
     if (id < 0)

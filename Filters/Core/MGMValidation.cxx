@@ -38,9 +38,9 @@ std::string Number(double value)
 
 std::string Excerpt(const std::string& text, std::size_t length)
 {
-  return text.size() <= length ? text
-                               : text.substr(0, length) + "... (" + std::to_string(text.size()) +
-                                   " characters)";
+  return text.size() <= length
+           ? text
+           : text.substr(0, length) + "... (" + std::to_string(text.size()) + " characters)";
 }
 
 std::string CheckFinite(std::initializer_list<NamedValue> parameters)
@@ -97,8 +97,8 @@ std::string IdsToIndices(const std::int64_t* ids,
     {
       return what + " names particle " + std::to_string(id) + " (tuple " +
              std::to_string(i / static_cast<std::size_t>(width)) + ", component " +
-             std::to_string(i % static_cast<std::size_t>(width)) +
-             "), which is not among the " + std::to_string(numberOfParticles) +
+             std::to_string(i % static_cast<std::size_t>(width)) + "), which is not among the " +
+             std::to_string(numberOfParticles) +
              " rest particles (-1 marks no particle): flood again from these particles, or "
              "connect the particles the association was made with.";
     }

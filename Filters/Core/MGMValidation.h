@@ -106,10 +106,10 @@ std::string CheckCoordinates(const double* xyz, std::size_t n, Label label)
       {
         const std::string position =
           "(" + Number(p[0]) + ", " + Number(p[1]) + ", " + Number(p[2]) + ")";
-        return std::isfinite(p[c])
-          ? label(i) + " has a coordinate beyond 1e150 " + position +
-              ": squared distances would overflow; rescale the data."
-          : label(i) + " has a non-finite position " + position + "; remove it or fix the data.";
+        return std::isfinite(p[c]) ? label(i) + " has a coordinate beyond 1e150 " + position +
+                                       ": squared distances would overflow; rescale the data."
+                                   : label(i) + " has a non-finite position " + position +
+                                       "; remove it or fix the data.";
       }
     }
   }

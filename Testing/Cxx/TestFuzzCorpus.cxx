@@ -18,7 +18,8 @@ void RunCorpus(const char* target, void (*run)(const std::uint8_t*, std::size_t)
   for (const auto& entry : std::filesystem::directory_iterator(folder))
   {
     std::ifstream file(entry.path(), std::ios::binary);
-    const std::string bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+    const std::string bytes(
+      (std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
     SCOPED_TRACE(entry.path().string());
     EXPECT_NO_THROW(run(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()));
     ++inputs;

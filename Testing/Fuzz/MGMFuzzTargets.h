@@ -20,13 +20,13 @@
 #include "MGMTestUtilities.h"
 #include "MGMValidation.h"
 
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
-#include <stdexcept>
-#include <unordered_map>
 #include <sstream>
+#include <stdexcept>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace mgm
@@ -152,7 +152,8 @@ inline void Validation(const std::uint8_t* data, std::size_t size)
     indices);
   for (std::size_t k = 0; problem.empty() && k < indices.size(); ++k)
   {
-    if (indices[k] < -1 || indices[k] >= static_cast<std::int64_t>(std::max(particles, indexOfId.size())))
+    if (indices[k] < -1 ||
+        indices[k] >= static_cast<std::int64_t>(std::max(particles, indexOfId.size())))
     {
       throw std::logic_error("IdsToIndices gave an index out of range");
     }
@@ -177,8 +178,10 @@ inline void TearEvents(const std::uint8_t* data, std::size_t size)
   for (std::size_t v = 0; v < cells.NumberOfPoints; ++v)
   {
     const double x = static_cast<double>(v % (Nx + 1));
-    rest.insert(rest.end(), { x, static_cast<double>((v / (Nx + 1)) % 2), static_cast<double>(v / (2 * (Nx + 1))) });
-    association.push_back(std::min<std::int64_t>(Nx - 1, static_cast<std::int64_t>(std::max(0.0, std::ceil(x - 1.0)))));
+    rest.insert(rest.end(),
+      { x, static_cast<double>((v / (Nx + 1)) % 2), static_cast<double>(v / (2 * (Nx + 1))) });
+    association.push_back(
+      std::min<std::int64_t>(Nx - 1, static_cast<std::int64_t>(std::max(0.0, std::ceil(x - 1.0)))));
   }
   for (int p = 0; p < Nx; ++p)
   {
@@ -186,7 +189,8 @@ inline void TearEvents(const std::uint8_t* data, std::size_t size)
     ids.push_back(3 * p + 1);
   }
   TearParameters parameters;
-  parameters.ElongationThreshold = in.Next<std::uint8_t>() % 2 ? 1.0 + in.Next<std::uint8_t>() / 64.0 : 0.0;
+  parameters.ElongationThreshold =
+    in.Next<std::uint8_t>() % 2 ? 1.0 + in.Next<std::uint8_t>() / 64.0 : 0.0;
   parameters.CompressionThreshold = in.Next<std::uint8_t>() / 255.0;
   parameters.MaximumTearsPerStep = 1 + in.Next<std::uint8_t>() % 8;
   const std::uint8_t flags = in.Next<std::uint8_t>();
@@ -211,7 +215,8 @@ inline void TearEvents(const std::uint8_t* data, std::size_t size)
     TearTimeline timeline;
     TearMotion motion;
     motion.Parameters.Method = MotionMethod::Mean;
-    timeline.Reset(cells, rest, moved(particles), association.data(), nullptr, 1, particles, ids, motion);
+    timeline.Reset(
+      cells, rest, moved(particles), association.data(), nullptr, 1, particles, ids, motion);
     const int frames = 1 + in.Next<std::uint8_t>() % 4;
     for (int f = 1; f <= frames; ++f)
     {

@@ -239,3 +239,13 @@ def test_quadratic_cells_are_refused_by_the_tear_with_what_to_do():
     tear = tear_of(chain, motion, ElongationThreshold=1.2)
     told = watched_update(tear, time=1.0)
     assert "QuadraticTetra" in told and "linear cells only" in told and "Tessellate" in told, told
+
+
+@pytest.mark.parametrize("settings", [dict(Method=4, MaximumNumberOfParticles=1),
+                                      dict(FilterMode=2, Count=10 ** 9)])
+def test_mapping_combinations_that_can_run_do_run(settings):
+    """RBF with one particle per vertex (each cluster keeps its constant term), a Count past
+    the particles (capped): results, not the executive's failure."""
+    m = mapping(**settings)
+    told = watched_update(m, time=1.0)
+    assert not told and m.GetOutput().GetNumberOfPoints() == 550, told
