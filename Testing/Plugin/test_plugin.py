@@ -121,15 +121,15 @@ def main():
     check(tear.GetDataInformation(1).GetNumberOfCells() > 0, "the fragments' surfaces on output 1")
     check(tear.GetCellDataInformation().GetArray("MGM_Fragment") is not None, "MGM_Fragment in the GUI's data")
 
-    # a motion that fails at its third frame (a NaN position): the tear asked for a later
+    # a motion that fails at its third frame (a particle missing): the tear asked for a later
     # time returns with the motion map's error and an empty output (it used to spin)
     failing = os.path.join(tempfile.mkdtemp(), "failing.csv")
     with open(failing, "w") as out:
         out.write("time,id,x,y,z\n")
         for t in range(4):
             for i in range(6):
-                x = "nan" if (t, i) == (2, 3) else repr(1.0 + 1.6 * i + 0.1 * t)
-                out.write("%d,%d,%s,0,0\n" % (t, i, x))
+                if (t, i) != (2, 3):
+                    out.write("%d,%d,%r,0,0\n" % (t, i, 1.0 + 1.6 * i + 0.1 * t))
     bad = MGMParticleReader(FileName=failing)  # noqa: F821
     bad_tear = MGMTear(Input=MGMMotionMap(Input=MGMFilter(Input=MGMFlood(Input=mesh, Particles=bad),  # noqa: F821
                                                           Particles=bad), Particles=bad), Particles=bad)

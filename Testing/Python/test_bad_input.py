@@ -2,7 +2,7 @@
 """Bad input: a clear message (what, where, what to do), no crash, and the pipeline
 recovers once the input is fixed."""
 import numpy
-from mgm_testing import Chain, Errors, inside_beam, particle_reader, points_of, producer, rng, write_motion_csv
+from mgm_testing import Chain, Errors, Motion, inside_beam, particle_reader, points_of, producer, rng, write_motion_csv
 from vtkmodules.vtkCommonCore import vtkPoints
 from vtkmodules.vtkCommonDataModel import VTK_TRIANGLE, vtkPolyData, vtkUnstructuredGrid
 from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
@@ -62,13 +62,13 @@ def test_nan_in_particle_positions(beam, tmp_path):
     rest = inside_beam(g, 5)
     bad = rest.copy()
     bad[3, 1] = numpy.nan
-    # NaN at rest: the flood refuses it
-    chain = Chain(beam, particle_reader(write_motion_csv(tmp_path / "rest.csv", [0, 1], range(5), [bad, rest])))
+    # (a CSV with a NaN is refused by the reader: the stages get such particles from other
+    # sources) NaN at rest: the flood refuses it
+    chain = Chain(beam, Motion([0, 1], [bad, rest]))
     message = failed_update(chain, time=0)
     assert "particle 3" in message and "non-finite" in message, message
     # NaN at a later frame: the motion map refuses that frame, the others still map
-    chain = Chain(beam, particle_reader(write_motion_csv(tmp_path / "later.csv", [0, 1, 2], range(5),
-                                                         [rest, bad, rest + 1])))
+    chain = Chain(beam, Motion([0, 1, 2], [rest, bad, rest + 1]))
     message = failed_update(chain, time=1)
     assert "time step 1" in message and "particle 3" in message, message
     numpy.testing.assert_allclose(points_of(chain.at(2)), points_of(beam.GetOutput()) + 1, atol=1e-12)
