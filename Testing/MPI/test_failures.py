@@ -10,7 +10,8 @@ particles, one particle fewer, a NaN particle at a later time (the motion map fa
 then the pieces are gathered), an empty first or last piece under MHTG05 (Inside Volume
 over pieces: it runs). In symmetric mode (every rank runs this script) also: an abort of
 the flood or of the tear requested on one rank (reported as an abort, nothing
-downstream), and another preset set on one rank.
+downstream), another preset set on one rank, and an allocation refused on one rank
+(its memory limit lowered).
 
     mpirun -np 2 pvbatch --mpi [--symmetric] Testing/MPI/test_failures.py   (MGM_PLUGIN, MGM_SOURCE_DIR set)
 """
@@ -234,6 +235,34 @@ def run_other_preset(name, rank):
         print("%s: every rank stopped; rank 0: %s" % (name, first.strip()[:160]))
 
 
+def run_memory_limit(name, rank):
+    """Symmetric: rank `rank` allows a few bytes per allocation (MGM_MEMORY_LIMIT_MIB): its
+    flood's K-best lists are refused there, every rank stops, rank 0 names the rank; with
+    the limit back, the next update is a fresh one."""
+    reader = XMLUnstructuredGridReader(FileName=[BEAM])
+    mesh = RedistributeDataSet(Input=reader)
+    particles = MGMParticleReader(FileName=MOTION)  # noqa: F821
+    last = chain(mesh, particles, "topological")
+    end = particles.TimestepValues[-1]
+    if ME == rank:
+        os.environ["MGM_MEMORY_LIMIT_MIB"] = "0.0001"
+    with Messages() as told:
+        UpdatePipeline(time=end, proxy=last)
+    os.environ.pop("MGM_MEMORY_LIMIT_MIB", None)
+    stopped = last.GetClientSideObject().GetOutputDataObject(0).GetNumberOfPoints()
+    check(stopped == 0, "%s: rank %d went on" % (name, ME))
+    last.Input.Input.Metric = "Topological"  # (unchanged: a new update of the same chain)
+    last.Input.Input.GetClientSideObject().Modified()
+    UpdatePipeline(time=end, proxy=last)
+    check(last.GetClientSideObject().GetOutputDataObject(0).GetNumberOfPoints() > 0,
+          "%s: rank %d, with the limit back, gives nothing" % (name, ME))
+    if ME == 0:
+        check("process %d of" % rank in told.text, "%s: rank 0 does not name process %d:\n%s" % (
+            name, rank, told.text[-2000:]))
+        first = [line for line in told.text.splitlines() if "process %d of" % rank in line][0]
+        print("%s: every rank stopped; rank 0: %s" % (name, first.strip()[:160]))
+
+
 def main():
     LoadPlugin(os.environ["MGM_PLUGIN"], remote=False, ns=globals())
     ranks = mpi_ranks()
@@ -253,6 +282,7 @@ def main():
         run_abort("abort of the flood on one rank", "flood", 1)
         run_abort("abort of the tear on one rank", "tear", last)
         run_other_preset("another preset on one rank", 1)
+        run_memory_limit("an allocation refused on one rank", last)
     print("MPI, %d ranks%s: a failure on one rank stops every rank, said once by rank 0" % (
         ranks, ", symmetric" if SYMMETRIC else ""))
 
