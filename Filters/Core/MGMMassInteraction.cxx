@@ -314,7 +314,9 @@ double ContactPairsBound(const std::vector<double>& positions, double distance)
     const int offsets[3] = { dx, dy, dz };
     for (int c = 0; c < 3; ++c)
     {
-      const auto i = static_cast<std::int64_t>(std::floor(p[c] / distance)) + offsets[c];
+      // (clamped: a coordinate of 1e150 over a distance of 1e-10 is no int64)
+      const double cell = std::min(std::max(std::floor(p[c] / distance), -4e15), 4e15);
+      const auto i = static_cast<std::int64_t>(cell) + offsets[c];
       k = (k << 21) ^ (static_cast<std::uint64_t>(i) & 0x1FFFFF);
     }
     return k;
