@@ -32,6 +32,7 @@ vtk_module_add_module(MGM::Filters
     vtkMGMPresets
     vtkMGMShiftedLogKernel
     vtkMGMStage
+    vtkMGMSkin
     vtkMGMTear
     vtkMGMTetrahedralize
     vtkMGMThinPlateSplineKernel

@@ -7,6 +7,7 @@ paraview_add_plugin(MGMPlugin
     MGMFilter.xml
     MGMMotionMap.xml
     MGMTear.xml
+    MGMSkin.xml
     MGMMapping.xml
     MGMTetrahedralize.xml
     MGMMassInteraction.xml

@@ -18,6 +18,7 @@ set(MGM_CORE_SOURCES
   MGMFilter.cxx
   MGMFloodAcrossPieces.cxx
   MGMShapeMatching.cxx
+  MGMSkin.cxx
   MGMStageRecord.cxx
   MGMSurfaceRepair.cxx
   MGMTear.cxx

@@ -1,0 +1,172 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "MGMSkin.h"
+
+#include "MGMError.h"
+
+#include <Eigen/Dense>
+
+#include <cmath>
+
+namespace mgm
+{
+void SkinBinding::Add(SkinKind kind,
+  std::int64_t cell,
+  const std::int64_t* points,
+  const double* weights,
+  std::size_t n,
+  const double offset[3])
+{
+  this->Kind.push_back(kind);
+  this->Cell.push_back(cell);
+  this->Points.insert(this->Points.end(), points, points + n);
+  this->Weights.insert(this->Weights.end(), weights, weights + n);
+  this->Offsets.push_back(static_cast<std::int64_t>(this->Points.size()));
+  this->Offset.insert(this->Offset.end(), offset, offset + 3);
+}
+
+bool BarycentricWeights(const double* a,
+  const double* b,
+  const double* c,
+  const double* d,
+  const double* x,
+  double w[4])
+{
+  Eigen::Matrix3d m;
+  m.col(0) << b[0] - a[0], b[1] - a[1], b[2] - a[2];
+  m.col(1) << c[0] - a[0], c[1] - a[1], c[2] - a[2];
+  m.col(2) << d[0] - a[0], d[1] - a[1], d[2] - a[2];
+  const Eigen::FullPivLU<Eigen::Matrix3d> lu(m);
+  if (!lu.isInvertible())
+  {
+    return false;
+  }
+  const Eigen::Vector3d u = lu.solve(Eigen::Vector3d(x[0] - a[0], x[1] - a[1], x[2] - a[2]));
+  w[0] = 1.0 - u.sum();
+  w[1] = u[0];
+  w[2] = u[1];
+  w[3] = u[2];
+  return true;
+}
+
+void CellDeformations(const std::int64_t* cellOffsets,
+  const std::int64_t* cellPoints,
+  const std::vector<std::int64_t>& cells,
+  const double* restPoints,
+  const double* movedPoints,
+  std::vector<double>& gradients)
+{
+  gradients.resize(9 * cells.size());
+  const auto n = static_cast<std::int64_t>(cells.size());
+#pragma omp parallel for schedule(static) if (n > ParallelThreshold)
+  for (std::int64_t k = 0; k < n; ++k)
+  {
+    const std::int64_t c = cells[k];
+    const std::int64_t* first = cellPoints + cellOffsets[c];
+    const std::int64_t count = cellOffsets[c + 1] - cellOffsets[c];
+    Eigen::Vector3d restMean = Eigen::Vector3d::Zero(), movedMean = Eigen::Vector3d::Zero();
+    for (std::int64_t i = 0; i < count; ++i)
+    {
+      restMean += Eigen::Map<const Eigen::Vector3d>(restPoints + 3 * first[i]);
+      movedMean += Eigen::Map<const Eigen::Vector3d>(movedPoints + 3 * first[i]);
+    }
+    restMean /= static_cast<double>(count);
+    movedMean /= static_cast<double>(count);
+    // F = (sum d r^T)(sum r r^T)^-1, r and d the points about their means
+    Eigen::Matrix3d rr = Eigen::Matrix3d::Zero(), dr = Eigen::Matrix3d::Zero();
+    for (std::int64_t i = 0; i < count; ++i)
+    {
+      const Eigen::Vector3d r =
+        Eigen::Map<const Eigen::Vector3d>(restPoints + 3 * first[i]) - restMean;
+      const Eigen::Vector3d d =
+        Eigen::Map<const Eigen::Vector3d>(movedPoints + 3 * first[i]) - movedMean;
+      rr += r * r.transpose();
+      dr += d * r.transpose();
+    }
+    Eigen::Matrix3d f = Eigen::Matrix3d::Identity();
+    const Eigen::FullPivLU<Eigen::Matrix3d> lu(rr);
+    if (count >= 4 && lu.isInvertible())
+    {
+      f = dr * lu.inverse();
+    }
+    Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> out(&gradients[9 * k]);
+    out = f;
+  }
+}
+
+void EvaluateSkin(const SkinBinding& binding,
+  const double* movedPoints,
+  const double* restSkin,
+  const std::vector<double>& gradients,
+  const std::vector<std::int64_t>& gradientOfVertex,
+  double* skin,
+  const double* restNormals,
+  double* normals)
+{
+  const auto n = static_cast<std::int64_t>(binding.Size());
+#pragma omp parallel for schedule(static) if (n > ParallelThreshold)
+  for (std::int64_t v = 0; v < n; ++v)
+  {
+    const std::int64_t begin = binding.Offsets[v], end = binding.Offsets[v + 1];
+    double x[3] = { 0.0, 0.0, 0.0 };
+    if (begin == end)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        x[k] = restSkin[3 * v + k]; // static
+      }
+    }
+    for (std::int64_t i = begin; i < end; ++i)
+    {
+      const double* p = movedPoints + 3 * binding.Points[i];
+      for (int k = 0; k < 3; ++k)
+      {
+        x[k] += binding.Weights[i] * p[k];
+      }
+    }
+    const std::int64_t g = gradientOfVertex[v];
+    const double* f = g >= 0 ? &gradients[9 * g] : nullptr;
+    const double* offset = &binding.Offset[3 * v];
+    if (f && binding.Kind[v] != SkinKind::Inside)
+    {
+      for (int r = 0; r < 3; ++r)
+      {
+        x[r] += f[3 * r] * offset[0] + f[3 * r + 1] * offset[1] + f[3 * r + 2] * offset[2];
+      }
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      skin[3 * v + k] = x[k];
+    }
+    if (!restNormals)
+    {
+      continue;
+    }
+    // a normal maps through the cofactor of F (F^-T up to its determinant's sign and size)
+    const double* m = restNormals + 3 * v;
+    double out[3] = { m[0], m[1], m[2] };
+    if (f)
+    {
+      const double c[9] = { f[4] * f[8] - f[5] * f[7],
+        f[5] * f[6] - f[3] * f[8],
+        f[3] * f[7] - f[4] * f[6],
+        f[2] * f[7] - f[1] * f[8],
+        f[0] * f[8] - f[2] * f[6],
+        f[1] * f[6] - f[0] * f[7],
+        f[1] * f[5] - f[2] * f[4],
+        f[2] * f[3] - f[0] * f[5],
+        f[0] * f[4] - f[1] * f[3] };
+      const double det = f[0] * c[0] + f[1] * c[1] + f[2] * c[2];
+      const double sign = det < 0.0 ? -1.0 : 1.0;
+      for (int r = 0; r < 3; ++r)
+      {
+        out[r] = sign * (c[3 * r] * m[0] + c[3 * r + 1] * m[1] + c[3 * r + 2] * m[2]);
+      }
+    }
+    const double length = std::sqrt(out[0] * out[0] + out[1] * out[1] + out[2] * out[2]);
+    for (int k = 0; k < 3; ++k)
+    {
+      normals[3 * v + k] = length > 0.0 ? out[k] / length : m[k];
+    }
+  }
+}
+} // namespace mgm

@@ -1,0 +1,122 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * @class   vtkMGMSkin
+ * @brief   The user's render surface (the skin), carried by the mapped mesh and torn with it.
+ *
+ * Port 0 is the mapped mesh: the output of vtkMGMMotionMap, vtkMGMTear or vtkMGMMapping,
+ * torn or not (its MGM_Displacement gives each point's rest position, its
+ * MGM_SourceCellId the cell each piece comes from). Port 1 is the render surface at rest,
+ * a vtkPolyData of triangles, quads or polygons with any arrays (texture coordinates,
+ * normals, colours): SetSurfaceConnection. The output is the surface as the mesh moves
+ * it, with every input array, its normals following the deformation, and the point array
+ * MGM_SkinBinding (0 inside a cell, 1 projected onto the nearest cell, 2 orphan).
+ *
+ * Binding at rest, once while the surface and the rest mesh stay the same: a vertex inside
+ * a cell takes its interpolation weights there (vtkStaticCellLocator, vtkCell weights;
+ * every cell type MGM accepts); a vertex outside every cell but within SearchRadius binds
+ * to its nearest cell and keeps its offset in that cell's frame; beyond the radius it is
+ * an orphan, which Orphans decides: an error, the nearest cell whatever the distance, or
+ * a static vertex. Each frame, a vertex is the weighted sum of its cell's moved points
+ * (plus the offset through the cell's deformation): exact under an affine motion, and
+ * nothing is searched again. After a tear (paper 4.3) a vertex follows the piece of its
+ * cell that holds its rest position, found again only when the tears change the mesh.
+ *
+ * This is the skin of PhysX's deformable skinning and Unreal Chaos Flesh's surface
+ * bindings (MGMSkin.h has the maths); the cutting of polygons that span a crack and their
+ * capping with the crack faces are still to come: such a polygon stretches across it.
+ *
+ * @sa vtkMGMTear vtkMGMMotionMap vtkMGMMapping
+ */
+#ifndef vtkMGMSkin_h
+#define vtkMGMSkin_h
+
+#include "MGMFiltersModule.h" // for export macro
+#include "vtkPolyDataAlgorithm.h"
+
+#include <memory> // for std::unique_ptr
+
+class vtkUnstructuredGrid;
+
+class MGMFILTERS_EXPORT vtkMGMSkin : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkMGMSkin* New();
+  vtkTypeMacro(vtkMGMSkin, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// Connect the render surface at rest (port 1). Same as SetInputConnection(1, output).
+  void SetSurfaceConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
+
+  ///@{
+  /// The distance (mesh units) within which a vertex outside every cell binds to the
+  /// nearest one. Default -1: 2 % of the rest mesh's diagonal.
+  vtkSetMacro(SearchRadius, double);
+  vtkGetMacro(SearchRadius, double);
+  ///@}
+
+  enum OrphanModes
+  {
+    ORPHANS_ERROR = 0,  ///< refuse the surface, saying how many and where
+    NEAREST_CELL = 1,   ///< bind to the nearest cell, whatever the distance (default)
+    ORPHANS_STATIC = 2, ///< stay where they are at rest
+  };
+
+  ///@{
+  /// What becomes of a vertex beyond SearchRadius of the mesh. Default NearestCell.
+  vtkSetClampMacro(Orphans, int, ORPHANS_ERROR, ORPHANS_STATIC);
+  vtkGetMacro(Orphans, int);
+  void SetOrphansToError() { this->SetOrphans(ORPHANS_ERROR); }
+  void SetOrphansToNearestCell() { this->SetOrphans(NEAREST_CELL); }
+  void SetOrphansToStatic() { this->SetOrphans(ORPHANS_STATIC); }
+  ///@}
+
+  ///@{
+  /// The threads of the parallel loops (OpenMP): 0 (default) as many as allowed.
+  vtkSetClampMacro(NumberOfThreads, int, 0, VTK_INT_MAX);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
+  ///@{
+  /// The vertices of each kind at the last binding.
+  vtkGetMacro(NumberOfInside, vtkIdType);
+  vtkGetMacro(NumberOfProjected, vtkIdType);
+  vtkGetMacro(NumberOfOrphans, vtkIdType);
+  ///@}
+
+  /// The number of bindings computed so far (1 while the rest inputs stay the same).
+  vtkGetMacro(NumberOfBindings, int);
+
+protected:
+  vtkMGMSkin();
+  ~vtkMGMSkin() override;
+
+  vtkExecutive* CreateDefaultExecutive() override;
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double SearchRadius = -1.0;
+  int Orphans = NEAREST_CELL;
+  int NumberOfThreads = 0;
+  vtkIdType NumberOfInside = 0;
+  vtkIdType NumberOfProjected = 0;
+  vtkIdType NumberOfOrphans = 0;
+  int NumberOfBindings = 0;
+
+private:
+  /// The binding at rest of `surface` in `rest` (the mesh at rest; `mesh` gives the cells'
+  /// sources). Throws mgm::Error.
+  void Bind(vtkPolyData* surface, vtkUnstructuredGrid* rest, vtkUnstructuredGrid* mesh);
+  /// The binding against `mesh`'s current cells (after tears: the pieces), at rest `rest`.
+  void Resolve(vtkUnstructuredGrid* rest, vtkUnstructuredGrid* mesh);
+  /// This frame's skin into `output`.
+  void Evaluate(vtkUnstructuredGrid* mesh, vtkPolyData* surface, vtkPolyData* output);
+
+  struct State;
+  std::unique_ptr<State> Bound;
+  vtkMGMSkin(const vtkMGMSkin&) = delete;
+  void operator=(const vtkMGMSkin&) = delete;
+};
+
+#endif

@@ -1,0 +1,201 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""vtkMGMSkin (ParaView's MGM Skin): a render surface bound at rest to the mapped mesh's
+cells and carried by them, against independent computations: under an affine motion of
+the mesh the skin is the affine map of the rest skin (normals by the inverse transpose)
+to 1e-12; when torn fragments translate, each skin vertex translates with its own
+fragment; each binding kind and orphan mode; a surface in the wrong place; the bindings
+are computed once; every array of the surface is kept bit for bit."""
+import numpy
+import pytest
+from meshes import mesh_of
+from mgm_testing import Chain, Errors, Motion, point_array, points_of, producer, rng, tear_of
+from vtkmodules.util import numpy_support
+from vtkmodules.vtkCommonCore import vtkPoints
+from vtkmodules.vtkCommonDataModel import VTK_HEXAHEDRON, VTK_POLYHEDRON, VTK_TETRA, VTK_WEDGE, vtkCellArray, vtkPolyData
+from vtkmodules.vtkFiltersCore import vtkPolyDataNormals, vtkTriangleFilter
+from vtkmodules.vtkFiltersGeometry import vtkDataSetSurfaceFilter
+from vtkmodules.vtkFiltersModeling import vtkLinearSubdivisionFilter
+from vtkmodules.vtkFiltersTexture import vtkTextureMapToCylinder
+
+import mgm
+
+
+def box_surface(grid, subdivisions=2, push=0.0, normals=True):
+    """The mesh's outer surface, triangulated, subdivided, pushed `push` outward (a skin a
+    little outside the volume), with texture coordinates and normals."""
+    surface = vtkDataSetSurfaceFilter()
+    surface.SetInputData(grid)
+    triangles = vtkTriangleFilter()
+    triangles.SetInputConnection(surface.GetOutputPort())
+    finer = vtkLinearSubdivisionFilter()
+    finer.SetInputConnection(triangles.GetOutputPort())
+    finer.SetNumberOfSubdivisions(subdivisions)
+    shade = vtkPolyDataNormals()
+    shade.SetInputConnection(finer.GetOutputPort())
+    shade.SplittingOff()
+    shade.ComputeCellNormalsOff()
+    textured = vtkTextureMapToCylinder()
+    textured.SetInputConnection(shade.GetOutputPort())
+    textured.PreventSeamOff()
+    textured.Update()
+    result = vtkPolyData()
+    result.DeepCopy(textured.GetOutput())
+    if push:
+        n = numpy_support.vtk_to_numpy(result.GetPointData().GetNormals())
+        moved = points_of(result) + push * n
+        result.GetPoints().SetData(numpy_support.numpy_to_vtk(moved, deep=1))
+    if not normals:
+        result.GetPointData().SetNormals(None)
+    return result
+
+
+def skin_of(mapped, surface, **settings):
+    skin = mgm.vtkMGMSkin()
+    skin.SetInputConnection(0, mapped.GetOutputPort())
+    skin.surface_producer = producer(surface)  # (a port does not keep its algorithm alive)
+    skin.SetSurfaceConnection(skin.surface_producer.GetOutputPort())
+    for name, value in settings.items():
+        getattr(skin, "Set" + name)(value)
+    return skin
+
+
+def affine_scene(cell_type, seed):
+    """A box of cells moved by a seeded affine map through the barycentric preset (which
+    reproduces it exactly): the grid, the chain and the map."""
+    generator = rng(seed)
+    grid = mesh_of(cell_type, (6, 4, 3))
+    lattice = numpy.array([(x, y, z) for x in numpy.arange(0.5, 6, 1.2) for y in numpy.arange(0.5, 4, 1.2)
+                           for z in numpy.arange(0.5, 3, 1.2)])
+    rest = lattice + generator.uniform(-0.2, 0.2, lattice.shape)
+    a = numpy.eye(3) + generator.uniform(-0.3, 0.3, (3, 3))
+    b = generator.uniform(-2, 2, 3)
+    motion = Motion([0.0, 1.0], [rest, rest @ a.T + b])
+    chain = Chain(producer(grid), motion)
+    chain.motion_source = motion
+    mgm.apply_preset(next(p.name for p in mgm.presets() if "ACF07" in p.name), chain.flood, chain.filter,
+                     chain.motion, None)
+    return grid, chain, a, b
+
+
+@pytest.mark.parametrize("cell_type", [VTK_TETRA, VTK_HEXAHEDRON, VTK_WEDGE, VTK_POLYHEDRON])
+def test_under_an_affine_motion_the_skin_is_the_affine_map_of_the_rest_skin(cell_type):
+    grid, chain, a, b = affine_scene(cell_type, 2801)
+    surface = box_surface(grid, push=0.05)  # every vertex a little outside: projected
+    inner = box_surface(grid)  # on the boundary: inside
+    for skin_surface in (surface, inner):
+        skin = skin_of(chain.motion, skin_surface, SearchRadius=0.2)
+        assert skin.UpdateTimeStep(1.0)
+        out = skin.GetOutput()
+        expected = points_of(skin_surface) @ a.T + b
+        error = numpy.abs(points_of(out) - expected).max()
+        normals = numpy_support.vtk_to_numpy(skin_surface.GetPointData().GetNormals()) @ numpy.linalg.inv(a)
+        normals /= numpy.linalg.norm(normals, axis=1)[:, None]
+        normal_error = numpy.abs(numpy_support.vtk_to_numpy(out.GetPointData().GetNormals()) - normals).max()
+        print("cell type %d: %d vertices (%d inside, %d projected): position error %.2g, normal error %.2g" % (
+            cell_type, out.GetNumberOfPoints(), skin.GetNumberOfInside(), skin.GetNumberOfProjected(), error,
+            normal_error))
+        assert error < 1e-12 and normal_error < 1e-12
+
+
+def test_the_binding_kinds_and_the_orphan_modes():
+    grid, chain, a, b = affine_scene(VTK_TETRA, 2802)
+    points = numpy.array([[3.0, 2.0, 1.5],     # inside
+                          [3.0, 2.0, 3.1],     # 0.1 above the top: projected (radius 0.5)
+                          [3.0, 2.0, 13.0]])   # 10 above: an orphan
+    surface = vtkPolyData()
+    vtk_points = vtkPoints()
+    vtk_points.SetData(numpy_support.numpy_to_vtk(points, deep=1))
+    surface.SetPoints(vtk_points)
+    triangle = vtkCellArray()
+    triangle.InsertNextCell(3, [0, 1, 2])
+    surface.SetPolys(triangle)
+    for mode in ("NearestCell", "Static", "Error"):
+        skin = skin_of(chain.motion, surface, SearchRadius=0.5)
+        getattr(skin, "SetOrphansTo" + mode)()
+        errors = Errors(skin)
+        skin.UpdateTimeStep(1.0)
+        if mode == "Error":
+            assert "1 surface point(s) lie farther than 0.5" in errors.text() and "point 2" in errors.text(), errors.text()
+            assert skin.GetOutput().GetNumberOfPoints() == 0
+            continue
+        out = skin.GetOutput()
+        kinds = list(point_array(out, "MGM_SkinBinding"))
+        assert kinds == [0, 1, 2], kinds
+        assert (skin.GetNumberOfInside(), skin.GetNumberOfProjected(), skin.GetNumberOfOrphans()) == (1, 1, 1)
+        moved = points_of(out)
+        numpy.testing.assert_allclose(moved[:2], points[:2] @ a.T + b, atol=1e-12)
+        if mode == "Static":
+            numpy.testing.assert_array_equal(moved[2], points[2])
+        else:
+            numpy.testing.assert_allclose(moved[2], points[2] @ a.T + b, atol=1e-11)  # the offset, carried
+
+
+def test_a_surface_entirely_outside_the_mesh_is_refused_with_what_to_do():
+    grid, chain, _, _ = affine_scene(VTK_TETRA, 2803)
+    far = box_surface(grid)
+    far.GetPoints().SetData(numpy_support.numpy_to_vtk(points_of(far) + [100.0, 0, 0], deep=1))
+    skin = skin_of(chain.motion, far)
+    errors = Errors(skin)
+    skin.UpdateTimeStep(1.0)
+    assert "lies entirely outside the mesh" in errors.text() and "units and place" in errors.text(), errors.text()
+    assert skin.GetOutput().GetNumberOfPoints() == 0
+
+
+def two_halves(frames=3):
+    """A bar of 8 x 2 x 2 cubes of tetrahedra, one particle per cube along its axis; the
+    left half translates by L t, the right half by R t: the bar tears in two between them."""
+    grid = mesh_of(VTK_TETRA, (8, 2, 2))
+    rest = numpy.array([[x + 0.5, 1.0, 1.0] for x in range(8)])
+    left, right = numpy.array([-1.0, 0.2, 0.0]), numpy.array([2.0, 0.0, -0.3])
+    times = [float(t) for t in range(frames)]
+    motion = Motion(times, [rest + numpy.where(rest[:, :1] < 4, left * t, right * t) for t in times])
+    chain = Chain(producer(grid), motion, k=1)
+    chain.motion_source = motion
+    return grid, chain, tear_of(chain, motion, ElongationThreshold=1.2), left, right, times
+
+
+def test_torn_fragments_carry_their_own_skin_rigidly():
+    grid, chain, tear, left, right, times = two_halves()
+    surface = box_surface(grid, subdivisions=3)
+    skin = skin_of(tear, surface)
+    rest = points_of(surface)
+    for t in times:
+        assert skin.UpdateTimeStep(t)
+        moved = points_of(skin.GetOutput()) - rest
+        on_left = numpy.abs(moved - left * t).max(axis=1) < 1e-12
+        on_right = numpy.abs(moved - right * t).max(axis=1) < 1e-12
+        fragments = int(tear.GetOutput().GetCellData().GetArray("MGM_Fragment").GetRange()[1]) + 1
+        print("t = %g: %d fragments; of %d skin vertices %d follow the left half, %d the right" % (
+            t, fragments, len(rest), on_left.sum(), on_right.sum()))
+        assert (on_left | on_right).all(), "a skin vertex follows neither fragment"
+        if t > 0:
+            assert fragments == 2 and on_left.sum() > 1000 and on_right.sum() > 1000
+            # each vertex follows the side its rest position is on (the crack is the plane x = 4)
+            assert on_left[rest[:, 0] < 4 - 1e-9].all() and on_right[rest[:, 0] > 4 + 1e-9].all()
+    assert skin.GetNumberOfBindings() == 1, "bound again while the rest inputs stayed the same"
+
+
+def test_every_array_of_the_surface_is_kept_and_the_binding_is_made_once():
+    grid, chain, a, b = affine_scene(VTK_TETRA, 2804)
+    surface = box_surface(grid)
+    skin = skin_of(chain.motion, surface)
+    for t in (0.0, 1.0, 0.0, 1.0):
+        assert skin.UpdateTimeStep(t)
+    out = skin.GetOutput()
+    coordinates = surface.GetPointData().GetTCoords()
+    numpy.testing.assert_array_equal(numpy_support.vtk_to_numpy(out.GetPointData().GetTCoords()),
+                                     numpy_support.vtk_to_numpy(coordinates))
+    assert out.GetNumberOfPolys() == surface.GetNumberOfPolys()
+    assert skin.GetNumberOfBindings() == 1
+
+
+def test_the_skin_is_the_same_with_any_number_of_threads():
+    grid, chain, _, _ = affine_scene(VTK_TETRA, 2805)
+    surface = box_surface(grid, subdivisions=4, push=0.02)
+    results = []
+    for threads in (1, 2, 4):
+        skin = skin_of(chain.motion, surface, NumberOfThreads=threads)
+        assert skin.UpdateTimeStep(1.0)
+        results.append(points_of(skin.GetOutput()))
+    for other in results[1:]:
+        numpy.testing.assert_array_equal(results[0], other)
