@@ -3,6 +3,7 @@
 
 #include "MGMError.h"
 #include "MGMSkin.h"
+#include "MGMSkinCut.h"
 #include "MGMValidation.h"
 #include "vtkMGMExecutive.h"
 #include "vtkMGMPipelineHelpers.h"
@@ -10,6 +11,7 @@
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkCellTypes.h"
+#include "vtkContourTriangulator.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -57,6 +59,10 @@ struct vtkMGMSkin::State
   mgm::SkinBinding Resolved;
   std::vector<std::int64_t> Cells, GradientOfVertex;
   std::vector<double> Gradients, Moved;
+  // the skin after the cuts (null while nothing is cut): its polygons, point and cell data
+  vtkSmartPointer<vtkPolyData> CutSurface;
+  std::vector<double> SkinRest, SkinNormals; ///< RestSkin, RestNormals and the cut's points
+  std::size_t Spanning = 0;
 };
 
 namespace
@@ -258,6 +264,7 @@ int vtkMGMSkin::RequestData(vtkInformation*,
     if (topology != s.Topology)
     {
       this->Resolve(rest, mesh);
+      this->Cut(surface, rest, mesh);
       s.Topology = topology;
     }
     this->Evaluate(mesh, surface, output);
@@ -503,6 +510,396 @@ void vtkMGMSkin::Resolve(vtkUnstructuredGrid* rest, vtkUnstructuredGrid* mesh)
   }
 }
 
+namespace
+{
+/// The binding of a point at rest `x` to the cell `c` of `rest` (inside: its weights;
+/// outside: the nearest point's, with the offset), appended to `binding`.
+void BindTo(vtkUnstructuredGrid* rest,
+  vtkIdType c,
+  const double x[3],
+  const std::vector<std::int64_t>& cellOffsets,
+  const std::vector<std::int64_t>& cellPoints,
+  const std::vector<double>& restPoints,
+  vtkGenericCell* cell,
+  mgm::SkinBinding& binding)
+{
+  rest->GetCell(c, cell);
+  std::vector<double> weights(static_cast<std::size_t>(cell->GetNumberOfPoints()));
+  const double none[3] = { 0.0, 0.0, 0.0 };
+  if (cell->GetCellType() == VTK_POLYHEDRON)
+  {
+    PolyhedronWeights(cell, x, restPoints, weights.data());
+    binding.Add(
+      mgm::SkinKind::Inside, c, &cellPoints[cellOffsets[c]], weights.data(), weights.size(), none);
+    return;
+  }
+  double closest[3], pcoords[3], dist2 = 0.0;
+  int subId = 0;
+  const int inside = cell->EvaluatePosition(x, closest, subId, pcoords, dist2, weights.data());
+  double at[3] = { x[0], x[1], x[2] }, offset[3] = { 0.0, 0.0, 0.0 };
+  if (inside != 1)
+  {
+    std::copy(closest, closest + 3, at);
+    cell->EvaluatePosition(at, closest, subId, pcoords, dist2, weights.data());
+    for (int k = 0; k < 3; ++k)
+    {
+      offset[k] = x[k] - at[k];
+    }
+  }
+  binding.Add(inside == 1 ? mgm::SkinKind::Inside : mgm::SkinKind::Projected,
+    c,
+    &cellPoints[cellOffsets[c]],
+    weights.data(),
+    weights.size(),
+    offset);
+}
+
+/// The cell of `rest` (a volumetric one) holding x, else the nearest.
+vtkIdType CellAt(vtkStaticCellLocator* locator,
+  vtkUnstructuredGrid* rest,
+  const double* x,
+  vtkGenericCell* cell,
+  std::vector<double>& weights)
+{
+  double at[3] = { x[0], x[1], x[2] }, pcoords[3], closest[3], dist2;
+  int subId = 0;
+  vtkIdType c = locator->FindCell(at, 0.0, cell, subId, pcoords, weights.data());
+  if (c < 0 || vtkCellTypes::GetDimension(rest->GetCellType(c)) != 3)
+  {
+    locator->FindClosestPoint(at, closest, cell, c, subId, dist2);
+  }
+  return c;
+}
+
+/// Texture coordinates for a cap (points `loop` at `rest`): the rim's plane, in units of
+/// its extent, centred on 0.5; and the plane's normal (Newell's, by the loop's order).
+void CapFrame(const std::vector<std::int64_t>& loop,
+  const std::vector<double>& rest,
+  std::vector<double>& uv,
+  double normal[3])
+{
+  double centre[3] = { 0, 0, 0 };
+  normal[0] = normal[1] = normal[2] = 0.0;
+  for (std::size_t i = 0; i < loop.size(); ++i)
+  {
+    const double* a = &rest[3 * loop[i]];
+    const double* b = &rest[3 * loop[(i + 1) % loop.size()]];
+    normal[0] += (a[1] - b[1]) * (a[2] + b[2]);
+    normal[1] += (a[2] - b[2]) * (a[0] + b[0]);
+    normal[2] += (a[0] - b[0]) * (a[1] + b[1]);
+    for (int k = 0; k < 3; ++k)
+    {
+      centre[k] += a[k] / static_cast<double>(loop.size());
+    }
+  }
+  const double length =
+    std::sqrt(normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]);
+  for (int k = 0; k < 3 && length > 0.0; ++k)
+  {
+    normal[k] /= length;
+  }
+  // two directions in the plane
+  double e1[3] = { 1.0, 0.0, 0.0 };
+  if (std::fabs(normal[0]) > 0.9)
+  {
+    e1[0] = 0.0;
+    e1[1] = 1.0;
+  }
+  const double along = e1[0] * normal[0] + e1[1] * normal[1] + e1[2] * normal[2];
+  for (int k = 0; k < 3; ++k)
+  {
+    e1[k] -= along * normal[k];
+  }
+  const double n1 = std::sqrt(e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2]);
+  for (double& e : e1)
+  {
+    e /= n1;
+  }
+  const double e2[3] = { normal[1] * e1[2] - normal[2] * e1[1],
+    normal[2] * e1[0] - normal[0] * e1[2],
+    normal[0] * e1[1] - normal[1] * e1[0] };
+  double extent = 0.0;
+  for (std::int64_t p : loop)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      extent = std::max(extent, std::fabs(rest[3 * p + k] - centre[k]));
+    }
+  }
+  extent = extent > 0.0 ? 2.0 * extent : 1.0;
+  uv.clear();
+  for (std::int64_t p : loop)
+  {
+    const double* x = &rest[3 * p];
+    double u = 0.5, v = 0.5;
+    for (int k = 0; k < 3; ++k)
+    {
+      u += (x[k] - centre[k]) * e1[k] / extent;
+      v += (x[k] - centre[k]) * e2[k] / extent;
+    }
+    uv.insert(uv.end(), { u, v });
+  }
+}
+} // namespace
+
+void vtkMGMSkin::Cut(vtkPolyData* surface, vtkUnstructuredGrid* rest, vtkUnstructuredGrid* mesh)
+{
+  State& s = *this->Bound;
+  s.CutSurface = nullptr;
+  s.SkinRest = s.RestSkin;
+  s.SkinNormals = s.RestNormals;
+  s.Spanning = 0;
+  auto* fragments =
+    vtkIdTypeArray::SafeDownCast(mesh->GetCellData()->GetArray(mgm::vtk::FragmentName));
+  if (!fragments || fragments->GetNumberOfTuples() != mesh->GetNumberOfCells() ||
+      fragments->GetRange()[1] < 1 || surface->GetNumberOfPolys() == 0)
+  {
+    return; // one piece: nothing to cut
+  }
+  const auto n = static_cast<std::int64_t>(s.Kind.size());
+  std::vector<std::int64_t> fragment(static_cast<std::size_t>(n), -1);
+  for (std::int64_t v = 0; v < n; ++v)
+  {
+    fragment[v] = s.Resolved.Cell[v] >= 0 ? fragments->GetValue(s.Resolved.Cell[v]) : -1;
+  }
+  vtkNew<vtkStaticCellLocator> locator;
+  locator->SetDataSet(rest);
+  locator->BuildLocator();
+  vtkNew<vtkGenericCell> cell;
+  std::vector<double> weights(static_cast<std::size_t>(std::max(1, rest->GetMaxCellSize())));
+  const auto fragmentAt = [&](const double* x) -> std::int64_t
+  {
+    const vtkIdType c = CellAt(locator, rest, x, cell, weights);
+    return c >= 0 ? fragments->GetValue(c) : -1;
+  };
+  std::vector<std::int64_t> offsets, polygons;
+  {
+    vtkCellArray* polys = surface->GetPolys();
+    offsets.assign(1, 0);
+    vtkIdType count;
+    const vtkIdType* ids;
+    for (polys->InitTraversal(); polys->GetNextCell(count, ids);)
+    {
+      polygons.insert(polygons.end(), ids, ids + count);
+      offsets.push_back(static_cast<std::int64_t>(polygons.size()));
+    }
+  }
+  const mgm::SkinCut cut = mgm::CutAlongCracks(offsets.data(),
+    polygons.data(),
+    offsets.size() - 1,
+    s.RestSkin.data(),
+    static_cast<std::size_t>(n),
+    fragment,
+    fragmentAt);
+  s.Spanning = cut.Spanning;
+  if (cut.Added.empty())
+  {
+    return;
+  }
+  // the added points: at rest on their edge, bound in their own fragment, every point array
+  // interpolated; then the caps' copies of their rims' points
+  vtkPointData* inPD = surface->GetPointData();
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  vtkPointData* outPD = out->GetPointData();
+  std::size_t capPoints = 0;
+  for (const auto& rim : cut.Rims)
+  {
+    capPoints += rim.size();
+  }
+  const vtkIdType room = n + static_cast<vtkIdType>(cut.Added.size() + capPoints + cut.Rims.size());
+  outPD->CopyAllocate(inPD, room); // (room for all: a cap's centre copies a point in place)
+  for (vtkIdType v = 0; v < n; ++v)
+  {
+    outPD->CopyData(inPD, v, v);
+  }
+  auto place = [&](vtkIdType id, const mgm::SkinCutPoint& a)
+  {
+    outPD->InterpolateEdge(inPD, id, a.A, a.B, a.T);
+    double x[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      x[k] = s.RestSkin[3 * a.A + k] + a.T * (s.RestSkin[3 * a.B + k] - s.RestSkin[3 * a.A + k]);
+    }
+    return std::array<double, 3>{ x[0], x[1], x[2] };
+  };
+  for (std::size_t k = 0; k < cut.Added.size(); ++k)
+  {
+    const mgm::SkinCutPoint& a = cut.Added[k];
+    const auto x = place(n + static_cast<vtkIdType>(k), a);
+    s.SkinRest.insert(s.SkinRest.end(), x.begin(), x.end());
+    // bound to the cell of its side that holds the point where its side was found
+    double probe[3];
+    for (int c = 0; c < 3; ++c)
+    {
+      probe[c] =
+        s.RestSkin[3 * a.A + c] + a.Locate * (s.RestSkin[3 * a.B + c] - s.RestSkin[3 * a.A + c]);
+    }
+    BindTo(rest,
+      CellAt(locator, rest, probe, cell, weights),
+      x.data(),
+      s.CellOffsets,
+      s.CellPoints,
+      s.RestPoints,
+      cell,
+      s.Resolved);
+  }
+  // the caps: each rim's points again (their own texture coordinates and normal), bound as
+  // the points they copy, triangulated at rest
+  vtkNew<vtkCellArray> polys;
+  std::vector<std::int64_t> parent(cut.Parent);
+  std::vector<unsigned char> material(cut.Parent.size(), 0);
+  for (std::size_t p = 0; p + 1 < cut.Offsets.size(); ++p)
+  {
+    polys->InsertNextCell(cut.Offsets[p + 1] - cut.Offsets[p]);
+    for (std::int64_t k = cut.Offsets[p]; k < cut.Offsets[p + 1]; ++k)
+    {
+      polys->InsertCellPoint(cut.Points[k]);
+    }
+  }
+  vtkDataArray* uvs = outPD->GetTCoords();
+  vtkDataArray* normals = outPD->GetNormals();
+  vtkIdType next = n + static_cast<vtkIdType>(cut.Added.size());
+  for (std::size_t r = 0; r < cut.Rims.size(); ++r)
+  {
+    const std::vector<std::int64_t>& rim = cut.Rims[r];
+    std::vector<double> uv;
+    double normal[3];
+    CapFrame(rim, s.SkinRest, uv, normal);
+    vtkNew<vtkIdList> loop;
+    vtkNew<vtkPoints> at;
+    for (std::size_t i = 0; i < rim.size(); ++i, ++next)
+    {
+      const std::int64_t from = rim[i];
+      if (from < n)
+      {
+        outPD->CopyData(inPD, from, next);
+      }
+      else
+      {
+        place(next, cut.Added[from - n]);
+      }
+      if (uvs && uvs->GetNumberOfComponents() >= 2)
+      {
+        uvs->SetComponent(next, 0, uv[2 * i]);
+        uvs->SetComponent(next, 1, uv[2 * i + 1]);
+      }
+      if (normals && normals->GetNumberOfComponents() == 3)
+      {
+        normals->SetTuple(next, normal);
+      }
+      s.SkinRest.insert(s.SkinRest.end(), &s.SkinRest[3 * from], &s.SkinRest[3 * from] + 3);
+      const std::int64_t b = s.Resolved.Offsets[from], e = s.Resolved.Offsets[from + 1];
+      s.Resolved.Add(s.Resolved.Kind[from],
+        s.Resolved.Cell[from],
+        s.Resolved.Points.data() + b,
+        s.Resolved.Weights.data() + b,
+        static_cast<std::size_t>(e - b),
+        &s.Resolved.Offset[3 * from]);
+      loop->InsertNextId(next);
+      at->InsertNextPoint(&s.SkinRest[3 * from]);
+    }
+    // triangulated in the rim's plane, every rim point kept (CGAL); a rim that crosses
+    // itself in its plane (a fold of a few 1e-9 where the crack meets a skin corner) is a
+    // fan around its centre, which moves as the mean of the rim's points
+    std::vector<std::int64_t> corners = mgm::TriangulateRim(uv);
+    if (corners.empty())
+    {
+      const vtkIdType centre = next++;
+      std::vector<std::int64_t> members(static_cast<std::size_t>(loop->GetNumberOfIds()));
+      for (vtkIdType i = 0; i < loop->GetNumberOfIds(); ++i)
+      {
+        members[i] = loop->GetId(i);
+      }
+      s.Resolved.AddMean(members);
+      std::array<double, 3> mean{ 0.0, 0.0, 0.0 };
+      for (vtkIdType i = 0; i < loop->GetNumberOfIds(); ++i)
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          mean[k] +=
+            s.SkinRest[3 * loop->GetId(i) + k] / static_cast<double>(loop->GetNumberOfIds());
+        }
+      }
+      s.SkinRest.insert(s.SkinRest.end(), mean.begin(), mean.end());
+      outPD->CopyData(outPD, loop->GetId(0), centre);
+      if (uvs && uvs->GetNumberOfComponents() >= 2)
+      {
+        uvs->SetComponent(centre, 0, 0.5);
+        uvs->SetComponent(centre, 1, 0.5);
+      }
+      if (normals && normals->GetNumberOfComponents() == 3)
+      {
+        normals->SetTuple(centre, normal);
+      }
+      const vtkIdType m = loop->GetNumberOfIds();
+      loop->InsertNextId(centre);
+      for (vtkIdType i = 0; i < m; ++i)
+      {
+        corners.insert(corners.end(), { i, (i + 1) % m, m });
+      }
+    }
+    for (std::size_t k = 0; k + 2 < corners.size(); k += 3)
+    {
+      polys->InsertNextCell(3);
+      for (int c = 0; c < 3; ++c)
+      {
+        polys->InsertCellPoint(loop->GetId(corners[k + c]));
+      }
+      parent.push_back(cut.RimPolygon[r]);
+      material.push_back(1);
+    }
+  }
+  // the polygons' cell data: their input polygon's (a cap, a polygon beside its rim)
+  vtkCellData* inCD = surface->GetCellData();
+  vtkCellData* outCD = out->GetCellData();
+  const vtkIdType verts = surface->GetNumberOfVerts() + surface->GetNumberOfLines();
+  outCD->CopyAllocate(inCD, static_cast<vtkIdType>(parent.size()));
+  for (std::size_t c = 0; c < parent.size(); ++c)
+  {
+    outCD->CopyData(inCD, verts + parent[c], static_cast<vtkIdType>(c));
+  }
+  vtkNew<vtkUnsignedCharArray> materials;
+  materials->SetName("MGM_SkinMaterial");
+  materials->SetNumberOfTuples(static_cast<vtkIdType>(material.size()));
+  std::copy(material.begin(), material.end(), materials->GetPointer(0));
+  outCD->AddArray(materials);
+  out->SetPolys(polys);
+  // every point's kind, its rest normal
+  const vtkIdType total = next;
+  s.KindArray = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  s.KindArray->SetName("MGM_SkinBinding");
+  s.KindArray->SetNumberOfTuples(total);
+  for (vtkIdType v = 0; v < total; ++v)
+  {
+    s.KindArray->SetValue(v, static_cast<unsigned char>(s.Resolved.Kind[v]));
+  }
+  if (normals && normals->GetNumberOfComponents() == 3)
+  {
+    s.SkinNormals.resize(3 * static_cast<std::size_t>(total));
+    for (vtkIdType v = 0; v < total; ++v)
+    {
+      normals->GetTuple(v, &s.SkinNormals[3 * v]);
+    }
+  }
+  s.GradientOfVertex.resize(static_cast<std::size_t>(total), -1);
+  std::unordered_map<std::int64_t, std::int64_t> gradientOfCell;
+  for (std::size_t k = 0; k < s.Cells.size(); ++k)
+  {
+    gradientOfCell.emplace(s.Cells[k], static_cast<std::int64_t>(k));
+  }
+  for (vtkIdType v = n; v < total; ++v)
+  {
+    const std::int64_t c = s.Resolved.Cell[v];
+    const auto found = gradientOfCell.emplace(c, static_cast<std::int64_t>(s.Cells.size()));
+    if (found.second)
+    {
+      s.Cells.push_back(c);
+    }
+    s.GradientOfVertex[v] = found.first->second;
+  }
+  s.CutSurface = out;
+}
+
 void vtkMGMSkin::Evaluate(vtkUnstructuredGrid* mesh, vtkPolyData* surface, vtkPolyData* output)
 {
   State& s = *this->Bound;
@@ -519,13 +916,14 @@ void vtkMGMSkin::Evaluate(vtkUnstructuredGrid* mesh, vtkPolyData* surface, vtkPo
   }
   mgm::CellDeformations(
     s.CellOffsets.data(), s.CellPoints.data(), s.Cells, s.RestPoints.data(), moved, s.Gradients);
-  const vtkIdType n = static_cast<vtkIdType>(s.Kind.size());
+  const vtkIdType n = static_cast<vtkIdType>(s.Resolved.Size());
+  vtkPolyData* skinAtRest = s.CutSurface ? s.CutSurface.Get() : surface;
   vtkNew<vtkDoubleArray> skin;
   skin->SetNumberOfComponents(3);
   skin->SetNumberOfTuples(n);
   vtkSmartPointer<vtkDoubleArray> normals;
-  vtkDataArray* restNormals = surface->GetPointData()->GetNormals();
-  if (!s.RestNormals.empty() && restNormals)
+  vtkDataArray* restNormals = skinAtRest->GetPointData()->GetNormals();
+  if (!s.SkinNormals.empty() && restNormals)
   {
     normals = vtkSmartPointer<vtkDoubleArray>::New();
     normals->SetName(restNormals->GetName() ? restNormals->GetName() : "Normals");
@@ -534,13 +932,13 @@ void vtkMGMSkin::Evaluate(vtkUnstructuredGrid* mesh, vtkPolyData* surface, vtkPo
   }
   mgm::EvaluateSkin(s.Resolved,
     moved,
-    s.RestSkin.data(),
+    s.SkinRest.data(),
     s.Gradients,
     s.GradientOfVertex,
     skin->GetPointer(0),
-    normals ? s.RestNormals.data() : nullptr,
+    normals ? s.SkinNormals.data() : nullptr,
     normals ? normals->GetPointer(0) : nullptr);
-  output->ShallowCopy(surface);
+  output->ShallowCopy(skinAtRest);
   vtkNew<vtkPoints> points;
   points->SetData(skin);
   output->SetPoints(points);
@@ -554,6 +952,11 @@ void vtkMGMSkin::Evaluate(vtkUnstructuredGrid* mesh, vtkPolyData* surface, vtkPo
     output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(),
       mesh->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP()));
   }
+}
+
+vtkIdType vtkMGMSkin::GetNumberOfSpanningPolygons() const
+{
+  return static_cast<vtkIdType>(this->Bound->Spanning);
 }
 
 void vtkMGMSkin::PrintSelf(ostream& os, vtkIndent indent)

@@ -21,9 +21,15 @@
  * nothing is searched again. After a tear (paper 4.3) a vertex follows the piece of its
  * cell that holds its rest position, found again only when the tears change the mesh.
  *
+ * Breaking: a skin polygon whose corners end up in two fragments is cut along the crack
+ * (in rest coordinates; the new points get every point array interpolated), and the rims
+ * the cuts open are capped, each by a polygon of its rim's points triangulated
+ * (vtkContourTriangulator), with MGM_SkinMaterial = 1 (the skin's own polygons 0) and
+ * texture coordinates of their own (the rim's plane): each fragment of a closed asset is
+ * a closed surface. Cracks that do not reach the skin leave it as it is. (MGMSkinCut.h.)
+ *
  * This is the skin of PhysX's deformable skinning and Unreal Chaos Flesh's surface
- * bindings (MGMSkin.h has the maths); the cutting of polygons that span a crack and their
- * capping with the crack faces are still to come: such a polygon stretches across it.
+ * bindings (MGMSkin.h has the maths), and it breaks with the mesh.
  *
  * @sa vtkMGMTear vtkMGMMotionMap vtkMGMMapping
  */
@@ -83,6 +89,10 @@ public:
   vtkGetMacro(NumberOfOrphans, vtkIdType);
   ///@}
 
+  /// The skin polygons across a crack that could not be cut (three fragments at a corner,
+  /// a crack crossing an edge twice): they stretch across it. 0 normally.
+  vtkIdType GetNumberOfSpanningPolygons() const;
+
   /// The number of bindings computed so far (1 while the rest inputs stay the same).
   vtkGetMacro(NumberOfBindings, int);
 
@@ -110,6 +120,9 @@ private:
   void Bind(vtkPolyData* surface, vtkUnstructuredGrid* rest, vtkUnstructuredGrid* mesh);
   /// The binding against `mesh`'s current cells (after tears: the pieces), at rest `rest`.
   void Resolve(vtkUnstructuredGrid* rest, vtkUnstructuredGrid* mesh);
+  /// Where the mesh is torn: the skin polygons across a crack cut along it, their rims
+  /// capped (`surface` the skin at rest, `rest` and `mesh` as for Resolve).
+  void Cut(vtkPolyData* surface, vtkUnstructuredGrid* rest, vtkUnstructuredGrid* mesh);
   /// This frame's skin into `output`.
   void Evaluate(vtkUnstructuredGrid* mesh, vtkPolyData* surface, vtkPolyData* output);
 

@@ -48,6 +48,28 @@ bool BarycentricWeights(const double* a,
   return true;
 }
 
+void SkinBinding::AddMean(const std::vector<std::int64_t>& vertices)
+{
+  const double share = 1.0 / static_cast<double>(vertices.size());
+  double offset[3] = { 0.0, 0.0, 0.0 };
+  for (std::int64_t v : vertices)
+  {
+    for (std::int64_t i = this->Offsets[v]; i < this->Offsets[v + 1]; ++i)
+    {
+      this->Points.push_back(this->Points[i]);
+      this->Weights.push_back(share * this->Weights[i]);
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      offset[k] += share * this->Offset[3 * v + k];
+    }
+  }
+  this->Kind.push_back(SkinKind::Inside);
+  this->Cell.push_back(this->Cell[vertices.front()]);
+  this->Offsets.push_back(static_cast<std::int64_t>(this->Points.size()));
+  this->Offset.insert(this->Offset.end(), offset, offset + 3);
+}
+
 void CellDeformations(const std::int64_t* cellOffsets,
   const std::int64_t* cellPoints,
   const std::vector<std::int64_t>& cells,

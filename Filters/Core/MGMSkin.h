@@ -48,6 +48,9 @@ struct SkinBinding
   std::vector<double> Offset;
 
   std::size_t Size() const { return this->Kind.size(); }
+  /// Append a vertex that moves as the mean of `vertices` (bound already): their points
+  /// and weights over their number, their mean offset; in the cell of the first.
+  void AddMean(const std::vector<std::int64_t>& vertices);
   /// Append a vertex bound to `cell` (-1: static) with `n` points and weights.
   void Add(SkinKind kind,
     std::int64_t cell,

@@ -19,6 +19,7 @@ set(MGM_CORE_SOURCES
   MGMFloodAcrossPieces.cxx
   MGMShapeMatching.cxx
   MGMSkin.cxx
+  MGMSkinCut.cxx
   MGMStageRecord.cxx
   MGMSurfaceRepair.cxx
   MGMTear.cxx
