@@ -161,7 +161,7 @@ def test_torn_fragments_carry_their_own_skin_rigidly():
     rest = points_of(surface)
     for t in times:
         assert skin.UpdateTimeStep(t)
-        moved = points_of(skin.GetOutput()) - rest
+        moved = points_of(skin.GetOutput())[:len(rest)] - rest  # (the cut's points follow)
         on_left = numpy.abs(moved - left * t).max(axis=1) < 1e-12
         on_right = numpy.abs(moved - right * t).max(axis=1) < 1e-12
         fragments = int(tear.GetOutput().GetCellData().GetArray("MGM_Fragment").GetRange()[1]) + 1
@@ -199,3 +199,96 @@ def test_the_skin_is_the_same_with_any_number_of_threads():
         results.append(points_of(skin.GetOutput()))
     for other in results[1:]:
         numpy.testing.assert_array_equal(results[0], other)
+
+
+def merged_edges(polydata):
+    """Each edge of the polygons, by the positions of its ends (copies at one place are one
+    point): the polygons that use it."""
+    points = points_of(polydata)
+    index = {}
+    ids = [index.setdefault(tuple(p), len(index)) for p in points]
+    edges, polygons = {}, []
+    cells = polydata.GetPolys()
+    cells.InitTraversal()
+    from vtkmodules.vtkCommonCore import vtkIdList
+    corners = vtkIdList()
+    while cells.GetNextCell(corners):
+        polygon = [corners.GetId(k) for k in range(corners.GetNumberOfIds())]
+        polygons.append(polygon)
+        for k in range(len(polygon)):
+            a, b = ids[polygon[k]], ids[polygon[(k + 1) % len(polygon)]]
+            edges.setdefault((min(a, b), max(a, b)), []).append(len(polygons) - 1)
+    return edges, polygons, ids
+
+
+def area(polydata):
+    from vtkmodules.vtkFiltersCore import vtkMassProperties, vtkTriangleFilter
+    triangles = vtkTriangleFilter()
+    triangles.SetInputData(polydata)
+    mass = vtkMassProperties()
+    mass.SetInputConnection(triangles.GetOutputPort())
+    mass.Update()
+    return mass.GetSurfaceArea()
+
+
+def test_the_torn_beam_skin_breaks_into_closed_capped_surfaces():
+    """The bar pulled in two, its skin subdivided to more than 20k triangles with UVs: as
+    many closed skins as fragments (every edge shared by exactly two polygons, copies at one
+    place merged), no polygon across the crack, the uncut polygons' UVs bit for bit, the cut
+    skin's area at rest the input's to 1e-9, caps marked MGM_SkinMaterial = 1."""
+    from vtkmodules.vtkFiltersCore import vtkCleanPolyData, vtkPolyDataConnectivityFilter
+    grid, chain, tear, left, right, times = two_halves()
+    surface = box_surface(grid, subdivisions=4)
+    assert surface.GetNumberOfPolys() >= 20000
+    skin = skin_of(tear, surface)
+    assert skin.UpdateTimeStep(0.0)
+    rest_cut = skin.GetOutput()
+    assert rest_cut.GetNumberOfPolys() == surface.GetNumberOfPolys(), "cut at rest, before any tear"
+    assert skin.UpdateTimeStep(times[-1])
+    out = vtkPolyData()
+    out.DeepCopy(skin.GetOutput())
+    fragments = int(tear.GetOutput().GetCellData().GetArray("MGM_Fragment").GetRange()[1]) + 1
+    edges, polygons, ids = merged_edges(out)
+    shared = [len(users) for users in edges.values()]
+    clean = vtkCleanPolyData()
+    clean.SetInputData(out)
+    clean.SetTolerance(0.0)
+    regions = vtkPolyDataConnectivityFilter()
+    regions.SetInputConnection(clean.GetOutputPort())
+    regions.SetExtractionModeToAllRegions()
+    regions.Update()
+    material = numpy.asarray(numpy_support.vtk_to_numpy(out.GetCellData().GetArray("MGM_SkinMaterial")))
+    print("%d triangles of skin -> %d polygons (%d caps), %d closed surfaces for %d fragments, edges used "
+          "%s times" % (surface.GetNumberOfPolys(), len(polygons), int(material.sum()),
+                        regions.GetNumberOfExtractedRegions(), fragments, sorted(set(shared))))
+    assert fragments == 2 and regions.GetNumberOfExtractedRegions() == fragments
+    assert set(shared) == {2}, "an edge not shared by exactly two polygons"
+    assert skin.GetNumberOfSpanningPolygons() == 0
+    # no polygon spans the crack: every corner moves with the same half (told by its motion
+    # from the step before; the cut does not change after the tear)
+    later = points_of(out)
+    assert skin.UpdateTimeStep(times[-2])
+    earlier = points_of(skin.GetOutput())
+    assert len(earlier) == len(later)
+    step = later - earlier
+    side = numpy.where(numpy.abs(step - left).max(axis=1) < 1e-12, 0,
+                       numpy.where(numpy.abs(step - right).max(axis=1) < 1e-12, 1, -1))
+    assert (side >= 0).all(), "a skin point follows neither half"
+    assert all(len(set(side[p])) == 1 for p in polygons), "a polygon spans the crack"
+    at_rest = later - numpy.where(side[:, None] == 0, left, right) * times[-1]
+    # the uncut polygons' UVs, bit for bit, and the area at rest
+    uv_in = numpy_support.vtk_to_numpy(surface.GetPointData().GetTCoords())
+    uv_out = numpy_support.vtk_to_numpy(out.GetPointData().GetTCoords())
+    n = surface.GetNumberOfPoints()
+    numpy.testing.assert_array_equal(uv_out[:n], uv_in)
+    skin_only = vtkPolyData()
+    skin_only.DeepCopy(out)
+    skin_only.GetPoints().SetData(numpy_support.numpy_to_vtk(at_rest, deep=1))
+    keep = vtkCellArray()
+    for p, m in zip(polygons, material):
+        if m == 0:
+            keep.InsertNextCell(len(p), p)
+    skin_only.SetPolys(keep)
+    relative = abs(area(skin_only) - area(surface)) / area(surface)
+    print("cut skin's area at rest / the input's - 1: %.2g" % relative)
+    assert relative < 1e-9
