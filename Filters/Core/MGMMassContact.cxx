@@ -17,9 +17,11 @@ MassContacts::Cell MassContacts::Key(std::int64_t x, std::int64_t y, std::int64_
 
 std::array<std::int64_t, 3> MassContacts::CellOf(const double* p) const
 {
-  return { static_cast<std::int64_t>(std::floor(p[0] / this->Law.Distance)),
-    static_cast<std::int64_t>(std::floor(p[1] / this->Law.Distance)),
-    static_cast<std::int64_t>(std::floor(p[2] / this->Law.Distance)) };
+  // clamped before the conversion: a coordinate of 1e126 over a small distance is no int64
+  // (cells that far apart share keys, and the distance test tells their masses apart)
+  auto cell = [this](double x)
+  { return static_cast<std::int64_t>(std::clamp(std::floor(x / this->Law.Distance), -4e15, 4e15)); };
+  return { cell(p[0]), cell(p[1]), cell(p[2]) };
 }
 
 std::size_t MassContacts::BucketOf(Cell c) const
