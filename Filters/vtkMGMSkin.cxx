@@ -258,10 +258,11 @@ int vtkMGMSkin::RequestData(vtkInformation*,
         (rest && !std::equal(s.RestBounds.begin(), s.RestBounds.end(), rest->GetBounds())))
     {
       rest = rest ? rest : RestMesh(mesh, s.RestPoints);
-      this->Bind(surface, rest, mesh);
-      s.Topology = { -1, -1, -1 };
+      this->Bind(surface, rest, mesh); // (bound to the cells as they are)
+      this->Cut(surface, rest, mesh);
+      s.Topology = topology;
     }
-    if (topology != s.Topology)
+    else if (topology != s.Topology)
     {
       this->Resolve(rest, mesh);
       this->Cut(surface, rest, mesh);
@@ -284,6 +285,41 @@ int vtkMGMSkin::RequestData(vtkInformation*,
     return 0;
   }
   return 1;
+}
+
+/// The binding of every vertex from the cell `chosen` for it (-1: static), its weights
+/// (`width` per vertex, in the order of the cell's points) and its offset.
+void vtkMGMSkin::Assemble(const std::vector<std::int64_t>& chosen,
+  const std::vector<double>& weights,
+  const std::vector<double>& offsets,
+  int width)
+{
+  State& s = *this->Bound;
+  const auto n = static_cast<std::int64_t>(chosen.size());
+  s.Resolved = mgm::SkinBinding();
+  s.Cells.clear();
+  s.GradientOfVertex.assign(static_cast<std::size_t>(n), -1);
+  std::unordered_map<std::int64_t, std::int64_t> gradientOfCell;
+  for (std::int64_t v = 0; v < n; ++v)
+  {
+    const std::int64_t c = chosen[v];
+    const std::int64_t count = c < 0 ? 0 : s.CellOffsets[c + 1] - s.CellOffsets[c];
+    s.Resolved.Add(s.Kind[v],
+      c,
+      c < 0 ? nullptr : &s.CellPoints[s.CellOffsets[c]],
+      &weights[v * width],
+      static_cast<std::size_t>(count),
+      &offsets[3 * v]);
+    if (c >= 0)
+    {
+      const auto found = gradientOfCell.emplace(c, static_cast<std::int64_t>(s.Cells.size()));
+      if (found.second)
+      {
+        s.Cells.push_back(c);
+      }
+      s.GradientOfVertex[v] = found.first->second;
+    }
+  }
 }
 
 void vtkMGMSkin::Bind(vtkPolyData* surface, vtkUnstructuredGrid* rest, vtkUnstructuredGrid* mesh)
@@ -320,26 +356,55 @@ void vtkMGMSkin::Bind(vtkPolyData* surface, vtkUnstructuredGrid* rest, vtkUnstru
   const auto n = static_cast<std::int64_t>(s.RestSkin.size() / 3);
   s.Kind.assign(static_cast<std::size_t>(n), mgm::SkinKind::Orphan);
   s.Source.assign(static_cast<std::size_t>(n), -1);
-  const int cellSize = std::max(1, rest->GetMaxCellSize());
-  // inside a volumetric cell (thread-safe searches, a cell and weights per thread)
+  const int width = std::max(1, rest->GetMaxCellSize());
+  // the binding against the cells as they are (the search gives each vertex's cell and
+  // weights: no second pass)
+  std::vector<std::int64_t> chosen(static_cast<std::size_t>(n), -1);
+  std::vector<double> weights(static_cast<std::size_t>(n * width), 0.0), offsets(3 * n, 0.0);
+  // inside a volumetric cell (thread-safe searches, a cell per thread)
 #pragma omp parallel
   {
     vtkNew<vtkGenericCell> cell;
-    std::vector<double> weights(static_cast<std::size_t>(cellSize));
 #pragma omp for schedule(dynamic, 1024)
     for (std::int64_t v = 0; v < n; ++v)
     {
       double x[3] = { s.RestSkin[3 * v], s.RestSkin[3 * v + 1], s.RestSkin[3 * v + 2] };
       double pcoords[3];
       int subId = 0;
-      const vtkIdType c = locator->FindCell(x, 0.0, cell, subId, pcoords, weights.data());
+      const vtkIdType c = locator->FindCell(x, 0.0, cell, subId, pcoords, &weights[v * width]);
       if (c >= 0 && vtkCellTypes::GetDimension(rest->GetCellType(c)) == 3)
       {
         s.Kind[v] = mgm::SkinKind::Inside;
         s.Source[v] = source[c];
+        chosen[v] = c;
+        if (rest->GetCellType(c) == VTK_POLYHEDRON)
+        {
+          rest->GetCell(c, cell);
+          PolyhedronWeights(cell, x, s.RestPoints, &weights[v * width]);
+        }
       }
     }
   }
+  // the vertex's weights at `closest` in cell c, and the offset to it (a polyhedron: the
+  // vertex's own barycentric weights, extrapolated)
+  auto bindOutside = [&](std::int64_t v, vtkIdType c, const double* closest, vtkGenericCell* cell)
+  {
+    const double* x = &s.RestSkin[3 * v];
+    chosen[v] = c;
+    rest->GetCell(c, cell);
+    if (cell->GetCellType() == VTK_POLYHEDRON)
+    {
+      PolyhedronWeights(cell, x, s.RestPoints, &weights[v * width]);
+      return;
+    }
+    double at[3] = { closest[0], closest[1], closest[2] }, near[3], pcoords[3], dist2;
+    int subId = 0;
+    cell->EvaluatePosition(at, near, subId, pcoords, dist2, &weights[v * width]);
+    for (int k = 0; k < 3; ++k)
+    {
+      offsets[3 * v + k] = x[k] - at[k];
+    }
+  };
   // outside: the nearest cell within the radius, else an orphan
   vtkNew<vtkGenericCell> cell;
   vtkIdType orphans = 0, firstOrphan = -1, projected = 0;
@@ -360,6 +425,7 @@ void vtkMGMSkin::Bind(vtkPolyData* surface, vtkUnstructuredGrid* rest, vtkUnstru
       s.Kind[v] = on ? mgm::SkinKind::Inside : mgm::SkinKind::Projected;
       s.Source[v] = source[c];
       projected += on ? 0 : 1;
+      bindOutside(v, c, closest, cell);
       continue;
     }
     ++orphans;
@@ -368,6 +434,10 @@ void vtkMGMSkin::Bind(vtkPolyData* surface, vtkUnstructuredGrid* rest, vtkUnstru
     {
       locator->FindClosestPoint(x, closest, cell, c, subId, dist2);
       s.Source[v] = c >= 0 ? source[c] : -1;
+      if (c >= 0)
+      {
+        bindOutside(v, c, closest, cell);
+      }
     }
   }
   this->NumberOfInside = n - projected - orphans;
@@ -399,6 +469,8 @@ void vtkMGMSkin::Bind(vtkPolyData* surface, vtkUnstructuredGrid* rest, vtkUnstru
     reinterpret_cast<const unsigned char*>(s.Kind.data()) + n,
     s.KindArray->GetPointer(0));
   static_assert(sizeof(mgm::SkinKind) == 1, "copied as bytes");
+  CellsOf(mesh, s.CellOffsets, s.CellPoints);
+  this->Assemble(chosen, weights, offsets, width);
 }
 
 void vtkMGMSkin::Resolve(vtkUnstructuredGrid* rest, vtkUnstructuredGrid* mesh)
@@ -484,30 +556,7 @@ void vtkMGMSkin::Resolve(vtkUnstructuredGrid* rest, vtkUnstructuredGrid* mesh)
       }
     }
   }
-  s.Resolved = mgm::SkinBinding();
-  s.Cells.clear();
-  s.GradientOfVertex.assign(static_cast<std::size_t>(n), -1);
-  std::unordered_map<std::int64_t, std::int64_t> gradientOfCell;
-  for (std::int64_t v = 0; v < n; ++v)
-  {
-    const std::int64_t c = chosen[v];
-    const std::int64_t count = c < 0 ? 0 : s.CellOffsets[c + 1] - s.CellOffsets[c];
-    s.Resolved.Add(s.Kind[v],
-      c,
-      c < 0 ? nullptr : &s.CellPoints[s.CellOffsets[c]],
-      &weights[v * width],
-      static_cast<std::size_t>(count),
-      &offsets[3 * v]);
-    if (c >= 0)
-    {
-      const auto found = gradientOfCell.emplace(c, static_cast<std::int64_t>(s.Cells.size()));
-      if (found.second)
-      {
-        s.Cells.push_back(c);
-      }
-      s.GradientOfVertex[v] = found.first->second;
-    }
-  }
+  this->Assemble(chosen, weights, offsets, width);
 }
 
 namespace

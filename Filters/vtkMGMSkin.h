@@ -39,7 +39,9 @@
 #include "MGMFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
-#include <memory> // for std::unique_ptr
+#include <cstdint> // for std::int64_t
+#include <memory>  // for std::unique_ptr
+#include <vector>  // for std::vector
 
 class vtkUnstructuredGrid;
 
@@ -123,6 +125,12 @@ private:
   /// Where the mesh is torn: the skin polygons across a crack cut along it, their rims
   /// capped (`surface` the skin at rest, `rest` and `mesh` as for Resolve).
   void Cut(vtkPolyData* surface, vtkUnstructuredGrid* rest, vtkUnstructuredGrid* mesh);
+  /// The binding of every vertex from the cell `chosen` for it (-1: static), its weights
+  /// (`width` per vertex, in the order of the cell's points) and its offset.
+  void Assemble(const std::vector<std::int64_t>& chosen,
+    const std::vector<double>& weights,
+    const std::vector<double>& offsets,
+    int width);
   /// This frame's skin into `output`.
   void Evaluate(vtkUnstructuredGrid* mesh, vtkPolyData* surface, vtkPolyData* output);
 

@@ -259,6 +259,67 @@ def tear(build, quick):
             row(work, None, core[key], None, "<= 2 ms (core)", core[key] <= 2)
 
 
+def skin(quick, repeats):
+    """MGM Skin: binding a sphere of ~1M vertices inside a ~1M-tetrahedron box (the first
+    Update), then a frame (the mesh moved: UpdateTimeStep), against copying the same bytes
+    with numpy."""
+    from vtkmodules.vtkCommonDataModel import vtkImageData
+    from vtkmodules.vtkFiltersCore import vtkAppendFilter
+    from vtkmodules.vtkFiltersGeneral import vtkDataSetTriangleFilter
+    from vtkmodules.vtkFiltersSources import vtkSphereSource
+    cubes = 20 if quick else 58
+    image = vtkImageData()
+    image.SetDimensions(cubes + 1, cubes + 1, cubes + 1)
+    tetrahedra = vtkDataSetTriangleFilter()
+    tetrahedra.SetInputData(image)
+    tetrahedra.TetrahedraOnlyOn()
+    as_grid = vtkAppendFilter()
+    as_grid.SetInputConnection(tetrahedra.GetOutputPort())
+    as_grid.Update()
+    grid = vtkUnstructuredGrid()
+    grid.DeepCopy(as_grid.GetOutput())
+    rest = numpy_support.vtk_to_numpy(grid.GetPoints().GetData()).astype(float)
+    resolution = 100 if quick else 1000
+    sphere = vtkSphereSource()
+    sphere.SetCenter(cubes / 2, cubes / 2, cubes / 2)
+    sphere.SetRadius(0.45 * cubes)
+    sphere.SetThetaResolution(resolution)
+    sphere.SetPhiResolution(resolution)
+    sphere.Update()
+    surface = sphere.GetOutput()
+
+    def moved_by(t):
+        a = numpy.eye(3) + t * numpy.array([[0.02, 0.01, 0.0], [0.0, -0.01, 0.02], [0.01, 0.0, 0.01]])
+        moved = rest @ a.T + t
+        grid.GetPoints().SetData(numpy_support.numpy_to_vtk(moved, deep=1))
+        displacement = numpy_support.numpy_to_vtk(moved - rest, deep=1)
+        displacement.SetName("MGM_Displacement")
+        grid.GetPointData().AddArray(displacement)
+        grid.Modified()
+    moved_by(0.0)
+    mesh, skin_source = producer(grid), producer(surface)
+    s = mgm.vtkMGMSkin()
+    s.SetInputConnection(0, mesh.GetOutputPort())
+    s.SetSurfaceConnection(skin_source.GetOutputPort())
+    start = time.perf_counter()
+    s.Update()
+    bind_ms = 1e3 * (time.perf_counter() - start)
+    vertices, cells = surface.GetNumberOfPoints(), grid.GetNumberOfCells()
+    row("skin: bind %d vertices in %d tetrahedra" % (vertices, cells), bind_ms, None, None, "<= 1000 ms",
+        bind_ms <= 1000)
+    frames = []
+    for k in range(repeats * 3):
+        moved_by(0.1 * (k + 1))  # (not timed: the mesh's own frame)
+        start = time.perf_counter()
+        s.Update()
+        frames.append(1e3 * (time.perf_counter() - start))
+    frame_ms = sorted(frames)[len(frames) // 2]
+    data = numpy_support.vtk_to_numpy(s.GetOutput().GetPoints().GetData())
+    copy_ms = median_ms(lambda: data.copy(), repeats * 3)
+    row("skin: a frame of %d vertices (peer: numpy copy of its points)" % vertices, frame_ms, None, copy_ms,
+        "<= 10 ms", frame_ms <= 10)
+
+
 def print_table():
     def cell(x, fmt="%.2f"):
         return "-" if x is None else fmt % x
@@ -276,8 +337,8 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--build", default=os.environ.get("MGM_BUILD_DIR", "build"))
     parser.add_argument("--quick", action="store_true")
-    parser.add_argument("--only", nargs="+", choices=["flood", "motion", "mass", "tear"],
-                        default=["flood", "motion", "mass", "tear"], help="some of the works (default: all)")
+    parser.add_argument("--only", nargs="+", choices=["flood", "motion", "mass", "tear", "skin"],
+                        default=["flood", "motion", "mass", "tear", "skin"], help="some of the works (default: all)")
     args = parser.parse_args()
     model = next((line.split(":", 1)[1].strip() for line in open("/proc/cpuinfo") if line.startswith("model name")),
                  platform.processor())
@@ -286,7 +347,8 @@ def main():
     repeats = 1 if args.quick else 7
     works = {"flood": lambda: flood(args.build, args.quick, repeats),
              "motion": lambda: motion_map(args.build, args.quick, repeats),
-             "mass": lambda: mass_interaction(args.build, args.quick), "tear": lambda: tear(args.build, args.quick)}
+             "mass": lambda: mass_interaction(args.build, args.quick), "tear": lambda: tear(args.build, args.quick),
+             "skin": lambda: skin(args.quick, repeats)}
     for name in args.only:
         works[name]()
     print_table()
