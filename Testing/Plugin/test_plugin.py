@@ -7,7 +7,8 @@ import math
 import os
 import tempfile
 
-from paraview.simple import GetAnimationScene, LoadPlugin, Sphere, UpdatePipeline, XMLUnstructuredGridReader
+from paraview.simple import (ExtractSurface, GetAnimationScene, LoadPlugin, Sphere, UpdatePipeline,
+                             XMLUnstructuredGridReader)
 from paraview import servermanager
 from pv_testing import SOURCE, check  # noqa: E402
 
@@ -120,6 +121,16 @@ def main():
     UpdatePipeline(time=end, proxy=tear)
     check(tear.GetDataInformation(1).GetNumberOfCells() > 0, "the fragments' surfaces on output 1")
     check(tear.GetCellDataInformation().GetArray("MGM_Fragment") is not None, "MGM_Fragment in the GUI's data")
+
+    # MGM Skin: the beam's own surface carried by the torn mesh, broken with it and capped
+    skin = MGMSkin(Input=tear, Surface=ExtractSurface(Input=mesh))  # noqa: F821
+    check(list(skin.TimestepValues) == list(coarse.TimestepValues), "MGM Skin follows the mesh's times")
+    UpdatePipeline(time=end, proxy=skin)
+    skinned = servermanager.Fetch(skin)
+    check(skinned.GetNumberOfPoints() > mesh.GetDataInformation().GetNumberOfPoints() // 4 and
+          skinned.GetPointData().GetArray("MGM_SkinBinding") is not None and
+          skinned.GetCellData().GetArray("MGM_SkinMaterial").GetRange()[1] == 1,
+          "MGM Skin: the torn beam's skin with its caps (MGM_SkinMaterial 1)")
 
     # a motion that fails at its third frame (a particle missing): the tear asked for a later
     # time returns with the motion map's error and an empty output (it used to spin)
