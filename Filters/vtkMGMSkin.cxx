@@ -6,6 +6,7 @@
 #include "MGMSkinCut.h"
 #include "MGMValidation.h"
 #include "vtkMGMExecutive.h"
+#include "vtkMGMPieces.h"
 #include "vtkMGMPipelineHelpers.h"
 
 #include "vtkCellArray.h"
@@ -231,6 +232,12 @@ int vtkMGMSkin::RequestData(vtkInformation*,
   try
   {
     const mgm::vtk::ThreadScope threads(this->NumberOfThreads);
+    if (mgm::vtk::PiecesController(outputVector->GetInformationObject(0)))
+    {
+      throw mgm::Error("the skin is not split over processes yet: each process would bind the "
+                       "whole surface to its piece of the mesh; run MGM Skin on one process "
+                       "(pvpython, or after gathering the mesh to one rank).");
+    }
     if (!surface || surface->GetNumberOfPoints() == 0)
     {
       throw mgm::Error("no render surface on port 1: connect a vtkPolyData of polygons (an "

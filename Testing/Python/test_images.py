@@ -210,3 +210,17 @@ def test_figure_9_three_thresholds_on_one_tearing_motion(tmp_path):
     pieces = [len(fragments_of(read_mesh(str(tmp_path / ("panel_%02d.vtu" % k))).GetOutput())) for k in range(3)]
     assert pieces[0] > pieces[1] > pieces[2] >= 2, pieces
     assert_matches_baseline(png, "figure_9", tmp_path)
+
+
+def test_torn_beam_skin_with_its_caps(tmp_path):
+    """MGM Skin on the bar pulled in two: the beam's subdivided surface, cut along the crack,
+    each half a closed surface whose cap (MGM_SkinMaterial = 1) has its own colour."""
+    from test_skin import box_surface, skin_of, two_halves
+    grid, chain, tear, left, right, times = two_halves()
+    skin = skin_of(tear, box_surface(grid, subdivisions=2))
+    assert skin.UpdateTimeStep(times[-1])
+    png = render(write(skin.GetOutput(), tmp_path / "skin.vtp"), tmp_path / "skin_torn_beam.png",
+                 "--array", "MGM_SkinMaterial", "--categorical", "--edges", "--view", "front",
+                 "--azimuth", "-35", "--elevation", "20", "--size", "640", "360", "--zoom", "0.65",
+                 "--title", "MGM Skin, torn: the caps in orange")
+    assert_matches_baseline(png, "skin_torn_beam", tmp_path)

@@ -292,3 +292,17 @@ def test_the_torn_beam_skin_breaks_into_closed_capped_surfaces():
     relative = abs(area(skin_only) - area(surface)) / area(surface)
     print("cut skin's area at rest / the input's - 1: %.2g" % relative)
     assert relative < 1e-9
+
+
+def test_scrubbing_gives_the_same_skin_every_time():
+    """Forward, back to the start, a jump to the end: the torn skin of a time is the same
+    bits each time (the tear replays its steps; the skin follows its cells)."""
+    grid, chain, tear, left, right, times = two_halves(frames=4)
+    skin = skin_of(tear, box_surface(grid, subdivisions=2))
+    seen = {}
+    for t in times + times[::-1] + [times[-1], times[0], times[2]]:
+        assert skin.UpdateTimeStep(t)
+        out = skin.GetOutput()
+        frame = (points_of(out).tobytes(), out.GetNumberOfPolys())
+        assert seen.setdefault(t, frame) == frame, "another skin at t = %g" % t
+    assert skin.GetNumberOfBindings() == 1
