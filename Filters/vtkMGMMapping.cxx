@@ -22,6 +22,7 @@
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointSet.h"
+#include "vtkPolyData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkUnstructuredGrid.h"
 
@@ -59,6 +60,8 @@ void vtkMGMMapping::ForwardProgress(vtkObject* caller, unsigned long, void* clie
 vtkMGMMapping::vtkMGMMapping()
   : vtkMGMStage("MGM Mapping", TEMPORAL)
 {
+  this->SetNumberOfInputPorts(3);
+  this->SetNumberOfOutputPorts(2);
   this->SetPreset("Custom");
   this->Selection->SetInputConnection(this->Flood->GetOutputPort());
   this->Motion->SetInputConnection(this->Selection->GetOutputPort());
@@ -73,6 +76,39 @@ vtkMGMMapping::vtkMGMMapping()
     stage->AddObserver(vtkCommand::ErrorEvent, errors);
     stage->AddObserver(vtkCommand::ProgressEvent, progress);
   }
+  vtkNew<vtkCallbackCommand> skinErrors;
+  skinErrors->SetCallback(
+    [](vtkObject*, unsigned long, void* clientData, void* callData)
+    {
+      // (the message after the object's name: "MGM Skin: ...")
+      const std::string text = callData ? static_cast<const char*>(callData) : "";
+      const std::size_t at = text.find("MGM Skin: ");
+      *static_cast<std::string*>(clientData) = at == std::string::npos ? text : text.substr(at + 10);
+    });
+  skinErrors->SetClientData(&this->SkinError);
+  this->Skin->AddObserver(vtkCommand::ErrorEvent, skinErrors);
+}
+
+int vtkMGMMapping::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (port < 2)
+  {
+    return this->Superclass::FillInputPortInformation(port, info);
+  }
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  return 1;
+}
+
+int vtkMGMMapping::FillOutputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 0 ? "vtkUnstructuredGrid" : "vtkPolyData");
+  return 1;
+}
+
+vtkMGMSkin* vtkMGMMapping::GetSkinStage()
+{
+  return this->Skin;
 }
 
 vtkMGMMapping::~vtkMGMMapping()
@@ -115,7 +151,7 @@ vtkMTimeType vtkMGMMapping::GetMTime()
   {
     time = std::max(time, stage->GetMTime());
   }
-  return time;
+  return std::max(time, this->Skin->GetMTime());
 }
 
 int vtkMGMMapping::RequestUpdateExtent(vtkInformation*,
@@ -125,6 +161,10 @@ int vtkMGMMapping::RequestUpdateExtent(vtkInformation*,
   // the stages inside ask their own times; here the particles at the time shown
   inputVector[0]->GetInformationObject(0)->Remove(
     vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
+  if (vtkInformation* surface = inputVector[2]->GetInformationObject(0))
+  {
+    surface->Remove(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()); // (at rest)
+  }
   vtkInformation* particlesInfo = inputVector[1]->GetInformationObject(0);
   double step;
   if (mgm::vtk::SnapToTimeStep(particlesInfo,
@@ -342,10 +382,34 @@ int vtkMGMMapping::Execute(vtkInformation*,
   {
     return 0;
   }
-  this->ReportProgress(1.0);
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
   output->ShallowCopy(vtkUnstructuredGrid::SafeDownCast(last->GetOutputDataObject(0)));
   output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), t);
+  // the skin, when a surface is connected: carried and torn with the mapped mesh
+  vtkPolyData* skin = vtkPolyData::GetData(outputVector, 1);
+  skin->Initialize();
+  if (this->GetNumberOfInputConnections(2) > 0)
+  {
+    this->Skin->SetNumberOfThreads(this->NumberOfThreads);
+    if (this->Skin->GetInputConnection(0, 0) != last->GetOutputPort())
+    {
+      this->Skin->SetInputConnection(0, last->GetOutputPort());
+    }
+    if (this->Skin->GetNumberOfInputConnections(1) == 0 ||
+        this->Skin->GetInputConnection(1, 0) != this->GetInputConnection(2, 0))
+    {
+      this->Skin->SetInputConnection(1, this->GetInputConnection(2, 0));
+    }
+    this->SkinError.clear();
+    if (!this->Skin->UpdateTimeStep(t, this->Piece, this->NumberOfPieces, this->GhostLevels))
+    {
+      this->ReportError("its MGM Skin stage failed: " + this->SkinError);
+      return 0;
+    }
+    skin->ShallowCopy(this->Skin->GetOutput());
+    skin->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), t);
+  }
+  this->ReportProgress(1.0);
   return 1;
 }
 

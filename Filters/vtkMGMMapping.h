@@ -21,6 +21,7 @@
 #define vtkMGMMapping_h
 
 #include "MGMFiltersModule.h" // for export macro
+#include "vtkMGMSkin.h"  // for vtkNew<vtkMGMSkin>
 #include "vtkMGMStage.h"
 #include "vtkNew.h" // for vtkNew
 
@@ -117,6 +118,12 @@ public:
   vtkBooleanMacro(Tear, bool);
   ///@}
 
+  /// Connect a render surface at rest (port 2, optional): output 1 is then that skin, carried
+  /// and torn with the mapped mesh (vtkMGMSkin); without one, output 1 is empty.
+  void SetSurfaceConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(2, output); }
+  /// The skin stage inside (its SearchRadius, Orphans, ...).
+  vtkMGMSkin* GetSkinStage();
+
   /// Also the stages' modification times: a change made through GetFloodStage() ... counts.
   vtkMTimeType GetMTime() override;
 
@@ -124,6 +131,8 @@ protected:
   vtkMGMMapping();
   ~vtkMGMMapping() override;
 
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int Execute(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   /// An empty piece of a split mesh runs the stages inside too: a topological flood's work
@@ -147,6 +156,8 @@ private:
   vtkNew<vtkMGMFilter> Selection;
   vtkNew<vtkMGMMotionMap> Motion;
   vtkNew<vtkMGMTear> Tearing;
+  vtkNew<vtkMGMSkin> Skin;
+  std::string SkinError; ///< the last error of the skin inside
   vtkMTimeType Configured = 0; ///< the time the stages were last set from here
   double Progress = 0.0;       ///< of the current execution, from the stages inside
   static void ForwardProgress(vtkObject* caller, unsigned long, void* clientData, void*);

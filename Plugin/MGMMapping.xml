@@ -30,6 +30,8 @@
         Fig8-ShapeMatching-Clusters: Jund et al. 2012, Figure 8, middle right (geometrical / 4 best / shape matching / no events).
         Fig8-SplineRBF-Smooth: Jund et al. 2012, Figure 8, top right (geometrical / 16 best / RBF (thin-plate spline) / no events).
       </Documentation>
+      <OutputPort name="Mapped Mesh" index="0"/>
+      <OutputPort name="Skin" index="1"/>
       <InputProperty name="Input" port_index="0" command="SetInputConnection">
         <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
         <DataTypeDomain name="input_type"><DataType value="vtkUnstructuredGrid"/></DataTypeDomain>
@@ -39,6 +41,13 @@
         <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
         <DataTypeDomain name="input_type"><DataType value="vtkPointSet"/></DataTypeDomain>
         <Documentation>The particles in motion (a temporal point set: MGM Particle Reader, MGM Mass Interaction).</Documentation>
+      </InputProperty>
+      <InputProperty name="Surface" port_index="2" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPolyData"/></DataTypeDomain>
+        <Documentation>Optional: a render surface at rest (the asset, with its UVs and normals); output 1 is then
+          that skin carried and torn with the mesh, its cracks capped (MGM Skin).</Documentation>
+        <Hints><Optional/></Hints>
       </InputProperty>
       <StringVectorProperty name="Preset" command="SetPreset" number_of_elements="1" default_values="ACF07-SOFA">
         <StringListDomain name="list">

@@ -306,3 +306,24 @@ def test_scrubbing_gives_the_same_skin_every_time():
         frame = (points_of(out).tobytes(), out.GetNumberOfPolys())
         assert seen.setdefault(t, frame) == frame, "another skin at t = %g" % t
     assert skin.GetNumberOfBindings() == 1
+
+
+def test_mgm_mapping_gives_the_skin_as_its_second_output():
+    """MGM Mapping with a surface on port 2: output 1 is the skin MGM Skin gives on its
+    output 0, bit for bit; without one, output 1 is empty."""
+    grid, chain, tear, left, right, times = two_halves()
+    surface = box_surface(grid, subdivisions=2)
+    mapping = mgm.vtkMGMMapping()
+    mapping.SetInputConnection(0, chain.mesh.GetOutputPort())
+    mapping.SetInputConnection(1, chain.motion_source.GetOutputPort())
+    mapping.SetPreset("MHHR07")
+    assert mapping.UpdateTimeStep(times[-1])
+    assert mapping.GetOutputDataObject(1).GetNumberOfPoints() == 0
+    source = producer(surface)
+    mapping.SetSurfaceConnection(source.GetOutputPort())
+    assert mapping.UpdateTimeStep(times[-1])
+    from_mapping = mapping.GetOutputDataObject(1)
+    alone = skin_of(mapping, surface)
+    assert alone.UpdateTimeStep(times[-1])
+    assert from_mapping.GetNumberOfPoints() > surface.GetNumberOfPoints()  # cut: the beam tore
+    numpy.testing.assert_array_equal(points_of(from_mapping), points_of(alone.GetOutput()))
