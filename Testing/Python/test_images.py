@@ -4,7 +4,7 @@ comparison fails on a visibly different image."""
 import os
 
 import numpy
-from mgm_testing import Chain, particle_reader, read_mesh, data_file, write_motion_csv
+from mgm_testing import Chain, data_file, particle_reader, points_of, read_mesh, write_motion_csv
 from vtkmodules.util import numpy_support
 from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter, vtkXMLUnstructuredGridWriter
 from mgm_images import BASELINES, assert_matches_baseline, compare, render
@@ -224,3 +224,48 @@ def test_torn_beam_skin_with_its_caps(tmp_path):
                  "--azimuth", "-35", "--elevation", "20", "--size", "640", "360", "--zoom", "0.65",
                  "--title", "MGM Skin, torn: the caps in orange")
     assert_matches_baseline(png, "skin_torn_beam", tmp_path)
+
+
+def test_elephant_skin_with_a_checker_texture(tmp_path):
+    """MGM Skin on the demo: CGAL's elephant.off, once Loop-subdivided (finer than its
+    tetrahedral mesh), with spherical texture coordinates shown as a checker, carried by
+    the demo motion at frame 30: the checker follows the bent trunk and legs."""
+    import math
+    import mgm
+    from mgm_data import read_cgal_surface
+    from vtkmodules.vtkFiltersCore import vtkTriangleFilter
+    from vtkmodules.vtkFiltersModeling import vtkLoopSubdivisionFilter
+    from vtkmodules.vtkFiltersTexture import vtkTextureMapToSphere
+    from mgm_testing import producer
+    surface = read_cgal_surface("elephant.off")
+    triangles = vtkTriangleFilter()
+    triangles.SetInputData(surface)
+    finer = vtkLoopSubdivisionFilter()
+    finer.SetInputConnection(triangles.GetOutputPort())
+    finer.SetNumberOfSubdivisions(1)
+    textured = vtkTextureMapToSphere()
+    textured.SetInputConnection(finer.GetOutputPort())
+    textured.PreventSeamOff()
+    textured.Update()
+    asset = textured.GetOutput()
+    uv = numpy_support.vtk_to_numpy(asset.GetPointData().GetTCoords())
+    checker = numpy_support.numpy_to_vtk(((numpy.floor(12 * uv[:, 0]) + numpy.floor(12 * uv[:, 1])) % 2).astype(float),
+                                         deep=1)
+    checker.SetName("checker")
+    asset.GetPointData().AddArray(checker)
+    chain = Chain(read_mesh("elephant.vtu"), particle_reader(data_file("elephant-motion.csv")), k=4,
+                  count=4, method="WeightedMean")  # the demo's smooth mapping
+    skin = mgm.vtkMGMSkin()
+    skin.SetInputConnection(0, chain.motion.GetOutputPort())
+    asset_source = producer(asset)
+    skin.SetSurfaceConnection(asset_source.GetOutputPort())
+    assert skin.UpdateTimeStep(0.04 * 30)
+    out = skin.GetOutput()
+    assert out.GetNumberOfPoints() == asset.GetNumberOfPoints() > 10000
+    print("elephant skin: %d vertices (%d inside, %d projected, %d orphans)" % (
+        out.GetNumberOfPoints(), skin.GetNumberOfInside(), skin.GetNumberOfProjected(), skin.GetNumberOfOrphans()))
+    png = render(write(out, tmp_path / "elephant_skin.vtp"), tmp_path / "elephant_skin_checker.png",
+                 "--array", "checker", "--range", "0", "1", "--up", "y", "--zoom", "0.75",
+                 "--size", "480", "360", "--title", "MGM Skin: checker UVs, frame 30")
+    assert_matches_baseline(png, "elephant_skin_checker", tmp_path)
+    assert math.isfinite(points_of(out).sum())
