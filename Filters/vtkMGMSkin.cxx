@@ -53,6 +53,7 @@ struct vtkMGMSkin::State
   std::vector<mgm::SkinKind> Kind;
   std::vector<std::int64_t> Source; ///< the source cell bound to (-1: static)
   vtkSmartPointer<vtkUnsignedCharArray> KindArray;
+  vtkSmartPointer<vtkUnsignedCharArray> Material; ///< MGM_SkinMaterial of the uncut skin: 0
   // the mesh's cells when the binding was last resolved
   std::array<long long, 3> Topology{ -1, -1, -1 };
   std::vector<double> RestPoints;
@@ -469,6 +470,10 @@ void vtkMGMSkin::Bind(vtkPolyData* surface, vtkUnstructuredGrid* rest, vtkUnstru
                      std::to_string(firstOrphan) + " at " + where(firstOrphan) +
                      "): raise SearchRadius, or set Orphans to NearestCell or Static.");
   }
+  s.Material = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  s.Material->SetName("MGM_SkinMaterial");
+  s.Material->SetNumberOfTuples(surface->GetNumberOfCells());
+  s.Material->FillValue(0);
   s.KindArray = vtkSmartPointer<vtkUnsignedCharArray>::New();
   s.KindArray->SetName("MGM_SkinBinding");
   s.KindArray->SetNumberOfTuples(n);
@@ -1003,6 +1008,10 @@ void vtkMGMSkin::Evaluate(vtkUnstructuredGrid* mesh, vtkPolyData* surface, vtkPo
     output->GetPointData()->SetNormals(normals);
   }
   output->GetPointData()->AddArray(s.KindArray);
+  if (!s.CutSurface)
+  {
+    output->GetCellData()->AddArray(s.Material); // (the asset's own polygons: 0)
+  }
   if (mesh->GetInformation()->Has(vtkDataObject::DATA_TIME_STEP()))
   {
     output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(),

@@ -7,7 +7,7 @@ import numpy
 from fracture_quality import (edge_stretch, fragment_volumes, network_pieces, split_cells,
                               worst_dihedral_angle)
 from mgm_images import assert_matches_baseline
-from mgm_testing import read_mesh
+from mgm_testing import producer, read_mesh
 from vtkmodules.util import numpy_support
 from vtkmodules.vtkCommonDataModel import vtkPolyData
 from vtkmodules.vtkCommonTransforms import vtkTransform
@@ -201,6 +201,19 @@ def test_figure_11_the_elephant_cracks_inside(tmp_path):
     print("skin area %.4f, at rest %.4f" % (skin, rest_area))
     assert abs(skin / rest_area - 1.0) < 0.05, "the skin is whole: no crack reaches it"
     assert numpy.percentile(stretch, 99.9) < 5.0, "no spikes"
+    # its own surface, skinned (MGM Skin): the cracks inside do not reach it, so it is carried
+    # whole, with no cut and no cap
+    skin = mgm.vtkMGMSkin()
+    skin.SetInputConnection(0, mapping.GetOutputPort())
+    skin_source = producer(rest_surface.GetOutput())
+    skin.SetSurfaceConnection(skin_source.GetOutputPort())
+    assert skin.UpdateTimeStep(times[-1])
+    skinned = skin.GetOutput()
+    caps = numpy_support.vtk_to_numpy(skinned.GetCellData().GetArray("MGM_SkinMaterial"))
+    print("Figure 11 skinned: %d polygons of %d, %d caps, %d spanning" % (
+        skinned.GetNumberOfPolys(), rest_surface.GetOutput().GetNumberOfPolys(), caps.sum(),
+        skin.GetNumberOfSpanningPolygons()))
+    assert skinned.GetNumberOfPolys() == rest_surface.GetOutput().GetNumberOfPolys() and caps.sum() == 0
 
     png = mgm.contact_sheet(elephant, model, panels, str(tmp_path / "figure_11.png"), columns=3,
                             array="MGM_CrackFace", size=(300, 330), workdir=tmp_path,
