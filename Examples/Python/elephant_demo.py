@@ -11,8 +11,10 @@ The elephant uses a smooth mapping (geometric flood, the 4 nearest particles, th
 kernel-weighted mean, eq. 4-5); the beam the direct mapping of the paper's Table 1 (each
 vertex keeps its nearest particle), so that its torn pieces follow their particles.
 Writes to --out: elephant.pvd and beam.pvd (+ .vtu frames), their particles (.pvd +
-.vtp frames), PNG frames rendered headlessly through OSMesa in png/ (1280 x 720, titled,
-timed, with a colour bar) and movies of each (elephant.mp4 / .gif, beam.mp4 / .gif).
+.vtp frames), the beam's own surface carried and torn with it by MGM Skin (beam-skin.pvd
++ .vtp frames, its crack capped), PNG frames rendered headlessly through OSMesa in png/
+(1280 x 720, titled, timed, with a colour bar) and movies of each (elephant.mp4 / .gif,
+beam.mp4 / .gif, beam-skin.mp4 / .gif).
 """
 import argparse
 import os
@@ -27,6 +29,29 @@ sys.path.insert(0, os.path.join(BUILD_DIR, "lib", "python%d.%d" % sys.version_in
 import mgm  # noqa: E402
 import mgm.sheets  # noqa: E402
 from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader  # noqa: E402
+
+
+def beam_skin(mesh, torn):
+    """The beam's own surface, finer than its hexahedra and with texture coordinates (the
+    asset an animator would bring), carried and torn with the mesh by MGM Skin."""
+    from vtkmodules.vtkFiltersCore import vtkTriangleFilter
+    from vtkmodules.vtkFiltersGeometry import vtkDataSetSurfaceFilter
+    from vtkmodules.vtkFiltersModeling import vtkLinearSubdivisionFilter
+    from vtkmodules.vtkFiltersTexture import vtkTextureMapToCylinder
+    surface = vtkDataSetSurfaceFilter()
+    surface.SetInputConnection(mesh.GetOutputPort())
+    triangles = vtkTriangleFilter()
+    triangles.SetInputConnection(surface.GetOutputPort())
+    finer = vtkLinearSubdivisionFilter()
+    finer.SetInputConnection(triangles.GetOutputPort())
+    finer.SetNumberOfSubdivisions(2)
+    textured = vtkTextureMapToCylinder()
+    textured.SetInputConnection(finer.GetOutputPort())
+    skin = mgm.vtkMGMSkin()
+    skin.SetInputConnection(0, torn.GetOutputPort())
+    skin.SetSurfaceConnection(textured.GetOutputPort())
+    skin.keep = (surface, triangles, finer, textured)  # (a port does not keep its algorithm alive)
+    return skin
 
 
 def build_pipeline(mesh_file, particles, tear=False):
@@ -98,7 +123,8 @@ def main():
     renderer = os.path.join(SOURCE_DIR, "Testing", "Render", "mgm_render.py")
     for name, mesh_file, particles, tear, view in scenes:
         start = time.perf_counter()
-        _, motion, _ = build_pipeline(mesh_file, particles, tear)
+        pipeline = build_pipeline(mesh_file, particles, tear)
+        motion = pipeline[1]
         times = mgm.time_steps(motion)
         if args.frames:
             times = times[: args.frames]
@@ -108,22 +134,32 @@ def main():
         print("%s: mapped %d frames of %d particles onto %d vertices / %d cells in %.2f s" % (
             name, len(times), particles.GetOutput().GetNumberOfPoints(), grid.GetNumberOfPoints(),
             grid.GetNumberOfCells(), time.perf_counter() - start))
+        renders = [(meshes[-1], name, ["--array", "MGM_Fragment", "--categorical"] if tear else
+                    ["--array", "MGM_Displacement"])]
         if tear:
             events = grid.GetFieldData().GetArray("MGM_TearEvents")
             print("  torn: %d events, %d fragments at the end" % (
                 events.GetNumberOfTuples(), grid.GetCellData().GetArray("MGM_Fragment").GetRange()[1] + 1))
+            skin = beam_skin(pipeline[0], motion)
+            skins = mgm.write_time_series(skin, os.path.join(args.out, name + "-skin.pvd"), times)
+            print("  its own surface (MGM Skin): %d polygons at the end, its crack capped; wrote %s" % (
+                skin.GetOutput().GetNumberOfPolys(), skins[-1]))
+            renders.append((skins[-1], name + "-skin", ["--array", "MGM_SkinMaterial", "--categorical"]))
         print("  wrote %s and %s (%d frames each)" % (meshes[-1], points[-1], len(meshes) - 1))
         if args.no_render:
             continue
         titles = {"elephant": "MGM: the elephant follows 47 particles (weighted mean of the 4 nearest)",
-                  "beam": "MGM: the beam follows the mass-interaction model and tears where its links break"}
-        colours = ["--array", "MGM_Fragment", "--categorical"] if tear else ["--array", "MGM_Displacement"]
-        command = [render_python(), renderer, "render", meshes[-1], "--all-frames", "--outdir",
-                   os.path.join(args.out, "png"), "--prefix", name] + colours + [
-                   "--particles", points[-1], "--size", "1280", "720", "--title", titles[name], "--show-time",
-                   "--colorbar", "--fxaa", "--fit", "all", "--opacity", "0.85",
-                   "--movie", os.path.join(args.out, name + ".mp4"), os.path.join(args.out, name + ".gif")] + view
-        subprocess.run(command, check=True)
+                  "beam": "MGM: the beam follows the mass-interaction model and tears where its links break",
+                  "beam-skin": "MGM Skin: the beam's own surface tears with it, its crack capped (orange)"}
+        for series, label, colours in renders:
+            skinned = label.endswith("-skin")  # (opaque, turned to show the crack's cap)
+            command = [render_python(), renderer, "render", series, "--all-frames", "--outdir",
+                       os.path.join(args.out, "png"), "--prefix", label] + colours + [
+                       "--size", "1280", "720", "--title", titles[label], "--show-time", "--fxaa", "--fit", "all",
+                       "--movie", os.path.join(args.out, label + ".mp4"), os.path.join(args.out, label + ".gif")] + (
+                       ["--view", "front", "--elevation", "20", "--azimuth", "50"] if skinned else
+                       ["--particles", points[-1], "--opacity", "0.85", "--colorbar"] + view)
+            subprocess.run(command, check=True)
     if args.no_render:
         return
     print("open out/*.pvd in ParaView, or look at %s" % os.path.join(args.out, "png"))
