@@ -28,6 +28,7 @@
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 #include "vtkStaticCellLocator.h"
+#include "vtkStaticPointLocator.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
@@ -105,13 +106,24 @@ std::vector<std::int64_t> SourceCells(vtkUnstructuredGrid* mesh)
 /**
  * The weights, in the order of `cell`'s points, of `x` in the tetrahedron of the cell's
  * triangulation whose smallest barycentric coordinate is the largest (the one holding x,
- * or the nearest to holding it); `rest` holds the mesh's points at rest.
+ * or the nearest to holding it; a tetrahedron's own barycentric coordinates, extrapolated
+ * outside it: exact for an affine motion, no offset needed); `rest` holds the mesh's
+ * points at rest.
  */
 void PolyhedronWeights(vtkGenericCell* cell,
   const double x[3],
   const std::vector<double>& rest,
   double* weights)
 {
+  if (cell->GetCellType() == VTK_TETRA) // (one tetrahedron: the same weights as the star search)
+  {
+    const vtkIdType* v = cell->GetPointIds()->GetPointer(0);
+    if (mgm::BarycentricWeights(
+          &rest[3 * v[0]], &rest[3 * v[1]], &rest[3 * v[2]], &rest[3 * v[3]], x, weights))
+    {
+      return;
+    }
+  }
   vtkNew<vtkIdList> tetrahedra;
   vtkNew<vtkPoints> unused;
   cell->Triangulate(0, tetrahedra, unused);
@@ -153,6 +165,19 @@ void PolyhedronWeights(vtkGenericCell* cell,
       }
     }
   }
+}
+
+/// True when every cell of `mesh` is a tetrahedron.
+bool TetrahedraOnly(vtkUnstructuredGrid* mesh)
+{
+  vtkUnsignedCharArray* types = mesh->GetCellTypesArray();
+  if (!types)
+  {
+    return false;
+  }
+  const unsigned char* type = types->GetPointer(0);
+  return std::all_of(
+    type, type + types->GetNumberOfTuples(), [](unsigned char t) { return t == VTK_TETRA; });
 }
 
 /// A copy of `mesh` whose points are at rest (its points less MGM_Displacement).
@@ -357,9 +382,6 @@ void vtkMGMSkin::Bind(vtkPolyData* surface, vtkUnstructuredGrid* rest, vtkUnstru
   const double diagonal = std::hypot(b[1] - b[0], b[3] - b[2], b[5] - b[4]);
   const double radius = this->SearchRadius >= 0.0 ? this->SearchRadius : 0.02 * diagonal;
   const double touching = 1e-9 * diagonal;
-  vtkNew<vtkStaticCellLocator> locator;
-  locator->SetDataSet(rest);
-  locator->BuildLocator();
   const std::vector<std::int64_t> source = SourceCells(mesh);
   const auto n = static_cast<std::int64_t>(s.RestSkin.size() / 3);
   s.Kind.assign(static_cast<std::size_t>(n), mgm::SkinKind::Orphan);
@@ -369,13 +391,61 @@ void vtkMGMSkin::Bind(vtkPolyData* surface, vtkUnstructuredGrid* rest, vtkUnstru
   // weights: no second pass)
   std::vector<std::int64_t> chosen(static_cast<std::size_t>(n), -1);
   std::vector<double> weights(static_cast<std::size_t>(n * width), 0.0), offsets(3 * n, 0.0);
+  CellsOf(mesh, s.CellOffsets, s.CellPoints);
+  if (TetrahedraOnly(rest))
+  {
+    // tetrahedra: each vertex in the star of its nearest mesh point (a point locator, in
+    // parallel), the cell locator only for those that are in none
+    vtkNew<vtkStaticPointLocator> nearest;
+    nearest->SetDataSet(rest);
+    nearest->BuildLocator();
+    std::vector<std::int64_t> near(static_cast<std::size_t>(n)), found(static_cast<std::size_t>(n));
+    std::vector<double> barycentric(4 * static_cast<std::size_t>(n));
+#pragma omp parallel for schedule(static)
+    for (std::int64_t v = 0; v < n; ++v)
+    {
+      near[v] = nearest->FindClosestPoint(&s.RestSkin[3 * v]);
+    }
+    mgm::LocateInTetrahedra(s.CellOffsets.data(),
+      s.CellPoints.data(),
+      s.CellOffsets.size() - 1,
+      s.RestPoints.data(),
+      s.RestPoints.size() / 3,
+      s.RestSkin.data(),
+      near.data(),
+      static_cast<std::size_t>(n),
+      found.data(),
+      barycentric.data());
+    for (std::int64_t v = 0; v < n; ++v)
+    {
+      if (found[v] >= 0)
+      {
+        s.Kind[v] = mgm::SkinKind::Inside;
+        s.Source[v] = source[found[v]];
+        chosen[v] = found[v];
+        std::copy_n(&barycentric[4 * v], 4, &weights[v * width]);
+      }
+    }
+  }
+  const bool searchAll =
+    std::find(chosen.begin(), chosen.end(), std::int64_t(-1)) != chosen.end();
+  vtkNew<vtkStaticCellLocator> locator; // (built only for vertices not found yet)
+  if (searchAll)
+  {
+    locator->SetDataSet(rest);
+    locator->BuildLocator();
+  }
   // inside a volumetric cell (thread-safe searches, a cell per thread)
-#pragma omp parallel
+#pragma omp parallel if (searchAll)
   {
     vtkNew<vtkGenericCell> cell;
 #pragma omp for schedule(dynamic, 1024)
     for (std::int64_t v = 0; v < n; ++v)
     {
+      if (!searchAll || chosen[v] >= 0)
+      {
+        continue;
+      }
       double x[3] = { s.RestSkin[3 * v], s.RestSkin[3 * v + 1], s.RestSkin[3 * v + 2] };
       double pcoords[3];
       int subId = 0;
@@ -385,7 +455,7 @@ void vtkMGMSkin::Bind(vtkPolyData* surface, vtkUnstructuredGrid* rest, vtkUnstru
         s.Kind[v] = mgm::SkinKind::Inside;
         s.Source[v] = source[c];
         chosen[v] = c;
-        if (rest->GetCellType(c) == VTK_POLYHEDRON)
+        if (rest->GetCellType(c) == VTK_POLYHEDRON || rest->GetCellType(c) == VTK_TETRA)
         {
           rest->GetCell(c, cell);
           PolyhedronWeights(cell, x, s.RestPoints, &weights[v * width]);
@@ -400,7 +470,7 @@ void vtkMGMSkin::Bind(vtkPolyData* surface, vtkUnstructuredGrid* rest, vtkUnstru
     const double* x = &s.RestSkin[3 * v];
     chosen[v] = c;
     rest->GetCell(c, cell);
-    if (cell->GetCellType() == VTK_POLYHEDRON)
+    if (cell->GetCellType() == VTK_POLYHEDRON || cell->GetCellType() == VTK_TETRA)
     {
       PolyhedronWeights(cell, x, s.RestPoints, &weights[v * width]);
       return;
@@ -481,7 +551,6 @@ void vtkMGMSkin::Bind(vtkPolyData* surface, vtkUnstructuredGrid* rest, vtkUnstru
     reinterpret_cast<const unsigned char*>(s.Kind.data()) + n,
     s.KindArray->GetPointer(0));
   static_assert(sizeof(mgm::SkinKind) == 1, "copied as bytes");
-  CellsOf(mesh, s.CellOffsets, s.CellPoints);
   this->Assemble(chosen, weights, offsets, width);
 }
 
@@ -549,7 +618,7 @@ void vtkMGMSkin::Resolve(vtkUnstructuredGrid* rest, vtkUnstructuredGrid* mesh)
         continue;
       }
       rest->GetCell(chosen[v], cell);
-      if (cell->GetCellType() == VTK_POLYHEDRON)
+      if (cell->GetCellType() == VTK_POLYHEDRON || cell->GetCellType() == VTK_TETRA)
       {
         // a polyhedron's mean value weights miss its faces: the barycentric weights in the
         // tetrahedron of its triangulation that holds the vertex best (extrapolated a
@@ -587,7 +656,7 @@ void BindTo(vtkUnstructuredGrid* rest,
   rest->GetCell(c, cell);
   std::vector<double> weights(static_cast<std::size_t>(cell->GetNumberOfPoints()));
   const double none[3] = { 0.0, 0.0, 0.0 };
-  if (cell->GetCellType() == VTK_POLYHEDRON)
+  if (cell->GetCellType() == VTK_POLYHEDRON || cell->GetCellType() == VTK_TETRA)
   {
     PolyhedronWeights(cell, x, restPoints, weights.data());
     binding.Add(

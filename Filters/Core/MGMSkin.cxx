@@ -5,6 +5,7 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <cmath>
 
 namespace mgm
@@ -68,6 +69,85 @@ void SkinBinding::AddMean(const std::vector<std::int64_t>& vertices)
   this->Cell.push_back(this->Cell[vertices.front()]);
   this->Offsets.push_back(static_cast<std::int64_t>(this->Points.size()));
   this->Offset.insert(this->Offset.end(), offset, offset + 3);
+}
+
+void LocateInTetrahedra(const std::int64_t* cellOffsets,
+  const std::int64_t* cellPoints,
+  std::size_t numberOfCells,
+  const double* points,
+  std::size_t numberOfPoints,
+  const double* queries,
+  const std::int64_t* near,
+  std::size_t numberOfQueries,
+  std::int64_t* cells,
+  double* weights)
+{
+  // the cells of each point (CSR), counted then filled in cell order
+  std::vector<std::int64_t> starts(numberOfPoints + 1, 0), star(4 * numberOfCells);
+  for (std::size_t c = 0; c < numberOfCells; ++c)
+  {
+    for (std::int64_t k = cellOffsets[c]; k < cellOffsets[c + 1]; ++k)
+    {
+      ++starts[cellPoints[k] + 1];
+    }
+  }
+  for (std::size_t p = 0; p < numberOfPoints; ++p)
+  {
+    starts[p + 1] += starts[p];
+  }
+  star.resize(static_cast<std::size_t>(starts.back()));
+  std::vector<std::int64_t> fill(starts.begin(), starts.end() - 1);
+  for (std::size_t c = 0; c < numberOfCells; ++c)
+  {
+    for (std::int64_t k = cellOffsets[c]; k < cellOffsets[c + 1]; ++k)
+    {
+      star[fill[cellPoints[k]]++] = static_cast<std::int64_t>(c);
+    }
+  }
+  const auto n = static_cast<std::int64_t>(numberOfQueries);
+#pragma omp parallel for schedule(dynamic, 4096) if (n > ParallelThreshold)
+  for (std::int64_t q = 0; q < n; ++q)
+  {
+    const double* x = queries + 3 * q;
+    cells[q] = -1;
+    // a tetrahedron holds x when no barycentric weight is below -tolerance (the first in
+    // star order: the same for any number of threads)
+    auto holds = [&](std::int64_t c)
+    {
+      const std::int64_t* v = cellPoints + cellOffsets[c];
+      double w[4];
+      if (!BarycentricWeights(points + 3 * v[0], points + 3 * v[1], points + 3 * v[2],
+            points + 3 * v[3], x, w) ||
+          std::min(std::min(w[0], w[1]), std::min(w[2], w[3])) < -1e-12)
+      {
+        return false;
+      }
+      cells[q] = c;
+      std::copy(w, w + 4, weights + 4 * q);
+      return true;
+    };
+    const std::int64_t p = near[q];
+    if (p < 0)
+    {
+      continue;
+    }
+    bool found = false;
+    for (std::int64_t k = starts[p]; k < starts[p + 1] && !found; ++k)
+    {
+      found = holds(star[k]);
+    }
+    for (std::int64_t k = starts[p]; k < starts[p + 1] && !found; ++k)
+    {
+      const std::int64_t* v = cellPoints + cellOffsets[star[k]];
+      for (int i = 0; i < 4 && !found; ++i)
+      {
+        for (std::int64_t m = starts[v[i]]; m < starts[v[i] + 1] && !found; ++m)
+        {
+          found = holds(star[m]);
+        }
+      }
+    }
+  }
 }
 
 void CellDeformations(const std::int64_t* cellOffsets,

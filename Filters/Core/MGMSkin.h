@@ -70,6 +70,25 @@ bool BarycentricWeights(const double* a,
   double w[4]);
 
 /**
+ * Point location in a mesh of tetrahedra (`cellOffsets` / `cellPoints`, 4 points per cell;
+ * `points` xyz): for each query x (xyz in `queries`), with `near[q]` its nearest mesh point,
+ * the tetrahedron that holds x among those of that point, else of the points of those
+ * (two rings of its star), and x's barycentric weights in it (4 per query, in the cell's
+ * point order). `cells[q]` = -1 where none holds it (the caller searches the whole mesh).
+ * In parallel; the result does not depend on the threads.
+ */
+void LocateInTetrahedra(const std::int64_t* cellOffsets,
+  const std::int64_t* cellPoints,
+  std::size_t numberOfCells,
+  const double* points,
+  std::size_t numberOfPoints,
+  const double* queries,
+  const std::int64_t* near,
+  std::size_t numberOfQueries,
+  std::int64_t* cells,
+  double* weights);
+
+/**
  * The deformation gradient of each cell of `cells` (CSR: `cellOffsets`, `cellPoints`):
  * F (3x3, row-major, 9 per cell) minimising sum_i |F (X_i - X) - (x_i - x)|^2 over its
  * points (X rest, x moved, X and x their means): exact for an affine motion; the identity

@@ -59,6 +59,10 @@ def test_files_that_are_not_regular_are_refused_without_hanging(tmp_path, reader
 def test_an_allocation_past_the_process_cap_is_a_message():
     """The memory limit raised past what the process may take: the failed allocation becomes
     a message, not an abort."""
+    if "libasan" in os.environ.get("LD_PRELOAD", ""):
+        # AddressSanitizer's operator new reports and aborts where it would fail: no
+        # std::bad_alloc to turn into a message (the default preset runs this check)
+        pytest.skip("under AddressSanitizer a failed operator new aborts instead of throwing")
     os.environ["MGM_MEMORY_LIMIT_MIB"] = "1000000"
     os.environ["MGM_WORK_LIMIT"] = "1e15"
     try:
