@@ -427,8 +427,7 @@ void vtkMGMSkin::Bind(vtkPolyData* surface, vtkUnstructuredGrid* rest, vtkUnstru
       }
     }
   }
-  const bool searchAll =
-    std::find(chosen.begin(), chosen.end(), std::int64_t(-1)) != chosen.end();
+  const bool searchAll = std::find(chosen.begin(), chosen.end(), std::int64_t(-1)) != chosen.end();
   vtkNew<vtkStaticCellLocator> locator; // (built only for vertices not found yet)
   if (searchAll)
   {

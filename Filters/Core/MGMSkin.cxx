@@ -4,6 +4,7 @@
 #include "MGMError.h"
 
 #include <Eigen/Dense>
+#include <Eigen/LU>
 
 #include <algorithm>
 #include <cmath>
@@ -36,12 +37,17 @@ bool BarycentricWeights(const double* a,
   m.col(0) << b[0] - a[0], b[1] - a[1], b[2] - a[2];
   m.col(1) << c[0] - a[0], c[1] - a[1], c[2] - a[2];
   m.col(2) << d[0] - a[0], d[1] - a[1], d[2] - a[2];
-  const Eigen::FullPivLU<Eigen::Matrix3d> lu(m);
-  if (!lu.isInvertible())
+  // (a 3x3 closed form: the inverse by cofactors, refused for a flat tetrahedron)
+  Eigen::Matrix3d inverse;
+  double determinant = 0.0;
+  bool invertible = false;
+  const double scale = m.cwiseAbs().maxCoeff();
+  m.computeInverseAndDetWithCheck(inverse, determinant, invertible, 1e-12 * scale * scale * scale);
+  if (!invertible || !(scale > 0.0))
   {
     return false;
   }
-  const Eigen::Vector3d u = lu.solve(Eigen::Vector3d(x[0] - a[0], x[1] - a[1], x[2] - a[2]));
+  const Eigen::Vector3d u = inverse * Eigen::Vector3d(x[0] - a[0], x[1] - a[1], x[2] - a[2]);
   w[0] = 1.0 - u.sum();
   w[1] = u[0];
   w[2] = u[1];
@@ -116,8 +122,8 @@ void LocateInTetrahedra(const std::int64_t* cellOffsets,
     {
       const std::int64_t* v = cellPoints + cellOffsets[c];
       double w[4];
-      if (!BarycentricWeights(points + 3 * v[0], points + 3 * v[1], points + 3 * v[2],
-            points + 3 * v[3], x, w) ||
+      if (!BarycentricWeights(
+            points + 3 * v[0], points + 3 * v[1], points + 3 * v[2], points + 3 * v[3], x, w) ||
           std::min(std::min(w[0], w[1]), std::min(w[2], w[3])) < -1e-12)
       {
         return false;
