@@ -32,3 +32,14 @@ foreach (target IN ITEMS MotionCSV MassNetwork Validation TearEvents)
   set_tests_properties(fuzz.${target} PROPERTIES LABELS fuzz TIMEOUT 3600
     ENVIRONMENT "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
 endforeach ()
+
+# The .pvd series reader of the headless renderer (Python): atheris, in the fuzz venv that
+# scripts/fuzz.sh makes (Testing/Fuzz/requirements.txt)
+set(MGM_FUZZ_PYTHON "$ENV{HOME}/.cache/mgm/fuzz-venv/bin/python" CACHE FILEPATH "Python with atheris and vtk")
+set(work "${CMAKE_CURRENT_BINARY_DIR}/corpus/PVD")
+file(MAKE_DIRECTORY "${work}")
+add_test(NAME fuzz.PVD
+  COMMAND "${MGM_FUZZ_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/fuzz_pvd.py" -runs=${MGM_FUZZ_RUNS} -max_len=4096
+    -timeout=10 -print_final_stats=1 "${work}" "${CMAKE_CURRENT_SOURCE_DIR}/corpus/PVD")
+set_tests_properties(fuzz.PVD PROPERTIES LABELS fuzz TIMEOUT 3600
+  ENVIRONMENT "VTK_DEFAULT_OPENGL_WINDOW=vtkOSOpenGLRenderWindow")

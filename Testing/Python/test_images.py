@@ -269,3 +269,24 @@ def test_elephant_skin_with_a_checker_texture(tmp_path):
                  "--size", "480", "360", "--title", "MGM Skin: checker UVs, frame 30")
     assert_matches_baseline(png, "elephant_skin_checker", tmp_path)
     assert math.isfinite(points_of(out).sum())
+
+
+def test_the_renderer_says_what_is_wrong_with_a_series(tmp_path):
+    """The renderer's .pvd reader (fuzz.PVD's target): an empty file (what the fuzzer found
+    first), no XML, a timestep that is no number or not finite, a DataSet without a file:
+    a UsageError that says so, not a traceback."""
+    import subprocess
+    cases = {"empty.pvd": "", "text.pvd": "not xml", "time.pvd": '<V><C><DataSet timestep="x" file="a.vtp"/></C></V>',
+             "nan.pvd": '<V><C><DataSet timestep="nan" file="a.vtp"/></C></V>', "file.pvd": '<V><DataSet/></V>',
+             "none.pvd": "<V/>"}
+    for name, text in cases.items():
+        (tmp_path / name).write_text(text)
+    script = ("import sys, glob; sys.path.insert(0, %r); import mgm_render\n"
+              "for path in sorted(glob.glob(%r)):\n"
+              "    try:\n        mgm_render.frame_files(path); print('NOT REFUSED', path)\n"
+              "    except mgm_render.UsageError as e:\n        print('refused:', e)\n") % (
+                  os.path.join(os.path.dirname(__file__), "..", "Render"), str(tmp_path / "*.pvd"))
+    env = dict(os.environ, VTK_DEFAULT_OPENGL_WINDOW="vtkOSOpenGLRenderWindow")
+    out = subprocess.run([os.environ["MGM_RENDER_PYTHON"], "-c", script], capture_output=True, text=True, env=env)
+    assert out.returncode == 0 and "NOT REFUSED" not in out.stdout and out.stdout.count("refused:") == len(cases), (
+        out.stdout + out.stderr)

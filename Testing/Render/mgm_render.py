@@ -56,26 +56,43 @@ class UsageError(Exception):
     pass
 
 
+def series_entries(path):
+    """The (time, file) of each DataSet of a .pvd series, in time order; a UsageError that
+    quotes what is wrong when the file is no such series."""
+    try:
+        root = ElementTree.parse(path).getroot()
+    except (ElementTree.ParseError, UnicodeDecodeError, ValueError) as error:
+        raise UsageError("%s is not a readable .pvd series (%s)" % (path, str(error)[:200]))
+    entries = []
+    for d in root.iter("DataSet"):
+        time, name = d.get("timestep", "0"), d.get("file")
+        try:
+            value = float(time)
+        except ValueError:
+            raise UsageError("%s: a DataSet's timestep '%s' is not a number" % (path, time[:80]))
+        if not name or value != value or abs(value) == float("inf"):
+            raise UsageError("%s: a DataSet has %s" % (
+                path, "no file attribute" if not name else "the time %s" % time[:80]))
+        entries.append((value, name))
+    if not entries:
+        raise UsageError(path + " lists no DataSet")
+    return sorted(entries, key=lambda e: e[0])
+
+
 def frame_files(path):
     """The data files of a .pvd series in time order, or [path] for a single file."""
     if not os.path.isfile(path):
         raise UsageError("no such file: " + path)
     if not path.endswith(".pvd"):
         return [path]
-    root = ElementTree.parse(path).getroot()
-    entries = [(float(d.get("timestep", "0")), d.get("file")) for d in root.iter("DataSet")]
-    if not entries:
-        raise UsageError(path + " lists no DataSet")
-    entries.sort(key=lambda e: e[0])
-    return [os.path.join(os.path.dirname(path), f) for _, f in entries]
+    return [os.path.join(os.path.dirname(path), f) for _, f in series_entries(path)]
 
 
 def frame_times(path):
     """The time of each frame of a .pvd series (None for a single file)."""
     if not path.endswith(".pvd"):
         return [None]
-    root = ElementTree.parse(path).getroot()
-    return sorted(float(d.get("timestep", "0")) for d in root.iter("DataSet"))
+    return [t for t, _ in series_entries(path)]
 
 
 def read(path):
