@@ -221,18 +221,36 @@ SkinCut CutAlongCracks(const std::int64_t* offsets,
     cut.Offsets.push_back(static_cast<std::int64_t>(cut.Points.size()));
     cut.Parent.push_back(static_cast<std::int64_t>(parent));
   };
+  // only the polygons near a crack are looked at: those with a corner of a polygon whose
+  // corners lie in two fragments (so that a skin point on the crack is treated alike by
+  // all its polygons); the others are kept as they are, at the cost of a look at their
+  // corners' fragments
+  std::vector<char> nearCrack(numberOfPoints, 0);
+  for (std::size_t p = 0; p < numberOfPolygons; ++p)
+  {
+    bool differ = false;
+    for (std::int64_t k = offsets[p] + 1; k < offsets[p + 1] && !differ; ++k)
+    {
+      differ = fragment[points[k]] != fragment[points[offsets[p]]];
+    }
+    for (std::int64_t k = offsets[p]; differ && k < offsets[p + 1]; ++k)
+    {
+      nearCrack[points[k]] = 1;
+    }
+  }
   std::vector<Cutter::Edge> edges;
   for (std::size_t p = 0; p < numberOfPolygons; ++p)
   {
     const std::int64_t* corner = points + offsets[p];
     const auto n = static_cast<std::size_t>(offsets[p + 1] - offsets[p]);
-    bool unbound = false, oneSide = true;
+    bool unbound = false, oneSide = true, near = false;
     for (std::size_t i = 0; i < n; ++i)
     {
       unbound = unbound || fragment[corner[i]] < 0;
       oneSide = oneSide && fragment[corner[i]] == fragment[corner[0]];
+      near = near || nearCrack[corner[i]];
     }
-    if (unbound || n < 3)
+    if (unbound || n < 3 || !near)
     {
       keep(corner, corner + n, p);
       continue;

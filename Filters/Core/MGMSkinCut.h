@@ -13,7 +13,8 @@
  * of it for the other, shared by its polygons. A polygon with two side changes is split in
  * two: the corners of each side with their crossing points, in the polygon's order
  * (orientation kept). Polygons across three fragments or with more changes stay whole
- * (counted).
+ * (counted). Only the polygons near a crack are looked at (those that share a point with a
+ * polygon across two fragments): the cut costs in proportion to them.
  */
 #ifndef MGMSkinCut_h
 #define MGMSkinCut_h
