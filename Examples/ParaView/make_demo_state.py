@@ -27,9 +27,11 @@ relative to the directory ParaView starts in.
 import os
 import sys
 
-from paraview.simple import (AnnotateTimeFilter, AssignViewToLayout, ColorBy, CreateLayout, CreateView, GetAnimationScene,
+from paraview.simple import (AnnotateTimeFilter, AssignViewToLayout, ColorBy, CreateLayout, CreateView, ExtractSurface,
+                             GetAnimationScene,
                              GetColorTransferFunction, GetScalarBar, MGMFilter, MGMFlood, MGMMapping, MGMMassInteraction,
-                             MGMMotionMap, MGMParticleReader, RenameSource, SaveState, SetActiveView, Show,
+                             MGMMotionMap, MGMParticleReader, OutputPort, RenameSource, SaveState, SetActiveView,
+                             Show,
                              XMLUnstructuredGridReader)
 
 OUT = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(os.path.abspath(__file__)), "demo.pvsm")
@@ -104,11 +106,16 @@ beam = XMLUnstructuredGridReader(FileName=["Data/beam.vtu"])
 RenameSource("beam.vtu", beam)
 model = MGMMassInteraction(Scenario="Pull Apart", LatticeSpacing=1.0)
 RenameSource("the beam pulled apart", model)
-mapping = MGMMapping(Input=beam, Particles=model)
+surface = ExtractSurface(Input=beam)  # the asset a user would bring: here the beam's own surface
+RenameSource("beam surface (the skin's asset)", surface)
+mapping = MGMMapping(Input=beam, Particles=model, Surface=surface)  # output 1: the skin, torn and capped
 RenameSource("MGM Mapping (ACF07-SOFA)", mapping)
 right = new_view(layout, 2, ([5.0, -26.0, 14.0], [5.0, 0.0, 0.0], [0.0, 0.35, 0.94]))
 shown = Show(mapping, right)
 fragments, _ = colour_bar(shown, right, "MGM_Fragment", "CELLS", "fragment")
+skin = Show(OutputPort(mapping, 1), right)  # (the eye in the pipeline browser: off; turn it on)
+ColorBy(skin, ("CELLS", "MGM_SkinMaterial"))
+skin.Visibility = 0
 show_particles(model, right)
 show_time(model, right, "time (beam)")
 

@@ -19,6 +19,9 @@ scene.AnimationTime = mapping.TimestepValues[int(0.8 * (len(mapping.TimestepValu
 torn = servermanager.Fetch(mapping)
 fragments = torn.GetCellData().GetArray("MGM_Fragment")
 assert fragments is not None and fragments.GetRange()[1] >= 1, "the beam is not torn"
+skin = servermanager.Fetch(mapping, idx=1)  # MGM Mapping's skin: the beam's own surface, torn and capped
+materials = skin.GetCellData().GetArray("MGM_SkinMaterial") if skin else None
+assert materials is not None and materials.GetRange()[1] == 1, "the state's skin is not torn and capped"
 moved = servermanager.Fetch(elephant).GetPointData().GetArray("MGM_Displacement")
 assert moved is not None and moved.GetMaxNorm() > 0.01, "the elephant does not move"
 SaveScreenshot(os.environ["MGM_GUI_PNG"], GetLayout(), ImageResolution=[1280, 720])
