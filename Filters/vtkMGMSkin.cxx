@@ -62,6 +62,7 @@ struct vtkMGMSkin::State
   mgm::SkinBinding Resolved;
   std::vector<std::int64_t> Cells, GradientOfVertex;
   std::vector<double> Gradients, Moved;
+  std::vector<double> PreviousRestPoints; ///< the rest points of the cells Resolved names
   // the skin after the cuts (null while nothing is cut): its polygons, point and cell data
   vtkSmartPointer<vtkPolyData> CutSurface;
   std::vector<double> SkinRest, SkinNormals; ///< RestSkin, RestNormals and the cut's points
@@ -284,6 +285,7 @@ int vtkMGMSkin::RequestData(vtkInformation*,
     vtkSmartPointer<vtkUnstructuredGrid> rest;
     if (topology != s.Topology)
     {
+      std::swap(s.PreviousRestPoints, s.RestPoints); // (what Resolve reuses the binding from)
       rest = RestMesh(mesh, s.RestPoints);
     }
     const bool surfaceChanged = s.Surface != surface || s.SurfaceTime != surface->GetMTime();
@@ -576,6 +578,8 @@ void vtkMGMSkin::Resolve(vtkUnstructuredGrid* rest, vtkUnstructuredGrid* mesh)
   const int width = std::max(1, rest->GetMaxCellSize());
   std::vector<std::int64_t> chosen(static_cast<std::size_t>(n), -1);
   std::vector<double> weights(static_cast<std::size_t>(n * width), 0.0), offsets(3 * n, 0.0);
+  const mgm::SkinBinding& before = s.Resolved; // (against the cells before this change)
+  const bool known = before.Size() >= static_cast<std::size_t>(n) && !s.PreviousRestPoints.empty();
 #pragma omp parallel
   {
     vtkNew<vtkGenericCell> cell;
@@ -589,6 +593,30 @@ void vtkMGMSkin::Resolve(vtkUnstructuredGrid* rest, vtkUnstructuredGrid* mesh)
       }
       double x[3] = { s.RestSkin[3 * v], s.RestSkin[3 * v + 1], s.RestSkin[3 * v + 2] };
       const auto range = std::equal_range(sorted.begin(), sorted.end(), s.Source[v]);
+      if (known && range.second - range.first == 1 && before.Cell[v] >= 0)
+      {
+        // a cell the tears left whole: its points renumbered, the same rest places in the
+        // same order: the vertex keeps its weights (what a tear costs grows with the
+        // vertices near it)
+        const std::int64_t c = order[range.first - sorted.begin()];
+        const std::int64_t* now = &s.CellPoints[s.CellOffsets[c]];
+        const std::int64_t count = s.CellOffsets[c + 1] - s.CellOffsets[c];
+        const std::int64_t* then = &before.Points[before.Offsets[v]];
+        bool same = count == before.Offsets[v + 1] - before.Offsets[v];
+        for (std::int64_t i = 0; same && i < count; ++i)
+        {
+          same = std::equal(&s.RestPoints[3 * now[i]],
+            &s.RestPoints[3 * now[i]] + 3,
+            &s.PreviousRestPoints[3 * then[i]]);
+        }
+        if (same)
+        {
+          chosen[v] = c;
+          std::copy_n(&before.Weights[before.Offsets[v]], count, &weights[v * width]);
+          std::copy_n(&before.Offset[3 * v], 3, &offsets[3 * v]);
+          continue;
+        }
+      }
       double best = std::numeric_limits<double>::infinity(), nearest[3] = { 0, 0, 0 };
       for (auto k = range.first; k != range.second; ++k)
       {
@@ -836,10 +864,25 @@ void vtkMGMSkin::Cut(vtkPolyData* surface, vtkUnstructuredGrid* rest, vtkUnstruc
     capPoints += rim.size();
   }
   const vtkIdType room = n + static_cast<vtkIdType>(cut.Added.size() + capPoints + cut.Rims.size());
-  outPD->CopyAllocate(inPD, room); // (room for all: a cap's centre copies a point in place)
-  for (vtkIdType v = 0; v < n; ++v)
+  // room for the points the cut adds (a cap's centre copies a point in place), the
+  // surface's own points copied a whole array at a time
+  outPD->CopyAllocate(inPD, room);
+  for (int a = 0; a < outPD->GetNumberOfArrays(); ++a)
   {
-    outPD->CopyData(inPD, v, v);
+    vtkAbstractArray* to = outPD->GetAbstractArray(a);
+    vtkAbstractArray* from = to->GetName() ? inPD->GetAbstractArray(to->GetName()) : nullptr;
+    if (from)
+    {
+      to->InsertTuples(0, n, 0, from);
+    }
+    else
+    {
+      for (vtkIdType v = 0; v < n; ++v) // (an array without a name: by the attribute copy)
+      {
+        outPD->CopyData(inPD, v, v);
+      }
+      break;
+    }
   }
   auto place = [&](vtkIdType id, const mgm::SkinCutPoint& a)
   {
@@ -874,17 +917,9 @@ void vtkMGMSkin::Cut(vtkPolyData* surface, vtkUnstructuredGrid* rest, vtkUnstruc
   }
   // the caps: each rim's points again (their own texture coordinates and normal), bound as
   // the points they copy, triangulated at rest
-  vtkNew<vtkCellArray> polys;
+  std::vector<std::int64_t> polygonOffsets(cut.Offsets), polygonPoints(cut.Points);
   std::vector<std::int64_t> parent(cut.Parent);
   std::vector<unsigned char> material(cut.Parent.size(), 0);
-  for (std::size_t p = 0; p + 1 < cut.Offsets.size(); ++p)
-  {
-    polys->InsertNextCell(cut.Offsets[p + 1] - cut.Offsets[p]);
-    for (std::int64_t k = cut.Offsets[p]; k < cut.Offsets[p + 1]; ++k)
-    {
-      polys->InsertCellPoint(cut.Points[k]);
-    }
-  }
   vtkDataArray* uvs = outPD->GetTCoords();
   vtkDataArray* normals = outPD->GetNormals();
   vtkIdType next = n + static_cast<vtkIdType>(cut.Added.size());
@@ -969,11 +1004,11 @@ void vtkMGMSkin::Cut(vtkPolyData* surface, vtkUnstructuredGrid* rest, vtkUnstruc
     }
     for (std::size_t k = 0; k + 2 < corners.size(); k += 3)
     {
-      polys->InsertNextCell(3);
       for (int c = 0; c < 3; ++c)
       {
-        polys->InsertCellPoint(loop->GetId(corners[k + c]));
+        polygonPoints.push_back(loop->GetId(corners[k + c]));
       }
+      polygonOffsets.push_back(static_cast<std::int64_t>(polygonPoints.size()));
       parent.push_back(cut.RimPolygon[r]);
       material.push_back(1);
     }
@@ -992,6 +1027,15 @@ void vtkMGMSkin::Cut(vtkPolyData* surface, vtkUnstructuredGrid* rest, vtkUnstruc
   materials->SetNumberOfTuples(static_cast<vtkIdType>(material.size()));
   std::copy(material.begin(), material.end(), materials->GetPointer(0));
   outCD->AddArray(materials);
+  // the polygons, given as arrays (64-bit ids as they are)
+  static_assert(sizeof(vtkIdType) == sizeof(std::int64_t), "ids handed over as they are");
+  vtkNew<vtkIdTypeArray> cellOffsets, connectivity;
+  cellOffsets->SetNumberOfTuples(static_cast<vtkIdType>(polygonOffsets.size()));
+  std::copy(polygonOffsets.begin(), polygonOffsets.end(), cellOffsets->GetPointer(0));
+  connectivity->SetNumberOfTuples(static_cast<vtkIdType>(polygonPoints.size()));
+  std::copy(polygonPoints.begin(), polygonPoints.end(), connectivity->GetPointer(0));
+  vtkNew<vtkCellArray> polys;
+  polys->SetData(cellOffsets, connectivity);
   out->SetPolys(polys);
   // every point's kind, its rest normal
   const vtkIdType total = next;
