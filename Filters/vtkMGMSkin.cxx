@@ -21,6 +21,7 @@
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -259,11 +260,26 @@ int vtkMGMSkin::RequestData(vtkInformation*,
   try
   {
     const mgm::vtk::ThreadScope threads(this->NumberOfThreads);
-    if (mgm::vtk::PiecesController(outputVector->GetInformationObject(0)))
+    // a mesh split over processes: the skin is the first process's, on the pieces gathered
+    // there (the others' outputs are empty), so it equals one process's
+    vtkSmartPointer<vtkUnstructuredGrid> whole;
+    if (vtkMultiProcessController* controller =
+          mgm::vtk::PiecesController(outputVector->GetInformationObject(0)))
     {
-      throw mgm::Error("the skin is not split over processes yet: each process would bind the "
-                       "whole surface to its piece of the mesh; run MGM Skin on one process "
-                       "(pvpython, or after gathering the mesh to one rank).");
+      try
+      {
+        whole = mgm::vtk::GatherOnFirst(controller, mesh);
+      }
+      catch (const mgm::vtk::PiecesFailure& failure)
+      {
+        throw mgm::Error(failure.what());
+      }
+      if (controller->GetLocalProcessId() != 0)
+      {
+        output->Initialize();
+        return 1;
+      }
+      mesh = whole;
     }
     if (!surface || surface->GetNumberOfPoints() == 0)
     {

@@ -28,6 +28,9 @@
  * texture coordinates of their own (the rim's plane): each fragment of a closed asset is
  * a closed surface. Cracks that do not reach the skin leave it as it is. (MGMSkinCut.h.)
  *
+ * Under MPI (a mesh split over processes) the first process gathers the pieces and makes
+ * the whole skin; the others' outputs are empty.
+ *
  * This is the skin of PhysX's deformable skinning and Unreal Chaos Flesh's surface
  * bindings (MGMSkin.h has the maths), and it breaks with the mesh.
  *

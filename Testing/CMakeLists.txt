@@ -159,6 +159,13 @@ endforeach ()
 foreach (ranks IN ITEMS 2 3)
   # a failure (bad data, an abort, other settings) on one rank: every rank stops, rank 0 says
   # why; with the script on rank 0 only, and on every rank (--symmetric)
+  # the beam's skin over the ranks (MGM Mapping's output 1): gathered = one process
+  add_test(NAME mpi.skin_pieces_${ranks}
+    COMMAND "${MGM_MPIRUN}" --allow-run-as-root --oversubscribe -np ${ranks} "${MGM_PVBATCH}" --mpi
+      "${CMAKE_CURRENT_SOURCE_DIR}/MPI/test_skin_pieces.py")
+  set_tests_properties(mpi.skin_pieces_${ranks} PROPERTIES LABELS mpi TIMEOUT 120 ENVIRONMENT "${MGM_TEST_ENVIRONMENT}"
+    PASS_REGULAR_EXPRESSION "MPI, ${ranks} ranks: the skin over the pieces = one process"
+    FAIL_REGULAR_EXPRESSION "FAIL:")
   add_test(NAME mpi.failures_${ranks}
     COMMAND "${MGM_MPIRUN}" --allow-run-as-root --oversubscribe -np ${ranks} "${MGM_PVBATCH}" --mpi
       "${CMAKE_CURRENT_SOURCE_DIR}/MPI/test_failures.py")
