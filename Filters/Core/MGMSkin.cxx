@@ -163,7 +163,7 @@ void CellDeformations(const std::int64_t* cellOffsets,
   const double* movedPoints,
   std::vector<double>& gradients)
 {
-  gradients.resize(9 * cells.size());
+  gradients.resize(18 * cells.size()); // F per cell, then its cofactor per cell
   const auto n = static_cast<std::int64_t>(cells.size());
 #pragma omp parallel for schedule(static) if (n > ParallelThreshold)
   for (std::int64_t k = 0; k < n; ++k)
@@ -198,6 +198,26 @@ void CellDeformations(const std::int64_t* cellOffsets,
     }
     Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> out(&gradients[9 * k]);
     out = f;
+    // the normals' map: the cofactor of F (F^-T up to its determinant's size), its sign
+    // that of the determinant so that a reflection keeps normals outward
+    const double* g = &gradients[9 * k];
+    double* q = &gradients[9 * cells.size() + 9 * k];
+    q[0] = g[4] * g[8] - g[5] * g[7];
+    q[1] = g[5] * g[6] - g[3] * g[8];
+    q[2] = g[3] * g[7] - g[4] * g[6];
+    q[3] = g[2] * g[7] - g[1] * g[8];
+    q[4] = g[0] * g[8] - g[2] * g[6];
+    q[5] = g[1] * g[6] - g[0] * g[7];
+    q[6] = g[1] * g[5] - g[2] * g[4];
+    q[7] = g[2] * g[3] - g[0] * g[5];
+    q[8] = g[0] * g[4] - g[1] * g[3];
+    if (g[0] * q[0] + g[1] * q[1] + g[2] * q[2] < 0.0)
+    {
+      for (int i = 0; i < 9; ++i)
+      {
+        q[i] = -q[i];
+      }
+    }
   }
 }
 
@@ -249,25 +269,15 @@ void EvaluateSkin(const SkinBinding& binding,
     {
       continue;
     }
-    // a normal maps through the cofactor of F (F^-T up to its determinant's sign and size)
+    // a normal maps through the cofactor of F (computed once per cell)
     const double* m = restNormals + 3 * v;
     double out[3] = { m[0], m[1], m[2] };
     if (f)
     {
-      const double c[9] = { f[4] * f[8] - f[5] * f[7],
-        f[5] * f[6] - f[3] * f[8],
-        f[3] * f[7] - f[4] * f[6],
-        f[2] * f[7] - f[1] * f[8],
-        f[0] * f[8] - f[2] * f[6],
-        f[1] * f[6] - f[0] * f[7],
-        f[1] * f[5] - f[2] * f[4],
-        f[2] * f[3] - f[0] * f[5],
-        f[0] * f[4] - f[1] * f[3] };
-      const double det = f[0] * c[0] + f[1] * c[1] + f[2] * c[2];
-      const double sign = det < 0.0 ? -1.0 : 1.0;
+      const double* c = &gradients[9 * (gradients.size() / 18) + 9 * g];
       for (int r = 0; r < 3; ++r)
       {
-        out[r] = sign * (c[3 * r] * m[0] + c[3 * r + 1] * m[1] + c[3 * r + 2] * m[2]);
+        out[r] = c[3 * r] * m[0] + c[3 * r + 1] * m[1] + c[3 * r + 2] * m[2];
       }
     }
     const double length = std::sqrt(out[0] * out[0] + out[1] * out[1] + out[2] * out[2]);

@@ -92,7 +92,8 @@ void LocateInTetrahedra(const std::int64_t* cellOffsets,
  * The deformation gradient of each cell of `cells` (CSR: `cellOffsets`, `cellPoints`):
  * F (3x3, row-major, 9 per cell) minimising sum_i |F (X_i - X) - (x_i - x)|^2 over its
  * points (X rest, x moved, X and x their means): exact for an affine motion; the identity
- * where the cell's points are degenerate (fewer than 4 not coplanar).
+ * where the cell's points are degenerate (fewer than 4 not coplanar). After the 9 numbers
+ * of every cell, their cofactors (the normals' map), 9 per cell: 18 per cell in all.
  */
 void CellDeformations(const std::int64_t* cellOffsets,
   const std::int64_t* cellPoints,
