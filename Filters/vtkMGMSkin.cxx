@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "vtkMGMSkin.h"
+#include "vtkMGMSkinState.h"
 
 #include "MGMError.h"
 #include "MGMSkin.h"
@@ -43,173 +44,7 @@
 
 vtkStandardNewMacro(vtkMGMSkin);
 
-/// What the skin keeps between frames: the binding at rest, and its resolution against
-/// the mesh's current cells (found again only when tears change them).
-struct vtkMGMSkin::State
-{
-  // the binding at rest, per skin vertex
-  vtkPolyData* Surface = nullptr;
-  vtkMTimeType SurfaceTime = 0;
-  std::array<double, 6> RestBounds{};
-  std::vector<double> RestSkin, RestNormals;
-  std::vector<mgm::SkinKind> Kind;
-  std::vector<std::int64_t> Source; ///< the source cell bound to (-1: static)
-  vtkSmartPointer<vtkUnsignedCharArray> KindArray;
-  vtkSmartPointer<vtkUnsignedCharArray> Material; ///< MGM_SkinMaterial of the uncut skin: 0
-  // the mesh's cells when the binding was last resolved
-  std::array<long long, 3> Topology{ -1, -1, -1 };
-  std::vector<double> RestPoints;
-  std::vector<std::int64_t> CellOffsets, CellPoints;
-  mgm::SkinBinding Resolved;
-  std::vector<std::int64_t> Cells, GradientOfVertex;
-  std::vector<double> Gradients, Moved;
-  std::vector<double> PreviousRestPoints; ///< the rest points of the cells Resolved names
-  // the skin after the cuts (null while nothing is cut): its polygons, point and cell data
-  vtkSmartPointer<vtkPolyData> CutSurface;
-  std::vector<double> SkinRest, SkinNormals; ///< RestSkin, RestNormals and the cut's points
-  std::size_t Spanning = 0;
-};
-
-namespace
-{
-/// The cells' points as CSR (64 bits).
-void CellsOf(vtkUnstructuredGrid* mesh,
-  std::vector<std::int64_t>& offsets,
-  std::vector<std::int64_t>& points)
-{
-  vtkCellArray* cells = mesh->GetCells();
-  const vtkIdType n = cells ? cells->GetNumberOfCells() : 0;
-  offsets.assign(static_cast<std::size_t>(n) + 1, 0);
-  points.clear();
-  for (vtkIdType c = 0; c < n; ++c)
-  {
-    vtkIdType count;
-    const vtkIdType* ids;
-    mesh->GetCellPoints(c, count, ids);
-    points.insert(points.end(), ids, ids + count);
-    offsets[c + 1] = static_cast<std::int64_t>(points.size());
-  }
-}
-
-/// The cell each cell of `mesh` comes from (MGM_SourceCellId after a tear; else itself).
-std::vector<std::int64_t> SourceCells(vtkUnstructuredGrid* mesh)
-{
-  const vtkIdType n = mesh->GetNumberOfCells();
-  std::vector<std::int64_t> source(static_cast<std::size_t>(n));
-  auto* ids =
-    vtkIdTypeArray::SafeDownCast(mesh->GetCellData()->GetArray(mgm::vtk::SourceCellIdName));
-  for (vtkIdType c = 0; c < n; ++c)
-  {
-    source[c] = ids && ids->GetNumberOfTuples() == n ? ids->GetValue(c) : c;
-  }
-  return source;
-}
-
-/**
- * The weights, in the order of `cell`'s points, of `x` in the tetrahedron of the cell's
- * triangulation whose smallest barycentric coordinate is the largest (the one holding x,
- * or the nearest to holding it; a tetrahedron's own barycentric coordinates, extrapolated
- * outside it: exact for an affine motion, no offset needed); `rest` holds the mesh's
- * points at rest.
- */
-void PolyhedronWeights(vtkGenericCell* cell,
-  const double x[3],
-  const std::vector<double>& rest,
-  double* weights)
-{
-  if (cell->GetCellType() == VTK_TETRA) // (one tetrahedron: the same weights as the star search)
-  {
-    const vtkIdType* v = cell->GetPointIds()->GetPointer(0);
-    if (mgm::BarycentricWeights(
-          &rest[3 * v[0]], &rest[3 * v[1]], &rest[3 * v[2]], &rest[3 * v[3]], x, weights))
-    {
-      return;
-    }
-  }
-  vtkNew<vtkIdList> tetrahedra;
-  vtkNew<vtkPoints> unused;
-  cell->Triangulate(0, tetrahedra, unused);
-  const vtkIdType count = cell->GetNumberOfPoints();
-  std::fill(weights, weights + count, 0.0);
-  double best = -std::numeric_limits<double>::infinity(), bestWeights[4] = { 0, 0, 0, 0 };
-  vtkIdType bestIds[4] = { -1, -1, -1, -1 };
-  for (vtkIdType t = 0; t + 3 < tetrahedra->GetNumberOfIds(); t += 4)
-  {
-    double w[4];
-    if (!mgm::BarycentricWeights(&rest[3 * tetrahedra->GetId(t)],
-          &rest[3 * tetrahedra->GetId(t + 1)],
-          &rest[3 * tetrahedra->GetId(t + 2)],
-          &rest[3 * tetrahedra->GetId(t + 3)],
-          x,
-          w))
-    {
-      continue;
-    }
-    const double smallest = *std::min_element(w, w + 4);
-    if (smallest > best)
-    {
-      best = smallest;
-      std::copy(w, w + 4, bestWeights);
-      for (int k = 0; k < 4; ++k)
-      {
-        bestIds[k] = tetrahedra->GetId(t + k);
-      }
-    }
-  }
-  for (int k = 0; k < 4; ++k)
-  {
-    for (vtkIdType i = 0; bestIds[k] >= 0 && i < count; ++i)
-    {
-      if (cell->GetPointId(i) == bestIds[k])
-      {
-        weights[i] += bestWeights[k];
-        break;
-      }
-    }
-  }
-}
-
-/// True when every cell of `mesh` is a tetrahedron.
-bool TetrahedraOnly(vtkUnstructuredGrid* mesh)
-{
-  vtkUnsignedCharArray* types = mesh->GetCellTypesArray();
-  if (!types)
-  {
-    return false;
-  }
-  const unsigned char* type = types->GetPointer(0);
-  return std::all_of(
-    type, type + types->GetNumberOfTuples(), [](unsigned char t) { return t == VTK_TETRA; });
-}
-
-/// A copy of `mesh` whose points are at rest (its points less MGM_Displacement).
-vtkSmartPointer<vtkUnstructuredGrid> RestMesh(vtkUnstructuredGrid* mesh, std::vector<double>& rest)
-{
-  mgm::vtk::CopyPoints(mesh->GetPoints(), rest);
-  vtkDataArray* displacement = mesh->GetPointData()->GetArray(mgm::vtk::DisplacementName);
-  if (displacement && displacement->GetNumberOfComponents() == 3 &&
-      displacement->GetNumberOfTuples() == mesh->GetNumberOfPoints())
-  {
-    for (vtkIdType p = 0; p < mesh->GetNumberOfPoints(); ++p)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        rest[3 * p + k] -= displacement->GetComponent(p, k);
-      }
-    }
-  }
-  vtkNew<vtkDoubleArray> coordinates;
-  coordinates->SetNumberOfComponents(3);
-  coordinates->SetNumberOfTuples(mesh->GetNumberOfPoints());
-  std::copy(rest.begin(), rest.end(), coordinates->GetPointer(0));
-  vtkNew<vtkPoints> points;
-  points->SetData(coordinates);
-  auto copy = vtkSmartPointer<vtkUnstructuredGrid>::New();
-  copy->CopyStructure(mesh);
-  copy->SetPoints(points);
-  return copy;
-}
-} // namespace
+using namespace mgm::vtk::skin;
 
 vtkMGMSkin::vtkMGMSkin()
   : Bound(new State)
@@ -310,16 +145,21 @@ int vtkMGMSkin::RequestData(vtkInformation*,
     {
       rest = rest ? rest : RestMesh(mesh, s.RestPoints);
       this->Bind(surface, rest, mesh); // (bound to the cells as they are)
+      this->UpdateProgress(0.5);
       this->Cut(surface, rest, mesh);
       s.Topology = topology;
+      this->UpdateProgress(0.9);
     }
     else if (topology != s.Topology)
     {
       this->Resolve(rest, mesh);
+      this->UpdateProgress(0.5);
       this->Cut(surface, rest, mesh);
       s.Topology = topology;
+      this->UpdateProgress(0.9);
     }
     this->Evaluate(mesh, surface, output);
+    this->UpdateProgress(1.0);
   }
   catch (const mgm::Error& e)
   {
@@ -373,43 +213,16 @@ void vtkMGMSkin::Assemble(const std::vector<std::int64_t>& chosen,
   }
 }
 
-void vtkMGMSkin::Bind(vtkPolyData* surface, vtkUnstructuredGrid* rest, vtkUnstructuredGrid* mesh)
+void vtkMGMSkin::FindInside(vtkUnstructuredGrid* rest,
+  const std::vector<std::int64_t>& source,
+  Search& found,
+  vtkStaticCellLocator* locator)
 {
   State& s = *this->Bound;
-  s.Surface = surface;
-  s.SurfaceTime = surface->GetMTime();
-  std::copy_n(rest->GetBounds(), 6, s.RestBounds.begin());
-  mgm::vtk::CopyPoints(surface->GetPoints(), s.RestSkin);
-  const std::string bad = mgm::CheckCoordinates(s.RestSkin.data(),
-    s.RestSkin.size() / 3,
-    [](std::size_t i) { return "the surface's point " + std::to_string(i); });
-  if (!bad.empty())
-  {
-    throw mgm::Error(bad);
-  }
-  s.RestNormals.clear();
-  if (vtkDataArray* normals = surface->GetPointData()->GetNormals())
-  {
-    s.RestNormals.resize(3 * static_cast<std::size_t>(surface->GetNumberOfPoints()));
-    for (vtkIdType p = 0; p < surface->GetNumberOfPoints(); ++p)
-    {
-      normals->GetTuple(p, &s.RestNormals[3 * p]);
-    }
-  }
-  const double* b = s.RestBounds.data();
-  const double diagonal = std::hypot(b[1] - b[0], b[3] - b[2], b[5] - b[4]);
-  const double radius = this->SearchRadius >= 0.0 ? this->SearchRadius : 0.02 * diagonal;
-  const double touching = 1e-9 * diagonal;
-  const std::vector<std::int64_t> source = SourceCells(mesh);
   const auto n = static_cast<std::int64_t>(s.RestSkin.size() / 3);
-  s.Kind.assign(static_cast<std::size_t>(n), mgm::SkinKind::Orphan);
-  s.Source.assign(static_cast<std::size_t>(n), -1);
-  const int width = std::max(1, rest->GetMaxCellSize());
-  // the binding against the cells as they are (the search gives each vertex's cell and
-  // weights: no second pass)
-  std::vector<std::int64_t> chosen(static_cast<std::size_t>(n), -1);
-  std::vector<double> weights(static_cast<std::size_t>(n * width), 0.0), offsets(3 * n, 0.0);
-  CellsOf(mesh, s.CellOffsets, s.CellPoints);
+  std::vector<std::int64_t>& chosen = found.Chosen;
+  std::vector<double>& weights = found.Weights;
+  const int width = found.Width;
   if (TetrahedraOnly(rest))
   {
     // tetrahedra: each vertex in the star of its nearest mesh point (a point locator, in
@@ -446,8 +259,7 @@ void vtkMGMSkin::Bind(vtkPolyData* surface, vtkUnstructuredGrid* rest, vtkUnstru
     }
   }
   const bool searchAll = std::find(chosen.begin(), chosen.end(), std::int64_t(-1)) != chosen.end();
-  vtkNew<vtkStaticCellLocator> locator; // (built only for vertices not found yet)
-  if (searchAll)
+  if (searchAll) // (the cell locator built only for vertices not found yet)
   {
     locator->SetDataSet(rest);
     locator->BuildLocator();
@@ -480,6 +292,24 @@ void vtkMGMSkin::Bind(vtkPolyData* surface, vtkUnstructuredGrid* rest, vtkUnstru
       }
     }
   }
+}
+
+void vtkMGMSkin::FindOutside(vtkUnstructuredGrid* rest,
+  const std::vector<std::int64_t>& source,
+  Search& found,
+  vtkStaticCellLocator* locator,
+  double radius,
+  double touching,
+  vtkIdType& projected,
+  vtkIdType& orphans,
+  vtkIdType& firstOrphan)
+{
+  State& s = *this->Bound;
+  const auto n = static_cast<std::int64_t>(s.RestSkin.size() / 3);
+  std::vector<std::int64_t>& chosen = found.Chosen;
+  std::vector<double>& weights = found.Weights;
+  std::vector<double>& offsets = found.Offsets;
+  const int width = found.Width;
   // the vertex's weights at `closest` in cell c, and the offset to it (a polyhedron: the
   // vertex's own barycentric weights, extrapolated)
   auto bindOutside = [&](std::int64_t v, vtkIdType c, const double* closest, vtkGenericCell* cell)
@@ -502,7 +332,6 @@ void vtkMGMSkin::Bind(vtkPolyData* surface, vtkUnstructuredGrid* rest, vtkUnstru
   };
   // outside: the nearest cell within the radius, else an orphan
   vtkNew<vtkGenericCell> cell;
-  vtkIdType orphans = 0, firstOrphan = -1, projected = 0;
   for (std::int64_t v = 0; v < n; ++v)
   {
     if (s.Kind[v] == mgm::SkinKind::Inside)
@@ -535,6 +364,52 @@ void vtkMGMSkin::Bind(vtkPolyData* surface, vtkUnstructuredGrid* rest, vtkUnstru
       }
     }
   }
+}
+
+void vtkMGMSkin::Bind(vtkPolyData* surface, vtkUnstructuredGrid* rest, vtkUnstructuredGrid* mesh)
+{
+  State& s = *this->Bound;
+  s.Surface = surface;
+  s.SurfaceTime = surface->GetMTime();
+  std::copy_n(rest->GetBounds(), 6, s.RestBounds.begin());
+  mgm::vtk::CopyPoints(surface->GetPoints(), s.RestSkin);
+  const std::string bad = mgm::CheckCoordinates(s.RestSkin.data(),
+    s.RestSkin.size() / 3,
+    [](std::size_t i) { return "the surface's point " + std::to_string(i); });
+  if (!bad.empty())
+  {
+    throw mgm::Error(bad);
+  }
+  s.RestNormals.clear();
+  if (vtkDataArray* normals = surface->GetPointData()->GetNormals())
+  {
+    s.RestNormals.resize(3 * static_cast<std::size_t>(surface->GetNumberOfPoints()));
+    for (vtkIdType p = 0; p < surface->GetNumberOfPoints(); ++p)
+    {
+      normals->GetTuple(p, &s.RestNormals[3 * p]);
+    }
+  }
+  const double* b = s.RestBounds.data();
+  const double diagonal = std::hypot(b[1] - b[0], b[3] - b[2], b[5] - b[4]);
+  const double radius = this->SearchRadius >= 0.0 ? this->SearchRadius : 0.02 * diagonal;
+  const double touching = 1e-9 * diagonal;
+  const std::vector<std::int64_t> source = SourceCells(mesh);
+  const auto n = static_cast<std::int64_t>(s.RestSkin.size() / 3);
+  s.Kind.assign(static_cast<std::size_t>(n), mgm::SkinKind::Orphan);
+  s.Source.assign(static_cast<std::size_t>(n), -1);
+  // the binding against the cells as they are (the search gives each vertex's cell and
+  // weights: no second pass)
+  Search found;
+  found.Width = std::max(1, rest->GetMaxCellSize());
+  found.Chosen.assign(static_cast<std::size_t>(n), -1);
+  found.Weights.assign(static_cast<std::size_t>(n * found.Width), 0.0);
+  found.Offsets.assign(3 * static_cast<std::size_t>(n), 0.0);
+  CellsOf(mesh, s.CellOffsets, s.CellPoints);
+  vtkNew<vtkStaticCellLocator> locator;
+  this->FindInside(rest, source, found, locator);
+  vtkIdType orphans = 0, firstOrphan = -1, projected = 0;
+  this->FindOutside(
+    rest, source, found, locator, radius, touching, projected, orphans, firstOrphan);
   this->NumberOfInside = n - projected - orphans;
   this->NumberOfProjected = projected;
   this->NumberOfOrphans = orphans;
@@ -568,7 +443,7 @@ void vtkMGMSkin::Bind(vtkPolyData* surface, vtkUnstructuredGrid* rest, vtkUnstru
     reinterpret_cast<const unsigned char*>(s.Kind.data()) + n,
     s.KindArray->GetPointer(0));
   static_assert(sizeof(mgm::SkinKind) == 1, "copied as bytes");
-  this->Assemble(chosen, weights, offsets, width);
+  this->Assemble(found.Chosen, found.Weights, found.Offsets, found.Width);
 }
 
 void vtkMGMSkin::Resolve(vtkUnstructuredGrid* rest, vtkUnstructuredGrid* mesh)
@@ -681,412 +556,6 @@ void vtkMGMSkin::Resolve(vtkUnstructuredGrid* rest, vtkUnstructuredGrid* mesh)
     }
   }
   this->Assemble(chosen, weights, offsets, width);
-}
-
-namespace
-{
-/// The binding of a point at rest `x` to the cell `c` of `rest` (inside: its weights;
-/// outside: the nearest point's, with the offset), appended to `binding`.
-void BindTo(vtkUnstructuredGrid* rest,
-  vtkIdType c,
-  const double x[3],
-  const std::vector<std::int64_t>& cellOffsets,
-  const std::vector<std::int64_t>& cellPoints,
-  const std::vector<double>& restPoints,
-  vtkGenericCell* cell,
-  mgm::SkinBinding& binding)
-{
-  rest->GetCell(c, cell);
-  std::vector<double> weights(static_cast<std::size_t>(cell->GetNumberOfPoints()));
-  const double none[3] = { 0.0, 0.0, 0.0 };
-  if (cell->GetCellType() == VTK_POLYHEDRON || cell->GetCellType() == VTK_TETRA)
-  {
-    PolyhedronWeights(cell, x, restPoints, weights.data());
-    binding.Add(
-      mgm::SkinKind::Inside, c, &cellPoints[cellOffsets[c]], weights.data(), weights.size(), none);
-    return;
-  }
-  double closest[3], pcoords[3], dist2 = 0.0;
-  int subId = 0;
-  const int inside = cell->EvaluatePosition(x, closest, subId, pcoords, dist2, weights.data());
-  double at[3] = { x[0], x[1], x[2] }, offset[3] = { 0.0, 0.0, 0.0 };
-  if (inside != 1)
-  {
-    std::copy(closest, closest + 3, at);
-    cell->EvaluatePosition(at, closest, subId, pcoords, dist2, weights.data());
-    for (int k = 0; k < 3; ++k)
-    {
-      offset[k] = x[k] - at[k];
-    }
-  }
-  binding.Add(inside == 1 ? mgm::SkinKind::Inside : mgm::SkinKind::Projected,
-    c,
-    &cellPoints[cellOffsets[c]],
-    weights.data(),
-    weights.size(),
-    offset);
-}
-
-/// The cell of `rest` (a volumetric one) holding x, else the nearest.
-vtkIdType CellAt(vtkStaticCellLocator* locator,
-  vtkUnstructuredGrid* rest,
-  const double* x,
-  vtkGenericCell* cell,
-  std::vector<double>& weights)
-{
-  double at[3] = { x[0], x[1], x[2] }, pcoords[3], closest[3], dist2;
-  int subId = 0;
-  vtkIdType c = locator->FindCell(at, 0.0, cell, subId, pcoords, weights.data());
-  if (c < 0 || vtkCellTypes::GetDimension(rest->GetCellType(c)) != 3)
-  {
-    locator->FindClosestPoint(at, closest, cell, c, subId, dist2);
-  }
-  return c;
-}
-
-/// Texture coordinates for a cap (points `loop` at `rest`): the rim's plane, in units of
-/// its extent, centred on 0.5; and the plane's normal (Newell's, by the loop's order).
-void CapFrame(const std::vector<std::int64_t>& loop,
-  const std::vector<double>& rest,
-  std::vector<double>& uv,
-  double normal[3])
-{
-  double centre[3] = { 0, 0, 0 };
-  normal[0] = normal[1] = normal[2] = 0.0;
-  for (std::size_t i = 0; i < loop.size(); ++i)
-  {
-    const double* a = &rest[3 * loop[i]];
-    const double* b = &rest[3 * loop[(i + 1) % loop.size()]];
-    normal[0] += (a[1] - b[1]) * (a[2] + b[2]);
-    normal[1] += (a[2] - b[2]) * (a[0] + b[0]);
-    normal[2] += (a[0] - b[0]) * (a[1] + b[1]);
-    for (int k = 0; k < 3; ++k)
-    {
-      centre[k] += a[k] / static_cast<double>(loop.size());
-    }
-  }
-  const double length =
-    std::sqrt(normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]);
-  for (int k = 0; k < 3 && length > 0.0; ++k)
-  {
-    normal[k] /= length;
-  }
-  // two directions in the plane
-  double e1[3] = { 1.0, 0.0, 0.0 };
-  if (std::fabs(normal[0]) > 0.9)
-  {
-    e1[0] = 0.0;
-    e1[1] = 1.0;
-  }
-  const double along = e1[0] * normal[0] + e1[1] * normal[1] + e1[2] * normal[2];
-  for (int k = 0; k < 3; ++k)
-  {
-    e1[k] -= along * normal[k];
-  }
-  const double n1 = std::sqrt(e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2]);
-  for (double& e : e1)
-  {
-    e /= n1;
-  }
-  const double e2[3] = { normal[1] * e1[2] - normal[2] * e1[1],
-    normal[2] * e1[0] - normal[0] * e1[2],
-    normal[0] * e1[1] - normal[1] * e1[0] };
-  double extent = 0.0;
-  for (std::int64_t p : loop)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      extent = std::max(extent, std::fabs(rest[3 * p + k] - centre[k]));
-    }
-  }
-  extent = extent > 0.0 ? 2.0 * extent : 1.0;
-  uv.clear();
-  for (std::int64_t p : loop)
-  {
-    const double* x = &rest[3 * p];
-    double u = 0.5, v = 0.5;
-    for (int k = 0; k < 3; ++k)
-    {
-      u += (x[k] - centre[k]) * e1[k] / extent;
-      v += (x[k] - centre[k]) * e2[k] / extent;
-    }
-    uv.insert(uv.end(), { u, v });
-  }
-}
-} // namespace
-
-void vtkMGMSkin::Cut(vtkPolyData* surface, vtkUnstructuredGrid* rest, vtkUnstructuredGrid* mesh)
-{
-  State& s = *this->Bound;
-  s.CutSurface = nullptr;
-  s.SkinRest = s.RestSkin;
-  s.SkinNormals = s.RestNormals;
-  s.Spanning = 0;
-  auto* fragments =
-    vtkIdTypeArray::SafeDownCast(mesh->GetCellData()->GetArray(mgm::vtk::FragmentName));
-  if (!fragments || fragments->GetNumberOfTuples() != mesh->GetNumberOfCells() ||
-      fragments->GetRange()[1] < 1 || surface->GetNumberOfPolys() == 0)
-  {
-    return; // one piece: nothing to cut
-  }
-  const auto n = static_cast<std::int64_t>(s.Kind.size());
-  std::vector<std::int64_t> fragment(static_cast<std::size_t>(n), -1);
-  for (std::int64_t v = 0; v < n; ++v)
-  {
-    fragment[v] = s.Resolved.Cell[v] >= 0 ? fragments->GetValue(s.Resolved.Cell[v]) : -1;
-  }
-  vtkNew<vtkStaticCellLocator> locator;
-  locator->SetDataSet(rest);
-  locator->BuildLocator();
-  vtkNew<vtkGenericCell> cell;
-  std::vector<double> weights(static_cast<std::size_t>(std::max(1, rest->GetMaxCellSize())));
-  const auto fragmentAt = [&](const double* x) -> std::int64_t
-  {
-    const vtkIdType c = CellAt(locator, rest, x, cell, weights);
-    return c >= 0 ? fragments->GetValue(c) : -1;
-  };
-  std::vector<std::int64_t> offsets, polygons;
-  {
-    vtkCellArray* polys = surface->GetPolys();
-    offsets.assign(1, 0);
-    vtkIdType count;
-    const vtkIdType* ids;
-    for (polys->InitTraversal(); polys->GetNextCell(count, ids);)
-    {
-      polygons.insert(polygons.end(), ids, ids + count);
-      offsets.push_back(static_cast<std::int64_t>(polygons.size()));
-    }
-  }
-  const mgm::SkinCut cut = mgm::CutAlongCracks(offsets.data(),
-    polygons.data(),
-    offsets.size() - 1,
-    s.RestSkin.data(),
-    static_cast<std::size_t>(n),
-    fragment,
-    fragmentAt);
-  s.Spanning = cut.Spanning;
-  if (cut.Added.empty())
-  {
-    return;
-  }
-  // the added points: at rest on their edge, bound in their own fragment, every point array
-  // interpolated; then the caps' copies of their rims' points
-  vtkPointData* inPD = surface->GetPointData();
-  auto out = vtkSmartPointer<vtkPolyData>::New();
-  vtkPointData* outPD = out->GetPointData();
-  std::size_t capPoints = 0;
-  for (const auto& rim : cut.Rims)
-  {
-    capPoints += rim.size();
-  }
-  const vtkIdType room = n + static_cast<vtkIdType>(cut.Added.size() + capPoints + cut.Rims.size());
-  // room for the points the cut adds (a cap's centre copies a point in place), the
-  // surface's own points copied a whole array at a time
-  outPD->CopyAllocate(inPD, room);
-  for (int a = 0; a < outPD->GetNumberOfArrays(); ++a)
-  {
-    vtkAbstractArray* to = outPD->GetAbstractArray(a);
-    vtkAbstractArray* from = to->GetName() ? inPD->GetAbstractArray(to->GetName()) : nullptr;
-    if (from)
-    {
-      to->InsertTuples(0, n, 0, from);
-    }
-    else
-    {
-      for (vtkIdType v = 0; v < n; ++v) // (an array without a name: by the attribute copy)
-      {
-        outPD->CopyData(inPD, v, v);
-      }
-      break;
-    }
-  }
-  auto place = [&](vtkIdType id, const mgm::SkinCutPoint& a)
-  {
-    outPD->InterpolateEdge(inPD, id, a.A, a.B, a.T);
-    double x[3];
-    for (int k = 0; k < 3; ++k)
-    {
-      x[k] = s.RestSkin[3 * a.A + k] + a.T * (s.RestSkin[3 * a.B + k] - s.RestSkin[3 * a.A + k]);
-    }
-    return std::array<double, 3>{ x[0], x[1], x[2] };
-  };
-  for (std::size_t k = 0; k < cut.Added.size(); ++k)
-  {
-    const mgm::SkinCutPoint& a = cut.Added[k];
-    const auto x = place(n + static_cast<vtkIdType>(k), a);
-    s.SkinRest.insert(s.SkinRest.end(), x.begin(), x.end());
-    // bound to the cell of its side that holds the point where its side was found
-    double probe[3];
-    for (int c = 0; c < 3; ++c)
-    {
-      probe[c] =
-        s.RestSkin[3 * a.A + c] + a.Locate * (s.RestSkin[3 * a.B + c] - s.RestSkin[3 * a.A + c]);
-    }
-    BindTo(rest,
-      CellAt(locator, rest, probe, cell, weights),
-      x.data(),
-      s.CellOffsets,
-      s.CellPoints,
-      s.RestPoints,
-      cell,
-      s.Resolved);
-  }
-  // the caps: each rim's points again (their own texture coordinates and normal), bound as
-  // the points they copy, triangulated at rest
-  std::vector<std::int64_t> polygonOffsets(cut.Offsets), polygonPoints(cut.Points);
-  std::vector<std::int64_t> parent(cut.Parent);
-  std::vector<unsigned char> material(cut.Parent.size(), 0);
-  vtkDataArray* uvs = outPD->GetTCoords();
-  vtkDataArray* normals = outPD->GetNormals();
-  vtkIdType next = n + static_cast<vtkIdType>(cut.Added.size());
-  for (std::size_t r = 0; r < cut.Rims.size(); ++r)
-  {
-    const std::vector<std::int64_t>& rim = cut.Rims[r];
-    std::vector<double> uv;
-    double normal[3];
-    CapFrame(rim, s.SkinRest, uv, normal);
-    vtkNew<vtkIdList> loop;
-    vtkNew<vtkPoints> at;
-    for (std::size_t i = 0; i < rim.size(); ++i, ++next)
-    {
-      const std::int64_t from = rim[i];
-      if (from < n)
-      {
-        outPD->CopyData(inPD, from, next);
-      }
-      else
-      {
-        place(next, cut.Added[from - n]);
-      }
-      if (uvs && uvs->GetNumberOfComponents() >= 2)
-      {
-        uvs->SetComponent(next, 0, uv[2 * i]);
-        uvs->SetComponent(next, 1, uv[2 * i + 1]);
-      }
-      if (normals && normals->GetNumberOfComponents() == 3)
-      {
-        normals->SetTuple(next, normal);
-      }
-      s.SkinRest.insert(s.SkinRest.end(), &s.SkinRest[3 * from], &s.SkinRest[3 * from] + 3);
-      const std::int64_t b = s.Resolved.Offsets[from], e = s.Resolved.Offsets[from + 1];
-      s.Resolved.Add(s.Resolved.Kind[from],
-        s.Resolved.Cell[from],
-        s.Resolved.Points.data() + b,
-        s.Resolved.Weights.data() + b,
-        static_cast<std::size_t>(e - b),
-        &s.Resolved.Offset[3 * from]);
-      loop->InsertNextId(next);
-      at->InsertNextPoint(&s.SkinRest[3 * from]);
-    }
-    // triangulated in the rim's plane, every rim point kept (CGAL); a rim that crosses
-    // itself in its plane (a fold of a few 1e-9 where the crack meets a skin corner) is a
-    // fan around its centre, which moves as the mean of the rim's points
-    std::vector<std::int64_t> corners = mgm::TriangulateRim(uv);
-    if (corners.empty())
-    {
-      const vtkIdType centre = next++;
-      std::vector<std::int64_t> members(static_cast<std::size_t>(loop->GetNumberOfIds()));
-      for (vtkIdType i = 0; i < loop->GetNumberOfIds(); ++i)
-      {
-        members[i] = loop->GetId(i);
-      }
-      s.Resolved.AddMean(members);
-      std::array<double, 3> mean{ 0.0, 0.0, 0.0 };
-      for (vtkIdType i = 0; i < loop->GetNumberOfIds(); ++i)
-      {
-        for (int k = 0; k < 3; ++k)
-        {
-          mean[k] +=
-            s.SkinRest[3 * loop->GetId(i) + k] / static_cast<double>(loop->GetNumberOfIds());
-        }
-      }
-      s.SkinRest.insert(s.SkinRest.end(), mean.begin(), mean.end());
-      outPD->CopyData(outPD, loop->GetId(0), centre);
-      if (uvs && uvs->GetNumberOfComponents() >= 2)
-      {
-        uvs->SetComponent(centre, 0, 0.5);
-        uvs->SetComponent(centre, 1, 0.5);
-      }
-      if (normals && normals->GetNumberOfComponents() == 3)
-      {
-        normals->SetTuple(centre, normal);
-      }
-      const vtkIdType m = loop->GetNumberOfIds();
-      loop->InsertNextId(centre);
-      for (vtkIdType i = 0; i < m; ++i)
-      {
-        corners.insert(corners.end(), { i, (i + 1) % m, m });
-      }
-    }
-    for (std::size_t k = 0; k + 2 < corners.size(); k += 3)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        polygonPoints.push_back(loop->GetId(corners[k + c]));
-      }
-      polygonOffsets.push_back(static_cast<std::int64_t>(polygonPoints.size()));
-      parent.push_back(cut.RimPolygon[r]);
-      material.push_back(1);
-    }
-  }
-  // the polygons' cell data: their input polygon's (a cap, a polygon beside its rim)
-  vtkCellData* inCD = surface->GetCellData();
-  vtkCellData* outCD = out->GetCellData();
-  const vtkIdType verts = surface->GetNumberOfVerts() + surface->GetNumberOfLines();
-  outCD->CopyAllocate(inCD, static_cast<vtkIdType>(parent.size()));
-  for (std::size_t c = 0; c < parent.size(); ++c)
-  {
-    outCD->CopyData(inCD, verts + parent[c], static_cast<vtkIdType>(c));
-  }
-  vtkNew<vtkUnsignedCharArray> materials;
-  materials->SetName("MGM_SkinMaterial");
-  materials->SetNumberOfTuples(static_cast<vtkIdType>(material.size()));
-  std::copy(material.begin(), material.end(), materials->GetPointer(0));
-  outCD->AddArray(materials);
-  // the polygons, given as arrays (64-bit ids as they are)
-  static_assert(sizeof(vtkIdType) == sizeof(std::int64_t), "ids handed over as they are");
-  vtkNew<vtkIdTypeArray> cellOffsets, connectivity;
-  cellOffsets->SetNumberOfTuples(static_cast<vtkIdType>(polygonOffsets.size()));
-  std::copy(polygonOffsets.begin(), polygonOffsets.end(), cellOffsets->GetPointer(0));
-  connectivity->SetNumberOfTuples(static_cast<vtkIdType>(polygonPoints.size()));
-  std::copy(polygonPoints.begin(), polygonPoints.end(), connectivity->GetPointer(0));
-  vtkNew<vtkCellArray> polys;
-  polys->SetData(cellOffsets, connectivity);
-  out->SetPolys(polys);
-  // every point's kind, its rest normal
-  const vtkIdType total = next;
-  s.KindArray = vtkSmartPointer<vtkUnsignedCharArray>::New();
-  s.KindArray->SetName("MGM_SkinBinding");
-  s.KindArray->SetNumberOfTuples(total);
-  for (vtkIdType v = 0; v < total; ++v)
-  {
-    s.KindArray->SetValue(v, static_cast<unsigned char>(s.Resolved.Kind[v]));
-  }
-  if (normals && normals->GetNumberOfComponents() == 3)
-  {
-    s.SkinNormals.resize(3 * static_cast<std::size_t>(total));
-    for (vtkIdType v = 0; v < total; ++v)
-    {
-      normals->GetTuple(v, &s.SkinNormals[3 * v]);
-    }
-  }
-  s.GradientOfVertex.resize(static_cast<std::size_t>(total), -1);
-  std::unordered_map<std::int64_t, std::int64_t> gradientOfCell;
-  for (std::size_t k = 0; k < s.Cells.size(); ++k)
-  {
-    gradientOfCell.emplace(s.Cells[k], static_cast<std::int64_t>(k));
-  }
-  for (vtkIdType v = n; v < total; ++v)
-  {
-    const std::int64_t c = s.Resolved.Cell[v];
-    const auto found = gradientOfCell.emplace(c, static_cast<std::int64_t>(s.Cells.size()));
-    if (found.second)
-    {
-      s.Cells.push_back(c);
-    }
-    s.GradientOfVertex[v] = found.first->second;
-  }
-  s.CutSurface = out;
 }
 
 void vtkMGMSkin::Evaluate(vtkUnstructuredGrid* mesh, vtkPolyData* surface, vtkPolyData* output)

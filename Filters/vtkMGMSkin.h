@@ -46,7 +46,20 @@
 #include <memory>  // for std::unique_ptr
 #include <vector>  // for std::vector
 
+class vtkPointData;
+class vtkStaticCellLocator;
 class vtkUnstructuredGrid;
+namespace mgm
+{
+struct SkinCut;
+namespace vtk
+{
+namespace skin
+{
+struct Search;
+}
+}
+}
 
 class MGMFILTERS_EXPORT vtkMGMSkin : public vtkPolyDataAlgorithm
 {
@@ -123,6 +136,24 @@ private:
   /// The binding at rest of `surface` in `rest` (the mesh at rest; `mesh` gives the cells'
   /// sources). Throws mgm::Error.
   void Bind(vtkPolyData* surface, vtkUnstructuredGrid* rest, vtkUnstructuredGrid* mesh);
+  using Search = mgm::vtk::skin::Search;
+  /// The vertices inside a volumetric cell of `rest` (tetrahedra: in the star of their
+  /// nearest point; else, or when none holds them, through `locator`, built then).
+  void FindInside(vtkUnstructuredGrid* rest,
+    const std::vector<std::int64_t>& source,
+    Search& found,
+    vtkStaticCellLocator* locator);
+  /// The others: their nearest cell within `radius` (within `touching`: inside), else
+  /// orphans as Orphans says; counted.
+  void FindOutside(vtkUnstructuredGrid* rest,
+    const std::vector<std::int64_t>& source,
+    Search& found,
+    vtkStaticCellLocator* locator,
+    double radius,
+    double touching,
+    vtkIdType& projected,
+    vtkIdType& orphans,
+    vtkIdType& firstOrphan);
   /// The binding against `mesh`'s current cells (after tears: the pieces), at rest `rest`.
   void Resolve(vtkUnstructuredGrid* rest, vtkUnstructuredGrid* mesh);
   /// Where the mesh is torn: the skin polygons across a crack cut along it, their rims
@@ -134,6 +165,13 @@ private:
     const std::vector<double>& weights,
     const std::vector<double>& offsets,
     int width);
+  /// The points the cut adds: placed at rest, their data interpolated, bound in their own
+  /// fragment (`locator` over `rest`).
+  void BindCutPoints(const mgm::SkinCut& cut,
+    vtkUnstructuredGrid* rest,
+    vtkStaticCellLocator* locator,
+    vtkPointData* inPD,
+    vtkPointData* outPD);
   /// This frame's skin into `output`.
   void Evaluate(vtkUnstructuredGrid* mesh, vtkPolyData* surface, vtkPolyData* output);
 

@@ -84,50 +84,7 @@ public:
   }
 
 private:
-  Edge Bisect(std::int64_t u, std::int64_t w)
-  {
-    Edge e;
-    double t0 = Nudge, t1 = 1.0 - Nudge;
-    e.FromA = this->At(u, w, t0);
-    e.FromB = this->At(u, w, t1);
-    if (e.FromA == e.FromB)
-    {
-      return e;
-    }
-    std::int64_t f1 = e.FromB;
-    for (int i = 0; i < Bisections; ++i)
-    {
-      const double t = 0.5 * (t0 + t1);
-      const std::int64_t f = this->At(u, w, t);
-      if (f == e.FromA)
-      {
-        t0 = t;
-      }
-      else
-      {
-        t1 = t;
-        f1 = f;
-      }
-    }
-    // a crossing at an end is the crack through that skin point: the edge is the other
-    // end's side all along, and the point's polygons split at it (On)
-    if (t1 <= 2.0 * Nudge)
-    {
-      e.FromA = e.FromB;
-      return e;
-    }
-    if (t0 >= 1.0 - 2.0 * Nudge)
-    {
-      e.FromB = e.FromA;
-      return e;
-    }
-    if (f1 == e.FromB) // (else a third fragment between them: no crossing, the polygon stays)
-    {
-      e.PointA = this->Add({ u, w, t0, e.FromA, t0 });
-      e.PointB = this->Add({ u, w, t1, e.FromB, t1 });
-    }
-    return e;
-  }
+  Edge Bisect(std::int64_t u, std::int64_t w);
 
   std::int64_t Add(const SkinCutPoint& point)
   {
@@ -154,6 +111,115 @@ private:
   std::map<std::pair<std::int64_t, std::int64_t>, std::int64_t> Copies; ///< (point, side)
 };
 
+} // namespace
+
+namespace
+{
+
+/// The fragments at the edge's ends and, where they differ, where it crosses the crack:
+/// bisection in rest space.
+Cutter::Edge Cutter::Bisect(std::int64_t u, std::int64_t w)
+{
+  Edge e;
+  double t0 = Nudge, t1 = 1.0 - Nudge;
+  e.FromA = this->At(u, w, t0);
+  e.FromB = this->At(u, w, t1);
+  if (e.FromA == e.FromB)
+  {
+    return e;
+  }
+  std::int64_t f1 = e.FromB;
+  for (int i = 0; i < Bisections; ++i)
+  {
+    const double t = 0.5 * (t0 + t1);
+    const std::int64_t f = this->At(u, w, t);
+    if (f == e.FromA)
+    {
+      t0 = t;
+    }
+    else
+    {
+      t1 = t;
+      f1 = f;
+    }
+  }
+  // a crossing at an end is the crack through that skin point: the edge is the other
+  // end's side all along, and the point's polygons split at it (On)
+  if (t1 <= 2.0 * Nudge)
+  {
+    e.FromA = e.FromB;
+    return e;
+  }
+  if (t0 >= 1.0 - 2.0 * Nudge)
+  {
+    e.FromB = e.FromA;
+    return e;
+  }
+  if (f1 == e.FromB) // (else a third fragment between them: no crossing, the polygon stays)
+  {
+    e.PointA = this->Add({ u, w, t0, e.FromA, t0 });
+    e.PointB = this->Add({ u, w, t1, e.FromB, t1 });
+  }
+  return e;
+}
+
+} // namespace
+
+namespace
+{
+/**
+ * A polygon's corners (n, with its edges' classes) split by side: each side's corners with
+ * the point where the walk leaves it (exit) and the one where it comes back (entry); the
+ * rim is the edge exit -> entry of its part.
+ */
+void SplitAtCrack(const std::int64_t* corner,
+  std::size_t n,
+  const std::vector<Cutter::Edge>& edges,
+  Cutter& cutter,
+  std::map<std::int64_t, std::vector<std::int64_t>>& parts,
+  std::map<std::int64_t, std::int64_t>& exitOf,
+  std::map<std::int64_t, std::int64_t>& entryOf)
+{
+  auto append = [&](std::int64_t side, std::int64_t point)
+  {
+    std::vector<std::int64_t>& part = parts[side];
+    if (part.empty() || part.back() != point)
+    {
+      part.push_back(point);
+    }
+  };
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const std::int64_t c = corner[i], next = corner[(i + 1) % n];
+    const std::int64_t previous = corner[(i + n - 1) % n];
+    const Cutter::Edge& e = edges[i];
+    const std::int64_t arriving = edges[(i + n - 1) % n].FromB;
+    if (arriving != e.FromA) // the crack passes through this corner
+    {
+      const std::int64_t out = cutter.On(c, arriving, previous);
+      const std::int64_t in = cutter.On(c, e.FromA, next);
+      append(arriving, out);
+      append(e.FromA, in);
+      exitOf[arriving] = out;
+      entryOf[e.FromA] = in;
+    }
+    else
+    {
+      append(e.FromA, cutter.On(c, e.FromA, next));
+    }
+    if (e.FromA != e.FromB) // ... or through this edge
+    {
+      append(e.FromA, e.PointA);
+      append(e.FromB, e.PointB);
+      exitOf[e.FromA] = e.PointA;
+      entryOf[e.FromB] = e.PointB;
+    }
+  }
+}
+} // namespace
+
+namespace
+{
 /// The rims of each fragment chained into loops (`edges`: exit -> entry point of each cut
 /// polygon's side), reversed so that a cap made of them faces out of the fragment.
 void ChainRims(
@@ -300,45 +366,9 @@ SkinCut CutAlongCracks(const std::int64_t* offsets,
       keep(corner, corner + n, p);
       continue;
     }
-    // each side: its corners, with the point where the walk leaves it (exit) and the one
-    // where it comes back (entry); the rim is the edge exit -> entry of its part
     std::map<std::int64_t, std::vector<std::int64_t>> parts;
     std::map<std::int64_t, std::int64_t> exitOf, entryOf;
-    auto append = [&](std::int64_t side, std::int64_t point)
-    {
-      std::vector<std::int64_t>& part = parts[side];
-      if (part.empty() || part.back() != point)
-      {
-        part.push_back(point);
-      }
-    };
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      const std::int64_t c = corner[i], next = corner[(i + 1) % n];
-      const std::int64_t previous = corner[(i + n - 1) % n];
-      const Cutter::Edge& e = edges[i];
-      const std::int64_t arriving = edges[(i + n - 1) % n].FromB;
-      if (arriving != e.FromA) // the crack passes through this corner
-      {
-        const std::int64_t out = cutter.On(c, arriving, previous);
-        const std::int64_t in = cutter.On(c, e.FromA, next);
-        append(arriving, out);
-        append(e.FromA, in);
-        exitOf[arriving] = out;
-        entryOf[e.FromA] = in;
-      }
-      else
-      {
-        append(e.FromA, cutter.On(c, e.FromA, next));
-      }
-      if (e.FromA != e.FromB) // ... or through this edge
-      {
-        append(e.FromA, e.PointA);
-        append(e.FromB, e.PointB);
-        exitOf[e.FromA] = e.PointA;
-        entryOf[e.FromB] = e.PointB;
-      }
-    }
+    SplitAtCrack(corner, n, edges, cutter, parts, exitOf, entryOf);
     for (const std::int64_t side : sides)
     {
       std::vector<std::int64_t>& part = parts[side];
