@@ -138,6 +138,7 @@ int vtkMGMSkin::RequestData(vtkInformation*,
     {
       std::swap(s.PreviousRestPoints, s.RestPoints); // (what Resolve reuses the binding from)
       rest = RestMesh(mesh, s.RestPoints);
+      s.RestFrames.clear();
     }
     const bool surfaceChanged = s.Surface != surface || s.SurfaceTime != surface->GetMTime();
     if (surfaceChanged ||
@@ -189,6 +190,7 @@ void vtkMGMSkin::Assemble(const std::vector<std::int64_t>& chosen,
   const auto n = static_cast<std::int64_t>(chosen.size());
   s.Resolved = mgm::SkinBinding();
   s.Cells.clear();
+  s.RestFrames.clear();
   s.GradientOfVertex.assign(static_cast<std::size_t>(n), -1);
   std::unordered_map<std::int64_t, std::int64_t> gradientOfCell;
   for (std::int64_t v = 0; v < n; ++v)
@@ -572,8 +574,18 @@ void vtkMGMSkin::Evaluate(vtkUnstructuredGrid* mesh, vtkPolyData* surface, vtkPo
     mgm::vtk::CopyPoints(mesh->GetPoints(), s.Moved);
     moved = s.Moved.data();
   }
-  mgm::CellDeformations(
-    s.CellOffsets.data(), s.CellPoints.data(), s.Cells, s.RestPoints.data(), moved, s.Gradients);
+  if (s.RestFrames.size() != mgm::RestFrameSize * s.Cells.size())
+  {
+    s.RestFrames =
+      mgm::CellRestFrames(s.CellOffsets.data(), s.CellPoints.data(), s.Cells, s.RestPoints.data());
+  }
+  mgm::CellDeformations(s.CellOffsets.data(),
+    s.CellPoints.data(),
+    s.Cells,
+    s.RestPoints.data(),
+    s.RestFrames,
+    moved,
+    s.Gradients);
   const vtkIdType n = static_cast<vtkIdType>(s.Resolved.Size());
   vtkPolyData* skinAtRest = s.CutSurface ? s.CutSurface.Get() : surface;
   vtkNew<vtkDoubleArray> skin;

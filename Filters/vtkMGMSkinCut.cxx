@@ -506,5 +506,6 @@ void vtkMGMSkin::Cut(vtkPolyData* surface, vtkUnstructuredGrid* rest, vtkUnstruc
     }
     s.GradientOfVertex[v] = found.first->second;
   }
+  s.RestFrames.clear(); // (more cells)
   s.CutSurface = out;
 }

@@ -41,6 +41,7 @@ struct vtkMGMSkin::State
   mgm::SkinBinding Resolved;
   std::vector<std::int64_t> Cells, GradientOfVertex;
   std::vector<double> Gradients, Moved;
+  std::vector<double> RestFrames;         ///< mgm::CellRestFrames of Cells (empty: to compute)
   std::vector<double> PreviousRestPoints; ///< the rest points of the cells Resolved names
   // the skin after the cuts (null while nothing is cut): its polygons, point and cell data
   vtkSmartPointer<vtkPolyData> CutSurface;

@@ -156,10 +156,51 @@ void LocateInTetrahedra(const std::int64_t* cellOffsets,
   }
 }
 
+std::vector<double> CellRestFrames(const std::int64_t* cellOffsets,
+  const std::int64_t* cellPoints,
+  const std::vector<std::int64_t>& cells,
+  const double* restPoints)
+{
+  std::vector<double> frames(RestFrameSize * cells.size(), 0.0);
+  const auto n = static_cast<std::int64_t>(cells.size());
+#pragma omp parallel for schedule(static) if (n > ParallelThreshold)
+  for (std::int64_t k = 0; k < n; ++k)
+  {
+    const std::int64_t c = cells[k];
+    const std::int64_t* first = cellPoints + cellOffsets[c];
+    const std::int64_t count = cellOffsets[c + 1] - cellOffsets[c];
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (std::int64_t i = 0; i < count; ++i)
+    {
+      mean += Eigen::Map<const Eigen::Vector3d>(restPoints + 3 * first[i]);
+    }
+    mean /= static_cast<double>(count);
+    Eigen::Matrix3d rr = Eigen::Matrix3d::Zero();
+    for (std::int64_t i = 0; i < count; ++i)
+    {
+      const Eigen::Vector3d r = Eigen::Map<const Eigen::Vector3d>(restPoints + 3 * first[i]) - mean;
+      rr += r * r.transpose();
+    }
+    double* frame = &frames[RestFrameSize * k];
+    for (int i = 0; i < 3; ++i)
+    {
+      frame[i] = mean[i];
+    }
+    const Eigen::FullPivLU<Eigen::Matrix3d> lu(rr);
+    if (count >= 4 && lu.isInvertible())
+    {
+      Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(frame + 3) = lu.inverse();
+      frame[12] = 1.0;
+    }
+  }
+  return frames;
+}
+
 void CellDeformations(const std::int64_t* cellOffsets,
   const std::int64_t* cellPoints,
   const std::vector<std::int64_t>& cells,
   const double* restPoints,
+  const std::vector<double>& restFrames,
   const double* movedPoints,
   std::vector<double>& gradients)
 {
@@ -171,36 +212,36 @@ void CellDeformations(const std::int64_t* cellOffsets,
     const std::int64_t c = cells[k];
     const std::int64_t* first = cellPoints + cellOffsets[c];
     const std::int64_t count = cellOffsets[c + 1] - cellOffsets[c];
-    Eigen::Vector3d restMean = Eigen::Vector3d::Zero(), movedMean = Eigen::Vector3d::Zero();
-    for (std::int64_t i = 0; i < count; ++i)
+    const double* frame = &restFrames[RestFrameSize * k];
+    double* g = &gradients[9 * k];
+    Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> f(g);
+    if (frame[12] == 0.0)
     {
-      restMean += Eigen::Map<const Eigen::Vector3d>(restPoints + 3 * first[i]);
-      movedMean += Eigen::Map<const Eigen::Vector3d>(movedPoints + 3 * first[i]);
+      f.setIdentity(); // (degenerate at rest)
     }
-    restMean /= static_cast<double>(count);
-    movedMean /= static_cast<double>(count);
-    // F = (sum d r^T)(sum r r^T)^-1, r and d the points about their means
-    Eigen::Matrix3d rr = Eigen::Matrix3d::Zero(), dr = Eigen::Matrix3d::Zero();
-    for (std::int64_t i = 0; i < count; ++i)
+    else
     {
-      const Eigen::Vector3d r =
-        Eigen::Map<const Eigen::Vector3d>(restPoints + 3 * first[i]) - restMean;
-      const Eigen::Vector3d d =
-        Eigen::Map<const Eigen::Vector3d>(movedPoints + 3 * first[i]) - movedMean;
-      rr += r * r.transpose();
-      dr += d * r.transpose();
+      Eigen::Vector3d movedMean = Eigen::Vector3d::Zero();
+      for (std::int64_t i = 0; i < count; ++i)
+      {
+        movedMean += Eigen::Map<const Eigen::Vector3d>(movedPoints + 3 * first[i]);
+      }
+      movedMean /= static_cast<double>(count);
+      // F = (sum d r^T)(sum r r^T)^-1, r and d the points about their means
+      const Eigen::Map<const Eigen::Vector3d> restMean(frame);
+      Eigen::Matrix3d dr = Eigen::Matrix3d::Zero();
+      for (std::int64_t i = 0; i < count; ++i)
+      {
+        const Eigen::Vector3d r =
+          Eigen::Map<const Eigen::Vector3d>(restPoints + 3 * first[i]) - restMean;
+        const Eigen::Vector3d d =
+          Eigen::Map<const Eigen::Vector3d>(movedPoints + 3 * first[i]) - movedMean;
+        dr += d * r.transpose();
+      }
+      f = dr * Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(frame + 3);
     }
-    Eigen::Matrix3d f = Eigen::Matrix3d::Identity();
-    const Eigen::FullPivLU<Eigen::Matrix3d> lu(rr);
-    if (count >= 4 && lu.isInvertible())
-    {
-      f = dr * lu.inverse();
-    }
-    Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> out(&gradients[9 * k]);
-    out = f;
     // the normals' map: the cofactor of F (F^-T up to its determinant's size), its sign
     // that of the determinant so that a reflection keeps normals outward
-    const double* g = &gradients[9 * k];
     double* q = &gradients[9 * cells.size() + 9 * k];
     q[0] = g[4] * g[8] - g[5] * g[7];
     q[1] = g[5] * g[6] - g[3] * g[8];

@@ -20,6 +20,7 @@
 #ifndef MGMSkin_h
 #define MGMSkin_h
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -88,17 +89,29 @@ void LocateInTetrahedra(const std::int64_t* cellOffsets,
   std::int64_t* cells,
   double* weights);
 
+/// Numbers per cell in `CellRestFrames`: the rest points' mean (3), the inverse of their
+/// scatter sum (X_i - X)(X_i - X)^T (9, row-major), 1 where it is invertible (else 0).
+constexpr std::size_t RestFrameSize = 13;
+
+/// What `CellDeformations` needs of each cell of `cells` at rest, computed once per binding.
+std::vector<double> CellRestFrames(const std::int64_t* cellOffsets,
+  const std::int64_t* cellPoints,
+  const std::vector<std::int64_t>& cells,
+  const double* restPoints);
+
 /**
  * The deformation gradient of each cell of `cells` (CSR: `cellOffsets`, `cellPoints`):
  * F (3x3, row-major, 9 per cell) minimising sum_i |F (X_i - X) - (x_i - x)|^2 over its
  * points (X rest, x moved, X and x their means): exact for an affine motion; the identity
  * where the cell's points are degenerate (fewer than 4 not coplanar). After the 9 numbers
  * of every cell, their cofactors (the normals' map), 9 per cell: 18 per cell in all.
+ * `restFrames` is `CellRestFrames` of the same cells.
  */
 void CellDeformations(const std::int64_t* cellOffsets,
   const std::int64_t* cellPoints,
   const std::vector<std::int64_t>& cells,
   const double* restPoints,
+  const std::vector<double>& restFrames,
   const double* movedPoints,
   std::vector<double>& gradients);
 
