@@ -156,6 +156,20 @@ void LocateInTetrahedra(const std::int64_t* cellOffsets,
   }
 }
 
+namespace
+{
+/// The mean of the `count` points `ids` of `points` (x, y, z each).
+Eigen::Vector3d MeanOf(const double* points, const std::int64_t* ids, std::int64_t count)
+{
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (std::int64_t i = 0; i < count; ++i)
+  {
+    mean += Eigen::Map<const Eigen::Vector3d>(points + 3 * ids[i]);
+  }
+  return mean / static_cast<double>(count);
+}
+} // namespace
+
 std::vector<double> CellRestFrames(const std::int64_t* cellOffsets,
   const std::int64_t* cellPoints,
   const std::vector<std::int64_t>& cells,
@@ -169,12 +183,7 @@ std::vector<double> CellRestFrames(const std::int64_t* cellOffsets,
     const std::int64_t c = cells[k];
     const std::int64_t* first = cellPoints + cellOffsets[c];
     const std::int64_t count = cellOffsets[c + 1] - cellOffsets[c];
-    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-    for (std::int64_t i = 0; i < count; ++i)
-    {
-      mean += Eigen::Map<const Eigen::Vector3d>(restPoints + 3 * first[i]);
-    }
-    mean /= static_cast<double>(count);
+    const Eigen::Vector3d mean = MeanOf(restPoints, first, count);
     Eigen::Matrix3d rr = Eigen::Matrix3d::Zero();
     for (std::int64_t i = 0; i < count; ++i)
     {
@@ -221,12 +230,7 @@ void CellDeformations(const std::int64_t* cellOffsets,
     }
     else
     {
-      Eigen::Vector3d movedMean = Eigen::Vector3d::Zero();
-      for (std::int64_t i = 0; i < count; ++i)
-      {
-        movedMean += Eigen::Map<const Eigen::Vector3d>(movedPoints + 3 * first[i]);
-      }
-      movedMean /= static_cast<double>(count);
+      const Eigen::Vector3d movedMean = MeanOf(movedPoints, first, count);
       // F = (sum d r^T)(sum r r^T)^-1, r and d the points about their means
       const Eigen::Map<const Eigen::Vector3d> restMean(frame);
       Eigen::Matrix3d dr = Eigen::Matrix3d::Zero();
