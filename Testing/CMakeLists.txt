@@ -135,55 +135,47 @@ set_tests_properties(gui.state_missing_data PROPERTIES LABELS gui TIMEOUT 300 EN
 # but rank 0; a rank left waiting fails by the timeout.
 find_program(MGM_MPIRUN mpirun REQUIRED)
 find_program(MGM_PVBATCH pvbatch REQUIRED)
+# MPI/<script> on `ranks` processes of pvbatch (SYMMETRIC: the script on every rank); passes
+# on the message PASS, fails on FAIL when given
+function (mgm_add_mpi_test name ranks script timeout)
+  cmake_parse_arguments(PARSE_ARGV 4 arg "SYMMETRIC" "PASS;FAIL" "")
+  set(symmetric "")
+  if (arg_SYMMETRIC)
+    set(symmetric --symmetric)
+  endif ()
+  add_test(NAME ${name}
+    COMMAND "${MGM_MPIRUN}" --allow-run-as-root --oversubscribe -np ${ranks} "${MGM_PVBATCH}" --mpi
+      ${symmetric} "${CMAKE_CURRENT_SOURCE_DIR}/MPI/${script}" ${symmetric})
+  set_tests_properties(${name} PROPERTIES LABELS mpi TIMEOUT ${timeout} ENVIRONMENT "${MGM_TEST_ENVIRONMENT}"
+    PASS_REGULAR_EXPRESSION "${arg_PASS}")
+  if (arg_FAIL)
+    set_tests_properties(${name} PROPERTIES FAIL_REGULAR_EXPRESSION "${arg_FAIL}")
+  endif ()
+endfunction ()
 # the chains over 1 (pvbatch --mpi alone), 2 and 3 ranks: gathered = one process
 foreach (ranks IN ITEMS 1 2 3)
   # the elephant and the beam distributed over the ranks: the floods and MGM Mapping = one process
-  add_test(NAME mpi.flood_pieces_${ranks}
-    COMMAND "${MGM_MPIRUN}" --allow-run-as-root --oversubscribe -np ${ranks} "${MGM_PVBATCH}" --mpi
-      "${CMAKE_CURRENT_SOURCE_DIR}/MPI/test_flood_pieces.py")
-  set_tests_properties(mpi.flood_pieces_${ranks} PROPERTIES LABELS mpi TIMEOUT 300 ENVIRONMENT "${MGM_TEST_ENVIRONMENT}"
-    PASS_REGULAR_EXPRESSION "MPI, ${ranks} ranks: the floods over the pieces = one process")
+  mgm_add_mpi_test(mpi.flood_pieces_${ranks} ${ranks} test_flood_pieces.py 300
+    PASS "MPI, ${ranks} ranks: the floods over the pieces = one process")
   # the built-in model shaped by a distributed mesh: simulated once, the same on every rank
-  add_test(NAME mpi.model_pieces_${ranks}
-    COMMAND "${MGM_MPIRUN}" --allow-run-as-root --oversubscribe -np ${ranks} "${MGM_PVBATCH}" --mpi
-      "${CMAKE_CURRENT_SOURCE_DIR}/MPI/test_model_pieces.py")
-  set_tests_properties(mpi.model_pieces_${ranks} PROPERTIES LABELS mpi TIMEOUT 180 ENVIRONMENT "${MGM_TEST_ENVIRONMENT}"
-    PASS_REGULAR_EXPRESSION "MPI, ${ranks} ranks: the model simulated once for all ranks = one process")
+  mgm_add_mpi_test(mpi.model_pieces_${ranks} ${ranks} test_model_pieces.py 180
+    PASS "MPI, ${ranks} ranks: the model simulated once for all ranks = one process")
   # the beam spread over the ranks, torn: gathered = one process
-  add_test(NAME mpi.tear_pieces_${ranks}
-    COMMAND "${MGM_MPIRUN}" --allow-run-as-root --oversubscribe -np ${ranks} "${MGM_PVBATCH}" --mpi
-      "${CMAKE_CURRENT_SOURCE_DIR}/MPI/test_tear_pieces.py")
-  set_tests_properties(mpi.tear_pieces_${ranks} PROPERTIES LABELS mpi TIMEOUT 180 ENVIRONMENT "${MGM_TEST_ENVIRONMENT}"
-    PASS_REGULAR_EXPRESSION "MPI, ${ranks} ranks: the tear over the pieces = one process")
+  mgm_add_mpi_test(mpi.tear_pieces_${ranks} ${ranks} test_tear_pieces.py 180
+    PASS "MPI, ${ranks} ranks: the tear over the pieces = one process")
 endforeach ()
 foreach (ranks IN ITEMS 2 3)
+  # the beam's skin over the ranks (MGM Mapping's output 1): gathered = one process
+  mgm_add_mpi_test(mpi.skin_pieces_${ranks} ${ranks} test_skin_pieces.py 120
+    PASS "MPI, ${ranks} ranks: the skin over the pieces = one process" FAIL "FAIL:")
   # a failure (bad data, an abort, other settings) on one rank: every rank stops, rank 0 says
   # why; with the script on rank 0 only, and on every rank (--symmetric)
-  # the beam's skin over the ranks (MGM Mapping's output 1): gathered = one process
-  add_test(NAME mpi.skin_pieces_${ranks}
-    COMMAND "${MGM_MPIRUN}" --allow-run-as-root --oversubscribe -np ${ranks} "${MGM_PVBATCH}" --mpi
-      "${CMAKE_CURRENT_SOURCE_DIR}/MPI/test_skin_pieces.py")
-  set_tests_properties(mpi.skin_pieces_${ranks} PROPERTIES LABELS mpi TIMEOUT 120 ENVIRONMENT "${MGM_TEST_ENVIRONMENT}"
-    PASS_REGULAR_EXPRESSION "MPI, ${ranks} ranks: the skin over the pieces = one process"
-    FAIL_REGULAR_EXPRESSION "FAIL:")
-  add_test(NAME mpi.failures_${ranks}
-    COMMAND "${MGM_MPIRUN}" --allow-run-as-root --oversubscribe -np ${ranks} "${MGM_PVBATCH}" --mpi
-      "${CMAKE_CURRENT_SOURCE_DIR}/MPI/test_failures.py")
-  set_tests_properties(mpi.failures_${ranks} PROPERTIES LABELS mpi TIMEOUT 90 ENVIRONMENT "${MGM_TEST_ENVIRONMENT}"
-    PASS_REGULAR_EXPRESSION "MPI, ${ranks} ranks: a failure on one rank stops every rank"
-    FAIL_REGULAR_EXPRESSION "FAIL:")
-  add_test(NAME mpi.failures_symmetric_${ranks}
-    COMMAND "${MGM_MPIRUN}" --allow-run-as-root --oversubscribe -np ${ranks} "${MGM_PVBATCH}" --mpi
-      --symmetric "${CMAKE_CURRENT_SOURCE_DIR}/MPI/test_failures.py" --symmetric)
-  set_tests_properties(mpi.failures_symmetric_${ranks} PROPERTIES LABELS mpi TIMEOUT 90
-    ENVIRONMENT "${MGM_TEST_ENVIRONMENT}"
-    PASS_REGULAR_EXPRESSION "MPI, ${ranks} ranks, symmetric: a failure on one rank stops every rank"
-    FAIL_REGULAR_EXPRESSION "FAIL:")
-  add_test(NAME mpi.empty_pieces_${ranks}
-    COMMAND "${MGM_MPIRUN}" --allow-run-as-root --oversubscribe -np ${ranks} "${MGM_PVBATCH}" --mpi
-      "${CMAKE_CURRENT_SOURCE_DIR}/MPI/test_empty_pieces.py")
-  set_tests_properties(mpi.empty_pieces_${ranks} PROPERTIES LABELS mpi TIMEOUT 120 ENVIRONMENT "${MGM_TEST_ENVIRONMENT}"
-    PASS_REGULAR_EXPRESSION "MPI, ${ranks} ranks: every stage on empty pieces, gathered = one process")
+  mgm_add_mpi_test(mpi.failures_${ranks} ${ranks} test_failures.py 90
+    PASS "MPI, ${ranks} ranks: a failure on one rank stops every rank" FAIL "FAIL:")
+  mgm_add_mpi_test(mpi.failures_symmetric_${ranks} ${ranks} test_failures.py 90 SYMMETRIC
+    PASS "MPI, ${ranks} ranks, symmetric: a failure on one rank stops every rank" FAIL "FAIL:")
+  mgm_add_mpi_test(mpi.empty_pieces_${ranks} ${ranks} test_empty_pieces.py 120
+    PASS "MPI, ${ranks} ranks: every stage on empty pieces, gathered = one process")
   # rank 0 in one directory, the others in another: the motion file only rank 0 sees
   set(first "${CMAKE_CURRENT_BINARY_DIR}/read_once_${ranks}/first")
   set(others "${CMAKE_CURRENT_BINARY_DIR}/read_once_${ranks}/others")
