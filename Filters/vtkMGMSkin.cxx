@@ -39,7 +39,6 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <unordered_map>
 #include <vector>
 
 vtkStandardNewMacro(vtkMGMSkin);
@@ -189,10 +188,6 @@ void vtkMGMSkin::Assemble(const std::vector<std::int64_t>& chosen,
   State& s = *this->Bound;
   const auto n = static_cast<std::int64_t>(chosen.size());
   s.Resolved = mgm::SkinBinding();
-  s.Cells.clear();
-  s.RestFrames.clear();
-  s.GradientOfVertex.assign(static_cast<std::size_t>(n), -1);
-  std::unordered_map<std::int64_t, std::int64_t> gradientOfCell;
   for (std::int64_t v = 0; v < n; ++v)
   {
     const std::int64_t c = chosen[v];
@@ -203,16 +198,10 @@ void vtkMGMSkin::Assemble(const std::vector<std::int64_t>& chosen,
       &weights[v * width],
       static_cast<std::size_t>(count),
       &offsets[3 * v]);
-    if (c >= 0)
-    {
-      const auto found = gradientOfCell.emplace(c, static_cast<std::int64_t>(s.Cells.size()));
-      if (found.second)
-      {
-        s.Cells.push_back(c);
-      }
-      s.GradientOfVertex[v] = found.first->second;
-    }
   }
+  s.Cells.clear();
+  s.RestFrames.clear();
+  mgm::IndexCellsOfVertices(s.Resolved.Cell, 0, s.Cells, s.GradientOfVertex);
 }
 
 void vtkMGMSkin::FindInside(vtkUnstructuredGrid* rest,

@@ -22,7 +22,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <unordered_map>
 
 using namespace mgm::vtk::skin;
 
@@ -490,22 +489,8 @@ void vtkMGMSkin::Cut(vtkPolyData* surface, vtkUnstructuredGrid* rest, vtkUnstruc
       normals->GetTuple(v, &s.SkinNormals[3 * v]);
     }
   }
-  s.GradientOfVertex.resize(static_cast<std::size_t>(total), -1);
-  std::unordered_map<std::int64_t, std::int64_t> gradientOfCell;
-  for (std::size_t k = 0; k < s.Cells.size(); ++k)
-  {
-    gradientOfCell.emplace(s.Cells[k], static_cast<std::int64_t>(k));
-  }
-  for (vtkIdType v = n; v < total; ++v)
-  {
-    const std::int64_t c = s.Resolved.Cell[v];
-    const auto found = gradientOfCell.emplace(c, static_cast<std::int64_t>(s.Cells.size()));
-    if (found.second)
-    {
-      s.Cells.push_back(c);
-    }
-    s.GradientOfVertex[v] = found.first->second;
-  }
+  mgm::IndexCellsOfVertices(
+    s.Resolved.Cell, static_cast<std::size_t>(n), s.Cells, s.GradientOfVertex);
   s.RestFrames.clear(); // (more cells)
   s.CutSurface = out;
 }

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <unordered_map>
 
 namespace mgm
 {
@@ -153,6 +154,34 @@ void LocateInTetrahedra(const std::int64_t* cellOffsets,
         }
       }
     }
+  }
+}
+
+void IndexCellsOfVertices(const std::vector<std::int64_t>& cellOfVertex,
+  std::size_t first,
+  std::vector<std::int64_t>& cells,
+  std::vector<std::int64_t>& indexOfVertex)
+{
+  indexOfVertex.resize(cellOfVertex.size(), -1);
+  std::unordered_map<std::int64_t, std::int64_t> indexOfCell;
+  for (std::size_t k = 0; k < cells.size(); ++k)
+  {
+    indexOfCell.emplace(cells[k], static_cast<std::int64_t>(k));
+  }
+  for (std::size_t v = first; v < cellOfVertex.size(); ++v)
+  {
+    const std::int64_t c = cellOfVertex[v];
+    if (c < 0)
+    {
+      indexOfVertex[v] = -1; // static
+      continue;
+    }
+    const auto found = indexOfCell.emplace(c, static_cast<std::int64_t>(cells.size()));
+    if (found.second)
+    {
+      cells.push_back(c);
+    }
+    indexOfVertex[v] = found.first->second;
   }
 }
 

@@ -89,6 +89,14 @@ void LocateInTetrahedra(const std::int64_t* cellOffsets,
   std::int64_t* cells,
   double* weights);
 
+/// For each vertex from `first` on, the index in `cells` of its cell `cellOfVertex[v]`
+/// (-1 for a static vertex, cell -1) into `indexOfVertex` (resized to the vertices), the
+/// cells `cells` does not hold yet appended to it in the order the vertices meet them.
+void IndexCellsOfVertices(const std::vector<std::int64_t>& cellOfVertex,
+  std::size_t first,
+  std::vector<std::int64_t>& cells,
+  std::vector<std::int64_t>& indexOfVertex);
+
 /// Numbers per cell in `CellRestFrames`: the rest points' mean (3), the inverse of their
 /// scatter sum (X_i - X)(X_i - X)^T (9, row-major), 1 where it is invertible (else 0).
 constexpr std::size_t RestFrameSize = 13;
