@@ -43,11 +43,9 @@ namespace mgm
 {
 namespace vtk
 {
-void CopyPoints(vtkPoints* points, std::vector<double>& xyz)
+void CopyTuples3(vtkDataArray* data, vtkIdType n, std::vector<double>& xyz)
 {
-  const vtkIdType n = points ? points->GetNumberOfPoints() : 0;
   xyz.resize(3 * n);
-  vtkDataArray* data = points ? points->GetData() : nullptr;
   if (auto* doubles = vtkDoubleArray::SafeDownCast(data))
   {
     std::copy_n(doubles->GetPointer(0), 3 * n, xyz.data());
@@ -60,9 +58,14 @@ void CopyPoints(vtkPoints* points, std::vector<double>& xyz)
   {
     for (vtkIdType i = 0; i < n; ++i)
     {
-      points->GetPoint(i, &xyz[3 * i]);
+      data->GetTuple(i, &xyz[3 * i]);
     }
   }
+}
+
+void CopyPoints(vtkPoints* points, std::vector<double>& xyz)
+{
+  CopyTuples3(points ? points->GetData() : nullptr, points ? points->GetNumberOfPoints() : 0, xyz);
 }
 
 bool MatchToRest(const Particles& rest,

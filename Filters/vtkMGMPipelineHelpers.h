@@ -166,6 +166,10 @@ bool ReadRestParticles(vtkFieldData* fieldData, Particles& particles);
 /// A point locator over `xyz` (interleaved), built (it keeps its point set alive).
 vtkSmartPointer<vtkStaticPointLocator> PointLocator(const std::vector<double>& xyz);
 
+/// The first `n` tuples of a 3-component array as doubles, interleaved, into `xyz` (double
+/// and float arrays copied at once).
+void CopyTuples3(vtkDataArray* data, vtkIdType n, std::vector<double>& xyz);
+
 /// Points as doubles, xyz interleaved (double and float arrays copied at once).
 void CopyPoints(vtkPoints* points, std::vector<double>& xyz);
 

@@ -221,7 +221,8 @@ void vtkMGMSkin::FindInside(vtkUnstructuredGrid* rest,
     vtkNew<vtkStaticPointLocator> nearest;
     nearest->SetDataSet(rest);
     nearest->BuildLocator();
-    std::vector<std::int64_t> near(static_cast<std::size_t>(n)), found(static_cast<std::size_t>(n));
+    std::vector<std::int64_t> near(static_cast<std::size_t>(n)),
+      located(static_cast<std::size_t>(n));
     std::vector<double> barycentric(4 * static_cast<std::size_t>(n));
 #pragma omp parallel for schedule(static)
     for (std::int64_t v = 0; v < n; ++v)
@@ -236,15 +237,15 @@ void vtkMGMSkin::FindInside(vtkUnstructuredGrid* rest,
       s.RestSkin.data(),
       near.data(),
       static_cast<std::size_t>(n),
-      found.data(),
+      located.data(),
       barycentric.data());
     for (std::int64_t v = 0; v < n; ++v)
     {
-      if (found[v] >= 0)
+      if (located[v] >= 0)
       {
         s.Kind[v] = mgm::SkinKind::Inside;
-        s.Source[v] = source[found[v]];
-        chosen[v] = found[v];
+        s.Source[v] = source[located[v]];
+        chosen[v] = located[v];
         std::copy_n(&barycentric[4 * v], 4, &weights[v * width]);
       }
     }
@@ -374,11 +375,7 @@ void vtkMGMSkin::Bind(vtkPolyData* surface, vtkUnstructuredGrid* rest, vtkUnstru
   s.RestNormals.clear();
   if (vtkDataArray* normals = surface->GetPointData()->GetNormals())
   {
-    s.RestNormals.resize(3 * static_cast<std::size_t>(surface->GetNumberOfPoints()));
-    for (vtkIdType p = 0; p < surface->GetNumberOfPoints(); ++p)
-    {
-      normals->GetTuple(p, &s.RestNormals[3 * p]);
-    }
+    mgm::vtk::CopyTuples3(normals, surface->GetNumberOfPoints(), s.RestNormals);
   }
   const double* b = s.RestBounds.data();
   const double diagonal = std::hypot(b[1] - b[0], b[3] - b[2], b[5] - b[4]);
@@ -427,13 +424,7 @@ void vtkMGMSkin::Bind(vtkPolyData* surface, vtkUnstructuredGrid* rest, vtkUnstru
   s.Material->SetName("MGM_SkinMaterial");
   s.Material->SetNumberOfTuples(surface->GetNumberOfCells());
   s.Material->FillValue(0);
-  s.KindArray = vtkSmartPointer<vtkUnsignedCharArray>::New();
-  s.KindArray->SetName("MGM_SkinBinding");
-  s.KindArray->SetNumberOfTuples(n);
-  std::copy(reinterpret_cast<const unsigned char*>(s.Kind.data()),
-    reinterpret_cast<const unsigned char*>(s.Kind.data()) + n,
-    s.KindArray->GetPointer(0));
-  static_assert(sizeof(mgm::SkinKind) == 1, "copied as bytes");
+  s.KindArray = KindArray(s.Kind, n);
   this->Assemble(found.Chosen, found.Weights, found.Offsets, found.Width);
 }
 

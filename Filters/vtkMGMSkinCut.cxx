@@ -474,20 +474,10 @@ void vtkMGMSkin::Cut(vtkPolyData* surface, vtkUnstructuredGrid* rest, vtkUnstruc
   SetPolygons(builder, surface, out);
   // every point's kind, its rest normal
   const vtkIdType total = next;
-  s.KindArray = vtkSmartPointer<vtkUnsignedCharArray>::New();
-  s.KindArray->SetName("MGM_SkinBinding");
-  s.KindArray->SetNumberOfTuples(total);
-  for (vtkIdType v = 0; v < total; ++v)
-  {
-    s.KindArray->SetValue(v, static_cast<unsigned char>(s.Resolved.Kind[v]));
-  }
+  s.KindArray = KindArray(s.Resolved.Kind, total);
   if (normals && normals->GetNumberOfComponents() == 3)
   {
-    s.SkinNormals.resize(3 * static_cast<std::size_t>(total));
-    for (vtkIdType v = 0; v < total; ++v)
-    {
-      normals->GetTuple(v, &s.SkinNormals[3 * v]);
-    }
+    mgm::vtk::CopyTuples3(normals, total, s.SkinNormals);
   }
   mgm::IndexCellsOfVertices(
     s.Resolved.Cell, static_cast<std::size_t>(n), s.Cells, s.GradientOfVertex);

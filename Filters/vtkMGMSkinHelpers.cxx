@@ -121,6 +121,17 @@ void PolyhedronWeights(vtkGenericCell* cell,
 }
 
 /// True when every cell of `mesh` is a tetrahedron.
+vtkSmartPointer<vtkUnsignedCharArray> KindArray(const std::vector<mgm::SkinKind>& kind, vtkIdType n)
+{
+  static_assert(sizeof(mgm::SkinKind) == 1, "copied as bytes");
+  auto array = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  array->SetName("MGM_SkinBinding");
+  array->SetNumberOfTuples(n);
+  const auto* bytes = reinterpret_cast<const unsigned char*>(kind.data());
+  std::copy(bytes, bytes + n, array->GetPointer(0));
+  return array;
+}
+
 bool TetrahedraOnly(vtkUnstructuredGrid* mesh)
 {
   vtkUnsignedCharArray* types = mesh->GetCellTypesArray();

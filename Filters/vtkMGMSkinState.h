@@ -80,6 +80,9 @@ void PolyhedronWeights(vtkGenericCell* cell,
   const std::vector<double>& rest,
   double* weights);
 
+/// MGM_SkinBinding: the first `n` kinds of `kind`, a byte per skin point.
+vtkSmartPointer<vtkUnsignedCharArray> KindArray(const std::vector<mgm::SkinKind>& kind,
+  vtkIdType n);
 /// True when every cell of `mesh` is a tetrahedron.
 bool TetrahedraOnly(vtkUnstructuredGrid* mesh);
 
