@@ -55,8 +55,9 @@ read_only = os.path.join(scratch, "read-only")
 shutil.rmtree(read_only, ignore_errors=True)
 os.makedirs(read_only)
 os.chmod(read_only, 0o555)
-# as root a mode protects nothing: the install runs as the user nobody, like any other user
-as_user = ["runuser", "-u", "nobody", "--"] if os.geteuid() == 0 else []
+# as root a mode protects nothing: the install runs without root's power to override file
+# modes, like any other user (still root, so a build tree in a private directory stays readable)
+as_user = ["setpriv", "--bounding-set=-dac_override,-dac_read_search", "--"] if os.geteuid() == 0 else []
 for denied, command_prefix in ((os.path.join(not_a_directory, "prefix"), []), (os.path.join(read_only, "prefix"), as_user)):
     out = subprocess.run(command_prefix + ["cmake", "--install", build, "--prefix", denied], capture_output=True,
                          text=True, cwd=scratch)
