@@ -540,6 +540,22 @@ void vtkMGMSkin::Resolve(vtkUnstructuredGrid* rest, vtkUnstructuredGrid* mesh)
   this->Assemble(chosen, weights, offsets, width);
 }
 
+namespace
+{
+/// True when `kept` holds `n` tuples and only the filter holds it (and, for points, their
+/// array): the next frame can be written into it.
+bool Reusable(const vtkSmartPointer<vtkDoubleArray>& kept, vtkIdType n)
+{
+  return kept && kept->GetReferenceCount() == 1 && kept->GetNumberOfTuples() == n;
+}
+bool Reusable(const vtkSmartPointer<vtkPoints>& kept, vtkIdType n)
+{
+  vtkDataArray* data = kept ? kept->GetData() : nullptr;
+  return data && kept->GetReferenceCount() == 1 && data->GetReferenceCount() == 1 &&
+         vtkDoubleArray::SafeDownCast(data) && data->GetNumberOfTuples() == n;
+}
+} // namespace
+
 void vtkMGMSkin::Evaluate(vtkUnstructuredGrid* mesh, vtkPolyData* surface, vtkPolyData* output)
 {
   State& s = *this->Bound;
@@ -568,17 +584,26 @@ void vtkMGMSkin::Evaluate(vtkUnstructuredGrid* mesh, vtkPolyData* surface, vtkPo
     s.Gradients);
   const vtkIdType n = static_cast<vtkIdType>(s.Resolved.Size());
   vtkPolyData* skinAtRest = s.CutSurface ? s.CutSurface.Get() : surface;
-  vtkNew<vtkDoubleArray> skin;
-  skin->SetNumberOfComponents(3);
-  skin->SetNumberOfTuples(n);
-  vtkSmartPointer<vtkDoubleArray> normals;
+  output->Initialize(); // (the last frame's arrays let go of, to be written again)
+  if (!Reusable(s.FramePoints, n))
+  {
+    s.FramePoints = vtkSmartPointer<vtkPoints>::New();
+    s.FramePoints->SetDataTypeToDouble();
+    s.FramePoints->SetNumberOfPoints(n);
+  }
+  auto* skin = vtkDoubleArray::SafeDownCast(s.FramePoints->GetData());
+  vtkDataArray* normals = nullptr;
   vtkDataArray* restNormals = skinAtRest->GetPointData()->GetNormals();
   if (!s.SkinNormals.empty() && restNormals)
   {
-    normals = vtkSmartPointer<vtkDoubleArray>::New();
-    normals->SetName(restNormals->GetName() ? restNormals->GetName() : "Normals");
-    normals->SetNumberOfComponents(3);
-    normals->SetNumberOfTuples(n);
+    if (!Reusable(s.FrameNormals, n))
+    {
+      s.FrameNormals = vtkSmartPointer<vtkDoubleArray>::New();
+      s.FrameNormals->SetNumberOfComponents(3);
+      s.FrameNormals->SetNumberOfTuples(n);
+    }
+    s.FrameNormals->SetName(restNormals->GetName() ? restNormals->GetName() : "Normals");
+    normals = s.FrameNormals;
   }
   mgm::EvaluateSkin(s.Resolved,
     moved,
@@ -587,13 +612,14 @@ void vtkMGMSkin::Evaluate(vtkUnstructuredGrid* mesh, vtkPolyData* surface, vtkPo
     s.GradientOfVertex,
     skin->GetPointer(0),
     normals ? s.SkinNormals.data() : nullptr,
-    normals ? normals->GetPointer(0) : nullptr);
+    normals ? s.FrameNormals->GetPointer(0) : nullptr);
+  skin->Modified();
+  s.FramePoints->Modified();
   output->ShallowCopy(skinAtRest);
-  vtkNew<vtkPoints> points;
-  points->SetData(skin);
-  output->SetPoints(points);
+  output->SetPoints(s.FramePoints);
   if (normals)
   {
+    normals->Modified();
     output->GetPointData()->SetNormals(normals);
   }
   output->GetPointData()->AddArray(s.KindArray);

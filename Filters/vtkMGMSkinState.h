@@ -47,6 +47,10 @@ struct vtkMGMSkin::State
   vtkSmartPointer<vtkPolyData> CutSurface;
   std::vector<double> SkinRest, SkinNormals; ///< RestSkin, RestNormals and the cut's points
   std::size_t Spanning = 0;
+  // the last frame's points and normals, written again in place while nothing else holds
+  // them (a new frame then allocates nothing)
+  vtkSmartPointer<vtkPoints> FramePoints;
+  vtkSmartPointer<vtkDoubleArray> FrameNormals;
 };
 
 namespace mgm

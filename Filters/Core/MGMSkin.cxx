@@ -4,10 +4,10 @@
 #include "MGMError.h"
 
 #include <Eigen/Dense>
-#include <Eigen/LU>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <unordered_map>
 
 namespace mgm
@@ -27,6 +27,65 @@ void SkinBinding::Add(SkinKind kind,
   this->Offset.insert(this->Offset.end(), offset, offset + 3);
 }
 
+namespace
+{
+inline void Cross(const double* u, const double* v, double r[3])
+{
+  r[0] = u[1] * v[2] - u[2] * v[1];
+  r[1] = u[2] * v[0] - u[0] * v[2];
+  r[2] = u[0] * v[1] - u[1] * v[0];
+}
+inline double Dot(const double* u, const double* v)
+{
+  return u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
+}
+
+/// x's barycentric coordinates in (a, b, c, d) by Cramer's rule (the inverse's rows are the
+/// edges' cross products over the determinant), refusing a flat tetrahedron; with
+/// `floor` > -inf, it stops at the first coordinate below it (x outside: false).
+bool Barycentric(const double* a,
+  const double* b,
+  const double* c,
+  const double* d,
+  const double* x,
+  double floor,
+  double w[4])
+{
+  const double e1[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+  const double e2[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+  const double e3[3] = { d[0] - a[0], d[1] - a[1], d[2] - a[2] };
+  const double p[3] = { x[0] - a[0], x[1] - a[1], x[2] - a[2] };
+  double row[3];
+  Cross(e2, e3, row);
+  const double determinant = Dot(e1, row);
+  double scale = 0.0;
+  for (int k = 0; k < 3; ++k)
+  {
+    scale = std::max({ scale, std::fabs(e1[k]), std::fabs(e2[k]), std::fabs(e3[k]) });
+  }
+  if (!(scale > 0.0) || !(std::fabs(determinant) > 1e-12 * scale * scale * scale))
+  {
+    return false; // flat
+  }
+  const double inverse = 1.0 / determinant;
+  w[1] = Dot(p, row) * inverse;
+  if (w[1] < floor)
+  {
+    return false;
+  }
+  Cross(e3, e1, row);
+  w[2] = Dot(p, row) * inverse;
+  if (w[2] < floor)
+  {
+    return false;
+  }
+  Cross(e1, e2, row);
+  w[3] = Dot(p, row) * inverse;
+  w[0] = 1.0 - w[1] - w[2] - w[3];
+  return !(w[3] < floor) && !(w[0] < floor);
+}
+} // namespace
+
 bool BarycentricWeights(const double* a,
   const double* b,
   const double* c,
@@ -34,26 +93,7 @@ bool BarycentricWeights(const double* a,
   const double* x,
   double w[4])
 {
-  Eigen::Matrix3d m;
-  m.col(0) << b[0] - a[0], b[1] - a[1], b[2] - a[2];
-  m.col(1) << c[0] - a[0], c[1] - a[1], c[2] - a[2];
-  m.col(2) << d[0] - a[0], d[1] - a[1], d[2] - a[2];
-  // (a 3x3 closed form: the inverse by cofactors, refused for a flat tetrahedron)
-  Eigen::Matrix3d inverse;
-  double determinant = 0.0;
-  bool invertible = false;
-  const double scale = m.cwiseAbs().maxCoeff();
-  m.computeInverseAndDetWithCheck(inverse, determinant, invertible, 1e-12 * scale * scale * scale);
-  if (!invertible || !(scale > 0.0))
-  {
-    return false;
-  }
-  const Eigen::Vector3d u = inverse * Eigen::Vector3d(x[0] - a[0], x[1] - a[1], x[2] - a[2]);
-  w[0] = 1.0 - u.sum();
-  w[1] = u[0];
-  w[2] = u[1];
-  w[3] = u[2];
-  return true;
+  return Barycentric(a, b, c, d, x, -std::numeric_limits<double>::infinity(), w);
 }
 
 void SkinBinding::AddMean(const std::vector<std::int64_t>& vertices)
@@ -123,9 +163,13 @@ void LocateInTetrahedra(const std::int64_t* cellOffsets,
     {
       const std::int64_t* v = cellPoints + cellOffsets[c];
       double w[4];
-      if (!BarycentricWeights(
-            points + 3 * v[0], points + 3 * v[1], points + 3 * v[2], points + 3 * v[3], x, w) ||
-          std::min(std::min(w[0], w[1]), std::min(w[2], w[3])) < -1e-12)
+      if (!Barycentric(points + 3 * v[0],
+            points + 3 * v[1],
+            points + 3 * v[2],
+            points + 3 * v[3],
+            x,
+            -1e-12,
+            w))
       {
         return false;
       }

@@ -97,6 +97,30 @@ def test_under_an_affine_motion_the_skin_is_the_affine_map_of_the_rest_skin(cell
         assert error < 1e-12 and normal_error < 1e-12
 
 
+def test_a_frame_the_user_holds_is_kept_and_an_unheld_one_is_written_again_in_place():
+    """A frame allocates nothing when nothing but the filter holds the last one; the points
+    and normals a user (or a downstream filter) holds are never overwritten."""
+    grid, chain, a, b = affine_scene(VTK_TETRA, 2802)
+    surface = box_surface(grid)
+    skin = skin_of(chain.motion, surface, SearchRadius=0.2)
+    assert skin.UpdateTimeStep(0.0)
+    held, held_normals = skin.GetOutput().GetPoints().GetData(), skin.GetOutput().GetPointData().GetNormals()
+    at_rest = numpy_support.vtk_to_numpy(held).copy()
+    normals_at_rest = numpy_support.vtk_to_numpy(held_normals).copy()
+    assert skin.UpdateTimeStep(1.0)
+    moved = skin.GetOutput().GetPoints().GetData()
+    assert moved.__this__ != held.__this__
+    numpy.testing.assert_array_equal(numpy_support.vtk_to_numpy(held), at_rest)
+    numpy.testing.assert_array_equal(numpy_support.vtk_to_numpy(held_normals), normals_at_rest)
+    numpy.testing.assert_allclose(numpy_support.vtk_to_numpy(moved), points_of(surface) @ a.T + b, atol=1e-12)
+    address = moved.__this__
+    del held, held_normals, moved
+    assert skin.UpdateTimeStep(0.0)
+    again = skin.GetOutput().GetPoints().GetData()
+    assert again.__this__ == address, "a new array for a frame nobody held"
+    numpy.testing.assert_allclose(numpy_support.vtk_to_numpy(again), points_of(surface), atol=1e-12)
+
+
 def test_the_binding_kinds_and_the_orphan_modes():
     grid, chain, a, b = affine_scene(VTK_TETRA, 2802)
     points = numpy.array([[3.0, 2.0, 1.5],     # inside
