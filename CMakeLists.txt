@@ -86,7 +86,7 @@ vtk_module_wrap_python(
 # render venv, never imported by the package)
 set(mgm_python_files
   Filters/Python/__init__.py Filters/Python/presets.py Filters/Python/series.py
-  Filters/Python/sheets.py Testing/Render/mgm_render.py)
+  Filters/Python/sheets.py Filters/Python/usd.py Testing/Render/mgm_render.py Testing/Render/mgm_usd.py)
 foreach (python_file IN LISTS mgm_python_files)
   get_filename_component(python_name "${python_file}" NAME)
   configure_file("${python_file}" "${CMAKE_BINARY_DIR}/${MGM_PYTHON_SITE}/mgm/${python_name}" COPYONLY)

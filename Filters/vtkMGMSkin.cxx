@@ -425,6 +425,7 @@ void vtkMGMSkin::Bind(vtkPolyData* surface, vtkUnstructuredGrid* rest, vtkUnstru
   s.Material->SetNumberOfTuples(surface->GetNumberOfCells());
   s.Material->FillValue(0);
   s.KindArray = KindArray(s.Kind, n);
+  s.PointIds = PointIdArray(Identity(static_cast<std::size_t>(n)));
   this->Assemble(found.Chosen, found.Weights, found.Offsets, found.Width);
 }
 
@@ -623,6 +624,7 @@ void vtkMGMSkin::Evaluate(vtkUnstructuredGrid* mesh, vtkPolyData* surface, vtkPo
     output->GetPointData()->SetNormals(normals);
   }
   output->GetPointData()->AddArray(s.KindArray);
+  output->GetPointData()->AddArray(s.PointIds);
   if (!s.CutSurface)
   {
     output->GetCellData()->AddArray(s.Material); // (the asset's own polygons: 0)

@@ -24,9 +24,11 @@
  * Breaking: a skin polygon whose corners end up in two fragments is cut along the crack
  * (in rest coordinates; the new points get every point array interpolated), and the rims
  * the cuts open are capped, each by a polygon of its rim's points triangulated
- * (vtkContourTriangulator), with MGM_SkinMaterial = 1 (the skin's own polygons 0) and
- * texture coordinates of their own (the rim's plane): each fragment of a closed asset is
- * a closed surface. Cracks that do not reach the skin leave it as it is. (MGMSkinCut.h.)
+ * (CGAL's constrained Delaunay triangulation), with MGM_SkinMaterial = 1 (the skin's own
+ * polygons 0) and texture coordinates of their own (the rim's plane): each fragment of a
+ * closed asset is a closed surface. A cap's points copy its rim's (their own UVs and
+ * normal); the point array MGM_SkinPointId names the point each stands for (itself, or
+ * the rim point copied), so that a writer (mgm.usd) can share them. Cracks that do not reach the skin leave it as it is. (MGMSkinCut.h.)
  *
  * Under MPI (a mesh split over processes) the first process gathers the pieces and makes
  * the whole skin; the others' outputs are empty.

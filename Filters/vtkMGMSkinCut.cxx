@@ -226,6 +226,7 @@ struct CutSurfaceBuilder
   vtkDataArray* Normals;
   std::vector<std::int64_t> PolygonOffsets, PolygonPoints, Parent;
   std::vector<unsigned char> Material;
+  std::vector<std::int64_t> PointOf; ///< MGM_SkinPointId: a cap's copy of a rim point, that point
 
   std::array<double, 3> Place(vtkIdType id, const mgm::SkinCutPoint& a)
   {
@@ -241,7 +242,6 @@ struct CutSurfaceBuilder
     double normal[3];
     CapFrame(rim, this->SkinRest, uv, normal);
     vtkNew<vtkIdList> loop;
-    vtkNew<vtkPoints> at;
     for (std::size_t i = 0; i < rim.size(); ++i, ++this->Next)
     {
       const std::int64_t from = rim[i];
@@ -272,7 +272,7 @@ struct CutSurfaceBuilder
         static_cast<std::size_t>(e - b),
         &this->Resolved.Offset[3 * from]);
       loop->InsertNextId(this->Next);
-      at->InsertNextPoint(&this->SkinRest[3 * from]);
+      this->PointOf.push_back(from);
     }
     // triangulated in the rim's plane, every rim point kept (CGAL); a rim that crosses
     // itself in its plane (a fold of a few 1e-9 where the crack meets a skin corner) is a
@@ -281,6 +281,7 @@ struct CutSurfaceBuilder
     if (corners.empty())
     {
       const vtkIdType centre = this->Next++;
+      this->PointOf.push_back(centre);
       std::vector<std::int64_t> members(static_cast<std::size_t>(loop->GetNumberOfIds()));
       for (vtkIdType i = 0; i < loop->GetNumberOfIds(); ++i)
       {
@@ -400,6 +401,7 @@ void vtkMGMSkin::Cut(vtkPolyData* surface, vtkUnstructuredGrid* rest, vtkUnstruc
   s.SkinRest = s.RestSkin;
   s.SkinNormals = s.RestNormals;
   s.Spanning = 0;
+  s.PointIds = PointIdArray(Identity(s.Kind.size()));
   auto* fragments =
     vtkIdTypeArray::SafeDownCast(mesh->GetCellData()->GetArray(mgm::vtk::FragmentName));
   if (!fragments || fragments->GetNumberOfTuples() != mesh->GetNumberOfCells() ||
@@ -465,6 +467,7 @@ void vtkMGMSkin::Cut(vtkPolyData* surface, vtkUnstructuredGrid* rest, vtkUnstruc
   builder.PolygonPoints = cut.Points;
   builder.Parent = cut.Parent;
   builder.Material.assign(cut.Parent.size(), 0);
+  builder.PointOf = Identity(static_cast<std::size_t>(n) + cut.Added.size());
   for (std::size_t r = 0; r < cut.Rims.size(); ++r)
   {
     builder.AddCap(r);
@@ -475,6 +478,7 @@ void vtkMGMSkin::Cut(vtkPolyData* surface, vtkUnstructuredGrid* rest, vtkUnstruc
   // every point's kind, its rest normal
   const vtkIdType total = next;
   s.KindArray = KindArray(s.Resolved.Kind, total);
+  s.PointIds = PointIdArray(builder.PointOf);
   if (normals && normals->GetNumberOfComponents() == 3)
   {
     mgm::vtk::CopyTuples3(normals, total, s.SkinNormals);

@@ -120,6 +120,16 @@ void PolyhedronWeights(vtkGenericCell* cell,
   }
 }
 
+vtkSmartPointer<vtkIdTypeArray> PointIdArray(const std::vector<std::int64_t>& of)
+{
+  static_assert(sizeof(vtkIdType) == sizeof(std::int64_t), "ids copied as they are");
+  auto array = vtkSmartPointer<vtkIdTypeArray>::New();
+  array->SetName("MGM_SkinPointId");
+  array->SetNumberOfTuples(static_cast<vtkIdType>(of.size()));
+  std::copy(of.begin(), of.end(), array->GetPointer(0));
+  return array;
+}
+
 /// True when every cell of `mesh` is a tetrahedron.
 vtkSmartPointer<vtkUnsignedCharArray> KindArray(const std::vector<mgm::SkinKind>& kind, vtkIdType n)
 {

@@ -10,6 +10,9 @@
 #include "MGMSkin.h"
 #include "vtkMGMSkin.h"
 
+#include "vtkDoubleArray.h"
+#include "vtkIdTypeArray.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 #include "vtkUnsignedCharArray.h"
@@ -17,6 +20,7 @@
 
 #include <array>
 #include <cstdint>
+#include <numeric>
 #include <vector>
 
 class vtkGenericCell;
@@ -33,6 +37,7 @@ struct vtkMGMSkin::State
   std::vector<mgm::SkinKind> Kind;
   std::vector<std::int64_t> Source; ///< the source cell bound to (-1: static)
   vtkSmartPointer<vtkUnsignedCharArray> KindArray;
+  vtkSmartPointer<vtkIdTypeArray> PointIds;       ///< MGM_SkinPointId of the skin as it is cut
   vtkSmartPointer<vtkUnsignedCharArray> Material; ///< MGM_SkinMaterial of the uncut skin: 0
   // the mesh's cells when the binding was last resolved
   std::array<long long, 3> Topology{ -1, -1, -1 };
@@ -87,6 +92,15 @@ void PolyhedronWeights(vtkGenericCell* cell,
 /// MGM_SkinBinding: the first `n` kinds of `kind`, a byte per skin point.
 vtkSmartPointer<vtkUnsignedCharArray> KindArray(const std::vector<mgm::SkinKind>& kind,
   vtkIdType n);
+/// MGM_SkinPointId: for each skin point the point it stands for (`of`, n of them).
+vtkSmartPointer<vtkIdTypeArray> PointIdArray(const std::vector<std::int64_t>& of);
+/// The identity: points 0 to n - 1, each standing for itself.
+inline std::vector<std::int64_t> Identity(std::size_t n)
+{
+  std::vector<std::int64_t> ids(n);
+  std::iota(ids.begin(), ids.end(), std::int64_t(0));
+  return ids;
+}
 /// True when every cell of `mesh` is a tetrahedron.
 bool TetrahedraOnly(vtkUnstructuredGrid* mesh);
 

@@ -8,11 +8,18 @@ if (NOT EXISTS "${MGM_RENDER_PYTHON}")
   message(WARNING "MGM_RENDER_PYTHON=${MGM_RENDER_PYTHON} does not exist: the image tests will fail. "
     "Run scripts/setup.sh (it creates the render venv) or set MGM_RENDER_PYTHON.")
 endif ()
+set(MGM_BLENDER_PYTHON "$ENV{HOME}/.cache/mgm/blender-venv/bin/python" CACHE FILEPATH
+  "Python of the Blender venv (bpy: Blender as a Python module, opens the USD stages); scripts/setup.sh makes it")
+if (NOT EXISTS "${MGM_BLENDER_PYTHON}")
+  message(WARNING "MGM_BLENDER_PYTHON=${MGM_BLENDER_PYTHON} does not exist: the USD test will fail. "
+    "Run scripts/setup.sh (it creates the Blender venv) or set MGM_BLENDER_PYTHON.")
+endif ()
 set(MGM_TEST_ENVIRONMENT
   "PYTHONPATH=${MGM_BUILD_PYTHONPATH}:${CMAKE_SOURCE_DIR}/Testing/Python:${CMAKE_SOURCE_DIR}/Testing/Support:${CMAKE_SOURCE_DIR}/Data"
   "MGM_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
   "MGM_BUILD_DIR=${CMAKE_BINARY_DIR}"
   "MGM_RENDER_PYTHON=${MGM_RENDER_PYTHON}"
+  "MGM_BLENDER_PYTHON=${MGM_BLENDER_PYTHON}"
   "MGM_PLUGIN=$<TARGET_FILE:MGMPlugin>"
   "MGM_KERNEL_PLUGIN=$<TARGET_FILE:MGMWendlandKernel>"
   ${MGM_PROCESS_ENVIRONMENT})

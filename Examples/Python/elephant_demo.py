@@ -12,7 +12,7 @@ kernel-weighted mean, eq. 4-5); the beam the direct mapping of the paper's Table
 vertex keeps its nearest particle), so that its torn pieces follow their particles.
 Writes to --out: elephant.pvd and beam.pvd (+ .vtu frames), their particles (.pvd +
 .vtp frames), the beam's own surface carried and torn with it by MGM Skin (beam-skin.pvd
-+ .vtp frames, its crack capped), PNG frames rendered headlessly through OSMesa in png/
++ .vtp frames, its crack capped; beam-skin.usdc, the same as a USD stage for Blender), PNG frames rendered headlessly through OSMesa in png/
 (1280 x 720, titled, timed, with a colour bar) and movies of each (elephant.mp4 / .gif,
 beam.mp4 / .gif, beam-skin.mp4 / .gif).
 """
@@ -28,6 +28,7 @@ sys.path.insert(0, os.path.join(BUILD_DIR, "lib", "python%d.%d" % sys.version_in
 
 import mgm  # noqa: E402
 import mgm.sheets  # noqa: E402
+import mgm.usd  # noqa: E402
 from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader  # noqa: E402
 
 
@@ -145,6 +146,9 @@ def main():
             print("  its own surface (MGM Skin): %d polygons at the end, its crack capped; wrote %s" % (
                 skin.GetOutput().GetNumberOfPolys(), skins[-1]))
             renders.append((skins[-1], name + "-skin", ["--array", "MGM_SkinMaterial", "--categorical"]))
+            if not args.no_render:  # (the stage is written in the render venv, with usd-core)
+                stage = mgm.usd.convert(skins[-1], os.path.join(args.out, name + "-skin.usdc"))
+                print("  for Blender (File > Import > Universal Scene Description): wrote %s" % stage)
         print("  wrote %s and %s (%d frames each)" % (meshes[-1], points[-1], len(meshes) - 1))
         if args.no_render:
             continue

@@ -23,6 +23,14 @@ from .presets import Preset, apply_preset, particle_spacing, presets  # noqa: F4
 from .series import time_steps, write_pvd, write_time_series  # noqa: F401,E402
 
 
+def write_usd(algorithm, path, **options):
+    """Every frame of an MGM output as a USD stage for Blender, Houdini or Maya (mgm.usd, which
+    is also the command line: python3 -m mgm.usd series.pvd out.usdc)."""
+    from . import usd  # on demand, like contact_sheet
+
+    return usd.write_usd(algorithm, path, **options)
+
+
 def contact_sheet(mesh, particles, settings, output, **options):
     """One motion under several settings as one labelled image or movie (mgm.sheets, which
     is also the command line: python3 -m mgm.sheets --help)."""

@@ -286,6 +286,15 @@ def test_the_torn_beam_skin_breaks_into_closed_capped_surfaces():
           "%s times" % (surface.GetNumberOfPolys(), len(polygons), int(material.sum()),
                         regions.GetNumberOfExtractedRegions(), fragments, sorted(set(shared))))
     assert fragments == 2 and regions.GetNumberOfExtractedRegions() == fragments
+    # MGM_SkinPointId: each cap's copy of a rim point names that point, which stands for
+    # itself and is where its copy is; the skin's own points stand for themselves
+    stands_for = numpy_support.vtk_to_numpy(out.GetPointData().GetArray("MGM_SkinPointId"))
+    copies = numpy.flatnonzero(stands_for != numpy.arange(len(stands_for)))
+    assert len(copies) > 0 and (copies >= surface.GetNumberOfPoints()).all()
+    assert (stands_for[stands_for] == stands_for).all()
+    numpy.testing.assert_array_equal(points_of(out)[stands_for], points_of(out))
+    assert (material[numpy.isin(numpy.arange(len(polygons)), [i for i, p in enumerate(polygons)
+                                                              if numpy.isin(p, copies).any()])] == 1).all()
     assert set(shared) == {2}, "an edge not shared by exactly two polygons"
     assert skin.GetNumberOfSpanningPolygons() == 0
     # no polygon spans the crack: every corner moves with the same half (told by its motion
