@@ -5,7 +5,7 @@ animator would (File > Import > Universal Scene Description) and report what Ble
     python open_in_blender.py stage.usdc report.npz FRAME [FRAME ...]
 
 report.npz: the scene's frame range; for each frame asked, the evaluated mesh's vertex
-positions, its faces' corners (vertex indices, face after face) and their UVs (NaN without), and its loose
+positions, each face's colour (displayColor), its faces' corners (vertex indices, face after face) and their UVs (NaN without), and its loose
 parts (connected components of its edges), with the UV layers' names. Run by
 Testing/Python/test_usd.py, which compares it with MGM's own frames.
 """
@@ -60,6 +60,17 @@ def main(stage, report, frames):
             mesh.uv_layers[0].data.foreach_get("uv", layer)
             uvs = layer.reshape(-1, 2)
         out["corners_%d" % frame] = corners
+        # each face's colour (displayColor, by corner in Blender): its first corner's
+        colours = numpy.full((len(mesh.polygons), 3), numpy.nan)
+        if "displayColor" in mesh.attributes:
+            attribute = mesh.attributes["displayColor"]
+            values = numpy.zeros(4 * len(attribute.data))
+            attribute.data.foreach_get("color", values)
+            starts = numpy.zeros(len(mesh.polygons), dtype=numpy.int64)
+            mesh.polygons.foreach_get("loop_start", starts)
+            values = values.reshape(-1, 4)[:, :3]
+            colours = values[starts] if attribute.domain == "CORNER" else values
+        out["face_colours_%d" % frame] = colours
         out["points_%d" % frame] = points.reshape(-1, 3)
         out["uvs_%d" % frame] = uvs
         out["uv_layers_%d" % frame] = numpy.array([layer.name for layer in mesh.uv_layers])

@@ -73,6 +73,10 @@ def test_blender_plays_the_torn_skin_as_mgm_made_it(tmp_path):
         numpy.testing.assert_array_equal(seen["corners_%d" % frame], welded)
         numpy.testing.assert_allclose(seen["uvs_%d" % frame], uvs, rtol=0, atol=1e-6)
         assert int(seen["parts_%d" % frame]) == fragments_of(tear)
+        # the caps in their own colour, frame by frame (Blender reads displayColor each frame)
+        material = numpy_support.vtk_to_numpy(out.GetCellData().GetArray("MGM_SkinMaterial"))
+        orange = seen["face_colours_%d" % frame][:, 2] < 0.3
+        numpy.testing.assert_array_equal(orange, material == 1)
         assert (frame == 1) == (caps == 0) and fragments_of(tear) == (1 if frame == 1 else 2)
 
 

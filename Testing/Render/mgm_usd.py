@@ -8,7 +8,9 @@ frame): points, faces (their counts and indices, sampled again only when a tear 
 them), normals and texture coordinates (primvars:st) where the frames have them. A skin's
 cap faces (MGM_SkinMaterial = 1) and, for a mesh series, the fragments' crack faces (a
 face of a fragment's surface that is no face of the untorn mesh's surface) form the
-GeomSubset "crack" with its own material; the rest form "skin". Frames of unstructured
+GeomSubset "crack" with its own material; the rest form "skin"; displayColor (by face)
+gives each its colour, which Blender reads every frame (a subset's material only at
+import). Frames of unstructured
 grids are taken by their outer surfaces, so every fragment is a closed surface.
 
 Runs in the render venv (the `vtk` wheel and the pinned `usd-core`, scripts/setup.sh),
@@ -87,6 +89,8 @@ class Frame:
         else:
             crack = numpy.zeros(len(self.counts), dtype=bool)
         self.crack = numpy.flatnonzero(crack).astype(numpy.int32)
+        self.colours = numpy.where(crack[:, None], numpy.float32(COLOURS["crack"]),
+                                   numpy.float32(COLOURS["skin"])).astype(numpy.float32)
         self.skin = numpy.flatnonzero(~crack).astype(numpy.int32)
         self.source = source
 
@@ -125,11 +129,18 @@ def welds(stands_for):
 
 
 def material(stage, name):
-    """A UsdPreviewSurface material of one colour, /MGM/Materials/<name>."""
+    """A UsdPreviewSurface material, /MGM/Materials/<name>, coloured by the faces'
+    displayColor (its own colour where there is none). Blender assigns a subset's material
+    once, at import; the colours it reads every frame, so the caps show in theirs."""
     result = UsdShade.Material.Define(stage, "/MGM/Materials/" + name)
     shader = UsdShade.Shader.Define(stage, "/MGM/Materials/%s/Surface" % name)
     shader.CreateIdAttr("UsdPreviewSurface")
-    shader.CreateInput("diffuseColor", Sdf.ValueTypeNames.Color3f).Set(Gf.Vec3f(*COLOURS[name]))
+    reader = UsdShade.Shader.Define(stage, "/MGM/Materials/%s/FaceColour" % name)
+    reader.CreateIdAttr("UsdPrimvarReader_float3")
+    reader.CreateInput("varname", Sdf.ValueTypeNames.Token).Set("displayColor")
+    reader.CreateInput("fallback", Sdf.ValueTypeNames.Float3).Set(Gf.Vec3f(*COLOURS[name]))
+    colour = reader.CreateOutput("result", Sdf.ValueTypeNames.Float3)
+    shader.CreateInput("diffuseColor", Sdf.ValueTypeNames.Color3f).ConnectToSource(colour)
     shader.CreateInput("roughness", Sdf.ValueTypeNames.Float).Set(0.6)
     result.CreateSurfaceOutput().ConnectToSource(shader.ConnectableAPI(), "surface")
     return result
@@ -189,6 +200,8 @@ def write_stage(series, output, fps=24.0, up_axis="Y", name=None):
                 ("counts", frame.counts, lambda v: mesh.GetFaceVertexCountsAttr().Set(Vt.IntArray.FromNumpy(v), code)),
                 ("indices", frame.indices, lambda v: mesh.GetFaceVertexIndicesAttr().Set(Vt.IntArray.FromNumpy(v), code)),
                 ("crack", frame.crack, lambda v: subsets["crack"].GetIndicesAttr().Set(Vt.IntArray.FromNumpy(v), code)),
+                ("colours", frame.colours, lambda v: mesh.CreateDisplayColorPrimvar(UsdGeom.Tokens.uniform).Set(
+                    Vt.Vec3fArray.FromNumpy(v), code)),
                 ("skin", frame.skin, lambda v: subsets["skin"].GetIndicesAttr().Set(Vt.IntArray.FromNumpy(v), code)),
                 ("uvs", frame.uvs, lambda v: uv_primvar(primvars, frame.interpolation).Set(Vt.Vec2fArray.FromNumpy(v), code))):
             if value is not None and changed(last.get(key), value):
