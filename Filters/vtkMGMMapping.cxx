@@ -83,7 +83,8 @@ vtkMGMMapping::vtkMGMMapping()
       // (the message after the object's name: "MGM Skin: ...")
       const std::string text = callData ? static_cast<const char*>(callData) : "";
       const std::size_t at = text.find("MGM Skin: ");
-      *static_cast<std::string*>(clientData) = at == std::string::npos ? text : text.substr(at + 10);
+      *static_cast<std::string*>(clientData) =
+        at == std::string::npos ? text : text.substr(at + 10);
     });
   skinErrors->SetClientData(&this->SkinError);
   this->Skin->AddObserver(vtkCommand::ErrorEvent, skinErrors);
@@ -399,6 +400,15 @@ int vtkMGMMapping::Execute(vtkInformation*,
         this->Skin->GetInputConnection(1, 0) != this->GetInputConnection(2, 0))
     {
       this->Skin->SetInputConnection(1, this->GetInputConnection(2, 0));
+    }
+    if (this->Tear && (this->Skin->GetNumberOfInputConnections(2) == 0 ||
+                        this->Skin->GetInputConnection(2, 0) != last->GetOutputPort(1)))
+    {
+      this->Skin->SetInputConnection(2, last->GetOutputPort(1)); // (the crack faces)
+    }
+    else if (!this->Tear && this->Skin->GetNumberOfInputConnections(2) > 0)
+    {
+      this->Skin->RemoveAllInputConnections(2);
     }
     this->SkinError.clear();
     if (!this->Skin->UpdateTimeStep(t, this->Piece, this->NumberOfPieces, this->GhostLevels))

@@ -48,7 +48,7 @@ using namespace mgm::vtk::skin;
 vtkMGMSkin::vtkMGMSkin()
   : Bound(new State)
 {
-  this->SetNumberOfInputPorts(2);
+  this->SetNumberOfInputPorts(3);
 }
 
 vtkMGMSkin::~vtkMGMSkin() = default;
@@ -62,6 +62,10 @@ int vtkMGMSkin::FillInputPortInformation(int port, vtkInformation* info)
 {
   info->Set(
     vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), port == 0 ? "vtkUnstructuredGrid" : "vtkPolyData");
+  if (port == 2)
+  {
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1); // (the crack faces, for ShowInnerCracks)
+  }
   return 1;
 }
 
@@ -91,18 +95,25 @@ int vtkMGMSkin::RequestData(vtkInformation*,
   vtkUnstructuredGrid* mesh = vtkUnstructuredGrid::GetData(inputVector[0], 0);
   vtkPolyData* surface = vtkPolyData::GetData(inputVector[1], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  vtkDataSet* cracks = this->GetNumberOfInputConnections(2) > 0 && this->ShowInnerCracks
+                         ? vtkDataSet::GetData(inputVector[2], 0)
+                         : nullptr;
   try
   {
     const mgm::vtk::ThreadScope threads(this->NumberOfThreads);
     // a mesh split over processes: the skin is the first process's, on the pieces gathered
     // there (the others' outputs are empty), so it equals one process's
-    vtkSmartPointer<vtkUnstructuredGrid> whole;
+    vtkSmartPointer<vtkUnstructuredGrid> whole, wholeCracks;
     if (vtkMultiProcessController* controller =
           mgm::vtk::PiecesController(outputVector->GetInformationObject(0)))
     {
       try
       {
         whole = mgm::vtk::GatherOnFirst(controller, mesh);
+        if (cracks)
+        {
+          wholeCracks = mgm::vtk::GatherOnFirst(controller, cracks);
+        }
       }
       catch (const mgm::vtk::PiecesFailure& failure)
       {
@@ -114,6 +125,7 @@ int vtkMGMSkin::RequestData(vtkInformation*,
         return 1;
       }
       mesh = whole;
+      cracks = cracks ? wholeCracks.Get() : nullptr;
     }
     if (!surface || surface->GetNumberOfPoints() == 0)
     {
@@ -159,6 +171,15 @@ int vtkMGMSkin::RequestData(vtkInformation*,
       this->UpdateProgress(0.9);
     }
     this->Evaluate(mesh, surface, output);
+    if (this->ShowInnerCracks)
+    {
+      if (!cracks)
+      {
+        throw mgm::Error("ShowInnerCracks needs the crack faces on port 2: connect MGM Tear's "
+                         "output 1 with SetCracksConnection (MGM Mapping connects its own).");
+      }
+      this->AppendInnerCracks(cracks, output);
+    }
     this->UpdateProgress(1.0);
   }
   catch (const mgm::Error& e)
@@ -647,6 +668,7 @@ void vtkMGMSkin::PrintSelf(ostream& os, vtkIndent indent)
   static const char* modes[] = { "Error", "NearestCell", "Static" };
   os << indent << "SearchRadius: " << this->SearchRadius << "\n";
   os << indent << "Orphans: " << modes[this->Orphans] << "\n";
+  os << indent << "ShowInnerCracks: " << (this->ShowInnerCracks ? "on" : "off") << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "NumberOfInside: " << this->NumberOfInside << "\n";
   os << indent << "NumberOfProjected: " << this->NumberOfProjected << "\n";

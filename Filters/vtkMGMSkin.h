@@ -28,7 +28,9 @@
  * polygons 0) and texture coordinates of their own (the rim's plane): each fragment of a
  * closed asset is a closed surface. A cap's points copy its rim's (their own UVs and
  * normal); the point array MGM_SkinPointId names the point each stands for (itself, or
- * the rim point copied), so that a writer (mgm.usd) can share them. Cracks that do not reach the skin leave it as it is. (MGMSkinCut.h.)
+ * the rim point copied), so that a writer (mgm.usd) can share them. Cracks that do not
+ * reach the skin leave it as it is, unless ShowInnerCracks adds the crack faces of port 2
+ * (MGM Tear's output 1, SetCracksConnection). (MGMSkinCut.h.)
  *
  * Under MPI (a mesh split over processes) the first process gathers the pieces and makes
  * the whole skin; the others' outputs are empty.
@@ -48,6 +50,7 @@
 #include <memory>  // for std::unique_ptr
 #include <vector>  // for std::vector
 
+class vtkDataSet;
 class vtkPointData;
 class vtkStaticCellLocator;
 class vtkUnstructuredGrid;
@@ -96,6 +99,21 @@ public:
   void SetOrphansToStatic() { this->SetOrphans(ORPHANS_STATIC); }
   ///@}
 
+  /// Connect MGM Tear's output 1, its fragments' surfaces with MGM_CrackFace (port 2,
+  /// optional): the crack faces ShowInnerCracks shows. MGM Mapping connects its own.
+  void SetCracksConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(2, output); }
+
+  ///@{
+  /// Show the cracks inside the volume, those that do not reach the skin too (partial
+  /// cracks, the fragment around them whole: paper 4.3, Figure 11): the crack faces of
+  /// port 2 (both sides of each crack), as the mesh moves them, are added to the output
+  /// with MGM_SkinMaterial = 1, for a translucent skin to show. Default off: cracks that do
+  /// not reach the skin leave it as it is. Needs port 2 (SetCracksConnection).
+  vtkSetMacro(ShowInnerCracks, bool);
+  vtkGetMacro(ShowInnerCracks, bool);
+  vtkBooleanMacro(ShowInnerCracks, bool);
+  ///@}
+
   ///@{
   /// The threads of the parallel loops (OpenMP): 0 (default) as many as allowed.
   vtkSetClampMacro(NumberOfThreads, int, 0, VTK_INT_MAX);
@@ -128,6 +146,7 @@ protected:
 
   double SearchRadius = -1.0;
   int Orphans = NEAREST_CELL;
+  bool ShowInnerCracks = false;
   int NumberOfThreads = 0;
   vtkIdType NumberOfInside = 0;
   vtkIdType NumberOfProjected = 0;
@@ -176,6 +195,8 @@ private:
     vtkPointData* outPD);
   /// This frame's skin into `output`.
   void Evaluate(vtkUnstructuredGrid* mesh, vtkPolyData* surface, vtkPolyData* output);
+  /// The crack faces (MGM_CrackFace) of `crackFaces` appended to `output`. Throws mgm::Error.
+  void AppendInnerCracks(vtkDataSet* crackFaces, vtkPolyData* output);
 
   struct State;
   std::unique_ptr<State> Bound;

@@ -15,6 +15,7 @@
 #include "vtkPoints.h"
 
 #include <algorithm>
+#include <functional>
 #include <limits>
 
 namespace mgm
@@ -162,13 +163,9 @@ vtkSmartPointer<vtkUnstructuredGrid> RestMesh(vtkUnstructuredGrid* mesh, std::ve
   if (displacement && displacement->GetNumberOfComponents() == 3 &&
       displacement->GetNumberOfTuples() == mesh->GetNumberOfPoints())
   {
-    for (vtkIdType p = 0; p < mesh->GetNumberOfPoints(); ++p)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        rest[3 * p + k] -= displacement->GetComponent(p, k);
-      }
-    }
+    std::vector<double> moved; // (the displacement, copied once)
+    mgm::vtk::CopyTuples3(displacement, mesh->GetNumberOfPoints(), moved);
+    std::transform(rest.begin(), rest.end(), moved.begin(), rest.begin(), std::minus<double>());
   }
   vtkNew<vtkDoubleArray> coordinates;
   coordinates->SetNumberOfComponents(3);

@@ -23,6 +23,13 @@
         <Documentation>The render surface at rest (polygons, with any point and cell arrays: an OBJ, PLY, STL or
           glTF asset), in the mesh's units and place.</Documentation>
       </InputProperty>
+      <InputProperty name="Cracks" port_index="2" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPolyData"/></DataTypeDomain>
+        <Hints><Optional/></Hints>
+        <Documentation>Optional: MGM Tear's second output (its fragments' surfaces, MGM_CrackFace), the crack faces
+          that Show Inner Cracks adds.</Documentation>
+      </InputProperty>
       <DoubleVectorProperty name="SearchRadius" command="SetSearchRadius" number_of_elements="1"
         default_values="-1">
         <Documentation>Distance (mesh units) within which a vertex outside every cell binds to the nearest
@@ -36,6 +43,13 @@
         </EnumerationDomain>
         <Documentation>A vertex beyond the search radius: an error, bound to the nearest cell whatever the
           distance (default), or left where it is at rest.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ShowInnerCracks" command="SetShowInnerCracks" number_of_elements="1"
+        default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Add the cracks inside the volume that do not reach the skin (partial cracks, the
+          fragment around them whole) to the output, as the mesh moves them, with MGM_SkinMaterial = 1:
+          a translucent skin then shows them. Off (default): such cracks leave the skin as it is.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="TimestepValues" information_only="1">
         <TimeStepsInformationHelper/>

@@ -6,14 +6,35 @@ and compares the labelled contact sheet with its baseline."""
 import numpy
 from fracture_quality import (edge_stretch, fragment_volumes, network_pieces, split_cells,
                               worst_dihedral_angle)
-from mgm_images import assert_matches_baseline
+from mgm_images import assert_matches_baseline, render
 from mgm_testing import producer, read_mesh
 from vtkmodules.util import numpy_support
+from vtkmodules.vtkCommonCore import vtkIdList
 from vtkmodules.vtkCommonDataModel import vtkPolyData
+from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
 from vtkmodules.vtkCommonTransforms import vtkTransform
 from vtkmodules.vtkFiltersGeneral import vtkTransformFilter
 from vtkmodules.vtkFiltersGeometry import vtkGeometryFilter
 from vtkmodules.vtkFiltersVerdict import vtkMeshQuality
+
+
+def write(polydata, path):
+    writer = vtkXMLPolyDataWriter()
+    writer.SetFileName(str(path))
+    writer.SetInputData(polydata)
+    assert writer.Write()
+    return str(path)
+
+
+def face_corners(polydata, cells):
+    """The faces `cells` of `polydata`, each as the sorted tuple of its corners' positions."""
+    points = numpy_support.vtk_to_numpy(polydata.GetPoints().GetData())
+    ids = vtkIdList()
+    faces = []
+    for c in cells:
+        polydata.GetCellPoints(int(c), ids)
+        faces.append(tuple(sorted(tuple(points[ids.GetId(i)]) for i in range(ids.GetNumberOfIds()))))
+    return sorted(faces)
 
 
 def standing(name):
@@ -214,6 +235,29 @@ def test_figure_11_the_elephant_cracks_inside(tmp_path):
         skinned.GetNumberOfPolys(), rest_surface.GetOutput().GetNumberOfPolys(), caps.sum(),
         skin.GetNumberOfSpanningPolygons()))
     assert skinned.GetNumberOfPolys() == rest_surface.GetOutput().GetNumberOfPolys() and caps.sum() == 0
+    # ShowInnerCracks: the cracks inside join the skin: the crack faces of MGM Tear's
+    # fragment surfaces (its output 1, both sides of each crack; one fragment here), as many
+    # and where they are
+    whole = skinned.GetNumberOfPolys()
+    skin.ShowInnerCracksOn()
+    assert not skin.UpdateTimeStep(times[-1]), "inner cracks shown without the crack faces"
+    skin.SetCracksConnection(mapping.GetTearStage().GetOutputPort(1))
+    assert skin.UpdateTimeStep(times[-1])
+    shown = vtkPolyData()
+    shown.DeepCopy(skin.GetOutput())
+    material = numpy_support.vtk_to_numpy(shown.GetCellData().GetArray("MGM_SkinMaterial"))
+    added = numpy.flatnonzero(material == 1)
+    print("Figure 11 skinned, inner cracks shown: %d crack faces added (the tear's surfaces: %d crack faces)"
+          % (len(added), crack.sum()))
+    assert shown.GetNumberOfPolys() == whole + len(added)
+    assert face_corners(shown, added) == face_corners(surface, numpy.flatnonzero(crack))
+    numpy.testing.assert_array_equal(numpy_support.vtk_to_numpy(shown.GetPointData().GetArray("MGM_SkinPointId")),
+                                     numpy.arange(shown.GetNumberOfPoints()))
+    skinned_png = render(write(shown, tmp_path / "figure_11_skinned.vtp"), tmp_path / "figure_11_skinned.png",
+                         "--cracks", "--opacity", "0.3", "--up", "z", "--view", "front",
+                         "--zoom", "0.8", "--size", "640", "480", "--title", "Figure 11 skinned: cracks inside its own skin",
+                         "--fxaa")
+    assert_matches_baseline(skinned_png, "figure_11_skinned", tmp_path)
 
     png = mgm.contact_sheet(elephant, model, panels, str(tmp_path / "figure_11.png"), columns=3,
                             array="MGM_CrackFace", size=(300, 330), workdir=tmp_path,

@@ -360,3 +360,35 @@ def test_mgm_mapping_gives_the_skin_as_its_second_output():
     assert alone.UpdateTimeStep(times[-1])
     assert from_mapping.GetNumberOfPoints() > surface.GetNumberOfPoints()  # cut: the beam tore
     numpy.testing.assert_array_equal(points_of(from_mapping), points_of(alone.GetOutput()))
+
+
+def test_mgm_mapping_shows_the_crack_faces_inside_the_skin_when_asked():
+    """ShowInnerCracks on MGM Mapping's skin stage: the skin gains the tear's crack faces
+    (MGM Tear's output 1, which MGM Mapping connects), where the mesh has them, marked as caps
+    are; off, the skin is as before."""
+    grid, chain, tear, left, right, times = two_halves()
+    mapping = mgm.vtkMGMMapping()
+    mapping.SetInputConnection(0, chain.mesh.GetOutputPort())
+    mapping.SetInputConnection(1, chain.motion_source.GetOutputPort())
+    source = producer(box_surface(grid, subdivisions=2))
+    mapping.SetSurfaceConnection(source.GetOutputPort())
+    mapping.SetPreset("MHHR07")
+    assert mapping.UpdateTimeStep(times[-1])
+    plain = vtkPolyData()
+    plain.DeepCopy(mapping.GetOutputDataObject(1))
+    mapping.GetSkinStage().ShowInnerCracksOn()
+    assert mapping.UpdateTimeStep(times[-1])
+    shown = mapping.GetOutputDataObject(1)
+    fragments = mapping.GetTearStage().GetOutputDataObject(1)
+    crack = numpy_support.vtk_to_numpy(fragments.GetCellData().GetArray("MGM_CrackFace")) == 1
+    material = numpy_support.vtk_to_numpy(shown.GetCellData().GetArray("MGM_SkinMaterial"))
+    print("%d skin polygons, %d with the %d crack faces shown" % (plain.GetNumberOfPolys(), shown.GetNumberOfPolys(),
+                                                                crack.sum()))
+    assert crack.sum() > 0 and shown.GetNumberOfPolys() == plain.GetNumberOfPolys() + crack.sum()
+    numpy.testing.assert_array_equal(points_of(shown)[:plain.GetNumberOfPoints()], points_of(plain))
+    assert (material[plain.GetNumberOfPolys():] == 1).all()
+    crack_points = points_of(fragments)[numpy.unique(numpy.concatenate(
+        [[fragments.GetCell(int(c)).GetPointId(i) for i in range(fragments.GetCell(int(c)).GetNumberOfPoints())]
+         for c in numpy.flatnonzero(crack)]))]
+    numpy.testing.assert_array_equal(numpy.unique(points_of(shown)[plain.GetNumberOfPoints():], axis=0),
+                                     numpy.unique(crack_points, axis=0))

@@ -340,12 +340,14 @@ class Scene:
             actor.GetProperty().EdgeVisibilityOn()
             actor.GetProperty().SetEdgeColor(0.1, 0.1, 0.1)
         renderer.AddActor(actor)
-        cracks = data.GetCellData().GetArray("MGM_CrackFace") if self.args.cracks else None
+        crack_array = next((name for name in ("MGM_CrackFace", "MGM_SkinMaterial")
+                            if data.GetCellData().GetArray(name) is not None), None)
+        cracks = data.GetCellData().GetArray(crack_array) if self.args.cracks and crack_array else None
         if cracks is not None:
             # the crack faces of MGM Tear's fragment surfaces, opaque inside the translucent rest
             inside = vtkThreshold()
             inside.SetInputData(data)
-            inside.SetInputArrayToProcess(0, 0, 0, 1, "MGM_CrackFace")  # cell data
+            inside.SetInputArrayToProcess(0, 0, 0, 1, crack_array)  # cell data
             inside.SetUpperThreshold(0.5)
             inside.SetThresholdFunction(vtkThreshold.THRESHOLD_UPPER)
             crack_surface = vtkDataSetSurfaceFilter()
@@ -556,7 +558,8 @@ def main(argv=None):
     r.add_argument("--range", type=float, nargs=2, metavar=("LOW", "HIGH"), help="fixed colour range")
     r.add_argument("--particles", help=".vtp/.pvd particles drawn as red spheres, frame by frame")
     r.add_argument("--cracks", action="store_true",
-                   help="MGM Tear's fragment surfaces: draw the crack faces (MGM_CrackFace) opaque, the rest translucent")
+                   help="MGM Tear's fragment surfaces, or MGM Skin's output: draw the crack faces (MGM_CrackFace, "
+                        "or MGM_SkinMaterial = 1: caps and inner cracks) opaque, the rest translucent")
     r.add_argument("--opacity", type=float, default=0.6, help="mesh opacity when particles or cracks are drawn")
     r.add_argument("--size", type=int, nargs=2, default=(480, 360), metavar=("W", "H"), help="of one panel")
     r.add_argument("--view", choices=sorted(VIEWS), default="iso")
