@@ -114,6 +114,9 @@ int vtkMGMTetrahedralize::RequestData(vtkInformation* request,
     {
       return 1;
     }
+    // a triangle soup (an STL, an unmerged export): its coincident points merged first
+    this->NumberOfMergedPoints =
+      static_cast<vtkIdType>(mgm::MergeCoincidentPoints(points, triangles));
     if (this->RepairSelfIntersections)
     {
       this->NumberOfRepairedIntersections =
@@ -170,4 +173,5 @@ void vtkMGMTetrahedralize::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaximumVolume: " << this->MaximumVolume << "\n";
   os << indent << "PreserveSurface: " << this->PreserveSurface << "\n";
   os << indent << "RepairSelfIntersections: " << this->RepairSelfIntersections << "\n";
+  os << indent << "NumberOfMergedPoints: " << this->NumberOfMergedPoints << "\n";
 }

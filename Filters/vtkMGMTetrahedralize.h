@@ -56,6 +56,10 @@ public:
   /// Number of intersecting triangle pairs the last execution repaired.
   vtkGetMacro(NumberOfRepairedIntersections, vtkIdType);
 
+  /// Number of points the last execution merged into others at the same place (a triangle
+  /// soup's copies: each surface point is merged with its copies before anything else).
+  vtkGetMacro(NumberOfMergedPoints, vtkIdType);
+
 protected:
   /// vtkMGMExecutive: an aborted run is computed again on the next update.
   vtkExecutive* CreateDefaultExecutive() override;
@@ -70,6 +74,7 @@ protected:
   bool PreserveSurface = true;
   bool RepairSelfIntersections = true;
   vtkIdType NumberOfRepairedIntersections = 0;
+  vtkIdType NumberOfMergedPoints = 0;
 
 private:
   vtkMGMTetrahedralize(const vtkMGMTetrahedralize&) = delete;

@@ -16,6 +16,7 @@
 
 #include <array>
 #include <iterator>
+#include <map>
 
 namespace mgm
 {
@@ -61,6 +62,46 @@ SurfaceDefects InspectSurface(const std::vector<double>& points,
   PMP::extract_boundary_cycles(mesh, std::back_inserter(holes));
   defects.Holes = holes.size();
   return defects;
+}
+
+std::size_t MergeCoincidentPoints(std::vector<double>& points, std::vector<std::int64_t>& triangles)
+{
+  const std::size_t n = points.size() / 3;
+  std::map<std::array<double, 3>, std::int64_t> first; // (each place's first point, in order)
+  std::vector<std::int64_t> renumbered(n);
+  std::vector<double> kept;
+  kept.reserve(points.size());
+  for (std::size_t p = 0; p < n; ++p)
+  {
+    std::array<double, 3> at{
+      points[3 * p] + 0.0, points[3 * p + 1] + 0.0, points[3 * p + 2] + 0.0
+    };
+    const auto found = first.emplace(at, static_cast<std::int64_t>(kept.size() / 3));
+    if (found.second)
+    {
+      kept.insert(kept.end(), at.begin(), at.end());
+    }
+    renumbered[p] = found.first->second;
+  }
+  const std::size_t merged = n - kept.size() / 3;
+  if (merged == 0)
+  {
+    return 0;
+  }
+  std::vector<std::int64_t> remaining;
+  remaining.reserve(triangles.size());
+  for (std::size_t t = 0; t + 2 < triangles.size(); t += 3)
+  {
+    const std::int64_t a = renumbered[triangles[t]], b = renumbered[triangles[t + 1]],
+                       c = renumbered[triangles[t + 2]];
+    if (a != b && b != c && a != c)
+    {
+      remaining.insert(remaining.end(), { a, b, c });
+    }
+  }
+  points.swap(kept);
+  triangles.swap(remaining);
+  return merged;
 }
 
 std::size_t RepairSelfIntersections(std::vector<double>& points,

@@ -82,6 +82,14 @@ SurfaceDefects InspectSurface(const std::vector<double>& points,
   const std::vector<std::int64_t>& triangles);
 
 /**
+ * Merge the points of a triangle surface that lie at exactly the same place (a triangle
+ * soup, as STL files and unmerged exports give), in place: each kept once, the triangles
+ * renumbered, those left with two equal corners dropped. Returns the points merged away.
+ */
+std::size_t MergeCoincidentPoints(std::vector<double>& points,
+  std::vector<std::int64_t>& triangles);
+
+/**
  * Repair self-intersections of a triangle surface in place with CGAL
  * (holes closed, then intersecting triangles removed and their holes re-filled).
  * Returns the number of intersecting face pairs found before the repair (0: untouched).

@@ -63,6 +63,35 @@ def test_sphere_volume_is_filled_exactly(options):
         assert volumes.max() <= options["MaximumVolume"] * (1 + 1e-9)
 
 
+def test_a_triangle_soup_is_merged_then_filled():
+    """Every triangle with its own three points (an STL, an unmerged export): the copies are
+    merged first, then the sphere fills as the merged one does."""
+    from vtkmodules.vtkCommonCore import vtkPoints
+    from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+    sphere = vtkSphereSource()
+    sphere.SetThetaResolution(24)
+    sphere.SetPhiResolution(16)
+    sphere.Update()
+    merged = sphere.GetOutput()
+    points, polys = vtkPoints(), vtkCellArray()
+    for c in range(merged.GetNumberOfCells()):
+        cell = merged.GetCell(c)
+        polys.InsertNextCell(cell.GetNumberOfPoints(), [points.InsertNextPoint(merged.GetPoint(cell.GetPointId(i)))
+                                                        for i in range(cell.GetNumberOfPoints())])
+    soup = vtkPolyData()
+    soup.SetPoints(points)
+    soup.SetPolys(polys)
+    t = tetrahedralize(soup)
+    grid = t.GetOutput()
+    print("soup of %d points (%d merged away) -> %d tetrahedra" % (
+        soup.GetNumberOfPoints(), t.GetNumberOfMergedPoints(), grid.GetNumberOfCells()))
+    assert t.GetNumberOfMergedPoints() == soup.GetNumberOfPoints() - merged.GetNumberOfPoints()
+    assert t.GetNumberOfRepairedIntersections() == 0
+    assert grid.GetNumberOfCells() > 0 and grid.GetNumberOfPoints() >= merged.GetNumberOfPoints()
+    expected = enclosed_volume(merged)
+    assert abs(tetrahedra_volumes(grid).sum() - expected) <= 1e-12 * expected * grid.GetNumberOfCells()
+
+
 def test_generated_elephant_fills_the_cgal_surface():
     grid = read_mesh("elephant.vtu").GetOutput()
     volumes = tetrahedra_volumes(grid)
