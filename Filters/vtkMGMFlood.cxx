@@ -231,7 +231,8 @@ void vtkMGMFlood::FloodNodes(vtkUnstructuredGrid* mesh, Run& run, vtkMultiProces
       run.Particles.Size(),
       parameters,
       run.Ids,
-      run.Weights);
+      run.Weights,
+      [this](double done) { this->ReportProgress(0.3 + 0.6 * done); });
     timer->StopTimer();
     this->FloodTime = timer->GetElapsedTime();
     return;
@@ -356,7 +357,13 @@ void vtkMGMFlood::FloodNodes(vtkUnstructuredGrid* mesh, Run& run, vtkMultiProces
   }
   else
   {
-    mgm::TopologicalFlood(*run.Graph, run.Costs, run.Roots, parameters, run.Ids, run.Weights);
+    mgm::TopologicalFlood(*run.Graph,
+      run.Costs,
+      run.Roots,
+      parameters,
+      run.Ids,
+      run.Weights,
+      [this](double done) { this->ReportProgress(0.6 + 0.3 * done); });
   }
   timer->StopTimer();
   this->FloodTime = timer->GetElapsedTime();

@@ -26,52 +26,64 @@ void GeometricFlood(const double* nodes,
   std::size_t numberOfParticles,
   const FloodParameters& parameters,
   std::int64_t* ids,
-  double* weights)
+  double* weights,
+  const std::function<void(double)>& progress)
 {
   CheckFloodParameters(parameters);
   const int K = parameters.MaximumNumberOfParticles;
   const bool hasCutoff = parameters.Cutoff >= 0.0;
   const double cutoff2 = parameters.Cutoff * parameters.Cutoff;
   const std::int64_t n = static_cast<std::int64_t>(numberOfNodes);
-
-#pragma omp parallel for schedule(                                                                 \
-  static) if (n * static_cast <std::int64_t>(numberOfParticles) > mgm::ParallelThreshold)
-  for (std::int64_t node = 0; node < n; ++node)
+  // in 20 blocks of nodes when there is a progress to report (each node's result is its own)
+  const std::int64_t block =
+    progress ? std::max<std::int64_t>(1, (n + 19) / 20) : std::max<std::int64_t>(n, 1);
+  for (std::int64_t first = 0; first < n; first += block)
   {
-    const double* x = nodes + 3 * node;
-    std::int64_t* nodeIds = ids + node * K;
-    double* nodeWeights = weights + node * K; // squared distances until the end
-    int kept = 0;
-    for (std::size_t j = 0; j < numberOfParticles; ++j)
+    const std::int64_t last = std::min(n, first + block);
+#pragma omp parallel for schedule(                                                                 \
+  static) if ((last - first) * static_cast <std::int64_t>(numberOfParticles) >                     \
+              mgm::ParallelThreshold)
+    for (std::int64_t node = first; node < last; ++node)
     {
-      const double* p = particles + 3 * j;
-      const double dx = p[0] - x[0], dy = p[1] - x[1], dz = p[2] - x[2];
-      const double d2 = dx * dx + dy * dy + dz * dz;
-      if ((hasCutoff && d2 > cutoff2) || (kept == K && d2 >= nodeWeights[K - 1]))
+      const double* x = nodes + 3 * node;
+      std::int64_t* nodeIds = ids + node * K;
+      double* nodeWeights = weights + node * K; // squared distances until the end
+      int kept = 0;
+      for (std::size_t j = 0; j < numberOfParticles; ++j)
       {
-        continue; // strict comparisons keep the lower index among equal weights
+        const double* p = particles + 3 * j;
+        const double dx = p[0] - x[0], dy = p[1] - x[1], dz = p[2] - x[2];
+        const double d2 = dx * dx + dy * dy + dz * dz;
+        if ((hasCutoff && d2 > cutoff2) || (kept == K && d2 >= nodeWeights[K - 1]))
+        {
+          continue; // strict comparisons keep the lower index among equal weights
+        }
+        int slot = kept < K ? kept++ : K - 1;
+        while (slot > 0 && nodeWeights[slot - 1] > d2)
+        {
+          nodeWeights[slot] = nodeWeights[slot - 1];
+          nodeIds[slot] = nodeIds[slot - 1];
+          --slot;
+        }
+        nodeWeights[slot] = d2;
+        nodeIds[slot] = static_cast<std::int64_t>(j);
       }
-      int slot = kept < K ? kept++ : K - 1;
-      while (slot > 0 && nodeWeights[slot - 1] > d2)
+      for (int k = 0; k < K; ++k)
       {
-        nodeWeights[slot] = nodeWeights[slot - 1];
-        nodeIds[slot] = nodeIds[slot - 1];
-        --slot;
+        if (k < kept)
+        {
+          nodeWeights[k] = std::sqrt(nodeWeights[k]);
+        }
+        else
+        {
+          nodeIds[k] = -1;
+          nodeWeights[k] = -1.0;
+        }
       }
-      nodeWeights[slot] = d2;
-      nodeIds[slot] = static_cast<std::int64_t>(j);
     }
-    for (int k = 0; k < K; ++k)
+    if (progress)
     {
-      if (k < kept)
-      {
-        nodeWeights[k] = std::sqrt(nodeWeights[k]);
-      }
-      else
-      {
-        nodeIds[k] = -1;
-        nodeWeights[k] = -1.0;
-      }
+      progress(static_cast<double>(last) / static_cast<double>(n));
     }
   }
 }

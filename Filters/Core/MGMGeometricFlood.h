@@ -13,6 +13,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace mgm
@@ -30,7 +31,9 @@ void CheckFloodParameters(const FloodParameters& parameters);
  * For each of the `numberOfNodes` nodes (xyz interleaved in `nodes`), write the indices
  * of its K nearest particles (xyz interleaved in `particles`) to `ids[node*K + k]` and the
  * distances to `weights[node*K + k]`, ascending. Entries past the last kept particle are
- * padded with id -1 and weight -1. Throws mgm::Error on K < 1.
+ * padded with id -1 and weight -1. Throws mgm::Error on K < 1. `progress` (optional) is
+ * called with the share of nodes done, about 20 times, outside the parallel loops (it may
+ * throw to stop the flood).
  */
 void GeometricFlood(const double* nodes,
   std::size_t numberOfNodes,
@@ -38,7 +41,8 @@ void GeometricFlood(const double* nodes,
   std::size_t numberOfParticles,
   const FloodParameters& parameters,
   std::int64_t* ids,
-  double* weights);
+  double* weights,
+  const std::function<void(double)>& progress = nullptr);
 /**
  * The `k` points of `points` (xyz interleaved, `numberOfPoints` of them) nearest to `x`, by
  * a scan of all: ascending Distance, equally near ones first in x, y, z order, then by

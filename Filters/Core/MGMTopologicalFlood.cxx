@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <queue>
 #include <string>
@@ -61,6 +62,30 @@ void CheckCosts(const Graph& graph, const FloodCosts& costs)
 
 namespace
 {
+/// The share of a flood's work done, told to `report` about every 2 % (nothing without
+/// one; it may throw to stop the flood, which runs serially).
+class Progress
+{
+public:
+  Progress(const std::function<void(double)>& report, std::size_t total)
+    : Report(report)
+    , Total(std::max<std::size_t>(total, 1))
+  {
+  }
+  void Done(std::size_t done)
+  {
+    if (this->Report && done >= this->Next)
+    {
+      this->Report(std::min(1.0, static_cast<double>(done) / static_cast<double>(this->Total)));
+      this->Next = done + this->Total / 50 + 1;
+    }
+  }
+
+private:
+  const std::function<void(double)>& Report;
+  std::size_t Total, Next = 0;
+};
+
 /// Few particles (K or fewer: each reaches every node it can): one flood after the other.
 void FloodOneByOne(const Graph& graph,
   const FloodCosts& costs,
@@ -69,7 +94,8 @@ void FloodOneByOne(const Graph& graph,
   double cutoff,
   std::vector<int>& count,
   std::int64_t* ids,
-  double* weights)
+  double* weights,
+  Progress& progress)
 {
   const std::size_t n = graph.NumberOfNodes();
   // One Dijkstra per particle, in index order, over shared K-best lists. Particle p stops
@@ -106,6 +132,7 @@ void FloodOneByOne(const Graph& graph,
   };
   for (std::size_t p = 0; p < roots.size(); ++p)
   {
+    progress.Done(p);
     const bool breadthFirst =
       unit && std::all_of(roots[p].begin(),
                 roots[p].end(),
@@ -196,7 +223,8 @@ void TopologicalFlood(const Graph& graph,
   const std::vector<std::vector<FloodRoot>>& roots,
   const FloodParameters& parameters,
   std::int64_t* ids,
-  double* weights)
+  double* weights,
+  const std::function<void(double)>& report)
 {
   CheckFloodParameters(parameters);
   const int K = parameters.MaximumNumberOfParticles;
@@ -210,7 +238,8 @@ void TopologicalFlood(const Graph& graph,
 
   if (roots.size() <= static_cast<std::size_t>(K))
   {
-    FloodOneByOne(graph, costs, roots, K, cutoff, count, ids, weights);
+    Progress progress(report, roots.size());
+    FloodOneByOne(graph, costs, roots, K, cutoff, count, ids, weights, progress);
     return;
   }
   // More particles than K: all flood at once, labels (weight, particle, node) taken in
@@ -220,6 +249,9 @@ void TopologicalFlood(const Graph& graph,
   // among a node's K best is not among them beyond it either: the K better ones reach
   // beyond by the same arcs). So each node is entered at most K times, whatever the
   // particles' number or order.
+  // (the share of the K-best lists' entries filled: n K at most)
+  Progress progress(report, n * static_cast<std::size_t>(K));
+  std::size_t filled = 0;
   auto holds = [&](std::int64_t v, std::int64_t p)
   {
     const std::int64_t* list = ids + v * K;
@@ -234,6 +266,7 @@ void TopologicalFlood(const Graph& graph,
     ids[v * K + count[v]] = p;
     weights[v * K + count[v]] = w;
     ++count[v];
+    progress.Done(++filled);
     return true;
   };
   // Unit arcs and whole root weights (the topological metric): the weights are whole

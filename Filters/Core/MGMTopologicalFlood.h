@@ -18,6 +18,7 @@
 #include "MGMGeometricFlood.h" // FloodParameters
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace mgm
@@ -38,14 +39,16 @@ struct FloodCosts
 
 /**
  * Flood from roots[p] for every particle p; write ids/weights as GeometricFlood does
- * (K per node, ascending, -1 padded; ids are particle indices).
+ * (K per node, ascending, -1 padded; ids are particle indices). `progress` (optional) is
+ * called with the share of the work done, about every 2 % (it may throw to stop).
  */
 void TopologicalFlood(const Graph& graph,
   const FloodCosts& costs,
   const std::vector<std::vector<FloodRoot>>& roots,
   const FloodParameters& parameters,
   std::int64_t* ids,
-  double* weights);
+  double* weights,
+  const std::function<void(double)>& progress = nullptr);
 
 /// The whole weight field of one particle (no K limit): +infinity where unreached.
 std::vector<double> SingleParticleFlood(const Graph& graph,

@@ -5,7 +5,7 @@ an empty output, no error, and nothing half done: the next update gives what a f
 pipeline gives."""
 import numpy
 import pytest
-from mgm_testing import Chain, Errors, Motion, inside_beam, point_array, points_of, read_mesh, rng, tear_of
+from mgm_testing import Chain, Errors, Motion, data_file, inside_beam, point_array, points_of, read_mesh, rng, tear_of
 
 import mgm
 
@@ -53,6 +53,31 @@ def test_an_aborted_tear_walk_leaves_nothing_half_done():
     numpy.testing.assert_array_equal(numpy.asarray(point_array(done, "MGM_SourcePointId")),
                                      numpy.asarray(point_array(expected, "MGM_SourcePointId")))
     assert expected.GetFieldData().GetArray("MGM_TearEvents").GetNumberOfTuples() > 0, "the beam should tear"
+
+
+@pytest.mark.parametrize("metric", ["Geometric", "Topological", "Hybrid"])
+def test_a_flood_reports_its_progress_from_inside_the_flood(metric):
+    """The elephant's flood (52k tetrahedra, its 47 particles, 8 best): at least 10 steps of
+    progress between 0 and 1, never going back, and the same weights as without an observer."""
+    elephant = read_mesh("elephant.vtu")
+    particles = mgm.vtkMGMParticleReader()
+    particles.SetFileName(data_file("elephant-motion.csv"))
+    floods = []
+    for watched in (True, False):
+        flood = mgm.vtkMGMFlood()
+        flood.SetInputConnection(elephant.GetOutputPort())
+        flood.SetSourceConnection(particles.GetOutputPort())
+        getattr(flood, "SetMetricTo" + metric)()
+        flood.SetMaximumNumberOfParticles(8)
+        stopper = Stopper(flood, 2.0) if watched else None  # (never aborts)
+        flood.Update()
+        floods.append((flood, stopper))
+    steps = [p for p in floods[0][1].seen if 0 < p < 1]
+    print("%s flood: %d progress steps" % (metric, len(set(steps))))
+    assert len(set(steps)) >= 10, "progress reported at %d steps only" % len(set(steps))
+    assert steps == sorted(steps), "progress went back"
+    numpy.testing.assert_array_equal(numpy.asarray(point_array(floods[0][0].GetOutput(), "MGM_FloodWeights")),
+                                     numpy.asarray(point_array(floods[1][0].GetOutput(), "MGM_FloodWeights")))
 
 
 def test_an_aborted_flood_and_an_aborted_simulation():
