@@ -195,7 +195,8 @@ void vtkMGMMassInteractionSource::Simulate(vtkDataSet* mesh)
     throw mgm::Error(problem);
   }
   mgm::MassNetwork network;
-  if (this->NetworkFileName && *this->NetworkFileName)
+  const bool fromFile = this->NetworkFileName && *this->NetworkFileName;
+  if (fromFile)
   {
     const std::string refused = mgm::CheckReadableFile(this->NetworkFileName, "the network file");
     if (!refused.empty())
@@ -282,12 +283,15 @@ void vtkMGMMassInteractionSource::Simulate(vtkDataSet* mesh)
   };
   const double duration = std::max(
     1e-12, static_cast<double>(this->NumberOfOutputs - 1) * this->StepsPerOutput * this->TimeStep);
-  mgm::ApplyScenario(static_cast<mgm::MassScenario>(this->Scenario),
-    0.5 * this->LatticeSpacing,
-    duration,
-    network,
-    this->NumberOfFragments,
-    this->Seed);
+  if (!fromFile) // (a network file gives the whole model: no scenario on it)
+  {
+    mgm::ApplyScenario(static_cast<mgm::MassScenario>(this->Scenario),
+      0.5 * this->LatticeSpacing,
+      duration,
+      network,
+      this->NumberOfFragments,
+      this->Seed);
+  }
   if (network.Size() > 0)
   {
     this->StableTimeStep = mgm::StabilityBound(network);

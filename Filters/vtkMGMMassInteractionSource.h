@@ -34,7 +34,8 @@
  *  - PLASTIC_BEND: one end layer is fixed, the other turns 45 degrees about it over the
  *    first half of the run and is then let go; links yield at 2 % and a drag of 5 N s/m
  *    per kg settles it, so it stays bent.
- * CUSTOM (default) uses the properties as they are (no driven points).
+ * CUSTOM uses the properties as they are (no driven points); the default is PULL_APART.
+ * A network file gives the whole model: no scenario applies to it.
  *
  * Output (vtkPolyData, temporal): the masses at the requested time with vertex cells,
  * line cells for the intact links, point arrays `ParticleId` and `Velocity`, field array
@@ -75,7 +76,8 @@ public:
   };
 
   ///@{
-  /// A ready-made motion. Default CUSTOM.
+  /// A ready-made motion. Default PULL_APART (as in ParaView: the default source moves,
+  /// and tears its default box, Data/beam.vtu's, in two); CUSTOM uses the properties alone.
   vtkSetClampMacro(Scenario, int, CUSTOM, SHATTER);
   vtkGetMacro(Scenario, int);
   void SetScenarioToCustom() { this->SetScenario(CUSTOM); }
@@ -198,7 +200,7 @@ protected:
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  int Scenario = CUSTOM;
+  int Scenario = PULL_APART;
   int Network = LATTICE;
   char* NetworkFileName = nullptr;
   double Bounds[6] = { 0, 10, -1, 1, -1, 1 };

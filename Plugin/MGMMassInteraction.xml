@@ -40,7 +40,8 @@
       <StringVectorProperty name="NetworkFileName" command="SetNetworkFileName" number_of_elements="1" default_values="">
         <FileListDomain name="files"/>
         <Documentation>A network file (lines: mass X Y Z M [fixed]; link A B K C [REST [BREAK [YIELD]]];
-          gravity GX GY GZ; floor HEIGHT [K [C]]; contact DISTANCE K [C]) that gives the whole model. Empty (default): build it.</Documentation>
+          gravity GX GY GZ; floor HEIGHT [K [C]]; contact DISTANCE K [C]) that gives the whole model (no Scenario
+          applies to it). Empty (default): build it.</Documentation>
       </StringVectorProperty>
       <DoubleVectorProperty name="Bounds" command="SetBounds" number_of_elements="6" default_values="0 10 -1 1 -1 1">
         <Documentation>The box filled without an input mesh. Default that of Data/beam.vtu.</Documentation>

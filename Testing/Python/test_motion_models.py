@@ -65,6 +65,20 @@ def test_pull_apart_tears_in_the_middle_and_never_heals():
     assert ends.min() == pytest.approx(-1.5) and ends.max() == pytest.approx(11.5)  # 1.3 x the length
 
 
+def test_the_default_source_moves_as_pull_apart_does():
+    """A source as it comes (as ParaView's MGM Mass Interaction does) is the pull-apart
+    scenario on Data/beam.vtu's box: it moves and tears, frame for frame as PullApart."""
+    default, pulled = frames(mgm.vtkMGMMassInteractionSource()), frames(source("PullApart", LatticeSpacing=1.0))
+    assert mgm.vtkMGMMassInteractionSource().GetScenario() == mgm.vtkMGMMassInteractionSource.PULL_APART
+    moved = numpy.abs(default[-1][1] - default[0][1]).max()
+    print("the default source: %d masses, moved up to %.3g, %d links broken" % (
+        len(default[0][1]), moved, len(default[-1][3])))
+    assert moved > 1.0 and len(default[-1][3]) > 0
+    for (_, a, _, broken_a), (_, b, _, broken_b) in zip(default, pulled):
+        numpy.testing.assert_array_equal(a, b)
+        numpy.testing.assert_array_equal(broken_a, broken_b)
+
+
 def test_drop_lands_on_the_floor():
     history = frames(source("Drop"))
     lowest = min(p[:, 2].min() for _, p, _, _ in history)
