@@ -31,7 +31,7 @@ from paraview.simple import (AnnotateTimeFilter, AssignViewToLayout, ColorBy, Cr
                              GetAnimationScene,
                              GetColorTransferFunction, GetScalarBar, MGMFilter, MGMFlood, MGMMapping, MGMMassInteraction,
                              MGMMotionMap, MGMParticleReader, OutputPort, RenameSource, SaveState, SetActiveView,
-                             Show,
+                             Show, Text,
                              XMLUnstructuredGridReader)
 
 OUT = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(os.path.abspath(__file__)), "demo.pvsm")
@@ -62,8 +62,16 @@ def show_time(source, view, name):
     clock = AnnotateTimeFilter(Input=source, Format="t = {time:.2f} s")
     RenameSource(name, clock)
     label = Show(clock, view)
+    label.WindowLocation = "Upper Right Corner"
+    label.FontSize = 11
+
+
+def show_title(text, view, name):
+    title = Text(Text=text)
+    RenameSource(name, title)
+    label = Show(title, view)
     label.WindowLocation = "Upper Left Corner"
-    label.FontSize = 22
+    label.FontSize = 9
 
 
 def colour_bar(shown, view, array, association, title):
@@ -75,6 +83,11 @@ def colour_bar(shown, view, array, association, title):
     bar.ComponentTitle = ""
     bar.AutomaticLabelFormat = 0
     bar.LabelFormat = bar.RangeLabelFormat = "%.2f"
+    bar.WindowLocation = "Any Location"  # (inside the view, clear of its edges)
+    bar.Orientation = "Vertical"
+    bar.Position = [0.8, 0.06]
+    bar.ScalarBarLength = 0.3
+    bar.TitleFontSize = bar.LabelFontSize = 9
     return table, bar
 
 
@@ -100,6 +113,8 @@ displacement.RescaleTransferFunction(0.0, 0.45)  # the largest of the run
 displacement.AutomaticRescaleRangeMode = "Never"
 show_particles(markers, left)
 show_time(markers, left, "time (elephant)")
+show_title("The elephant: MGM Flood, Filter, Motion Map\n(weighted mean of the 4 nearest particles)", left,
+           "title (elephant)")
 
 # the beam: MGM Mapping, one filter with a preset, torn where the model's links break
 beam = XMLUnstructuredGridReader(FileName=["Data/beam.vtu"])
@@ -118,6 +133,7 @@ ColorBy(skin, ("CELLS", "MGM_SkinMaterial"))
 skin.Visibility = 0
 show_particles(model, right)
 show_time(model, right, "time (beam)")
+show_title("The beam: MGM Mapping (ACF07-SOFA)\ntorn where the model's links break", right, "title (beam)")
 
 scene = GetAnimationScene()
 scene.UpdateAnimationUsingDataTimeSteps()

@@ -114,13 +114,14 @@ def main():
     scenes = []
     motion_csv = mgm.vtkMGMParticleReader()  # the elephant: a motion from a CSV file
     motion_csv.SetFileName(args.motion)
-    scenes.append(("elephant", args.mesh, motion_csv, False, ["--up", "y", "--view", "side", "--azimuth", "35",
-                                                              "--elevation", "10"]))
+    # (close enough to fill the frame, translucent enough that its particles show)
+    scenes.append(("elephant", args.mesh, motion_csv, False, ["--up", "y", "--view", "side", "--azimuth", "20",
+                                                              "--zoom", "0.85", "--opacity", "0.55"]))
     pull = mgm.vtkMGMMassInteractionSource()  # the beam: the built-in model, pulled apart
     pull.SetScenarioToPullApart()
     pull.SetLatticeSpacing(0.5)
     scenes.append(("beam", os.path.join(SOURCE_DIR, "Data", "beam.vtu"), pull, True,
-                   ["--view", "front", "--elevation", "20", "--azimuth", "15"]))
+                   ["--view", "front", "--elevation", "20", "--azimuth", "15", "--opacity", "0.85"]))
     renderer = os.path.join(SOURCE_DIR, "Testing", "Render", "mgm_render.py")
     for name, mesh_file, particles, tear, view in scenes:
         start = time.perf_counter()
@@ -162,7 +163,7 @@ def main():
                        "--size", "1280", "720", "--title", titles[label], "--show-time", "--fxaa", "--fit", "all",
                        "--movie", os.path.join(args.out, label + ".mp4"), os.path.join(args.out, label + ".gif")] + (
                        ["--view", "front", "--elevation", "20", "--azimuth", "50"] if skinned else
-                       ["--particles", points[-1], "--opacity", "0.85", "--colorbar"] + view)
+                       ["--particles", points[-1], "--colorbar"] + view)
             subprocess.run(command, check=True)
     if args.no_render:
         return

@@ -134,7 +134,7 @@ def contact_sheet(mesh, particles, settings, output, time=None, movie=False, tit
     if movie:
         command += ["--all-frames", "--outdir", os.path.join(workdir, "frames"), "--movie", str(output), "--show-time"]
     else:
-        command += ["--frame", "0", "-o", str(output)]
+        command += ["--frame", "0", "-o", str(output), "--show-time", "--time", repr(float(time))]
     command += list(render_options)
     result = subprocess.run(command, capture_output=True, text=True)
     if own:

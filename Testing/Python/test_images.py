@@ -57,6 +57,17 @@ def test_a_visibly_different_image_fails(tmp_path):
     assert status == 1 and "is 200x150" in output, output
 
 
+def test_a_still_shows_the_time_it_is_given(tmp_path):
+    """--show-time --time T labels a still (a contact sheet's panels are files without a
+    time): the label is drawn, and another time draws another one."""
+    frame = elephant_frame(tmp_path, 30)
+    pngs = [render(frame, tmp_path / ("t%d.png" % k), *(ELEPHANT_VIEW + extra)) for k, extra in enumerate(
+        [[], ["--show-time", "--time", "1.2"], ["--show-time", "--time", "2.4"]])]
+    for a, b in ((0, 1), (1, 2)):
+        status, output = compare(pngs[a], pngs[b], threshold=0.0)
+        assert status == 1, "the time label did not change the image: " + output
+
+
 def test_weight_field_of_one_particle(tmp_path):
     """Figure 3: the smoothly varying topological weight of one particle before filtering."""
     import mgm

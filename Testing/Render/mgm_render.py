@@ -227,7 +227,11 @@ class Scene:
                 style.ItalicOff()
             self.overlay.AddViewProp(bar)
             self.bar = bar
-            self.bar_title = self.text(self.args.array, 0.26, 0.45 * bottom, 0.05 * unit, "right")
+            # (small enough that the array's name fits left of the bar: a glyph is about 0.6 of
+            # the font's size wide)
+            width = self.window.GetSize()[0]
+            size = min(0.05 * unit, 0.24 * width / (0.62 * max(1, len(self.args.array) + 4)))
+            self.bar_title = self.text(self.args.array, 0.26, 0.45 * bottom, size, "right")
 
     def show_time(self, time):
         if self.time_text is not None and time is not None:
@@ -429,7 +433,8 @@ def render(args):
             out_png = os.path.join(args.outdir, "%s_%04d.png" % (args.prefix, i))
         else:
             out_png = args.output
-        scene.draw(frames[i], particles, scalar_range, out_png, times[i] if i < len(times) else None)
+        time = args.time if args.time is not None else (times[i] if i < len(times) else None)
+        scene.draw(frames[i], particles, scalar_range, out_png, time)
         written.append(out_png)
     print("rendered %d frame(s): %s%s" % (len(written), written[0], " ... " + written[-1] if len(written) > 1 else ""))
     return write_movie(args, written)
@@ -495,7 +500,8 @@ def render_panels(args):
         if args.all_frames:
             os.makedirs(args.outdir, exist_ok=True)
             out_png = os.path.join(args.outdir, "%s_%04d.png" % (args.prefix, i))
-        scene.draw_panels(frames[i], scalar_range, out_png, times[min(i, len(times) - 1)])
+        time = args.time if args.time is not None else times[min(i, len(times) - 1)]
+        scene.draw_panels(frames[i], scalar_range, out_png, time)
         written.append(out_png)
     print("rendered %d panels x %d frame(s): %s" % (len(args.input), len(written), written[-1]))
     return write_movie(args, written)
@@ -574,7 +580,8 @@ def main(argv=None):
     r.add_argument("--labels", nargs="+", help="a title per panel (as many as inputs)")
     r.add_argument("--colorbar", action="store_true", help="a colour bar of --array under the panels")
     r.add_argument("--categorical", action="store_true", help="one colour per integer value of --array (ids)")
-    r.add_argument("--show-time", action="store_true", help="the frame's time (of a .pvd series)")
+    r.add_argument("--show-time", action="store_true", help="the frame's time (of a .pvd series, or --time)")
+    r.add_argument("--time", type=float, help="the time --show-time shows for files that have none (a still)")
     r.add_argument("--fxaa", action="store_true", help="anti-aliased edges (FXAA)")
     r.add_argument("--fit", choices=("first", "all"), default="first",
                    help="the camera from the first frame (default) or from every frame shown")
