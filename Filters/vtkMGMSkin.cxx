@@ -245,10 +245,16 @@ void vtkMGMSkin::FindInside(vtkUnstructuredGrid* rest,
     std::vector<std::int64_t> near(static_cast<std::size_t>(n)),
       located(static_cast<std::size_t>(n));
     std::vector<double> barycentric(4 * static_cast<std::size_t>(n));
-#pragma omp parallel for schedule(static)
-    for (std::int64_t v = 0; v < n; ++v)
+    const std::int64_t block = std::max<std::int64_t>(1, (n + 9) / 10); // (10 progress steps)
+    for (std::int64_t first = 0; first < n; first += block)
     {
-      near[v] = nearest->FindClosestPoint(&s.RestSkin[3 * v]);
+      const std::int64_t last = std::min(n, first + block);
+#pragma omp parallel for schedule(static)
+      for (std::int64_t v = first; v < last; ++v)
+      {
+        near[v] = nearest->FindClosestPoint(&s.RestSkin[3 * v]);
+      }
+      this->UpdateProgress(0.25 * static_cast<double>(last) / static_cast<double>(n));
     }
     mgm::LocateInTetrahedra(s.CellOffsets.data(),
       s.CellPoints.data(),
@@ -259,7 +265,8 @@ void vtkMGMSkin::FindInside(vtkUnstructuredGrid* rest,
       near.data(),
       static_cast<std::size_t>(n),
       located.data(),
-      barycentric.data());
+      barycentric.data(),
+      [this](double done) { this->UpdateProgress(0.25 + 0.2 * done); });
     for (std::int64_t v = 0; v < n; ++v)
     {
       if (located[v] >= 0)

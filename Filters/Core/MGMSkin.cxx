@@ -127,7 +127,8 @@ void LocateInTetrahedra(const std::int64_t* cellOffsets,
   const std::int64_t* near,
   std::size_t numberOfQueries,
   std::int64_t* cells,
-  double* weights)
+  double* weights,
+  const std::function<void(double)>& progress)
 {
   // the cells of each point (CSR), counted then filled in cell order
   std::vector<std::int64_t> starts(numberOfPoints + 1, 0), star(4 * numberOfCells);
@@ -152,51 +153,61 @@ void LocateInTetrahedra(const std::int64_t* cellOffsets,
     }
   }
   const auto n = static_cast<std::int64_t>(numberOfQueries);
-#pragma omp parallel for schedule(dynamic, 4096) if (n > ParallelThreshold)
-  for (std::int64_t q = 0; q < n; ++q)
+  const std::int64_t block =
+    progress ? std::max<std::int64_t>(1, (n + 9) / 10) : std::max<std::int64_t>(n, 1);
+  for (std::int64_t first = 0; first < n; first += block)
   {
-    const double* x = queries + 3 * q;
-    cells[q] = -1;
-    // a tetrahedron holds x when no barycentric weight is below -tolerance (the first in
-    // star order: the same for any number of threads)
-    auto holds = [&](std::int64_t c)
+    const std::int64_t last = std::min(n, first + block);
+#pragma omp parallel for schedule(dynamic, 4096) if (last - first > ParallelThreshold)
+    for (std::int64_t q = first; q < last; ++q)
     {
-      const std::int64_t* v = cellPoints + cellOffsets[c];
-      double w[4];
-      if (!Barycentric(points + 3 * v[0],
-            points + 3 * v[1],
-            points + 3 * v[2],
-            points + 3 * v[3],
-            x,
-            -1e-12,
-            w))
+      const double* x = queries + 3 * q;
+      cells[q] = -1;
+      // a tetrahedron holds x when no barycentric weight is below -tolerance (the first in
+      // star order: the same for any number of threads)
+      auto holds = [&](std::int64_t c)
       {
-        return false;
-      }
-      cells[q] = c;
-      std::copy(w, w + 4, weights + 4 * q);
-      return true;
-    };
-    const std::int64_t p = near[q];
-    if (p < 0)
-    {
-      continue;
-    }
-    bool found = false;
-    for (std::int64_t k = starts[p]; k < starts[p + 1] && !found; ++k)
-    {
-      found = holds(star[k]);
-    }
-    for (std::int64_t k = starts[p]; k < starts[p + 1] && !found; ++k)
-    {
-      const std::int64_t* v = cellPoints + cellOffsets[star[k]];
-      for (int i = 0; i < 4 && !found; ++i)
-      {
-        for (std::int64_t m = starts[v[i]]; m < starts[v[i] + 1] && !found; ++m)
+        const std::int64_t* v = cellPoints + cellOffsets[c];
+        double w[4];
+        if (!Barycentric(points + 3 * v[0],
+              points + 3 * v[1],
+              points + 3 * v[2],
+              points + 3 * v[3],
+              x,
+              -1e-12,
+              w))
         {
-          found = holds(star[m]);
+          return false;
+        }
+        cells[q] = c;
+        std::copy(w, w + 4, weights + 4 * q);
+        return true;
+      };
+      const std::int64_t p = near[q];
+      if (p < 0)
+      {
+        continue;
+      }
+      bool found = false;
+      for (std::int64_t k = starts[p]; k < starts[p + 1] && !found; ++k)
+      {
+        found = holds(star[k]);
+      }
+      for (std::int64_t k = starts[p]; k < starts[p + 1] && !found; ++k)
+      {
+        const std::int64_t* v = cellPoints + cellOffsets[star[k]];
+        for (int i = 0; i < 4 && !found; ++i)
+        {
+          for (std::int64_t m = starts[v[i]]; m < starts[v[i] + 1] && !found; ++m)
+          {
+            found = holds(star[m]);
+          }
         }
       }
+    }
+    if (progress)
+    {
+      progress(static_cast<double>(last) / static_cast<double>(n));
     }
   }
 }

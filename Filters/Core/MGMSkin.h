@@ -22,6 +22,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace mgm
@@ -76,7 +77,8 @@ bool BarycentricWeights(const double* a,
  * the tetrahedron that holds x among those of that point, else of the points of those
  * (two rings of its star), and x's barycentric weights in it (4 per query, in the cell's
  * point order). `cells[q]` = -1 where none holds it (the caller searches the whole mesh).
- * In parallel; the result does not depend on the threads.
+ * In parallel; the result does not depend on the threads. `progress` (optional) is called
+ * with the share of queries done, 10 times, outside the parallel loops.
  */
 void LocateInTetrahedra(const std::int64_t* cellOffsets,
   const std::int64_t* cellPoints,
@@ -87,7 +89,8 @@ void LocateInTetrahedra(const std::int64_t* cellOffsets,
   const std::int64_t* near,
   std::size_t numberOfQueries,
   std::int64_t* cells,
-  double* weights);
+  double* weights,
+  const std::function<void(double)>& progress = nullptr);
 
 /// For each vertex from `first` on, the index in `cells` of its cell `cellOfVertex[v]`
 /// (-1 for a static vertex, cell -1) into `indexOfVertex` (resized to the vertices), the

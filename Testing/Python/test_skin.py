@@ -392,3 +392,16 @@ def test_mgm_mapping_shows_the_crack_faces_inside_the_skin_when_asked():
          for c in numpy.flatnonzero(crack)]))]
     numpy.testing.assert_array_equal(numpy.unique(points_of(shown)[plain.GetNumberOfPoints():], axis=0),
                                      numpy.unique(crack_points, axis=0))
+
+
+def test_the_binding_reports_its_progress():
+    """Binding a skin to tetrahedra: at least 10 steps of progress between 0 and 1, never
+    going back (the nearest points and the tetrahedra that hold them, block by block)."""
+    grid, chain, a, b = affine_scene(VTK_TETRA, 2805)
+    skin = skin_of(chain.motion, box_surface(grid, subdivisions=3), SearchRadius=0.2)
+    seen = []
+    skin.AddObserver("ProgressEvent", lambda algorithm, _: seen.append(algorithm.GetProgress()))
+    assert skin.UpdateTimeStep(1.0)
+    steps = [p for p in seen if 0 < p < 1]
+    print("binding %d vertices: %d progress steps" % (skin.GetOutput().GetNumberOfPoints(), len(set(steps))))
+    assert len(set(steps)) >= 10 and steps == sorted(steps)
