@@ -218,10 +218,58 @@ void TearOutput::Write(const TearTimeline& timeline,
   {
     output->SetCells(this->Types, this->CellArray);
   }
+  const decltype(QuietStep::Key) key{
+    timeline.TopologyVersion(), timeline.Records().size(), input, input->GetNumberOfPoints()
+  };
+  if (this->Kept.PointData && this->Kept.Key == key)
+  {
+    // no tear since the step before: its cells and data, shared; the points and their
+    // displacements new
+    output->GetPointData()->ShallowCopy(this->Kept.PointData);
+    output->GetPointData()->AddArray(this->Displacement(timeline));
+    output->GetCellData()->ShallowCopy(this->Kept.CellData);
+    this->WriteEvents(timeline, topology, input, output);
+    surface->SetPoints(output->GetPoints());
+    surface->SetPolys(this->Surface);
+    surface->GetPointData()->ShallowCopy(output->GetPointData());
+    surface->GetCellData()->ShallowCopy(this->Kept.SurfaceCellData);
+    return;
+  }
   this->WritePointData(timeline, input, association, associationWeights, output, controller);
   this->WriteCellData(timeline, topology, input, output);
   this->WriteEvents(timeline, topology, input, output);
   this->WriteSurface(timeline, output, surface);
+  this->Kept.Key = key;
+  this->Kept.PointData = vtkSmartPointer<vtkPointData>::New();
+  this->Kept.PointData->ShallowCopy(output->GetPointData());
+  this->Kept.CellData = vtkSmartPointer<vtkCellData>::New();
+  this->Kept.CellData->ShallowCopy(output->GetCellData());
+  this->Kept.SurfaceCellData = vtkSmartPointer<vtkCellData>::New();
+  this->Kept.SurfaceCellData->ShallowCopy(surface->GetCellData());
+}
+
+vtkSmartPointer<vtkDoubleArray> TearOutput::Displacement(const TearTimeline& timeline) const
+{
+  const mgm::TearingMesh& mesh = timeline.Torn();
+  const std::vector<double>& positions = timeline.Positions();
+  const auto n = static_cast<vtkIdType>(this->NumberOfOutputPoints(mesh));
+  auto displacement = vtkSmartPointer<vtkDoubleArray>::New();
+  displacement->SetName(mgm::vtk::DisplacementName);
+  displacement->SetNumberOfComponents(3);
+  displacement->SetNumberOfTuples(n);
+  if (this->KeptPoints.empty())
+  {
+    mgm::Difference(positions.data(),
+      mesh.Rest.data(),
+      3 * static_cast<std::size_t>(n),
+      displacement->GetPointer(0));
+  }
+  for (vtkIdType v = 0; !this->KeptPoints.empty() && v < n; ++v)
+  {
+    const std::size_t m = this->MeshPoint(v);
+    mgm::Difference(&positions[3 * m], &mesh.Rest[3 * m], 3, displacement->GetPointer(3 * v));
+  }
+  return displacement;
 }
 
 void TearOutput::WritePointData(const TearTimeline& timeline,
@@ -234,7 +282,6 @@ void TearOutput::WritePointData(const TearTimeline& timeline,
   const mgm::TearingMesh& mesh = timeline.Torn();
   const mgm::TearPieceNumbering* piece = timeline.Piece();
   const auto n = static_cast<vtkIdType>(this->NumberOfOutputPoints(mesh));
-  const std::vector<double>& positions = timeline.Positions();
   // point data: the input's, from the point each point copies (an edge's point: its end)
   vtkNew<vtkIdList> from, to;
   from->SetNumberOfIds(n);
@@ -319,28 +366,14 @@ void TearOutput::WritePointData(const TearTimeline& timeline,
   {
     outPD->AddArray(this->Clusters);
   }
-  vtkNew<vtkDoubleArray> displacement;
-  displacement->SetName(mgm::vtk::DisplacementName);
-  displacement->SetNumberOfComponents(3);
-  displacement->SetNumberOfTuples(n);
   vtkNew<vtkIdTypeArray> sourcePoint;
   sourcePoint->SetName(mgm::vtk::SourcePointIdName);
   sourcePoint->SetNumberOfTuples(n);
-  if (this->KeptPoints.empty())
+  for (vtkIdType v = 0; v < n; ++v)
   {
-    mgm::Difference(positions.data(),
-      mesh.Rest.data(),
-      3 * static_cast<std::size_t>(n),
-      displacement->GetPointer(0));
-    std::copy_n(mesh.SourcePoint.begin(), n, sourcePoint->GetPointer(0));
+    sourcePoint->SetValue(v, mesh.SourcePoint[this->MeshPoint(v)]);
   }
-  for (vtkIdType v = 0; !this->KeptPoints.empty() && v < n; ++v)
-  {
-    const std::size_t m = this->MeshPoint(v);
-    mgm::Difference(&positions[3 * m], &mesh.Rest[3 * m], 3, displacement->GetPointer(3 * v));
-    sourcePoint->SetValue(v, mesh.SourcePoint[m]);
-  }
-  outPD->AddArray(displacement);
+  outPD->AddArray(this->Displacement(timeline));
   outPD->AddArray(sourcePoint);
 }
 

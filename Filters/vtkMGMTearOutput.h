@@ -13,9 +13,12 @@
 #define vtkMGMTearOutput_h
 
 #include "MGMTearTimeline.h"
+#include "vtkCellData.h"
 #include "vtkMGMMeshTopology.h"
+#include "vtkPointData.h"
 #include "vtkSmartPointer.h"
 
+#include <tuple>
 #include <utility>
 
 class vtkCellArray;
@@ -53,6 +56,7 @@ public:
   {
     this->CellsVersion = -1;
     this->Clusters = nullptr;
+    this->Kept = QuietStep();
   }
 
 private:
@@ -71,6 +75,8 @@ private:
     const MeshTopology& topology,
     vtkUnstructuredGrid* input,
     vtkUnstructuredGrid* output) const;
+  /// MGM_Displacement: each output point's position less its rest position.
+  vtkSmartPointer<vtkDoubleArray> Displacement(const TearTimeline& timeline) const;
   /// Output 1: the fragments' surfaces, crack faces included.
   void WriteSurface(const TearTimeline& timeline,
     vtkUnstructuredGrid* output,
@@ -103,6 +109,17 @@ private:
   vtkSmartPointer<vtkCellArray> Surface;
   std::vector<std::int64_t> Fragments, BoundaryFaces;
   std::int64_t NumberOfFragments = 0;
+  /// What a step without a tear shares with the step before (paper 4.3: the topology and
+  /// the association change only when a tear does): the cells (above), the point data but
+  /// the displacement, the cell data, the surface's cell data; for (TopologyVersion, number
+  /// of records, the input).
+  struct QuietStep
+  {
+    std::tuple<int, std::size_t, vtkUnstructuredGrid*, vtkIdType> Key{ -1, 0, nullptr, 0 };
+    vtkSmartPointer<vtkPointData> PointData;
+    vtkSmartPointer<vtkCellData> CellData, SurfaceCellData;
+  };
+  QuietStep Kept;
 };
 } // namespace vtk
 } // namespace mgm

@@ -320,6 +320,58 @@ def skin(quick, repeats):
         "<= 10 ms", frame_ms <= 10)
 
 
+def live(quick, repeats):
+    """Playback with tears on (issue "live in ParaView"): ParaView's Wavelet tetrahedralized,
+    the built-in model's Twist in it, MGM Mapping (MKN04, tears on) stepped forward frame by
+    frame, against reading the same frame baked to a .vtu (what ParaView plays otherwise)."""
+    from vtkmodules.vtkFiltersCore import vtkAppendFilter
+    from vtkmodules.vtkFiltersGeneral import vtkDataSetTriangleFilter
+    from vtkmodules.vtkImagingCore import vtkRTAnalyticSource
+    from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader, vtkXMLUnstructuredGridWriter
+    n = 20 if quick else 40
+    wavelet = vtkRTAnalyticSource()
+    wavelet.SetWholeExtent(0, n, 0, n, 0, n)
+    tetrahedra = vtkDataSetTriangleFilter()
+    tetrahedra.SetInputConnection(wavelet.GetOutputPort())
+    tetrahedra.TetrahedraOnlyOn()
+    grid = vtkAppendFilter()
+    grid.SetInputConnection(tetrahedra.GetOutputPort())
+    grid.Update()
+    model = mgm.vtkMGMMassInteractionSource()
+    model.SetInputConnection(grid.GetOutputPort())
+    model.SetScenarioToTwist()
+    model.SetLatticeSpacing(n / 8)
+    mapping = mgm.vtkMGMMapping()
+    mapping.SetInputConnection(0, grid.GetOutputPort())
+    mapping.SetInputConnection(1, model.GetOutputPort())
+    mapping.SetPreset("MKN04")
+    mapping.SetTear(True)
+    times = mgm.time_steps(model)
+    mapping.UpdateTimeStep(times[0])  # (the flood and the rest, once)
+    forward = []
+    for t in times[1:]:
+        start = time.perf_counter()
+        mapping.UpdateTimeStep(t)
+        forward.append(1e3 * (time.perf_counter() - start))
+    frame_ms = sorted(forward)[len(forward) // 2]
+    baked = os.path.join(SCRATCH.name, "baked.vtu")
+    writer = vtkXMLUnstructuredGridWriter()
+    writer.SetFileName(baked)
+    writer.SetInputData(mapping.GetOutput())
+    writer.SetDataModeToAppended()
+    writer.Write()
+
+    def read():
+        reader = vtkXMLUnstructuredGridReader()
+        reader.SetFileName(baked)
+        reader.Update()
+    read_ms = median_ms(read, repeats)
+    out = mapping.GetOutput()
+    row("live: a frame forward, tears on (MKN04), %dk points / %dk cells (peer: reading it from .vtu)" % (
+        out.GetNumberOfPoints() // 1000, out.GetNumberOfCells() // 1000), frame_ms, None, read_ms,
+        "<= the read", frame_ms <= read_ms)
+
+
 def print_table():
     def cell(x, fmt="%.2f"):
         return "-" if x is None else fmt % x
@@ -337,8 +389,9 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--build", default=os.environ.get("MGM_BUILD_DIR", "build"))
     parser.add_argument("--quick", action="store_true")
-    parser.add_argument("--only", nargs="+", choices=["flood", "motion", "mass", "tear", "skin"],
-                        default=["flood", "motion", "mass", "tear", "skin"], help="some of the works (default: all)")
+    parser.add_argument("--only", nargs="+", choices=["flood", "motion", "mass", "tear", "skin", "live"],
+                        default=["flood", "motion", "mass", "tear", "skin", "live"],
+                        help="some of the works (default: all)")
     args = parser.parse_args()
     model = next((line.split(":", 1)[1].strip() for line in open("/proc/cpuinfo") if line.startswith("model name")),
                  platform.processor())
@@ -348,7 +401,7 @@ def main():
     works = {"flood": lambda: flood(args.build, args.quick, repeats),
              "motion": lambda: motion_map(args.build, args.quick, repeats),
              "mass": lambda: mass_interaction(args.build, args.quick), "tear": lambda: tear(args.build, args.quick),
-             "skin": lambda: skin(args.quick, repeats)}
+             "skin": lambda: skin(args.quick, repeats), "live": lambda: live(args.quick, repeats)}
     for name in args.only:
         works[name]()
     print_table()

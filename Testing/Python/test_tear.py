@@ -500,3 +500,35 @@ def test_no_tear_cuts_off_a_sliver(cell_type, method, stretch_rate, settings):
         sizes = numpy.bincount(numpy_support.vtk_to_numpy(out.GetCellData().GetArray("MGM_Fragment")))
         assert len(sizes) > 1 or time == 1.0, "the motion tears"
         assert sizes.min() >= 4, "time %g: fragments of %s cells" % (time, sorted(sizes.tolist()))
+
+
+def test_a_step_without_a_tear_shares_the_cells_and_moves_only_the_points():
+    """Paper 4.3: the topology and the association change only when a tear does. A step
+    without one shares the cells and the point and cell data of the step before (the same
+    arrays) and gives new points and displacements; the result is the fresh tear's."""
+    grid = mesh_of(VTK_TETRA, (8, 2, 2))
+    rest = numpy.array([[x + 0.5, 1.0, 1.0] for x in range(8)])
+    left, right = numpy.array([-1.0, 0.2, 0.0]), numpy.array([2.0, 0.0, -0.3])
+    times = [0.0, 1.0, 2.0, 3.0]
+    motion = Motion(times, [rest + numpy.where(rest[:, :1] < 4, left * t, right * t) for t in times])
+    tear = tear_of(Chain(producer(grid), motion, k=1), motion, ElongationThreshold=1.2)
+    seen = []
+    for t in times:
+        assert tear.UpdateTimeStep(t)
+        out = tear.GetOutput()
+        events = out.GetFieldData().GetArray("MGM_TearEvents").GetNumberOfTuples()
+        # (the arrays themselves, held: the same object or another, never a freed one's place)
+        seen.append((events, out.GetCells().GetConnectivityArray(), out.GetPointData().GetArray("MGM_ParticleIds"),
+                     out.GetPointData().GetArray("MGM_Displacement"), points_of(out).copy(),
+                     tear.GetOutputDataObject(1).GetCellData().GetArray("MGM_CrackFace")))
+    print("events by step:", [s[0] for s in seen])
+    assert seen[0][0] == 0 and seen[1][0] > 0 and seen[2][0] == seen[3][0] == seen[1][0], "tears at t = 1 only"
+    assert seen[1][1] is not seen[0][1], "a tear gives new cells"
+    for before, after in ((seen[1], seen[2]), (seen[2], seen[3])):
+        assert after[1] is before[1] and after[2] is before[2] and after[5] is before[5], "not shared"
+        assert after[3] is not before[3] and not numpy.array_equal(after[4], before[4]), "the points did not move"
+    fresh = tear_of(Chain(producer(grid), motion, k=1), motion, ElongationThreshold=1.2)
+    assert fresh.UpdateTimeStep(times[-1])
+    numpy.testing.assert_array_equal(points_of(fresh.GetOutput()), seen[3][4])
+    numpy.testing.assert_array_equal(numpy_support.vtk_to_numpy(fresh.GetOutput().GetCells().GetConnectivityArray()),
+                                     numpy_support.vtk_to_numpy(tear.GetOutput().GetCells().GetConnectivityArray()))
