@@ -33,6 +33,8 @@ from .presets import apply_preset, presets
 from .series import time_steps, write_time_series
 
 RENDERER = os.path.join(os.path.dirname(os.path.abspath(__file__)), "mgm_render.py")
+# the arrays of ids, shown one colour per value (a categorical palette)
+CATEGORIES = ("MGM_Fragment", "MGM_Cluster", "MGM_SkinMaterial", "MGM_SkinBinding")
 
 
 def render_python():
@@ -129,6 +131,8 @@ def contact_sheet(mesh, particles, settings, output, time=None, movie=False, tit
     command = [render_python(), RENDERER, "render"] + files + [
         "--grid", "%dx%d" % (columns, rows), "--labels"] + labels + [
         "--array", array, "--colorbar", "--fxaa", "--fit", "all", "--size", str(size[0]), str(size[1])]
+    if array in CATEGORIES:
+        command += ["--categorical"]  # (fragments of close ids in colours apart)
     if title:
         command += ["--title", title]
     if movie:
