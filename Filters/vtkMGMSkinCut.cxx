@@ -348,16 +348,7 @@ void SetPolygons(const CutSurfaceBuilder& builder, vtkPolyData* surface, vtkPoly
   materials->SetNumberOfTuples(static_cast<vtkIdType>(material.size()));
   std::copy(material.begin(), material.end(), materials->GetPointer(0));
   outCD->AddArray(materials);
-  // the polygons, given as arrays (64-bit ids as they are)
-  static_assert(sizeof(vtkIdType) == sizeof(std::int64_t), "ids handed over as they are");
-  vtkNew<vtkIdTypeArray> cellOffsets, connectivity;
-  cellOffsets->SetNumberOfTuples(static_cast<vtkIdType>(polygonOffsets.size()));
-  std::copy(polygonOffsets.begin(), polygonOffsets.end(), cellOffsets->GetPointer(0));
-  connectivity->SetNumberOfTuples(static_cast<vtkIdType>(polygonPoints.size()));
-  std::copy(polygonPoints.begin(), polygonPoints.end(), connectivity->GetPointer(0));
-  vtkNew<vtkCellArray> polys;
-  polys->SetData(cellOffsets, connectivity);
-  out->SetPolys(polys);
+  out->SetPolys(CellArrayOf(polygonOffsets, polygonPoints));
 }
 } // namespace
 

@@ -121,6 +121,20 @@ void PolyhedronWeights(vtkGenericCell* cell,
   }
 }
 
+vtkSmartPointer<vtkCellArray> CellArrayOf(const std::vector<std::int64_t>& offsets,
+  const std::vector<std::int64_t>& points)
+{
+  static_assert(sizeof(vtkIdType) == sizeof(std::int64_t), "ids handed over as they are");
+  vtkNew<vtkIdTypeArray> cellOffsets, connectivity;
+  cellOffsets->SetNumberOfTuples(static_cast<vtkIdType>(offsets.size()));
+  std::copy(offsets.begin(), offsets.end(), cellOffsets->GetPointer(0));
+  connectivity->SetNumberOfTuples(static_cast<vtkIdType>(points.size()));
+  std::copy(points.begin(), points.end(), connectivity->GetPointer(0));
+  auto cells = vtkSmartPointer<vtkCellArray>::New();
+  cells->SetData(cellOffsets, connectivity);
+  return cells;
+}
+
 vtkSmartPointer<vtkIdTypeArray> PointIdArray(const std::vector<std::int64_t>& of)
 {
   static_assert(sizeof(vtkIdType) == sizeof(std::int64_t), "ids copied as they are");

@@ -78,14 +78,7 @@ void vtkMGMSkin::AppendInnerCracks(vtkDataSet* crackFaces, vtkPolyData* output)
     points->SetPoint(i, crackFaces->GetPoint(used[i]));
   }
   cracks->SetPoints(points);
-  static_assert(sizeof(vtkIdType) == sizeof(std::int64_t), "ids handed over as they are");
-  vtkNew<vtkIdTypeArray> cellOffsets, connectivity;
-  cellOffsets->SetNumberOfTuples(static_cast<vtkIdType>(offsets.size()));
-  std::copy(offsets.begin(), offsets.end(), cellOffsets->GetPointer(0));
-  connectivity->SetNumberOfTuples(static_cast<vtkIdType>(corners.size()));
-  std::copy(corners.begin(), corners.end(), connectivity->GetPointer(0));
-  vtkNew<vtkCellArray> polys;
-  polys->SetData(cellOffsets, connectivity);
+  vtkSmartPointer<vtkCellArray> polys = CellArrayOf(offsets, corners);
   cracks->SetPolys(polys);
   const vtkIdType first = output->GetNumberOfPoints();
   for (int a = 0; a < output->GetPointData()->GetNumberOfArrays(); ++a)

@@ -23,6 +23,7 @@
 #include <numeric>
 #include <vector>
 
+class vtkCellArray;
 class vtkGenericCell;
 
 /// What the skin keeps between frames: the binding at rest, and its resolution against
@@ -92,6 +93,9 @@ void PolyhedronWeights(vtkGenericCell* cell,
 /// MGM_SkinBinding: the first `n` kinds of `kind`, a byte per skin point.
 vtkSmartPointer<vtkUnsignedCharArray> KindArray(const std::vector<mgm::SkinKind>& kind,
   vtkIdType n);
+/// Cells (polygons) from CSR offsets and points, the 64-bit ids handed over as they are.
+vtkSmartPointer<vtkCellArray> CellArrayOf(const std::vector<std::int64_t>& offsets,
+  const std::vector<std::int64_t>& points);
 /// MGM_SkinPointId: for each skin point the point it stands for (`of`, n of them).
 vtkSmartPointer<vtkIdTypeArray> PointIdArray(const std::vector<std::int64_t>& of);
 /// The identity: points 0 to n - 1, each standing for itself.
