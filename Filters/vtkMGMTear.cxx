@@ -145,15 +145,18 @@ int vtkMGMTear::RequestUpdateExtent(vtkInformation* request,
   }
   state.TargetIndex = static_cast<int>(
     std::lower_bound(state.Steps.begin(), state.Steps.end(), target) - state.Steps.begin());
-  if (state.Timeline.LastIndex() > state.TargetIndex &&
+  // back, or forward past a checkpoint: from the latest checkpoint at or before the target
+  const int last = state.Timeline.LastIndex(),
+            checkpoint = state.Timeline.LatestCheckpoint(state.TargetIndex);
+  if ((last > state.TargetIndex || checkpoint > last) &&
       !state.Timeline.RestoreCheckpoint(state.TargetIndex))
   {
-    state.Timeline.Forget(); // back to the first step
+    state.Timeline.Rewind(); // back to the first step (the later checkpoints kept)
   }
-  const int last = state.Timeline.LastIndex();
-  state.RequestedIndex = last >= 0 && last < state.TargetIndex ? last + 1
-                         : last == state.TargetIndex           ? last
-                                                               : 0;
+  const int now = state.Timeline.LastIndex();
+  state.RequestedIndex = now >= 0 && now < state.TargetIndex ? now + 1
+                         : now == state.TargetIndex          ? now
+                                                             : 0;
   const double step = state.Steps[state.RequestedIndex];
   particlesInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP(), step);
   meshInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP(), step);
@@ -334,7 +337,8 @@ int vtkMGMTear::TearPiece(vtkInformation* request,
     // one step a pass: the progress of the walk to the time asked for
     this->ReportProgress(
       static_cast<double>(state.RequestedIndex) / static_cast<double>(state.TargetIndex + 1));
-    if (state.Timeline.LastIndex() < 0 || state.RequestedIndex == 0)
+    if (state.Timeline.LastIndex() < 0 ||
+        (state.RequestedIndex == 0 && state.Timeline.LastIndex() != 0))
     {
       state.Reset(
         input, association, associationWeights, displacement, rest, motion, moved, controller);
@@ -359,6 +363,7 @@ int vtkMGMTear::TearPiece(vtkInformation* request,
       {
         vtkWarningMacro(<< warning);
       }
+      state.Timeline.SetCheckpointMemory(1024.0 * 1024.0 * this->CheckpointMemory);
       state.Timeline.KeepCheckpoint(static_cast<int>(state.Steps.size()));
     }
   }
@@ -496,6 +501,7 @@ void vtkMGMTear::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ElongationThreshold: " << this->ElongationThreshold << "\n";
   os << indent << "CompressionThreshold: " << this->CompressionThreshold << "\n";
   os << indent << "MaximumTearsPerStep: " << this->MaximumTearsPerStep << "\n";
+  os << indent << "CheckpointMemory: " << this->CheckpointMemory << " MiB\n";
   os << indent << "PartialCracks: " << this->PartialCracks << "\n";
   os << indent << "BytesExchanged: " << this->BytesExchanged << "\n";
 }

@@ -130,6 +130,15 @@ public:
   vtkGetMacro(MaximumTearsPerStep, int);
   ///@}
 
+  ///@{
+  /// The memory (MiB) the checkpoints of the walk over time may hold: a checkpoint at every
+  /// step while they fit (those between two tears share the mesh), then every other one,
+  /// and so on. Going back, or forward past one, starts from the checkpoint at or before
+  /// the time asked for. Default 1024; 0: none (every jump back walks from the first step).
+  vtkSetClampMacro(CheckpointMemory, int, 0, VTK_INT_MAX);
+  vtkGetMacro(CheckpointMemory, int);
+  ///@}
+
   /// Of the last time step torn on a piece of a mesh split over processes: the bytes this
   /// process received from the others (the whole mesh at a walk's first step, then the
   /// moved points). 0 on one process.
@@ -152,6 +161,7 @@ protected:
   double ElongationThreshold = 1.5;
   double CompressionThreshold = 0.0;
   int MaximumTearsPerStep = 100;
+  int CheckpointMemory = 1024;
   bool PartialCracks = true;
   double BytesExchanged = 0.0;
 

@@ -39,17 +39,17 @@ void TearOutput::BuildCells(const TearTimeline& timeline,
   const mgm::TearingMesh& mesh = timeline.Torn();
   const mgm::VolumeCells& cells = mesh.Cells;
   const std::size_t original = topology.Cells.NumberOfCells();
-  this->Types = vtkSmartPointer<vtkUnsignedCharArray>::New();
-  this->CellArray = vtkSmartPointer<vtkCellArray>::New();
-  this->FaceLocations = vtkSmartPointer<vtkIdTypeArray>::New();
-  this->Faces = vtkSmartPointer<vtkIdTypeArray>::New();
+  this->Built.Types = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  this->Built.CellArray = vtkSmartPointer<vtkCellArray>::New();
+  this->Built.FaceLocations = vtkSmartPointer<vtkIdTypeArray>::New();
+  this->Built.Faces = vtkSmartPointer<vtkIdTypeArray>::New();
   bool polyhedra = false;
   std::vector<vtkIdType> points;
   std::vector<std::pair<std::int64_t, std::int64_t>> renamed;
   // a piece's output: only the points its cells use (a piece also holds points that
   // only other pieces' cells, or its ghost cells, use)
-  this->KeptPoints.clear();
-  this->OutputPoint.clear();
+  this->Built.KeptPoints.clear();
+  this->Built.OutputPoint.clear();
   if (timeline.Piece())
   {
     std::vector<char> used(mesh.NumberOfPoints(), 0);
@@ -62,13 +62,13 @@ void TearOutput::BuildCells(const TearTimeline& timeline,
         used[cells.FacePoints[i]] = 1;
       }
     }
-    this->OutputPoint.assign(mesh.NumberOfPoints(), -1);
+    this->Built.OutputPoint.assign(mesh.NumberOfPoints(), -1);
     for (std::size_t v = 0; v < used.size(); ++v)
     {
       if (used[v])
       {
-        this->OutputPoint[v] = static_cast<vtkIdType>(this->KeptPoints.size());
-        this->KeptPoints.push_back(static_cast<std::int64_t>(v));
+        this->Built.OutputPoint[v] = static_cast<vtkIdType>(this->Built.KeptPoints.size());
+        this->Built.KeptPoints.push_back(static_cast<std::int64_t>(v));
       }
     }
   }
@@ -76,7 +76,7 @@ void TearOutput::BuildCells(const TearTimeline& timeline,
   {
     for (vtkIdType& v : ids)
     {
-      v = this->OutputPoint.empty() ? v : this->OutputPoint[v];
+      v = this->Built.OutputPoint.empty() ? v : this->Built.OutputPoint[v];
     }
   };
   for (std::size_t c = 0; c < cells.NumberOfCells(); ++c)
@@ -109,10 +109,10 @@ void TearOutput::BuildCells(const TearTimeline& timeline,
           [&](const std::pair<std::int64_t, std::int64_t>& r) { return r.first == ids[k]; });
         points.push_back(found == renamed.end() ? ids[k] : found->second);
       }
-      this->Types->InsertNextValue(static_cast<unsigned char>(type));
+      this->Built.Types->InsertNextValue(static_cast<unsigned char>(type));
       out(points);
-      this->CellArray->InsertNextCell(static_cast<vtkIdType>(points.size()), points.data());
-      this->FaceLocations->InsertNextValue(-1);
+      this->Built.CellArray->InsertNextCell(static_cast<vtkIdType>(points.size()), points.data());
+      this->Built.FaceLocations->InsertNextValue(-1);
       continue;
     }
     const std::vector<std::int64_t> distinct = cells.CellPoints(c);
@@ -128,35 +128,36 @@ void TearOutput::BuildCells(const TearTimeline& timeline,
       {
         std::swap(points[1], points[2]);
       }
-      this->Types->InsertNextValue(VTK_TETRA);
+      this->Built.Types->InsertNextValue(VTK_TETRA);
       out(points);
-      this->CellArray->InsertNextCell(4, points.data());
-      this->FaceLocations->InsertNextValue(-1);
+      this->Built.CellArray->InsertNextCell(4, points.data());
+      this->Built.FaceLocations->InsertNextValue(-1);
       continue;
     }
     // a polyhedron, faces turned outwards
     polyhedra = true;
     points.assign(distinct.begin(), distinct.end());
-    this->Types->InsertNextValue(VTK_POLYHEDRON);
+    this->Built.Types->InsertNextValue(VTK_POLYHEDRON);
     out(points);
-    this->CellArray->InsertNextCell(static_cast<vtkIdType>(points.size()), points.data());
-    this->FaceLocations->InsertNextValue(this->Faces->GetNumberOfValues());
-    this->Faces->InsertNextValue(endFace - firstFace);
+    this->Built.CellArray->InsertNextCell(static_cast<vtkIdType>(points.size()), points.data());
+    this->Built.FaceLocations->InsertNextValue(this->Built.Faces->GetNumberOfValues());
+    this->Built.Faces->InsertNextValue(endFace - firstFace);
     for (std::int64_t f = firstFace; f < endFace; ++f)
     {
       const std::int64_t b = cells.FaceOffsets[f], e = cells.FaceOffsets[f + 1];
-      this->Faces->InsertNextValue(e - b);
+      this->Built.Faces->InsertNextValue(e - b);
       for (std::int64_t i = 0; i < e - b; ++i)
       {
         const std::int64_t v = cells.FacePoints[outward || i == 0 ? b + i : e - i];
-        this->Faces->InsertNextValue(this->OutputPoint.empty() ? v : this->OutputPoint[v]);
+        this->Built.Faces->InsertNextValue(
+          this->Built.OutputPoint.empty() ? v : this->Built.OutputPoint[v]);
       }
     }
   }
   if (!polyhedra)
   {
-    this->FaceLocations = nullptr;
-    this->Faces = nullptr;
+    this->Built.FaceLocations = nullptr;
+    this->Built.Faces = nullptr;
   }
   // fragments and the surface of every fragment, crack faces included
   if (timeline.Piece())
@@ -164,23 +165,55 @@ void TearOutput::BuildCells(const TearTimeline& timeline,
     mgm::PieceFaceConnectivity(mesh,
       *timeline.Piece(),
       *exchange,
-      this->Fragments,
-      this->NumberOfFragments,
-      this->BoundaryFaces);
+      this->Built.Fragments,
+      this->Built.NumberOfFragments,
+      this->Built.BoundaryFaces);
   }
   else
   {
-    mgm::FaceConnectivity(mesh, this->Fragments, this->NumberOfFragments, this->BoundaryFaces);
+    mgm::FaceConnectivity(
+      mesh, this->Built.Fragments, this->Built.NumberOfFragments, this->Built.BoundaryFaces);
   }
-  this->Surface = vtkSmartPointer<vtkCellArray>::New();
-  for (std::int64_t f : this->BoundaryFaces)
+  this->Built.Surface = vtkSmartPointer<vtkCellArray>::New();
+  for (std::int64_t f : this->Built.BoundaryFaces)
   {
     const std::int64_t b = cells.FaceOffsets[f], e = cells.FaceOffsets[f + 1];
     points.assign(cells.FacePoints.begin() + b, cells.FacePoints.begin() + e);
     out(points);
-    this->Surface->InsertNextCell(static_cast<vtkIdType>(points.size()), points.data());
+    this->Built.Surface->InsertNextCell(static_cast<vtkIdType>(points.size()), points.data());
   }
-  this->CellsVersion = timeline.TopologyVersion();
+}
+
+void TearOutput::Remember()
+{
+  if (this->Built.State.first < 0)
+  {
+    return;
+  }
+  const auto state = this->Built.State;
+  this->Recent.erase(std::remove_if(this->Recent.begin(),
+                       this->Recent.end(),
+                       [state](const Topology& t) { return t.State == state; }),
+    this->Recent.end());
+  this->Recent.push_back(this->Built);
+  if (this->Recent.size() > 4) // (the oldest goes)
+  {
+    this->Recent.erase(this->Recent.begin());
+  }
+}
+
+bool TearOutput::Recall(const std::pair<int, std::size_t>& state)
+{
+  const auto found = std::find_if(this->Recent.begin(),
+    this->Recent.end(),
+    [&state](const Topology& t) { return t.State == state; });
+  if (found == this->Recent.end())
+  {
+    return false;
+  }
+  this->Built = *found;
+  this->Recent.erase(found);
+  return true;
 }
 
 void TearOutput::Write(const TearTimeline& timeline,
@@ -195,9 +228,18 @@ void TearOutput::Write(const TearTimeline& timeline,
 {
   const mgm::TearingMesh& mesh = timeline.Torn();
   const std::vector<double>& positions = timeline.Positions();
-  if (this->CellsVersion != timeline.TopologyVersion())
+  // the cells of this state of the mesh: built, or as built when the walk was there before
+  // (the same decision on every piece: the states are the same)
+  const std::pair<int, std::size_t> state = timeline.MeshState();
+  if (this->Built.State != state)
   {
-    this->BuildCells(timeline, topology, input, exchange);
+    this->Remember();
+    if (!this->Recall(state))
+    {
+      this->Built = Topology();
+      this->BuildCells(timeline, topology, input, exchange);
+      this->Built.State = state;
+    }
   }
   const auto n = static_cast<vtkIdType>(this->NumberOfOutputPoints(mesh));
   vtkNew<vtkDoubleArray> xyz;
@@ -210,42 +252,43 @@ void TearOutput::Write(const TearTimeline& timeline,
   vtkNew<vtkPoints> points;
   points->SetData(xyz);
   output->SetPoints(points);
-  if (this->FaceLocations)
+  if (this->Built.FaceLocations)
   {
-    output->SetCells(this->Types, this->CellArray, this->FaceLocations, this->Faces);
+    output->SetCells(
+      this->Built.Types, this->Built.CellArray, this->Built.FaceLocations, this->Built.Faces);
   }
   else
   {
-    output->SetCells(this->Types, this->CellArray);
+    output->SetCells(this->Built.Types, this->Built.CellArray);
   }
   const decltype(QuietStep::Key) key{
-    timeline.TopologyVersion(), timeline.Records().size(), input, input->GetNumberOfPoints()
+    timeline.Records().size(), input, input->GetNumberOfPoints()
   };
-  if (this->Kept.PointData && this->Kept.Key == key)
+  if (this->Built.Kept.PointData && this->Built.Kept.Key == key)
   {
     // no tear since the step before: its cells and data, shared; the points and their
     // displacements new
-    output->GetPointData()->ShallowCopy(this->Kept.PointData);
+    output->GetPointData()->ShallowCopy(this->Built.Kept.PointData);
     output->GetPointData()->AddArray(this->Displacement(timeline));
-    output->GetCellData()->ShallowCopy(this->Kept.CellData);
+    output->GetCellData()->ShallowCopy(this->Built.Kept.CellData);
     this->WriteEvents(timeline, topology, input, output);
     surface->SetPoints(output->GetPoints());
-    surface->SetPolys(this->Surface);
+    surface->SetPolys(this->Built.Surface);
     surface->GetPointData()->ShallowCopy(output->GetPointData());
-    surface->GetCellData()->ShallowCopy(this->Kept.SurfaceCellData);
+    surface->GetCellData()->ShallowCopy(this->Built.Kept.SurfaceCellData);
     return;
   }
   this->WritePointData(timeline, input, association, associationWeights, output, controller);
   this->WriteCellData(timeline, topology, input, output);
   this->WriteEvents(timeline, topology, input, output);
   this->WriteSurface(timeline, output, surface);
-  this->Kept.Key = key;
-  this->Kept.PointData = vtkSmartPointer<vtkPointData>::New();
-  this->Kept.PointData->ShallowCopy(output->GetPointData());
-  this->Kept.CellData = vtkSmartPointer<vtkCellData>::New();
-  this->Kept.CellData->ShallowCopy(output->GetCellData());
-  this->Kept.SurfaceCellData = vtkSmartPointer<vtkCellData>::New();
-  this->Kept.SurfaceCellData->ShallowCopy(surface->GetCellData());
+  this->Built.Kept.Key = key;
+  this->Built.Kept.PointData = vtkSmartPointer<vtkPointData>::New();
+  this->Built.Kept.PointData->ShallowCopy(output->GetPointData());
+  this->Built.Kept.CellData = vtkSmartPointer<vtkCellData>::New();
+  this->Built.Kept.CellData->ShallowCopy(output->GetCellData());
+  this->Built.Kept.SurfaceCellData = vtkSmartPointer<vtkCellData>::New();
+  this->Built.Kept.SurfaceCellData->ShallowCopy(surface->GetCellData());
 }
 
 vtkSmartPointer<vtkDoubleArray> TearOutput::Displacement(const TearTimeline& timeline) const
@@ -257,14 +300,14 @@ vtkSmartPointer<vtkDoubleArray> TearOutput::Displacement(const TearTimeline& tim
   displacement->SetName(mgm::vtk::DisplacementName);
   displacement->SetNumberOfComponents(3);
   displacement->SetNumberOfTuples(n);
-  if (this->KeptPoints.empty())
+  if (this->Built.KeptPoints.empty())
   {
     mgm::Difference(positions.data(),
       mesh.Rest.data(),
       3 * static_cast<std::size_t>(n),
       displacement->GetPointer(0));
   }
-  for (vtkIdType v = 0; !this->KeptPoints.empty() && v < n; ++v)
+  for (vtkIdType v = 0; !this->Built.KeptPoints.empty() && v < n; ++v)
   {
     const std::size_t m = this->MeshPoint(v);
     mgm::Difference(&positions[3 * m], &mesh.Rest[3 * m], 3, displacement->GetPointer(3 * v));
@@ -277,7 +320,7 @@ void TearOutput::WritePointData(const TearTimeline& timeline,
   vtkIdTypeArray* association,
   vtkDoubleArray* associationWeights,
   vtkUnstructuredGrid* output,
-  vtkMultiProcessController* controller) const
+  vtkMultiProcessController* controller)
 {
   const mgm::TearingMesh& mesh = timeline.Torn();
   const mgm::TearPieceNumbering* piece = timeline.Piece();
@@ -338,18 +381,17 @@ void TearOutput::WritePointData(const TearTimeline& timeline,
   }
   // the clusters of all pieces (the same particle set, the same id everywhere), labelled
   // again only when a tear changed the particles (a piece's labels are traded)
-  const std::pair<int, std::size_t> key{ timeline.TopologyVersion(), timeline.Records().size() };
-  if (!this->Clusters || this->ClustersKey != key) // (the same on every piece)
+  if (!this->Built.ClustersKnown) // (once per state of the mesh: the same on every piece)
   {
-    this->Clusters = nullptr;
+    this->Built.Clusters = nullptr;
     const bool clustered = outPD->GetArray(mgm::vtk::ClusterName) != nullptr;
     if (piece ? mgm::vtk::SumOverPieces(controller, clustered ? 1 : 0) > 0 : clustered)
     {
-      this->Clusters = vtkSmartPointer<vtkIdTypeArray>::New();
-      this->Clusters->SetName(mgm::vtk::ClusterName);
-      this->Clusters->SetNumberOfTuples(n);
+      this->Built.Clusters = vtkSmartPointer<vtkIdTypeArray>::New();
+      this->Built.Clusters->SetName(mgm::vtk::ClusterName);
+      this->Built.Clusters->SetNumberOfTuples(n);
       const auto* values = reinterpret_cast<const std::int64_t*>(ids->GetPointer(0));
-      auto* labels = reinterpret_cast<std::int64_t*>(this->Clusters->GetPointer(0));
+      auto* labels = reinterpret_cast<std::int64_t*>(this->Built.Clusters->GetPointer(0));
       if (piece)
       {
         mgm::vtk::LabelClustersOfAllPieces(
@@ -360,11 +402,11 @@ void TearOutput::WritePointData(const TearTimeline& timeline,
         mgm::LabelClusters(values, static_cast<std::size_t>(n), w, labels);
       }
     }
-    this->ClustersKey = key;
+    this->Built.ClustersKnown = true;
   }
-  if (this->Clusters)
+  if (this->Built.Clusters)
   {
-    outPD->AddArray(this->Clusters);
+    outPD->AddArray(this->Built.Clusters);
   }
   vtkNew<vtkIdTypeArray> sourcePoint;
   sourcePoint->SetName(mgm::vtk::SourcePointIdName);
@@ -384,7 +426,7 @@ void TearOutput::WriteCellData(const TearTimeline& timeline,
 {
   const mgm::TearingMesh& mesh = timeline.Torn();
   // cell data: the input's, from the cell each cell comes from
-  const vtkIdType numberOfCells = this->Types->GetNumberOfValues();
+  const vtkIdType numberOfCells = this->Built.Types->GetNumberOfValues();
   vtkNew<vtkIdList> fromCells, toCells;
   vtkNew<vtkIdTypeArray> sourceCell, fragment;
   sourceCell->SetName(mgm::vtk::SourceCellIdName);
@@ -399,7 +441,7 @@ void TearOutput::WriteCellData(const TearTimeline& timeline,
       toCells->InsertNextId(fromCells->GetNumberOfIds());
       fromCells->InsertNextId(inputCell);
       sourceCell->InsertNextValue(inputCell);
-      fragment->InsertNextValue(this->Fragments[c]);
+      fragment->InsertNextValue(this->Built.Fragments[c]);
     }
   }
   vtkCellData* outCD = output->GetCellData();
@@ -478,19 +520,19 @@ void TearOutput::WriteSurface(const TearTimeline& timeline,
   const mgm::TearingMesh& mesh = timeline.Torn();
   // output 1: the fragments' surfaces
   surface->SetPoints(output->GetPoints());
-  surface->SetPolys(this->Surface);
+  surface->SetPolys(this->Built.Surface);
   surface->GetPointData()->ShallowCopy(output->GetPointData());
   vtkNew<vtkIdTypeArray> faceFragment;
   faceFragment->SetName(mgm::vtk::FragmentName);
   vtkNew<vtkUnsignedCharArray> crack;
   crack->SetName(mgm::vtk::CrackFaceName);
   std::vector<std::int64_t> cellOfFace;
-  for (std::int64_t f : this->BoundaryFaces)
+  for (std::int64_t f : this->Built.BoundaryFaces)
   {
     const auto cell =
       std::upper_bound(mesh.Cells.CellFaceOffsets.begin(), mesh.Cells.CellFaceOffsets.end(), f) -
       mesh.Cells.CellFaceOffsets.begin() - 1;
-    faceFragment->InsertNextValue(this->Fragments[cell]);
+    faceFragment->InsertNextValue(this->Built.Fragments[cell]);
     crack->InsertNextValue(mesh.FaceCrack[f]);
   }
   surface->GetCellData()->AddArray(faceFragment);

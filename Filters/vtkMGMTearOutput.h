@@ -20,6 +20,7 @@
 
 #include <tuple>
 #include <utility>
+#include <vector>
 
 class vtkCellArray;
 class vtkDoubleArray;
@@ -54,9 +55,8 @@ public:
   /// Forget the cells built (a new input).
   void Clear()
   {
-    this->CellsVersion = -1;
-    this->Clusters = nullptr;
-    this->Kept = QuietStep();
+    this->Built = Topology();
+    this->Recent.clear();
   }
 
 private:
@@ -65,7 +65,7 @@ private:
     vtkIdTypeArray* association,
     vtkDoubleArray* weights,
     vtkUnstructuredGrid* output,
-    vtkMultiProcessController* controller) const;
+    vtkMultiProcessController* controller);
   void WriteCellData(const TearTimeline& timeline,
     const MeshTopology& topology,
     vtkUnstructuredGrid* input,
@@ -85,41 +85,52 @@ private:
     const MeshTopology& topology,
     vtkUnstructuredGrid* input,
     mgm::TearExchange* exchange);
-  /// The output's points: a piece's, those its cells use (KeptPoints: the mesh point of
-  /// each, OutputPoint: the output point of each mesh point, -1 for none); empty: all.
-  std::vector<std::int64_t> KeptPoints;
-  std::vector<vtkIdType> OutputPoint;
+  /// Built into Recent; a state of Recent back into Built (false: not there).
+  void Remember();
+  bool Recall(const std::pair<int, std::size_t>& state);
   std::size_t NumberOfOutputPoints(const mgm::TearingMesh& mesh) const
   {
-    return this->KeptPoints.empty() && this->OutputPoint.empty() ? mesh.NumberOfPoints()
-                                                                 : this->KeptPoints.size();
+    return this->Built.KeptPoints.empty() && this->Built.OutputPoint.empty()
+             ? mesh.NumberOfPoints()
+             : this->Built.KeptPoints.size();
   }
   std::size_t MeshPoint(vtkIdType v) const
   {
-    return this->KeptPoints.empty() ? static_cast<std::size_t>(v)
-                                    : static_cast<std::size_t>(this->KeptPoints[v]);
+    return this->Built.KeptPoints.empty() ? static_cast<std::size_t>(v)
+                                          : static_cast<std::size_t>(this->Built.KeptPoints[v]);
   }
-  int CellsVersion = -1;
-  /// MGM_Cluster as last labelled, for (TopologyVersion, number of records)
-  mutable vtkSmartPointer<vtkIdTypeArray> Clusters;
-  mutable std::pair<int, std::size_t> ClustersKey{ -1, 0 };
-  vtkSmartPointer<vtkUnsignedCharArray> Types;
-  vtkSmartPointer<vtkCellArray> CellArray;
-  vtkSmartPointer<vtkIdTypeArray> FaceLocations, Faces;
-  vtkSmartPointer<vtkCellArray> Surface;
-  std::vector<std::int64_t> Fragments, BoundaryFaces;
-  std::int64_t NumberOfFragments = 0;
   /// What a step without a tear shares with the step before (paper 4.3: the topology and
-  /// the association change only when a tear does): the cells (above), the point data but
-  /// the displacement, the cell data, the surface's cell data; for (TopologyVersion, number
-  /// of records, the input).
+  /// the association change only when a tear does): the cells, the point data but the
+  /// displacement, the cell data, the surface's cell data; for (the number of records,
+  /// the input).
   struct QuietStep
   {
-    std::tuple<int, std::size_t, vtkUnstructuredGrid*, vtkIdType> Key{ -1, 0, nullptr, 0 };
+    std::tuple<std::size_t, vtkUnstructuredGrid*, vtkIdType> Key{ 0, nullptr, 0 };
     vtkSmartPointer<vtkPointData> PointData;
     vtkSmartPointer<vtkCellData> CellData, SurfaceCellData;
   };
-  QuietStep Kept;
+  /// The output of one state of the mesh (TearTimeline::MeshState): its cells, fragments
+  /// and surface, its clusters, its quiet steps' data.
+  struct Topology
+  {
+    std::pair<int, std::size_t> State{ -1, 0 };
+    /// The output's points: a piece's, those its cells use (KeptPoints: the mesh point of
+    /// each, OutputPoint: the output point of each mesh point, -1 for none); empty: all.
+    std::vector<std::int64_t> KeptPoints;
+    std::vector<vtkIdType> OutputPoint;
+    vtkSmartPointer<vtkUnsignedCharArray> Types;
+    vtkSmartPointer<vtkCellArray> CellArray;
+    vtkSmartPointer<vtkIdTypeArray> FaceLocations, Faces;
+    vtkSmartPointer<vtkCellArray> Surface;
+    std::vector<std::int64_t> Fragments, BoundaryFaces;
+    std::int64_t NumberOfFragments = 0;
+    vtkSmartPointer<vtkIdTypeArray> Clusters; ///< MGM_Cluster as labelled (null: none)
+    bool ClustersKnown = false;
+    QuietStep Kept;
+  };
+  Topology Built; ///< the mesh state written last
+  /// The last few states built (a jump back to one of them builds nothing again)
+  std::vector<Topology> Recent;
 };
 } // namespace vtk
 } // namespace mgm

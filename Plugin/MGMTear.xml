@@ -57,6 +57,14 @@
         <Documentation>Events torn per time step at most, the most severe first; the others wait for the next
           steps (with a warning). Default 100.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="CheckpointMemory" command="SetCheckpointMemory" number_of_elements="1"
+        default_values="1024" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0"/>
+        <Documentation>The memory (MiB) the checkpoints of the walk over time may hold: a checkpoint at every
+          step while they fit (those between two tears share the mesh), then every other one, and so on.
+          Scrubbing back, or jumping forward past one, starts from the checkpoint at or before the time. Default
+          1024; 0: none.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="PartialCracks" command="SetPartialCracks" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>With a motion model's links (the particles' lines): on (default), every event tears at

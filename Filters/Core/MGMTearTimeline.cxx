@@ -35,7 +35,11 @@ void TearTimeline::Reset(const VolumeCells& cells,
   {
     this->Numbering->Index();
   }
-  this->Checkpoints.clear();
+  if (this->Numbering || !this->Mesh)
+  {
+    this->Checkpoints.clear(); // (the whole mesh's, kept: going to the first step replays)
+  }
+  this->Edits = 0;
   this->UseBuildOmega = false;
   this->RestParticles = restParticles;
   this->RestIds = restIds;
@@ -103,8 +107,10 @@ void TearTimeline::Reset(const VolumeCells& cells,
 
 void TearTimeline::Forget()
 {
+  ++this->Generation;
   this->State.Last = -1;
   this->Checkpoints.clear();
+  this->CheckpointSpacing = 1;
 }
 
 void TearTimeline::MapSourcePoints()
@@ -490,6 +496,7 @@ std::vector<std::string> TearTimeline::Advance(int index,
       ++this->Version;
     }
   }
+  this->Edits += plans.empty() ? 0 : 1; // (a tear may change the mesh's association only)
   if (waiting > 0 && !s.WarnedLimit)
   {
     const int torn = static_cast<int>(chosen.size());
@@ -527,50 +534,130 @@ std::vector<std::string> TearTimeline::Advance(int index,
   return warnings;
 }
 
+double TearTimeline::CheckpointBytes(double meshBytes, double stateBytes) const
+{
+  double bytes = 0.0;
+  const TearingMesh* last = nullptr;
+  for (const Checkpoint& c : this->Checkpoints)
+  {
+    bytes += stateBytes + (c.Mesh.get() != last ? meshBytes : 0.0);
+    last = c.Mesh.get();
+  }
+  return bytes;
+}
+
 void TearTimeline::KeepCheckpoint(int numberOfSteps)
 {
-  // at most 16 checkpoints, in at most 256 MiB: evenly spaced over the steps (not the
-  // first: going back there starts again anyway)
   const TearingMesh& mesh = *this->Mesh;
-  // (faces and their offsets; per point its stars, neighbours, particles and positions)
-  double bytes = 8.0 * (3.0 * static_cast<double>(mesh.Cells.FacePoints.size()) +
-                         64.0 * static_cast<double>(mesh.NumberOfPoints()));
-  if (this->Exchange) // the largest piece's: every piece keeps the same checkpoints
-  {
-    const std::vector<double> all = this->Exchange->AllGather(std::vector<double>{ bytes });
-    bytes = *std::max_element(all.begin(), all.end());
-  }
-  const int most = static_cast<int>(std::min(16.0, 256.0 * 1024 * 1024 / bytes));
-  if (most < 1 || numberOfSteps < 2)
-  {
-    return;
-  }
-  const int spacing = (numberOfSteps + most - 1) / most;
   const int last = this->State.Last;
-  if (last == 0 || last % spacing != 0 ||
-      (!this->Checkpoints.empty() && this->Checkpoints.back().State.Last >= last))
+  // (the mesh: faces and their offsets, per point its stars, neighbours, particles and
+  // positions; the state: its positions and particles)
+  double meshBytes = 8.0 * (3.0 * static_cast<double>(mesh.Cells.FacePoints.size()) +
+                             64.0 * static_cast<double>(mesh.NumberOfPoints()));
+  const double stateBytes =
+    8.0 * static_cast<double>(this->State.Current.size() + this->State.PreviousPositions.size() +
+                              this->State.PreviousParticles.size() + this->State.BuildOmega.size());
+  const double budget = this->CheckpointBudget;
+  if (this->Numbering)
+  {
+    // a piece: at most 16, evenly spaced, the largest piece's size deciding for all (every
+    // piece keeps the same checkpoints)
+    if (this->Exchange)
+    {
+      const std::vector<double> all = this->Exchange->AllGather(std::vector<double>{ meshBytes });
+      meshBytes = *std::max_element(all.begin(), all.end());
+    }
+    const int most = static_cast<int>(std::min(16.0, budget / meshBytes));
+    if (most < 1 || numberOfSteps < 2)
+    {
+      return;
+    }
+    const int spacing = (numberOfSteps + most - 1) / most;
+    if (last == 0 || last % spacing != 0 ||
+        (!this->Checkpoints.empty() && this->Checkpoints.back().State.Last >= last))
+    {
+      return;
+    }
+    this->Checkpoints.push_back(Checkpoint{
+      std::make_shared<const TearingMesh>(mesh), this->Edits, this->State, *this->Numbering });
+    return;
+  }
+  // the whole mesh: every CheckpointSpacing steps, the first too (a Reset costs more), the
+  // mesh shared with the checkpoint before when no tear lies between
+  const auto at = std::lower_bound(this->Checkpoints.begin(),
+    this->Checkpoints.end(),
+    last,
+    [](const Checkpoint& c, int step) { return c.State.Last < step; });
+  if (last < 0 || last % this->CheckpointSpacing != 0 || meshBytes + stateBytes > budget ||
+      (at != this->Checkpoints.end() && at->State.Last == last))
   {
     return;
   }
-  this->Checkpoints.push_back(
-    Checkpoint{ mesh, this->State, this->Numbering ? *this->Numbering : TearPieceNumbering() });
+  std::shared_ptr<const TearingMesh> shared;
+  for (const auto* neighbour : { at != this->Checkpoints.begin() ? &*(at - 1) : nullptr,
+         at != this->Checkpoints.end() ? &*at : nullptr })
+  {
+    shared = !shared && neighbour && neighbour->Edits == this->Edits ? neighbour->Mesh : shared;
+  }
+  this->Checkpoints.insert(at,
+    Checkpoint{ shared ? shared : std::make_shared<const TearingMesh>(mesh),
+      this->Edits,
+      this->State,
+      TearPieceNumbering() });
+  // over the budget: every other one goes, the spacing doubles
+  while (this->CheckpointBytes(meshBytes, stateBytes) > budget && this->Checkpoints.size() > 1)
+  {
+    this->CheckpointSpacing *= 2;
+    const int spacing = this->CheckpointSpacing;
+    this->Checkpoints.erase(
+      std::remove_if(this->Checkpoints.begin(),
+        this->Checkpoints.end(),
+        [spacing](const Checkpoint& c) { return c.State.Last % spacing != 0; }),
+      this->Checkpoints.end());
+  }
+  (void)numberOfSteps;
+}
+
+int TearTimeline::LatestCheckpoint(int index) const
+{
+  int latest = -1;
+  for (const Checkpoint& c : this->Checkpoints)
+  {
+    latest = c.State.Last <= index ? c.State.Last : latest;
+  }
+  return latest;
 }
 
 bool TearTimeline::RestoreCheckpoint(int index)
 {
-  while (!this->Checkpoints.empty() && this->Checkpoints.back().State.Last > index)
+  if (this->Numbering)
   {
-    this->Checkpoints.pop_back(); // the later ones are made again on the way forward
+    while (!this->Checkpoints.empty() && this->Checkpoints.back().State.Last > index)
+    {
+      this->Checkpoints.pop_back(); // a piece's: made again on the way forward
+    }
   }
-  if (this->Checkpoints.empty() || !this->Mesh)
+  auto found = std::find_if(this->Checkpoints.rbegin(),
+    this->Checkpoints.rend(),
+    [index](const Checkpoint& c) { return c.State.Last <= index; });
+  if (found == this->Checkpoints.rend() || !this->Mesh)
   {
     return false;
   }
-  *this->Mesh = this->Checkpoints.back().Mesh;
-  this->State = this->Checkpoints.back().State;
+  const Checkpoint& checkpoint = *found;
+  if (!this->Numbering && checkpoint.Edits == this->Edits && !this->Motion.PreviousReference &&
+      checkpoint.State.FunctionBuilt == this->State.FunctionBuilt)
+  {
+    // no tear between: the mesh and the motion function are those of now; the state alone
+    this->State = checkpoint.State;
+    return true;
+  }
+  *this->Mesh = *checkpoint.Mesh;
+  this->State = checkpoint.State;
+  this->Edits = checkpoint.Edits;
   if (this->Numbering)
   {
-    *this->Numbering = this->Checkpoints.back().Numbering;
+    *this->Numbering = checkpoint.Numbering;
   }
   this->MapSourcePoints();
   // the motion function is built again, from the same inputs

@@ -15,8 +15,12 @@
  *    so that events that separate two pieces cut once across the whole frontier
  *    (PlanTears, TearingMesh::Tear);
  * 4. from then on moves the changed points by their own side's particles.
- * Checkpoints, evenly spaced over the steps, let going back in time start from the
- * nearest earlier one rather than from the first step.
+ * Checkpoints let a jump in time, back or forward, start from the nearest earlier one
+ * rather than from the first step or the current one. Checkpoints between two tears share
+ * one copy of the mesh (only a tear changes it) and keep the step's state alone, so they
+ * are kept at every step while they fit the checkpoint memory (then every other one, and
+ * so on); going
+ * to one of them when no tear lies between is a copy of that state only.
  *
  * @sa TearingMesh PlanTears MotionFunction
  */
@@ -135,13 +139,21 @@ public:
   int LastIndex() const { return this->State.Last; }
   /// Forget the state and the checkpoints: the next step starts from Reset.
   void Forget();
+  /// Forget the state, not the checkpoints (the same steps, from the first again).
+  void Rewind() { this->State.Last = -1; }
   bool Started() const { return this->Mesh != nullptr; }
 
-  /// Keep the state when LastIndex falls on the checkpoints' spacing over
-  /// `numberOfSteps` steps (at most 16 checkpoints, in at most 256 MiB).
+  /// Keep the state when LastIndex falls on the checkpoints' spacing, in at most the
+  /// checkpoint memory (a piece: at most 16, evenly spaced over `numberOfSteps` steps, the
+  /// same on every piece).
   void KeepCheckpoint(int numberOfSteps);
-  /// Go back to the latest checkpoint at or before step `index`; false if there is none.
+  /// The memory the checkpoints may hold, in bytes (default 1 GiB; 0: none).
+  void SetCheckpointMemory(double bytes) { this->CheckpointBudget = bytes; }
+  /// Go to the latest checkpoint at or before step `index`; false if there is none. The
+  /// later checkpoints stay (the steps replay the same).
   bool RestoreCheckpoint(int index);
+  /// The step of the latest checkpoint at or before `index`; -1 if there is none.
+  int LatestCheckpoint(int index) const;
 
   const TearingMesh& Torn() const { return *this->Mesh; }
   /// A piece's numbering in the whole mesh (null: the whole mesh).
@@ -156,6 +168,10 @@ public:
   }
   /// Changes whenever the cells change (a tear, a reset, a checkpoint restored).
   int TopologyVersion() const { return this->Version; }
+  /// What names the mesh's state along the walk: (the walk since the inputs last changed,
+  /// the tears since its first step). Equal states have equal meshes (the steps replay the
+  /// same), whatever steps went between.
+  std::pair<int, std::size_t> MeshState() const { return { this->Generation, this->Edits }; }
   /// The id of rest particle `index`.
   std::int64_t IdOf(std::int64_t index) const { return this->RestIds[index]; }
 
@@ -212,13 +228,21 @@ private:
   bool UseBuildOmega = false; ///< rebuild Function with BuildOmega (after a checkpoint)
   int Version = 0;
   Kept State; ///< what a checkpoint keeps, with the mesh
+  /// The tears the mesh has had since Reset (a checkpoint with as many has the same mesh)
+  std::size_t Edits = 0;
+  int Generation = 0; ///< one more at each Forget
   struct Checkpoint
   {
-    TearingMesh Mesh;
+    std::shared_ptr<const TearingMesh> Mesh; ///< shared by the checkpoints of one Edits
+    std::size_t Edits = 0;
     Kept State;
     TearPieceNumbering Numbering;
   };
   std::vector<Checkpoint> Checkpoints; ///< ascending step
+  int CheckpointSpacing = 1;           ///< a checkpoint every this many steps
+  double CheckpointBudget = 1024.0 * 1024 * 1024;
+  /// The bytes the checkpoints hold (each mesh once) with `extra` more of state.
+  double CheckpointBytes(double meshBytes, double stateBytes) const;
 };
 } // namespace mgm
 

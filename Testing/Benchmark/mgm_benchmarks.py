@@ -354,6 +354,12 @@ def live(quick, repeats):
         mapping.UpdateTimeStep(t)
         forward.append(1e3 * (time.perf_counter() - start))
     frame_ms = sorted(forward)[len(forward) // 2]
+    backward = []  # scrubbing back, three frames at a time, then jumps across the run
+    for k in list(range(len(times) - 2, 0, -3)) + [len(times) - 1, 1, len(times) // 2, len(times) - 4, 0]:
+        start = time.perf_counter()
+        mapping.UpdateTimeStep(times[k])
+        backward.append(1e3 * (time.perf_counter() - start))
+    jump_ms = sorted(backward)[len(backward) // 2]
     baked = os.path.join(SCRATCH.name, "baked.vtu")
     writer = vtkXMLUnstructuredGridWriter()
     writer.SetFileName(baked)
@@ -370,6 +376,8 @@ def live(quick, repeats):
     row("live: a frame forward, tears on (MKN04), %dk points / %dk cells (peer: reading it from .vtu)" % (
         out.GetNumberOfPoints() // 1000, out.GetNumberOfCells() // 1000), frame_ms, None, read_ms,
         "<= the read", frame_ms <= read_ms)
+    row("live: a jump back or across the run, tears on (peer: a frame forward)", jump_ms, None, frame_ms,
+        "<= 2x forward", jump_ms <= 2 * frame_ms)
 
 
 def print_table():

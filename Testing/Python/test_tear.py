@@ -532,3 +532,31 @@ def test_a_step_without_a_tear_shares_the_cells_and_moves_only_the_points():
     numpy.testing.assert_array_equal(points_of(fresh.GetOutput()), seen[3][4])
     numpy.testing.assert_array_equal(numpy_support.vtk_to_numpy(fresh.GetOutput().GetCells().GetConnectivityArray()),
                                      numpy_support.vtk_to_numpy(tear.GetOutput().GetCells().GetConnectivityArray()))
+
+
+def test_a_jump_to_a_kept_step_replays_no_step_and_gives_the_walked_frame():
+    """After one walk forward, the tear keeps a checkpoint at every step (this mesh is
+    small): a jump back, or forward past the current step, starts from the checkpoint of
+    the step asked for and runs no step of the walk again (the motion map runs once, for
+    the input at that time); each frame is the one the walk gave, bit for bit."""
+    grid = mesh_of(VTK_TETRA, (8, 2, 2))
+    rest = numpy.array([[x + 0.5, 1.0, 1.0] for x in range(8)])
+    left, right = numpy.array([-1.0, 0.2, 0.0]), numpy.array([2.0, 0.0, -0.3])
+    times = [float(t) for t in range(12)]
+    # (tears at t = 1, then the halves move apart: quiet steps)
+    motion = Motion(times, [rest + numpy.where(rest[:, :1] < 4, left * t, right * t) for t in times])
+    chain = Chain(producer(grid), motion, k=1)
+    tear = tear_of(chain, motion, ElongationThreshold=1.2)
+    walked = []
+    for t in times:
+        assert tear.UpdateTimeStep(t)
+        walked.append((points_of(tear.GetOutput()).copy(), tear.GetOutput().GetNumberOfCells()))
+    runs = []
+    chain.motion.AddObserver("EndEvent", lambda *_: runs.append(1))
+    for k in (9, 3, 10, 0, 6, 11, 1):
+        runs.clear()
+        assert tear.UpdateTimeStep(times[k])
+        out = tear.GetOutput()
+        numpy.testing.assert_array_equal(points_of(out), walked[k][0], err_msg="frame %d" % k)
+        assert out.GetNumberOfCells() == walked[k][1]
+        assert len(runs) <= 1, "the jump to %d ran %d steps again" % (k, len(runs))
