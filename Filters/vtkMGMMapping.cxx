@@ -155,10 +155,12 @@ vtkMTimeType vtkMGMMapping::GetMTime()
   return std::max(time, this->Skin->GetMTime());
 }
 
-int vtkMGMMapping::RequestUpdateExtent(vtkInformation*,
+int vtkMGMMapping::RequestUpdateExtent(vtkInformation* request,
   vtkInformationVector** inputVector,
   vtkInformationVector* outputVector)
 {
+  // (the time of the output asked for: the mesh's, or the skin's when only it is shown)
+  vtkInformation* asked = mgm::vtk::RequestedOutput(request, outputVector);
   // the stages inside ask their own times; here the particles at the time shown
   inputVector[0]->GetInformationObject(0)->Remove(
     vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
@@ -169,7 +171,7 @@ int vtkMGMMapping::RequestUpdateExtent(vtkInformation*,
   vtkInformation* particlesInfo = inputVector[1]->GetInformationObject(0);
   double step;
   if (mgm::vtk::SnapToTimeStep(particlesInfo,
-        mgm::vtk::RequestedTime(outputVector->GetInformationObject(0), particlesInfo),
+        mgm::vtk::RequestedTime(asked, particlesInfo),
         step))
   {
     particlesInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP(), step);
@@ -331,11 +333,11 @@ void vtkMGMMapping::ConfigureStages()
   over(this->PartialCracks, [&](int v) { this->Tearing->SetPartialCracks(v != 0); });
 }
 
-int vtkMGMMapping::Execute(vtkInformation*,
+int vtkMGMMapping::Execute(vtkInformation* request,
   vtkInformationVector** inputVector,
   vtkInformationVector* outputVector)
 {
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkInformation* outInfo = mgm::vtk::RequestedOutput(request, outputVector);
   const double t = mgm::vtk::RequestedTime(outInfo, inputVector[1]->GetInformationObject(0));
   // the stages inside compute this execution's piece (a split mesh's flood joins them)
   using SDDP = vtkStreamingDemandDrivenPipeline;

@@ -125,15 +125,24 @@ surface = ExtractSurface(Input=beam)  # the asset a user would bring: here the b
 RenameSource("beam surface (the skin's asset)", surface)
 mapping = MGMMapping(Input=beam, Particles=model, Surface=surface)  # output 1: the skin, torn and capped
 RenameSource("MGM Mapping (ACF07-SOFA)", mapping)
-right = new_view(layout, 2, ([5.0, -26.0, 14.0], [5.0, 0.0, 0.0], [0.0, 0.35, 0.94]))
+right = new_view(layout, 2, ([20.0, -21.0, 12.0], [5.0, 0.0, 0.0], [0.0, 0.35, 0.94]))  # (the cap in view)
+# shown: the skin (output 1), a surface that keeps its polygons from frame to frame until a
+# tear changes them, so ParaView extracts no surface of the volume per frame; the torn mesh
+# itself (output 0, by fragment) is a click on the eye away
 shown = Show(mapping, right)
 fragments, _ = colour_bar(shown, right, "MGM_Fragment", "CELLS", "fragment")
-skin = Show(OutputPort(mapping, 1), right)  # (the eye in the pipeline browser: off; turn it on)
-ColorBy(skin, ("CELLS", "MGM_SkinMaterial"))
-skin.Visibility = 0
+shown.SetScalarBarVisibility(right, False)
+shown.Visibility = 0
+skin = Show(OutputPort(mapping, 1), right)
+materials, _ = colour_bar(skin, right, "MGM_SkinMaterial", "CELLS", "surface")
+materials.InterpretValuesAsCategories = 1
+materials.AnnotationsInitialized = 1
+materials.Annotations = ["0", "skin", "1", "crack"]
+materials.IndexedColors = PIECE_COLOURS[0] + PIECE_COLOURS[2]
 show_particles(model, right)
 show_time(model, right, "time (beam)")
-show_title("The beam: MGM Mapping (ACF07-SOFA)\ntorn where the model's links break", right, "title (beam)")
+show_title("The beam: MGM Mapping (ACF07-SOFA), its own surface\ntorn where the model's links break, the crack capped",
+           right, "title (beam)")
 
 scene = GetAnimationScene()
 scene.UpdateAnimationUsingDataTimeSteps()

@@ -15,8 +15,11 @@ mapping = FindSource("MGM Mapping (ACF07-SOFA)")
 elephant = FindSource("MGM Motion Map (weighted mean)")
 assert mapping is not None and elephant is not None, "the state lacks the beam's MGM Mapping or the elephant's chain"
 scene = GetAnimationScene()
-scene.AnimationTime = mapping.TimestepValues[int(0.8 * (len(mapping.TimestepValues) - 1))]
-torn = servermanager.Fetch(mapping)
+at = mapping.TimestepValues[int(0.8 * (len(mapping.TimestepValues) - 1))]
+scene.AnimationTime = at
+# (its torn mesh is hidden, the view shows its skin: the mesh at that time, as computed)
+mapping.UpdatePipeline(at)
+torn = mapping.GetClientSideObject().GetOutputDataObject(0)
 fragments = torn.GetCellData().GetArray("MGM_Fragment")
 assert fragments is not None and fragments.GetRange()[1] >= 1, "the beam is not torn"
 skin = servermanager.Fetch(mapping, idx=1)  # MGM Mapping's skin: the beam's own surface, torn and capped

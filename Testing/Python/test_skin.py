@@ -405,3 +405,31 @@ def test_the_binding_reports_its_progress():
     steps = [p for p in seen if 0 < p < 1]
     print("binding %d vertices: %d progress steps" % (skin.GetOutput().GetNumberOfPoints(), len(set(steps))))
     assert len(set(steps)) >= 10 and steps == sorted(steps)
+
+
+def test_mgm_mappings_skin_asked_for_alone_is_the_skin_at_the_time_asked():
+    """A view that shows only MGM Mapping's skin (output 1) asks for a time on that output:
+    the skin is the one of that time (as when the mesh, output 0, is asked for), not the
+    first step's."""
+    from vtkmodules.vtkFiltersCore import vtkPassThrough
+    grid, chain, tear, left, right, times = two_halves()
+    mapping = mgm.vtkMGMMapping()
+    mapping.SetInputConnection(0, chain.mesh.GetOutputPort())
+    mapping.SetInputConnection(1, chain.motion_source.GetOutputPort())
+    source = producer(box_surface(grid, subdivisions=2))
+    mapping.SetSurfaceConnection(source.GetOutputPort())
+    mapping.SetPreset("MHHR07")
+    shown = vtkPassThrough()
+    shown.SetInputConnection(mapping.GetOutputPort(1))
+    assert shown.UpdateTimeStep(times[-1])
+    alone = vtkPolyData()
+    alone.DeepCopy(shown.GetOutput())
+    reference = mgm.vtkMGMMapping()
+    reference.SetInputConnection(0, chain.mesh.GetOutputPort())
+    reference.SetInputConnection(1, chain.motion_source.GetOutputPort())
+    reference.SetSurfaceConnection(source.GetOutputPort())
+    reference.SetPreset("MHHR07")
+    assert reference.UpdateTimeStep(times[-1])
+    expected = reference.GetOutputDataObject(1)
+    assert alone.GetNumberOfPolys() == expected.GetNumberOfPolys() > source.GetOutputDataObject(0).GetNumberOfPolys()
+    numpy.testing.assert_array_equal(points_of(alone), points_of(expected))
