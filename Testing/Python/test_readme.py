@@ -75,3 +75,15 @@ def test_block_runs_as_printed(root, tmp_path, where, language, code):
         if language == "python" and word in code and "print(" in code:
             printed = done.stdout.strip().splitlines()[-1]
             assert re.match(pattern, printed), "%s printed %r" % (where, printed)
+
+
+def test_every_link_of_the_readme_and_the_docs_names_a_file_there():
+    broken = []
+    for document in DOCUMENTS:
+        text = open(os.path.join(SOURCE_DIR, document)).read()
+        for match in re.finditer(r'\]\(([^)#]+)(#[^)]*)?\)|src="([^"]+)"', text):
+            target = match.group(1) or match.group(3)
+            if not target.startswith(("http://", "https://")) and not os.path.exists(
+                    os.path.join(SOURCE_DIR, os.path.dirname(document), target)):
+                broken.append("%s -> %s" % (document, target))
+    assert not broken, "links to nothing: " + ", ".join(broken)
