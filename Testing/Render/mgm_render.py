@@ -42,8 +42,11 @@ import vtkmodules.vtkRenderingOpenGL2  # noqa: E402,F401  (registers the OpenGL 
 
 BACKGROUND = (0.32, 0.34, 0.43)
 PALETTE = [(0.12, 0.47, 0.71), (1.0, 0.50, 0.05), (0.17, 0.63, 0.17), (0.84, 0.15, 0.16), (0.58, 0.40, 0.74),
-           (0.55, 0.34, 0.29), (0.89, 0.47, 0.76), (0.50, 0.50, 0.50), (0.74, 0.74, 0.13), (0.09, 0.75, 0.81)]
-# Tableau's ten categorical colours, for --categorical
+           (0.55, 0.34, 0.29), (0.89, 0.47, 0.76), (0.50, 0.50, 0.50), (0.74, 0.74, 0.13), (0.09, 0.75, 0.81),
+           # then their light companions: 20 apart before a colour comes again
+           (0.68, 0.78, 0.91), (1.0, 0.73, 0.47), (0.60, 0.87, 0.54), (1.0, 0.60, 0.59), (0.77, 0.69, 0.84),
+           (0.77, 0.61, 0.58), (0.97, 0.71, 0.82), (0.78, 0.78, 0.78), (0.86, 0.86, 0.55), (0.62, 0.85, 0.90)]
+# Tableau's twenty categorical colours, for --categorical
 UP_AXES = {  # view-up vector, and the side the front view looks from
     "x": ((1.0, 0.0, 0.0), (0.0, 0.0, 1.0)),
     "y": ((0.0, 1.0, 0.0), (0.0, 0.0, 1.0)),
