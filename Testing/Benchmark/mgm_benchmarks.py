@@ -320,15 +320,18 @@ def skin(quick, repeats):
         "<= 10 ms", frame_ms <= 10)
 
 
-def live(quick, repeats):
+def live(quick, repeats, n=None):
     """Playback with tears on (issue "live in ParaView"): ParaView's Wavelet tetrahedralized,
-    the built-in model's Twist in it, MGM Mapping (MKN04, tears on) stepped forward frame by
-    frame, against reading the same frame baked to a .vtu (what ParaView plays otherwise)."""
+    the built-in model's Twist in it, MGM Mapping (MKN04, tears on): the first update, frames
+    forward, jumps back and across, and a change of K, of the metric, of the method and of
+    the tear threshold (each updated at the last time), against reading the same frame
+    baked to a .vtu (what ParaView plays otherwise). n: the Wavelet's cells per side (40:
+    69k points; 100: 1M)."""
     from vtkmodules.vtkFiltersCore import vtkAppendFilter
     from vtkmodules.vtkFiltersGeneral import vtkDataSetTriangleFilter
     from vtkmodules.vtkImagingCore import vtkRTAnalyticSource
     from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader, vtkXMLUnstructuredGridWriter
-    n = 20 if quick else 40
+    n = n or (20 if quick else 40)
     wavelet = vtkRTAnalyticSource()
     wavelet.SetWholeExtent(0, n, 0, n, 0, n)
     tetrahedra = vtkDataSetTriangleFilter()
@@ -347,7 +350,9 @@ def live(quick, repeats):
     mapping.SetPreset("MKN04")
     mapping.SetTear(True)
     times = mgm.time_steps(model)
+    start = time.perf_counter()
     mapping.UpdateTimeStep(times[0])  # (the flood and the rest, once)
+    first_ms = 1e3 * (time.perf_counter() - start)
     forward = []
     for t in times[1:]:
         start = time.perf_counter()
@@ -378,6 +383,18 @@ def live(quick, repeats):
         "<= the read", frame_ms <= read_ms)
     row("live: a jump back or across the run, tears on (peer: a frame forward)", jump_ms, None, frame_ms,
         "<= 2x forward", jump_ms <= 2 * frame_ms)
+    row("live: the first update (flood, filter, rest) (peer: the baked read)", first_ms, None, read_ms, "-", True)
+    for work, change in (("K 16 -> 12", lambda: mapping.SetMaximumNumberOfParticles(12)),
+                         ("metric -> topological", lambda: mapping.SetMetric(1)),
+                         ("method -> weighted mean", lambda: mapping.SetMethod(2)),
+                         ("elongation threshold -> 1.6", lambda: mapping.SetElongationThreshold(1.6))):
+        mapping.UpdateTimeStep(times[-1])
+        change()
+        start = time.perf_counter()
+        mapping.UpdateTimeStep(times[-1])
+        change_ms = 1e3 * (time.perf_counter() - start)
+        row("live: a change of %s, at the last frame (peer: the baked read)" % work, change_ms, None, read_ms,
+            "<= 1000 ms", change_ms <= 1000)
 
 
 def print_table():
@@ -397,6 +414,8 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--build", default=os.environ.get("MGM_BUILD_DIR", "build"))
     parser.add_argument("--quick", action="store_true")
+    parser.add_argument("--live-size", type=int, default=None,
+                        help="the live work's Wavelet, cells per side (default 40: 69k points; 100: 1M)")
     parser.add_argument("--only", nargs="+", choices=["flood", "motion", "mass", "tear", "skin", "live"],
                         default=["flood", "motion", "mass", "tear", "skin", "live"],
                         help="some of the works (default: all)")
@@ -409,7 +428,7 @@ def main():
     works = {"flood": lambda: flood(args.build, args.quick, repeats),
              "motion": lambda: motion_map(args.build, args.quick, repeats),
              "mass": lambda: mass_interaction(args.build, args.quick), "tear": lambda: tear(args.build, args.quick),
-             "skin": lambda: skin(args.quick, repeats), "live": lambda: live(args.quick, repeats)}
+             "skin": lambda: skin(args.quick, repeats), "live": lambda: live(args.quick, repeats, args.live_size)}
     for name in args.only:
         works[name]()
     print_table()
