@@ -170,9 +170,7 @@ int vtkMGMMapping::RequestUpdateExtent(vtkInformation* request,
   }
   vtkInformation* particlesInfo = inputVector[1]->GetInformationObject(0);
   double step;
-  if (mgm::vtk::SnapToTimeStep(particlesInfo,
-        mgm::vtk::RequestedTime(asked, particlesInfo),
-        step))
+  if (mgm::vtk::SnapToTimeStep(particlesInfo, mgm::vtk::RequestedTime(asked, particlesInfo), step))
   {
     particlesInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP(), step);
   }
@@ -331,6 +329,7 @@ void vtkMGMMapping::ConfigureStages()
   over(this->CompressionThreshold, [&](double v) { this->Tearing->SetCompressionThreshold(v); });
   over(this->MaximumTearsPerStep, [&](int v) { this->Tearing->SetMaximumTearsPerStep(v); });
   over(this->PartialCracks, [&](int v) { this->Tearing->SetPartialCracks(v != 0); });
+  this->Tearing->SetCheckpointMemory(this->CheckpointMemory);
 }
 
 int vtkMGMMapping::Execute(vtkInformation* request,
@@ -430,6 +429,7 @@ void vtkMGMMapping::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Preset: " << (this->Preset ? this->Preset : "(none)") << "\n";
   os << indent << "Tear: " << this->Tear << "\n";
+  os << indent << "CheckpointMemory: " << this->CheckpointMemory << " MiB\n";
   this->Flood->PrintSelf(os, indent.GetNextIndent());
   this->Selection->PrintSelf(os, indent.GetNextIndent());
   this->Motion->PrintSelf(os, indent.GetNextIndent());

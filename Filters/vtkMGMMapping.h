@@ -21,7 +21,7 @@
 #define vtkMGMMapping_h
 
 #include "MGMFiltersModule.h" // for export macro
-#include "vtkMGMSkin.h"  // for vtkNew<vtkMGMSkin>
+#include "vtkMGMSkin.h"       // for vtkNew<vtkMGMSkin>
 #include "vtkMGMStage.h"
 #include "vtkNew.h" // for vtkNew
 
@@ -112,6 +112,13 @@ public:
   ///@}
 
   ///@{
+  /// MGM Tear's CheckpointMemory (MiB): what its checkpoints of the walk over time may hold,
+  /// for scrubbing (default 1024; not a preset's: a setting of this machine).
+  vtkSetClampMacro(CheckpointMemory, int, 0, VTK_INT_MAX);
+  vtkGetMacro(CheckpointMemory, int);
+  ///@}
+
+  ///@{
   /// Whether the tear runs (default on); off: the output is the motion map's.
   vtkSetMacro(Tear, bool);
   vtkGetMacro(Tear, bool);
@@ -149,6 +156,7 @@ protected:
   vtkMGMKernel* Kernel = nullptr;
   int ParticleEvents = -1, BrokenLinkEvents = -1, EdgeEvents = -1, MaximumTearsPerStep = -1;
   int PartialCracks = -1;
+  int CheckpointMemory = 1024;
   double ElongationThreshold = -1.0, CompressionThreshold = -1.0;
 
 private:
@@ -157,7 +165,7 @@ private:
   vtkNew<vtkMGMMotionMap> Motion;
   vtkNew<vtkMGMTear> Tearing;
   vtkNew<vtkMGMSkin> Skin;
-  std::string SkinError; ///< the last error of the skin inside
+  std::string SkinError;       ///< the last error of the skin inside
   vtkMTimeType Configured = 0; ///< the time the stages were last set from here
   double Progress = 0.0;       ///< of the current execution, from the stages inside
   static void ForwardProgress(vtkObject* caller, unsigned long, void* clientData, void*);

@@ -203,6 +203,11 @@
         <IntRangeDomain name="range" min="-1"/>
         <Documentation>MGM Tear: at most this many events tear per time step. -1 (default): the preset's value.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="CheckpointMemory" command="SetCheckpointMemory" number_of_elements="1" default_values="1024" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0"/>
+        <Documentation>MGM Tear: the memory (MiB) its checkpoints of the walk over time may hold, for scrubbing back
+          and jumping: a checkpoint at every step while they fit, then every other one. Default 1024.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="PartialCracks" command="SetPartialCracks" number_of_elements="1" default_values="-1" panel_visibility="advanced">
         <EnumerationDomain name="enum">
           <Entry value="-1" text="(preset)"/>
@@ -232,7 +237,7 @@
       <PropertyGroup label="Topological mapping (tear)">
         <Property name="Tear"/><Property name="ParticleEvents"/><Property name="BrokenLinkEvents"/>
         <Property name="EdgeEvents"/><Property name="ElongationThreshold"/><Property name="CompressionThreshold"/>
-        <Property name="MaximumTearsPerStep"/><Property name="PartialCracks"/>
+        <Property name="MaximumTearsPerStep"/><Property name="PartialCracks"/><Property name="CheckpointMemory"/>
       </PropertyGroup>
       <Hints><ShowInMenu category="MGM"/></Hints>
     </SourceProxy>

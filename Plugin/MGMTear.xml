@@ -82,6 +82,7 @@
         <Property name="ElongationThreshold"/>
         <Property name="CompressionThreshold"/>
         <Property name="MaximumTearsPerStep"/>
+        <Property name="CheckpointMemory"/>
       </PropertyGroup>
       <DoubleVectorProperty name="TimestepValues" information_only="1">
         <TimeStepsInformationHelper/>

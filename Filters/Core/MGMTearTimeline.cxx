@@ -550,10 +550,14 @@ void TearTimeline::KeepCheckpoint(int numberOfSteps)
 {
   const TearingMesh& mesh = *this->Mesh;
   const int last = this->State.Last;
-  // (the mesh: faces and their offsets, per point its stars, neighbours, particles and
-  // positions; the state: its positions and particles)
-  double meshBytes = 8.0 * (3.0 * static_cast<double>(mesh.Cells.FacePoints.size()) +
-                             64.0 * static_cast<double>(mesh.NumberOfPoints()));
+  // (the mesh: its faces, cells and points' arrays, as they are; the state: its positions
+  // and particles)
+  const auto size = [](const auto& v) { return static_cast<double>(v.size() * sizeof(v[0])); };
+  double meshBytes = size(mesh.Cells.FacePoints) + size(mesh.Cells.FaceOffsets) +
+                     size(mesh.Cells.CellFaceOffsets) + size(mesh.Alive) + size(mesh.SourceCell) +
+                     size(mesh.SourcePoint) + size(mesh.DataPoint) + size(mesh.Rest) +
+                     size(mesh.Ids) + size(mesh.Weights) + size(mesh.Changed) +
+                     size(mesh.FaceCrack) + 48.0 * static_cast<double>(mesh.Inserted.size());
   const double stateBytes =
     8.0 * static_cast<double>(this->State.Current.size() + this->State.PreviousPositions.size() +
                               this->State.PreviousParticles.size() + this->State.BuildOmega.size());

@@ -349,6 +349,8 @@ def live(quick, repeats, n=None):
     mapping.SetInputConnection(1, model.GetOutputPort())
     mapping.SetPreset("MKN04")
     mapping.SetTear(True)
+    if n > 60:  # (a mesh of 1 GiB: the checkpoints may hold 4 GiB, a sixth of this machine)
+        mapping.SetCheckpointMemory(4096)
     times = mgm.time_steps(model)
     start = time.perf_counter()
     mapping.UpdateTimeStep(times[0])  # (the flood and the rest, once)
