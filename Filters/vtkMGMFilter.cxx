@@ -151,31 +151,35 @@ void vtkMGMFilter::FillUnreached(vtkUnstructuredGrid* input,
       empty.push_back(node);
     }
   }
-  if (!empty.empty() && this->Unreached == ERROR)
+  if (!empty.empty() && this->Unreached == UNREACHED_ERROR)
   {
     throw mgm::Error(std::to_string(empty.size()) + " node(s) have no particle (the first: " +
                      (vertexNodes ? "point " : "cell ") + std::to_string(empty[0]) +
                      "); flood further (cut-off, MaximumNumberOfParticles), choose another "
                      "filter mode, or set Unreached to Static or NearestParticle.");
   }
-  if (this->Unreached == NEAREST_PARTICLE)
+  if (this->Unreached == NEAREST_PARTICLE && !empty.empty())
   {
-    for (vtkIdType node : empty)
+    // the nearest particle at rest by scaled distance (a grid of the particles, searched
+    // around each node: MGMFilter.h)
+    std::vector<double> at(3 * empty.size());
+    for (std::size_t k = 0; k < empty.size(); ++k)
     {
-      double x[3];
-      NodePosition(input, vertexNodes, node, x);
-      double best = std::numeric_limits<double>::infinity();
-      for (std::size_t p = 0; p < rest.Size(); ++p)
-      {
-        const double* y = &rest.Points[3 * p];
-        const double d = mgm::Distance(x, y) * coefficients[p];
-        if (d < best)
-        {
-          best = d;
-          idPointer[node * count] = static_cast<std::int64_t>(p);
-          weightPointer[node * count] = d;
-        }
-      }
+      NodePosition(input, vertexNodes, empty[k], &at[3 * k]);
+    }
+    std::vector<std::int64_t> nearest(empty.size());
+    std::vector<double> distance(empty.size());
+    mgm::NearestScaledParticles(at.data(),
+      empty.size(),
+      rest.Points.data(),
+      rest.Size(),
+      coefficients.data(),
+      nearest.data(),
+      distance.data());
+    for (std::size_t k = 0; k < empty.size() && rest.Size() > 0; ++k)
+    {
+      idPointer[empty[k] * count] = nearest[k];
+      weightPointer[empty[k] * count] = distance[k];
     }
   }
 }

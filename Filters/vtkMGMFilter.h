@@ -18,7 +18,7 @@
  *    volumes sharing the vertex, or the volume itself; Müller et al. 2005).
  * A node left with no particle (unreached by the flood, or emptied by the rule) is
  * handled as Unreached says: STATIC (it keeps no particle and does not move, default),
- * NEAREST_PARTICLE (it takes the geometrically nearest particle at rest) or ERROR.
+ * NEAREST_PARTICLE (it takes the geometrically nearest particle at rest) or UNREACHED_ERROR.
  *
  * Port 0: the output of vtkMGMFlood. Port 1 (optional): the particles, read at their
  * first time step for the coefficients.
@@ -72,7 +72,7 @@ public:
   {
     STATIC = 0,
     NEAREST_PARTICLE = 1,
-    ERROR = 2,
+    UNREACHED_ERROR = 2, ///< (not ERROR: a macro on some platforms)
   };
 
   ///@{
@@ -110,11 +110,11 @@ public:
 
   ///@{
   /// What a node with no particle left does. Default STATIC.
-  vtkSetClampMacro(Unreached, int, STATIC, ERROR);
+  vtkSetClampMacro(Unreached, int, STATIC, UNREACHED_ERROR);
   vtkGetMacro(Unreached, int);
   void SetUnreachedToStatic() { this->SetUnreached(STATIC); }
   void SetUnreachedToNearestParticle() { this->SetUnreached(NEAREST_PARTICLE); }
-  void SetUnreachedToError() { this->SetUnreached(ERROR); }
+  void SetUnreachedToError() { this->SetUnreached(UNREACHED_ERROR); }
   ///@}
 
   ///@{

@@ -81,8 +81,10 @@ int PickNonPlanar(const double* restParticles,
   std::int64_t picked[4]);
 
 /// The particle set a node keeps: its `width` ids without the -1 padding, ascending.
-void NodeParticleSet(
-  const std::int64_t* ids, std::size_t node, int width, std::vector<std::int64_t>& set);
+void NodeParticleSet(const std::int64_t* ids,
+  std::size_t node,
+  int width,
+  std::vector<std::int64_t>& set);
 
 /**
  * Cluster id of each node: nodes whose kept particle sets are equal (as sets) share an id.
@@ -94,6 +96,20 @@ std::int64_t LabelClusters(const std::int64_t* ids,
   std::size_t numberOfNodes,
   int width,
   std::int64_t* clusters);
+/**
+ * For each of `numberOfNodes` nodes (xyz in `nodes`), the particle of least scaled distance
+ * |x - p| c_p (`coefficients`, null: all 1; ties: the lower index) into `ids` and that
+ * distance into `distances` (the filter's unreached nodes, NearestParticle). When every
+ * coefficient is the same, a grid of the particles is searched ring by ring around each
+ * node; else every particle is scanned. In parallel; the same for any number of threads.
+ */
+void NearestScaledParticles(const double* nodes,
+  std::size_t numberOfNodes,
+  const double* particles,
+  std::size_t numberOfParticles,
+  const double* coefficients,
+  std::int64_t* ids,
+  double* distances);
 } // namespace mgm
 
 #endif

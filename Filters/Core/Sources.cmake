@@ -14,6 +14,7 @@ set(MGM_CORE_SOURCES
   MGMMassNetworks.cxx
   MGMMotionMap.cxx
   MGMMotionCSV.cxx
+  MGMNearestParticles.cxx
   MGMNonPlanar.cxx
   MGMFilter.cxx
   MGMFloodAcrossPieces.cxx

@@ -2,6 +2,7 @@
 // Filtering and clusters (paper 4.1.2) against references written here.
 #include "MGMError.h"
 #include "MGMFilter.h"
+#include "MGMGeometry.h"
 #include "MGMTestUtilities.h"
 
 #include <gtest/gtest.h>
@@ -9,6 +10,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <random>
 #include <set>
 
 namespace
@@ -202,8 +205,7 @@ TEST(Filter, ClustersAreNodesWithTheSameParticleSet)
 
 namespace
 {
-mgm::FilterInput OneNode(const std::vector<std::int64_t>& ids,
-  const std::vector<double>& weights)
+mgm::FilterInput OneNode(const std::vector<std::int64_t>& ids, const std::vector<double>& weights)
 {
   mgm::FilterInput input;
   input.FloodIds = ids.data();
@@ -315,4 +317,113 @@ TEST(Filter, InsideVolumeKeepsTheAllowedParticles)
   p.AllowedOffsets = offsets.data();
   p.Allowed = allowed.data();
   EXPECT_EQ(Kept(input, p), (std::vector<std::int64_t>{ 1, 5 }));
+}
+
+namespace
+{
+/// The scan the grid must agree with: least |x - p| c_p, ties the lower index.
+void NearestByScan(const std::vector<double>& nodes,
+  const std::vector<double>& particles,
+  const std::vector<double>& coefficients,
+  std::vector<std::int64_t>& ids,
+  std::vector<double>& distances)
+{
+  const std::size_t n = nodes.size() / 3, m = particles.size() / 3;
+  ids.assign(n, -1);
+  distances.assign(n, std::numeric_limits<double>::infinity());
+  for (std::size_t v = 0; v < n; ++v)
+  {
+    for (std::size_t p = 0; p < m; ++p)
+    {
+      const double d = std::sqrt(std::pow(nodes[3 * v] - particles[3 * p], 2) +
+                                 std::pow(nodes[3 * v + 1] - particles[3 * p + 1], 2) +
+                                 std::pow(nodes[3 * v + 2] - particles[3 * p + 2], 2));
+      if (d < distances[v] || (d == distances[v] && static_cast<std::int64_t>(p) < ids[v]))
+      {
+        distances[v] = d;
+        ids[v] = static_cast<std::int64_t>(p);
+      }
+    }
+    distances[v] *= coefficients[ids[v]];
+  }
+}
+} // namespace
+
+TEST(Filter, NearestScaledParticlesAgreeWithAScanOnRandomLatticeAndFarNodes)
+{
+  std::mt19937 rng(mgm::test::Seed(4242));
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (const bool lattice : { false, true })
+  {
+    // particles: random, or a lattice (nodes at the lattice's midpoints: ties everywhere)
+    std::vector<double> particles, nodes;
+    if (lattice)
+    {
+      for (int i = 0; i < 9; ++i)
+        for (int j = 0; j < 7; ++j)
+          for (int k = 0; k < 5; ++k)
+            particles.insert(particles.end(), { 0.5 * i, 0.5 * j, 0.5 * k });
+      for (int i = 0; i < 9; ++i)
+        for (int j = 0; j < 7; ++j)
+          nodes.insert(nodes.end(), { 0.5 * i + 0.25, 0.5 * j + 0.25, 1.0 });
+    }
+    else
+    {
+      for (int p = 0; p < 600; ++p)
+      {
+        particles.insert(particles.end(), { unit(rng), 0.3 * unit(rng), 2.0 * unit(rng) });
+      }
+    }
+    for (int v = 0; v < 2000; ++v) // inside, and far outside the particles' box
+    {
+      const double far = v % 5 == 0 ? 6.0 : 1.2;
+      nodes.insert(nodes.end(), { far * unit(rng), far * unit(rng), far * unit(rng) });
+    }
+    const std::size_t n = nodes.size() / 3, m = particles.size() / 3;
+    for (const double scale : { 1.0, 0.75 })
+    {
+      const std::vector<double> coefficients(m, scale);
+      std::vector<std::int64_t> expectedIds, ids(n);
+      std::vector<double> expected, distances(n);
+      NearestByScan(nodes, particles, coefficients, expectedIds, expected);
+      for (const int threads : { 1, 2 })
+      {
+        omp_set_num_threads(threads);
+        mgm::NearestScaledParticles(
+          nodes.data(), n, particles.data(), m, coefficients.data(), ids.data(), distances.data());
+        EXPECT_EQ(ids, expectedIds)
+          << (lattice ? "lattice" : "random") << ", scale " << scale << ", threads " << threads;
+        for (std::size_t v = 0; v < n; ++v)
+        {
+          ASSERT_NEAR(distances[v], expected[v], 1e-12 * (1.0 + expected[v])) << "node " << v;
+        }
+      }
+    }
+    // influences that differ: by scaled distance (a scan)
+    std::vector<double> coefficients(m);
+    for (double& c : coefficients)
+    {
+      c = 0.5 + 0.5 * (unit(rng) + 1.0);
+    }
+    std::vector<std::int64_t> expectedIds, ids(n);
+    std::vector<double> expected, distances(n);
+    mgm::NearestScaledParticles(
+      nodes.data(), n, particles.data(), m, coefficients.data(), ids.data(), distances.data());
+    std::vector<double> scaled(n, std::numeric_limits<double>::infinity());
+    expectedIds.assign(n, -1);
+    for (std::size_t v = 0; v < n; ++v)
+    {
+      for (std::size_t p = 0; p < m; ++p)
+      {
+        const double d = mgm::Distance(&nodes[3 * v], &particles[3 * p]) * coefficients[p];
+        if (d < scaled[v])
+        {
+          scaled[v] = d;
+          expectedIds[v] = static_cast<std::int64_t>(p);
+        }
+      }
+    }
+    EXPECT_EQ(ids, expectedIds);
+  }
+  omp_set_num_threads(omp_get_num_procs());
 }
