@@ -415,6 +415,8 @@ int vtkMGMFilter::Execute(vtkInformation* request,
   vtkNew<vtkIdTypeArray> clusters;
   clusters->SetName(mgm::vtk::ClusterName);
   clusters->SetNumberOfTuples(numberOfNodes);
+  static_assert(
+    sizeof(vtkIdType) == sizeof(std::int64_t), "vtkIdType buffers read as std::int64_t");
   auto* idPointer = reinterpret_cast<std::int64_t*>(ids->GetPointer(0));
   double* weightPointer = weights->GetPointer(0);
   this->ReportProgress(0.2);
@@ -433,6 +435,8 @@ int vtkMGMFilter::Execute(vtkInformation* request,
     return this->Fail(failure);
   }
 
+  static_assert(
+    sizeof(vtkIdType) == sizeof(std::int64_t), "vtkIdType buffers read as std::int64_t");
   auto* clusterIds = reinterpret_cast<std::int64_t*>(clusters->GetPointer(0));
   if (pieces)
   {

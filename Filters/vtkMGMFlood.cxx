@@ -217,6 +217,8 @@ void vtkMGMFlood::FloodNodes(vtkUnstructuredGrid* mesh, Run& run, vtkMultiProces
   run.WeightArray->SetName(mgm::vtk::FloodWeightsName);
   run.WeightArray->SetNumberOfComponents(run.K);
   run.WeightArray->SetNumberOfTuples(static_cast<vtkIdType>(run.NumberOfNodes));
+  static_assert(
+    sizeof(vtkIdType) == sizeof(std::int64_t), "vtkIdType buffers read as std::int64_t");
   run.Ids = reinterpret_cast<std::int64_t*>(run.IdArray->GetPointer(0));
   run.Weights = run.WeightArray->GetPointer(0);
   mgm::FloodParameters parameters;

@@ -119,6 +119,7 @@ bool ExtractFixedSizeCells(vtkUnstructuredGrid* mesh, MeshTopology& topology)
       cells,
       topology.CellIds);
   };
+  static_assert(sizeof(vtkTypeInt64) == sizeof(std::int64_t), "64-bit ids read as std::int64_t");
   const std::int64_t bad =
     array->IsStorage64Bit()
       ? fill(reinterpret_cast<const std::int64_t*>(array->GetOffsetsArray64()->GetPointer(0)),

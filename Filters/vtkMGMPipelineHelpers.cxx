@@ -313,6 +313,8 @@ std::string AssociationIndices(vtkIdTypeArray* ids,
   }
   if (problem.empty())
   {
+    static_assert(
+      sizeof(vtkIdType) == sizeof(std::int64_t), "vtkIdType buffers read as std::int64_t");
     problem = mgm::IdsToIndices(reinterpret_cast<const std::int64_t*>(ids->GetPointer(0)),
       static_cast<std::size_t>(tuples) * ids->GetNumberOfComponents(),
       ids->GetNumberOfComponents(),
@@ -472,6 +474,7 @@ std::string CheckVolumetricMesh(vtkUnstructuredGrid* mesh)
   std::string problem;
   if (cells->IsStorage64Bit())
   {
+    static_assert(sizeof(vtkTypeInt64) == sizeof(std::int64_t), "64-bit ids read as std::int64_t");
     problem = mgm::CheckConnectivity(
       reinterpret_cast<const std::int64_t*>(cells->GetOffsetsArray64()->GetPointer(0)),
       static_cast<std::size_t>(cells->GetNumberOfCells()),

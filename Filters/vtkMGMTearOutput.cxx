@@ -390,6 +390,8 @@ void TearOutput::WritePointData(const TearTimeline& timeline,
       this->Built.Clusters = vtkSmartPointer<vtkIdTypeArray>::New();
       this->Built.Clusters->SetName(mgm::vtk::ClusterName);
       this->Built.Clusters->SetNumberOfTuples(n);
+      static_assert(
+        sizeof(vtkIdType) == sizeof(std::int64_t), "vtkIdType buffers read as std::int64_t");
       const auto* values = reinterpret_cast<const std::int64_t*>(ids->GetPointer(0));
       auto* labels = reinterpret_cast<std::int64_t*>(this->Built.Clusters->GetPointer(0));
       if (piece)

@@ -62,6 +62,8 @@ int vtkMGMTetrahedralize::RequestData(vtkInformation* request,
     vtkNew<vtkIdTypeArray> offsets, connectivity;
     offsets->DeepCopy(cells->GetOffsetsArray());
     connectivity->DeepCopy(cells->GetConnectivityArray());
+    static_assert(
+      sizeof(vtkIdType) == sizeof(std::int64_t), "vtkIdType buffers read as std::int64_t");
     const std::string problem =
       mgm::CheckConnectivity(reinterpret_cast<const std::int64_t*>(offsets->GetPointer(0)),
         static_cast<std::size_t>(cells->GetNumberOfCells()),
