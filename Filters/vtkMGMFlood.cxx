@@ -205,56 +205,8 @@ void vtkMGMFlood::ReadInputs(vtkPointSet* particleSet, Run& run) const
   }
 }
 
-void vtkMGMFlood::FloodNodes(vtkUnstructuredGrid* mesh, Run& run, vtkMultiProcessController* pieces)
+std::string vtkMGMFlood::ReadCosts(vtkUnstructuredGrid* mesh, Run& run) const
 {
-  vtkNew<vtkTimerLog> timer;
-  timer->StartTimer();
-  run.IdArray = vtkSmartPointer<vtkIdTypeArray>::New();
-  run.IdArray->SetName(mgm::vtk::FloodIdsName);
-  run.IdArray->SetNumberOfComponents(run.K);
-  run.IdArray->SetNumberOfTuples(static_cast<vtkIdType>(run.NumberOfNodes));
-  run.WeightArray = vtkSmartPointer<vtkDoubleArray>::New();
-  run.WeightArray->SetName(mgm::vtk::FloodWeightsName);
-  run.WeightArray->SetNumberOfComponents(run.K);
-  run.WeightArray->SetNumberOfTuples(static_cast<vtkIdType>(run.NumberOfNodes));
-  static_assert(
-    sizeof(vtkIdType) == sizeof(std::int64_t), "vtkIdType buffers read as std::int64_t");
-  run.Ids = reinterpret_cast<std::int64_t*>(run.IdArray->GetPointer(0));
-  run.Weights = run.WeightArray->GetPointer(0);
-  mgm::FloodParameters parameters;
-  parameters.MaximumNumberOfParticles = run.K;
-  parameters.Cutoff = this->Cutoff;
-  if (!run.Topological)
-  {
-    this->GraphTime = 0.0;
-    mgm::GeometricFlood(run.Nodes->data(),
-      run.NumberOfNodes,
-      run.Particles.Points.data(),
-      run.Particles.Size(),
-      parameters,
-      run.Ids,
-      run.Weights,
-      [this](double done) { this->ReportProgress(0.3 + 0.6 * done); });
-    timer->StopTimer();
-    this->FloodTime = timer->GetElapsedTime();
-    return;
-  }
-  MeshCache& cache = *this->Meshes;
-  this->GraphTime = 0.0; // the graph of the cache, when it holds the one asked for
-  if (cache.GraphNodeDimension != this->NodeDimension ||
-      cache.GraphArcDimension != this->ArcDimension)
-  {
-    timer->StartTimer();
-    cache.GraphNodeDimension = cache.GraphArcDimension = -1;
-    cache.Graph =
-      mgm::BuildCellGraph(cache.Topology.Cells, this->NodeDimension, this->ArcDimension);
-    cache.GraphNodeDimension = this->NodeDimension;
-    cache.GraphArcDimension = this->ArcDimension;
-    timer->StopTimer();
-    this->GraphTime = timer->GetElapsedTime();
-  }
-  run.Graph = &cache.Graph;
-  this->ReportProgress(0.6);
   std::string problem;
   if (this->Metric == HYBRID && run.NumberOfNodes > 0) // (an empty piece may lack the arrays)
   {
@@ -276,22 +228,12 @@ void vtkMGMFlood::FloodNodes(vtkUnstructuredGrid* mesh, Run& run, vtkMultiProces
         mesh, this->NodeWeightArrayName, this->NodeDimension, *run.Topology, run.Costs.Nodes);
     }
   }
-  if (pieces && problem.empty() && !run.VertexNodes && run.NumberOfNodes > 0 &&
-      cache.Piece.VolumeGlobalIds.empty())
-  {
-    problem = "the mesh is split into pieces over processes but has no global cell ids (cell "
-              "data GlobalIds): a flood of volume nodes needs them to join the pieces; apply "
-              "Generate Global Ids (vtkGenerateGlobalIds) after the distribution.";
-  }
-  if (pieces)
-  {
-    mgm::vtk::AgreeOnProblem(pieces, problem); // every process stops, not only this one
-  }
-  if (!problem.empty())
-  {
-    throw mgm::Error(problem);
-  }
-  timer->StartTimer();
+  return problem;
+}
+
+void vtkMGMFlood::FindRoots(vtkUnstructuredGrid* mesh, Run& run, vtkMultiProcessController* pieces)
+{
+  MeshCache& cache = *this->Meshes;
   std::vector<std::int64_t> outside;
   std::unique_ptr<mgm::vtk::RootFinder>& finder = cache.Roots[run.VertexNodes ? 0 : 1];
   if (!finder && run.NumberOfNodes > 0)
@@ -343,6 +285,76 @@ void vtkMGMFlood::FloodNodes(vtkUnstructuredGrid* mesh, Run& run, vtkMultiProces
                                   << names.str() << (outside.size() > 10 ? ", ..." : "")
                                   << "); their root is their nearest node.");
   }
+}
+
+void vtkMGMFlood::FloodNodes(vtkUnstructuredGrid* mesh, Run& run, vtkMultiProcessController* pieces)
+{
+  vtkNew<vtkTimerLog> timer;
+  timer->StartTimer();
+  run.IdArray = vtkSmartPointer<vtkIdTypeArray>::New();
+  run.IdArray->SetName(mgm::vtk::FloodIdsName);
+  run.IdArray->SetNumberOfComponents(run.K);
+  run.IdArray->SetNumberOfTuples(static_cast<vtkIdType>(run.NumberOfNodes));
+  run.WeightArray = vtkSmartPointer<vtkDoubleArray>::New();
+  run.WeightArray->SetName(mgm::vtk::FloodWeightsName);
+  run.WeightArray->SetNumberOfComponents(run.K);
+  run.WeightArray->SetNumberOfTuples(static_cast<vtkIdType>(run.NumberOfNodes));
+  static_assert(
+    sizeof(vtkIdType) == sizeof(std::int64_t), "vtkIdType buffers read as std::int64_t");
+  run.Ids = reinterpret_cast<std::int64_t*>(run.IdArray->GetPointer(0));
+  run.Weights = run.WeightArray->GetPointer(0);
+  mgm::FloodParameters parameters;
+  parameters.MaximumNumberOfParticles = run.K;
+  parameters.Cutoff = this->Cutoff;
+  if (!run.Topological)
+  {
+    this->GraphTime = 0.0;
+    mgm::GeometricFlood(run.Nodes->data(),
+      run.NumberOfNodes,
+      run.Particles.Points.data(),
+      run.Particles.Size(),
+      parameters,
+      run.Ids,
+      run.Weights,
+      [this](double done) { this->ReportProgress(0.3 + 0.6 * done); });
+    timer->StopTimer();
+    this->FloodTime = timer->GetElapsedTime();
+    return;
+  }
+  MeshCache& cache = *this->Meshes;
+  this->GraphTime = 0.0; // the graph of the cache, when it holds the one asked for
+  if (cache.GraphNodeDimension != this->NodeDimension ||
+      cache.GraphArcDimension != this->ArcDimension)
+  {
+    timer->StartTimer();
+    cache.GraphNodeDimension = cache.GraphArcDimension = -1;
+    cache.Graph =
+      mgm::BuildCellGraph(cache.Topology.Cells, this->NodeDimension, this->ArcDimension);
+    cache.GraphNodeDimension = this->NodeDimension;
+    cache.GraphArcDimension = this->ArcDimension;
+    timer->StopTimer();
+    this->GraphTime = timer->GetElapsedTime();
+  }
+  run.Graph = &cache.Graph;
+  this->ReportProgress(0.6);
+  std::string problem = this->ReadCosts(mesh, run);
+  if (pieces && problem.empty() && !run.VertexNodes && run.NumberOfNodes > 0 &&
+      cache.Piece.VolumeGlobalIds.empty())
+  {
+    problem = "the mesh is split into pieces over processes but has no global cell ids (cell "
+              "data GlobalIds): a flood of volume nodes needs them to join the pieces; apply "
+              "Generate Global Ids (vtkGenerateGlobalIds) after the distribution.";
+  }
+  if (pieces)
+  {
+    mgm::vtk::AgreeOnProblem(pieces, problem); // every process stops, not only this one
+  }
+  if (!problem.empty())
+  {
+    throw mgm::Error(problem);
+  }
+  timer->StartTimer();
+  this->FindRoots(mesh, run, pieces);
   if (pieces)
   {
     const mgm::vtk::PieceVolumes volumes =

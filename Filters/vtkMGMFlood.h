@@ -47,6 +47,7 @@
 #include "vtkMGMStage.h"
 
 #include <memory> // for std::unique_ptr
+#include <string> // for std::string
 #include <vector> // for std::vector
 
 class vtkPointSet;
@@ -197,6 +198,10 @@ private:
   /// The K best particles of every node (paper 4.1.1); of the whole mesh when `pieces`
   /// (the processes of a split mesh; collective then) is not null.
   void FloodNodes(vtkUnstructuredGrid* mesh, Run& run, vtkMultiProcessController* pieces);
+  /// The hybrid metric's arc and node weights into `run.Costs`; a problem, or empty.
+  std::string ReadCosts(vtkUnstructuredGrid* mesh, Run& run) const;
+  /// Each particle's roots (of all pieces when `pieces`), said when some lie outside.
+  void FindRoots(vtkUnstructuredGrid* mesh, Run& run, vtkMultiProcessController* pieces);
   /// Warn about the particles far outside the mesh.
   void ReportOutside(vtkUnstructuredGrid* mesh, const Run& run);
   /// Warn about the nodes no particle reaches (of all pieces when `pieces`; a `piece` of a
