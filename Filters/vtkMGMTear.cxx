@@ -221,6 +221,70 @@ int vtkMGMTear::Execute(vtkInformation* request,
   return done;
 }
 
+std::string vtkMGMTear::CheckInput(vtkUnstructuredGrid* input,
+  bool empty,
+  vtkFieldData* fields,
+  vtkIdTypeArray* association,
+  vtkDoubleArray* associationWeights,
+  vtkDoubleArray* displacement,
+  mgm::vtk::Particles& rest,
+  mgm::MotionRecord& motion) const
+{
+  const vtkIdType numberOfPoints = input->GetNumberOfPoints();
+  std::string problem;
+  if ((!empty && (!association || !displacement)) || !mgm::vtk::ReadRestParticles(fields, rest) ||
+      !mgm::vtk::ReadMotionRecord(fields, motion))
+  {
+    problem = std::string("the input is not the output of MGM Motion Map (it lacks ") +
+              mgm::vtk::ParticleIdsName + ", " + mgm::vtk::DisplacementName + " or the " +
+              mgm::vtk::MotionParametersName +
+              " field data): connect MGM Motion Map to port 0 and the particles to port 1.";
+  }
+  if (problem.empty())
+  {
+    problem = LinearCellsOnly(input);
+  }
+  if (problem.empty() && motion.Parameters.Kernel.Type == mgm::KernelType::Custom)
+  {
+    auto* kernel =
+      vtkMGMKernel::SafeDownCast(input->GetInformation()->Get(vtkMGMMotionMap::KERNEL()));
+    if (!kernel)
+    {
+      problem = "the motion map used a custom kernel, which did not come with its output "
+                "(a file keeps only the built-in kernels): connect MGM Motion Map to port 0.";
+    }
+    else
+    {
+      motion.Parameters.Kernel = mgm::vtk::CoreKernel(kernel);
+    }
+  }
+  if (problem.empty() && !empty)
+  {
+    problem = mgm::vtk::CheckArrayShape(
+      displacement, std::string("the input's ") + mgm::vtk::DisplacementName, numberOfPoints, 3);
+  }
+  if (problem.empty() && associationWeights)
+  {
+    problem = mgm::vtk::CheckArrayShape(associationWeights,
+      std::string("the input's ") + associationWeights->GetName(),
+      numberOfPoints,
+      association->GetNumberOfComponents());
+  }
+  if (problem.empty())
+  {
+    problem = mgm::CheckFinite({ { "ElongationThreshold", this->ElongationThreshold },
+      { "CompressionThreshold", this->CompressionThreshold } });
+  }
+  if (problem.empty() && this->ElongationThreshold > 0.0 && this->ElongationThreshold < 1.0)
+  {
+    problem = "ElongationThreshold is " + mgm::Number(this->ElongationThreshold) +
+              ": a length over its rest length below 1 tears the mesh at rest; give a ratio "
+              "above 1 (1.5 tears where a pair is half as long again), or 0 for no elongation "
+              "events.";
+  }
+  return problem;
+}
+
 int vtkMGMTear::TearPiece(vtkInformation* request,
   vtkUnstructuredGrid* input,
   vtkPointSet* particleSet,
@@ -257,58 +321,9 @@ int vtkMGMTear::TearPiece(vtkInformation* request,
   }
   mgm::vtk::Particles rest;
   mgm::MotionRecord motion;
-  std::string problem;
-  if ((!empty && (!association || !displacement)) || !mgm::vtk::ReadRestParticles(fields, rest) ||
-      !mgm::vtk::ReadMotionRecord(fields, motion))
-  {
-    problem = std::string("the input is not the output of MGM Motion Map (it lacks ") +
-              mgm::vtk::ParticleIdsName + ", " + mgm::vtk::DisplacementName + " or the " +
-              mgm::vtk::MotionParametersName +
-              " field data): connect MGM Motion Map to port 0 and the particles to port 1.";
-  }
-  if (problem.empty())
-  {
-    problem = LinearCellsOnly(input);
-  }
-  if (problem.empty() && motion.Parameters.Kernel.Type == mgm::KernelType::Custom)
-  {
-    auto* kernel =
-      vtkMGMKernel::SafeDownCast(input->GetInformation()->Get(vtkMGMMotionMap::KERNEL()));
-    if (!kernel)
-    {
-      problem = "the motion map used a custom kernel, which did not come with its output "
-                "(a file keeps only the built-in kernels): connect MGM Motion Map to port 0.";
-    }
-    else
-    {
-      motion.Parameters.Kernel = mgm::vtk::CoreKernel(kernel);
-    }
-  }
+  std::string problem = this->CheckInput(
+    input, empty, fields, association, associationWeights, displacement, rest, motion);
   const vtkIdType numberOfPoints = input->GetNumberOfPoints();
-  if (problem.empty() && !empty)
-  {
-    problem = mgm::vtk::CheckArrayShape(
-      displacement, std::string("the input's ") + mgm::vtk::DisplacementName, numberOfPoints, 3);
-  }
-  if (problem.empty() && associationWeights)
-  {
-    problem = mgm::vtk::CheckArrayShape(associationWeights,
-      std::string("the input's ") + associationWeights->GetName(),
-      numberOfPoints,
-      association->GetNumberOfComponents());
-  }
-  if (problem.empty())
-  {
-    problem = mgm::CheckFinite({ { "ElongationThreshold", this->ElongationThreshold },
-      { "CompressionThreshold", this->CompressionThreshold } });
-  }
-  if (problem.empty() && this->ElongationThreshold > 0.0 && this->ElongationThreshold < 1.0)
-  {
-    problem = "ElongationThreshold is " + mgm::Number(this->ElongationThreshold) +
-              ": a length over its rest length below 1 tears the mesh at rest; give a ratio "
-              "above 1 (1.5 tears where a pair is half as long again), or 0 for no elongation "
-              "events.";
-  }
   if (problem.empty())
   {
     problem = mgm::vtk::CheckRequestedTime(outInfo);

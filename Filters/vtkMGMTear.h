@@ -60,7 +60,11 @@
 #include "vtkMGMStage.h"
 
 #include <memory> // for std::unique_ptr
+#include <string> // for std::string
 
+class vtkDoubleArray;
+class vtkFieldData;
+class vtkIdTypeArray;
 class vtkMultiProcessController;
 class vtkPointSet;
 class vtkPolyData;
@@ -68,7 +72,12 @@ class vtkUnstructuredGrid;
 
 namespace mgm
 {
+struct MotionRecord;
 struct TearParameters;
+namespace vtk
+{
+struct Particles;
+}
 }
 
 class MGMFILTERS_EXPORT vtkMGMTear : public vtkMGMStage
@@ -176,6 +185,16 @@ private:
     vtkInformation* outInfo,
     vtkMultiProcessController* controller);
   mgm::TearParameters Parameters() const;
+  /// The input's arrays, field data (`fields`) and settings checked; the rest particles and
+  /// the motion record read. A problem, or empty.
+  std::string CheckInput(vtkUnstructuredGrid* input,
+    bool empty,
+    vtkFieldData* fields,
+    vtkIdTypeArray* association,
+    vtkDoubleArray* associationWeights,
+    vtkDoubleArray* displacement,
+    mgm::vtk::Particles& rest,
+    mgm::MotionRecord& motion) const;
   struct State;
   std::unique_ptr<State> Torn;
   vtkMGMTear(const vtkMGMTear&) = delete;
