@@ -310,6 +310,42 @@ int vtkMGMFilter::JoinPieces(vtkMultiProcessController* pieces,
   return 1;
 }
 
+std::string vtkMGMFilter::CheckCount(int width, std::size_t particles) const
+{
+  const bool counted = this->Mode == COUNT || this->Mode == AT_LEAST;
+  if (counted && static_cast<std::size_t>(this->Count) > particles)
+  {
+    return "Count is " + std::to_string(this->Count) + " but there are only " +
+           std::to_string(particles) + " particles; lower Count to at most " +
+           std::to_string(particles) + ".";
+  }
+  if (counted && this->Count > width)
+  {
+    return "Count is " + std::to_string(this->Count) + " but the flood kept only " +
+           std::to_string(width) +
+           " particles per node; raise the flood's MaximumNumberOfParticles to at least " +
+           std::to_string(this->Count) + ".";
+  }
+  return std::string();
+}
+
+mgm::FilterParameters vtkMGMFilter::CoreParameters() const
+{
+  mgm::FilterParameters parameters;
+  static const mgm::FilterMode modes[] = { mgm::FilterMode::Count,
+    mgm::FilterMode::Count,
+    mgm::FilterMode::Interval,
+    mgm::FilterMode::AtLeast,
+    mgm::FilterMode::NonPlanar,
+    mgm::FilterMode::InsideVolume };
+  parameters.Mode = modes[this->Mode];
+  parameters.Count = this->Mode == NEAREST ? 1 : this->Count;
+  parameters.Low = this->Interval[0];
+  parameters.High = this->Interval[1];
+  parameters.Relative = this->RelativeInterval;
+  return parameters;
+}
+
 int vtkMGMFilter::Execute(vtkInformation* request,
   vtkInformationVector** inputVector,
   vtkInformationVector* outputVector)
@@ -342,20 +378,10 @@ int vtkMGMFilter::Execute(vtkInformation* request,
                       " arrays and rest particles: connect the output of MGM Flood to port 0.");
   }
   const int width = floodIds->GetNumberOfComponents();
-  const bool counted = this->Mode == COUNT || this->Mode == AT_LEAST;
-  if (counted && static_cast<std::size_t>(this->Count) > rest.Size())
+  const std::string refused = this->CheckCount(width, rest.Size());
+  if (!refused.empty())
   {
-    return this->Fail("Count is " + std::to_string(this->Count) + " but there are only " +
-                      std::to_string(rest.Size()) + " particles; lower Count to at most " +
-                      std::to_string(rest.Size()) + ".");
-  }
-  if (counted && this->Count > width)
-  {
-    return this->Fail(
-      "Count is " + std::to_string(this->Count) + " but the flood kept only " +
-      std::to_string(width) +
-      " particles per node; raise the flood's MaximumNumberOfParticles to at least " +
-      std::to_string(this->Count) + ".");
+    return this->Fail(refused);
   }
 
   // Coefficients by rest-particle index, from the particles' influence array when given.
@@ -380,18 +406,7 @@ int vtkMGMFilter::Execute(vtkInformation* request,
   selection.FloodWidth = width;
   selection.Coefficients = coefficients.data();
   selection.NumberOfParticles = coefficients.size();
-  mgm::FilterParameters parameters;
-  static const mgm::FilterMode modes[] = { mgm::FilterMode::Count,
-    mgm::FilterMode::Count,
-    mgm::FilterMode::Interval,
-    mgm::FilterMode::AtLeast,
-    mgm::FilterMode::NonPlanar,
-    mgm::FilterMode::InsideVolume };
-  parameters.Mode = modes[this->Mode];
-  parameters.Count = this->Mode == NEAREST ? 1 : this->Count;
-  parameters.Low = this->Interval[0];
-  parameters.High = this->Interval[1];
-  parameters.Relative = this->RelativeInterval;
+  mgm::FilterParameters parameters = this->CoreParameters();
   parameters.RestParticles = rest.Points.data();
   std::vector<std::int64_t> allowedOffsets, allowed;
   if (this->Mode == INSIDE_VOLUME)

@@ -37,6 +37,7 @@
 #include "MGMFiltersModule.h" // for export macro
 #include "vtkMGMStage.h"
 
+#include <cstddef> // for std::size_t
 #include <cstdint> // for std::int64_t
 #include <string>  // for std::string
 #include <vector>  // for std::vector
@@ -46,6 +47,7 @@ class vtkPointSet;
 class vtkUnstructuredGrid;
 namespace mgm
 {
+struct FilterParameters;
 namespace vtk
 {
 struct Particles;
@@ -156,6 +158,10 @@ private:
     const mgm::vtk::Particles& rest,
     std::vector<std::int64_t>& offsets,
     std::vector<std::int64_t>& allowed);
+  /// A Count the rule cannot give (more than the particles, or the flood's K): why, or empty.
+  std::string CheckCount(int width, std::size_t particles) const;
+  /// The rule's settings for the core (the rest particles and the allowed sets apart).
+  mgm::FilterParameters CoreParameters() const;
   /// Nodes left without a particle: an error, static, or their nearest particle (Unreached).
   void FillUnreached(vtkUnstructuredGrid* input,
     bool vertexNodes,
