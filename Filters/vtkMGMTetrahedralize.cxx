@@ -33,6 +33,40 @@ int vtkMGMTetrahedralize::FillInputPortInformation(int, vtkInformation* info)
   return 1;
 }
 
+std::string vtkMGMTetrahedralize::CheckInput(vtkPolyData* input) const
+{
+  std::vector<double> inputPoints;
+  mgm::vtk::CopyPoints(input->GetPoints(), inputPoints);
+  std::string problem = mgm::CheckSurfacePoints(inputPoints);
+  if (problem.empty())
+  {
+    problem = mgm::CheckFinite(
+      { { "RadiusEdgeRatio", this->RadiusEdgeRatio }, { "MaximumVolume", this->MaximumVolume } });
+  }
+  if (!problem.empty())
+  {
+    return problem;
+  }
+  for (vtkCellArray* cells : { input->GetPolys(), input->GetStrips() })
+  {
+    vtkNew<vtkIdTypeArray> offsets, connectivity;
+    offsets->DeepCopy(cells->GetOffsetsArray());
+    connectivity->DeepCopy(cells->GetConnectivityArray());
+    static_assert(
+      sizeof(vtkIdType) == sizeof(std::int64_t), "vtkIdType buffers read as std::int64_t");
+    problem = mgm::CheckConnectivity(reinterpret_cast<const std::int64_t*>(offsets->GetPointer(0)),
+      static_cast<std::size_t>(cells->GetNumberOfCells()),
+      reinterpret_cast<const std::int64_t*>(connectivity->GetPointer(0)),
+      static_cast<std::size_t>(connectivity->GetNumberOfValues()),
+      static_cast<std::size_t>(input->GetNumberOfPoints()));
+    if (!problem.empty())
+    {
+      return std::string("the surface's") + problem.substr(10);
+    }
+  }
+  return std::string();
+}
+
 int vtkMGMTetrahedralize::RequestData(vtkInformation* request,
   vtkInformationVector** inputVector,
   vtkInformationVector* outputVector)
@@ -44,37 +78,11 @@ int vtkMGMTetrahedralize::RequestData(vtkInformation* request,
     vtkErrorMacro("MGM Tetrahedralize: the input has no polygons; give a closed triangle surface.");
     return 0;
   }
-  std::vector<double> inputPoints;
-  mgm::vtk::CopyPoints(input->GetPoints(), inputPoints);
-  std::string problem = mgm::CheckSurfacePoints(inputPoints);
-  if (problem.empty())
-  {
-    problem = mgm::CheckFinite(
-      { { "RadiusEdgeRatio", this->RadiusEdgeRatio }, { "MaximumVolume", this->MaximumVolume } });
-  }
+  const std::string problem = this->CheckInput(input);
   if (!problem.empty())
   {
     vtkErrorMacro("MGM Tetrahedralize: " << problem);
     return 0;
-  }
-  for (vtkCellArray* cells : { input->GetPolys(), input->GetStrips() })
-  {
-    vtkNew<vtkIdTypeArray> offsets, connectivity;
-    offsets->DeepCopy(cells->GetOffsetsArray());
-    connectivity->DeepCopy(cells->GetConnectivityArray());
-    static_assert(
-      sizeof(vtkIdType) == sizeof(std::int64_t), "vtkIdType buffers read as std::int64_t");
-    const std::string problem =
-      mgm::CheckConnectivity(reinterpret_cast<const std::int64_t*>(offsets->GetPointer(0)),
-        static_cast<std::size_t>(cells->GetNumberOfCells()),
-        reinterpret_cast<const std::int64_t*>(connectivity->GetPointer(0)),
-        static_cast<std::size_t>(connectivity->GetNumberOfValues()),
-        static_cast<std::size_t>(input->GetNumberOfPoints()));
-    if (!problem.empty())
-    {
-      vtkErrorMacro("MGM Tetrahedralize: " << std::string("the surface's") + problem.substr(10));
-      return 0;
-    }
   }
   vtkNew<vtkTriangleFilter> triangulate;
   triangulate->SetInputData(input);

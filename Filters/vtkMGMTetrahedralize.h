@@ -16,6 +16,10 @@
 #include "MGMFiltersModule.h" // for export macro
 #include "vtkUnstructuredGridAlgorithm.h"
 
+#include <string> // for std::string
+
+class vtkPolyData;
+
 class MGMFILTERS_EXPORT vtkMGMTetrahedralize : public vtkUnstructuredGridAlgorithm
 {
 public:
@@ -68,6 +72,8 @@ protected:
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// The surface's points, cells and the settings checked: why not, or empty.
+  std::string CheckInput(vtkPolyData* input) const;
 
   double RadiusEdgeRatio = 1.4;
   double MaximumVolume = 0.0;
