@@ -236,34 +236,13 @@ vtkPointSet* vtkMGMMapping::RestParticles()
 
 void vtkMGMMapping::ConfigureStages()
 {
-  // 1. the stages' own defaults, for every parameter a preset or an override sets
+  // 1. the stages' own defaults, for every parameter a preset or an override sets: on
+  // stages of scratch, whose settings go to the stages inside at the end (a setting that
+  // does not change leaves its stage as it is, so only what changed runs again)
   vtkNew<vtkMGMFlood> flood;
   vtkNew<vtkMGMFilter> filter;
   vtkNew<vtkMGMMotionMap> motion;
   vtkNew<vtkMGMTear> tear;
-  this->Flood->SetMetric(flood->GetMetric());
-  this->Flood->SetNodeDimension(flood->GetNodeDimension());
-  this->Flood->SetArcDimension(flood->GetArcDimension());
-  this->Flood->SetMaximumNumberOfParticles(flood->GetMaximumNumberOfParticles());
-  this->Flood->SetCutoff(flood->GetCutoff());
-  this->Selection->SetMode(filter->GetMode());
-  this->Selection->SetCount(filter->GetCount());
-  this->Selection->SetInterval(filter->GetInterval());
-  this->Selection->SetRelativeInterval(filter->GetRelativeInterval());
-  this->Selection->SetUnreached(filter->GetUnreached());
-  this->Motion->SetMethod(motion->GetMethod());
-  this->Motion->SetPolynomialTerm(motion->GetPolynomialTerm());
-  this->Motion->SetShapeMatchingMode(motion->GetShapeMatchingMode());
-  this->Motion->SetBeta(motion->GetBeta());
-  this->Motion->SetReference(motion->GetReference());
-  this->Motion->SetKernel(motion->GetKernel()); // (a preset's kernel, with its shape, goes)
-  this->Tearing->SetParticleEvents(tear->GetParticleEvents());
-  this->Tearing->SetBrokenLinkEvents(tear->GetBrokenLinkEvents());
-  this->Tearing->SetEdgeEvents(tear->GetEdgeEvents());
-  this->Tearing->SetElongationThreshold(tear->GetElongationThreshold());
-  this->Tearing->SetCompressionThreshold(tear->GetCompressionThreshold());
-  this->Tearing->SetMaximumTearsPerStep(tear->GetMaximumTearsPerStep());
-  this->Tearing->SetPartialCracks(tear->GetPartialCracks());
   // 2. the preset, its distances in the spacing of the rest particles
   const std::string preset = this->Preset && *this->Preset ? this->Preset : "Custom";
   if (preset != "Custom")
@@ -277,10 +256,10 @@ void vtkMGMMapping::ConfigureStages()
     const std::string problem = vtkMGMPresets::Apply(preset.c_str(),
       vtkMGMPresets::ParticleSpacing(rest),
       rest ? static_cast<int>(rest->GetNumberOfPoints()) : 0,
-      this->Flood,
-      this->Selection,
-      this->Motion,
-      this->Tearing);
+      flood,
+      filter,
+      motion,
+      tear);
     if (!problem.empty())
     {
       throw mgm::Error(problem);
@@ -303,32 +282,64 @@ void vtkMGMMapping::ConfigureStages()
       set(value);
     }
   };
-  over(this->Metric, [&](int v) { this->Flood->SetMetric(v); });
-  over(this->MaximumNumberOfParticles, [&](int v) { this->Flood->SetMaximumNumberOfParticles(v); });
-  over(this->FilterMode, [&](int v) { this->Selection->SetMode(v); });
-  over(this->Count, [&](int v) { this->Selection->SetCount(v); });
+  over(this->Metric, [&](int v) { flood->SetMetric(v); });
+  over(this->MaximumNumberOfParticles, [&](int v) { flood->SetMaximumNumberOfParticles(v); });
+  over(this->FilterMode, [&](int v) { filter->SetMode(v); });
+  over(this->Count, [&](int v) { filter->SetCount(v); });
   if (this->Interval[0] >= 0 && this->Interval[1] >= 0)
   {
-    this->Selection->SetInterval(this->Interval);
+    filter->SetInterval(this->Interval);
   }
-  over(this->RelativeInterval, [&](int v) { this->Selection->SetRelativeInterval(v != 0); });
-  over(this->Unreached, [&](int v) { this->Selection->SetUnreached(v); });
-  over(this->Method, [&](int v) { this->Motion->SetMethod(v); });
+  over(this->RelativeInterval, [&](int v) { filter->SetRelativeInterval(v != 0); });
+  over(this->Unreached, [&](int v) { filter->SetUnreached(v); });
+  over(this->Method, [&](int v) { motion->SetMethod(v); });
   if (this->Kernel)
   {
-    this->Motion->SetKernel(this->Kernel);
+    motion->SetKernel(this->Kernel);
   }
-  over(this->PolynomialTerm, [&](int v) { this->Motion->SetPolynomialTerm(v != 0); });
-  over(this->ShapeMatchingMode, [&](int v) { this->Motion->SetShapeMatchingMode(v); });
-  over(this->Beta, [&](double v) { this->Motion->SetBeta(v); });
-  over(this->Reference, [&](int v) { this->Motion->SetReference(v); });
-  over(this->ParticleEvents, [&](int v) { this->Tearing->SetParticleEvents(v != 0); });
-  over(this->BrokenLinkEvents, [&](int v) { this->Tearing->SetBrokenLinkEvents(v != 0); });
-  over(this->EdgeEvents, [&](int v) { this->Tearing->SetEdgeEvents(v != 0); });
-  over(this->ElongationThreshold, [&](double v) { this->Tearing->SetElongationThreshold(v); });
-  over(this->CompressionThreshold, [&](double v) { this->Tearing->SetCompressionThreshold(v); });
-  over(this->MaximumTearsPerStep, [&](int v) { this->Tearing->SetMaximumTearsPerStep(v); });
-  over(this->PartialCracks, [&](int v) { this->Tearing->SetPartialCracks(v != 0); });
+  over(this->PolynomialTerm, [&](int v) { motion->SetPolynomialTerm(v != 0); });
+  over(this->ShapeMatchingMode, [&](int v) { motion->SetShapeMatchingMode(v); });
+  over(this->Beta, [&](double v) { motion->SetBeta(v); });
+  over(this->Reference, [&](int v) { motion->SetReference(v); });
+  over(this->ParticleEvents, [&](int v) { tear->SetParticleEvents(v != 0); });
+  over(this->BrokenLinkEvents, [&](int v) { tear->SetBrokenLinkEvents(v != 0); });
+  over(this->EdgeEvents, [&](int v) { tear->SetEdgeEvents(v != 0); });
+  over(this->ElongationThreshold, [&](double v) { tear->SetElongationThreshold(v); });
+  over(this->CompressionThreshold, [&](double v) { tear->SetCompressionThreshold(v); });
+  over(this->MaximumTearsPerStep, [&](int v) { tear->SetMaximumTearsPerStep(v); });
+  over(this->PartialCracks, [&](int v) { tear->SetPartialCracks(v != 0); });
+
+  // 4. the settings into the stages inside
+  this->Flood->SetMetric(flood->GetMetric());
+  this->Flood->SetNodeDimension(flood->GetNodeDimension());
+  this->Flood->SetArcDimension(flood->GetArcDimension());
+  this->Flood->SetMaximumNumberOfParticles(flood->GetMaximumNumberOfParticles());
+  this->Flood->SetCutoff(flood->GetCutoff());
+  this->Selection->SetMode(filter->GetMode());
+  this->Selection->SetCount(filter->GetCount());
+  this->Selection->SetInterval(filter->GetInterval());
+  this->Selection->SetRelativeInterval(filter->GetRelativeInterval());
+  this->Selection->SetUnreached(filter->GetUnreached());
+  this->Motion->SetMethod(motion->GetMethod());
+  this->Motion->SetPolynomialTerm(motion->GetPolynomialTerm());
+  this->Motion->SetShapeMatchingMode(motion->GetShapeMatchingMode());
+  this->Motion->SetBeta(motion->GetBeta());
+  this->Motion->SetReference(motion->GetReference());
+  vtkMGMKernel* kernel = motion->GetKernel();
+  vtkMGMKernel* now = this->Motion->GetKernel();
+  if (kernel != now &&
+      !(kernel && now && std::string(kernel->GetClassName()) == now->GetClassName() &&
+        kernel->GetShapeParameter() == now->GetShapeParameter()))
+  {
+    this->Motion->SetKernel(kernel); // (another kernel, or another shape)
+  }
+  this->Tearing->SetParticleEvents(tear->GetParticleEvents());
+  this->Tearing->SetBrokenLinkEvents(tear->GetBrokenLinkEvents());
+  this->Tearing->SetEdgeEvents(tear->GetEdgeEvents());
+  this->Tearing->SetElongationThreshold(tear->GetElongationThreshold());
+  this->Tearing->SetCompressionThreshold(tear->GetCompressionThreshold());
+  this->Tearing->SetMaximumTearsPerStep(tear->GetMaximumTearsPerStep());
+  this->Tearing->SetPartialCracks(tear->GetPartialCracks());
   this->Tearing->SetCheckpointMemory(this->CheckpointMemory);
 }
 

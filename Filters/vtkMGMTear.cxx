@@ -118,6 +118,14 @@ int vtkMGMTear::RequestUpdateExtent(vtkInformation* request,
   const double t = mgm::vtk::RequestedTime(outInfo, particlesInfo);
   // a change anywhere upstream, or here, starts again from the first step
   const vtkMTimeType meshTime = PipelineTime(this, 0), particleTime = PipelineTime(this, 1);
+  if (meshTime == state.MeshPipeline && particleTime == state.ParticlePipeline &&
+      this->GetMTime() != state.Parameters && state.Timeline.ChangeThresholds(this->Parameters()))
+  {
+    // a threshold changed (or nothing that changes a step): the steps before the first it
+    // changes stay, the later ones are walked again
+    state.Output.Clear();
+    state.Parameters = this->GetMTime();
+  }
   if (meshTime != state.MeshPipeline || particleTime != state.ParticlePipeline ||
       this->GetMTime() != state.Parameters)
   {

@@ -31,8 +31,10 @@
 #include "MGMCellGraph.h"
 #include "MGMUnsew.h"
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <set>
 #include <vector>
@@ -97,9 +99,9 @@ public:
   /// The original point whose data a point carries: its source point, or for a point
   /// inserted on an edge (and its copies) the first end's.
   std::vector<std::int64_t> DataPoint;
-  std::vector<double> Rest;              ///< xyz at rest per point
-  std::vector<std::int64_t> Ids;         ///< Width per point
-  std::vector<double> Weights;           ///< Width per point
+  std::vector<double> Rest;      ///< xyz at rest per point
+  std::vector<std::int64_t> Ids; ///< Width per point
+  std::vector<double> Weights;   ///< Width per point
   int Width = 0;
   std::vector<char> Changed;   ///< the point's particles are not its source point's
   std::vector<char> FaceCrack; ///< per face of Cells: a face of a tear
@@ -225,17 +227,45 @@ struct ParticlePair
 };
 std::vector<ParticlePair> NeighbourPairs(const TearingMesh& mesh, const double* restParticles);
 
+/// How near the thresholds a step's ratios came: the largest ratio at or below the
+/// elongation threshold and the smallest above it, the largest below the compression
+/// threshold and the smallest at or above it. Another threshold gives the same events at
+/// that step when no ratio lies between the two.
+struct EventMargins
+{
+  double ElongationBelow = -std::numeric_limits<double>::infinity();
+  double ElongationAbove = std::numeric_limits<double>::infinity();
+  double CompressionBelow = -std::numeric_limits<double>::infinity();
+  double CompressionAbove = std::numeric_limits<double>::infinity();
+  void Add(double ratio, double elongation, double compression)
+  {
+    if (elongation > 0.0)
+    {
+      (ratio > elongation ? this->ElongationAbove : this->ElongationBelow) =
+        ratio > elongation ? std::min(this->ElongationAbove, ratio)
+                           : std::max(this->ElongationBelow, ratio);
+    }
+    if (compression > 0.0)
+    {
+      (ratio < compression ? this->CompressionBelow : this->CompressionAbove) =
+        ratio < compression ? std::max(this->CompressionBelow, ratio)
+                            : std::min(this->CompressionAbove, ratio);
+    }
+  }
+};
+
 /**
  * Elongation (length / rest length > elongation) and compression (< compression) of the
  * pairs for the particles at `current`; thresholds <= 0 are off. Pairs of zero rest
- * length are skipped (counted in `skipped`).
+ * length are skipped (counted in `skipped`). Every ratio goes into `margins` (optional).
  */
 void ParticleEvents(const std::vector<ParticlePair>& pairs,
   const double* current,
   double elongation,
   double compression,
   std::vector<TearEvent>& events,
-  std::size_t& skipped);
+  std::size_t& skipped,
+  EventMargins* margins = nullptr);
 
 /// The same on the edges of the live cells, for the points at `current`; the event's
 /// particles are the first of each end that the other end lacks (none: not listed).
@@ -243,7 +273,8 @@ void EdgeEvents(const TearingMesh& mesh,
   const double* current,
   double elongation,
   double compression,
-  std::vector<TearEvent>& events);
+  std::vector<TearEvent>& events,
+  EventMargins* margins = nullptr);
 
 /// Most severe first; ties by kind, then A, then B (deterministic).
 void SortEvents(std::vector<TearEvent>& events);

@@ -77,7 +77,8 @@ void ParticleEvents(const std::vector<ParticlePair>& pairs,
   double elongation,
   double compression,
   std::vector<TearEvent>& events,
-  std::size_t& skipped)
+  std::size_t& skipped,
+  EventMargins* margins)
 {
   skipped = 0;
   for (const ParticlePair& p : pairs)
@@ -88,11 +89,12 @@ void ParticleEvents(const std::vector<ParticlePair>& pairs,
       continue;
     }
     TearEvent event;
-    if (Measure(Distance(current + 3 * p.A, current + 3 * p.B) / p.RestLength,
-          elongation,
-          compression,
-          false,
-          event))
+    const double ratio = Distance(current + 3 * p.A, current + 3 * p.B) / p.RestLength;
+    if (margins)
+    {
+      margins->Add(ratio, elongation, compression);
+    }
+    if (Measure(ratio, elongation, compression, false, event))
     {
       event.A = event.Pi = p.A;
       event.B = event.Pj = p.B;
@@ -105,7 +107,8 @@ void EdgeEvents(const TearingMesh& mesh,
   const double* current,
   double elongation,
   double compression,
-  std::vector<TearEvent>& events)
+  std::vector<TearEvent>& events,
+  EventMargins* margins)
 {
   const VolumeCells& cells = mesh.Cells;
   const int w = mesh.Width;
@@ -117,11 +120,16 @@ void EdgeEvents(const TearingMesh& mesh,
       const std::int64_t u = std::min(a, b), v = std::max(a, b);
       const double rest = Distance(&mesh.Rest[3 * u], &mesh.Rest[3 * v]);
       TearEvent event;
-      if (!(rest > 0.0) || !Measure(Distance(current + 3 * u, current + 3 * v) / rest,
-                             elongation,
-                             compression,
-                             true,
-                             event))
+      if (!(rest > 0.0))
+      {
+        return;
+      }
+      const double ratio = Distance(current + 3 * u, current + 3 * v) / rest;
+      if (margins)
+      {
+        margins->Add(ratio, elongation, compression);
+      }
+      if (!Measure(ratio, elongation, compression, true, event))
       {
         return;
       }

@@ -110,6 +110,7 @@ void TearTimeline::Forget()
   ++this->Generation;
   this->State.Last = -1;
   this->Checkpoints.clear();
+  this->Margins.clear();
   this->CheckpointSpacing = 1;
 }
 
@@ -270,15 +271,20 @@ void TearTimeline::CollectEvents(const TearParameters& parameters,
 {
   const double elongation = parameters.ElongationThreshold;
   const double compression = parameters.CompressionThreshold;
+  // (how near the thresholds this step's ratios came: a change of a threshold walks again
+  // from the first step it changes, ChangeThresholds)
+  StepMargins margins;
   if (parameters.ParticleEvents)
   {
     std::size_t skipped = 0;
-    ParticleEvents(this->Pairs, frame.Particles, elongation, compression, events, skipped);
+    ParticleEvents(
+      this->Pairs, frame.Particles, elongation, compression, events, skipped, &margins.Ratios);
   }
   if (parameters.EdgeEvents)
   {
     std::vector<TearEvent> edges;
-    EdgeEvents(*this->Mesh, this->State.Current.data(), elongation, compression, edges);
+    EdgeEvents(
+      *this->Mesh, this->State.Current.data(), elongation, compression, edges, &margins.Ratios);
     if (this->Numbering)
     {
       this->GatherEdgeEvents(edges);
@@ -326,6 +332,18 @@ void TearTimeline::CollectEvents(const TearParameters& parameters,
     events.push_back(event);
   }
   SortEvents(events);
+  for (const TearEvent& e : events)
+  {
+    const bool compressed =
+      e.Kind == EventKind::ParticleCompression || e.Kind == EventKind::EdgeCompression;
+    const bool elongated =
+      e.Kind == EventKind::ParticleElongation || e.Kind == EventKind::EdgeElongation;
+    margins.Compressions = margins.Compressions || compressed;
+    margins.Elongations = margins.Elongations || elongated;
+  }
+  const auto step = static_cast<std::size_t>(std::max(0, this->State.Last + 1));
+  this->Margins.resize(step);
+  this->Margins.push_back(margins);
 }
 
 void TearTimeline::GatherEdgeEvents(std::vector<TearEvent>& edges) const
@@ -419,6 +437,7 @@ std::vector<std::string> TearTimeline::Advance(int index,
   TearingMesh& mesh = *this->Mesh;
   Kept& s = this->State;
   std::vector<std::string> warnings;
+  this->Walked = parameters;
   // 1. where the torn points are at this step
   s.Current.resize(3 * mesh.NumberOfPoints());
   for (std::size_t v = 0; v < mesh.NumberOfPoints(); ++v)
@@ -668,6 +687,60 @@ bool TearTimeline::RestoreCheckpoint(int index)
   this->UseBuildOmega = this->State.FunctionBuilt;
   this->State.FunctionBuilt = false;
   ++this->Version;
+  return true;
+}
+int TearTimeline::FirstStepChangedBy(const TearParameters& now) const
+{
+  const TearParameters& was = this->Walked;
+  const bool same = was.ParticleEvents == now.ParticleEvents && was.EdgeEvents == now.EdgeEvents &&
+                    was.BrokenLinkEvents == now.BrokenLinkEvents &&
+                    was.MaximumTearsPerStep == now.MaximumTearsPerStep &&
+                    was.PartialCracks == now.PartialCracks &&
+                    (was.ElongationThreshold > 0.0) == (now.ElongationThreshold > 0.0) &&
+                    (was.CompressionThreshold > 0.0) == (now.CompressionThreshold > 0.0);
+  if (!same || this->Numbering)
+  {
+    return 0; // (another setting, or a piece: from the first step)
+  }
+  const double e0 = was.ElongationThreshold, e1 = now.ElongationThreshold;
+  const double c0 = was.CompressionThreshold, c1 = now.CompressionThreshold;
+  for (std::size_t k = 0; k < this->Margins.size(); ++k)
+  {
+    const StepMargins& m = this->Margins[k];
+    // a ratio between the two thresholds flips an event; with events of both kinds, their
+    // order (severity: past the threshold) may change
+    const bool elongation =
+      e1 > e0 ? m.Ratios.ElongationAbove <= e1 : m.Ratios.ElongationBelow > e1;
+    const bool compression =
+      c1 < c0 ? m.Ratios.CompressionBelow >= c1 : m.Ratios.CompressionAbove < c1;
+    const bool order = m.Elongations && m.Compressions && (e1 != e0 || c1 != c0);
+    if ((e1 != e0 && elongation) || (c1 != c0 && compression) || order)
+    {
+      return static_cast<int>(k);
+    }
+  }
+  return static_cast<int>(this->Margins.size());
+}
+
+bool TearTimeline::ChangeThresholds(const TearParameters& now)
+{
+  const int first = this->FirstStepChangedBy(now);
+  if (first <= 0 || this->State.Last < 0)
+  {
+    return false; // from the first step: Forget
+  }
+  // the steps before `first` stay as they are; from it on they are walked again
+  this->Checkpoints.erase(std::remove_if(this->Checkpoints.begin(),
+                            this->Checkpoints.end(),
+                            [first](const Checkpoint& c) { return c.State.Last >= first; }),
+    this->Checkpoints.end());
+  this->Margins.resize(static_cast<std::size_t>(std::min<int>(first, this->Margins.size())));
+  this->Walked = now;
+  ++this->Generation; // (the states from `first` on are other ones)
+  if (this->State.Last >= first && !this->RestoreCheckpoint(first - 1))
+  {
+    this->Rewind();
+  }
   return true;
 }
 } // namespace mgm

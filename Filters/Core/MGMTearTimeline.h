@@ -154,6 +154,14 @@ public:
   bool RestoreCheckpoint(int index);
   /// The step of the latest checkpoint at or before `index`; -1 if there is none.
   int LatestCheckpoint(int index) const;
+  /// A change of the elongation or compression threshold (the other settings as walked):
+  /// the steps before the first whose events it changes stay (no ratio of theirs lies
+  /// between the two thresholds), the later ones are walked again, from the latest
+  /// checkpoint before it. False when the walk must start again (another setting, a
+  /// threshold turned on or off, a piece of a split mesh, or the first step changes).
+  bool ChangeThresholds(const TearParameters& now);
+  /// The first step whose events `now` would change (the number of steps walked: none).
+  int FirstStepChangedBy(const TearParameters& now) const;
 
   const TearingMesh& Torn() const { return *this->Mesh; }
   /// A piece's numbering in the whole mesh (null: the whole mesh).
@@ -228,6 +236,14 @@ private:
   bool UseBuildOmega = false; ///< rebuild Function with BuildOmega (after a checkpoint)
   int Version = 0;
   Kept State; ///< what a checkpoint keeps, with the mesh
+  /// Per step walked: how near the thresholds its ratios came, and its events' kinds
+  struct StepMargins
+  {
+    EventMargins Ratios;
+    bool Elongations = false, Compressions = false;
+  };
+  std::vector<StepMargins> Margins;
+  TearParameters Walked; ///< the settings of the steps walked
   /// The tears the mesh has had since Reset (a checkpoint with as many has the same mesh)
   std::size_t Edits = 0;
   int Generation = 0; ///< one more at each Forget

@@ -93,6 +93,32 @@ def test_the_rest_stages_run_once_while_time_moves():
     assert runs == {"flood": 1, "filter": 1}
 
 
+@pytest.mark.parametrize("preset", ["ACF07-SOFA", "Fig7-AtLeast10-GaussianRBF"])
+def test_a_setting_runs_again_only_the_stages_it_is_a_setting_of(preset):
+    """A tear threshold runs the tear again (and the motion map for the steps the tear walks
+    again), not the flood or the filter; the motion method runs the motion map and the tear,
+    not the flood or the filter (the preset's kernel, made again, is the same kernel); the
+    output is the chain's with those settings."""
+    both = Both(preset)
+    runs = {"flood": 0, "filter": 0, "motion": 0, "tear": 0}
+    for name, stage in (("flood", both.mapping.GetFloodStage()), ("filter", both.mapping.GetFilterStage()),
+                        ("motion", both.mapping.GetMotionMapStage()), ("tear", both.mapping.GetTearStage())):
+        stage.AddObserver("EndEvent", lambda *_, name=name: runs.__setitem__(name, runs[name] + 1))
+    t = both.times[-1]
+    both.mapped(t)
+    for change, chain_change, ran in (
+            (lambda m: m.SetElongationThreshold(1.1), lambda s: s[3].SetElongationThreshold(1.1),
+             ({"tear"}, {"tear", "motion"})),
+            (lambda m: m.SetMethod(2), lambda s: s[2].SetMethodToWeightedMean(), ({"motion", "tear"},))):
+        for name in runs:
+            runs[name] = 0
+        change(both.mapping)
+        chain_change(both.stages)
+        out = both.mapped(t)
+        assert {name for name, n in runs.items() if n > 0} in ran, runs
+        same(out, both.chained(t))
+
+
 def test_tear_off_gives_the_motion_map():
     both = Both("ACF07-SOFA")
     both.mapping.TearOff()

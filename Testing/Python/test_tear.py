@@ -560,3 +560,44 @@ def test_a_jump_to_a_kept_step_replays_no_step_and_gives_the_walked_frame():
         numpy.testing.assert_array_equal(points_of(out), walked[k][0], err_msg="frame %d" % k)
         assert out.GetNumberOfCells() == walked[k][1]
         assert len(runs) <= 1, "the jump to %d ran %d steps again" % (k, len(runs))
+
+
+def test_a_threshold_change_walks_again_only_from_the_first_step_it_changes():
+    """Paper 4.3's thresholds: after a walk, a new elongation threshold keeps the steps before
+    the first whose events it changes (no pair's ratio between the two thresholds) and
+    walks the later ones again; every frame is then the fresh tear's with that threshold. A
+    change of nothing that tears (the threads) walks nothing again."""
+    grid = mesh_of(VTK_TETRA, (8, 2, 2))
+    rest = numpy.array([[x + 0.5, 1.0, 1.0] for x in range(8)])
+    times = [float(t) for t in range(12)]
+    # the right half slides away slowly: the pair across the middle passes 1.2 at t = 5
+    motion = Motion(times, [rest + numpy.outer(rest[:, 0] > 4, [0.05 * t, 0.0, 0.0]) for t in times])
+
+    def tear_with(threshold):
+        chain = Chain(producer(grid), motion, k=1)
+        return chain, tear_of(chain, motion, ElongationThreshold=threshold)
+
+    chain, tear = tear_with(1.2)
+    for t in times:
+        assert tear.UpdateTimeStep(t)
+    runs = []
+    chain.motion.AddObserver("EndEvent", lambda *_: runs.append(1))
+    for threshold in (1.3, 1.15, 1.3):
+        runs.clear()
+        tear.SetElongationThreshold(threshold)
+        assert tear.UpdateTimeStep(times[-1])
+        walked_again = len(runs)
+        _, fresh = tear_with(threshold)
+        for t in times[::-1]:
+            assert tear.UpdateTimeStep(t) and fresh.UpdateTimeStep(t)
+            a, b = tear.GetOutput(), fresh.GetOutput()
+            numpy.testing.assert_array_equal(points_of(a), points_of(b), err_msg="t = %g, %g" % (t, threshold))
+            assert a.GetNumberOfCells() == b.GetNumberOfCells()
+            assert (a.GetFieldData().GetArray("MGM_TearEvents").GetNumberOfTuples() ==
+                    b.GetFieldData().GetArray("MGM_TearEvents").GetNumberOfTuples())
+        print("threshold -> %g: %d of %d steps walked again" % (threshold, walked_again, len(times)))
+        assert 0 < walked_again < len(times) - 2, "walked %d steps again" % walked_again
+    runs.clear()
+    tear.SetNumberOfThreads(1)
+    assert tear.UpdateTimeStep(times[-1])
+    assert len(runs) <= 1, "a change of the threads walked %d steps again" % len(runs)
