@@ -362,17 +362,24 @@ def test_mgm_mapping_gives_the_skin_as_its_second_output():
     numpy.testing.assert_array_equal(points_of(from_mapping), points_of(alone.GetOutput()))
 
 
+def skinned_mapping(grid, chain, source=None):
+    """MGM Mapping (MHHR07) of the two halves with the bar's subdivided surface as its skin:
+    the mapping and the surface's producer."""
+    mapping = mgm.vtkMGMMapping()
+    mapping.SetInputConnection(0, chain.mesh.GetOutputPort())
+    mapping.SetInputConnection(1, chain.motion_source.GetOutputPort())
+    source = source or producer(box_surface(grid, subdivisions=2))
+    mapping.SetSurfaceConnection(source.GetOutputPort())
+    mapping.SetPreset("MHHR07")
+    return mapping, source
+
+
 def test_mgm_mapping_shows_the_crack_faces_inside_the_skin_when_asked():
     """ShowInnerCracks on MGM Mapping's skin stage: the skin gains the tear's crack faces
     (MGM Tear's output 1, which MGM Mapping connects), where the mesh has them, marked as caps
     are; off, the skin is as before."""
     grid, chain, tear, left, right, times = two_halves()
-    mapping = mgm.vtkMGMMapping()
-    mapping.SetInputConnection(0, chain.mesh.GetOutputPort())
-    mapping.SetInputConnection(1, chain.motion_source.GetOutputPort())
-    source = producer(box_surface(grid, subdivisions=2))
-    mapping.SetSurfaceConnection(source.GetOutputPort())
-    mapping.SetPreset("MHHR07")
+    mapping, source = skinned_mapping(grid, chain)
     assert mapping.UpdateTimeStep(times[-1])
     plain = vtkPolyData()
     plain.DeepCopy(mapping.GetOutputDataObject(1))
@@ -413,22 +420,13 @@ def test_mgm_mappings_skin_asked_for_alone_is_the_skin_at_the_time_asked():
     first step's."""
     from vtkmodules.vtkFiltersCore import vtkPassThrough
     grid, chain, tear, left, right, times = two_halves()
-    mapping = mgm.vtkMGMMapping()
-    mapping.SetInputConnection(0, chain.mesh.GetOutputPort())
-    mapping.SetInputConnection(1, chain.motion_source.GetOutputPort())
-    source = producer(box_surface(grid, subdivisions=2))
-    mapping.SetSurfaceConnection(source.GetOutputPort())
-    mapping.SetPreset("MHHR07")
+    mapping, source = skinned_mapping(grid, chain)
     shown = vtkPassThrough()
     shown.SetInputConnection(mapping.GetOutputPort(1))
     assert shown.UpdateTimeStep(times[-1])
     alone = vtkPolyData()
     alone.DeepCopy(shown.GetOutput())
-    reference = mgm.vtkMGMMapping()
-    reference.SetInputConnection(0, chain.mesh.GetOutputPort())
-    reference.SetInputConnection(1, chain.motion_source.GetOutputPort())
-    reference.SetSurfaceConnection(source.GetOutputPort())
-    reference.SetPreset("MHHR07")
+    reference, _ = skinned_mapping(grid, chain, source)
     assert reference.UpdateTimeStep(times[-1])
     expected = reference.GetOutputDataObject(1)
     assert alone.GetNumberOfPolys() == expected.GetNumberOfPolys() > source.GetOutputDataObject(0).GetNumberOfPolys()
