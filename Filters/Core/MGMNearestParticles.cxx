@@ -136,7 +136,7 @@ void NearestScaledParticles(const double* nodes,
     std::int64_t chosen = -1;
     for (std::int64_t r = 0;; ++r)
     {
-      // the shell of cells at Chebyshev distance r from home
+      // the shell of cells at Chebyshev distance r from home (its cells alone, each once)
       bool covered = true;
       std::array<std::int64_t, 3> lo{}, hi{};
       for (int k = 0; k < 3; ++k)
@@ -149,11 +149,12 @@ void NearestScaledParticles(const double* nodes,
       {
         for (std::int64_t c1 = lo[1]; c1 <= hi[1]; ++c1)
         {
-          for (std::int64_t c0 = lo[0]; c0 <= hi[0]; ++c0)
+          // on the shell: every cell of the row when (c1, c2) is, else its two ends
+          const bool face = std::max(std::abs(c1 - home[1]), std::abs(c2 - home[2])) == r;
+          for (std::int64_t c0 = face ? lo[0] : home[0] - r; c0 <= (face ? hi[0] : home[0] + r);
+               c0 += face ? 1 : 2 * r)
           {
-            const std::int64_t ring =
-              std::max({ std::abs(c0 - home[0]), std::abs(c1 - home[1]), std::abs(c2 - home[2]) });
-            if (ring != r)
+            if (c0 < lo[0] || c0 > hi[0])
             {
               continue;
             }
