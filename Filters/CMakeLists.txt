@@ -36,7 +36,7 @@ vtk_module_add_module(MGM::Filters
     vtkMGMTear
     vtkMGMTetrahedralize
     vtkMGMThinPlateSplineKernel
-  SOURCES vtkMGMEnclosingVolume.cxx vtkMGMFloodAcrossPieces.cxx vtkMGMPieces.cxx vtkMGMMeshTopology.cxx vtkMGMRootFinder.cxx vtkMGMPipelineHelpers.cxx vtkMGMTearInput.cxx vtkMGMTearOutput.cxx vtkMGMSkinCut.cxx vtkMGMSkinHelpers.cxx vtkMGMSkinInnerCracks.cxx vtkMGMTearPieces.cxx vtkMGMTimeSteps.cxx
+  SOURCES vtkMGMEnclosingVolume.cxx vtkMGMFloodAcrossPieces.cxx vtkMGMFloodRoots.cxx vtkMGMPieces.cxx vtkMGMMeshTopology.cxx vtkMGMRootFinder.cxx vtkMGMPipelineHelpers.cxx vtkMGMTearInput.cxx vtkMGMTearOutput.cxx vtkMGMSkinCut.cxx vtkMGMSkinHelpers.cxx vtkMGMSkinInnerCracks.cxx vtkMGMTearPieces.cxx vtkMGMTimeSteps.cxx
   PRIVATE_HEADERS vtkMGMEnclosingVolume.h vtkMGMPieces.h vtkMGMMeshTopology.h vtkMGMRootFinder.h vtkMGMPipelineHelpers.h vtkMGMTearInput.h vtkMGMTearOutput.h vtkMGMSkinState.h vtkMGMTearPieces.h)
 vtk_module_include(MGM::Filters PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Core")
 vtk_module_link(MGM::Filters PRIVATE MGM::Core)

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "vtkMGMFlood.h"
+#include "vtkMGMFloodState.h"
 
 #include "MGMGeometry.h"
 
@@ -41,23 +42,6 @@
 
 vtkStandardNewMacro(vtkMGMFlood);
 
-/// What depends on the mesh alone, kept while the mesh is the same and unchanged (its
-/// MTime): changing the particles or any other setting floods again without them.
-struct vtkMGMFlood::MeshCache
-{
-  vtkUnstructuredGrid* Mesh = nullptr;
-  vtkMTimeType MeshTime = 0;
-  std::vector<double> Points;
-  mgm::vtk::MeshTopology Topology;
-  int GraphNodeDimension = -1, GraphArcDimension = -1; ///< of Graph; -1: none
-  mgm::Graph Graph;
-  std::unique_ptr<mgm::vtk::RootFinder> Roots[2]; ///< for vertex nodes, for volume nodes
-  mgm::vtk::PieceVertices Piece;                  ///< of a split mesh: global ids, shared vertices
-  std::string PieceProblem;                       ///< why Piece could not be read (empty: it was)
-  bool SharedKnown = false;                       ///< Piece.Shared found for this mesh
-  mgm::vtk::NumberedMesh Numbered;                ///< a split mesh that came without global ids
-};
-
 vtkMGMFlood::vtkMGMFlood()
   : vtkMGMStage("MGM Flood", REST)
   , Meshes(new MeshCache)
@@ -98,40 +82,6 @@ void vtkMGMFlood::SetMaximumNumberOfParticles(int k)
     this->Modified();
   }
 }
-
-/// What one execution computes, from the inputs to the output arrays.
-struct vtkMGMFlood::Run
-{
-  mgm::vtk::Particles Particles;
-  const std::vector<double>* Points = nullptr;      ///< the mesh's, in the cache
-  const mgm::vtk::MeshTopology* Topology = nullptr; ///< in the cache
-  bool VertexNodes = true, Topological = false;
-  const std::vector<double>* Nodes = nullptr; ///< the points, or the cells' centroids
-  std::size_t NumberOfNodes = 0;
-  int K = 0;
-  /// The output arrays, a tuple per node: the flood writes into them, and when every
-  /// tuple of the mesh is a node they are the output's (no copy)
-  vtkSmartPointer<vtkIdTypeArray> IdArray;
-  vtkSmartPointer<vtkDoubleArray> WeightArray;
-  std::int64_t* Ids = nullptr;       ///< K particle indices per node, -1 padded (in IdArray)
-  double* Weights = nullptr;         ///< in WeightArray
-  const mgm::Graph* Graph = nullptr; ///< in the cache; topological only
-  mgm::FloodCosts Costs;
-  std::vector<double> ArcValues; ///< hybrid with an arc array: its value per node
-  std::vector<std::vector<mgm::FloodRoot>> Roots;
-
-  /// For volume nodes of a split mesh: what the pieces trade, for this run's graph and costs.
-  mgm::vtk::PieceVolumes VolumesOfPiece(int arcDimension, bool hybrid) const
-  {
-    mgm::vtk::PieceVolumes volumes;
-    volumes.Cells = &this->Topology->Cells;
-    volumes.ArcDimension = arcDimension;
-    volumes.Centroids = this->Nodes;
-    volumes.ArcValues = this->ArcValues.empty() ? nullptr : &this->ArcValues;
-    volumes.ArcLengths = hybrid && this->ArcValues.empty();
-    return volumes;
-  }
-};
 
 void vtkMGMFlood::PrepareMesh(vtkUnstructuredGrid* mesh, bool piece)
 {
@@ -202,88 +152,6 @@ void vtkMGMFlood::ReadInputs(vtkPointSet* particleSet, Run& run) const
   if (!problem.empty())
   {
     throw mgm::Error(problem);
-  }
-}
-
-std::string vtkMGMFlood::ReadCosts(vtkUnstructuredGrid* mesh, Run& run) const
-{
-  std::string problem;
-  if (this->Metric == HYBRID && run.NumberOfNodes > 0) // (an empty piece may lack the arrays)
-  {
-    std::vector<double> values;
-    if (this->ArcWeightArrayName && *this->ArcWeightArrayName)
-    {
-      problem = mgm::vtk::ReadNodeArray(
-        mesh, this->ArcWeightArrayName, this->NodeDimension, *run.Topology, values);
-      run.Costs.Arcs = problem.empty() ? mgm::ArcMeans(*run.Graph, values.data()) : run.Costs.Arcs;
-      run.ArcValues = std::move(values);
-    }
-    else
-    {
-      run.Costs.Arcs = mgm::ArcLengths(*run.Graph, run.Nodes->data());
-    }
-    if (problem.empty() && this->NodeWeightArrayName && *this->NodeWeightArrayName)
-    {
-      problem = mgm::vtk::ReadNodeArray(
-        mesh, this->NodeWeightArrayName, this->NodeDimension, *run.Topology, run.Costs.Nodes);
-    }
-  }
-  return problem;
-}
-
-void vtkMGMFlood::FindRoots(vtkUnstructuredGrid* mesh, Run& run, vtkMultiProcessController* pieces)
-{
-  MeshCache& cache = *this->Meshes;
-  std::vector<std::int64_t> outside;
-  std::unique_ptr<mgm::vtk::RootFinder>& finder = cache.Roots[run.VertexNodes ? 0 : 1];
-  if (!finder && run.NumberOfNodes > 0)
-  {
-    finder.reset(new mgm::vtk::RootFinder(mesh, *run.Topology, *run.Nodes, this->NodeDimension));
-  }
-  std::vector<double> enclosingKeys(
-    3 * run.Particles.Size(), std::numeric_limits<double>::infinity());
-  if (finder)
-  {
-    run.Roots = finder->Find(run.Particles,
-      this->RootMode,
-      this->NumberOfRoots,
-      this->Metric == HYBRID,
-      outside,
-      &enclosingKeys);
-  }
-  else // an empty piece: no roots here, every particle outside it
-  {
-    run.Roots.assign(run.Particles.Size(), {});
-    for (std::size_t p = 0; p < run.Particles.Size(); ++p)
-    {
-      outside.push_back(static_cast<std::int64_t>(p));
-    }
-  }
-  if (pieces)
-  {
-    mgm::vtk::GlobalRoots(pieces,
-      run.VertexNodes ? cache.Piece.GlobalIds : cache.Piece.VolumeGlobalIds,
-      run.VertexNodes ? cache.Piece.Local : cache.Piece.LocalVolume,
-      *run.Nodes,
-      run.Particles.Points,
-      this->RootMode == ENCLOSING_CELL,
-      this->RootMode == NEAREST_VERTICES ? this->NumberOfRoots : 1,
-      this->Metric == HYBRID,
-      enclosingKeys,
-      run.Roots,
-      outside);
-  }
-  const bool speaks = !pieces || pieces->GetLocalProcessId() == 0; // one message for all pieces
-  if (!outside.empty() && speaks && this->RootMode == ENCLOSING_CELL)
-  {
-    std::ostringstream names;
-    for (std::size_t i = 0; i < std::min<std::size_t>(outside.size(), 10); ++i)
-    {
-      names << (i ? ", " : "") << run.Particles.Ids[outside[i]];
-    }
-    vtkWarningMacro("MGM Flood: " << outside.size() << " particle(s) lie in no volume of the mesh ("
-                                  << names.str() << (outside.size() > 10 ? ", ..." : "")
-                                  << "); their root is their nearest node.");
   }
 }
 

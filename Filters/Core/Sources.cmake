@@ -24,6 +24,7 @@ set(MGM_CORE_SOURCES
   MGMStageRecord.cxx
   MGMSurfaceRepair.cxx
   MGMTear.cxx
+  MGMTearCheckpoints.cxx
   MGMTearCut.cxx
   MGMTearEvents.cxx
   MGMTearFrontier.cxx
