@@ -346,6 +346,38 @@ mgm::FilterParameters vtkMGMFilter::CoreParameters() const
   return parameters;
 }
 
+vtkSmartPointer<vtkIdTypeArray> vtkMGMFilter::LabelClusters(vtkMultiProcessController* pieces,
+  const mgm::vtk::Particles& rest,
+  vtkIdTypeArray* ids) const
+{
+  const vtkIdType numberOfNodes = ids->GetNumberOfTuples();
+  const int count = ids->GetNumberOfComponents();
+  auto clusters = vtkSmartPointer<vtkIdTypeArray>::New();
+  clusters->SetName(mgm::vtk::ClusterName);
+  clusters->SetNumberOfTuples(numberOfNodes);
+  static_assert(
+    sizeof(vtkIdType) == sizeof(std::int64_t), "vtkIdType buffers read as std::int64_t");
+  auto* idPointer = reinterpret_cast<std::int64_t*>(ids->GetPointer(0));
+  auto* clusterIds = reinterpret_cast<std::int64_t*>(clusters->GetPointer(0));
+  if (pieces)
+  {
+    mgm::vtk::LabelClustersOfAllPieces(
+      pieces, idPointer, static_cast<std::size_t>(numberOfNodes), count, clusterIds);
+  }
+  else
+  {
+    mgm::LabelClusters(idPointer, static_cast<std::size_t>(numberOfNodes), count, clusterIds);
+  }
+  if (rest.HasIdArray)
+  {
+    for (vtkIdType i = 0; i < numberOfNodes * count; ++i)
+    {
+      idPointer[i] = idPointer[i] < 0 ? -1 : rest.Ids[idPointer[i]];
+    }
+  }
+  return clusters;
+}
+
 int vtkMGMFilter::Execute(vtkInformation* request,
   vtkInformationVector** inputVector,
   vtkInformationVector* outputVector)
@@ -427,9 +459,6 @@ int vtkMGMFilter::Execute(vtkInformation* request,
   weights->SetName(mgm::vtk::WeightsName);
   weights->SetNumberOfComponents(count);
   weights->SetNumberOfTuples(numberOfNodes);
-  vtkNew<vtkIdTypeArray> clusters;
-  clusters->SetName(mgm::vtk::ClusterName);
-  clusters->SetNumberOfTuples(numberOfNodes);
   static_assert(
     sizeof(vtkIdType) == sizeof(std::int64_t), "vtkIdType buffers read as std::int64_t");
   auto* idPointer = reinterpret_cast<std::int64_t*>(ids->GetPointer(0));
@@ -450,25 +479,7 @@ int vtkMGMFilter::Execute(vtkInformation* request,
     return this->Fail(failure);
   }
 
-  static_assert(
-    sizeof(vtkIdType) == sizeof(std::int64_t), "vtkIdType buffers read as std::int64_t");
-  auto* clusterIds = reinterpret_cast<std::int64_t*>(clusters->GetPointer(0));
-  if (pieces)
-  {
-    mgm::vtk::LabelClustersOfAllPieces(
-      pieces, idPointer, static_cast<std::size_t>(numberOfNodes), count, clusterIds);
-  }
-  else
-  {
-    mgm::LabelClusters(idPointer, static_cast<std::size_t>(numberOfNodes), count, clusterIds);
-  }
-  if (rest.HasIdArray)
-  {
-    for (vtkIdType i = 0; i < numberOfNodes * count; ++i)
-    {
-      idPointer[i] = idPointer[i] < 0 ? -1 : rest.Ids[idPointer[i]];
-    }
-  }
+  vtkSmartPointer<vtkIdTypeArray> clusters = this->LabelClusters(pieces, rest, ids);
 
   output->ShallowCopy(input);
   vtkDataSetAttributes* outAttributes =

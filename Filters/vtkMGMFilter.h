@@ -36,12 +36,14 @@
 
 #include "MGMFiltersModule.h" // for export macro
 #include "vtkMGMStage.h"
+#include "vtkSmartPointer.h" // for vtkSmartPointer
 
 #include <cstddef> // for std::size_t
 #include <cstdint> // for std::int64_t
 #include <string>  // for std::string
 #include <vector>  // for std::vector
 
+class vtkIdTypeArray;
 class vtkMultiProcessController;
 class vtkPointSet;
 class vtkUnstructuredGrid;
@@ -158,6 +160,11 @@ private:
     const mgm::vtk::Particles& rest,
     std::vector<std::int64_t>& offsets,
     std::vector<std::int64_t>& allowed);
+  /// MGM_Cluster of the selection `ids` (rest indices per node; of all pieces when
+  /// `pieces`), then `ids` turned into the particles' ids.
+  vtkSmartPointer<vtkIdTypeArray> LabelClusters(vtkMultiProcessController* pieces,
+    const mgm::vtk::Particles& rest,
+    vtkIdTypeArray* ids) const;
   /// A Count the rule cannot give (more than the particles, or the flood's K): why, or empty.
   std::string CheckCount(int width, std::size_t particles) const;
   /// The rule's settings for the core (the rest particles and the allowed sets apart).
